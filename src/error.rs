@@ -1,0 +1,119 @@
+//! The crate's one error type.
+//!
+//! - [`Error`]: every way a scenario, a parameter or an edit can be rejected. Each message names
+//!   the field and the offending value, so the CLI, the wasm API and the page can show it as is.
+
+use std::fmt;
+
+/// A 2-D point printed as `(x, y)` inside error messages.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Pt(pub f64, pub f64);
+
+impl fmt::Display for Pt {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "({}, {})", self.0, self.1)
+    }
+}
+
+/// Everything that can be wrong with an input.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum Error {
+    /// The text is not JSON, or not JSON of the scenario's shape (unknown key, wrong type).
+    #[error("invalid scenario JSON: {0}")]
+    Json(String),
+    /// A number that must be finite is NaN or infinite.
+    #[error("{field} must be a finite number, got {value}")]
+    NonFinite { field: String, value: f64 },
+    /// A coordinate or length beyond the supported magnitude.
+    #[error("{field} = {value} is beyond the supported magnitude of {limit:e}")]
+    TooLarge {
+        field: String,
+        value: f64,
+        limit: f64,
+    },
+    /// An obstacle radius below zero.
+    #[error("obstacles[{index}].radius must be >= 0, got {radius}")]
+    NegativeRadius { index: usize, radius: f64 },
+    /// `bounds` is not `[xmin, ymin, xmax, ymax]` with a positive width and height.
+    #[error("bounds must be [xmin, ymin, xmax, ymax] with xmin < xmax and ymin < ymax, got [{0}, {1}, {2}, {3}]")]
+    InvalidBounds(f64, f64, f64, f64),
+    /// Start or goal outside the scene's bounds.
+    #[error("{what} {point} lies outside the bounds [{xmin}, {ymin}, {xmax}, {ymax}]")]
+    OutsideBounds {
+        what: &'static str,
+        point: Pt,
+        xmin: f64,
+        ymin: f64,
+        xmax: f64,
+        ymax: f64,
+    },
+    /// Start or goal on or inside an obstacle's disc.
+    #[error("{what} {point} lies inside obstacles[{index}] (centre {centre}, radius {radius})")]
+    InsideObstacle {
+        what: &'static str,
+        point: Pt,
+        index: usize,
+        centre: Pt,
+        radius: f64,
+    },
+    /// The goal sits exactly on an obstacle centre; Theorem 1 needs rho(q_goal, q_obs) > 0.
+    #[error("goal {point} coincides with the centre of obstacles[{index}]; Theorem 1 needs the goal off every obstacle centre")]
+    GoalAtObstacleCentre { point: Pt, index: usize },
+    /// A parameter outside its allowed range.
+    #[error("parameter {name} = {value}: {reason}")]
+    Param {
+        name: String,
+        value: f64,
+        reason: String,
+    },
+    /// `step_min` larger than `step_max`.
+    #[error("step_min ({step_min}) must not exceed step_max ({step_max})")]
+    StepRange { step_min: f64, step_max: f64 },
+    /// A parameter name that does not exist.
+    #[error("unknown parameter `{0}`; known: k_att, k_rep, rho0, n, step_min, step_max, step_fixed, max_iterations, goal_tolerance, trap_window, trap_threshold, subgoal_distance, max_escape_steps, rrt_step, rrt_goal_bias, rrt_max_samples")]
+    UnknownParam(String),
+    /// An obstacle index that does not exist.
+    #[error("obstacle index {index} is out of range (the scene has {len} obstacles)")]
+    IndexOutOfRange { index: usize, len: usize },
+    /// More of something than the documented limit.
+    #[error("{what}: {count} exceeds the limit of {limit}")]
+    Limit {
+        what: &'static str,
+        count: usize,
+        limit: usize,
+    },
+    /// An argument outside its range that is not a planner parameter (grid size, improvement name...).
+    #[error("{0}")]
+    Invalid(String),
+    /// Several problems found at once (scenario validation reports them all).
+    #[error("{}", join(.0))]
+    Many(Vec<Error>),
+}
+
+fn join(errors: &[Error]) -> String {
+    errors
+        .iter()
+        .map(|e| e.to_string())
+        .collect::<Vec<_>>()
+        .join("; ")
+}
+
+impl Error {
+    /// Collapse a list of problems: `Ok` when empty, the single error, or [`Error::Many`].
+    pub fn from_list(mut errors: Vec<Error>) -> Result<(), Error> {
+        match errors.len() {
+            0 => Ok(()),
+            1 => Err(errors.remove(0)),
+            _ => Err(Error::Many(errors)),
+        }
+    }
+
+    /// The individual problems (one for a plain error, all of them for [`Error::Many`]).
+    #[must_use]
+    pub fn problems(&self) -> Vec<&Error> {
+        match self {
+            Error::Many(list) => list.iter().collect(),
+            other => vec![other],
+        }
+    }
+}

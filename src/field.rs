@@ -1,0 +1,317 @@
+//! The potential field: attractive, traditional repulsive and improved repulsive terms.
+//!
+//! - [`attractive_force`] / [`attractive_potential`]: Eq. (2) / Eq. (1).
+//! - [`repulsive_force_traditional`] / [`repulsive_potential_traditional`]: Eq. (4) / Eq. (3).
+//! - [`repulsive_force_improved`] / [`repulsive_potential_improved`]: Eqs. (7)-(8) / Eq. (5).
+//! - [`force_breakdown`]: every term at one point, summed over obstacles (the page's readout).
+//! - [`potential`]: the total potential U at one point (the page's heat map).
+//! - [`sample_field`]: potential and force on a grid over the scene's bounds.
+//!
+//! Reading (DESIGN.md section 2): an obstacle acts only while its surface distance rho
+//! satisfies `0 < rho <= rho0`; `target` (goal or sub-goal) replaces `q_goal` in the attractive
+//! term and in the distance factor rho_g^n.
+
+use glam::DVec2;
+use serde::{Deserialize, Serialize};
+
+use crate::error::Error;
+use crate::geometry::{distance_point_circle, gradient_point_circle, Bounds, Obstacle};
+use crate::params::{limits, Params};
+use crate::spatial::ObstacleSet;
+
+/// Which repulsive field is in use.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum FieldKind {
+    /// Eq. (3)-(4).
+    Traditional,
+    /// Eq. (5)-(8), goal-distance weighted.
+    Improved,
+}
+
+impl FieldKind {
+    /// The field selected by the `field` improvement toggle.
+    #[must_use]
+    pub fn from_toggle(improved: bool) -> Self {
+        if improved {
+            Self::Improved
+        } else {
+            Self::Traditional
+        }
+    }
+}
+
+/// `x^p`, exact repeated multiplication for whole `p` so native and wasm agree to the bit
+/// (libm `powf` implementations differ in the last place).
+#[must_use]
+#[inline]
+fn pow(x: f64, p: f64) -> f64 {
+    if p.fract() == 0.0 && (0.0..=64.0).contains(&p) {
+        let mut acc = 1.0;
+        for _ in 0..p as u32 {
+            acc *= x;
+        }
+        acc
+    } else {
+        x.powf(p)
+    }
+}
+
+/// Attractive force, Eq. (2): `-k_att (q - target)`.
+#[must_use]
+#[inline]
+pub fn attractive_force(q: DVec2, target: DVec2, k_att: f64) -> DVec2 {
+    -k_att * (q - target)
+}
+
+/// Attractive potential, Eq. (1): `k_att |q - target|^2 / 2`.
+#[must_use]
+#[inline]
+pub fn attractive_potential(q: DVec2, target: DVec2, k_att: f64) -> f64 {
+    0.5 * k_att * (q - target).length_squared()
+}
+
+/// `(1/rho - 1/rho0)` when the obstacle acts (`0 < rho <= rho0`), else `None`.
+#[inline]
+fn active_term(rho: f64, rho0: f64) -> Option<f64> {
+    (rho > 0.0 && rho <= rho0).then(|| 1.0 / rho - 1.0 / rho0)
+}
+
+/// Traditional repulsive force of one obstacle, Eq. (4):
+/// `k_rep (1/rho - 1/rho0) (1/rho^2) grad rho`; zero outside `0 < rho <= rho0`.
+#[must_use]
+pub fn repulsive_force_traditional(q: DVec2, obs: &Obstacle, k_rep: f64, rho0: f64) -> DVec2 {
+    let rho = distance_point_circle(q, obs);
+    match active_term(rho, rho0) {
+        Some(t) => gradient_point_circle(q, obs) * (k_rep * t / (rho * rho)),
+        None => DVec2::ZERO,
+    }
+}
+
+/// Traditional repulsive potential of one obstacle, Eq. (3): `k_rep (1/rho - 1/rho0)^2 / 2`.
+#[must_use]
+pub fn repulsive_potential_traditional(q: DVec2, obs: &Obstacle, k_rep: f64, rho0: f64) -> f64 {
+    let rho = distance_point_circle(q, obs);
+    active_term(rho, rho0).map_or(0.0, |t| 0.5 * k_rep * t * t)
+}
+
+/// `rho_g^n` and `rho_g^(n-1) grad rho_g` for the distance factor, without dividing by zero.
+///
+/// For n = 2 these are `|d|^2` and `d` (DESIGN.md: no division at the goal); at the target
+/// itself the vector term is zero for every n >= 1 by the limit argument of Theorem 1.
+#[inline]
+fn distance_factor(q: DVec2, target: DVec2, n: f64) -> (f64, DVec2) {
+    let d = q - target;
+    if n == 2.0 {
+        return (d.length_squared(), d);
+    }
+    let rho_g = d.length();
+    if rho_g == 0.0 {
+        return (0.0, DVec2::ZERO);
+    }
+    (pow(rho_g, n), d * pow(rho_g, n - 2.0))
+}
+
+/// Improved repulsive force of one obstacle, split as the paper does: `(F_rep1, F_rep2)`.
+///
+/// - `F_rep1`, Eq. (7): `k_rep (1/rho - 1/rho0) rho_g^n / rho^2 grad rho` (away from the obstacle);
+/// - `F_rep2`, Eq. (8): `-(n/2) k_rep (1/rho - 1/rho0)^2 rho_g^(n-1) grad rho_g` (toward target).
+///
+/// Both are zero outside `0 < rho <= rho0`, and both are exactly zero at `q = target`
+/// (Theorem 1).
+#[must_use]
+pub fn repulsive_force_improved(
+    q: DVec2,
+    obs: &Obstacle,
+    target: DVec2,
+    k_rep: f64,
+    rho0: f64,
+    n: f64,
+) -> (DVec2, DVec2) {
+    let rho = distance_point_circle(q, obs);
+    match active_term(rho, rho0) {
+        Some(t) => {
+            let (factor, toward) = distance_factor(q, target, n);
+            let rep1 = gradient_point_circle(q, obs) * (k_rep * t * factor / (rho * rho));
+            let rep2 = toward * (-0.5 * n * k_rep * t * t);
+            (rep1, rep2)
+        }
+        None => (DVec2::ZERO, DVec2::ZERO),
+    }
+}
+
+/// Improved repulsive potential of one obstacle, Eq. (5):
+/// `k_rep (1/rho - 1/rho0)^2 rho_g^n / 2`.
+#[must_use]
+pub fn repulsive_potential_improved(
+    q: DVec2,
+    obs: &Obstacle,
+    target: DVec2,
+    k_rep: f64,
+    rho0: f64,
+    n: f64,
+) -> f64 {
+    let rho = distance_point_circle(q, obs);
+    active_term(rho, rho0).map_or(0.0, |t| {
+        0.5 * k_rep * t * t * distance_factor(q, target, n).0
+    })
+}
+
+/// Every force term at one point, summed over all obstacles.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+pub struct ForceBreakdown {
+    /// Eq. (2).
+    pub attractive: DVec2,
+    /// Sum of the repulsive forces of the field in use (Eq. 4, or Eq. 6 = rep1 + rep2).
+    pub repulsive: DVec2,
+    /// Improved field only: the sum of Eq. (7) terms (zero for the traditional field).
+    pub rep1: DVec2,
+    /// Improved field only: the sum of Eq. (8) terms (zero for the traditional field).
+    pub rep2: DVec2,
+    /// `attractive + repulsive`: the resultant the planner follows.
+    pub total: DVec2,
+}
+
+/// All force terms at `q` toward `target`, over the obstacles that can act there.
+#[must_use]
+pub fn force_breakdown(
+    q: DVec2,
+    target: DVec2,
+    obstacles: &ObstacleSet,
+    params: &Params,
+    kind: FieldKind,
+) -> ForceBreakdown {
+    let attractive = attractive_force(q, target, params.k_att);
+    let mut out = ForceBreakdown {
+        attractive,
+        ..ForceBreakdown::default()
+    };
+    match kind {
+        FieldKind::Traditional => {
+            for o in obstacles.candidates(q) {
+                out.repulsive += repulsive_force_traditional(q, o, params.k_rep, params.rho0);
+            }
+        }
+        FieldKind::Improved => {
+            for o in obstacles.candidates(q) {
+                let (r1, r2) =
+                    repulsive_force_improved(q, o, target, params.k_rep, params.rho0, params.n);
+                out.rep1 += r1;
+                out.rep2 += r2;
+                out.repulsive += r1 + r2;
+            }
+        }
+    }
+    out.total = out.attractive + out.repulsive;
+    out
+}
+
+/// The resultant force `F = F_att + sum F_rep` at `q` (what Algorithm 1 follows).
+#[must_use]
+#[inline]
+pub fn resultant_force(
+    q: DVec2,
+    target: DVec2,
+    obstacles: &ObstacleSet,
+    params: &Params,
+    kind: FieldKind,
+) -> DVec2 {
+    force_breakdown(q, target, obstacles, params, kind).total
+}
+
+/// The total potential `U = U_att + sum U_rep` at `q`.
+#[must_use]
+pub fn potential(
+    q: DVec2,
+    target: DVec2,
+    obstacles: &ObstacleSet,
+    params: &Params,
+    kind: FieldKind,
+) -> f64 {
+    let mut u = attractive_potential(q, target, params.k_att);
+    for o in obstacles.candidates(q) {
+        u += match kind {
+            FieldKind::Traditional => {
+                repulsive_potential_traditional(q, o, params.k_rep, params.rho0)
+            }
+            FieldKind::Improved => {
+                repulsive_potential_improved(q, o, target, params.k_rep, params.rho0, params.n)
+            }
+        };
+    }
+    u
+}
+
+/// Potential and force sampled on an `nx` x `ny` grid of cell centres over a rectangle.
+///
+/// Layout is row-major with row 0 at the *top* (largest y), as an image is stored, so the
+/// potential can be painted with one `putImageData`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FieldGrid {
+    /// Cells per row.
+    pub nx: usize,
+    /// Rows.
+    pub ny: usize,
+    /// The sampled rectangle.
+    pub bounds: Bounds,
+    /// `nx * ny` potential values.
+    pub potential: Vec<f64>,
+    /// `2 * nx * ny` force components, `fx, fy` interleaved.
+    pub force: Vec<f64>,
+}
+
+impl FieldGrid {
+    /// World coordinates of cell `(i, j)` (column `i`, row `j` from the top).
+    #[must_use]
+    pub fn point(&self, i: usize, j: usize) -> DVec2 {
+        grid_point(&self.bounds, self.nx, self.ny, i, j)
+    }
+}
+
+fn grid_point(b: &Bounds, nx: usize, ny: usize, i: usize, j: usize) -> DVec2 {
+    let s = b.size();
+    DVec2::new(
+        b.min.x + (i as f64 + 0.5) * s.x / nx as f64,
+        b.max.y - (j as f64 + 0.5) * s.y / ny as f64,
+    )
+}
+
+/// Sample the field over `bounds` on an `nx` x `ny` grid.
+///
+/// Errors when a side is 0 or above [`limits::MAX_GRID`].
+pub fn sample_field(
+    bounds: &Bounds,
+    nx: usize,
+    ny: usize,
+    target: DVec2,
+    obstacles: &ObstacleSet,
+    params: &Params,
+    kind: FieldKind,
+) -> Result<FieldGrid, Error> {
+    for (what, v) in [("grid width", nx), ("grid height", ny)] {
+        if v == 0 || v > limits::MAX_GRID {
+            return Err(Error::Invalid(format!(
+                "{what} must be between 1 and {}, got {v}",
+                limits::MAX_GRID
+            )));
+        }
+    }
+    let mut potential_out = Vec::with_capacity(nx * ny);
+    let mut force = Vec::with_capacity(2 * nx * ny);
+    for j in 0..ny {
+        for i in 0..nx {
+            let q = grid_point(bounds, nx, ny, i, j);
+            potential_out.push(potential(q, target, obstacles, params, kind));
+            let f = resultant_force(q, target, obstacles, params, kind);
+            force.push(f.x);
+            force.push(f.y);
+        }
+    }
+    Ok(FieldGrid {
+        nx,
+        ny,
+        bounds: *bounds,
+        potential: potential_out,
+        force,
+    })
+}

@@ -1,0 +1,40 @@
+//! Improved Artificial Potential Field (APF) local path planner, after "An Improved Artificial
+//! Potential Field Method for Local Obstacle-Avoidance Path Planning of Intelligent Vehicles".
+//!
+//! - [`geometry`]: circle obstacles, surface distance, segment tests.
+//! - [`field`]: attractive, traditional and improved repulsive potentials and forces
+//!   (Eqs. 1-8), force breakdowns and grid sampling.
+//! - [`planner`]: Algorithm 1 with the three toggles ([`Improvements`]): improved field,
+//!   virtual sub-goal (Eqs. 9-10), adaptive step (Eq. 11).
+//! - [`rrt`]: the seeded RRT baseline.
+//! - [`metrics`]: path length, smoothness, minimum safety distance.
+//! - [`scenario`]: the JSON scenario format and its validation.
+//! - [`params`]: Table 1 parameters and limits.
+//! - [`spatial`]: the uniform-grid obstacle index.
+//! - [`error`]: the one error type.
+//!
+//! The core is pure Rust over `f64`; the WebAssembly boundary lives in `wasm` (wasm32 only) and
+//! the command line in `cli` (native only).
+
+pub mod error;
+pub mod field;
+pub mod geometry;
+pub mod metrics;
+pub mod params;
+pub mod planner;
+pub mod rrt;
+pub mod scenario;
+pub mod spatial;
+
+#[cfg(not(target_arch = "wasm32"))]
+pub mod cli;
+#[cfg(target_arch = "wasm32")]
+pub mod wasm;
+
+pub use error::Error;
+pub use field::FieldKind;
+pub use geometry::Obstacle;
+pub use params::{Improvements, Params};
+pub use planner::{plan, Outcome, PlanResult};
+pub use rrt::rrt;
+pub use scenario::Scenario;

@@ -1,0 +1,378 @@
+//! The APF planner of Algorithm 1 with the paper's three improvements as independent toggles.
+//!
+//! - [`plan`]: validate a scenario and run Algorithm 1 with the given [`Improvements`].
+//! - [`plan_in`]: the same on pre-indexed obstacles (repeated runs, the wasm handle).
+//! - [`PlanResult`]: outcome, path, step sizes, trap/release [`Event`]s and [`Metrics`]; its
+//!   JSON form is the CLI's output contract.
+//!
+//! One iteration (DESIGN.md section 2): (1) stop as `reached` within `goal_tolerance`;
+//! (2) sub-goal release, then trap check (Eq. 9, net displacement over `trap_window` steps);
+//! (3) resultant force, `stalled` below 1e-12; (4) step from Eq. (11) or `step_fixed`;
+//! (5) move along the unit force; (6) `collision` when the new point is on or in an obstacle.
+
+use glam::DVec2;
+use serde::Serialize;
+
+use crate::error::Error;
+use crate::field::{force_breakdown, FieldKind};
+use crate::geometry::{segment_circle_entry, Bounds};
+use crate::metrics::Metrics;
+use crate::params::{Improvements, Params};
+use crate::scenario::Scenario;
+use crate::spatial::ObstacleSet;
+
+/// Below this magnitude the resultant force counts as zero (the robot is `stalled`).
+pub const ZERO_FORCE: f64 = 1e-12;
+
+/// How a planning run ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Outcome {
+    /// Within `goal_tolerance` of the goal.
+    Reached,
+    /// A step ended on or inside an obstacle.
+    Collision,
+    /// The resultant force vanished away from the goal (an exact equilibrium).
+    Stalled,
+    /// The iteration (or, for RRT, sample) budget ran out.
+    MaxIterations,
+}
+
+impl Outcome {
+    /// The JSON name (`reached`, `collision`, `stalled`, `max_iterations`).
+    #[must_use]
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            Outcome::Reached => "reached",
+            Outcome::Collision => "collision",
+            Outcome::Stalled => "stalled",
+            Outcome::MaxIterations => "max_iterations",
+        }
+    }
+}
+
+/// Which perpendicular of the force direction a sub-goal was placed on (Eq. 10).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Side {
+    /// `g` rotated by -90 degrees: `(g.y, -g.x)`. The paper's first choice.
+    Clockwise,
+    /// `g` rotated by +90 degrees: `(-g.y, g.x)`, used when clockwise is blocked.
+    Counterclockwise,
+}
+
+/// Why the original goal was restored.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ReleaseReason {
+    /// Within `goal_tolerance` of the sub-goal.
+    SubgoalReached,
+    /// At least `subgoal_distance` away from the trap point.
+    LeftTrapRegion,
+    /// `max_escape_steps` steps passed.
+    EscapeTimeout,
+    /// A new trap was detected while escaping; a new sub-goal replaces this one.
+    Retrapped,
+}
+
+/// Something the planner noticed, for the user to see.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Event {
+    /// Eq. (9) fired. With the sub-goal toggle off this is a diagnostic only (`escape: false`):
+    /// the sub-goal is where the strategy would have led, but the target stays the goal.
+    Trap {
+        /// Steps taken when the trap was detected.
+        step: usize,
+        /// Where the robot was.
+        point: DVec2,
+        /// The sub-goal of Eq. (10).
+        subgoal: DVec2,
+        /// The side it was placed on.
+        side: Side,
+        /// Which sides were blocked, `[clockwise, counterclockwise]`.
+        blocked: [bool; 2],
+        /// Whether the robot now heads for the sub-goal (sub-goal toggle on).
+        escape: bool,
+    },
+    /// The original goal was restored.
+    Release {
+        /// Steps taken at release.
+        step: usize,
+        /// Where the robot was.
+        point: DVec2,
+        /// Why.
+        reason: ReleaseReason,
+    },
+}
+
+/// The result of one planning run; serialises to the CLI's JSON shape.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PlanResult {
+    /// `traditional`, `improved`, a `+`-joined list of the toggles on, or `rrt`.
+    pub planner: String,
+    /// The toggles used (all false for RRT).
+    pub improvements: Improvements,
+    /// How the run ended.
+    pub outcome: Outcome,
+    /// Every position, start included.
+    pub path: Vec<DVec2>,
+    /// The step length used for each move (`path.len() - 1` entries).
+    pub steps: Vec<f64>,
+    /// Trap detections and releases, in order.
+    pub events: Vec<Event>,
+    /// Path metrics.
+    pub metrics: Metrics,
+}
+
+impl PlanResult {
+    /// The result as compact JSON (the CLI's `--format json`).
+    #[must_use]
+    pub fn to_json(&self) -> String {
+        serde_json::to_string(self).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"))
+    }
+}
+
+/// Validate `scenario` and run Algorithm 1 with `improvements` and the scenario's parameters.
+///
+/// Errors only for an invalid scenario; every planning failure is an [`Outcome`].
+///
+/// ```
+/// use apf::{plan, Improvements, Scenario};
+/// let s = Scenario::from_json(r#"{"bounds": [0,0,10,10], "start": [1,1], "goal": [9,9],
+///     "obstacles": [{"center": [5,5.5], "radius": 0.5}]}"#).unwrap();
+/// let r = plan(&s, Improvements::IMPROVED).unwrap();
+/// assert_eq!(r.outcome, apf::Outcome::Reached);
+/// ```
+pub fn plan(scenario: &Scenario, improvements: Improvements) -> Result<PlanResult, Error> {
+    scenario.validate()?;
+    let obstacles = ObstacleSet::new(&scenario.obstacles, scenario.params.rho0);
+    Ok(plan_in(
+        scenario.start,
+        scenario.goal,
+        &scenario.bounds_rect(),
+        &obstacles,
+        &scenario.params,
+        improvements,
+    ))
+}
+
+struct Escape {
+    subgoal: DVec2,
+    trap_point: DVec2,
+    since: usize,
+}
+
+/// Algorithm 1 on already validated inputs; `obstacles` must be indexed with `params.rho0`.
+#[must_use]
+pub fn plan_in(
+    start: DVec2,
+    goal: DVec2,
+    bounds: &Bounds,
+    obstacles: &ObstacleSet,
+    params: &Params,
+    improvements: Improvements,
+) -> PlanResult {
+    let clock = web_time::Instant::now();
+    let kind = FieldKind::from_toggle(improvements.field);
+    let mut q = start;
+    let mut path = vec![start];
+    let mut steps = Vec::new();
+    let mut events = Vec::new();
+    let mut target = goal;
+    let mut escape: Option<Escape> = None;
+    // Detection looks back `trap_window` steps from here; reset after every trap/release.
+    let mut window_origin = 0usize;
+    let mut traps: Vec<(DVec2, Side)> = Vec::new();
+    let mut outcome = Outcome::MaxIterations;
+
+    for _ in 0..params.max_iterations {
+        if (q - goal).length() <= params.goal_tolerance {
+            outcome = Outcome::Reached;
+            break;
+        }
+        let step_no = path.len() - 1;
+
+        // (2a) Release: Algorithm 1 lines 5-6, plus the escape budget.
+        if let Some(e) = &escape {
+            let reason = if (q - e.subgoal).length() <= params.goal_tolerance {
+                Some(ReleaseReason::SubgoalReached)
+            } else if (q - e.trap_point).length() >= params.subgoal_distance {
+                Some(ReleaseReason::LeftTrapRegion)
+            } else if step_no - e.since >= params.max_escape_steps {
+                Some(ReleaseReason::EscapeTimeout)
+            } else {
+                None
+            };
+            if let Some(reason) = reason {
+                events.push(Event::Release {
+                    step: step_no,
+                    point: q,
+                    reason,
+                });
+                escape = None;
+                target = goal;
+                window_origin = step_no;
+            }
+        }
+
+        // (2b) Trap detection, Eq. (9), read as net displacement over the window.
+        let k = params.trap_window;
+        if step_no >= window_origin + k && (q - path[step_no - k]).length() < params.trap_threshold
+        {
+            let f = force_breakdown(q, target, obstacles, params, kind).total;
+            let (subgoal, side, blocked) =
+                place_subgoal(q, f, target, bounds, obstacles, params, &traps);
+            traps.push((q, side));
+            window_origin = step_no;
+            if improvements.subgoal {
+                if escape.is_some() {
+                    events.push(Event::Release {
+                        step: step_no,
+                        point: q,
+                        reason: ReleaseReason::Retrapped,
+                    });
+                }
+                escape = Some(Escape {
+                    subgoal,
+                    trap_point: q,
+                    since: step_no,
+                });
+                target = subgoal;
+            }
+            events.push(Event::Trap {
+                step: step_no,
+                point: q,
+                subgoal,
+                side,
+                blocked,
+                escape: improvements.subgoal,
+            });
+        }
+
+        // (3) Resultant force toward the current target (Algorithm 1 lines 8-10).
+        let f = force_breakdown(q, target, obstacles, params, kind).total;
+        let norm = f.length();
+        if norm.is_nan() || norm < ZERO_FORCE {
+            // NaN, which valid inputs cannot produce, also ends the run here.
+            outcome = Outcome::Stalled;
+            break;
+        }
+
+        // (4) Step size: Eq. (11) or the fixed step.
+        let delta = if improvements.adaptive {
+            let rho_min = obstacles.nearest_distance_capped(q).max(0.0);
+            params.step_min + (params.step_max - params.step_min) * (rho_min / params.rho0).min(1.0)
+        } else {
+            params.step_fixed
+        };
+
+        // (5) Move along the unit force.
+        q += f * (delta / norm);
+        path.push(q);
+        steps.push(delta);
+
+        // (6) Collision: on or inside an obstacle's disc.
+        if obstacles.nearest_distance_capped(q) <= 0.0 {
+            outcome = Outcome::Collision;
+            break;
+        }
+    }
+    if outcome == Outcome::MaxIterations && (q - goal).length() <= params.goal_tolerance {
+        outcome = Outcome::Reached;
+    }
+    let time_ms = clock.elapsed().as_secs_f64() * 1e3;
+    let metrics = Metrics::of_path(&path, obstacles, outcome == Outcome::Reached, time_ms);
+    PlanResult {
+        planner: improvements.label(),
+        improvements,
+        outcome,
+        path,
+        steps,
+        events,
+        metrics,
+    }
+}
+
+/// How far a ray from `from` along unit `dir` runs, up to `len`, before it touches an obstacle
+/// or leaves the bounds.
+fn free_length(from: DVec2, dir: DVec2, len: f64, bounds: &Bounds, obstacles: &ObstacleSet) -> f64 {
+    let to = from + dir * len;
+    let mut free = len;
+    for o in obstacles.all() {
+        if let Some(s) = segment_circle_entry(from, to, o) {
+            free = free.min(s);
+        }
+    }
+    // Distance to the bounds along the ray (from is inside or on them while planning).
+    for (p, d, lo, hi) in [
+        (from.x, dir.x, bounds.min.x, bounds.max.x),
+        (from.y, dir.y, bounds.min.y, bounds.max.y),
+    ] {
+        if d > 0.0 {
+            free = free.min(((hi - p) / d).max(0.0));
+        } else if d < 0.0 {
+            free = free.min(((lo - p) / d).max(0.0));
+        }
+    }
+    free
+}
+
+/// Eq. (10): the sub-goal `q_trap + d_sub * g_perp` and the side chosen.
+///
+/// `g` is the unit resultant force at the trap point (the direction to `target` where the force
+/// vanishes). Clockwise first, as the paper says; a side is *blocked* when the segment to its
+/// sub-goal touches an obstacle or leaves the bounds. Two rules of ours make the choice
+/// deterministic where the paper is silent: when both sides are blocked the side with the
+/// longer free run is taken (clockwise on a tie); when an earlier trap lies within `rho0` of
+/// this one, the side it used is tried last, so a robot falling back into the same trap tries
+/// the other way around.
+fn place_subgoal(
+    q: DVec2,
+    force: DVec2,
+    target: DVec2,
+    bounds: &Bounds,
+    obstacles: &ObstacleSet,
+    params: &Params,
+    traps: &[(DVec2, Side)],
+) -> (DVec2, Side, [bool; 2]) {
+    let g = if force.length() >= ZERO_FORCE {
+        force.normalize()
+    } else {
+        (target - q).normalize_or(DVec2::X)
+    };
+    let cw = DVec2::new(g.y, -g.x);
+    let ccw = -cw;
+    let d = params.subgoal_distance;
+    let free_cw = free_length(q, cw, d, bounds, obstacles);
+    let free_ccw = free_length(q, ccw, d, bounds, obstacles);
+    let blocked = [free_cw < d, free_ccw < d];
+    let mut order = [Side::Clockwise, Side::Counterclockwise];
+    if let Some((_, used)) = traps
+        .iter()
+        .rev()
+        .find(|(p, _)| (*p - q).length() <= params.rho0)
+    {
+        if *used == Side::Clockwise {
+            order.swap(0, 1);
+        }
+    }
+    let is_blocked = |s: Side| match s {
+        Side::Clockwise => blocked[0],
+        Side::Counterclockwise => blocked[1],
+    };
+    let side = if !is_blocked(order[0]) {
+        order[0]
+    } else if !is_blocked(order[1]) {
+        order[1]
+    } else if free_ccw > free_cw {
+        Side::Counterclockwise
+    } else {
+        Side::Clockwise
+    };
+    let dir = match side {
+        Side::Clockwise => cw,
+        Side::Counterclockwise => ccw,
+    };
+    (q + dir * d, side, blocked)
+}

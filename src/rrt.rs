@@ -1,0 +1,152 @@
+//! The RRT baseline the paper compares against (section 4.1, refs [16, 17]).
+//!
+//! - [`rrt`]: validate a scenario and grow a seeded tree from the start.
+//! - [`rrt_in`]: the same on pre-indexed obstacles.
+//! - [`RrtRun`]: the [`PlanResult`] (same JSON shape as APF) plus the tree's edges for drawing.
+//!
+//! Each sample is the goal with probability `rrt_goal_bias`, else uniform in the bounds; the
+//! nearest node is extended by at most `rrt_step`; the edge is kept only if it touches no
+//! obstacle disc (checked against every obstacle). When a new node is within `goal_tolerance`
+//! of the goal and the edge to the goal is free, the goal is joined and the path read back.
+//! The RNG is ChaCha8 seeded from the caller's `seed`, so a run replays exactly everywhere.
+
+use glam::DVec2;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+use crate::error::Error;
+use crate::geometry::{segment_intersects_circle, Bounds};
+use crate::metrics::Metrics;
+use crate::params::{Improvements, Params};
+use crate::planner::{Outcome, PlanResult};
+use crate::scenario::Scenario;
+use crate::spatial::ObstacleSet;
+
+/// An RRT result with its tree.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RrtRun {
+    /// Same shape as the APF result; `planner` is `rrt`, `events` is empty.
+    pub result: PlanResult,
+    /// Every tree edge as `(parent, child)`.
+    pub tree: Vec<(DVec2, DVec2)>,
+}
+
+/// Validate `scenario` and run RRT with its parameters and `seed`.
+pub fn rrt(scenario: &Scenario, seed: u64) -> Result<RrtRun, Error> {
+    scenario.validate()?;
+    let obstacles = ObstacleSet::new(&scenario.obstacles, scenario.params.rho0);
+    Ok(rrt_in(
+        scenario.start,
+        scenario.goal,
+        &scenario.bounds_rect(),
+        &obstacles,
+        &scenario.params,
+        seed,
+    ))
+}
+
+fn edge_free(a: DVec2, b: DVec2, obstacles: &ObstacleSet) -> bool {
+    !obstacles
+        .all()
+        .iter()
+        .any(|o| segment_intersects_circle(a, b, o))
+}
+
+/// RRT on validated inputs.
+#[must_use]
+pub fn rrt_in(
+    start: DVec2,
+    goal: DVec2,
+    bounds: &Bounds,
+    obstacles: &ObstacleSet,
+    params: &Params,
+    seed: u64,
+) -> RrtRun {
+    let clock = web_time::Instant::now();
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut nodes = vec![start];
+    let mut parent = vec![usize::MAX];
+    let mut reached: Option<usize> = None;
+
+    if (goal - start).length() <= params.goal_tolerance && edge_free(start, goal, obstacles) {
+        reached = Some(0);
+    }
+    let mut samples = 0;
+    while reached.is_none() && samples < params.rrt_max_samples {
+        samples += 1;
+        let sample = if rng.gen::<f64>() < params.rrt_goal_bias {
+            goal
+        } else {
+            DVec2::new(
+                bounds.min.x + rng.gen::<f64>() * (bounds.max.x - bounds.min.x),
+                bounds.min.y + rng.gen::<f64>() * (bounds.max.y - bounds.min.y),
+            )
+        };
+        let (near, dist) = nodes
+            .iter()
+            .enumerate()
+            .map(|(i, p)| (i, (*p - sample).length_squared()))
+            .fold(
+                (0, f64::INFINITY),
+                |acc, x| if x.1 < acc.1 { x } else { acc },
+            );
+        let dist = dist.sqrt();
+        if dist == 0.0 {
+            continue;
+        }
+        let from = nodes[near];
+        let new = if dist <= params.rrt_step {
+            sample
+        } else {
+            from + (sample - from) * (params.rrt_step / dist)
+        };
+        if !edge_free(from, new, obstacles) {
+            continue;
+        }
+        nodes.push(new);
+        parent.push(near);
+        let idx = nodes.len() - 1;
+        if (goal - new).length() <= params.goal_tolerance && edge_free(new, goal, obstacles) {
+            reached = Some(idx);
+        }
+    }
+
+    let mut tree: Vec<(DVec2, DVec2)> = (1..nodes.len())
+        .map(|i| (nodes[parent[i]], nodes[i]))
+        .collect();
+    let (outcome, path) = match reached {
+        Some(last) => {
+            let mut path = Vec::new();
+            if nodes[last] != goal {
+                path.push(goal);
+                tree.push((nodes[last], goal));
+            }
+            let mut i = last;
+            loop {
+                path.push(nodes[i]);
+                if i == 0 {
+                    break;
+                }
+                i = parent[i];
+            }
+            path.reverse();
+            (Outcome::Reached, path)
+        }
+        None => (Outcome::MaxIterations, vec![start]),
+    };
+    let steps = path.windows(2).map(|w| (w[1] - w[0]).length()).collect();
+    let time_ms = clock.elapsed().as_secs_f64() * 1e3;
+    let metrics = Metrics::of_path(&path, obstacles, outcome == Outcome::Reached, time_ms);
+    RrtRun {
+        result: PlanResult {
+            planner: "rrt".into(),
+            improvements: Improvements::TRADITIONAL,
+            outcome,
+            path,
+            steps,
+            events: Vec::new(),
+            metrics,
+        },
+        tree,
+    }
+}

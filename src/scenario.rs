@@ -1,0 +1,216 @@
+//! Scenario files: the JSON format of `scenarios/*.json`, parsing and validation.
+//!
+//! - [`Scenario`]: bounds, start, goal, obstacles, optional parameter overrides and expectations.
+//! - [`Scenario::from_json`]: parse + [`Scenario::validate`]; every problem is reported.
+//! - [`Expect`]: the optional `expect` block the test suite checks against the planner.
+
+use glam::DVec2;
+use serde::{Deserialize, Serialize, Serializer};
+
+use crate::error::{Error, Pt};
+use crate::geometry::{distance_point_circle, Bounds, Obstacle};
+use crate::params::{limits, Params, PARAM_NAMES};
+
+/// What a planner is expected to do on a scenario.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Expectation {
+    /// Outcome `reached`.
+    Reach,
+    /// Any other outcome.
+    Fail,
+}
+
+/// The optional `expect` block.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Expect {
+    /// Classic APF (all improvements off).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub traditional: Option<Expectation>,
+    /// The paper's method (all improvements on).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub improved: Option<Expectation>,
+    /// The RRT baseline with seed 0.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rrt: Option<Expectation>,
+}
+
+impl Expect {
+    fn is_empty(&self) -> bool {
+        *self == Self::default()
+    }
+}
+
+/// One planning problem, as stored in `scenarios/*.json`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scenario {
+    /// Short title.
+    #[serde(default)]
+    pub name: String,
+    /// What the scene is and what it tests.
+    #[serde(default, skip_serializing_if = "String::is_empty")]
+    pub description: String,
+    /// `[xmin, ymin, xmax, ymax]` in metres.
+    pub bounds: [f64; 4],
+    /// Start `[x, y]`.
+    pub start: DVec2,
+    /// Goal `[x, y]`.
+    pub goal: DVec2,
+    /// Circle obstacles.
+    #[serde(default)]
+    pub obstacles: Vec<Obstacle>,
+    /// Overrides of the Table 1 defaults; written back as only the values that differ.
+    #[serde(default, serialize_with = "serialize_overrides")]
+    pub params: Params,
+    /// Expected outcomes, checked by the test suite.
+    #[serde(default, skip_serializing_if = "Expect::is_empty")]
+    pub expect: Expect,
+}
+
+fn serialize_overrides<S: Serializer>(params: &Params, s: S) -> Result<S::Ok, S::Error> {
+    use serde::ser::SerializeMap;
+    let defaults = Params::default();
+    let mut map = s.serialize_map(None)?;
+    for name in PARAM_NAMES {
+        let (v, d) = (
+            params.get(name).unwrap_or(f64::NAN),
+            defaults.get(name).unwrap_or(f64::NAN),
+        );
+        if v != d {
+            if v.fract() == 0.0 && v.abs() < 1e15 && is_count(name) {
+                map.serialize_entry(name, &(v as u64))?;
+            } else {
+                map.serialize_entry(name, &v)?;
+            }
+        }
+    }
+    map.end()
+}
+
+fn is_count(name: &str) -> bool {
+    matches!(
+        name,
+        "max_iterations" | "trap_window" | "max_escape_steps" | "rrt_max_samples"
+    )
+}
+
+fn finite_check(errors: &mut Vec<Error>, field: String, v: f64) {
+    if !v.is_finite() {
+        errors.push(Error::NonFinite { field, value: v });
+    } else if v.abs() > limits::MAX_COORD {
+        errors.push(Error::TooLarge {
+            field,
+            value: v,
+            limit: limits::MAX_COORD,
+        });
+    }
+}
+
+impl Scenario {
+    /// Parse JSON text and validate it. The error lists every problem found.
+    pub fn from_json(text: &str) -> Result<Self, Error> {
+        let s = Self::parse(text)?;
+        s.validate()?;
+        Ok(s)
+    }
+
+    /// Parse JSON text without validating the values (only the shape is checked).
+    pub fn parse(text: &str) -> Result<Self, Error> {
+        if text.trim().is_empty() {
+            return Err(Error::Json("the input is empty".into()));
+        }
+        serde_json::from_str(text).map_err(|e| Error::Json(e.to_string()))
+    }
+
+    /// The scenario as pretty JSON in the file format.
+    #[must_use]
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"))
+    }
+
+    /// The bounds as a rectangle.
+    #[must_use]
+    pub fn bounds_rect(&self) -> Bounds {
+        Bounds::from_array(self.bounds)
+    }
+
+    /// Every problem with this scenario (empty when valid).
+    #[must_use]
+    pub fn problems(&self) -> Vec<Error> {
+        let mut errors = Vec::new();
+        if self.obstacles.len() > limits::MAX_OBSTACLES {
+            errors.push(Error::Limit {
+                what: "obstacles",
+                count: self.obstacles.len(),
+                limit: limits::MAX_OBSTACLES,
+            });
+            return errors;
+        }
+        let names = ["bounds[0]", "bounds[1]", "bounds[2]", "bounds[3]"];
+        for (name, v) in names.iter().zip(self.bounds) {
+            finite_check(&mut errors, (*name).into(), v);
+        }
+        for (what, p) in [("start", self.start), ("goal", self.goal)] {
+            finite_check(&mut errors, format!("{what}[0]"), p.x);
+            finite_check(&mut errors, format!("{what}[1]"), p.y);
+        }
+        for (i, o) in self.obstacles.iter().enumerate() {
+            finite_check(&mut errors, format!("obstacles[{i}].center[0]"), o.center.x);
+            finite_check(&mut errors, format!("obstacles[{i}].center[1]"), o.center.y);
+            finite_check(&mut errors, format!("obstacles[{i}].radius"), o.radius);
+            if o.radius < 0.0 {
+                errors.push(Error::NegativeRadius {
+                    index: i,
+                    radius: o.radius,
+                });
+            }
+        }
+        errors.extend(self.params.problems());
+        if !errors.is_empty() {
+            // Geometry checks below assume finite, sane numbers.
+            return errors;
+        }
+        let [x0, y0, x1, y1] = self.bounds;
+        if !(x0 < x1 && y0 < y1) {
+            errors.push(Error::InvalidBounds(x0, y0, x1, y1));
+            return errors;
+        }
+        let b = self.bounds_rect();
+        for (what, p) in [("start", self.start), ("goal", self.goal)] {
+            if !b.contains(p) {
+                errors.push(Error::OutsideBounds {
+                    what,
+                    point: Pt(p.x, p.y),
+                    xmin: x0,
+                    ymin: y0,
+                    xmax: x1,
+                    ymax: y1,
+                });
+            }
+            for (i, o) in self.obstacles.iter().enumerate() {
+                if what == "goal" && p == o.center {
+                    errors.push(Error::GoalAtObstacleCentre {
+                        point: Pt(p.x, p.y),
+                        index: i,
+                    });
+                } else if distance_point_circle(p, o) <= 0.0 {
+                    errors.push(Error::InsideObstacle {
+                        what,
+                        point: Pt(p.x, p.y),
+                        index: i,
+                        centre: Pt(o.center.x, o.center.y),
+                        radius: o.radius,
+                    });
+                }
+            }
+        }
+        errors
+    }
+
+    /// `Ok` when the scenario is valid, else every problem (see [`Error::Many`]).
+    pub fn validate(&self) -> Result<(), Error> {
+        Error::from_list(self.problems())
+    }
+}

@@ -1,0 +1,1 @@
+//! WebAssembly boundary (filled in by the wasm API work).
