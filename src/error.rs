@@ -25,7 +25,7 @@ pub enum Error {
     #[error("{field} must be a finite number, got {value}")]
     NonFinite { field: String, value: f64 },
     /// A coordinate or length beyond the supported magnitude.
-    #[error("{field} = {value} is beyond the supported magnitude of {limit:e}")]
+    #[error("{field} = {} is beyond the supported magnitude of {limit:e}", num(*.value))]
     TooLarge {
         field: String,
         value: f64,
@@ -60,7 +60,7 @@ pub enum Error {
     #[error("goal {point} coincides with the centre of obstacles[{index}]; Theorem 1 needs the goal off every obstacle centre")]
     GoalAtObstacleCentre { point: Pt, index: usize },
     /// A parameter outside its allowed range.
-    #[error("parameter {name} = {value}: {reason}")]
+    #[error("parameter {name} = {}: {reason}", num(*.value))]
     Param {
         name: String,
         value: f64,
@@ -88,6 +88,16 @@ pub enum Error {
     /// Several problems found at once (scenario validation reports them all).
     #[error("{}", join(.0))]
     Many(Vec<Error>),
+}
+
+/// A number as a person would write it: plain for ordinary magnitudes, `1e300` for extreme ones.
+#[must_use]
+pub fn num(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() || (1e-4..1e15).contains(&v.abs()) {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
+    }
 }
 
 fn join(errors: &[Error]) -> String {

@@ -252,12 +252,10 @@ pub fn plan_in(
 
         // (3) Resultant force toward the current target (Algorithm 1 lines 8-10).
         let f = force_breakdown(q, target, obstacles, params, kind).total;
-        let norm = f.length();
-        if norm.is_nan() || norm < ZERO_FORCE {
-            // NaN, which valid inputs cannot produce, also ends the run here.
+        let Some(dir) = unit_direction(f) else {
             outcome = Outcome::Stalled;
             break;
-        }
+        };
 
         // (4) Step size: Eq. (11) or the fixed step.
         let delta = if improvements.adaptive {
@@ -268,7 +266,7 @@ pub fn plan_in(
         };
 
         // (5) Move along the unit force.
-        q += f * (delta / norm);
+        q += dir * delta;
         path.push(q);
         steps.push(delta);
 
@@ -292,6 +290,30 @@ pub fn plan_in(
         events,
         metrics,
     }
+}
+
+/// The unit vector along `f`, or `None` when `|f| < ZERO_FORCE` or `f` is NaN.
+///
+/// Right next to an obstacle surface the force can overflow to infinity; its direction is
+/// still well defined and is recovered by rescaling (or, for infinite components, their signs).
+#[must_use]
+pub fn unit_direction(f: DVec2) -> Option<DVec2> {
+    if f.is_nan() {
+        return None;
+    }
+    let norm = f.length();
+    if norm.is_finite() {
+        return (norm >= ZERO_FORCE).then(|| f / norm);
+    }
+    let scaled = if f.is_finite() {
+        f / f.abs().max_element()
+    } else {
+        DVec2::new(
+            if f.x.is_infinite() { f.x.signum() } else { 0.0 },
+            if f.y.is_infinite() { f.y.signum() } else { 0.0 },
+        )
+    };
+    Some(scaled.normalize())
 }
 
 /// How far a ray from `from` along unit `dir` runs, up to `len`, before it touches an obstacle
@@ -336,11 +358,7 @@ fn place_subgoal(
     params: &Params,
     traps: &[(DVec2, Side)],
 ) -> (DVec2, Side, [bool; 2]) {
-    let g = if force.length() >= ZERO_FORCE {
-        force.normalize()
-    } else {
-        (target - q).normalize_or(DVec2::X)
-    };
+    let g = unit_direction(force).unwrap_or_else(|| (target - q).normalize_or(DVec2::X));
     let cw = DVec2::new(g.y, -g.x);
     let ccw = -cw;
     let d = params.subgoal_distance;

@@ -1,0 +1,223 @@
+//! The `apf` binary: output contracts and exit codes (native only).
+#![cfg(not(target_family = "wasm"))]
+
+use std::process::{Command, Output};
+
+fn apf(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_apf"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("apf runs")
+}
+
+fn tmp_file(name: &str, text: &str) -> String {
+    let dir = std::env::temp_dir().join(format!("apf-cli-test-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p.display().to_string()
+}
+
+#[test]
+fn plan_prints_the_json_contract_and_exits_0_when_reached() {
+    let out = apf(&["plan", "scenarios/s3_u_trap.json"]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "stderr: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("stdout is JSON");
+    for key in [
+        "planner",
+        "improvements",
+        "outcome",
+        "path",
+        "steps",
+        "events",
+        "metrics",
+    ] {
+        assert!(v.get(key).is_some(), "missing key {key} in {v}");
+    }
+    for key in ["field", "subgoal", "adaptive"] {
+        assert_eq!(v["improvements"][key], true, "improvements.{key}");
+    }
+    for key in [
+        "success",
+        "length",
+        "smoothness",
+        "min_clearance",
+        "steps",
+        "time_ms",
+    ] {
+        assert!(v["metrics"].get(key).is_some(), "missing metrics.{key}");
+    }
+    assert_eq!(v["planner"], "improved");
+    assert_eq!(v["outcome"], "reached");
+    assert_eq!(
+        v["path"][0],
+        serde_json::json!([10.0, 2.0]),
+        "path starts at the start"
+    );
+    let trap = v["events"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|e| e["kind"] == "trap")
+        .unwrap();
+    assert!(
+        trap["subgoal"].is_array() && trap["side"].is_string(),
+        "trap event: {trap}"
+    );
+}
+
+#[test]
+fn plan_exits_1_when_the_goal_is_not_reached() {
+    let out = apf(&[
+        "plan",
+        "scenarios/s3_u_trap.json",
+        "--planner",
+        "traditional",
+    ]);
+    assert_eq!(out.status.code(), Some(1));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["outcome"], "max_iterations");
+    assert_eq!(v["metrics"]["success"], false);
+}
+
+#[test]
+fn improvements_and_params_flags_apply() {
+    let out = apf(&[
+        "plan",
+        "scenarios/s6_symmetric.json",
+        "--improvements",
+        "subgoal",
+        "--param",
+        "max_iterations=500",
+        "--format",
+        "json",
+    ]);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(
+        v["improvements"],
+        serde_json::json!({"field": false, "subgoal": true, "adaptive": false})
+    );
+    assert_eq!(v["planner"], "subgoal");
+    let none = apf(&[
+        "plan",
+        "scenarios/s6_symmetric.json",
+        "--improvements",
+        "none",
+        "--param",
+        "max_iterations=40",
+    ]);
+    let v: serde_json::Value = serde_json::from_slice(&none.stdout).unwrap();
+    assert_eq!(v["planner"], "traditional");
+    assert_eq!(v["metrics"]["steps"], 40, "max_iterations=40 honoured");
+}
+
+#[test]
+fn rrt_planner_is_seeded() {
+    let a = apf(&[
+        "plan",
+        "scenarios/s5_complex.json",
+        "--planner",
+        "rrt",
+        "--seed",
+        "3",
+    ]);
+    let b = apf(&[
+        "plan",
+        "scenarios/s5_complex.json",
+        "--planner",
+        "rrt",
+        "--seed",
+        "3",
+    ]);
+    assert_eq!(a.status.code(), Some(0));
+    let pa: serde_json::Value = serde_json::from_slice(&a.stdout).unwrap();
+    let pb: serde_json::Value = serde_json::from_slice(&b.stdout).unwrap();
+    assert_eq!(pa["path"], pb["path"]);
+    assert_eq!(pa["planner"], "rrt");
+}
+
+#[test]
+fn text_format_is_readable() {
+    let out = apf(&["plan", "scenarios/s6_symmetric.json", "--format", "text"]);
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.contains("outcome     reached"), "{text}");
+    assert!(text.contains("trap at"), "{text}");
+}
+
+#[test]
+fn bad_input_exits_2_with_a_message_and_empty_stdout() {
+    let broken = tmp_file("broken.json", "{\"bounds\": [0,0,10,10], ");
+    let inside = tmp_file(
+        "inside.json",
+        r#"{"bounds":[0,0,10,10],"start":[5,5],"goal":[9,9],"obstacles":[{"center":[5,5],"radius":1}]}"#,
+    );
+    let cases: Vec<(Vec<&str>, &str)> = vec![
+        (vec!["plan", &broken], "invalid scenario JSON"),
+        (
+            vec!["plan", &inside],
+            "start (5, 5) lies inside obstacles[0]",
+        ),
+        (vec!["plan", "no/such/file.json"], "cannot read"),
+        (
+            vec!["plan", "scenarios/s1_open.json", "--param", "k_att=-1"],
+            "k_att = -1",
+        ),
+        (
+            vec!["plan", "scenarios/s1_open.json", "--param", "nonsense=1"],
+            "unknown parameter",
+        ),
+        (
+            vec!["plan", "scenarios/s1_open.json", "--param", "k_att"],
+            "NAME=VALUE",
+        ),
+        (
+            vec!["plan", "scenarios/s1_open.json", "--improvements", "wings"],
+            "unknown improvement",
+        ),
+        (
+            vec!["plan", "scenarios/s1_open.json", "--planner", "astar"],
+            "invalid value",
+        ),
+        (vec!["frobnicate"], "unrecognized subcommand"),
+    ];
+    for (args, needle) in cases {
+        let out = apf(&args);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(
+            out.status.code(),
+            Some(2),
+            "{args:?} should exit 2; stderr: {err}"
+        );
+        assert!(
+            out.stdout.is_empty(),
+            "{args:?} should print nothing on stdout"
+        );
+        assert!(
+            err.contains(needle),
+            "{args:?}: expected `{needle}` in stderr, got: {err}"
+        );
+    }
+}
+
+#[test]
+fn check_reports_every_problem() {
+    let bad = tmp_file(
+        "bad.json",
+        r#"{"bounds":[0,0,10,10],"start":[1,1],"goal":[9,9],"obstacles":[{"center":[5,5],"radius":-1}],"params":{"k_att":0}}"#,
+    );
+    let out = apf(&["check", "scenarios/s1_open.json", &bad]);
+    assert_eq!(out.status.code(), Some(2));
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stdout.contains("s1_open.json: ok"), "{stdout}");
+    assert!(stderr.contains("radius must be >= 0"), "{stderr}");
+    assert!(stderr.contains("k_att = 0"), "{stderr}");
+    let all_ok = apf(&["check", "scenarios/s1_open.json", "scenarios/s2_gnron.json"]);
+    assert_eq!(all_ok.status.code(), Some(0));
+}

@@ -1,0 +1,251 @@
+//! Every validation error, with its message checked.
+
+mod common;
+
+#[cfg(target_family = "wasm")]
+use wasm_bindgen_test::wasm_bindgen_test as test;
+
+use apf::{Error, Params, Scenario};
+
+const BASE: &str = r#"{"bounds":[0,0,10,10],"start":[1,1],"goal":[9,9],
+    "obstacles":[{"center":[5,5],"radius":1}]}"#;
+
+fn with(edit: impl FnOnce(&mut serde_json::Value)) -> String {
+    let mut v: serde_json::Value = serde_json::from_str(BASE).unwrap();
+    edit(&mut v);
+    v.to_string()
+}
+
+#[track_caller]
+fn rejects(text: &str, needle: &str) -> Error {
+    let err = Scenario::from_json(text).expect_err("scenario must be rejected");
+    let msg = err.to_string();
+    assert!(
+        msg.contains(needle),
+        "expected the message to mention `{needle}`, got: {msg}"
+    );
+    err
+}
+
+#[test]
+fn base_scenario_is_valid() {
+    Scenario::from_json(BASE).expect("base scenario is valid");
+}
+
+#[test]
+fn malformed_and_empty_json_are_rejected() {
+    rejects("", "empty");
+    rejects("{not json", "invalid scenario JSON");
+    rejects("[1, 2]", "invalid scenario JSON");
+    rejects(
+        r#"{"bounds":[0,0,10,10],"start":[1,1]}"#,
+        "missing field `goal`",
+    );
+    rejects(
+        r#"{"bounds":[0,0,10,10],"start":[1,1],"goal":"x"}"#,
+        "invalid type",
+    );
+}
+
+#[test]
+fn unknown_keys_are_rejected_with_their_name() {
+    rejects(
+        &with(|v| v["colour"] = "red".into()),
+        "unknown field `colour`",
+    );
+    rejects(
+        &with(|v| v["params"] = serde_json::json!({"k_rpe": 3})),
+        "unknown field `k_rpe`",
+    );
+    rejects(
+        &with(|v| v["obstacles"][0]["r"] = 2.into()),
+        "unknown field `r`",
+    );
+}
+
+#[test]
+fn non_finite_numbers_are_rejected_with_field_and_value() {
+    // JSON has no NaN literal; such text is a parse error naming the position.
+    rejects(
+        r#"{"bounds":[0,0,10,10],"start":[NaN,1],"goal":[9,9]}"#,
+        "invalid scenario JSON",
+    );
+    rejects(
+        r#"{"bounds":[0,0,10,10],"start":[1e999,1],"goal":[9,9]}"#,
+        "invalid scenario JSON",
+    );
+    // Through the typed API (as the wasm edge sees a JS NaN) the field is named.
+    let mut s = Scenario::from_json(BASE).unwrap();
+    s.start.x = f64::NAN;
+    let msg = s.validate().unwrap_err().to_string();
+    assert!(
+        msg.contains("start[0] must be a finite number, got NaN"),
+        "{msg}"
+    );
+    let mut s = Scenario::from_json(BASE).unwrap();
+    s.obstacles[0].radius = f64::INFINITY;
+    let msg = s.validate().unwrap_err().to_string();
+    assert!(
+        msg.contains("obstacles[0].radius must be a finite number, got inf"),
+        "{msg}"
+    );
+}
+
+#[test]
+fn huge_coordinates_hit_the_documented_limit() {
+    rejects(
+        &with(|v| v["start"][0] = 1e300.into()),
+        "start[0] = 1e300 is beyond the supported magnitude",
+    );
+}
+
+#[test]
+fn negative_radius_is_rejected() {
+    rejects(
+        &with(|v| v["obstacles"][0]["radius"] = (-0.5).into()),
+        "obstacles[0].radius must be >= 0, got -0.5",
+    );
+}
+
+#[test]
+fn start_or_goal_outside_bounds_is_rejected() {
+    rejects(
+        &with(|v| v["start"][0] = (-1.0).into()),
+        "start (-1, 1) lies outside the bounds [0, 0, 10, 10]",
+    );
+    rejects(
+        &with(|v| v["goal"][1] = 11.into()),
+        "goal (9, 11) lies outside the bounds",
+    );
+}
+
+#[test]
+fn start_or_goal_inside_an_obstacle_is_rejected() {
+    rejects(
+        &with(|v| v["start"] = serde_json::json!([5.5, 5])),
+        "start (5.5, 5) lies inside obstacles[0] (centre (5, 5), radius 1)",
+    );
+    rejects(
+        &with(|v| v["goal"] = serde_json::json!([4.2, 5])),
+        "goal (4.2, 5) lies inside obstacles[0]",
+    );
+}
+
+#[test]
+fn goal_at_an_obstacle_centre_is_rejected() {
+    rejects(
+        &with(|v| v["obstacles"] = serde_json::json!([{"center": [9, 9], "radius": 0}])),
+        "coincides with the centre of obstacles[0]",
+    );
+}
+
+#[test]
+fn degenerate_bounds_are_rejected() {
+    rejects(
+        &with(|v| v["bounds"] = serde_json::json!([0, 0, 0, 10])),
+        "bounds must be [xmin, ymin, xmax, ymax]",
+    );
+    rejects(
+        &with(|v| v["bounds"] = serde_json::json!([0, 0, 10])),
+        "invalid scenario JSON",
+    );
+}
+
+#[test]
+fn bad_parameters_are_rejected_with_name_and_value() {
+    let cases = [
+        (
+            serde_json::json!({"step_min": 0.6}),
+            "step_min (0.6) must not exceed step_max (0.5)",
+        ),
+        (
+            serde_json::json!({"k_att": 0}),
+            "parameter k_att = 0: must be > 0",
+        ),
+        (
+            serde_json::json!({"k_rep": -3}),
+            "parameter k_rep = -3: must be > 0",
+        ),
+        (serde_json::json!({"rho0": 0}), "parameter rho0 = 0"),
+        (
+            serde_json::json!({"trap_window": 0}),
+            "parameter trap_window = 0: must be between 1",
+        ),
+        (
+            serde_json::json!({"max_iterations": 0}),
+            "parameter max_iterations = 0",
+        ),
+        (serde_json::json!({"n": 0.5}), "parameter n = 0.5"),
+        (
+            serde_json::json!({"rrt_goal_bias": 1.5}),
+            "parameter rrt_goal_bias = 1.5",
+        ),
+        (
+            serde_json::json!({"goal_tolerance": -1}),
+            "parameter goal_tolerance = -1",
+        ),
+        (
+            serde_json::json!({"max_iterations": 1e12}),
+            "invalid scenario JSON",
+        ),
+        (
+            serde_json::json!({"max_iterations": 100000000}),
+            "parameter max_iterations = 100000000",
+        ),
+    ];
+    for (params, needle) in cases {
+        rejects(&with(|v| v["params"] = params.clone()), needle);
+    }
+}
+
+#[test]
+fn every_problem_is_reported_at_once() {
+    let text = with(|v| {
+        v["obstacles"][0]["radius"] = (-1.0).into();
+        v["params"] = serde_json::json!({"k_att": 0, "rho0": -1});
+    });
+    let err = rejects(&text, "radius must be >= 0");
+    assert_eq!(err.problems().len(), 3, "three problems, got: {err}");
+}
+
+#[test]
+fn setting_a_parameter_by_name_validates_and_keeps_old_values_on_error() {
+    let mut p = Params::default();
+    p.set("k_rep", 100.0).unwrap();
+    assert_eq!(p.k_rep, 100.0);
+    let before = p;
+    assert!(p
+        .set("k_att", f64::NAN)
+        .unwrap_err()
+        .to_string()
+        .contains("k_att"));
+    assert!(p
+        .set("bogus", 1.0)
+        .unwrap_err()
+        .to_string()
+        .contains("unknown parameter `bogus`"));
+    assert!(p
+        .set("trap_window", 2.5)
+        .unwrap_err()
+        .to_string()
+        .contains("whole number"));
+    assert!(p
+        .set("step_min", 0.9)
+        .unwrap_err()
+        .to_string()
+        .contains("must not exceed"));
+    assert_eq!(p, before, "a rejected edit leaves the parameters unchanged");
+}
+
+#[test]
+fn scenario_json_round_trips_with_only_overrides_written() {
+    let text = with(|v| v["params"] = serde_json::json!({"k_rep": 100, "trap_window": 12}));
+    let s = Scenario::from_json(&text).unwrap();
+    let out = s.to_json();
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(
+        v["params"],
+        serde_json::json!({"k_rep": 100.0, "trap_window": 12})
+    );
+    assert_eq!(Scenario::from_json(&out).unwrap(), s, "round trip");
+}
