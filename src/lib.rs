@@ -8,6 +8,7 @@
 //!   virtual sub-goal (Eqs. 9-10), adaptive step (Eq. 11).
 //! - [`rrt`]: the seeded RRT baseline.
 //! - [`metrics`]: path length, smoothness, minimum safety distance.
+//! - [`heatmap`]: log-scaled colours and contours for drawing the field.
 //! - [`scenario`]: the JSON scenario format and its validation.
 //! - [`params`]: Table 1 parameters and limits.
 //! - [`spatial`]: the uniform-grid obstacle index.
@@ -19,6 +20,7 @@
 pub mod error;
 pub mod field;
 pub mod geometry;
+pub mod heatmap;
 pub mod metrics;
 pub mod params;
 pub mod planner;

@@ -223,8 +223,16 @@ pub fn plan_in(
             let f = force_breakdown(q, target, obstacles, params, kind).total;
             let (subgoal, side, blocked) =
                 place_subgoal(q, f, target, bounds, obstacles, params, &traps);
-            traps.push((q, side));
             window_origin = step_no;
+            // With sub-goals off the robot stays stuck and Eq. (9) fires every K steps; report
+            // a diagnostic trap only where none was reported within trap_threshold.
+            let repeat = !improvements.subgoal
+                && traps
+                    .iter()
+                    .any(|(p, _)| (*p - q).length() < params.trap_threshold);
+            if !repeat {
+                traps.push((q, side));
+            }
             if improvements.subgoal {
                 if escape.is_some() {
                     events.push(Event::Release {
@@ -240,14 +248,16 @@ pub fn plan_in(
                 });
                 target = subgoal;
             }
-            events.push(Event::Trap {
-                step: step_no,
-                point: q,
-                subgoal,
-                side,
-                blocked,
-                escape: improvements.subgoal,
-            });
+            if !repeat {
+                events.push(Event::Trap {
+                    step: step_no,
+                    point: q,
+                    subgoal,
+                    side,
+                    blocked,
+                    escape: improvements.subgoal,
+                });
+            }
         }
 
         // (3) Resultant force toward the current target (Algorithm 1 lines 8-10).

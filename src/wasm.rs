@@ -1,1 +1,594 @@
-//! WebAssembly boundary (filled in by the wasm API work).
+//! The WebAssembly boundary: the only module that knows about JavaScript.
+//!
+//! - [`World`]: an opaque handle on the scene being edited. Edits (`moveObstacle`, `setParam`,
+//!   `setImprovements`...) validate first and throw a JS `Error` on bad input, leaving the scene
+//!   unchanged; `plan()` returns the CLI's JSON result shape.
+//! - [`World::sampleField`] / [`World::fieldImage`]: the field on a grid as typed arrays.
+//! - [`World::forceAt`]: the force breakdown (Eq. 2, Eq. 4 or Eqs. 7-8) at one point.
+//! - [`validateScenario`]: the CLI's validation messages for a scenario object or JSON text.
+//!
+//! Bulk data crosses as typed arrays (`Float64Array`, `Uint8ClampedArray`); structured values
+//! go through serde-wasm-bindgen in its JSON-compatible mode (`None` becomes `null`).
+
+use glam::DVec2;
+use js_sys::{Float64Array, Uint8ClampedArray};
+use serde::Serialize;
+use wasm_bindgen::prelude::*;
+
+use crate::error::Error;
+use crate::field::{force_breakdown, sample_field, FieldKind};
+use crate::geometry::Obstacle;
+use crate::heatmap;
+use crate::params::{limits, Improvements, Params};
+use crate::planner::{plan_in, PlanResult};
+use crate::rrt::rrt_in;
+use crate::scenario::Scenario;
+use crate::spatial::ObstacleSet;
+
+/// Installs the panic hook in development builds so a bug shows a Rust message in the console.
+#[wasm_bindgen(start)]
+pub fn start() {
+    #[cfg(debug_assertions)]
+    console_error_panic_hook::set_once();
+}
+
+fn js_err(e: Error) -> JsError {
+    JsError::new(&e.to_string())
+}
+
+fn to_js<T: Serialize>(value: &T) -> Result<JsValue, JsError> {
+    value
+        .serialize(&serde_wasm_bindgen::Serializer::json_compatible())
+        .map_err(|e| JsError::new(&e.to_string()))
+}
+
+/// A scenario from a JS object in the scenario format, or from JSON text.
+fn scenario_from_js(value: JsValue) -> Result<Scenario, Error> {
+    if let Some(text) = value.as_string() {
+        return Scenario::parse(&text);
+    }
+    if value.is_undefined() || value.is_null() {
+        return Err(Error::Json(
+            "expected a scenario object or JSON text, got nothing".into(),
+        ));
+    }
+    let scenario =
+        serde_wasm_bindgen::from_value(value.clone()).map_err(|e| Error::Json(e.to_string()))?;
+    reject_unknown_keys::<Scenario>(&value)?;
+    Ok(scenario)
+}
+
+/// serde-wasm-bindgen skips keys a struct does not name, so `deny_unknown_fields` would go
+/// unenforced; re-read the object's JSON text to report an unknown key as the CLI does.
+/// (Only that error is taken from the second pass: JSON text turns NaN into null, which the
+/// first pass already read faithfully for validation to name.)
+fn reject_unknown_keys<T: serde::de::DeserializeOwned>(value: &JsValue) -> Result<(), Error> {
+    let Some(text) = js_sys::JSON::stringify(value)
+        .ok()
+        .and_then(|t| t.as_string())
+    else {
+        return Ok(());
+    };
+    match serde_json::from_str::<T>(&text) {
+        Err(e) if e.to_string().contains("unknown field") => Err(Error::Json(e.to_string())),
+        _ => Ok(()),
+    }
+}
+
+fn field_kind(name: &str) -> Result<FieldKind, Error> {
+    match name {
+        "traditional" => Ok(FieldKind::Traditional),
+        "improved" => Ok(FieldKind::Improved),
+        other => Err(Error::Invalid(format!(
+            "field must be \"traditional\" or \"improved\", got \"{other}\""
+        ))),
+    }
+}
+
+fn finite_point(what: &str, x: f64, y: f64) -> Result<DVec2, Error> {
+    for (axis, v) in [("x", x), ("y", y)] {
+        if !v.is_finite() {
+            return Err(Error::NonFinite {
+                field: format!("{what}.{axis}"),
+                value: v,
+            });
+        }
+    }
+    Ok(DVec2::new(x, y))
+}
+
+fn flat(points: &[DVec2]) -> Float64Array {
+    let mut v = Vec::with_capacity(points.len() * 2);
+    for p in points {
+        v.push(p.x);
+        v.push(p.y);
+    }
+    Float64Array::from(v.as_slice())
+}
+
+/// The field sampled on a grid: typed arrays ready for painting.
+#[wasm_bindgen]
+pub struct FieldSample {
+    nx: usize,
+    ny: usize,
+    potential: Vec<f64>,
+    force: Vec<f64>,
+}
+
+#[wasm_bindgen]
+impl FieldSample {
+    /// Columns.
+    #[wasm_bindgen(getter)]
+    pub fn nx(&self) -> usize {
+        self.nx
+    }
+    /// Rows (row 0 is the top, largest y).
+    #[wasm_bindgen(getter)]
+    pub fn ny(&self) -> usize {
+        self.ny
+    }
+    /// `nx * ny` potentials, row-major from the top row.
+    #[wasm_bindgen(getter)]
+    pub fn potential(&self) -> Float64Array {
+        Float64Array::from(self.potential.as_slice())
+    }
+    /// `2 * nx * ny` force components (`fx, fy` interleaved), same order.
+    #[wasm_bindgen(getter)]
+    pub fn force(&self) -> Float64Array {
+        Float64Array::from(self.force.as_slice())
+    }
+}
+
+/// The field painted as an image: RGBA bytes plus the legend's range.
+#[wasm_bindgen]
+pub struct FieldImage {
+    rgba: Vec<u8>,
+    min: f64,
+    max: f64,
+    contours: Vec<f64>,
+}
+
+#[wasm_bindgen]
+impl FieldImage {
+    /// `4 * nx * ny` bytes for `new ImageData(rgba, nx, ny)`.
+    #[wasm_bindgen(getter)]
+    pub fn rgba(&self) -> Uint8ClampedArray {
+        Uint8ClampedArray::from(self.rgba.as_slice())
+    }
+    /// Potential at the bottom of the colour ramp.
+    #[wasm_bindgen(getter)]
+    pub fn min(&self) -> f64 {
+        self.min
+    }
+    /// Potential at the top of the colour ramp (98th percentile; higher values saturate).
+    #[wasm_bindgen(getter)]
+    pub fn max(&self) -> f64 {
+        self.max
+    }
+    /// Equipotential segments `[x0, y0, x1, y1, ...]` in metres (empty unless requested).
+    #[wasm_bindgen(getter)]
+    pub fn contours(&self) -> Float64Array {
+        Float64Array::from(self.contours.as_slice())
+    }
+}
+
+/// The scene being edited, with its parameters, toggles and last plan.
+#[wasm_bindgen]
+pub struct World {
+    scenario: Scenario,
+    improvements: Improvements,
+    obstacles: ObstacleSet,
+    last: Option<PlanResult>,
+}
+
+// Rust-only helpers.
+impl World {
+    fn build(scenario: Scenario) -> Result<Self, Error> {
+        scenario.validate()?;
+        let obstacles = ObstacleSet::new(&scenario.obstacles, scenario.params.rho0);
+        Ok(Self {
+            scenario,
+            improvements: Improvements::IMPROVED,
+            obstacles,
+            last: None,
+        })
+    }
+
+    /// Apply `edit` to a copy of the scene; keep it only if the result validates.
+    fn edit(&mut self, edit: impl FnOnce(&mut Scenario) -> Result<(), Error>) -> Result<(), Error> {
+        let mut next = self.scenario.clone();
+        edit(&mut next)?;
+        next.validate()?;
+        let reindex = next.obstacles != self.scenario.obstacles
+            || next.params.rho0 != self.scenario.params.rho0;
+        self.scenario = next;
+        if reindex {
+            self.obstacles = ObstacleSet::new(&self.scenario.obstacles, self.scenario.params.rho0);
+        }
+        self.last = None;
+        Ok(())
+    }
+
+    fn check_index(&self, index: usize) -> Result<(), Error> {
+        let len = self.scenario.obstacles.len();
+        if index >= len {
+            return Err(Error::IndexOutOfRange { index, len });
+        }
+        Ok(())
+    }
+
+    fn run_plan(&mut self) -> &PlanResult {
+        let s = &self.scenario;
+        let result = plan_in(
+            s.start,
+            s.goal,
+            &s.bounds_rect(),
+            &self.obstacles,
+            &s.params,
+            self.improvements,
+        );
+        self.last.insert(result)
+    }
+
+    fn target_or_goal(&self, tx: Option<f64>, ty: Option<f64>) -> Result<DVec2, Error> {
+        match (tx, ty) {
+            (Some(x), Some(y)) => finite_point("target", x, y),
+            _ => Ok(self.scenario.goal),
+        }
+    }
+}
+
+// The JavaScript surface.
+#[wasm_bindgen]
+impl World {
+    /// A world from a scenario object (the `scenarios/*.json` format) or its JSON text.
+    /// Throws an `Error` listing every problem when the scenario is invalid.
+    #[wasm_bindgen(constructor)]
+    pub fn new(scenario: JsValue) -> Result<World, JsError> {
+        scenario_from_js(scenario)
+            .and_then(World::build)
+            .map_err(js_err)
+    }
+
+    /// The scene as a scenario object (with the current parameters as overrides).
+    pub fn scenario(&self) -> Result<JsValue, JsError> {
+        to_js(&self.scenario)
+    }
+
+    /// The scene as pretty scenario JSON text.
+    #[wasm_bindgen(js_name = scenarioJson)]
+    pub fn scenario_json(&self) -> String {
+        self.scenario.to_json()
+    }
+
+    /// Replace the whole scene; on error the old scene stays.
+    #[wasm_bindgen(js_name = loadScenario)]
+    pub fn load_scenario(&mut self, scenario: JsValue) -> Result<(), JsError> {
+        let next = scenario_from_js(scenario).map_err(js_err)?;
+        self.edit(|s| {
+            *s = next;
+            Ok(())
+        })
+        .map_err(js_err)
+    }
+
+    /// Number of obstacles.
+    #[wasm_bindgen(js_name = obstacleCount)]
+    pub fn obstacle_count(&self) -> usize {
+        self.scenario.obstacles.len()
+    }
+
+    /// Move obstacle `index` so its centre is at `(x, y)`.
+    #[wasm_bindgen(js_name = moveObstacle)]
+    pub fn move_obstacle(&mut self, index: usize, x: f64, y: f64) -> Result<(), JsError> {
+        self.check_index(index).map_err(js_err)?;
+        let c = finite_point("obstacle centre", x, y).map_err(js_err)?;
+        self.edit(|s| {
+            s.obstacles[index].center = c;
+            Ok(())
+        })
+        .map_err(js_err)
+    }
+
+    /// Set obstacle `index`'s radius (>= 0).
+    #[wasm_bindgen(js_name = resizeObstacle)]
+    pub fn resize_obstacle(&mut self, index: usize, radius: f64) -> Result<(), JsError> {
+        self.check_index(index).map_err(js_err)?;
+        self.edit(|s| {
+            s.obstacles[index].radius = radius;
+            Ok(())
+        })
+        .map_err(js_err)
+    }
+
+    /// Add an obstacle; returns its index.
+    #[wasm_bindgen(js_name = addObstacle)]
+    pub fn add_obstacle(&mut self, x: f64, y: f64, radius: f64) -> Result<usize, JsError> {
+        let c = finite_point("obstacle centre", x, y).map_err(js_err)?;
+        self.edit(|s| {
+            if s.obstacles.len() >= limits::MAX_OBSTACLES {
+                return Err(Error::Limit {
+                    what: "obstacles",
+                    count: s.obstacles.len() + 1,
+                    limit: limits::MAX_OBSTACLES,
+                });
+            }
+            s.obstacles.push(Obstacle { center: c, radius });
+            Ok(())
+        })
+        .map_err(js_err)?;
+        Ok(self.scenario.obstacles.len() - 1)
+    }
+
+    /// Remove obstacle `index` (later indices shift down by one).
+    #[wasm_bindgen(js_name = removeObstacle)]
+    pub fn remove_obstacle(&mut self, index: usize) -> Result<(), JsError> {
+        self.check_index(index).map_err(js_err)?;
+        self.edit(|s| {
+            s.obstacles.remove(index);
+            Ok(())
+        })
+        .map_err(js_err)
+    }
+
+    /// Obstacles as a flat `Float64Array` `[x, y, r, ...]`.
+    #[wasm_bindgen(js_name = obstaclesArray)]
+    pub fn obstacles_array(&self) -> Float64Array {
+        let mut v = Vec::with_capacity(self.scenario.obstacles.len() * 3);
+        for o in &self.scenario.obstacles {
+            v.extend_from_slice(&[o.center.x, o.center.y, o.radius]);
+        }
+        Float64Array::from(v.as_slice())
+    }
+
+    /// Move the start.
+    #[wasm_bindgen(js_name = setStart)]
+    pub fn set_start(&mut self, x: f64, y: f64) -> Result<(), JsError> {
+        let p = finite_point("start", x, y).map_err(js_err)?;
+        self.edit(|s| {
+            s.start = p;
+            Ok(())
+        })
+        .map_err(js_err)
+    }
+
+    /// Move the goal.
+    #[wasm_bindgen(js_name = setGoal)]
+    pub fn set_goal(&mut self, x: f64, y: f64) -> Result<(), JsError> {
+        let p = finite_point("goal", x, y).map_err(js_err)?;
+        self.edit(|s| {
+            s.goal = p;
+            Ok(())
+        })
+        .map_err(js_err)
+    }
+
+    /// Set one parameter by its JSON name (`k_att`, `rho0`, ...).
+    #[wasm_bindgen(js_name = setParam)]
+    pub fn set_param(&mut self, name: &str, value: f64) -> Result<(), JsError> {
+        self.edit(|s| s.params.set(name, value)).map_err(js_err)
+    }
+
+    /// One parameter's value.
+    #[wasm_bindgen(js_name = getParam)]
+    pub fn get_param(&self, name: &str) -> Result<f64, JsError> {
+        self.scenario.params.get(name).map_err(js_err)
+    }
+
+    /// All parameters as an object keyed by JSON name.
+    pub fn params(&self) -> Result<JsValue, JsError> {
+        to_js(&self.scenario.params)
+    }
+
+    /// Replace all parameters from an object (missing keys take Table 1 defaults).
+    #[wasm_bindgen(js_name = setParams)]
+    pub fn set_params(&mut self, params: JsValue) -> Result<(), JsError> {
+        let p: Params = serde_wasm_bindgen::from_value(params.clone())
+            .map_err(|e| JsError::new(&format!("invalid parameters: {e}")))?;
+        reject_unknown_keys::<Params>(&params).map_err(js_err)?;
+        self.edit(|s| {
+            s.params = p;
+            Ok(())
+        })
+        .map_err(js_err)
+    }
+
+    /// Table 1 defaults as an object.
+    #[wasm_bindgen(js_name = defaultParams)]
+    pub fn default_params() -> Result<JsValue, JsError> {
+        to_js(&Params::default())
+    }
+
+    /// Switch the three improvements.
+    #[wasm_bindgen(js_name = setImprovements)]
+    pub fn set_improvements(&mut self, field: bool, subgoal: bool, adaptive: bool) {
+        self.improvements = Improvements {
+            field,
+            subgoal,
+            adaptive,
+        };
+        self.last = None;
+    }
+
+    /// The toggles as `{field, subgoal, adaptive}`.
+    pub fn improvements(&self) -> Result<JsValue, JsError> {
+        to_js(&self.improvements)
+    }
+
+    /// Plan with the current scene and toggles: `{planner, improvements, outcome, path, steps,
+    /// events, metrics}`, the CLI's JSON shape.
+    pub fn plan(&mut self) -> Result<JsValue, JsError> {
+        let r = self.run_plan();
+        to_js(r)
+    }
+
+    /// The last plan's path as `[x0, y0, x1, y1, ...]` (plans first if the scene changed).
+    #[wasm_bindgen(js_name = pathArray)]
+    pub fn path_array(&mut self) -> Float64Array {
+        if self.last.is_none() {
+            self.run_plan();
+        }
+        flat(self.last.as_ref().map_or(&[][..], |r| &r.path))
+    }
+
+    /// The last plan's step sizes (plans first if the scene changed).
+    #[wasm_bindgen(js_name = stepsArray)]
+    pub fn steps_array(&mut self) -> Float64Array {
+        if self.last.is_none() {
+            self.run_plan();
+        }
+        Float64Array::from(self.last.as_ref().map_or(&[][..], |r| &r.steps[..]))
+    }
+
+    /// RRT with `seed` (a whole number in `[0, 2^53]`): `{result, tree}` where `result` has the
+    /// plan shape and `tree` is a `Float64Array` of edges `[x0, y0, x1, y1, ...]`.
+    #[wasm_bindgen(js_name = planRrt)]
+    pub fn plan_rrt(&self, seed: f64) -> Result<JsValue, JsError> {
+        if !(seed.is_finite() && seed >= 0.0 && seed.fract() == 0.0 && seed <= 9007199254740992.0) {
+            return Err(JsError::new(&format!(
+                "seed must be a whole number in [0, 2^53], got {seed}"
+            )));
+        }
+        let s = &self.scenario;
+        let run = rrt_in(
+            s.start,
+            s.goal,
+            &s.bounds_rect(),
+            &self.obstacles,
+            &s.params,
+            seed as u64,
+        );
+        let out = js_sys::Object::new();
+        js_sys::Reflect::set(&out, &"result".into(), &to_js(&run.result)?)
+            .map_err(|_| JsError::new("cannot build the RRT result object"))?;
+        let mut edges = Vec::with_capacity(run.tree.len() * 4);
+        for (a, b) in &run.tree {
+            edges.extend_from_slice(&[a.x, a.y, b.x, b.y]);
+        }
+        js_sys::Reflect::set(&out, &"tree".into(), &Float64Array::from(edges.as_slice()))
+            .map_err(|_| JsError::new("cannot build the RRT result object"))?;
+        Ok(out.into())
+    }
+
+    /// Sample `field` (`"traditional"` or `"improved"`) on an `nx` x `ny` grid over the bounds,
+    /// toward `(tx, ty)` or, when omitted, the goal.
+    #[wasm_bindgen(js_name = sampleField)]
+    pub fn sample_field(
+        &self,
+        nx: usize,
+        ny: usize,
+        field: &str,
+        tx: Option<f64>,
+        ty: Option<f64>,
+    ) -> Result<FieldSample, JsError> {
+        let kind = field_kind(field).map_err(js_err)?;
+        let target = self.target_or_goal(tx, ty).map_err(js_err)?;
+        let s = &self.scenario;
+        let g = sample_field(
+            &s.bounds_rect(),
+            nx,
+            ny,
+            target,
+            &self.obstacles,
+            &s.params,
+            kind,
+        )
+        .map_err(js_err)?;
+        Ok(FieldSample {
+            nx,
+            ny,
+            potential: g.potential,
+            force: g.force,
+        })
+    }
+
+    /// The potential painted as RGBA on a log scale (one `putImageData`), with the legend's
+    /// range and, when `contour_levels > 0`, that many equipotential lines.
+    #[wasm_bindgen(js_name = fieldImage)]
+    pub fn field_image(
+        &self,
+        nx: usize,
+        ny: usize,
+        field: &str,
+        contour_levels: usize,
+        tx: Option<f64>,
+        ty: Option<f64>,
+    ) -> Result<FieldImage, JsError> {
+        let kind = field_kind(field).map_err(js_err)?;
+        let target = self.target_or_goal(tx, ty).map_err(js_err)?;
+        if contour_levels > 64 {
+            return Err(JsError::new(&format!(
+                "contour_levels must be at most 64, got {contour_levels}"
+            )));
+        }
+        let s = &self.scenario;
+        let g = sample_field(
+            &s.bounds_rect(),
+            nx,
+            ny,
+            target,
+            &self.obstacles,
+            &s.params,
+            kind,
+        )
+        .map_err(js_err)?;
+        let (rgba, scale) = heatmap::colorize(&g.potential);
+        let contours = if contour_levels > 0 {
+            heatmap::contours(&g, contour_levels)
+        } else {
+            Vec::new()
+        };
+        Ok(FieldImage {
+            rgba,
+            min: scale.min,
+            max: scale.max,
+            contours,
+        })
+    }
+
+    /// The force breakdown at `(x, y)` toward `(tx, ty)` (default: the goal) for `field`:
+    /// `{attractive, repulsive, rep1, rep2, total}`, each `[fx, fy]`; `rep1`/`rep2` are the
+    /// improved field's Eq. (7)/(8) parts (zero for the traditional field).
+    #[wasm_bindgen(js_name = forceAt)]
+    pub fn force_at(
+        &self,
+        x: f64,
+        y: f64,
+        field: &str,
+        tx: Option<f64>,
+        ty: Option<f64>,
+    ) -> Result<JsValue, JsError> {
+        let kind = field_kind(field).map_err(js_err)?;
+        let q = finite_point("point", x, y).map_err(js_err)?;
+        let target = self.target_or_goal(tx, ty).map_err(js_err)?;
+        let b = force_breakdown(q, target, &self.obstacles, &self.scenario.params, kind);
+        to_js(&b)
+    }
+}
+
+/// Validate a scenario object or JSON text: an array of messages, empty when valid.
+#[wasm_bindgen(js_name = validateScenario)]
+pub fn validate_scenario(scenario: JsValue) -> Vec<String> {
+    match scenario_from_js(scenario) {
+        Err(e) => vec![e.to_string()],
+        Ok(s) => s.problems().iter().map(|e| e.to_string()).collect(),
+    }
+}
+
+/// The colour ramp of [`World::fieldImage`] as `steps` RGBA pixels, for a legend.
+#[wasm_bindgen(js_name = colorRamp)]
+pub fn color_ramp(steps: usize) -> Uint8ClampedArray {
+    let steps = steps.clamp(2, 4096);
+    let mut v = Vec::with_capacity(steps * 4);
+    for i in 0..steps {
+        let [r, g, b] = heatmap::color_at(i as f64 / (steps - 1) as f64);
+        v.extend_from_slice(&[r, g, b, 255]);
+    }
+    Uint8ClampedArray::from(v.as_slice())
+}
+
+/// The crate version.
+#[wasm_bindgen]
+pub fn version() -> String {
+    env!("CARGO_PKG_VERSION").to_string()
+}

@@ -1,0 +1,77 @@
+# The two commands a newcomer needs:
+#   make serve   build the wasm module and serve the playground at http://localhost:8080/
+#   make test    run every test: fmt, clippy (native + wasm), cargo test, wasm-pack test --node,
+#                the Node example, and the headless-Chromium page suite
+# Each installs what it needs when missing (scripts/ensure-tools.sh).
+
+SHELL := /bin/bash
+export PATH := $(CURDIR)/node_modules/.bin:$(HOME)/.cargo/bin:$(PATH)
+PORT ?= 8080
+WASM_FEATURES := -- --no-default-features
+
+.PHONY: serve build wasm-web wasm-node stage tools tools-browser test lint test-native \
+        test-wasm test-node test-browser golden bench bench-wasm results clean
+
+tools:
+	@scripts/ensure-tools.sh build
+
+tools-browser:
+	@scripts/ensure-tools.sh browser
+
+## Build -------------------------------------------------------------------------------------
+
+wasm-web: tools
+	wasm-pack build --release --target web --out-dir www/pkg --out-name apf $(WASM_FEATURES)
+
+wasm-node: tools
+	wasm-pack build --release --target nodejs --out-dir pkg-node --out-name apf $(WASM_FEATURES)
+
+# Copy the scenario files next to the page, with an index the page reads.
+stage:
+	@mkdir -p www/scenarios
+	@rm -f www/scenarios/*.json
+	@cp scenarios/*.json www/scenarios/
+	@cd scenarios && printf '%s\n' *.json | sed 's/.*/"&"/' | paste -sd, | sed 's/^/[/; s/$$/]/' > ../www/scenarios/index.json
+
+build: wasm-web stage
+
+serve: build
+	@echo "Playground: http://localhost:$(PORT)/   (Ctrl-C to stop)"
+	http-server www -p $(PORT) -c-1 -a 127.0.0.1 --silent
+
+## Tests -------------------------------------------------------------------------------------
+
+lint: tools
+	cargo fmt --all -- --check
+	cargo clippy --all-targets -- -D warnings
+	cargo clippy --all-targets --target wasm32-unknown-unknown --no-default-features -- -D warnings
+
+test-native:
+	cargo test --release
+
+test-wasm: tools
+	scripts/wasm-test.sh
+
+test-node: wasm-node
+	node --test tests/node/
+
+test-browser: tools-browser build
+	node --test --test-concurrency=1 tests/browser/
+
+test: lint test-native test-wasm test-node test-browser
+	@echo "all suites passed"
+
+## Tools for maintainers -----------------------------------------------------------------------
+
+# Regenerate tests/golden/*.json from the native build (after an intended planner change).
+golden:
+	cargo run --release --example golden
+
+# wasm (Node) vs native plan() time per scenario.
+bench-wasm: wasm-node
+	cargo run --release --example bench_native > target/bench_native.json
+	node examples/node/bench.mjs target/bench_native.json
+
+clean:
+	cargo clean
+	rm -rf www/pkg pkg-node www/scenarios node_modules artifacts

@@ -1,0 +1,282 @@
+//! The exported JavaScript API, exercised under `wasm-pack test --node`.
+#![cfg(target_family = "wasm")]
+
+mod common;
+
+use apf::wasm::{validate_scenario, World};
+use common::{assert_matches_golden, scenario, GOLDEN, SCENARIOS};
+use glam::DVec2;
+use wasm_bindgen::JsValue;
+use wasm_bindgen_test::wasm_bindgen_test as test;
+
+fn json(v: &JsValue) -> serde_json::Value {
+    let text: String = js_sys::JSON::stringify(v).unwrap().into();
+    serde_json::from_str(&text).unwrap()
+}
+
+fn point(v: &serde_json::Value) -> (f64, f64) {
+    (v[0].as_f64().unwrap(), v[1].as_f64().unwrap())
+}
+
+fn message(e: wasm_bindgen::JsError) -> String {
+    let v: JsValue = e.into();
+    js_sys::Error::from(v).message().into()
+}
+
+type Edit = Box<dyn Fn(&mut World) -> Result<(), wasm_bindgen::JsError>>;
+
+fn world(name: &str) -> World {
+    let text = SCENARIOS.iter().find(|(n, _)| *n == name).unwrap().1;
+    World::new(JsValue::from_str(text)).unwrap()
+}
+
+#[test]
+fn world_accepts_objects_and_json_text() {
+    let text = SCENARIOS[0].1;
+    let obj = js_sys::JSON::parse(text).unwrap();
+    let a = World::new(obj).unwrap();
+    let b = World::new(JsValue::from_str(text)).unwrap();
+    assert_eq!(a.scenario_json(), b.scenario_json());
+    assert_eq!(a.obstacle_count(), 5);
+}
+
+#[test]
+fn every_scenario_matches_the_native_golden_results() {
+    for (name, _) in GOLDEN {
+        let mut w = world(name);
+        w.set_improvements(false, false, false);
+        assert_matches_golden(name, "traditional", &json(&w.plan().unwrap()));
+        w.set_improvements(true, true, true);
+        let improved = json(&w.plan().unwrap());
+        assert_matches_golden(name, "improved", &improved);
+        let flat = w.path_array().to_vec();
+        let path = improved["path"].as_array().unwrap();
+        assert_eq!(
+            flat.len(),
+            2 * path.len(),
+            "{name}: Float64Array has x,y per point"
+        );
+        assert_eq!(flat[0], path[0][0].as_f64().unwrap());
+        let rrt = json(&w.plan_rrt(0.0).unwrap());
+        assert_matches_golden(name, "rrt_seed0", &rrt["result"]);
+    }
+}
+
+#[test]
+fn plan_has_the_cli_json_shape() {
+    let mut w = world("s3_u_trap");
+    let r = json(&w.plan().unwrap());
+    for key in [
+        "planner",
+        "improvements",
+        "outcome",
+        "path",
+        "steps",
+        "events",
+        "metrics",
+    ] {
+        assert!(r.get(key).is_some(), "missing {key}");
+    }
+    assert_eq!(r["planner"], "improved");
+    assert!(r["metrics"]["min_clearance"].is_number());
+    let empty = World::new(JsValue::from_str(
+        r#"{"bounds":[0,0,10,10],"start":[1,1],"goal":[9,9]}"#,
+    ))
+    .unwrap()
+    .plan()
+    .unwrap();
+    assert!(
+        json(&empty)["metrics"]["min_clearance"].is_null(),
+        "None is null, not undefined"
+    );
+}
+
+#[test]
+fn toggling_an_improvement_changes_the_next_plan() {
+    let mut w = world("s6_symmetric");
+    w.set_improvements(false, false, false);
+    assert_eq!(json(&w.plan().unwrap())["outcome"], "max_iterations");
+    w.set_improvements(false, true, false);
+    assert_eq!(json(&w.plan().unwrap())["outcome"], "reached");
+}
+
+#[test]
+fn moving_an_obstacle_changes_the_next_plan() {
+    let mut w = world("s6_symmetric");
+    w.set_improvements(false, false, false);
+    let before = json(&w.plan().unwrap());
+    // Pull the central obstacle off the axis: the symmetric trap is gone.
+    w.move_obstacle(0, 14.0, 12.0).unwrap();
+    let after = json(&w.plan().unwrap());
+    assert_ne!(before["path"], after["path"]);
+    let scene = json(&w.scenario().unwrap());
+    assert_eq!(point(&scene["obstacles"][0]["center"]), (14.0, 12.0));
+    w.set_goal(10.0, 18.0).unwrap();
+    assert_eq!(point(&json(&w.scenario().unwrap())["goal"]), (10.0, 18.0));
+    let i = w.add_obstacle(3.0, 3.0, 0.5).unwrap();
+    assert_eq!(i, 5);
+    w.resize_obstacle(5, 0.8).unwrap();
+    w.remove_obstacle(5).unwrap();
+    assert_eq!(w.obstacle_count(), 5);
+}
+
+#[test]
+fn invalid_edits_throw_and_leave_the_scene_unchanged() {
+    let mut w = world("s2_gnron");
+    let before = w.scenario_json();
+    let cases: Vec<(Edit, &str)> = vec![
+        (
+            Box::new(|w| w.move_obstacle(0, f64::NAN, 1.0)),
+            "obstacle centre.x must be a finite number",
+        ),
+        (
+            Box::new(|w| w.resize_obstacle(1, -1.0)),
+            "obstacles[1].radius must be >= 0",
+        ),
+        (
+            Box::new(|w| w.move_obstacle(99, 1.0, 1.0)),
+            "obstacle index 99 is out of range",
+        ),
+        (
+            Box::new(|w| w.remove_obstacle(4)),
+            "obstacle index 4 is out of range",
+        ),
+        (
+            Box::new(|w| w.move_obstacle(0, 15.0, 15.2)),
+            "goal (15, 15) lies inside obstacles[0]",
+        ),
+        (Box::new(|w| w.set_start(-3.0, 1.0)), "outside the bounds"),
+        (
+            Box::new(|w| w.set_param("k_att", -1.0)),
+            "parameter k_att = -1",
+        ),
+        (
+            Box::new(|w| w.set_param("warp", 1.0)),
+            "unknown parameter `warp`",
+        ),
+        (
+            Box::new(|w| w.add_obstacle(2.0, 2.0, 1.0).map(|_| ())),
+            "start (2, 2) lies inside",
+        ),
+    ];
+    for (edit, needle) in cases {
+        let msg = message(edit(&mut w).expect_err(needle));
+        assert!(msg.contains(needle), "expected `{needle}` in `{msg}`");
+        assert_eq!(
+            w.scenario_json(),
+            before,
+            "scene unchanged after `{needle}`"
+        );
+    }
+}
+
+#[test]
+fn bad_scenarios_throw_with_the_cli_messages() {
+    let msg = |v: JsValue| {
+        let shown = format!("{v:?}");
+        message(
+            World::new(v)
+                .err()
+                .unwrap_or_else(|| panic!("{shown} must throw")),
+        )
+    };
+    assert!(msg(JsValue::from_str("{oops")).contains("invalid scenario JSON"));
+    assert!(msg(JsValue::UNDEFINED).contains("expected a scenario"));
+    let nan = js_sys::JSON::parse(r#"{"bounds":[0,0,10,10],"start":[1,1],"goal":[9,9]}"#).unwrap();
+    js_sys::Reflect::set(
+        &nan,
+        &"start".into(),
+        &js_sys::Array::of2(&f64::NAN.into(), &1.0.into()),
+    )
+    .unwrap();
+    assert!(msg(nan).contains("start[0] must be a finite number, got NaN"));
+    let extra =
+        js_sys::JSON::parse(r#"{"bounds":[0,0,10,10],"start":[1,1],"goal":[9,9],"x":1}"#).unwrap();
+    assert!(msg(extra).contains("unknown field `x`"));
+    let problems = validate_scenario(JsValue::from_str(
+        r#"{"bounds":[0,0,10,10],"start":[1,1],"goal":[9,9],"obstacles":[{"center":[5,5],"radius":-2}],"params":{"rho0":0}}"#,
+    ));
+    assert_eq!(problems.len(), 2, "{problems:?}");
+    assert_eq!(problems[0], "obstacles[0].radius must be >= 0, got -2");
+    assert!(validate_scenario(JsValue::from_str(SCENARIOS[2].1)).is_empty());
+}
+
+#[test]
+fn field_sampling_covers_grid_sizes_and_matches_the_core_force() {
+    let w = world("s5_complex");
+    let s = scenario("s5_complex");
+    let set = apf::spatial::ObstacleSet::new(&s.obstacles, s.params.rho0);
+    for (nx, ny) in [(1, 1), (2, 3), (17, 9), (64, 64), (512, 512)] {
+        for field in ["traditional", "improved"] {
+            let f = w.sample_field(nx, ny, field, None, None).unwrap();
+            let pot = f.potential().to_vec();
+            let force = f.force().to_vec();
+            assert_eq!(pot.len(), nx * ny);
+            assert_eq!(force.len(), 2 * nx * ny);
+            assert!(
+                pot.iter().chain(&force).all(|v| v.is_finite()),
+                "{nx}x{ny} {field}: finite"
+            );
+            let kind = if field == "improved" {
+                apf::FieldKind::Improved
+            } else {
+                apf::FieldKind::Traditional
+            };
+            let b = s.bounds_rect();
+            for &(i, j) in &[(0usize, 0usize), (nx / 2, ny / 2), (nx - 1, ny - 1)] {
+                let q = DVec2::new(
+                    b.min.x + (i as f64 + 0.5) * 30.0 / nx as f64,
+                    b.max.y - (j as f64 + 0.5) * 30.0 / ny as f64,
+                );
+                let core = apf::field::resultant_force(q, s.goal, &set, &s.params, kind);
+                let k = j * nx + i;
+                assert_eq!(
+                    (force[2 * k], force[2 * k + 1]),
+                    (core.x, core.y),
+                    "{field} at {q}"
+                );
+            }
+        }
+    }
+    assert!(w.sample_field(0, 5, "improved", None, None).is_err());
+    assert!(w.sample_field(5, 5, "magnetic", None, None).is_err());
+    let img = w
+        .field_image(32, 16, "improved", 6, Some(5.0), Some(5.0))
+        .unwrap();
+    assert_eq!(img.rgba().length(), 32 * 16 * 4);
+    assert!(img.max() > img.min());
+    assert!(img.contours().length() > 0);
+}
+
+#[test]
+fn force_breakdown_has_both_improved_parts() {
+    let w = world("s2_gnron");
+    let b = json(&w.force_at(14.0, 14.5, "improved", None, None).unwrap());
+    for key in ["attractive", "repulsive", "rep1", "rep2", "total"] {
+        assert!(b[key].is_array(), "missing {key}: {b}");
+    }
+    let r = b["repulsive"][0].as_f64().unwrap();
+    let sum = b["rep1"][0].as_f64().unwrap() + b["rep2"][0].as_f64().unwrap();
+    assert!((r - sum).abs() < 1e-9, "rep1 + rep2 = repulsive");
+    let at_goal = json(&w.force_at(15.0, 15.0, "improved", None, None).unwrap());
+    assert_eq!(
+        point(&at_goal["total"]),
+        (0.0, 0.0),
+        "Theorem 1 through the API"
+    );
+    assert!(w.force_at(f64::NAN, 1.0, "improved", None, None).is_err());
+}
+
+#[test]
+fn rrt_returns_its_tree_and_rejects_bad_seeds() {
+    let w = world("s1_open");
+    let v = w.plan_rrt(5.0).unwrap();
+    let tree = js_sys::Reflect::get(&v, &"tree".into()).unwrap();
+    let tree = js_sys::Float64Array::from(tree).to_vec();
+    assert!(
+        !tree.is_empty() && tree.len() % 4 == 0,
+        "edges as x0,y0,x1,y1"
+    );
+    assert!(w.plan_rrt(-1.0).is_err());
+    assert!(w.plan_rrt(0.5).is_err());
+}
