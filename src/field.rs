@@ -276,6 +276,46 @@ fn grid_point(b: &Bounds, nx: usize, ny: usize, i: usize, j: usize) -> DVec2 {
     )
 }
 
+fn check_grid(nx: usize, ny: usize) -> Result<(), Error> {
+    for (what, v) in [("grid width", nx), ("grid height", ny)] {
+        if v == 0 || v > limits::MAX_GRID {
+            return Err(Error::Invalid(format!(
+                "{what} must be between 1 and {}, got {v}",
+                limits::MAX_GRID
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// Only the potential over `bounds` on an `nx` x `ny` grid (the heat map), same layout as
+/// [`sample_field`], at about half its cost.
+pub fn sample_potential(
+    bounds: &Bounds,
+    nx: usize,
+    ny: usize,
+    target: DVec2,
+    obstacles: &ObstacleSet,
+    params: &Params,
+    kind: FieldKind,
+) -> Result<FieldGrid, Error> {
+    check_grid(nx, ny)?;
+    let mut out = Vec::with_capacity(nx * ny);
+    for j in 0..ny {
+        for i in 0..nx {
+            let q = grid_point(bounds, nx, ny, i, j);
+            out.push(potential(q, target, obstacles, params, kind));
+        }
+    }
+    Ok(FieldGrid {
+        nx,
+        ny,
+        bounds: *bounds,
+        potential: out,
+        force: Vec::new(),
+    })
+}
+
 /// Sample the field over `bounds` on an `nx` x `ny` grid.
 ///
 /// Errors when a side is 0 or above [`limits::MAX_GRID`].
@@ -288,14 +328,7 @@ pub fn sample_field(
     params: &Params,
     kind: FieldKind,
 ) -> Result<FieldGrid, Error> {
-    for (what, v) in [("grid width", nx), ("grid height", ny)] {
-        if v == 0 || v > limits::MAX_GRID {
-            return Err(Error::Invalid(format!(
-                "{what} must be between 1 and {}, got {v}",
-                limits::MAX_GRID
-            )));
-        }
-    }
+    check_grid(nx, ny)?;
     let mut potential_out = Vec::with_capacity(nx * ny);
     let mut force = Vec::with_capacity(2 * nx * ny);
     for j in 0..ny {

@@ -7,6 +7,7 @@
 //! - [`planner`]: Algorithm 1 with the three toggles ([`Improvements`]): improved field,
 //!   virtual sub-goal (Eqs. 9-10), adaptive step (Eq. 11).
 //! - [`rrt`]: the seeded RRT baseline.
+//! - [`random_field`]: seeded random obstacle fields.
 //! - [`metrics`]: path length, smoothness, minimum safety distance.
 //! - [`heatmap`]: log-scaled colours and contours for drawing the field.
 //! - [`scenario`]: the JSON scenario format and its validation.
@@ -24,6 +25,7 @@ pub mod heatmap;
 pub mod metrics;
 pub mod params;
 pub mod planner;
+pub mod random_field;
 pub mod rrt;
 pub mod scenario;
 pub mod spatial;

@@ -16,7 +16,7 @@ use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 use crate::error::Error;
-use crate::field::{force_breakdown, sample_field, FieldKind};
+use crate::field::{force_breakdown, sample_field, sample_potential, FieldKind};
 use crate::geometry::Obstacle;
 use crate::heatmap;
 use crate::params::{limits, Improvements, Params};
@@ -444,11 +444,7 @@ impl World {
     /// plan shape and `tree` is a `Float64Array` of edges `[x0, y0, x1, y1, ...]`.
     #[wasm_bindgen(js_name = planRrt)]
     pub fn plan_rrt(&self, seed: f64) -> Result<JsValue, JsError> {
-        if !(seed.is_finite() && seed >= 0.0 && seed.fract() == 0.0 && seed <= 9007199254740992.0) {
-            return Err(JsError::new(&format!(
-                "seed must be a whole number in [0, 2^53], got {seed}"
-            )));
-        }
+        let seed = whole_seed(seed)?;
         let s = &self.scenario;
         let run = rrt_in(
             s.start,
@@ -456,7 +452,7 @@ impl World {
             &s.bounds_rect(),
             &self.obstacles,
             &s.params,
-            seed as u64,
+            seed,
         );
         let out = js_sys::Object::new();
         js_sys::Reflect::set(&out, &"result".into(), &to_js(&run.result)?)
@@ -522,7 +518,7 @@ impl World {
             )));
         }
         let s = &self.scenario;
-        let g = sample_field(
+        let g = sample_potential(
             &s.bounds_rect(),
             nx,
             ny,
@@ -585,6 +581,27 @@ pub fn color_ramp(steps: usize) -> Uint8ClampedArray {
         v.extend_from_slice(&[r, g, b, 255]);
     }
     Uint8ClampedArray::from(v.as_slice())
+}
+
+/// A seeded random obstacle field (20 x 20 m, 8-15 obstacles; see `random_field`) as a
+/// scenario object. `seed` is a whole number in `[0, 2^53]`.
+#[wasm_bindgen(js_name = randomScenario)]
+pub fn random_scenario(seed: f64) -> Result<JsValue, JsError> {
+    let seed = whole_seed(seed)?;
+    to_js(&crate::random_field::random_scenario(
+        &crate::random_field::FieldSpec::default(),
+        seed,
+    ))
+}
+
+fn whole_seed(seed: f64) -> Result<u64, JsError> {
+    if seed.is_finite() && seed >= 0.0 && seed.fract() == 0.0 && seed <= 9007199254740992.0 {
+        Ok(seed as u64)
+    } else {
+        Err(JsError::new(&format!(
+            "seed must be a whole number in [0, 2^53], got {seed}"
+        )))
+    }
 }
 
 /// The crate version.

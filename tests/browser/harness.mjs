@@ -1,0 +1,75 @@
+// Shared set-up for the browser suite: serve www/ on a free loopback port with http-server and
+// drive Debian's Chromium through playwright-core (no browser download).
+import { spawn } from 'node:child_process';
+import { mkdirSync } from 'node:fs';
+import { createServer } from 'node:net';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+
+export const root = fileURLToPath(new URL('../..', import.meta.url));
+export const artifacts = `${root}/artifacts/browser`;
+
+const FLAGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
+  '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic'];
+
+async function freePort() {
+  return new Promise((resolve, reject) => {
+    const s = createServer();
+    s.once('error', reject);
+    s.listen(0, '127.0.0.1', () => { const { port } = s.address(); s.close(() => resolve(port)); });
+  });
+}
+
+async function waitForServer(url, ms = 15000) {
+  const until = Date.now() + ms;
+  while (Date.now() < until) {
+    try { if ((await fetch(url)).ok) return; } catch { /* not up yet */ }
+    await new Promise((r) => setTimeout(r, 100));
+  }
+  throw new Error(`server at ${url} did not come up within ${ms} ms`);
+}
+
+// Start the server and the browser; returns helpers and a close() to call after the tests.
+export async function startSession() {
+  mkdirSync(artifacts, { recursive: true });
+  const port = await freePort();
+  const server = spawn(`${root}/node_modules/.bin/http-server`, ['www', '-p', String(port), '-a', '127.0.0.1', '-c-1', '-s'],
+    { cwd: root, stdio: 'ignore' });
+  const base = `http://127.0.0.1:${port}/`;
+  await waitForServer(base);
+  const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: FLAGS, headless: true });
+
+  // A fresh page with the playground loaded; `errors` collects console errors and page errors.
+  async function openPage({ url = base, width = 1280, height = 800, context = null } = {}) {
+    const ctx = context ?? await browser.newContext({ viewport: { width, height } });
+    const page = await ctx.newPage();
+    const errors = [];
+    page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+    page.on('pageerror', (e) => errors.push(String(e)));
+    await page.goto(url);
+    try {
+      await page.waitForSelector('body[data-ready="true"]', { state: 'attached', timeout: 20000 });
+    } catch (e) {
+      throw new Error(`the playground did not become ready: ${e.message}\npage errors: ${errors.join('\n')}`);
+    }
+    return { page, errors, context: ctx };
+  }
+
+  async function close() {
+    await browser.close();
+    server.kill();
+  }
+  return { base, browser, openPage, close };
+}
+
+// Pick a scenario from the "Scenario" select by file name and wait for the plan.
+export async function selectScenario(page, file) {
+  await page.evaluate(() => { delete document.body.dataset.scenario; });
+  await page.getByLabel('Scenario', { exact: true }).selectOption(file);
+  await page.waitForFunction((f) => document.body.dataset.scenario === f, file);
+}
+
+// The outcome word shown on the page ("reached", "max_iterations", ...).
+export async function shownOutcome(page) {
+  return page.locator('#outcome').getAttribute('data-outcome');
+}

@@ -1,0 +1,36 @@
+// Labels, units and slider ranges of every planner parameter (JSON names of the scenario
+// format). The ranges are for the sliders only; the planner validates every value itself.
+export const PARAMS = [
+  { group: 'Field (Table 1)', name: 'k_att', label: 'Attraction gain k_att', unit: '—', min: 0.1, max: 20, step: 0.1 },
+  { group: 'Field (Table 1)', name: 'k_rep', label: 'Repulsion gain k_rep', unit: '—', min: 1, max: 500, step: 1 },
+  { group: 'Field (Table 1)', name: 'rho0', label: 'Influence radius rho0', unit: 'm', min: 0.5, max: 8, step: 0.1 },
+  { group: 'Field (Table 1)', name: 'n', label: 'Distance-factor exponent n', unit: '—', min: 1, max: 5, step: 0.5 },
+  { group: 'Steps (Table 1)', name: 'step_min', label: 'Smallest step δmin (Eq. 11)', unit: 'm', min: 0.01, max: 1, step: 0.01 },
+  { group: 'Steps (Table 1)', name: 'step_max', label: 'Largest step δmax (Eq. 11)', unit: 'm', min: 0.05, max: 2, step: 0.01 },
+  { group: 'Steps (Table 1)', name: 'step_fixed', label: 'Fixed step (when Eq. 11 is off)', unit: 'm', min: 0.01, max: 1, step: 0.01 },
+  { group: 'Run (Table 1)', name: 'max_iterations', label: 'Maximum iterations N_max', unit: 'it', min: 100, max: 10000, step: 100 },
+  { group: 'Run (Table 1)', name: 'goal_tolerance', label: 'Goal-reaching threshold d_goal', unit: 'm', min: 0.05, max: 2, step: 0.05 },
+  { group: 'Traps (Table 1)', name: 'trap_window', label: 'Trap-detection window K', unit: 'steps', min: 2, max: 50, step: 1 },
+  { group: 'Traps (Table 1)', name: 'trap_threshold', label: 'Trap-detection threshold ε_trap', unit: 'm', min: 0.05, max: 3, step: 0.05 },
+  { group: 'Traps (Table 1)', name: 'subgoal_distance', label: 'Escape-target distance d_sub', unit: 'm', min: 0.5, max: 15, step: 0.1 },
+  { group: 'Traps (Table 1)', name: 'max_escape_steps', label: 'Maximum escape steps N_esc', unit: 'steps', min: 10, max: 1000, step: 10 },
+  { group: 'RRT baseline', name: 'rrt_step', label: 'RRT extend step', unit: 'm', min: 0.1, max: 3, step: 0.1 },
+  { group: 'RRT baseline', name: 'rrt_goal_bias', label: 'RRT goal bias', unit: 'p', min: 0, max: 1, step: 0.01 },
+  { group: 'RRT baseline', name: 'rrt_max_samples', label: 'RRT sample budget', unit: 'n', min: 100, max: 50000, step: 100 },
+];
+
+// What each toggle changes, in plain words, with its equation.
+export const EXPLAIN = {
+  field: {
+    on: 'Repulsive field (Eq. 5-8): repulsion is multiplied by ρ_g^n, the distance to the target to the power n, so it vanishes at the goal (Theorem 1) and the robot can reach a goal next to obstacles. Far from the target the same factor makes repulsion much stronger.',
+    off: 'Repulsive field off: classic Eq. (3)-(4). Obstacles within ρ0 of the goal still push at the goal, so the robot may settle short of it (GNRON).',
+  },
+  subgoal: {
+    on: 'Sub-goal (Eq. 9-10): when the robot moves less than ε_trap over K steps, a temporary goal d_sub away, perpendicular to the force (clockwise first), leads it out; the real goal returns when it gets there or leaves the trap region.',
+    off: 'Sub-goal off: traps are still detected and marked, but the robot keeps heading for the goal and stays stuck.',
+  },
+  adaptive: {
+    on: 'Adaptive step (Eq. 11): the step grows from δmin next to an obstacle to δmax once the nearest obstacle is ρ0 away, so the path is fine where it must be and fast in the open.',
+    off: 'Adaptive step off: every step is the fixed step.',
+  },
+};

@@ -1,0 +1,232 @@
+// Painting the scene on a 2-D canvas. Nothing here computes physics: every number comes from
+// the wasm World (paths, events, field images, force grids).
+
+const MARGIN = 14; // CSS px around the bounds
+
+// The world <-> canvas transform for `bounds` ([xmin, ymin, xmax, ymax]) on a canvas whose
+// backing store is `dpr` times its CSS size. y points up in the world and down on the canvas.
+export function makeView(canvas, bounds, dpr) {
+  const [x0, y0, x1, y1] = bounds;
+  const w = canvas.width / dpr;
+  const h = canvas.height / dpr;
+  const scale = Math.min((w - 2 * MARGIN) / (x1 - x0), (h - 2 * MARGIN) / (y1 - y0));
+  const ox = (w - scale * (x1 - x0)) / 2;
+  const oy = (h - scale * (y1 - y0)) / 2;
+  return {
+    scale, dpr, bounds,
+    // world -> CSS px inside the canvas
+    toPx: ([x, y]) => [ox + (x - x0) * scale, oy + (y1 - y) * scale],
+    // CSS px inside the canvas -> world
+    toWorld: (px, py) => [x0 + (px - ox) / scale, y1 - (py - oy) / scale],
+    rect: { x: ox, y: oy, w: (x1 - x0) * scale, h: (y1 - y0) * scale },
+  };
+}
+
+function stepColor(t) {
+  // Short steps (near obstacles) orange, long steps (open space) deep blue.
+  const a = [230, 110, 20];
+  const b = [25, 60, 200];
+  const c = a.map((v, i) => Math.round(v + (b[i] - v) * Math.min(1, Math.max(0, t))));
+  return `rgb(${c[0]},${c[1]},${c[2]})`;
+}
+
+function polyline(ctx, view, path, style, width, dash = []) {
+  if (path.length < 2) return;
+  ctx.save();
+  ctx.strokeStyle = style;
+  ctx.lineWidth = width;
+  ctx.setLineDash(dash);
+  ctx.beginPath();
+  path.forEach((p, i) => {
+    const [x, y] = view.toPx(p);
+    if (i === 0) ctx.moveTo(x, y); else ctx.lineTo(x, y);
+  });
+  ctx.stroke();
+  ctx.restore();
+}
+
+function marker(ctx, [x, y], kind, color, size = 7) {
+  ctx.save();
+  ctx.strokeStyle = color;
+  ctx.fillStyle = color;
+  ctx.lineWidth = 2.5;
+  ctx.beginPath();
+  if (kind === 'x') {
+    ctx.moveTo(x - size, y - size); ctx.lineTo(x + size, y + size);
+    ctx.moveTo(x + size, y - size); ctx.lineTo(x - size, y + size);
+    ctx.stroke();
+  } else if (kind === 'diamond') {
+    ctx.moveTo(x, y - size); ctx.lineTo(x + size, y); ctx.lineTo(x, y + size); ctx.lineTo(x - size, y);
+    ctx.closePath(); ctx.stroke();
+  } else {
+    ctx.arc(x, y, size, 0, 2 * Math.PI);
+    ctx.fill();
+  }
+  ctx.restore();
+}
+
+// Draw one frame. `s` holds what the app computed:
+// { scene, params, result, improvements, heat: {canvas}|null, contours: Float64Array|null,
+//   arrows: {nx, ny, force}|null, rrt: {path, tree}|null, ghosts: [{path, color, label}],
+//   layers: {...}, selected: {kind, index}|null, robot: {index}|null, activeTrap: index|null }
+export function draw(ctx, view, s) {
+  const { scene, params, layers } = s;
+  const { dpr } = view;
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  ctx.clearRect(0, 0, ctx.canvas.width / dpr, ctx.canvas.height / dpr);
+  ctx.fillStyle = '#eef1f4';
+  ctx.fillRect(0, 0, ctx.canvas.width / dpr, ctx.canvas.height / dpr);
+  const r = view.rect;
+
+  if (layers.heat && s.heat) {
+    ctx.imageSmoothingEnabled = true;
+    ctx.drawImage(s.heat, r.x, r.y, r.w, r.h);
+  } else {
+    ctx.fillStyle = '#ffffff';
+    ctx.fillRect(r.x, r.y, r.w, r.h);
+  }
+  ctx.strokeStyle = '#8c959f';
+  ctx.lineWidth = 1;
+  ctx.strokeRect(r.x, r.y, r.w, r.h);
+
+  if (layers.contours && s.contours) {
+    ctx.save();
+    ctx.strokeStyle = 'rgba(255,255,255,0.55)';
+    ctx.lineWidth = 1;
+    ctx.beginPath();
+    const c = s.contours;
+    for (let i = 0; i + 3 < c.length; i += 4) {
+      const [ax, ay] = view.toPx([c[i], c[i + 1]]);
+      const [bx, by] = view.toPx([c[i + 2], c[i + 3]]);
+      ctx.moveTo(ax, ay); ctx.lineTo(bx, by);
+    }
+    ctx.stroke();
+    ctx.restore();
+  }
+
+  // Obstacles and their influence discs (radius r + rho0, measured from the surface).
+  scene.obstacles.forEach((o, i) => {
+    const [cx, cy] = view.toPx(o.center);
+    if (layers.influence) {
+      ctx.save();
+      ctx.setLineDash([4, 4]);
+      ctx.strokeStyle = 'rgba(30,30,30,0.35)';
+      ctx.beginPath();
+      ctx.arc(cx, cy, (o.radius + params.rho0) * view.scale, 0, 2 * Math.PI);
+      ctx.stroke();
+      ctx.restore();
+    }
+    ctx.fillStyle = '#3d4450';
+    ctx.beginPath();
+    ctx.arc(cx, cy, Math.max(2, o.radius * view.scale), 0, 2 * Math.PI);
+    ctx.fill();
+    if (s.selected && s.selected.kind === 'obstacle' && s.selected.index === i) {
+      ctx.strokeStyle = '#ffb000';
+      ctx.lineWidth = 3;
+      ctx.stroke();
+    }
+  });
+
+  if (layers.arrows && s.arrows) {
+    const { nx, ny, force } = s.arrows;
+    const [x0, y0, x1, y1] = scene.bounds;
+    const len = Math.min(r.w / nx, r.h / ny) * 0.42;
+    ctx.save();
+    ctx.strokeStyle = 'rgba(255,255,255,0.85)';
+    ctx.lineWidth = 1.2;
+    ctx.beginPath();
+    for (let j = 0; j < ny; j++) {
+      for (let i = 0; i < nx; i++) {
+        const k = 2 * (j * nx + i);
+        const fx = force[k]; const fy = force[k + 1];
+        const m = Math.hypot(fx, fy);
+        if (!(m > 0) || !Number.isFinite(m)) continue;
+        const wx = x0 + (i + 0.5) * (x1 - x0) / nx;
+        const wy = y1 - (j + 0.5) * (y1 - y0) / ny;
+        const [px, py] = view.toPx([wx, wy]);
+        const dx = (fx / m) * len; const dy = -(fy / m) * len;
+        ctx.moveTo(px - dx, py - dy); ctx.lineTo(px + dx, py + dy);
+        const hx = px + dx; const hy = py + dy;
+        const a = Math.atan2(dy, dx);
+        ctx.moveTo(hx, hy); ctx.lineTo(hx - 4 * Math.cos(a - 0.5), hy - 4 * Math.sin(a - 0.5));
+        ctx.moveTo(hx, hy); ctx.lineTo(hx - 4 * Math.cos(a + 0.5), hy - 4 * Math.sin(a + 0.5));
+      }
+    }
+    ctx.stroke();
+    ctx.restore();
+  }
+
+  if (layers.rrt && s.rrt) {
+    ctx.save();
+    ctx.strokeStyle = 'rgba(120,40,160,0.25)';
+    ctx.lineWidth = 1;
+    ctx.beginPath();
+    const t = s.rrt.tree;
+    for (let i = 0; i + 3 < t.length; i += 4) {
+      const [ax, ay] = view.toPx([t[i], t[i + 1]]);
+      const [bx, by] = view.toPx([t[i + 2], t[i + 3]]);
+      ctx.moveTo(ax, ay); ctx.lineTo(bx, by);
+    }
+    ctx.stroke();
+    ctx.restore();
+    polyline(ctx, view, s.rrt.path, 'rgb(130,40,170)', 2.5);
+  }
+
+  for (const g of s.ghosts) polyline(ctx, view, g.path, g.color, 3, [7, 5]);
+
+  const res = s.result;
+  if (layers.path && res && res.path.length > 1) {
+    ctx.save();
+    ctx.lineWidth = 3;
+    ctx.lineCap = 'round';
+    const adaptive = s.improvements.adaptive;
+    const span = Math.max(1e-9, params.step_max - params.step_min);
+    for (let i = 1; i < res.path.length; i++) {
+      const [ax, ay] = view.toPx(res.path[i - 1]);
+      const [bx, by] = view.toPx(res.path[i]);
+      ctx.strokeStyle = adaptive ? stepColor((res.steps[i - 1] - params.step_min) / span) : '#d62828';
+      ctx.beginPath(); ctx.moveTo(ax, ay); ctx.lineTo(bx, by); ctx.stroke();
+    }
+    ctx.restore();
+  }
+
+  if (layers.events && res) {
+    res.events.forEach((e, i) => {
+      if (e.kind !== 'trap') return;
+      const active = s.activeTrap === i;
+      const p = view.toPx(e.point);
+      marker(ctx, p, 'x', active ? '#ff006e' : '#c1121f', active ? 9 : 7);
+      const q = view.toPx(e.subgoal);
+      ctx.save();
+      ctx.setLineDash([3, 3]);
+      ctx.strokeStyle = e.escape ? '#ff006e' : 'rgba(193,18,31,0.6)';
+      ctx.lineWidth = active ? 2.5 : 1.5;
+      ctx.beginPath(); ctx.moveTo(p[0], p[1]); ctx.lineTo(q[0], q[1]); ctx.stroke();
+      ctx.restore();
+      marker(ctx, q, 'diamond', e.escape ? '#ff006e' : 'rgba(193,18,31,0.6)', active ? 9 : 7);
+    });
+  }
+
+  // Goal with its tolerance ring, start, robot.
+  const g = view.toPx(scene.goal);
+  ctx.save();
+  ctx.strokeStyle = '#b42318';
+  ctx.setLineDash([2, 3]);
+  ctx.beginPath(); ctx.arc(g[0], g[1], params.goal_tolerance * view.scale, 0, 2 * Math.PI); ctx.stroke();
+  ctx.restore();
+  marker(ctx, g, 'dot', '#b42318', 8);
+  marker(ctx, view.toPx(scene.start), 'dot', '#067647', 8);
+  for (const [kind, p] of [['start', scene.start], ['goal', scene.goal]]) {
+    if (s.selected && s.selected.kind === kind) {
+      const [x, y] = view.toPx(p);
+      ctx.strokeStyle = '#ffb000'; ctx.lineWidth = 3;
+      ctx.beginPath(); ctx.arc(x, y, 11, 0, 2 * Math.PI); ctx.stroke();
+    }
+  }
+  if (s.robot && res && res.path.length) {
+    const p = res.path[Math.min(s.robot.index, res.path.length - 1)];
+    const [x, y] = view.toPx(p);
+    ctx.fillStyle = '#ffffff'; ctx.strokeStyle = '#111'; ctx.lineWidth = 2;
+    ctx.beginPath(); ctx.arc(x, y, 7, 0, 2 * Math.PI); ctx.fill(); ctx.stroke();
+  }
+}
