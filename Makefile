@@ -75,3 +75,7 @@ bench-wasm: wasm-node
 clean:
 	cargo clean
 	rm -rf www/pkg pkg-node www/scenarios node_modules artifacts
+
+# Rerun every experiment of the paper and refresh RESULTS.md and results/.
+results:
+	cargo run --release -- report

@@ -2,6 +2,9 @@
 //!
 //! - `apf plan FILE`: one planning run, JSON or text on stdout.
 //! - `apf check FILE...`: validate scenario files, every problem reported.
+//! - `apf table | ablation | steps | sensitivity | robustness`: the paper's experiments
+//!   (`--format markdown|csv|json`, `--out DIR` for table files and SVG figures).
+//! - `apf report`: every experiment, refreshing `RESULTS.md` and `results/`.
 //!
 //! Exit codes: 0 goal reached (or every file valid), 1 planning ran but did not reach the goal,
 //! 2 bad input or usage (message on stderr; for `check`, each problem on stderr).
@@ -48,6 +51,31 @@ pub enum PlanFormat {
     Text,
 }
 
+/// Output format of the experiment subcommands.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum TableFormat {
+    /// Markdown tables.
+    Markdown,
+    /// CSV with a header row.
+    Csv,
+    /// JSON rows.
+    Json,
+}
+
+/// Options every experiment takes.
+#[derive(clap::Args, Debug, Clone)]
+struct ExperimentArgs {
+    /// Table format on stdout.
+    #[arg(long, value_enum, default_value = "markdown")]
+    format: TableFormat,
+    /// Also write <table>.md/.csv/.json and SVG figures into this folder.
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    /// Worker threads (1 = serial; default: all cores). Results do not depend on it.
+    #[arg(long)]
+    jobs: Option<usize>,
+}
+
 #[derive(Subcommand, Debug)]
 enum Command {
     /// Plan one path on a scenario file and print the result.
@@ -76,6 +104,221 @@ enum Command {
         #[arg(required = true)]
         files: Vec<PathBuf>,
     },
+    /// Table 2: traditional APF, improved APF and RRT on every scenario.
+    Table {
+        /// Folder of scenario files.
+        #[arg(long, default_value = "scenarios")]
+        scenarios: PathBuf,
+        /// Runs per method (RRT seeds 0..trials).
+        #[arg(long, default_value_t = 50)]
+        trials: usize,
+        #[command(flatten)]
+        common: ExperimentArgs,
+    },
+    /// All eight toggle combinations on every scenario.
+    Ablation {
+        /// Folder of scenario files.
+        #[arg(long, default_value = "scenarios")]
+        scenarios: PathBuf,
+        #[command(flatten)]
+        common: ExperimentArgs,
+    },
+    /// Adaptive step vs fixed 0.1 m vs fixed 0.5 m on every scenario.
+    Steps {
+        /// Folder of scenario files.
+        #[arg(long, default_value = "scenarios")]
+        scenarios: PathBuf,
+        #[command(flatten)]
+        common: ExperimentArgs,
+    },
+    /// k_att x k_rep grid and rho0 sweep (section 4.6).
+    Sensitivity {
+        /// Scenario to vary (the paper uses S5).
+        #[arg(long, default_value = "scenarios/s5_complex.json")]
+        scenario: PathBuf,
+        #[command(flatten)]
+        common: ExperimentArgs,
+    },
+    /// Random obstacle fields and Gaussian obstacle noise (section 4.7).
+    Robustness {
+        /// Number of random fields.
+        #[arg(long, default_value_t = 100)]
+        fields: usize,
+        /// First seed (field i uses seed + i; noise draw t uses seed + t).
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// Standard deviation of the obstacle-position noise (m).
+        #[arg(long, default_value_t = 0.3)]
+        sigma: f64,
+        /// Number of noisy draws.
+        #[arg(long, default_value_t = 50)]
+        noise_trials: usize,
+        /// Scenario for the noise test (the paper uses S5).
+        #[arg(long, default_value = "scenarios/s5_complex.json")]
+        scenario: PathBuf,
+        #[command(flatten)]
+        common: ExperimentArgs,
+    },
+    /// Run every experiment with the paper's settings; refresh RESULTS.md and results/.
+    Report {
+        /// Folder of scenario files.
+        #[arg(long, default_value = "scenarios")]
+        scenarios: PathBuf,
+        /// Scenario for sensitivity and noise.
+        #[arg(long, default_value = "scenarios/s5_complex.json")]
+        focus: PathBuf,
+        /// Where tables and figures go.
+        #[arg(long, default_value = "results")]
+        out: PathBuf,
+        /// The results document whose generated blocks are refreshed.
+        #[arg(long, default_value = "RESULTS.md")]
+        results_md: PathBuf,
+        /// Only check that RESULTS.md is up to date (exit 1 if not).
+        #[arg(long)]
+        check: bool,
+        /// Worker threads.
+        #[arg(long)]
+        jobs: Option<usize>,
+    },
+}
+
+fn run_opts(jobs: Option<usize>) -> Result<crate::experiments::RunOptions, String> {
+    let mut o = crate::experiments::RunOptions::default();
+    if let Some(j) = jobs {
+        if j == 0 || j > 1024 {
+            return Err(format!("--jobs must be between 1 and 1024, got {j}"));
+        }
+        o.jobs = j;
+    }
+    Ok(o)
+}
+
+fn load_named(path: &Path) -> Result<(String, Scenario), String> {
+    let s = load_scenario(path)?;
+    let stem = path
+        .file_stem()
+        .unwrap_or_default()
+        .to_string_lossy()
+        .to_string();
+    Ok((stem, s))
+}
+
+fn emit(common: &ExperimentArgs, out: crate::experiments::report::Output) -> Result<(), String> {
+    use crate::experiments::{render, Format};
+    let format = match common.format {
+        TableFormat::Markdown => Format::Markdown,
+        TableFormat::Csv => Format::Csv,
+        TableFormat::Json => Format::Json,
+    };
+    if let Some(dir) = &common.out {
+        crate::experiments::report::save(dir, &out)?;
+    }
+    println!("{}", render(&out.0, format).trim_end());
+    Ok(())
+}
+
+fn run_experiment(command: Command) -> Result<(), String> {
+    use crate::experiments::{load_dir, report, short_name};
+    match command {
+        Command::Table {
+            scenarios,
+            trials,
+            common,
+        } => {
+            if trials == 0 || trials > 100_000 {
+                return Err(format!(
+                    "--trials must be between 1 and 100000, got {trials}"
+                ));
+            }
+            let list = load_dir(&scenarios)?;
+            emit(
+                &common,
+                report::table2_output(&list, trials, run_opts(common.jobs)?)?,
+            )
+        }
+        Command::Ablation { scenarios, common } => {
+            let list = load_dir(&scenarios)?;
+            emit(
+                &common,
+                report::ablation_output(&list, run_opts(common.jobs)?)?,
+            )
+        }
+        Command::Steps { scenarios, common } => {
+            let list = load_dir(&scenarios)?;
+            emit(
+                &common,
+                report::steps_output(&list, run_opts(common.jobs)?)?,
+            )
+        }
+        Command::Sensitivity { scenario, common } => {
+            let (stem, s) = load_named(&scenario)?;
+            emit(
+                &common,
+                report::sensitivity_output(&short_name(&stem), &s, run_opts(common.jobs)?)?,
+            )
+        }
+        Command::Robustness {
+            fields,
+            seed,
+            sigma,
+            noise_trials,
+            scenario,
+            common,
+        } => {
+            if fields == 0 || fields > 100_000 {
+                return Err(format!(
+                    "--fields must be between 1 and 100000, got {fields}"
+                ));
+            }
+            if !(0.0..=100.0).contains(&sigma) {
+                return Err(format!("--sigma must be in [0, 100] m, got {sigma}"));
+            }
+            if noise_trials == 0 || noise_trials > 100_000 {
+                return Err(format!(
+                    "--noise-trials must be between 1 and 100000, got {noise_trials}"
+                ));
+            }
+            let (stem, s) = load_named(&scenario)?;
+            let settings = report::Settings {
+                fields,
+                seed,
+                sigma,
+                noise_trials,
+                ..report::Settings::default()
+            };
+            emit(
+                &common,
+                report::robustness_output(
+                    &short_name(&stem),
+                    &s,
+                    &settings,
+                    run_opts(common.jobs)?,
+                )?,
+            )
+        }
+        Command::Report {
+            scenarios,
+            focus,
+            out,
+            results_md,
+            check,
+            jobs,
+        } => {
+            let list = load_dir(&scenarios)?;
+            let focus = load_named(&focus)?;
+            let outputs =
+                report::all(&list, &focus, &report::Settings::default(), run_opts(jobs)?)?;
+            if check {
+                report::check(&outputs, &results_md)?;
+                println!("{} is up to date", results_md.display());
+            } else {
+                report::write(&outputs, &results_md, &out)?;
+                println!("refreshed {} and {}/", results_md.display(), out.display());
+            }
+            Ok(())
+        }
+        Command::Plan { .. } | Command::Check { .. } => Ok(()),
+    }
 }
 
 /// Read and validate a scenario file; the error names the file.
@@ -259,5 +502,19 @@ pub fn main() -> ExitCode {
                 ExitCode::from(2)
             }
         }
+        Command::Report { check: true, .. } => match run_experiment(cli.command) {
+            Ok(()) => ExitCode::SUCCESS,
+            Err(msg) => {
+                eprintln!("error: {msg}");
+                ExitCode::from(if msg.contains("out of date") { 1 } else { 2 })
+            }
+        },
+        other => match run_experiment(other) {
+            Ok(()) => ExitCode::SUCCESS,
+            Err(msg) => {
+                eprintln!("error: {msg}");
+                ExitCode::from(2)
+            }
+        },
     }
 }

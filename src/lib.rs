@@ -15,8 +15,8 @@
 //! - [`spatial`]: the uniform-grid obstacle index.
 //! - [`error`]: the one error type.
 //!
-//! The core is pure Rust over `f64`; the WebAssembly boundary lives in `wasm` (wasm32 only) and
-//! the command line in `cli` (native only).
+//! The core is pure Rust over `f64`; the WebAssembly boundary lives in `wasm` (wasm32 only),
+//! the command line in `cli` and the paper's experiments in `experiments` (native only).
 
 pub mod error;
 pub mod field;
@@ -32,6 +32,8 @@ pub mod spatial;
 
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod experiments;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
 

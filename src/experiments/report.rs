@@ -1,0 +1,306 @@
+//! `RESULTS.md` and `results/`: every experiment with its default settings, in one command
+//! (`apf report`, or `make results`).
+//!
+//! `RESULTS.md` is prose written by hand around generated blocks
+//! `<!-- generated:NAME -->` ... `<!-- /generated:NAME -->`; [`write`] refreshes the blocks
+//! and [`check`] tells whether the committed blocks still match what the code produces now
+//! (planning-time cells are masked, as they differ from run to run).
+
+use std::path::Path;
+
+use super::figures::{bars_svg, heatmap_svg, line_svg, paths_svg};
+use super::{ablation, robustness, sensitivity, short_name, steps, table2, write_tables};
+use super::{RunOptions, Table};
+use crate::params::Improvements;
+use crate::scenario::Scenario;
+
+/// Default settings of the report (the paper's).
+#[derive(Debug, Clone)]
+pub struct Settings {
+    /// Table 2 trials per method.
+    pub trials: usize,
+    /// Random fields.
+    pub fields: usize,
+    /// First random-field seed.
+    pub seed: u64,
+    /// Obstacle-position noise (m).
+    pub sigma: f64,
+    /// Noise draws.
+    pub noise_trials: usize,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Self {
+            trials: 50,
+            fields: 100,
+            seed: 0,
+            sigma: 0.3,
+            noise_trials: 50,
+        }
+    }
+}
+
+/// Tables and SVG figures `(file name, svg)`.
+pub type Output = (Vec<Table>, Vec<(String, String)>);
+
+/// Table 2 with its path figures.
+pub fn table2_output(
+    scenarios: &[(String, Scenario)],
+    trials: usize,
+    opts: RunOptions,
+) -> Result<Output, String> {
+    let (table, paths) = table2::run(scenarios, trials, opts);
+    let mut figs = Vec::new();
+    for sp in &paths {
+        figs.push((format!("paths_{}.svg", sp.name), paths_svg(sp)?));
+    }
+    Ok((vec![table], figs))
+}
+
+/// The ablation with a bar chart of path lengths per combination.
+pub fn ablation_output(
+    scenarios: &[(String, Scenario)],
+    opts: RunOptions,
+) -> Result<Output, String> {
+    let (table, runs) = ablation::run(scenarios, opts);
+    let groups: Vec<String> = scenarios.iter().map(|(n, _)| short_name(n)).collect();
+    let mut series = Vec::new();
+    for t in Improvements::all_combinations() {
+        let values = scenarios
+            .iter()
+            .map(|(n, _)| {
+                runs.iter()
+                    .find(|(rn, rt, _)| rn == n && *rt == t)
+                    .and_then(|(_, _, r)| r.metrics.success.then_some(r.metrics.length))
+            })
+            .collect();
+        series.push((t.label(), values));
+    }
+    let svg = bars_svg(
+        "Ablation: path length per toggle combination (x = failed)",
+        "path length (m)",
+        &groups,
+        &series,
+    )?;
+    Ok((vec![table], vec![("ablation.svg".into(), svg)]))
+}
+
+/// The step-size study with a bar chart of path lengths.
+pub fn steps_output(scenarios: &[(String, Scenario)], opts: RunOptions) -> Result<Output, String> {
+    let (table, runs) = steps::run(scenarios, opts);
+    let groups: Vec<String> = scenarios.iter().map(|(n, _)| short_name(n)).collect();
+    let series = steps::STRATEGIES
+        .iter()
+        .map(|(label, _, _)| {
+            let values = scenarios
+                .iter()
+                .map(|(n, _)| {
+                    runs.iter()
+                        .find(|(rn, rl, _)| rn == n && rl == label)
+                        .and_then(|(_, _, r)| r.metrics.success.then_some(r.metrics.length))
+                })
+                .collect();
+            (label.to_string(), values)
+        })
+        .collect::<Vec<_>>();
+    let svg = bars_svg(
+        "Step-size study: path length (x = failed)",
+        "path length (m)",
+        &groups,
+        &series,
+    )?;
+    Ok((vec![table], vec![("steps.svg".into(), svg)]))
+}
+
+/// The sensitivity study with the Fig. 10 heat map and the rho0 curve.
+pub fn sensitivity_output(
+    name: &str,
+    scenario: &Scenario,
+    opts: RunOptions,
+) -> Result<Output, String> {
+    let (tables, grid, sweep) = sensitivity::run(name, scenario, opts);
+    let values: Vec<Option<f64>> = grid.iter().map(|p| p.length).collect();
+    // grid is k_att-major; the heat map wants rows = k_att, columns = k_rep.
+    let heat = heatmap_svg(
+        &format!("Path length on {name} (improved APF)"),
+        "k_rep",
+        "k_att",
+        &sensitivity::K_REP,
+        &sensitivity::K_ATT,
+        &values,
+    )?;
+    let line = line_svg(
+        &format!("Path length vs rho0 on {name} (x = failed)"),
+        "rho0 (m)",
+        "path length (m)",
+        &sweep.iter().map(|p| (p.rho0, p.length)).collect::<Vec<_>>(),
+    )?;
+    Ok((
+        tables,
+        vec![
+            ("sensitivity_gains.svg".into(), heat),
+            ("sensitivity_rho0.svg".into(), line),
+        ],
+    ))
+}
+
+/// The robustness study with a bar chart of success rates.
+pub fn robustness_output(
+    name: &str,
+    scenario: &Scenario,
+    s: &Settings,
+    opts: RunOptions,
+) -> Result<Output, String> {
+    let (random, summary) = robustness::random_fields(s.fields, s.seed, opts);
+    let noise = robustness::noise(name, scenario, s.sigma, s.noise_trials, s.seed, opts);
+    let rates = robustness::PLANNERS
+        .iter()
+        .enumerate()
+        .map(|(p, label)| {
+            (
+                label.to_string(),
+                vec![Some(
+                    100.0 * summary.successes[p] as f64 / summary.fields.max(1) as f64,
+                )],
+            )
+        })
+        .collect::<Vec<_>>();
+    let svg = bars_svg(
+        &format!("Success on {} random fields", s.fields),
+        "success rate (%)",
+        &["random fields".to_string()],
+        &rates,
+    )?;
+    Ok((vec![random, noise], vec![("robustness.svg".into(), svg)]))
+}
+
+/// Write tables and figures of `out` into `dir`.
+pub fn save(dir: &Path, out: &Output) -> Result<(), String> {
+    write_tables(dir, &out.0).map_err(|e| format!("{}: {e}", dir.display()))?;
+    for (name, svg) in &out.1 {
+        std::fs::write(dir.join(name), svg)
+            .map_err(|e| format!("{}: {e}", dir.join(name).display()))?;
+    }
+    Ok(())
+}
+
+/// Every experiment with `settings`, on the scenarios and the sensitivity/noise scenario.
+pub fn all(
+    scenarios: &[(String, Scenario)],
+    focus: &(String, Scenario),
+    settings: &Settings,
+    opts: RunOptions,
+) -> Result<Vec<(&'static str, Output)>, String> {
+    let name = short_name(&focus.0);
+    Ok(vec![
+        ("table2", table2_output(scenarios, settings.trials, opts)?),
+        ("ablation", ablation_output(scenarios, opts)?),
+        ("steps", steps_output(scenarios, opts)?),
+        ("sensitivity", sensitivity_output(&name, &focus.1, opts)?),
+        (
+            "robustness",
+            robustness_output(&name, &focus.1, settings, opts)?,
+        ),
+    ])
+}
+
+fn blocks(outputs: &[(&'static str, Output)], mask: bool) -> Vec<(String, String)> {
+    outputs
+        .iter()
+        .flat_map(|(_, (tables, _))| tables.iter())
+        .map(|t| (t.name.clone(), t.markdown(mask)))
+        .collect()
+}
+
+/// Replace the generated blocks of `text` with `blocks`; errors when a block is missing.
+pub fn fill(text: &str, blocks: &[(String, String)]) -> Result<String, String> {
+    let mut out = text.to_string();
+    for (name, body) in blocks {
+        let open = format!("<!-- generated:{name} -->");
+        let close = format!("<!-- /generated:{name} -->");
+        let a = out
+            .find(&open)
+            .ok_or_else(|| format!("RESULTS.md has no `{open}` block"))?;
+        let b = out[a..]
+            .find(&close)
+            .ok_or_else(|| format!("RESULTS.md has no `{close}`"))?
+            + a;
+        out = format!("{}{open}\n{body}{}", &out[..a], &out[b..]);
+    }
+    Ok(out)
+}
+
+/// Mask timing cells of every generated block of `text` (columns titled "...time...").
+#[must_use]
+pub fn mask_times(text: &str) -> String {
+    let mut out = Vec::new();
+    let mut time_cols: Vec<usize> = Vec::new();
+    for line in text.lines() {
+        if line.starts_with('|') {
+            let cells: Vec<&str> = line.trim_matches('|').split('|').collect();
+            if cells.iter().any(|c| c.to_lowercase().contains("time")) {
+                time_cols = cells
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, c)| c.to_lowercase().contains("time"))
+                    .map(|(i, _)| i)
+                    .collect();
+                out.push(line.to_string());
+                continue;
+            }
+            let masked: Vec<String> = cells
+                .iter()
+                .enumerate()
+                .map(|(i, c)| {
+                    if time_cols.contains(&i) && !c.contains("---") && c.trim() != "—" {
+                        " ~ ".to_string()
+                    } else {
+                        c.to_string()
+                    }
+                })
+                .collect();
+            out.push(format!("|{}|", masked.join("|")));
+        } else {
+            time_cols.clear();
+            out.push(line.to_string());
+        }
+    }
+    out.join("\n")
+}
+
+/// Regenerate `results_md` and the files in `out_dir`.
+pub fn write(
+    outputs: &[(&'static str, Output)],
+    results_md: &Path,
+    out_dir: &Path,
+) -> Result<(), String> {
+    for (_, o) in outputs {
+        save(out_dir, o)?;
+    }
+    let text = std::fs::read_to_string(results_md)
+        .map_err(|e| format!("{}: {e}", results_md.display()))?;
+    let filled = fill(&text, &blocks(outputs, false))?;
+    std::fs::write(results_md, filled).map_err(|e| format!("{}: {e}", results_md.display()))
+}
+
+/// `Ok` when `results_md`'s generated blocks match `outputs` (timings masked), else a diff hint.
+pub fn check(outputs: &[(&'static str, Output)], results_md: &Path) -> Result<(), String> {
+    let text = std::fs::read_to_string(results_md)
+        .map_err(|e| format!("{}: {e}", results_md.display()))?;
+    let want = mask_times(&fill(&text, &blocks(outputs, false))?);
+    let have = mask_times(&text);
+    if want == have {
+        return Ok(());
+    }
+    let first = want
+        .lines()
+        .zip(have.lines())
+        .find(|(a, b)| a != b)
+        .map(|(a, b)| format!("\n  now:       {a}\n  committed: {b}"))
+        .unwrap_or_default();
+    Err(format!(
+        "{} is out of date; regenerate it with `make results`{first}",
+        results_md.display()
+    ))
+}
