@@ -10,7 +10,7 @@ PORT ?= 8080
 WASM_FEATURES := -- --no-default-features
 
 .PHONY: serve build wasm-web wasm-node stage tools tools-browser test lint test-native \
-        test-wasm test-node test-browser golden bench bench-wasm results clean
+        test-wasm test-node test-browser golden bench bench-wasm results scaling fuzz clean
 
 tools:
 	@scripts/ensure-tools.sh build
@@ -66,6 +66,22 @@ test: lint test-native test-wasm test-node test-browser
 # Regenerate tests/golden/*.json from the native build (after an intended planner change).
 golden:
 	cargo run --release --example golden
+
+# Criterion benchmarks (plan per scenario and planner, RRT, one force, 256x256 field).
+bench:
+	cargo bench --bench planner
+
+# Plan time vs obstacle count, grid index vs linear scan; writes results/scaling.svg.
+scaling:
+	cargo run --release --example scaling
+
+# Coverage-guided fuzzing of parse + validate + plan (not part of `make test`).
+# cargo-fuzz needs nightly flags; RUSTC_BOOTSTRAP lets the stable toolchain accept them.
+FUZZ_SECONDS ?= 300
+fuzz:
+	@command -v cargo-fuzz >/dev/null || cargo install --locked cargo-fuzz
+	@mkdir -p fuzz/corpus/scenario && cp scenarios/*.json fuzz/corpus/scenario/
+	RUSTC_BOOTSTRAP=1 cargo fuzz run scenario -- -max_total_time=$(FUZZ_SECONDS) -max_len=4096
 
 # wasm (Node) vs native plan() time per scenario.
 bench-wasm: wasm-node

@@ -10,11 +10,35 @@
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
+/// Serde for a point as the JSON pair `[x, y]`, with a clear message for any other length.
+pub mod point {
+    use glam::DVec2;
+    use serde::{de::Error, Deserialize, Deserializer, Serialize, Serializer};
+
+    /// Write `[x, y]`.
+    pub fn serialize<S: Serializer>(p: &DVec2, s: S) -> Result<S::Ok, S::Error> {
+        [p.x, p.y].serialize(s)
+    }
+
+    /// Read `[x, y]`.
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<DVec2, D::Error> {
+        let v = Vec::<f64>::deserialize(d)?;
+        match v.as_slice() {
+            [x, y] => Ok(DVec2::new(*x, *y)),
+            _ => Err(D::Error::custom(format!(
+                "expected a point [x, y] of 2 numbers, got {} numbers",
+                v.len()
+            ))),
+        }
+    }
+}
+
 /// A circular obstacle.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Obstacle {
     /// Centre in metres, JSON `[x, y]`.
+    #[serde(with = "point")]
     pub center: DVec2,
     /// Radius in metres, `>= 0`.
     pub radius: f64,

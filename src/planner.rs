@@ -331,11 +331,11 @@ pub fn unit_direction(f: DVec2) -> Option<DVec2> {
 fn free_length(from: DVec2, dir: DVec2, len: f64, bounds: &Bounds, obstacles: &ObstacleSet) -> f64 {
     let to = from + dir * len;
     let mut free = len;
-    for o in obstacles.all() {
+    obstacles.for_each_near_segment(from, to, |o| {
         if let Some(s) = segment_circle_entry(from, to, o) {
             free = free.min(s);
         }
-    }
+    });
     // Distance to the bounds along the ray (from is inside or on them while planning).
     for (p, d, lo, hi) in [
         (from.x, dir.x, bounds.min.x, bounds.max.x),

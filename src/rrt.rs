@@ -5,8 +5,9 @@
 //! - [`RrtRun`]: the [`PlanResult`] (same JSON shape as APF) plus the tree's edges for drawing.
 //!
 //! Each sample is the goal with probability `rrt_goal_bias`, else uniform in the bounds; the
-//! nearest node is extended by at most `rrt_step`; the edge is kept only if it touches no
-//! obstacle disc (checked against every obstacle). When a new node is within `goal_tolerance`
+//! nearest node (an R*-tree query) is extended by at most `rrt_step`; the edge is kept only if
+//! it touches no obstacle disc (every obstacle that can reach it is checked; see
+//! [`ObstacleSet::segment_free`]). When a new node is within `goal_tolerance`
 //! of the goal and the edge to the goal is free, the goal is joined and the path read back.
 //! The RNG is ChaCha8 seeded from the caller's `seed`, so a run replays exactly everywhere.
 
@@ -15,12 +16,14 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use crate::error::Error;
-use crate::geometry::{segment_intersects_circle, Bounds};
+use crate::geometry::Bounds;
 use crate::metrics::Metrics;
 use crate::params::{Improvements, Params};
 use crate::planner::{Outcome, PlanResult};
 use crate::scenario::Scenario;
 use crate::spatial::ObstacleSet;
+use rstar::primitives::GeomWithData;
+use rstar::RTree;
 
 /// An RRT result with its tree.
 #[derive(Debug, Clone, PartialEq)]
@@ -46,10 +49,7 @@ pub fn rrt(scenario: &Scenario, seed: u64) -> Result<RrtRun, Error> {
 }
 
 fn edge_free(a: DVec2, b: DVec2, obstacles: &ObstacleSet) -> bool {
-    !obstacles
-        .all()
-        .iter()
-        .any(|o| segment_intersects_circle(a, b, o))
+    obstacles.segment_free(a, b)
 }
 
 /// RRT on validated inputs.
@@ -66,6 +66,9 @@ pub fn rrt_in(
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let mut nodes = vec![start];
     let mut parent = vec![usize::MAX];
+    // Nearest-node queries in O(log n) instead of a scan of the whole tree.
+    let mut index: RTree<GeomWithData<[f64; 2], usize>> = RTree::new();
+    index.insert(GeomWithData::new([start.x, start.y], 0));
     let mut reached: Option<usize> = None;
 
     if (goal - start).length() <= params.goal_tolerance && edge_free(start, goal, obstacles) {
@@ -82,15 +85,11 @@ pub fn rrt_in(
                 bounds.min.y + rng.gen::<f64>() * (bounds.max.y - bounds.min.y),
             )
         };
-        let (near, dist) = nodes
-            .iter()
-            .enumerate()
-            .map(|(i, p)| (i, (*p - sample).length_squared()))
-            .fold(
-                (0, f64::INFINITY),
-                |acc, x| if x.1 < acc.1 { x } else { acc },
-            );
-        let dist = dist.sqrt();
+        let Some(hit) = index.nearest_neighbor(&[sample.x, sample.y]) else {
+            continue;
+        };
+        let near = hit.data;
+        let dist = (nodes[near] - sample).length();
         if dist == 0.0 {
             continue;
         }
@@ -106,6 +105,7 @@ pub fn rrt_in(
         nodes.push(new);
         parent.push(near);
         let idx = nodes.len() - 1;
+        index.insert(GeomWithData::new([new.x, new.y], idx));
         if (goal - new).length() <= params.goal_tolerance && edge_free(new, goal, obstacles) {
             reached = Some(idx);
         }

@@ -55,8 +55,10 @@ pub struct Scenario {
     /// `[xmin, ymin, xmax, ymax]` in metres.
     pub bounds: [f64; 4],
     /// Start `[x, y]`.
+    #[serde(with = "crate::geometry::point")]
     pub start: DVec2,
     /// Goal `[x, y]`.
+    #[serde(with = "crate::geometry::point")]
     pub goal: DVec2,
     /// Circle obstacles.
     #[serde(default)]
@@ -118,8 +120,15 @@ impl Scenario {
 
     /// Parse JSON text without validating the values (only the shape is checked).
     pub fn parse(text: &str) -> Result<Self, Error> {
-        if text.trim().is_empty() {
+        let trimmed = text.trim_start();
+        if trimmed.is_empty() {
             return Err(Error::Json("the input is empty".into()));
+        }
+        if !trimmed.starts_with('{') {
+            let head: String = trimmed.chars().take(20).collect();
+            return Err(Error::Json(format!(
+                "expected a JSON object {{...}} at the top level, got `{head}`"
+            )));
         }
         serde_json::from_str(text).map_err(|e| Error::Json(e.to_string()))
     }

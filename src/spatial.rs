@@ -3,14 +3,43 @@
 //! - [`ObstacleSet`]: the scene's obstacles plus an optional grid; [`ObstacleSet::candidates`]
 //!   lists, in ascending index order, every obstacle whose influence disc (radius `r + rho0`)
 //!   may contain the query point.
-//! - [`ObstacleSet::nearest_distance`]: the exact smallest surface distance to any obstacle.
+//! - [`ObstacleSet::nearest_distance`]: the exact smallest surface distance to any obstacle
+//!   (an R*-tree answers it beyond the influence radius).
+//! - [`ObstacleSet::segment_free`]: whether a segment touches no obstacle (RRT edges).
 //!
 //! Because candidates come in index order and non-contributing obstacles add nothing, a plan
 //! through the grid is bit-for-bit the plan of the linear scan (tested in `tests/spatial.rs`).
 
 use glam::DVec2;
+use rstar::{PointDistance, RTree, RTreeObject, AABB};
 
 use crate::geometry::{distance_point_circle, Obstacle};
+
+/// An obstacle in the R*-tree: its disc's bounding box, distance = to the surface.
+#[derive(Debug, Clone, Copy)]
+struct Disc {
+    c: [f64; 2],
+    r: f64,
+}
+
+impl RTreeObject for Disc {
+    type Envelope = AABB<[f64; 2]>;
+    fn envelope(&self) -> Self::Envelope {
+        AABB::from_corners(
+            [self.c[0] - self.r, self.c[1] - self.r],
+            [self.c[0] + self.r, self.c[1] + self.r],
+        )
+    }
+}
+
+impl PointDistance for Disc {
+    /// Squared distance from `p` to the disc (0 inside), a lower bound the tree can prune on.
+    fn distance_2(&self, p: &[f64; 2]) -> f64 {
+        let d = ((p[0] - self.c[0]).powi(2) + (p[1] - self.c[1]).powi(2)).sqrt() - self.r;
+        let d = d.max(0.0);
+        d * d
+    }
+}
 
 /// Scenes with more obstacles than this use the grid automatically.
 pub const AUTO_INDEX_THRESHOLD: usize = 48;
@@ -127,6 +156,7 @@ pub struct ObstacleSet {
     obstacles: Vec<Obstacle>,
     reach: f64,
     grid: Option<Grid>,
+    tree: Option<RTree<Disc>>,
 }
 
 /// Candidate obstacles for one query point, in ascending index order.
@@ -164,10 +194,22 @@ impl ObstacleSet {
         } else {
             None
         };
+        let tree = grid.as_ref().map(|_| {
+            RTree::bulk_load(
+                obstacles
+                    .iter()
+                    .map(|o| Disc {
+                        c: [o.center.x, o.center.y],
+                        r: o.radius,
+                    })
+                    .collect(),
+            )
+        });
         Self {
             obstacles: obstacles.to_vec(),
             reach,
             grid,
+            tree,
         }
     }
 
@@ -205,12 +247,60 @@ impl ObstacleSet {
     #[must_use]
     pub fn nearest_distance(&self, q: DVec2) -> f64 {
         let near = self.nearest_distance_capped(q);
-        if near <= self.reach || self.grid.is_none() {
+        if near <= self.reach {
             return near;
+        }
+        if let Some(tree) = &self.tree {
+            // Outside every influence disc: the tree finds the nearest surface exactly.
+            return tree
+                .nearest_neighbor(&[q.x, q.y])
+                .map_or(f64::INFINITY, |d| {
+                    distance_point_circle(q, &Obstacle::new(d.c[0], d.c[1], d.r))
+                });
         }
         self.obstacles
             .iter()
             .map(|o| distance_point_circle(q, o))
             .fold(f64::INFINITY, f64::min)
+    }
+
+    /// The influence radius the set was indexed for.
+    #[must_use]
+    pub fn reach(&self) -> f64 {
+        self.reach
+    }
+
+    /// True when the segment `a`-`b` touches no obstacle disc. Exact: with the grid, a segment
+    /// no longer than `reach` can only touch obstacles that are candidates of `a`.
+    #[must_use]
+    pub fn segment_free(&self, a: DVec2, b: DVec2) -> bool {
+        use crate::geometry::segment_intersects_circle;
+        let mut free = true;
+        self.for_each_near_segment(a, b, |o| {
+            if free && segment_intersects_circle(a, b, o) {
+                free = false;
+            }
+        });
+        free
+    }
+
+    /// Call `f` for every obstacle that can touch the segment `a`-`b` (some more than once):
+    /// all obstacles without the grid, else the candidates of points spaced `reach` apart along
+    /// the segment. Exact: a point where an obstacle touches the segment lies within
+    /// `reach / 2` of a sample, so that obstacle is a candidate of the sample.
+    pub fn for_each_near_segment(&self, a: DVec2, b: DVec2, mut f: impl FnMut(&Obstacle)) {
+        let len = (b - a).length();
+        let samples = (len / self.reach).ceil();
+        if self.grid.is_none() || samples.is_nan() || samples >= 1e5 {
+            self.obstacles.iter().for_each(f);
+            return;
+        }
+        let n = samples as usize;
+        for k in 0..=n {
+            let t = if n == 0 { 0.0 } else { k as f64 / n as f64 };
+            for o in self.candidates(a + (b - a) * t) {
+                f(o);
+            }
+        }
     }
 }

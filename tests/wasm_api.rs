@@ -280,3 +280,52 @@ fn rrt_returns_its_tree_and_rejects_bad_seeds() {
     assert!(w.plan_rrt(-1.0).is_err());
     assert!(w.plan_rrt(0.5).is_err());
 }
+
+#[test]
+fn hostile_input_through_the_api_gets_specific_errors() {
+    let msg = |text: String| {
+        let m = World::new(JsValue::from_str(&text)).err().map(message);
+        m.unwrap_or_else(|| panic!("must throw for {}", &text[..text.len().min(80)]))
+    };
+    assert!(msg(String::new()).contains("the input is empty"));
+    assert!(msg(r#"{"bounds":"x","start":[1,1],"goal":[9,9]}"#.into()).contains("invalid type"));
+    assert!(
+        msg(r#"{"bounds":[0,0,1e300,10],"start":[1,1],"goal":[9,9]}"#.into())
+            .contains("beyond the supported magnitude")
+    );
+    assert!(
+        msg(r#"{"bounds":[0,0,10,10],"start":[NaN,1],"goal":[9,9]}"#.into())
+            .contains("invalid scenario JSON")
+    );
+    assert!(
+        msg(r#"{"bounds":[0,0,0,0],"start":[0,0],"goal":[0,0]}"#.into()).contains("bounds must be")
+    );
+    let one = r#"{"center":[5,5],"radius":0.1}"#;
+    let many = format!(
+        r#"{{"bounds":[0,0,10,10],"start":[1,1],"goal":[9,9],"obstacles":[{}]}}"#,
+        vec![one; 1_000_000].join(",")
+    );
+    assert!(msg(many).contains("obstacles: 1000000 exceeds the limit of 200000"));
+    // Duplicates are allowed.
+    let dups = format!(
+        r#"{{"bounds":[0,0,10,10],"start":[1,1],"goal":[9,9],"obstacles":[{}]}}"#,
+        [r#"{"center":[5,5.5],"radius":0.3}"#; 20].join(",")
+    );
+    let mut w = World::new(JsValue::from_str(&dups)).unwrap();
+    assert!(json(&w.plan().unwrap())["path"].is_array());
+    // Parameters beyond their limits are refused and change nothing.
+    let before = w.scenario_json();
+    for (name, v) in [
+        ("max_iterations", 2e6),
+        ("k_rep", 1e300),
+        ("n", 11.0),
+        ("rho0", f64::INFINITY),
+    ] {
+        assert!(w.set_param(name, v).is_err(), "{name} = {v}");
+    }
+    assert_eq!(w.scenario_json(), before);
+    assert!(
+        w.sample_field(4096, 4096, "improved", None, None).is_err(),
+        "grid above the limit"
+    );
+}

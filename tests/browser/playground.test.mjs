@@ -149,6 +149,37 @@ test('importing a broken file shows an error and keeps the scene', async () => {
   await page.context().close();
 });
 
+test('hostile imports show specific errors and keep the scene', async () => {
+  const { page, errors } = await session.openPage();
+  await selectScenario(page, 's6_symmetric.json');
+  const before = await state(page);
+  const one = '{"center":[5,5],"radius":0.1}';
+  const million = `{"bounds":[0,0,10,10],"start":[1,1],"goal":[9,9],"obstacles":[${Array(1_000_000).fill(one).join(',')}]}`;
+  for (const [name, text, pattern] of [
+    ['empty.json', '', /not JSON/],
+    ['types.json', '{"bounds":"x","start":[1,1],"goal":[9,9]}', /invalid type/],
+    ['huge.json', '{"bounds":[0,0,1e300,10],"start":[1,1],"goal":[9,9]}', /beyond the supported magnitude/],
+    ['nan.json', '{"bounds":[0,0,10,10],"start":[NaN,1],"goal":[9,9]}', /not JSON/],
+    ['zero.json', '{"bounds":[0,0,0,0],"start":[0,0],"goal":[0,0]}', /bounds must be/],
+    ['million.json', million, /exceeds the limit of 200000/],
+  ]) {
+    await page.evaluate(() => { const m = document.getElementById('message'); m.hidden = true; m.textContent = ''; });
+    await page.setInputFiles('#import', { name, mimeType: 'application/json', buffer: Buffer.from(text) });
+    await page.waitForFunction(() => !document.getElementById('message').hidden, null, { timeout: 20000 });
+    assert.match(await page.locator('#message').textContent(), pattern, name);
+    assert.deepEqual((await state(page)).scene, before.scene, `${name}: scene kept`);
+  }
+  // Absurd parameter values typed into the page are refused too.
+  for (const [id, v, pattern] of [['p-max_iterations', '5000000', /max_iterations/], ['p-n', '99', /parameter n = 99/], ['p-k_rep', '-4', /k_rep = -4/]]) {
+    await page.locator(`#${id}`).fill(v);
+    await page.locator(`#${id}`).dispatchEvent('change');
+    assert.match(await page.locator('#message').textContent(), pattern, id);
+  }
+  assert.deepEqual((await state(page)).params, before.params, 'parameters kept');
+  assert.deepEqual(errors, []);
+  await page.context().close();
+});
+
 test('a bad parameter shows a message and keeps the last good value', async () => {
   const { page } = await session.openPage();
   const field = page.locator('#p-step_min');
@@ -262,5 +293,30 @@ test('screenshots of every scenario and the frame budget while dragging in S5', 
   writeFileSync(`${artifacts}/frame-budget.json`, JSON.stringify(report, null, 2));
   console.log(`frame budget while dragging in S5: ${JSON.stringify(report)}`);
   assert.ok(t.length >= 20, `expected replans during the drag, got ${t.length}`);
+
+  // Larger scenes: a seeded cloud of N obstacles in S5's 30 x 30 m, one obstacle dragged.
+  const sizes = {};
+  for (const n of [100, 300, 1000]) {
+    await page.evaluate((n) => {
+      let x = 12345;
+      const rnd = () => { x = (x * 1103515245 + 12345) % 2147483648; return x / 2147483648; };
+      const obstacles = [];
+      while (obstacles.length < n) {
+        const c = [rnd() * 30, rnd() * 30];
+        if (Math.hypot(c[0] - 1, c[1] - 1) > 1.5 && Math.hypot(c[0] - 28, c[1] - 28) > 1.5) obstacles.push({ center: c, radius: 0.1 });
+      }
+      window.playground.loadScenario({ name: `cloud ${n}`, bounds: [0, 0, 30, 30], start: [1, 1], goal: [28, 28], obstacles });
+    }, n);
+    const c0 = (await state(page)).scene.obstacles[0].center;
+    const s0 = (await page.evaluate(() => window.playground.timings())).length;
+    await drag(page, c0, [c0[0] + 0.8, c0[1] + 0.5], 30);
+    const tt = (await page.evaluate(() => window.playground.timings())).slice(s0);
+    const tot = tt.map((x) => x.plan + x.field + x.draw).sort((a, b) => a - b);
+    const m = (k) => { const v = tt.map((x) => x[k]).sort((a, b) => a - b); return v[v.length >> 1]; };
+    sizes[n] = { frames: tt.length, plan_ms: m('plan'), field_ms: m('field'), draw_ms: m('draw'), total_ms: tot[tot.length >> 1] };
+  }
+  report.clouds = sizes;
+  writeFileSync(`${artifacts}/frame-budget.json`, JSON.stringify(report, null, 2));
+  console.log(`frame budget for obstacle clouds: ${JSON.stringify(sizes)}`);
   await page.context().close();
 });

@@ -7,6 +7,8 @@ import { makeView, draw } from './view.js';
 const $ = (id) => document.getElementById(id);
 const STORAGE_KEY = 'apf-playground-v1';
 const HEAT_CELLS = 160;   // heat-map cells along the longer side
+const DRAG_CELLS = 80;    // while dragging in a crowded scene (full resolution on release)
+const CROWDED = 60;       // obstacles above which dragging uses DRAG_CELLS
 const ARROW_CELLS = 22;   // force arrows along the longer side
 const CONTOUR_LEVELS = 12;
 const RRT_DELAY_MS = 150; // RRT waits until edits pause (it can take longer than a frame)
@@ -99,7 +101,8 @@ function computeField() {
   const playingTarget = state.robot.index > 0 ? targetAt(state.robot.index).target : null;
   const [tx, ty] = playingTarget ?? [undefined, undefined];
   if (state.layers.heat || state.layers.contours) {
-    const [nx, ny] = gridSize(HEAT_CELLS);
+    const coarse = state.drag && state.scene.obstacles.length > CROWDED;
+    const [nx, ny] = gridSize(coarse ? DRAG_CELLS : HEAT_CELLS);
     const img = state.world.fieldImage(nx, ny, kind, state.layers.contours ? CONTOUR_LEVELS : 0, tx, ty);
     const off = state.heat && state.heat.width === nx && state.heat.height === ny ? state.heat : document.createElement('canvas');
     off.width = nx; off.height = ny;
@@ -595,9 +598,7 @@ function setupPointer() {
     if (state.drag.pending) applyDrag();
     state.drag = null;
     if (c.hasPointerCapture(ev.pointerId)) c.releasePointerCapture(ev.pointerId);
-    scheduleRrt(true);
-    render();
-    updateMetrics();
+    refresh({ rrtNow: true }); // full-resolution field and the deferred RRT
   };
   c.addEventListener('pointerup', end);
   c.addEventListener('pointercancel', end);

@@ -105,9 +105,11 @@ export function draw(ctx, view, s) {
   }
 
   // Obstacles and their influence discs (radius r + rho0, measured from the surface).
+  // Influence rings of hundreds of obstacles are clutter (and cost a frame): drawn up to 300.
+  const rings = layers.influence && scene.obstacles.length <= 300;
   scene.obstacles.forEach((o, i) => {
     const [cx, cy] = view.toPx(o.center);
-    if (layers.influence) {
+    if (rings) {
       ctx.save();
       ctx.setLineDash([4, 4]);
       ctx.strokeStyle = 'rgba(30,30,30,0.35)';

@@ -1,0 +1,107 @@
+//! Criterion benchmarks: `make bench` (`cargo bench --bench planner`).
+//!
+//! - one `plan()` per scenario and planner (traditional, improved), one RRT per scenario;
+//! - one resultant-force evaluation (S5, improved field);
+//! - field sampling at 256 x 256 (S5, improved field).
+//!
+//! Each benchmark also checks its answer (the outcome the scenario expects), so a speed-up
+//! that breaks the planner does not go unnoticed.
+
+#[cfg(target_arch = "wasm32")]
+fn main() {}
+
+#[cfg(not(target_arch = "wasm32"))]
+fn main() {
+    native::benches();
+    criterion::Criterion::default()
+        .configure_from_args()
+        .final_summary();
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+mod native {
+    use std::hint::black_box;
+    use std::path::Path;
+
+    use apf::field::{resultant_force, sample_field, FieldKind};
+    use apf::scenario::Expectation;
+    use apf::spatial::ObstacleSet;
+    use apf::{plan, rrt, Improvements, Outcome, Scenario};
+    use criterion::{criterion_group, Criterion};
+    use glam::DVec2;
+
+    fn scenarios() -> Vec<(String, Scenario)> {
+        apf::experiments::load_dir(&Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios"))
+            .expect("scenarios load")
+    }
+
+    fn bench_plan(c: &mut Criterion) {
+        let mut g = c.benchmark_group("plan");
+        for (name, s) in scenarios() {
+            for (label, t, want) in [
+                (
+                    "traditional",
+                    Improvements::TRADITIONAL,
+                    s.expect.traditional,
+                ),
+                ("improved", Improvements::IMPROVED, s.expect.improved),
+            ] {
+                let r = plan(&s, t).unwrap();
+                if let Some(w) = want {
+                    assert_eq!(
+                        r.outcome == Outcome::Reached,
+                        w == Expectation::Reach,
+                        "{name} {label}"
+                    );
+                }
+                g.bench_function(format!("{name}/{label}"), |b| {
+                    b.iter(|| plan(black_box(&s), t).unwrap())
+                });
+            }
+        }
+        g.finish();
+    }
+
+    fn bench_rrt(c: &mut Criterion) {
+        let mut g = c.benchmark_group("rrt");
+        for (name, s) in scenarios() {
+            assert_eq!(
+                rrt(&s, 0).unwrap().result.outcome,
+                Outcome::Reached,
+                "{name}"
+            );
+            g.bench_function(&name, |b| b.iter(|| rrt(black_box(&s), 0).unwrap()));
+        }
+        g.finish();
+    }
+
+    fn bench_field(c: &mut Criterion) {
+        let s = scenarios()
+            .into_iter()
+            .find(|(n, _)| n == "s5_complex")
+            .expect("S5")
+            .1;
+        let set = ObstacleSet::new(&s.obstacles, s.params.rho0);
+        let q = DVec2::new(8.0, 9.0);
+        assert!(resultant_force(q, s.goal, &set, &s.params, FieldKind::Improved).is_finite());
+        c.bench_function("force/s5_improved", |b| {
+            b.iter(|| resultant_force(black_box(q), s.goal, &set, &s.params, FieldKind::Improved))
+        });
+        c.bench_function("field/s5_256x256", |b| {
+            b.iter(|| {
+                sample_field(
+                    &s.bounds_rect(),
+                    256,
+                    256,
+                    s.goal,
+                    &set,
+                    &s.params,
+                    FieldKind::Improved,
+                )
+                .unwrap()
+            })
+        });
+    }
+
+    criterion_group!(benches, bench_plan, bench_rrt, bench_field);
+}
