@@ -193,8 +193,11 @@ export function draw(ctx, view, s) {
   }
 
   if (layers.events && res) {
+    // During playback a trap appears when the robot gets there and stays highlighted until
+    // its release; otherwise every trap of the run is shown.
+    const upTo = s.robot ? s.robot.index : Infinity;
     res.events.forEach((e, i) => {
-      if (e.kind !== 'trap') return;
+      if (e.kind !== 'trap' || e.step > upTo) return;
       const active = s.activeTrap === i;
       const p = view.toPx(e.point);
       marker(ctx, p, 'x', active ? '#ff006e' : '#c1121f', active ? 9 : 7);
