@@ -299,20 +299,38 @@ pub fn sample_potential(
     params: &Params,
     kind: FieldKind,
 ) -> Result<FieldGrid, Error> {
+    sample_grid(bounds, nx, ny, false, |q| {
+        (potential(q, target, obstacles, params, kind), DVec2::ZERO)
+    })
+}
+
+/// Evaluate `at` (potential, force) at every cell centre; forces kept when `with_force`.
+fn sample_grid(
+    bounds: &Bounds,
+    nx: usize,
+    ny: usize,
+    with_force: bool,
+    at: impl Fn(DVec2) -> (f64, DVec2),
+) -> Result<FieldGrid, Error> {
     check_grid(nx, ny)?;
-    let mut out = Vec::with_capacity(nx * ny);
+    let mut potential_out = Vec::with_capacity(nx * ny);
+    let mut force = Vec::with_capacity(if with_force { 2 * nx * ny } else { 0 });
     for j in 0..ny {
         for i in 0..nx {
-            let q = grid_point(bounds, nx, ny, i, j);
-            out.push(potential(q, target, obstacles, params, kind));
+            let (u, f) = at(grid_point(bounds, nx, ny, i, j));
+            potential_out.push(u);
+            if with_force {
+                force.push(f.x);
+                force.push(f.y);
+            }
         }
     }
     Ok(FieldGrid {
         nx,
         ny,
         bounds: *bounds,
-        potential: out,
-        force: Vec::new(),
+        potential: potential_out,
+        force,
     })
 }
 
@@ -328,23 +346,10 @@ pub fn sample_field(
     params: &Params,
     kind: FieldKind,
 ) -> Result<FieldGrid, Error> {
-    check_grid(nx, ny)?;
-    let mut potential_out = Vec::with_capacity(nx * ny);
-    let mut force = Vec::with_capacity(2 * nx * ny);
-    for j in 0..ny {
-        for i in 0..nx {
-            let q = grid_point(bounds, nx, ny, i, j);
-            potential_out.push(potential(q, target, obstacles, params, kind));
-            let f = resultant_force(q, target, obstacles, params, kind);
-            force.push(f.x);
-            force.push(f.y);
-        }
-    }
-    Ok(FieldGrid {
-        nx,
-        ny,
-        bounds: *bounds,
-        potential: potential_out,
-        force,
+    sample_grid(bounds, nx, ny, true, |q| {
+        (
+            potential(q, target, obstacles, params, kind),
+            resultant_force(q, target, obstacles, params, kind),
+        )
     })
 }
