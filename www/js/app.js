@@ -253,7 +253,8 @@ const OUTCOME_WORDS = {
 function updateOutcome() {
   const r = state.result;
   const el = $('outcome');
-  el.textContent = `Outcome (${r.planner}): ${OUTCOME_WORDS[r.outcome] ?? r.outcome} after ${r.metrics.steps} steps`;
+  const verdict = r.outcome === 'reached' ? 'success' : 'failed';
+  el.textContent = `Outcome (${r.planner}): ${verdict}, ${OUTCOME_WORDS[r.outcome] ?? r.outcome} after ${r.metrics.steps} steps`;
   el.className = `outcome ${r.outcome === 'reached' ? 'good' : 'bad'}`;
   el.dataset.outcome = r.outcome;
 }
