@@ -6,7 +6,7 @@
 //!   (Eqs. 1-8), force breakdowns and grid sampling.
 //! - [`planner`]: Algorithm 1 with the three toggles ([`Improvements`]): improved field,
 //!   virtual sub-goal (Eqs. 9-10), adaptive step (Eq. 11).
-//! - [`rrt`]: the seeded RRT baseline.
+//! - [`rrt`](mod@rrt): the seeded RRT baseline.
 //! - [`random_field`]: seeded random obstacle fields.
 //! - [`metrics`]: path length, smoothness, minimum safety distance.
 //! - [`heatmap`]: log-scaled colours and contours for drawing the field.

@@ -2,7 +2,7 @@
 //! (`apf report`, or `make results`).
 //!
 //! `RESULTS.md` is prose written by hand around generated blocks
-//! `<!-- generated:NAME -->` ... `<!-- /generated:NAME -->`; [`write`] refreshes the blocks
+//! `<!-- generated:NAME -->` ... `<!-- /generated:NAME -->`; [`write`](fn@write) refreshes the blocks
 //! and [`check`] tells whether the committed blocks still match what the code produces now
 //! (planning-time cells are masked, as they differ from run to run).
 

@@ -37,10 +37,13 @@ function polyline(ctx, view, path, style, width, dash = []) {
   ctx.lineWidth = width;
   ctx.setLineDash(dash);
   ctx.beginPath();
-  path.forEach((p, i) => {
-    const [x, y] = view.toPx(p);
+  const k = Math.max(1, Math.ceil(path.length / 6000)); // see the main path below
+  for (let i = 0; i < path.length; i += k) {
+    const [x, y] = view.toPx(path[i]);
     if (i === 0) ctx.moveTo(x, y); else ctx.lineTo(x, y);
-  });
+  }
+  const [ex, ey] = view.toPx(path[path.length - 1]);
+  ctx.lineTo(ex, ey);
   ctx.stroke();
   ctx.restore();
 }
@@ -183,10 +186,15 @@ export function draw(ctx, view, s) {
     ctx.lineCap = 'round';
     const adaptive = s.improvements.adaptive;
     const span = Math.max(1e-9, params.step_max - params.step_min);
-    for (let i = 1; i < res.path.length; i++) {
-      const [ax, ay] = view.toPx(res.path[i - 1]);
-      const [bx, by] = view.toPx(res.path[i]);
-      ctx.strokeStyle = adaptive ? stepColor((res.steps[i - 1] - params.step_min) / span) : '#d62828';
+    // A path of a huge iteration budget is drawn through every k-th point (at most 6000
+    // segments), so a million-step run still repaints in milliseconds.
+    const n = res.path.length;
+    const k = Math.max(1, Math.ceil(n / 6000));
+    for (let i = k; i < n + k - 1; i += k) {
+      const j = Math.min(i, n - 1);
+      const [ax, ay] = view.toPx(res.path[j - Math.min(k, j)]);
+      const [bx, by] = view.toPx(res.path[j]);
+      ctx.strokeStyle = adaptive ? stepColor((res.steps[j - 1] - params.step_min) / span) : '#d62828';
       ctx.beginPath(); ctx.moveTo(ax, ay); ctx.lineTo(bx, by); ctx.stroke();
     }
     ctx.restore();
