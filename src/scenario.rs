@@ -47,7 +47,7 @@ impl Expect {
 #[serde(deny_unknown_fields)]
 pub struct Scenario {
     /// Short title.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "String::is_empty")]
     pub name: String,
     /// What the scene is and what it tests.
     #[serde(default, skip_serializing_if = "String::is_empty")]
@@ -64,11 +64,19 @@ pub struct Scenario {
     #[serde(default)]
     pub obstacles: Vec<Obstacle>,
     /// Overrides of the Table 1 defaults; written back as only the values that differ.
-    #[serde(default, serialize_with = "serialize_overrides")]
+    #[serde(
+        default,
+        serialize_with = "serialize_overrides",
+        skip_serializing_if = "is_default_params"
+    )]
     pub params: Params,
     /// Expected outcomes, checked by the test suite.
     #[serde(default, skip_serializing_if = "Expect::is_empty")]
     pub expect: Expect,
+}
+
+fn is_default_params(p: &Params) -> bool {
+    *p == Params::default()
 }
 
 fn serialize_overrides<S: Serializer>(params: &Params, s: S) -> Result<S::Ok, S::Error> {

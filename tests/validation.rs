@@ -249,3 +249,24 @@ fn scenario_json_round_trips_with_only_overrides_written() {
     );
     assert_eq!(Scenario::from_json(&out).unwrap(), s, "round trip");
 }
+
+#[test]
+fn a_scenario_file_round_trips_to_the_same_json() {
+    for (name, text) in common::SCENARIOS {
+        let s = Scenario::from_json(text).unwrap();
+        let a = as_floats(serde_json::from_str(text).unwrap());
+        let b = as_floats(serde_json::from_str(&s.to_json()).unwrap());
+        assert_eq!(a, b, "{name}: writing a loaded scenario gives back the file's content");
+    }
+}
+
+/// Numbers as f64 (JSON makes no difference between 10 and 10.0; serde_json::Value does).
+fn as_floats(v: serde_json::Value) -> serde_json::Value {
+    use serde_json::Value;
+    match v {
+        Value::Number(n) => serde_json::json!(n.as_f64().unwrap()),
+        Value::Array(a) => Value::Array(a.into_iter().map(as_floats).collect()),
+        Value::Object(m) => Value::Object(m.into_iter().map(|(k, v)| (k, as_floats(v))).collect()),
+        other => other,
+    }
+}
