@@ -256,7 +256,10 @@ fn a_scenario_file_round_trips_to_the_same_json() {
         let s = Scenario::from_json(text).unwrap();
         let a = as_floats(serde_json::from_str(text).unwrap());
         let b = as_floats(serde_json::from_str(&s.to_json()).unwrap());
-        assert_eq!(a, b, "{name}: writing a loaded scenario gives back the file's content");
+        assert_eq!(
+            a, b,
+            "{name}: writing a loaded scenario gives back the file's content"
+        );
     }
 }
 
