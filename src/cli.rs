@@ -407,8 +407,7 @@ fn run_plan(
     improvements: Option<&str>,
     params: &[String],
     seed: u64,
-    format: PlanFormat,
-) -> Result<(PlanResult, PlanFormat), String> {
+) -> Result<PlanResult, String> {
     let mut scenario = load_scenario(file)?;
     apply_params(&mut scenario, params).map_err(|e| e.to_string())?;
     let result = match planner {
@@ -427,7 +426,7 @@ fn run_plan(
             plan(&scenario, toggles).map_err(|e| e.to_string())?
         }
     };
-    Ok((result, format))
+    Ok(result)
 }
 
 /// Entry point of the binary.
@@ -448,15 +447,8 @@ pub fn main() -> ExitCode {
             params,
             seed,
             format,
-        } => match run_plan(
-            &file,
-            planner,
-            improvements.as_deref(),
-            &params,
-            seed,
-            format,
-        ) {
-            Ok((result, format)) => {
+        } => match run_plan(&file, planner, improvements.as_deref(), &params, seed) {
+            Ok(result) => {
                 match format {
                     PlanFormat::Json => println!("{}", result.to_json()),
                     PlanFormat::Text => print!("{}", result_text(&result)),

@@ -264,12 +264,6 @@ impl ObstacleSet {
             .fold(f64::INFINITY, f64::min)
     }
 
-    /// The influence radius the set was indexed for.
-    #[must_use]
-    pub fn reach(&self) -> f64 {
-        self.reach
-    }
-
     /// True when the segment `a`-`b` touches no obstacle disc. Exact: with the grid, a segment
     /// no longer than `reach` can only touch obstacles that are candidates of `a`.
     #[must_use]

@@ -9,7 +9,7 @@ use glam::DVec2;
 use super::{col, mean_std_cell, run_all, short_name, time_col, Cell, RunOptions, Table};
 use crate::metrics::Metrics;
 use crate::params::Improvements;
-use crate::planner::{plan, Outcome};
+use crate::planner::plan;
 use crate::rrt::rrt;
 use crate::scenario::Scenario;
 
@@ -114,10 +114,4 @@ pub fn run(
         rows,
     };
     (table, figures)
-}
-
-/// Outcome of one run, for tables that show it.
-#[must_use]
-pub fn outcome_cell(o: Outcome) -> Cell {
-    Cell::text(o.as_str())
 }
