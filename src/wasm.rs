@@ -209,6 +209,15 @@ impl World {
         Ok(())
     }
 
+    /// An infallible change of the scene, validated as a whole ([`World::edit`]), for JS.
+    fn apply(&mut self, change: impl FnOnce(&mut Scenario)) -> Result<(), JsError> {
+        self.edit(|s| {
+            change(s);
+            Ok(())
+        })
+        .map_err(js_err)
+    }
+
     fn check_index(&self, index: usize) -> Result<(), Error> {
         let len = self.scenario.obstacles.len();
         if index >= len {
@@ -265,11 +274,7 @@ impl World {
     #[wasm_bindgen(js_name = loadScenario)]
     pub fn load_scenario(&mut self, scenario: JsValue) -> Result<(), JsError> {
         let next = scenario_from_js(scenario).map_err(js_err)?;
-        self.edit(|s| {
-            *s = next;
-            Ok(())
-        })
-        .map_err(js_err)
+        self.apply(|s| *s = next)
     }
 
     /// Number of obstacles.
@@ -283,22 +288,14 @@ impl World {
     pub fn move_obstacle(&mut self, index: usize, x: f64, y: f64) -> Result<(), JsError> {
         self.check_index(index).map_err(js_err)?;
         let c = finite_point("obstacle centre", x, y).map_err(js_err)?;
-        self.edit(|s| {
-            s.obstacles[index].center = c;
-            Ok(())
-        })
-        .map_err(js_err)
+        self.apply(|s| s.obstacles[index].center = c)
     }
 
     /// Set obstacle `index`'s radius (>= 0).
     #[wasm_bindgen(js_name = resizeObstacle)]
     pub fn resize_obstacle(&mut self, index: usize, radius: f64) -> Result<(), JsError> {
         self.check_index(index).map_err(js_err)?;
-        self.edit(|s| {
-            s.obstacles[index].radius = radius;
-            Ok(())
-        })
-        .map_err(js_err)
+        self.apply(|s| s.obstacles[index].radius = radius)
     }
 
     /// Add an obstacle; returns its index.
@@ -324,11 +321,9 @@ impl World {
     #[wasm_bindgen(js_name = removeObstacle)]
     pub fn remove_obstacle(&mut self, index: usize) -> Result<(), JsError> {
         self.check_index(index).map_err(js_err)?;
-        self.edit(|s| {
+        self.apply(|s| {
             s.obstacles.remove(index);
-            Ok(())
         })
-        .map_err(js_err)
     }
 
     /// Obstacles as a flat `Float64Array` `[x, y, r, ...]`.
@@ -345,22 +340,14 @@ impl World {
     #[wasm_bindgen(js_name = setStart)]
     pub fn set_start(&mut self, x: f64, y: f64) -> Result<(), JsError> {
         let p = finite_point("start", x, y).map_err(js_err)?;
-        self.edit(|s| {
-            s.start = p;
-            Ok(())
-        })
-        .map_err(js_err)
+        self.apply(|s| s.start = p)
     }
 
     /// Move the goal.
     #[wasm_bindgen(js_name = setGoal)]
     pub fn set_goal(&mut self, x: f64, y: f64) -> Result<(), JsError> {
         let p = finite_point("goal", x, y).map_err(js_err)?;
-        self.edit(|s| {
-            s.goal = p;
-            Ok(())
-        })
-        .map_err(js_err)
+        self.apply(|s| s.goal = p)
     }
 
     /// Set one parameter by its JSON name (`k_att`, `rho0`, ...).
@@ -386,11 +373,7 @@ impl World {
         let p: Params = serde_wasm_bindgen::from_value(params.clone())
             .map_err(|e| JsError::new(&format!("invalid parameters: {e}")))?;
         reject_unknown_keys::<Params>(&params).map_err(js_err)?;
-        self.edit(|s| {
-            s.params = p;
-            Ok(())
-        })
-        .map_err(js_err)
+        self.apply(|s| s.params = p)
     }
 
     /// Table 1 defaults as an object.
