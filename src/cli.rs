@@ -16,8 +16,8 @@ use clap::{Parser, Subcommand, ValueEnum};
 
 use crate::error::Error;
 use crate::params::Improvements;
-use crate::planner::{plan, Event, PlanResult};
-use crate::rrt::rrt;
+use crate::planners::apf::{Event, PlanResult};
+use crate::planners::{Context, Planner};
 use crate::scenario::Scenario;
 
 #[derive(Parser, Debug)]
@@ -31,15 +31,8 @@ struct Cli {
     command: Command,
 }
 
-/// Which planner to run.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum PlannerChoice {
-    /// Classic APF: all improvements off.
-    Traditional,
-    /// The paper's method: all improvements on.
-    Improved,
-    /// The RRT baseline.
-    Rrt,
+fn parse_planner(text: &str) -> Result<Planner, String> {
+    Planner::from_name(text).map_err(|e| e.to_string())
 }
 
 /// Output format of `plan`.
@@ -82,10 +75,12 @@ enum Command {
     Plan {
         /// Scenario JSON file (the format of scenarios/*.json).
         file: PathBuf,
-        /// Planner to run.
-        #[arg(long, value_enum, default_value = "improved")]
-        planner: PlannerChoice,
-        /// APF toggles to switch on, overriding --planner's: any of field,subgoal,adaptive, or none.
+        /// Planner to run: traditional, improved, rrt, shortest, robust or guided.
+        #[arg(long, default_value = "improved", value_parser = parse_planner)]
+        planner: Planner,
+        /// APF toggles to switch on, overriding --planner's preset: any of field, subgoal,
+        /// adaptive (the paper's), bounded, walls, damping, inflate, sensing, tangent, follow,
+        /// waypoints (ours), a preset (all, robust, guided), or none.
         #[arg(long)]
         improvements: Option<String>,
         /// Override a parameter, e.g. --param k_rep=100 (repeatable; applied after the file's).
@@ -343,6 +338,13 @@ pub fn apply_params(scenario: &mut Scenario, overrides: &[String]) -> Result<(),
     Ok(())
 }
 
+fn json_name<T: serde::Serialize>(v: &T) -> String {
+    serde_json::to_value(v)
+        .ok()
+        .and_then(|v| v.as_str().map(String::from))
+        .unwrap_or_default()
+}
+
 /// A human-readable summary of a result.
 #[must_use]
 pub fn result_text(r: &PlanResult) -> String {
@@ -361,6 +363,24 @@ pub fn result_text(r: &PlanResult) -> String {
     if let Some(last) = r.path.last() {
         out += &format!("end         ({:.3}, {:.3})\n", last.x, last.y);
     }
+    out += &format!(
+        "yardstick   {}\nbounds      {}\nsegments    {}\n",
+        match (m.length_ratio, m.shortest_length) {
+            (Some(ratio), Some(s)) =>
+                format!("length ratio {ratio:.3} (shortest possible {s:.3} m)"),
+            _ => "- (no shortest path: unreachable or scene too large)".into(),
+        },
+        if m.inside_bounds {
+            "inside".to_string()
+        } else {
+            format!("left the map ({} points outside)", m.points_outside)
+        },
+        if m.segments_clear {
+            "clear of every disc"
+        } else {
+            "a segment cuts into a disc"
+        }
+    );
     for e in &r.events {
         out +=
             &match e {
@@ -391,10 +411,29 @@ pub fn result_text(r: &PlanResult) -> String {
                     "event       step {step}: goal restored at ({:.2}, {:.2}): {}\n",
                     point.x,
                     point.y,
-                    serde_json::to_value(reason)
-                        .ok()
-                        .and_then(|v| v.as_str().map(String::from))
-                        .unwrap_or_default()
+                    json_name(reason)
+                ),
+                Event::FollowStart {
+                    step,
+                    point,
+                    side,
+                    goal_distance,
+                } => format!(
+                    "event       step {step}: boundary following from ({:.2}, {:.2}), obstacle on the {}, {:.2} m from the goal\n",
+                    point.x,
+                    point.y,
+                    json_name(side),
+                    goal_distance
+                ),
+                Event::FollowEnd {
+                    step,
+                    point,
+                    reason,
+                } => format!(
+                    "event       step {step}: boundary following ended at ({:.2}, {:.2}): {}\n",
+                    point.x,
+                    point.y,
+                    json_name(reason)
                 ),
             };
     }
@@ -403,30 +442,22 @@ pub fn result_text(r: &PlanResult) -> String {
 
 fn run_plan(
     file: &Path,
-    planner: PlannerChoice,
+    planner: Planner,
     improvements: Option<&str>,
     params: &[String],
     seed: u64,
 ) -> Result<PlanResult, String> {
     let mut scenario = load_scenario(file)?;
     apply_params(&mut scenario, params).map_err(|e| e.to_string())?;
-    let result = match planner {
-        PlannerChoice::Rrt => {
-            if improvements.is_some() {
-                return Err("--improvements applies to APF planners, not rrt".into());
-            }
-            rrt(&scenario, seed).map_err(|e| e.to_string())?.result
-        }
-        PlannerChoice::Traditional | PlannerChoice::Improved => {
-            let toggles = match improvements {
-                Some(list) => Improvements::parse_list(list).map_err(|e| e.to_string())?,
-                None if planner == PlannerChoice::Improved => Improvements::IMPROVED,
-                None => Improvements::TRADITIONAL,
-            };
-            plan(&scenario, toggles).map_err(|e| e.to_string())?
-        }
-    };
-    Ok(result)
+    let toggles = improvements
+        .map(Improvements::parse_list)
+        .transpose()
+        .map_err(|e| e.to_string())?;
+    let ctx = Context::new(&scenario).map_err(|e| e.to_string())?;
+    Ok(ctx
+        .run(planner, toggles, seed)
+        .map_err(|e| e.to_string())?
+        .result)
 }
 
 /// Entry point of the binary.

@@ -3,6 +3,8 @@
 //! - [`attractive_force`] / [`attractive_potential`]: Eq. (2) / Eq. (1).
 //! - [`repulsive_force_traditional`] / [`repulsive_potential_traditional`]: Eq. (4) / Eq. (3).
 //! - [`repulsive_force_improved`] / [`repulsive_potential_improved`]: Eqs. (7)-(8) / Eq. (5).
+//! - [`repulsive_force_bounded`] / [`repulsive_potential_bounded`]: ours, the same with the
+//!   bounded factor `rho_g^n / (d^n + rho_g^n)`.
 //! - [`force_breakdown`]: every term at one point, summed over obstacles (the page's readout).
 //! - [`potential`]: the total potential U at one point (the page's heat map).
 //! - [`sample_field`]: potential and force on a grid over the scene's bounds.
@@ -27,6 +29,8 @@ pub enum FieldKind {
     Traditional,
     /// Eq. (5)-(8), goal-distance weighted.
     Improved,
+    /// Ours: Eq. (5)-(8) with the bounded factor `rho_g^n / (d^n + rho_g^n)`, d = `factor_distance`.
+    Bounded,
 }
 
 impl FieldKind {
@@ -157,6 +161,68 @@ pub fn repulsive_potential_improved(
     })
 }
 
+/// Ours: the bounded distance factor `phi = rho_g^n / (d^n + rho_g^n)` and its gradient.
+///
+/// `phi` is 0 at the target, 1/2 at `rho_g = d` and tends to 1 (the classic field) far away, so
+/// Theorem 1 holds while repulsion is never amplified. The gradient is
+/// `n rho_g^(n-2) d^n / (d^n + rho_g^n)^2 (q - target)`, zero at the target for n >= 2.
+#[inline]
+fn bounded_factor(q: DVec2, target: DVec2, n: f64, d: f64) -> (f64, DVec2) {
+    let (rn, _) = distance_factor(q, target, n);
+    let dn = pow(d, n);
+    let denom = dn + rn;
+    if denom == 0.0 || !denom.is_finite() {
+        return (if rn.is_infinite() { 1.0 } else { 0.0 }, DVec2::ZERO);
+    }
+    let phi = rn / denom;
+    let v = q - target;
+    let rho_g = v.length();
+    let grad_scale = if n == 2.0 {
+        2.0 * dn / (denom * denom)
+    } else if rho_g == 0.0 {
+        0.0
+    } else {
+        n * pow(rho_g, n - 2.0) * dn / (denom * denom)
+    };
+    (phi, v * grad_scale)
+}
+
+/// Ours: the repulsive force of one obstacle with the bounded factor, split like
+/// [`repulsive_force_improved`] into the part away from the obstacle and the part toward the
+/// target: `k_rep t phi / rho^2 grad rho` and `-k_rep t^2 grad phi / 2`, t = 1/rho - 1/rho0.
+#[must_use]
+pub fn repulsive_force_bounded(
+    q: DVec2,
+    obs: &Obstacle,
+    target: DVec2,
+    params: &Params,
+) -> (DVec2, DVec2) {
+    let rho = distance_point_circle(q, obs);
+    match active_term(rho, params.rho0) {
+        Some(t) => {
+            let (phi, grad_phi) = bounded_factor(q, target, params.n, params.factor_distance);
+            let rep1 = gradient_point_circle(q, obs) * (params.k_rep * t * phi / (rho * rho));
+            let rep2 = grad_phi * (-0.5 * params.k_rep * t * t);
+            (rep1, rep2)
+        }
+        None => (DVec2::ZERO, DVec2::ZERO),
+    }
+}
+
+/// Ours: the repulsive potential of one obstacle with the bounded factor.
+#[must_use]
+pub fn repulsive_potential_bounded(
+    q: DVec2,
+    obs: &Obstacle,
+    target: DVec2,
+    params: &Params,
+) -> f64 {
+    let rho = distance_point_circle(q, obs);
+    active_term(rho, params.rho0).map_or(0.0, |t| {
+        0.5 * params.k_rep * t * t * bounded_factor(q, target, params.n, params.factor_distance).0
+    })
+}
+
 /// Every force term at one point, summed over all obstacles.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
 pub struct ForceBreakdown {
@@ -164,9 +230,11 @@ pub struct ForceBreakdown {
     pub attractive: DVec2,
     /// Sum of the repulsive forces of the field in use (Eq. 4, or Eq. 6 = rep1 + rep2).
     pub repulsive: DVec2,
-    /// Improved field only: the sum of Eq. (7) terms (zero for the traditional field).
+    /// Improved (and bounded) field only: the sum of Eq. (7) terms (zero for the traditional
+    /// field).
     pub rep1: DVec2,
-    /// Improved field only: the sum of Eq. (8) terms (zero for the traditional field).
+    /// Improved (and bounded) field only: the sum of Eq. (8) terms (zero for the traditional
+    /// field).
     pub rep2: DVec2,
     /// `attractive + repulsive`: the resultant the planner follows.
     pub total: DVec2,
@@ -196,6 +264,14 @@ pub fn force_breakdown(
             for o in obstacles.candidates(q) {
                 let (r1, r2) =
                     repulsive_force_improved(q, o, target, params.k_rep, params.rho0, params.n);
+                out.rep1 += r1;
+                out.rep2 += r2;
+                out.repulsive += r1 + r2;
+            }
+        }
+        FieldKind::Bounded => {
+            for o in obstacles.candidates(q) {
+                let (r1, r2) = repulsive_force_bounded(q, o, target, params);
                 out.rep1 += r1;
                 out.rep2 += r2;
                 out.repulsive += r1 + r2;
@@ -237,6 +313,7 @@ pub fn potential(
             FieldKind::Improved => {
                 repulsive_potential_improved(q, o, target, params.k_rep, params.rho0, params.n)
             }
+            FieldKind::Bounded => repulsive_potential_bounded(q, o, target, params),
         };
     }
     u

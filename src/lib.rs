@@ -24,9 +24,8 @@ pub mod geometry;
 pub mod heatmap;
 pub mod metrics;
 pub mod params;
-pub mod planner;
+pub mod planners;
 pub mod random_field;
-pub mod rrt;
 pub mod scenario;
 pub mod spatial;
 
@@ -41,6 +40,9 @@ pub use error::Error;
 pub use field::FieldKind;
 pub use geometry::Obstacle;
 pub use params::{Improvements, Params};
-pub use planner::{plan, Outcome, PlanResult};
-pub use rrt::rrt;
+// The planners' old paths stay valid: `apf::planner` is the paper's APF, `apf::rrt` the RRT.
+pub use planners::apf as planner;
+pub use planners::apf::{plan, Outcome, PlanResult};
+pub use planners::rrt;
+pub use planners::rrt::rrt;
 pub use scenario::Scenario;

@@ -3,11 +3,14 @@
 //! - [`path_length`]: sum of segment lengths (m).
 //! - [`smoothness`]: sum of |heading change| between consecutive segments (rad).
 //! - [`min_clearance`]: smallest surface distance from any path point to any obstacle (m).
-//! - [`Metrics`]: all of them plus success, step count and planning time.
+//! - [`Metrics`]: all of them plus success, step count and planning time, and the honest
+//!   flags of ours: whether the path stayed inside the bounds, whether any segment enters a
+//!   disc, the gap left to the goal and the length ratio against the shortest path.
 
 use glam::DVec2;
 use serde::Serialize;
 
+use crate::geometry::Bounds;
 use crate::spatial::ObstacleSet;
 
 /// The metrics block of a plan result.
@@ -25,12 +28,40 @@ pub struct Metrics {
     pub steps: usize,
     /// Wall-clock planning time in milliseconds.
     pub time_ms: f64,
+    /// Every path point lies inside the bounds (ours; the paper does not check it).
+    pub inside_bounds: bool,
+    /// Path points outside the bounds.
+    pub points_outside: usize,
+    /// No segment between consecutive path points enters a disc (a path checked only at its
+    /// points can cut an obstacle's edge between two of them).
+    pub segments_clear: bool,
+    /// Distance from the last path point to the goal (m); up to `goal_tolerance` on success.
+    pub goal_gap: f64,
+    /// `success` and `inside_bounds` and `segments_clear`: the success that counts in the
+    /// experiments beyond the paper.
+    pub strict_success: bool,
+    /// Exact shortest possible length from start to goal (m), when it was computed and the goal
+    /// is reachable; `null` otherwise.
+    pub shortest_length: Option<f64>,
+    /// `(length + goal_gap) / shortest_length`: 1 is the physical limit; `null` without a
+    /// yardstick.
+    pub length_ratio: Option<f64>,
 }
 
 impl Metrics {
     /// Compute every path metric; `time_ms` is passed in by the planner that measured it.
+    /// The yardstick fields stay `null` until [`Metrics::set_yardstick`].
     #[must_use]
-    pub fn of_path(path: &[DVec2], obstacles: &ObstacleSet, success: bool, time_ms: f64) -> Self {
+    pub fn of_path(
+        path: &[DVec2],
+        obstacles: &ObstacleSet,
+        bounds: &Bounds,
+        goal: DVec2,
+        success: bool,
+        time_ms: f64,
+    ) -> Self {
+        let points_outside = path.iter().filter(|&&q| !bounds.contains(q)).count();
+        let segments_clear = segments_clear(path, obstacles);
         Self {
             success,
             length: path_length(path),
@@ -38,8 +69,54 @@ impl Metrics {
             min_clearance: min_clearance(path, obstacles),
             steps: path.len().saturating_sub(1),
             time_ms,
+            inside_bounds: points_outside == 0,
+            points_outside,
+            segments_clear,
+            goal_gap: path.last().map_or(f64::INFINITY, |&q| (q - goal).length()),
+            strict_success: success && points_outside == 0 && segments_clear,
+            shortest_length: None,
+            length_ratio: None,
         }
     }
+
+    /// Record the shortest possible length (`None`: unknown or unreachable) and the ratio.
+    pub fn set_yardstick(&mut self, shortest: Option<f64>) {
+        self.shortest_length = shortest;
+        self.length_ratio = shortest
+            .filter(|&s| s > 0.0)
+            .map(|s| (self.length + self.goal_gap) / s);
+    }
+}
+
+/// Tolerance (m) below which a segment only *touches* a disc: the shortest path touches discs
+/// by construction, and rounding must not call that an entry.
+pub const TOUCH_TOLERANCE: f64 = 1e-7;
+
+/// True when no segment of `path` comes closer than `radius - TOUCH_TOLERANCE` to a centre.
+#[must_use]
+pub fn segments_clear(path: &[DVec2], obstacles: &ObstacleSet) -> bool {
+    path.windows(2).all(|w| {
+        let mut clear = true;
+        obstacles.for_each_near_segment(w[0], w[1], |o| {
+            if clear && segment_distance(w[0], w[1], o.center) < o.radius - TOUCH_TOLERANCE {
+                clear = false;
+            }
+        });
+        clear
+    })
+}
+
+/// Distance from `c` to the segment `a`-`b`.
+#[must_use]
+pub fn segment_distance(a: DVec2, b: DVec2, c: DVec2) -> f64 {
+    let ab = b - a;
+    let len2 = ab.length_squared();
+    let t = if len2 == 0.0 {
+        0.0
+    } else {
+        ((c - a).dot(ab) / len2).clamp(0.0, 1.0)
+    };
+    (a + ab * t - c).length()
 }
 
 /// Sum of the segment lengths.

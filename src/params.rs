@@ -67,6 +67,14 @@ pub struct Params {
     pub rrt_goal_bias: f64,
     /// RRT sample budget.
     pub rrt_max_samples: usize,
+    /// Ours: the clearance (m) the `inflate` ingredient keeps from every disc (discs are
+    /// inflated by it, paper section 5.1).
+    pub safety_margin: f64,
+    /// Ours: how far (m, from the vehicle to a disc's surface) the `sensing` ingredient sees.
+    pub sensing_radius: f64,
+    /// Ours: the distance d (m) of the `bounded` goal-distance factor
+    /// `rho_g^n / (d^n + rho_g^n)`: about half strength at d from the goal.
+    pub factor_distance: f64,
 }
 
 impl Default for Params {
@@ -88,12 +96,15 @@ impl Default for Params {
             rrt_step: 0.5,
             rrt_goal_bias: 0.1,
             rrt_max_samples: 20_000,
+            safety_margin: 0.25,
+            sensing_radius: 8.0,
+            factor_distance: 3.0,
         }
     }
 }
 
 /// Every parameter name, in documentation order.
-pub const PARAM_NAMES: [&str; 16] = [
+pub const PARAM_NAMES: [&str; 19] = [
     "k_att",
     "k_rep",
     "rho0",
@@ -110,6 +121,9 @@ pub const PARAM_NAMES: [&str; 16] = [
     "rrt_step",
     "rrt_goal_bias",
     "rrt_max_samples",
+    "safety_margin",
+    "sensing_radius",
+    "factor_distance",
 ];
 
 fn bad(name: &str, value: f64, reason: impl Into<String>) -> Error {
@@ -153,6 +167,9 @@ impl Params {
             "rrt_step" => self.rrt_step,
             "rrt_goal_bias" => self.rrt_goal_bias,
             "rrt_max_samples" => self.rrt_max_samples as f64,
+            "safety_margin" => self.safety_margin,
+            "sensing_radius" => self.sensing_radius,
+            "factor_distance" => self.factor_distance,
             other => return Err(Error::UnknownParam(other.to_string())),
         })
     }
@@ -185,6 +202,9 @@ impl Params {
             "rrt_max_samples" => {
                 next.rrt_max_samples = to_count(name, value, limits::MAX_RRT_SAMPLES)?
             }
+            "safety_margin" => next.safety_margin = value,
+            "sensing_radius" => next.sensing_radius = value,
+            "factor_distance" => next.factor_distance = value,
             other => return Err(Error::UnknownParam(other.to_string())),
         }
         next.validate()?;
@@ -287,6 +307,28 @@ impl Params {
             limits::MAX_RRT_SAMPLES,
             &mut errors,
         );
+        if !self.safety_margin.is_finite()
+            || self.safety_margin < 0.0
+            || self.safety_margin > limits::MAX_COORD
+        {
+            errors.push(bad(
+                "safety_margin",
+                self.safety_margin,
+                format!("must be between 0 and {:e} m", limits::MAX_COORD),
+            ));
+        }
+        positive(
+            "sensing_radius",
+            self.sensing_radius,
+            limits::MAX_COORD,
+            &mut errors,
+        );
+        positive(
+            "factor_distance",
+            self.factor_distance,
+            limits::MAX_COORD,
+            &mut errors,
+        );
         errors
     }
 
@@ -296,7 +338,9 @@ impl Params {
     }
 }
 
-/// The three improvements of the paper, each independently switchable.
+/// The paper's three improvements plus the ingredients of ours, each independently
+/// switchable. The `robust` and `guided` planners are presets over the ingredients; with every
+/// ingredient off the paper's Algorithm 1 runs unchanged.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Improvements {
@@ -306,7 +350,62 @@ pub struct Improvements {
     pub subgoal: bool,
     /// Adaptive step size, Eq. (11).
     pub adaptive: bool,
+    /// Ours: the goal-distance factor is bounded, `rho_g^n / (d^n + rho_g^n)`: still zero at the
+    /// goal (Theorem 1), but never above the classic repulsion far away. Implies `field`'s form.
+    #[serde(default)]
+    pub bounded: bool,
+    /// Ours: the bounds are walls: no step leaves them (a step that would is turned along the
+    /// wall, and boundary following follows walls too). They do not repel: a wall next to the
+    /// goal would bring back the paper's "goal non-reachable" problem.
+    #[serde(default)]
+    pub walls: bool,
+    /// Ours: sliding repulsion: repulsion acts only while the line of sight to the target is
+    /// blocked, and then the summed push may only cancel the part of the attraction that heads
+    /// into it, never push the vehicle back: it slides along obstacles instead of bouncing off
+    /// (no new equilibria in front of obstacles, no detours where the way is clear).
+    #[serde(default)]
+    pub sliding: bool,
+    /// Ours: oscillation suppression: a heading that turns by more than 60 degrees is averaged
+    /// with the previous one, so the vehicle cannot flip back and forth.
+    #[serde(default)]
+    pub damping: bool,
+    /// Ours: obstacles are inflated by `safety_margin` (paper section 5.1), and a step that would
+    /// enter an inflated disc is turned along its tangent instead.
+    #[serde(default)]
+    pub inflate: bool,
+    /// Ours: only obstacles within `sensing_radius` are known at each step (a vehicle's sensor).
+    #[serde(default)]
+    pub sensing: bool,
+    /// Ours: when a sensed obstacle blocks the way to the goal, head for the tangent point of
+    /// the sensed discs that minimises `|q - T| + |T - goal|` (TangentBug's motion to goal).
+    #[serde(default)]
+    pub tangent: bool,
+    /// Ours: escape a local minimum by following the obstacle boundary, leaving it only where a
+    /// free ray reaches closer to the goal than any boundary point so far (TangentBug's leave
+    /// rule); a closed loop proves the goal unreachable.
+    #[serde(default)]
+    pub follow: bool,
+    /// Ours: global guidance (the paper's section 5.2): attraction to the farthest visible
+    /// waypoint of the shortest path among the (inflated) discs instead of the goal.
+    #[serde(default)]
+    pub waypoints: bool,
 }
+
+/// The ingredients of ours, by name, in documentation order.
+pub const OUR_TOGGLES: [&str; 9] = [
+    "bounded",
+    "sliding",
+    "walls",
+    "damping",
+    "inflate",
+    "sensing",
+    "tangent",
+    "follow",
+    "waypoints",
+];
+
+/// The paper's three toggles, by name.
+pub const PAPER_TOGGLES: [&str; 3] = ["field", "subgoal", "adaptive"];
 
 impl Improvements {
     /// Classic APF: all three off.
@@ -314,15 +413,111 @@ impl Improvements {
         field: false,
         subgoal: false,
         adaptive: false,
+        bounded: false,
+        sliding: false,
+        walls: false,
+        damping: false,
+        inflate: false,
+        sensing: false,
+        tangent: false,
+        follow: false,
+        waypoints: false,
     };
     /// The paper's method: all three on.
     pub const IMPROVED: Self = Self {
         field: true,
         subgoal: true,
         adaptive: true,
+        ..Self::TRADITIONAL
+    };
+    /// Ours, local: the improved field with a bounded factor, walls, damping, inflation, a
+    /// limited sensor, TangentBug heading and boundary-following escape, adaptive step.
+    pub const ROBUST: Self = Self {
+        field: true,
+        subgoal: false,
+        adaptive: true,
+        bounded: true,
+        sliding: true,
+        walls: true,
+        damping: true,
+        inflate: true,
+        sensing: true,
+        tangent: true,
+        follow: true,
+        waypoints: false,
+    };
+    /// Ours, global + local: the shortest path's waypoints with the APF keeping clearance, and
+    /// boundary following as the fallback when a step cannot make progress.
+    pub const GUIDED: Self = Self {
+        field: true,
+        subgoal: false,
+        adaptive: true,
+        bounded: true,
+        sliding: true,
+        walls: true,
+        damping: true,
+        inflate: true,
+        sensing: false,
+        tangent: false,
+        follow: true,
+        waypoints: true,
     };
 
-    /// All eight combinations, in binary order (field is the high bit).
+    /// Whether any ingredient beyond the paper is on (then the extended loop runs).
+    #[must_use]
+    pub fn beyond_paper(&self) -> bool {
+        OUR_TOGGLES.iter().any(|n| self.get(n).unwrap_or(false))
+    }
+
+    /// A toggle by name (`field`, ..., `waypoints`), or `None` for an unknown name.
+    #[must_use]
+    pub fn get(&self, name: &str) -> Option<bool> {
+        Some(match name {
+            "field" => self.field,
+            "subgoal" => self.subgoal,
+            "adaptive" => self.adaptive,
+            "bounded" => self.bounded,
+            "sliding" => self.sliding,
+            "walls" => self.walls,
+            "damping" => self.damping,
+            "inflate" => self.inflate,
+            "sensing" => self.sensing,
+            "tangent" => self.tangent,
+            "follow" => self.follow,
+            "waypoints" => self.waypoints,
+            _ => return None,
+        })
+    }
+
+    /// Switch a toggle by name; errors for an unknown name.
+    pub fn set(&mut self, name: &str, on: bool) -> Result<(), Error> {
+        let slot = match name {
+            "field" => &mut self.field,
+            "subgoal" => &mut self.subgoal,
+            "adaptive" => &mut self.adaptive,
+            "bounded" => &mut self.bounded,
+            "sliding" => &mut self.sliding,
+            "walls" => &mut self.walls,
+            "damping" => &mut self.damping,
+            "inflate" => &mut self.inflate,
+            "sensing" => &mut self.sensing,
+            "tangent" => &mut self.tangent,
+            "follow" => &mut self.follow,
+            "waypoints" => &mut self.waypoints,
+            other => {
+                return Err(Error::Invalid(format!(
+                    "unknown improvement `{other}`; use {}, {}",
+                    PAPER_TOGGLES.join(", "),
+                    OUR_TOGGLES.join(", ")
+                )))
+            }
+        };
+        *slot = on;
+        Ok(())
+    }
+
+    /// All eight combinations of the paper's three toggles, in binary order (field is the
+    /// high bit); the ingredients of ours are off.
     #[must_use]
     pub fn all_combinations() -> [Self; 8] {
         let mut out = [Self::TRADITIONAL; 8];
@@ -331,12 +526,14 @@ impl Improvements {
                 field: i & 4 != 0,
                 subgoal: i & 2 != 0,
                 adaptive: i & 1 != 0,
+                ..Self::TRADITIONAL
             };
         }
         out
     }
 
-    /// Parse `"field,subgoal,adaptive"` (any subset, any order) or `"none"`.
+    /// Parse a comma-separated list of toggle names (any subset, any order), the presets
+    /// `all` (= improved), `improved`, `robust`, `guided`, or `none`.
     pub fn parse_list(text: &str) -> Result<Self, Error> {
         let mut out = Self::TRADITIONAL;
         let text = text.trim();
@@ -344,40 +541,52 @@ impl Improvements {
             return Ok(out);
         }
         for part in text.split(',') {
-            match part.trim() {
-                "field" => out.field = true,
-                "subgoal" => out.subgoal = true,
-                "adaptive" => out.adaptive = true,
-                "all" => out = Self::IMPROVED,
-                other => {
-                    return Err(Error::Invalid(format!(
-                        "unknown improvement `{other}`; use field, subgoal, adaptive, all or none"
-                    )))
+            let part = part.trim();
+            let preset = match part {
+                "all" | "improved" => Some(Self::IMPROVED),
+                "robust" => Some(Self::ROBUST),
+                "guided" => Some(Self::GUIDED),
+                _ => None,
+            };
+            if let Some(p) = preset {
+                for name in PAPER_TOGGLES.iter().chain(OUR_TOGGLES.iter()) {
+                    if p.get(name) == Some(true) {
+                        out.set(name, true)?;
+                    }
                 }
+                continue;
             }
+            out.set(part, true).map_err(|_| {
+                Error::Invalid(format!(
+                    "unknown improvement `{part}`; use {}, {}, a preset (all, robust, guided) or none",
+                    PAPER_TOGGLES.join(", "),
+                    OUR_TOGGLES.join(", ")
+                ))
+            })?;
         }
         Ok(out)
     }
 
-    /// A short label: `traditional`, `improved`, or the list of what is on (`field+adaptive`).
+    /// A short label: `traditional`, `improved`, `robust`, `guided`, or the list of what is on
+    /// (`field+adaptive`).
     #[must_use]
     pub fn label(&self) -> String {
-        if *self == Self::TRADITIONAL {
-            return "traditional".into();
+        for (preset, name) in [
+            (Self::TRADITIONAL, "traditional"),
+            (Self::IMPROVED, "improved"),
+            (Self::ROBUST, "robust"),
+            (Self::GUIDED, "guided"),
+        ] {
+            if *self == preset {
+                return name.into();
+            }
         }
-        if *self == Self::IMPROVED {
-            return "improved".into();
-        }
-        let mut parts = Vec::new();
-        if self.field {
-            parts.push("field");
-        }
-        if self.subgoal {
-            parts.push("subgoal");
-        }
-        if self.adaptive {
-            parts.push("adaptive");
-        }
-        parts.join("+")
+        PAPER_TOGGLES
+            .iter()
+            .chain(OUR_TOGGLES.iter())
+            .filter(|n| self.get(n) == Some(true))
+            .copied()
+            .collect::<Vec<_>>()
+            .join("+")
     }
 }

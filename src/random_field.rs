@@ -2,6 +2,9 @@
 //!
 //! - [`random_scenario`]: a valid scenario drawn from a [`FieldSpec`] with a seed.
 //! - [`FieldSpec`]: the generator's documented knobs (area, count and radius ranges, clearance).
+//! - [`clutter_scenario`] / [`ClutterSpec`]: ours, the cluttered scenes of the density sweep
+//!   (30 x 30 m, discs of radius 0.3-1.5 m at a given density, overlaps allowed, start and goal
+//!   on opposite sides).
 //!
 //! Generator: start and goal at opposite corners, `margin` in from the bounds; obstacle count
 //! uniform in `count`; each centre uniform in the bounds and each radius uniform in `radius`,
@@ -78,6 +81,80 @@ pub fn random_scenario(spec: &FieldSpec, seed: u64) -> Scenario {
             spec.clearance
         ),
         bounds: [0.0, 0.0, spec.size, spec.size],
+        start,
+        goal,
+        obstacles,
+        params: Params::default(),
+        expect: Default::default(),
+    }
+}
+
+/// Knobs of the cluttered-scene generator of the density sweep (ours).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ClutterSpec {
+    /// Side of the square area (m).
+    pub size: f64,
+    /// Discs per square metre; the count is `round(density * size^2)`.
+    pub density: f64,
+    /// Range of disc radii (m).
+    pub radius: (f64, f64),
+    /// Smallest surface distance from start and goal to any disc (m).
+    pub clearance: f64,
+    /// Distance of start and goal from the left and right sides (m).
+    pub margin: f64,
+}
+
+impl Default for ClutterSpec {
+    /// 30 x 30 m, 0.03 discs per square metre of radius 0.3-1.5 m, 1 m clear around start and
+    /// goal, which stand 1.5 m in from the left and right sides.
+    fn default() -> Self {
+        Self {
+            size: 30.0,
+            density: 0.03,
+            radius: (0.3, 1.5),
+            clearance: 1.0,
+            margin: 1.5,
+        }
+    }
+}
+
+/// A cluttered scene from `spec` and `seed`: start at `(margin, y0)`, goal at
+/// `(size - margin, y1)` with `y0`, `y1` uniform in the middle 80 %; disc centres uniform in
+/// the square (so discs may overlap each other and the sides), radii uniform in `radius`, a disc
+/// redrawn (up to 1000 times) while it comes within `clearance` of start or goal.
+#[must_use]
+pub fn clutter_scenario(spec: &ClutterSpec, seed: u64) -> Scenario {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let size = spec.size;
+    let y = |rng: &mut ChaCha8Rng| size * (0.1 + 0.8 * rng.gen::<f64>());
+    let start = DVec2::new(spec.margin, y(&mut rng));
+    let goal = DVec2::new(size - spec.margin, y(&mut rng));
+    let count = (spec.density * size * size).round().max(0.0) as usize;
+    let mut obstacles = Vec::with_capacity(count);
+    for _ in 0..count {
+        for _ in 0..1000 {
+            let c = DVec2::new(rng.gen::<f64>() * size, rng.gen::<f64>() * size);
+            let r = spec.radius.0 + rng.gen::<f64>() * (spec.radius.1 - spec.radius.0);
+            let clear = |p: DVec2| (p - c).length() - r >= spec.clearance;
+            if clear(start) && clear(goal) {
+                obstacles.push(Obstacle {
+                    center: c,
+                    radius: r,
+                });
+                break;
+            }
+        }
+    }
+    Scenario {
+        name: format!("Clutter {} /m2 (seed {seed})", spec.density),
+        description: format!(
+            "{} discs of radius {}-{} m in {size} x {size} m (density {} per m2), overlaps allowed",
+            obstacles.len(),
+            spec.radius.0,
+            spec.radius.1,
+            spec.density
+        ),
+        bounds: [0.0, 0.0, size, size],
         start,
         goal,
         obstacles,

@@ -234,6 +234,14 @@ impl ObstacleSet {
         }
     }
 
+    /// Indices of [`ObstacleSet::candidates`], ascending.
+    pub fn candidate_indices(&self, q: DVec2) -> Box<dyn Iterator<Item = usize> + '_> {
+        match &self.grid {
+            None => Box::new(0..self.obstacles.len()),
+            Some(g) => Box::new(g.cell_items(q).iter().map(|&i| i as usize)),
+        }
+    }
+
     /// Smallest surface distance from `q` to an obstacle, exact when it is `<= reach`;
     /// otherwise some value `> reach` (possibly infinite). Enough for Eq. (11) and collisions.
     #[must_use]

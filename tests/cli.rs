@@ -99,10 +99,15 @@ fn improvements_and_params_flags_apply() {
         "json",
     ]);
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    assert_eq!(
-        v["improvements"],
-        serde_json::json!({"field": false, "subgoal": true, "adaptive": false})
-    );
+    let imp = v["improvements"].as_object().unwrap();
+    for (name, on) in imp {
+        assert_eq!(
+            on.as_bool(),
+            Some(name == "subgoal"),
+            "only `subgoal` is on, got {name} = {on}"
+        );
+    }
+    assert_eq!(imp.len(), 12, "the paper's 3 toggles and our 9: {imp:?}");
     assert_eq!(v["planner"], "subgoal");
     let none = apf(&[
         "plan",

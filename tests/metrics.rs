@@ -70,7 +70,44 @@ fn clearance_is_the_smallest_surface_distance_start_included() {
     let p = pts(&[(0.0, 0.5), (5.0, 0.0), (9.0, 0.0)]);
     // Start: 2.5 - 1 = 1.5 to the disc; last point: 1.0 to the point obstacle.
     assert_close(min_clearance(&p, &set).unwrap(), 1.0, 1e-12, "clearance");
-    let m = Metrics::of_path(&p, &set, true, 0.0);
+    let bounds = apf::geometry::Bounds::from_array([-1.0, -1.0, 12.0, 5.0]);
+    let m = Metrics::of_path(&p, &set, &bounds, glam::DVec2::new(9.0, 0.0), true, 0.0);
     assert_eq!(m.steps, 2);
     assert!(m.success);
+    assert!(
+        m.strict_success,
+        "inside the bounds and clear of every disc"
+    );
+    assert_eq!(m.goal_gap, 0.0);
+}
+
+#[test]
+fn honest_flags_catch_a_path_that_leaves_the_map_or_cuts_a_disc() {
+    let obstacles = [Obstacle::new(5.0, 0.0, 1.0)];
+    let set = ObstacleSet::new(&obstacles, 3.0);
+    let bounds = apf::geometry::Bounds::from_array([0.0, -3.0, 10.0, 3.0]);
+    let goal = glam::DVec2::new(9.0, 0.0);
+    // Both points are outside the disc, but the segment between them crosses it.
+    let cut = pts(&[(3.0, 0.5), (7.0, 0.5), (9.0, 0.0)]);
+    let m = Metrics::of_path(&cut, &set, &bounds, goal, true, 0.0);
+    assert!(
+        !m.segments_clear,
+        "the segment (3, 0.5)-(7, 0.5) enters the disc"
+    );
+    assert!(
+        !m.strict_success,
+        "a success that cuts a disc is not a strict success"
+    );
+    let outside = pts(&[(1.0, 0.0), (1.0, 4.0), (9.0, 0.4)]);
+    let m = Metrics::of_path(&outside, &set, &bounds, goal, true, 0.0);
+    assert_eq!(m.points_outside, 1, "(1, 4) lies above the bounds");
+    assert!(!m.inside_bounds && !m.strict_success);
+    let mut m = Metrics::of_path(&outside, &set, &bounds, goal, true, 0.0);
+    m.set_yardstick(Some(8.0));
+    assert_close(
+        m.length_ratio.unwrap(),
+        (m.length + 0.4) / 8.0,
+        1e-12,
+        "ratio counts the gap left to the goal",
+    );
 }

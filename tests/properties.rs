@@ -67,6 +67,7 @@ fn params() -> impl Strategy<Value = Params> {
                 rrt_step: rrt.0,
                 rrt_goal_bias: rrt.1,
                 rrt_max_samples: rrt.2,
+                ..Params::default()
             },
         )
 }
@@ -77,6 +78,7 @@ fn toggles() -> impl Strategy<Value = Improvements> {
             field,
             subgoal,
             adaptive,
+            ..Improvements::TRADITIONAL
         }
     })
 }

@@ -148,6 +148,9 @@ fn all_eight_toggle_combinations_run_and_keep_path_invariants() {
                     Event::Release { .. } => {
                         assert!(toggles.subgoal, "{what}: releases only with sub-goals on")
                     }
+                    other => {
+                        panic!("{what}: the paper's toggles never follow a boundary: {other:?}")
+                    }
                 }
             }
         }

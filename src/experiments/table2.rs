@@ -40,6 +40,8 @@ fn run_one(s: &Scenario, method: usize, trial: usize) -> (Metrics, Vec<DVec2>) {
             Metrics::of_path(
                 &[s.start],
                 &crate::spatial::ObstacleSet::new(&[], 1.0),
+                &s.bounds_rect(),
+                s.goal,
                 false,
                 0.0,
             ),

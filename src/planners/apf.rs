@@ -36,10 +36,13 @@ pub enum Outcome {
     Stalled,
     /// The iteration (or, for RRT, sample) budget ran out.
     MaxIterations,
+    /// No collision-free path exists (the start or the goal is enclosed); reported by the
+    /// planners that can prove it (`shortest`, and `robust`/`guided` after a closed loop).
+    Unreachable,
 }
 
 impl Outcome {
-    /// The JSON name (`reached`, `collision`, `stalled`, `max_iterations`).
+    /// The JSON name (`reached`, `collision`, `stalled`, `max_iterations`, `unreachable`).
     #[must_use]
     pub fn as_str(&self) -> &'static str {
         match self {
@@ -47,6 +50,7 @@ impl Outcome {
             Outcome::Collision => "collision",
             Outcome::Stalled => "stalled",
             Outcome::MaxIterations => "max_iterations",
+            Outcome::Unreachable => "unreachable",
         }
     }
 }
@@ -104,6 +108,47 @@ pub enum Event {
         /// Why.
         reason: ReleaseReason,
     },
+    /// Ours (`follow`): boundary following began at a local minimum.
+    FollowStart {
+        /// Steps taken.
+        step: usize,
+        /// Where the robot was.
+        point: DVec2,
+        /// Which hand the obstacle is kept on.
+        side: Hand,
+        /// Distance to the goal there (the first `d_followed`).
+        goal_distance: f64,
+    },
+    /// Ours (`follow`): boundary following ended.
+    FollowEnd {
+        /// Steps taken.
+        step: usize,
+        /// Where the robot was.
+        point: DVec2,
+        /// `left`: a free ray reached closer to the goal than the boundary did (the leave rule);
+        /// `loop`: the boundary closed on itself, so the goal is unreachable.
+        reason: FollowEndReason,
+    },
+}
+
+/// Which hand an obstacle being followed is kept on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Hand {
+    /// The obstacle is on the vehicle's left.
+    Left,
+    /// The obstacle is on the vehicle's right.
+    Right,
+}
+
+/// Why boundary following ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FollowEndReason {
+    /// The leave rule held.
+    Left,
+    /// The followed boundary closed into a loop.
+    Loop,
 }
 
 /// The result of one planning run; serialises to the CLI's JSON shape.
@@ -157,7 +202,7 @@ pub fn plan(scenario: &Scenario, improvements: Improvements) -> Result<PlanResul
     ))
 }
 
-struct Escape {
+pub(crate) struct Escape {
     subgoal: DVec2,
     trap_point: DVec2,
     since: usize,
@@ -290,7 +335,14 @@ pub fn plan_in(
         outcome = Outcome::Reached;
     }
     let time_ms = clock.elapsed().as_secs_f64() * 1e3;
-    let metrics = Metrics::of_path(&path, obstacles, outcome == Outcome::Reached, time_ms);
+    let metrics = Metrics::of_path(
+        &path,
+        obstacles,
+        bounds,
+        goal,
+        outcome == Outcome::Reached,
+        time_ms,
+    );
     PlanResult {
         planner: improvements.label(),
         improvements,
@@ -359,7 +411,7 @@ fn free_length(from: DVec2, dir: DVec2, len: f64, bounds: &Bounds, obstacles: &O
 /// longer free run is taken (clockwise on a tie); when an earlier trap lies within `rho0` of
 /// this one, the side it used is tried last, so a robot falling back into the same trap tries
 /// the other way around.
-fn place_subgoal(
+pub(crate) fn place_subgoal(
     q: DVec2,
     force: DVec2,
     target: DVec2,

@@ -136,7 +136,14 @@ pub fn rrt_in(
     };
     let steps = path.windows(2).map(|w| (w[1] - w[0]).length()).collect();
     let time_ms = clock.elapsed().as_secs_f64() * 1e3;
-    let metrics = Metrics::of_path(&path, obstacles, outcome == Outcome::Reached, time_ms);
+    let metrics = Metrics::of_path(
+        &path,
+        obstacles,
+        bounds,
+        goal,
+        outcome == Outcome::Reached,
+        time_ms,
+    );
     RrtRun {
         result: PlanResult {
             planner: "rrt".into(),

@@ -1,0 +1,397 @@
+//! Every planner, in one folder, and the one list of them that the CLI, the wasm API, the
+//! experiments and the page read.
+//!
+//! - [`PLANNERS`] / [`Planner`]: the registry (name, label, description, whether the toggles
+//!   apply, the preset toggles, whether it is ours).
+//! - [`Context`]: a validated scene, indexed once, that runs any planner and caches the
+//!   shortest path (the yardstick) and the guidance path.
+//! - [`run`]: validate a scenario and run one planner.
+//! - [`apf`]: the paper's Algorithm 1 with its three toggles (traditional, improved and every
+//!   combination); bit-for-bit the paper-faithful reference.
+//! - [`rrt`](mod@rrt): the seeded RRT baseline.
+//! - [`shortest`]: ours, the exact shortest path among discs (the yardstick).
+//! - [`robust`]: ours, the extended loop behind `robust`, `guided` and the ingredients.
+//!
+//! Adding a planner: one module here and one entry in [`PLANNERS`] and [`Context::run`].
+
+pub mod apf;
+pub mod robust;
+pub mod rrt;
+pub mod shortest;
+
+use std::cell::OnceCell;
+
+use glam::DVec2;
+use serde::Serialize;
+
+use crate::error::Error;
+use crate::geometry::Bounds;
+use crate::metrics::Metrics;
+use crate::params::{Improvements, Params};
+use crate::scenario::Scenario;
+use crate::spatial::ObstacleSet;
+use apf::{Outcome, PlanResult};
+use shortest::ShortestPath;
+
+/// Scenes with more obstacles than this get no automatic yardstick (`length_ratio` stays
+/// `null`): the exact shortest path costs O(n^2) segment checks. `--planner shortest` itself
+/// runs up to [`SHORTEST_MAX_OBSTACLES`].
+pub const YARDSTICK_MAX_OBSTACLES: usize = 300;
+/// Largest scene `shortest` (and `guided`, which needs it) accepts.
+pub const SHORTEST_MAX_OBSTACLES: usize = 3000;
+
+/// The planners, in the order every list shows them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Planner {
+    /// Classic APF (all toggles off).
+    Traditional,
+    /// The paper's method (its three toggles on).
+    Improved,
+    /// The RRT baseline.
+    Rrt,
+    /// Ours: the exact shortest path, the yardstick.
+    Shortest,
+    /// Ours: the local planner that never gets stuck.
+    Robust,
+    /// Ours: the shortest path's waypoints followed by the APF.
+    Guided,
+}
+
+/// One registry entry.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct PlannerInfo {
+    /// The planner.
+    pub planner: Planner,
+    /// Its name on the command line, in the wasm API and in results.
+    pub name: &'static str,
+    /// A short human label.
+    pub label: &'static str,
+    /// One sentence for a learner.
+    pub description: &'static str,
+    /// Whether the toggles (`--improvements`) apply.
+    pub toggles: bool,
+    /// The toggles it uses by default (its preset).
+    pub preset: Improvements,
+    /// Beyond the paper (ours) rather than the paper's or its baseline.
+    pub ours: bool,
+}
+
+/// The registry.
+pub const PLANNERS: [PlannerInfo; 6] = [
+    PlannerInfo {
+        planner: Planner::Traditional,
+        name: "traditional",
+        label: "Traditional APF",
+        description: "Classic artificial potential field: Eq. 2 attraction plus Eq. 4 repulsion, fixed step.",
+        toggles: true,
+        preset: Improvements::TRADITIONAL,
+        ours: false,
+    },
+    PlannerInfo {
+        planner: Planner::Improved,
+        name: "improved",
+        label: "Improved APF (paper)",
+        description: "The paper's method: goal-weighted repulsion (Eq. 5-8), virtual sub-goal (Eq. 9-10), adaptive step (Eq. 11).",
+        toggles: true,
+        preset: Improvements::IMPROVED,
+        ours: false,
+    },
+    PlannerInfo {
+        planner: Planner::Rrt,
+        name: "rrt",
+        label: "RRT",
+        description: "The paper's sampling baseline: a seeded rapidly-exploring random tree.",
+        toggles: false,
+        preset: Improvements::TRADITIONAL,
+        ours: false,
+    },
+    PlannerInfo {
+        planner: Planner::Shortest,
+        name: "shortest",
+        label: "Shortest path (yardstick)",
+        description: "Ours: the exact shortest collision-free path for a point (tangent visibility graph), the limit no planner can beat.",
+        toggles: false,
+        preset: Improvements::TRADITIONAL,
+        ours: true,
+    },
+    PlannerInfo {
+        planner: Planner::Robust,
+        name: "robust",
+        label: "Robust APF (ours)",
+        description: "Ours, local: bounded goal-distance factor, walls, damping, safety margin, limited sensing, TangentBug heading and boundary-following escape.",
+        toggles: true,
+        preset: Improvements::ROBUST,
+        ours: true,
+    },
+    PlannerInfo {
+        planner: Planner::Guided,
+        name: "guided",
+        label: "Guided APF (ours)",
+        description: "Ours, global + local: the APF follows the waypoints of the shortest path among the inflated discs while repulsion keeps clearance.",
+        toggles: true,
+        preset: Improvements::GUIDED,
+        ours: true,
+    },
+];
+
+impl Planner {
+    /// Every planner, in registry order.
+    pub const ALL: [Planner; 6] = [
+        Planner::Traditional,
+        Planner::Improved,
+        Planner::Rrt,
+        Planner::Shortest,
+        Planner::Robust,
+        Planner::Guided,
+    ];
+
+    /// Its registry entry.
+    #[must_use]
+    pub fn info(self) -> &'static PlannerInfo {
+        PLANNERS
+            .iter()
+            .find(|p| p.planner == self)
+            .unwrap_or(&PLANNERS[0])
+    }
+
+    /// Its name (`traditional`, ...).
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        self.info().name
+    }
+
+    /// The planner with this name, or an error listing the names.
+    pub fn from_name(name: &str) -> Result<Self, Error> {
+        PLANNERS
+            .iter()
+            .find(|p| p.name == name.trim())
+            .map(|p| p.planner)
+            .ok_or_else(|| {
+                Error::Invalid(format!(
+                    "unknown planner `{name}`; use one of {}",
+                    PLANNERS.map(|p| p.name).join(", ")
+                ))
+            })
+    }
+}
+
+/// One planning run: the common result, plus RRT's tree (empty for the others).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Run {
+    /// The result in the CLI's JSON shape.
+    pub result: PlanResult,
+    /// RRT's edges `(parent, child)`.
+    pub tree: Vec<(DVec2, DVec2)>,
+}
+
+/// A validated scene, indexed once, ready to run any planner.
+#[derive(Debug)]
+pub struct Context {
+    /// Start.
+    pub start: DVec2,
+    /// Goal.
+    pub goal: DVec2,
+    /// Bounds.
+    pub bounds: Bounds,
+    /// The obstacles, indexed with reach rho0.
+    pub obstacles: ObstacleSet,
+    /// Parameters.
+    pub params: Params,
+    yardstick: OnceCell<Option<ShortestPath>>,
+    guidance: OnceCell<Option<ShortestPath>>,
+}
+
+impl Context {
+    /// Validate and index `scenario`.
+    pub fn new(scenario: &Scenario) -> Result<Self, Error> {
+        scenario.validate()?;
+        Ok(Self::from_parts(
+            scenario.start,
+            scenario.goal,
+            scenario.bounds_rect(),
+            ObstacleSet::new(&scenario.obstacles, scenario.params.rho0),
+            scenario.params,
+        ))
+    }
+
+    /// From already validated parts (the wasm handle keeps its own index).
+    #[must_use]
+    pub fn from_parts(
+        start: DVec2,
+        goal: DVec2,
+        bounds: Bounds,
+        obstacles: ObstacleSet,
+        params: Params,
+    ) -> Self {
+        Self {
+            start,
+            goal,
+            bounds,
+            obstacles,
+            params,
+            yardstick: OnceCell::new(),
+            guidance: OnceCell::new(),
+        }
+    }
+
+    fn too_many_for_shortest(&self) -> Result<(), Error> {
+        let n = self.obstacles.all().len();
+        if n > SHORTEST_MAX_OBSTACLES {
+            return Err(Error::Invalid(format!(
+                "the exact shortest path handles at most {SHORTEST_MAX_OBSTACLES} obstacles (its cost grows with the square of the count); this scene has {n}"
+            )));
+        }
+        Ok(())
+    }
+
+    /// The exact shortest path among the true discs (`None`: unreachable), computed once.
+    pub fn shortest(&self) -> Result<Option<&ShortestPath>, Error> {
+        self.too_many_for_shortest()?;
+        Ok(self
+            .yardstick
+            .get_or_init(|| {
+                shortest::shortest_in(self.start, self.goal, &self.bounds, self.obstacles.all())
+            })
+            .as_ref())
+    }
+
+    /// The shortest length for the yardstick, when the scene is small enough to compute it
+    /// ([`YARDSTICK_MAX_OBSTACLES`]) and the goal is reachable.
+    #[must_use]
+    pub fn yardstick(&self) -> Option<f64> {
+        if self.obstacles.all().len() > YARDSTICK_MAX_OBSTACLES {
+            return None;
+        }
+        self.shortest().ok().flatten().map(|p| p.length)
+    }
+
+    /// The guidance path of `waypoints`: the shortest path among the discs inflated by the
+    /// effective safety margin.
+    pub fn guidance(&self) -> Result<Option<&ShortestPath>, Error> {
+        self.too_many_for_shortest()?;
+        Ok(self
+            .guidance
+            .get_or_init(|| {
+                let m =
+                    robust::effective_margin(self.start, self.goal, &self.obstacles, &self.params);
+                let discs = robust::inflated(self.obstacles.all(), m);
+                shortest::shortest_in(self.start, self.goal, &self.bounds, &discs)
+            })
+            .as_ref())
+    }
+
+    /// Run `planner`; `toggles` overrides its preset (APF planners only), `seed` drives RRT.
+    /// Every result carries the yardstick when the scene is small enough.
+    pub fn run(
+        &self,
+        planner: Planner,
+        toggles: Option<Improvements>,
+        seed: u64,
+    ) -> Result<Run, Error> {
+        let info = planner.info();
+        if toggles.is_some() && !info.toggles {
+            return Err(Error::Invalid(format!(
+                "the toggles (--improvements) apply to the APF planners, not {}",
+                info.name
+            )));
+        }
+        let mut run = match planner {
+            Planner::Rrt => {
+                let r = rrt::rrt_in(
+                    self.start,
+                    self.goal,
+                    &self.bounds,
+                    &self.obstacles,
+                    &self.params,
+                    seed,
+                );
+                Run {
+                    result: r.result,
+                    tree: r.tree,
+                }
+            }
+            Planner::Shortest => {
+                self.too_many_for_shortest()?;
+                let (result, sp) =
+                    shortest::plan_shortest(self.start, self.goal, &self.bounds, &self.obstacles);
+                let _ = self.yardstick.set(sp);
+                Run {
+                    result,
+                    tree: Vec::new(),
+                }
+            }
+            _ => Run {
+                result: self.run_toggles(toggles.unwrap_or(info.preset))?,
+                tree: Vec::new(),
+            },
+        };
+        run.result.metrics.set_yardstick(self.yardstick());
+        Ok(run)
+    }
+
+    /// An APF run with `toggles`: the paper's Algorithm 1 when only its three are on, the
+    /// extended loop of ours otherwise.
+    pub fn run_toggles(&self, toggles: Improvements) -> Result<PlanResult, Error> {
+        if !toggles.beyond_paper() {
+            return Ok(apf::plan_in(
+                self.start,
+                self.goal,
+                &self.bounds,
+                &self.obstacles,
+                &self.params,
+                toggles,
+            ));
+        }
+        let guidance = if toggles.waypoints {
+            match self.guidance()? {
+                Some(p) => Some(p.path.as_slice()),
+                None => return Ok(self.unreachable(toggles)),
+            }
+        } else {
+            None
+        };
+        Ok(robust::plan_extended(
+            self.start,
+            self.goal,
+            &self.bounds,
+            &self.obstacles,
+            &self.params,
+            toggles,
+            guidance,
+        ))
+    }
+
+    fn unreachable(&self, toggles: Improvements) -> PlanResult {
+        let path = vec![self.start];
+        PlanResult {
+            planner: toggles.label(),
+            improvements: toggles,
+            outcome: Outcome::Unreachable,
+            metrics: Metrics::of_path(&path, &self.obstacles, &self.bounds, self.goal, false, 0.0),
+            path,
+            steps: Vec::new(),
+            events: Vec::new(),
+        }
+    }
+}
+
+/// Validate `scenario` and run `planner` on it (see [`Context::run`]).
+///
+/// ```
+/// use apf::planners::{run, Planner};
+/// use apf::Scenario;
+/// let s = Scenario::from_json(r#"{"bounds": [0,0,10,10], "start": [1,5], "goal": [9,5],
+///     "obstacles": [{"center": [5,5], "radius": 1}]}"#).unwrap();
+/// let r = run(&s, Planner::Robust, None, 0).unwrap().result;
+/// assert!(r.metrics.strict_success);
+/// assert!(r.metrics.length_ratio.unwrap() < 1.1);
+/// ```
+pub fn run(
+    scenario: &Scenario,
+    planner: Planner,
+    toggles: Option<Improvements>,
+    seed: u64,
+) -> Result<Run, Error> {
+    Context::new(scenario)?.run(planner, toggles, seed)
+}

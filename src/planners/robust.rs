@@ -1,0 +1,797 @@
+//! Ours: the extended local planning loop behind the `robust` and `guided` planners and every
+//! combination of the ingredients beyond the paper ([`Improvements`] `bounded`, `walls`,
+//! `damping`, `inflate`, `sensing`, `tangent`, `follow`, `waypoints`).
+//!
+//! - [`plan_extended`]: one run; with every ingredient of ours off the caller runs the paper's
+//!   [`apf::plan_in`](crate::planners::apf::plan_in) instead, so the faithful planners never
+//!   pass through here.
+//! - [`effective_margin`]: the safety margin actually kept (never more than start and goal
+//!   allow).
+//!
+//! One step (DESIGN.md's simulation loop): the vehicle senses the discs within
+//! `sensing_radius` (`sensing`), inflated by the margin (`inflate`); the policy picks a target
+//! (goal; the farthest visible waypoint of the global shortest path, `waypoints`; the best
+//! tangent point when a sensed disc blocks the way, `tangent`), the field gives a direction
+//! (Eq. 2 toward the target plus repulsion of the paper's or the bounded form, plus walls), the
+//! direction is damped (`damping`) and made safe (`inflate`: a step that would enter an inflated
+//! disc or leave the bounds turns along the nearest free tangent), and the step is Eq. (11) or
+//! fixed. A local minimum (no progress of the TangentBug heuristic for `trap_window` steps, or
+//! Eq. 9) starts boundary following (`follow`) or a sub-goal (`subgoal`).
+//!
+//! What it builds on: TangentBug (Kamon, Rivlin & Rimon 1998) for the tangent heading and the
+//! leave rule, Bug2 (Lumelsky & Stepanov 1987) for completeness by boundary following, Ge & Cui
+//! (2000) for the goal-distance factor, the paper's section 5.1-5.2 for inflation and global
+//! guidance.
+
+use glam::DVec2;
+
+use crate::field::FieldKind;
+use crate::geometry::{distance_point_circle, segment_circle_entry, Bounds, Obstacle};
+use crate::metrics::Metrics;
+use crate::params::{Improvements, Params};
+use crate::planners::apf::{
+    place_subgoal, unit_direction, Event, FollowEndReason, Hand, Outcome, PlanResult,
+    ReleaseReason, Side,
+};
+use crate::spatial::ObstacleSet;
+
+/// Largest turn (radians) between consecutive headings before `damping` averages them.
+const DAMPING_ANGLE: f64 = std::f64::consts::FRAC_PI_3;
+/// A step may end this far (m) inside an inflated disc's surface: rounding, not an entry.
+const SURFACE_TOL: f64 = 1e-9;
+
+/// The margin the `inflate` ingredient keeps: `safety_margin`, reduced to 90 % of the start's
+/// and the goal's own clearance when they stand closer to a disc than that (else the vehicle
+/// would start inside an inflated disc).
+#[must_use]
+pub fn effective_margin(
+    start: DVec2,
+    goal: DVec2,
+    obstacles: &ObstacleSet,
+    params: &Params,
+) -> f64 {
+    let room = obstacles
+        .nearest_distance(start)
+        .min(obstacles.nearest_distance(goal));
+    params.safety_margin.min(0.9 * room).max(0.0)
+}
+
+/// The discs inflated by `margin`.
+#[must_use]
+pub fn inflated(obstacles: &[Obstacle], margin: f64) -> Vec<Obstacle> {
+    obstacles
+        .iter()
+        .map(|o| Obstacle {
+            center: o.center,
+            radius: o.radius + margin,
+        })
+        .collect()
+}
+
+#[derive(Clone, Copy)]
+enum Mode {
+    /// Field-driven motion toward the target.
+    Field,
+    /// Boundary following.
+    Follow {
+        disc: Option<usize>,
+        /// `None` while following a disc; `Some(outward normal)` along a wall.
+        wall: Option<DVec2>,
+        hand: Hand,
+        d_followed: f64,
+        entry: DVec2,
+        entry_heading: DVec2,
+        travelled: f64,
+        since: usize,
+    },
+}
+
+struct World<'a> {
+    goal: DVec2,
+    bounds: Bounds,
+    params: &'a Params,
+    imp: Improvements,
+    discs: Vec<Obstacle>,
+    /// The inflated discs indexed for the field (reach rho0).
+    field: ObstacleSet,
+    /// The inflated discs indexed for sensing (reach sensing_radius).
+    sense: Option<ObstacleSet>,
+    kind: FieldKind,
+}
+
+impl World<'_> {
+    /// Indices of the discs known at `q`.
+    fn sensed(&self, q: DVec2) -> Vec<usize> {
+        match &self.sense {
+            Some(set) => {
+                let r = self.params.sensing_radius;
+                let mut v: Vec<usize> = set
+                    .candidate_indices(q)
+                    .filter(|&i| distance_point_circle(q, &self.discs[i]) <= r)
+                    .collect();
+                v.sort_unstable();
+                v.dedup();
+                v
+            }
+            None => (0..self.discs.len()).collect(),
+        }
+    }
+
+    /// First entry (distance along the segment, disc) of `a`-`b` into a known disc.
+    fn first_hit(&self, a: DVec2, b: DVec2, known: &[usize]) -> Option<(f64, usize)> {
+        let mut best: Option<(f64, usize)> = None;
+        for &i in known {
+            let o = self.discs[i];
+            let shrunk = Obstacle {
+                center: o.center,
+                radius: (o.radius - SURFACE_TOL).max(0.0),
+            };
+            // A point obstacle can only be touched, never entered.
+            if o.radius == 0.0 {
+                continue;
+            }
+            if let Some(s) = segment_circle_entry(a, b, &shrunk) {
+                if best.map_or(true, |(t, _)| s < t) {
+                    best = Some((s, i));
+                }
+            }
+        }
+        best
+    }
+
+    fn segment_ok(&self, a: DVec2, b: DVec2, known: &[usize]) -> bool {
+        (!self.imp.walls || self.bounds.contains(b)) && self.first_hit(a, b, known).is_none()
+    }
+
+    /// Surface distance to the nearest known disc.
+    fn nearest(&self, q: DVec2, known: &[usize]) -> f64 {
+        known
+            .iter()
+            .map(|&i| distance_point_circle(q, &self.discs[i]))
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    /// The resultant force toward `target`: Eq. (2) (scaled by the distance to the *goal* when
+    /// the target is an intermediate point, so attraction does not fade before the goal), the
+    /// repulsion of the known discs within rho0, and the walls.
+    fn force(&self, q: DVec2, target: DVec2, known: &[usize]) -> DVec2 {
+        let p = self.params;
+        let to_target = target - q;
+        let attraction = if target == self.goal {
+            to_target * p.k_att
+        } else {
+            to_target.normalize_or_zero() * (p.k_att * (self.goal - q).length())
+        };
+        let mut f = attraction;
+        let mut repulsion = DVec2::ZERO;
+        let sliding = self.imp.sliding;
+        // Sliding: with a clear line of sight to the target there is nothing to avoid (the
+        // inflated discs already hold the margin), so the field is the attraction alone.
+        if sliding && self.segment_ok(q, target, known) {
+            return f;
+        }
+        let within =
+            |o: &Obstacle| !self.imp.sensing || distance_point_circle(q, o) <= p.sensing_radius;
+        for o in self.field.candidates(q) {
+            if !within(o) {
+                continue;
+            }
+            let push = match self.kind {
+                FieldKind::Traditional => {
+                    crate::field::repulsive_force_traditional(q, o, p.k_rep, p.rho0)
+                }
+                FieldKind::Improved => {
+                    let (a, b) = crate::field::repulsive_force_improved(
+                        q, o, self.goal, p.k_rep, p.rho0, p.n,
+                    );
+                    a + b
+                }
+                FieldKind::Bounded => {
+                    let (a, b) = crate::field::repulsive_force_bounded(q, o, self.goal, p);
+                    a + b
+                }
+            };
+            repulsion += push;
+        }
+        if sliding {
+            // The summed push may cancel at most the part of the attraction that heads into it
+            // (pushes from both sides of a gap cancel first, so a free gap stays passable).
+            let push = repulsion.length();
+            if push > 0.0 {
+                let n = repulsion / push;
+                let approach = -f.dot(n);
+                if approach > 0.0 {
+                    f += n * push.min(approach);
+                }
+            }
+        } else {
+            f += repulsion;
+        }
+        f
+    }
+
+    /// Unit directions from `q` along the two tangents of disc `i`: `(disc on the right, disc
+    /// on the left)`, with the tangent lengths. On or inside the surface: the two directions
+    /// along it.
+    fn tangent_dirs(&self, q: DVec2, i: usize) -> [(DVec2, f64); 2] {
+        let o = self.discs[i];
+        let v = o.center - q;
+        let d = v.length();
+        if d == 0.0 {
+            return [(DVec2::X, 0.0), (-DVec2::X, 0.0)];
+        }
+        let u = v / d;
+        if d <= o.radius {
+            let perp = DVec2::new(-u.y, u.x);
+            return [(perp, 0.0), (-perp, 0.0)];
+        }
+        let beta = (o.radius / d).asin();
+        let len = (d * d - o.radius * o.radius).max(0.0).sqrt();
+        [(rotate(u, beta), len), (rotate(u, -beta), len)]
+    }
+
+    /// TangentBug's motion-to-goal target: the goal when the way to it is free within sensing
+    /// range, else the visible tangent point with the least `|q - T| + |T - goal|`, with the
+    /// disc and the hand it keeps the disc on.
+    fn tangent_target(
+        &self,
+        q: DVec2,
+        target: DVec2,
+        known: &[usize],
+    ) -> (DVec2, Option<(usize, Hand)>) {
+        let reach = if self.imp.sensing {
+            self.params.sensing_radius
+        } else {
+            f64::INFINITY
+        };
+        let to = target - q;
+        let dist = to.length();
+        let probe = if dist > reach {
+            q + to / dist * reach
+        } else {
+            target
+        };
+        if self.first_hit(q, probe, known).is_none() {
+            return (target, None);
+        }
+        let blob = self.blobs(known);
+        let mut best: Option<(f64, DVec2, usize, Hand)> = None;
+        for (bi, &i) in known.iter().enumerate() {
+            if self.discs[i].radius == 0.0 {
+                continue;
+            }
+            for (k, (dir, len)) in self.tangent_dirs(q, i).into_iter().enumerate() {
+                let t = q + dir * len.max(self.params.step_min);
+                if !self.bounds.contains(t) {
+                    continue;
+                }
+                if self
+                    .first_hit(q, t, known)
+                    .is_some_and(|(s, j)| j != i || s < len - 1e-6)
+                {
+                    continue;
+                }
+                // Only an end of a blob's silhouette is a way around: when the ray past T runs
+                // into a disc of the same blob (overlapping discs), T is the mouth of a pocket.
+                let beyond = t + dir * (2.0 * reach.min(1e3).max(self.params.rho0));
+                if let Some((_, j)) = self.first_hit(t + dir * 1e-9, beyond, known) {
+                    let bj = known.iter().position(|&x| x == j).map(|p| blob[p]);
+                    if bj == Some(blob[bi]) {
+                        continue;
+                    }
+                }
+                let h = len + (target - t).length();
+                let hand = if k == 0 { Hand::Right } else { Hand::Left };
+                if best.map_or(true, |(b, ..)| h < b) {
+                    best = Some((h, t, i, hand));
+                }
+            }
+        }
+        match best {
+            Some((_, t, i, hand)) => (t, Some((i, hand))),
+            None => (target, None),
+        }
+    }
+
+    /// Connected groups of overlapping known discs: `blob[k]` labels `known[k]`.
+    fn blobs(&self, known: &[usize]) -> Vec<usize> {
+        let mut label: Vec<usize> = (0..known.len()).collect();
+        fn root(label: &mut [usize], mut a: usize) -> usize {
+            while label[a] != a {
+                label[a] = label[label[a]];
+                a = label[a];
+            }
+            a
+        }
+        for a in 0..known.len() {
+            for b in a + 1..known.len() {
+                let (p, r) = (self.discs[known[a]], self.discs[known[b]]);
+                if (p.center - r.center).length() < p.radius + r.radius {
+                    let (ra, rb) = (root(&mut label, a), root(&mut label, b));
+                    label[ra.max(rb)] = ra.min(rb);
+                }
+            }
+        }
+        (0..known.len()).map(|a| root(&mut label, a)).collect()
+    }
+
+    /// A free direction near `want` for a step of `delta`: `want` itself, else the tangents of
+    /// the discs close by and the directions along the walls, the one closest to `want`.
+    fn safe_direction(&self, q: DVec2, want: DVec2, delta: f64, known: &[usize]) -> Option<DVec2> {
+        if self.segment_ok(q, q + want * delta, known) {
+            return Some(want);
+        }
+        let mut options: Vec<DVec2> = Vec::new();
+        for &i in known {
+            if distance_point_circle(q, &self.discs[i]) <= 2.0 * delta {
+                for (d, _) in self.tangent_dirs(q, i) {
+                    options.push(d);
+                }
+            }
+        }
+        for n in wall_normals(q, &self.bounds, delta) {
+            options.push(DVec2::new(-n.y, n.x));
+            options.push(DVec2::new(n.y, -n.x));
+        }
+        options.sort_by(|a, b| b.dot(want).total_cmp(&a.dot(want)));
+        options
+            .into_iter()
+            .filter(|d| d.dot(want) > -0.999)
+            .find(|&d| self.segment_ok(q, q + d * delta, known))
+    }
+
+    /// The boundary-following direction keeping the obstacle on `hand`, switching to whatever
+    /// disc or wall blocks the way; returns the direction and what is followed now.
+    fn follow_direction(
+        &self,
+        q: DVec2,
+        mut disc: Option<usize>,
+        mut wall: Option<DVec2>,
+        hand: Hand,
+        delta: f64,
+        known: &[usize],
+    ) -> Option<(DVec2, Option<usize>, Option<DVec2>)> {
+        for _ in 0..8 {
+            let dir = if let Some(n) = wall {
+                along_wall(n, hand)
+            } else if let Some(i) = disc {
+                let [right, left] = self.tangent_dirs(q, i);
+                match hand {
+                    Hand::Right => right.0,
+                    Hand::Left => left.0,
+                }
+            } else {
+                // Nothing to follow but the bounds (a local minimum against a wall).
+                wall = Some(wall_normals(q, &self.bounds, delta).into_iter().next()?);
+                continue;
+            };
+            let b = q + dir * delta;
+            if let Some((_, j)) = self.first_hit(q, b, known) {
+                if disc == Some(j) {
+                    // Rounding at the followed surface: a slightly shorter step is free.
+                    return Some((dir, disc, wall));
+                }
+                disc = Some(j);
+                wall = None;
+                continue;
+            }
+            if self.imp.walls && !self.bounds.contains(b) {
+                let n = wall_normals(b, &self.bounds, 0.0)
+                    .into_iter()
+                    .find(|n| Some(*n) != wall);
+                match n {
+                    Some(n) => {
+                        wall = Some(n);
+                        continue;
+                    }
+                    None => return None,
+                }
+            }
+            // Back from a wall to the disc the wall ran into, when the disc is near again.
+            if wall.is_some() {
+                if let Some(i) = disc {
+                    if distance_point_circle(q, &self.discs[i]) > 2.0 * delta {
+                        disc = None;
+                    }
+                }
+            }
+            return Some((dir, disc, wall));
+        }
+        None
+    }
+
+    /// How close to the goal a free ray from `q` gets (TangentBug's `d_reach`).
+    fn d_reach(&self, q: DVec2, known: &[usize]) -> f64 {
+        let to = self.goal - q;
+        let dist = to.length();
+        let mut free = dist;
+        if self.imp.sensing {
+            free = free.min(self.params.sensing_radius);
+        }
+        if dist > 0.0 {
+            let end = q + to / dist * free;
+            if let Some((s, _)) = self.first_hit(q, end, known) {
+                free = free.min(s);
+            }
+        }
+        dist - free
+    }
+}
+
+fn rotate(v: DVec2, angle: f64) -> DVec2 {
+    let (s, c) = angle.sin_cos();
+    DVec2::new(c * v.x - s * v.y, s * v.x + c * v.y)
+}
+
+/// Outward normals of the bounds' sides within `reach` of `q` (or beyond them).
+fn wall_normals(q: DVec2, b: &Bounds, reach: f64) -> Vec<DVec2> {
+    let mut out = Vec::new();
+    if q.x - b.min.x <= reach {
+        out.push(-DVec2::X);
+    }
+    if b.max.x - q.x <= reach {
+        out.push(DVec2::X);
+    }
+    if q.y - b.min.y <= reach {
+        out.push(-DVec2::Y);
+    }
+    if b.max.y - q.y <= reach {
+        out.push(DVec2::Y);
+    }
+    out
+}
+
+/// The direction along a wall with outward normal `n` that keeps the wall on `hand`.
+fn along_wall(n: DVec2, hand: Hand) -> DVec2 {
+    match hand {
+        Hand::Right => DVec2::new(-n.y, n.x),
+        Hand::Left => DVec2::new(n.y, -n.x),
+    }
+}
+
+/// Run the extended loop from `start` to `goal`. `obstacles` are the scene's true discs
+/// (indexed with reach rho0); `guidance` is the polyline the `waypoints` ingredient follows
+/// (the shortest path among the inflated discs), ignored when that ingredient is off.
+#[must_use]
+pub fn plan_extended(
+    start: DVec2,
+    goal: DVec2,
+    bounds: &Bounds,
+    obstacles: &ObstacleSet,
+    params: &Params,
+    imp: Improvements,
+    guidance: Option<&[DVec2]>,
+) -> PlanResult {
+    let clock = web_time::Instant::now();
+    let margin = if imp.inflate {
+        effective_margin(start, goal, obstacles, params)
+    } else {
+        0.0
+    };
+    let discs = inflated(obstacles.all(), margin);
+    let field = ObstacleSet::new(&discs, params.rho0);
+    let sense = imp
+        .sensing
+        .then(|| ObstacleSet::with_index(&discs, params.sensing_radius, true));
+    let kind = if imp.bounded {
+        FieldKind::Bounded
+    } else {
+        FieldKind::from_toggle(imp.field)
+    };
+    let w = World {
+        goal,
+        bounds: *bounds,
+        params,
+        imp,
+        discs,
+        field,
+        sense,
+        kind,
+    };
+    let guidance = if imp.waypoints { guidance } else { None };
+
+    let mut q = start;
+    let mut path = vec![start];
+    let mut steps = Vec::new();
+    let mut events = Vec::new();
+    let mut outcome = Outcome::MaxIterations;
+    let mut mode = Mode::Field;
+    let mut prev_dir: Option<DVec2> = None;
+    let mut next_wp = 0usize;
+    // Progress of the TangentBug heuristic, for the local-minimum test of `follow`.
+    let mut best_h = f64::INFINITY;
+    let mut since_best = 0usize;
+    let mut window_origin = 0usize;
+    // The paper's sub-goal escape, when `subgoal` is on and `follow` is off.
+    let mut escape: Option<(DVec2, DVec2, usize)> = None;
+    let mut traps: Vec<(DVec2, Side)> = Vec::new();
+
+    for _ in 0..params.max_iterations {
+        if (q - goal).length() <= params.goal_tolerance {
+            outcome = Outcome::Reached;
+            break;
+        }
+        let step_no = path.len() - 1;
+        let known = w.sensed(q);
+        let delta = if imp.adaptive {
+            let rho_min = w.nearest(q, &known).max(0.0);
+            params.step_min + (params.step_max - params.step_min) * (rho_min / params.rho0).min(1.0)
+        } else {
+            params.step_fixed
+        };
+
+        // The target: goal, waypoint or the sub-goal of an escape.
+        let mut target = goal;
+        if let Some(wp) = guidance {
+            while next_wp + 1 < wp.len() && (wp[next_wp] - q).length() <= params.step_min {
+                next_wp += 1;
+            }
+            let mut j = next_wp;
+            while j + 1 < wp.len()
+                && j < next_wp + 256
+                && w.first_hit(q, wp[j + 1], &known).is_none()
+            {
+                j += 1;
+            }
+            next_wp = j;
+            target = wp[j];
+        }
+        if let Some((sub, trap_point, since)) = escape {
+            let reason = if (q - sub).length() <= params.goal_tolerance {
+                Some(ReleaseReason::SubgoalReached)
+            } else if (q - trap_point).length() >= params.subgoal_distance {
+                Some(ReleaseReason::LeftTrapRegion)
+            } else if step_no - since >= params.max_escape_steps {
+                Some(ReleaseReason::EscapeTimeout)
+            } else {
+                None
+            };
+            match reason {
+                Some(reason) => {
+                    events.push(Event::Release {
+                        step: step_no,
+                        point: q,
+                        reason,
+                    });
+                    escape = None;
+                    window_origin = step_no;
+                }
+                None => target = sub,
+            }
+        }
+
+        let mut follow_start: Option<(Option<usize>, Hand)> = None;
+        let dir = match mode {
+            Mode::Field => {
+                let (t, tangent_of) = if imp.tangent {
+                    w.tangent_target(q, target, &known)
+                } else {
+                    (target, None)
+                };
+                let h = (t - q).length() + (goal - t).length();
+                if h < best_h - 1e-9 {
+                    best_h = h;
+                    since_best = 0;
+                } else {
+                    since_best += 1;
+                }
+                let k = params.trap_window;
+                let stuck_eq9 = step_no >= window_origin + k
+                    && (q - path[step_no - k]).length() < params.trap_threshold;
+                if imp.follow && (since_best >= k || stuck_eq9) {
+                    follow_start = Some(match tangent_of {
+                        Some((i, hand)) => (Some(i), hand),
+                        None => w.choose_follow(q, &known),
+                    });
+                    None
+                } else {
+                    if imp.subgoal && !imp.follow && stuck_eq9 {
+                        let f = w.force(q, target, &known);
+                        let (sub, side, blocked) =
+                            place_subgoal(q, f, target, bounds, &w.field, params, &traps);
+                        traps.push((q, side));
+                        if escape.is_some() {
+                            events.push(Event::Release {
+                                step: step_no,
+                                point: q,
+                                reason: ReleaseReason::Retrapped,
+                            });
+                        }
+                        escape = Some((sub, q, step_no));
+                        events.push(Event::Trap {
+                            step: step_no,
+                            point: q,
+                            subgoal: sub,
+                            side,
+                            blocked,
+                            escape: true,
+                        });
+                        window_origin = step_no;
+                    }
+                    let target_now = escape.map_or(t, |(sub, ..)| sub);
+                    let f = w.force(q, target_now, &known);
+                    match unit_direction(f) {
+                        Some(mut d) => {
+                            if imp.damping {
+                                if let Some(p) = prev_dir {
+                                    if d.dot(p) < DAMPING_ANGLE.cos() {
+                                        d = (d + p).normalize_or(d);
+                                    }
+                                }
+                            }
+                            Some(d)
+                        }
+                        None => {
+                            outcome = Outcome::Stalled;
+                            break;
+                        }
+                    }
+                }
+            }
+            Mode::Follow { .. } => None,
+        };
+        if let Some((disc, hand)) = follow_start {
+            let d0 = (q - goal).length();
+            events.push(Event::FollowStart {
+                step: step_no,
+                point: q,
+                side: hand,
+                goal_distance: d0,
+            });
+            mode = Mode::Follow {
+                disc,
+                wall: None,
+                hand,
+                d_followed: d0,
+                entry: q,
+                entry_heading: prev_dir.unwrap_or(DVec2::ZERO),
+                travelled: 0.0,
+                since: step_no,
+            };
+        }
+
+        let dir = match (dir, &mut mode) {
+            (Some(d), _) => {
+                if imp.inflate || imp.walls {
+                    match w.safe_direction(q, d, delta, &known) {
+                        Some(d) => d,
+                        None => {
+                            outcome = Outcome::Stalled;
+                            break;
+                        }
+                    }
+                } else {
+                    d
+                }
+            }
+            (
+                None,
+                Mode::Follow {
+                    disc,
+                    wall,
+                    hand,
+                    d_followed,
+                    entry,
+                    entry_heading,
+                    travelled,
+                    since,
+                },
+            ) => {
+                // d_followed: the closest any point of the followed boundary came to the goal
+                // (the vehicle's own distance, and the nearest point of the followed disc).
+                let mut here = (q - goal).length();
+                if let Some(i) = *disc {
+                    let o = w.discs[i];
+                    here = here.min(((goal - o.center).length() - o.radius).max(0.0));
+                }
+                *d_followed = d_followed.min(here);
+                // Leave rule (TangentBug): a free ray gets closer than the boundary did.
+                if step_no >= *since + params.trap_window
+                    && w.d_reach(q, &known) < *d_followed - params.step_min
+                {
+                    events.push(Event::FollowEnd {
+                        step: step_no,
+                        point: q,
+                        reason: FollowEndReason::Left,
+                    });
+                    mode = Mode::Field;
+                    best_h = f64::INFINITY;
+                    since_best = 0;
+                    window_origin = step_no;
+                    prev_dir = None;
+                    continue;
+                }
+                // A closed loop: back at the entry, heading the same way.
+                if *travelled > 20.0 * params.step_max
+                    && (q - *entry).length() < params.step_max
+                    && prev_dir.is_some_and(|p| p.dot(*entry_heading) > 0.5)
+                {
+                    events.push(Event::FollowEnd {
+                        step: step_no,
+                        point: q,
+                        reason: FollowEndReason::Loop,
+                    });
+                    outcome = Outcome::Unreachable;
+                    break;
+                }
+                match w.follow_direction(q, *disc, *wall, *hand, delta, &known) {
+                    Some((d, nd, nw)) => {
+                        *disc = nd;
+                        *wall = nw;
+                        *travelled += delta;
+                        if *entry_heading == DVec2::ZERO {
+                            *entry_heading = d;
+                        }
+                        match w.safe_direction(q, d, delta, &known) {
+                            Some(d) => d,
+                            None => {
+                                outcome = Outcome::Stalled;
+                                break;
+                            }
+                        }
+                    }
+                    None => {
+                        outcome = Outcome::Stalled;
+                        break;
+                    }
+                }
+            }
+            (None, Mode::Field) => {
+                outcome = Outcome::Stalled;
+                break;
+            }
+        };
+
+        q += dir * delta;
+        path.push(q);
+        steps.push(delta);
+        prev_dir = Some(dir);
+        if obstacles.nearest_distance_capped(q) <= 0.0 {
+            outcome = Outcome::Collision;
+            break;
+        }
+    }
+    if outcome == Outcome::MaxIterations && (q - goal).length() <= params.goal_tolerance {
+        outcome = Outcome::Reached;
+    }
+    let time_ms = clock.elapsed().as_secs_f64() * 1e3;
+    let metrics = Metrics::of_path(
+        &path,
+        obstacles,
+        bounds,
+        goal,
+        outcome == Outcome::Reached,
+        time_ms,
+    );
+    PlanResult {
+        planner: imp.label(),
+        improvements: imp,
+        outcome,
+        path,
+        steps,
+        events,
+        metrics,
+    }
+}
+
+impl World<'_> {
+    /// Which disc and hand to follow at a local minimum without a tangent target: the nearest
+    /// known disc, on the hand whose tangent points closer to the goal.
+    fn choose_follow(&self, q: DVec2, known: &[usize]) -> (Option<usize>, Hand) {
+        let nearest = known.iter().copied().min_by(|&a, &b| {
+            distance_point_circle(q, &self.discs[a])
+                .total_cmp(&distance_point_circle(q, &self.discs[b]))
+        });
+        let Some(i) = nearest else {
+            return (None, Hand::Right);
+        };
+        let to_goal = (self.goal - q).normalize_or_zero();
+        let [right, left] = self.tangent_dirs(q, i);
+        let hand = if left.0.dot(to_goal) > right.0.dot(to_goal) {
+            Hand::Left
+        } else {
+            Hand::Right
+        };
+        (Some(i), hand)
+    }
+}

@@ -1,0 +1,526 @@
+//! The exact shortest collision-free path for a point among discs, inside the bounds: the
+//! yardstick every other planner is measured against (ours; not in the paper).
+//!
+//! - [`shortest_path`]: validate a scenario and solve it; `None` inside means unreachable.
+//! - [`shortest_in`]: the same on already validated inputs (any disc list, e.g. inflated).
+//! - [`ShortestPath`]: the exact length, the turning points and a drawable polyline.
+//! - [`plan_shortest`]: the result in the common [`PlanResult`] shape (outcome `reached` or
+//!   `unreachable`).
+//!
+//! Method: the *tangent visibility graph*. A shortest path among discs consists of straight
+//! segments tangent to discs and arcs of disc boundaries; its nodes are start, goal and every
+//! tangent point of a bitangent (four per pair of discs: two outer, two inner) or of a tangent
+//! from start or goal (two per disc). A segment is an edge when it enters no disc (touching is
+//! allowed: the yardstick is the limit for a point); consecutive tangent points on a disc are
+//! joined by an arc when the arc is not covered by another disc and stays inside the bounds.
+//! Dijkstra over this graph gives the exact length. The bounds rectangle is convex, so a path
+//! never bends at it: it only restricts where tangent points and arcs may lie.
+//!
+//! The polyline [`ShortestPath::path`] draws each arc as a *circumscribed* polygon (corners at
+//! angles of at most [`ARC_STEP`]), so it touches the disc without entering it and is longer
+//! than the exact curve by a factor `tan(a/2)/(a/2)`, under 3e-5 for 1 degree.
+//!
+//! Cost: O(n^2) candidate segments for n discs, each checked against the discs near it (grid
+//! index beyond 48 discs), then Dijkstra over O(n^2) nodes: about 1 ms for 40 discs and
+//! 0.1 s for 200 (see the README's table, `make bench`).
+
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+use std::f64::consts::{PI, TAU};
+
+use glam::DVec2;
+
+use crate::error::Error;
+use crate::geometry::{Bounds, Obstacle};
+use crate::metrics::{segment_distance, Metrics};
+use crate::params::Improvements;
+use crate::planners::apf::{Outcome, PlanResult};
+use crate::scenario::Scenario;
+use crate::spatial::ObstacleSet;
+
+/// Largest angle (radians) between corners of an arc's drawn polygon: 1 degree.
+pub const ARC_STEP: f64 = PI / 180.0;
+
+/// The solved shortest path.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ShortestPath {
+    /// Exact length of the optimal curve (segments plus arcs), in metres.
+    pub length: f64,
+    /// The path's turning points: start, tangent points in order, goal.
+    pub vertices: Vec<DVec2>,
+    /// A drawable polyline that never enters a disc (arcs as circumscribed polygons).
+    pub path: Vec<DVec2>,
+}
+
+/// Validate `scenario` and find its shortest path; `Ok(None)` when the goal is unreachable.
+///
+/// ```
+/// use apf::{planners::shortest::shortest_path, Scenario};
+/// let s = Scenario::from_json(r#"{"bounds": [0,0,10,10], "start": [1,5], "goal": [9,5],
+///     "obstacles": [{"center": [5,5], "radius": 1}]}"#).unwrap();
+/// let p = shortest_path(&s).unwrap().unwrap();
+/// assert!(p.length > 8.0 && p.length < 8.6);
+/// ```
+pub fn shortest_path(scenario: &Scenario) -> Result<Option<ShortestPath>, Error> {
+    scenario.validate()?;
+    Ok(shortest_in(
+        scenario.start,
+        scenario.goal,
+        &scenario.bounds_rect(),
+        &scenario.obstacles,
+    ))
+}
+
+/// Shortest path from `start` to `goal` among `discs` inside `bounds`, or `None` when none
+/// exists (start or goal enclosed). Start and goal must be inside the bounds and outside every
+/// disc; a disc may overlap others or the bounds.
+#[must_use]
+pub fn shortest_in(
+    start: DVec2,
+    goal: DVec2,
+    bounds: &Bounds,
+    discs: &[Obstacle],
+) -> Option<ShortestPath> {
+    // Discs that touch (or nearly) leave no gap a point could use: solve among discs grown by
+    // a hair (1e-7 of the scene size), so a contact point is closed and every tangent keeps a
+    // strictly positive clearance from the true discs.
+    let hair = HAIR * bounds.size().max_element().max(1.0);
+    let grown = discs
+        .iter()
+        .map(|o| Obstacle {
+            center: o.center,
+            radius: o.radius + hair,
+        })
+        .filter(|o| (start - o.center).length() > o.radius && (goal - o.center).length() > o.radius)
+        .collect::<Vec<_>>();
+    if grown.len() != discs.len() {
+        // Start or goal within a hair of a disc: solve on the true discs.
+        return Graph::build(start, goal, bounds, discs).solve();
+    }
+    Graph::build(start, goal, bounds, &grown).solve()
+}
+
+/// Relative growth of the discs for the search (see [`shortest_in`]).
+const HAIR: f64 = 1e-7;
+
+/// The shortest path as a planner result: `reached` with the polyline, or `unreachable`
+/// with the start alone. `time_ms` covers building and searching the graph.
+#[must_use]
+pub fn plan_shortest(
+    start: DVec2,
+    goal: DVec2,
+    bounds: &Bounds,
+    obstacles: &ObstacleSet,
+) -> (PlanResult, Option<ShortestPath>) {
+    let clock = web_time::Instant::now();
+    let sp = shortest_in(start, goal, bounds, obstacles.all());
+    let time_ms = clock.elapsed().as_secs_f64() * 1e3;
+    let (outcome, path) = match &sp {
+        Some(p) => (Outcome::Reached, p.path.clone()),
+        None => (Outcome::Unreachable, vec![start]),
+    };
+    let mut metrics = Metrics::of_path(
+        &path,
+        obstacles,
+        bounds,
+        goal,
+        outcome == Outcome::Reached,
+        time_ms,
+    );
+    metrics.set_yardstick(sp.as_ref().map(|p| p.length));
+    let steps = path.windows(2).map(|w| (w[1] - w[0]).length()).collect();
+    (
+        PlanResult {
+            planner: "shortest".into(),
+            improvements: Improvements::TRADITIONAL,
+            outcome,
+            path,
+            steps,
+            events: Vec::new(),
+            metrics,
+        },
+        sp,
+    )
+}
+
+#[derive(Debug, Clone, Copy)]
+enum Edge {
+    Segment,
+    /// Along disc `disc` counter-clockwise from angle `from` by `sweep` radians (negative:
+    /// clockwise).
+    Arc {
+        disc: usize,
+        from: f64,
+        sweep: f64,
+    },
+}
+
+struct Graph<'a> {
+    discs: &'a [Obstacle],
+    bounds: Bounds,
+    points: Vec<DVec2>,
+    adj: Vec<Vec<(usize, f64, Edge)>>,
+    /// Which disc a node lies on and at which angle (start and goal: none).
+    on_disc: Vec<Vec<(f64, usize)>>,
+    near: ObstacleSet,
+    tol: f64,
+}
+
+/// Wrap an angle to `[0, 2 pi)`.
+fn wrap_0_tau(a: f64) -> f64 {
+    let w = a.rem_euclid(TAU);
+    if w >= TAU {
+        0.0
+    } else {
+        w
+    }
+}
+
+fn rotate(v: DVec2, angle: f64) -> DVec2 {
+    let (s, c) = angle.sin_cos();
+    DVec2::new(c * v.x - s * v.y, s * v.x + c * v.y)
+}
+
+impl<'a> Graph<'a> {
+    fn build(start: DVec2, goal: DVec2, bounds: &Bounds, discs: &'a [Obstacle]) -> Self {
+        let scale = bounds.size().max_element().max(1.0);
+        // The grid index wants a reach; about a typical disc size keeps its cells small.
+        let reach = (scale / 16.0).max(1e-6);
+        let mut g = Self {
+            discs,
+            bounds: *bounds,
+            points: vec![start, goal],
+            adj: vec![Vec::new(), Vec::new()],
+            on_disc: vec![Vec::new(); discs.len()],
+            near: ObstacleSet::new(discs, reach),
+            tol: 1e-9 * scale,
+        };
+        g.try_segment(0, 1, start, goal);
+        // Tangents from start and goal to every disc.
+        for (endpoint, p) in [(0usize, start), (1usize, goal)] {
+            for (i, d) in discs.iter().enumerate() {
+                for (_, q) in tangents(p, 0.0, d.center, d.radius, false) {
+                    let a = g.add_point(Some(i), q);
+                    g.try_segment(endpoint, a, p, q);
+                }
+            }
+        }
+        // Bitangents between every pair of discs.
+        for i in 0..discs.len() {
+            for j in i + 1..discs.len() {
+                let (a, b) = (discs[i], discs[j]);
+                let both_points = a.radius == 0.0 || b.radius == 0.0;
+                let mut pairs = tangents(a.center, a.radius, b.center, b.radius, false);
+                if !both_points {
+                    pairs.extend(tangents(a.center, a.radius, b.center, b.radius, true));
+                }
+                for (pa, pb) in pairs {
+                    if !g.point_free(pa) || !g.point_free(pb) {
+                        continue;
+                    }
+                    let na = g.add_point(Some(i), pa);
+                    let nb = g.add_point(Some(j), pb);
+                    g.try_segment(na, nb, pa, pb);
+                }
+            }
+        }
+        g.add_arcs();
+        g
+    }
+
+    /// A node at `p` (on disc `disc`, if any).
+    fn add_point(&mut self, disc: Option<usize>, p: DVec2) -> usize {
+        let id = self.points.len();
+        self.points.push(p);
+        self.adj.push(Vec::new());
+        if let Some(i) = disc {
+            let c = self.discs[i].center;
+            let angle = wrap_0_tau((p - c).y.atan2((p - c).x));
+            self.on_disc[i].push((angle, id));
+        }
+        id
+    }
+
+    /// Inside the bounds and not strictly inside any disc.
+    fn point_free(&self, p: DVec2) -> bool {
+        let b = &self.bounds;
+        if p.x < b.min.x - self.tol
+            || p.x > b.max.x + self.tol
+            || p.y < b.min.y - self.tol
+            || p.y > b.max.y + self.tol
+        {
+            return false;
+        }
+        let mut free = true;
+        self.near.for_each_near_segment(p, p, |o| {
+            if free && (p - o.center).length() < o.radius - self.tol {
+                free = false;
+            }
+        });
+        free
+    }
+
+    /// Add the segment `a`-`b` between nodes `na`, `nb` when it enters no disc.
+    fn try_segment(&mut self, na: usize, nb: usize, a: DVec2, b: DVec2) {
+        if !self.point_free(a) || !self.point_free(b) {
+            return;
+        }
+        let mut free = true;
+        let tol = self.tol;
+        self.near.for_each_near_segment(a, b, |o| {
+            if free && segment_distance(a, b, o.center) < o.radius - tol {
+                free = false;
+            }
+        });
+        if free {
+            let len = (b - a).length();
+            self.adj[na].push((nb, len, Edge::Segment));
+            self.adj[nb].push((na, len, Edge::Segment));
+        }
+    }
+
+    /// Arcs between angularly consecutive nodes of each disc, where the arc is free.
+    fn add_arcs(&mut self) {
+        for i in 0..self.discs.len() {
+            let mut nodes = std::mem::take(&mut self.on_disc[i]);
+            if nodes.len() < 2 {
+                self.on_disc[i] = nodes;
+                continue;
+            }
+            nodes.sort_by(|x, y| x.0.total_cmp(&y.0));
+            let d = self.discs[i];
+            if d.radius == 0.0 {
+                // A point obstacle: all its nodes are one place.
+                for w in nodes.windows(2) {
+                    let (a, b) = (w[0].1, w[1].1);
+                    let arc = Edge::Arc {
+                        disc: i,
+                        from: 0.0,
+                        sweep: 0.0,
+                    };
+                    self.adj[a].push((b, 0.0, arc));
+                    self.adj[b].push((a, 0.0, arc));
+                }
+                self.on_disc[i] = nodes;
+                continue;
+            }
+            let blocked = self.blocked_intervals(i);
+            if blocked.iter().any(|&(_, w)| w >= TAU) {
+                self.on_disc[i] = nodes;
+                continue;
+            }
+            let m = nodes.len();
+            for k in 0..m {
+                let (a0, na) = nodes[k];
+                let (mut a1, nb) = nodes[(k + 1) % m];
+                if k + 1 == m {
+                    a1 += TAU;
+                }
+                let sweep = a1 - a0;
+                if sweep < 0.0 || !arc_free(a0, sweep, &blocked) {
+                    continue;
+                }
+                let len = d.radius * sweep;
+                self.adj[na].push((
+                    nb,
+                    len,
+                    Edge::Arc {
+                        disc: i,
+                        from: a0,
+                        sweep,
+                    },
+                ));
+                self.adj[nb].push((
+                    na,
+                    len,
+                    Edge::Arc {
+                        disc: i,
+                        from: a1,
+                        sweep: -sweep,
+                    },
+                ));
+            }
+            self.on_disc[i] = nodes;
+        }
+    }
+
+    /// Angular intervals `(start, width)` of disc `i`'s boundary that lie inside another disc
+    /// or outside the bounds (width >= 2 pi: all of it).
+    fn blocked_intervals(&self, i: usize) -> Vec<(f64, f64)> {
+        let d = self.discs[i];
+        let (c, r) = (d.center, d.radius);
+        let mut out = Vec::new();
+        for (j, o) in self.discs.iter().enumerate() {
+            if j == i {
+                continue;
+            }
+            let v = o.center - c;
+            let dist = v.length();
+            if dist >= r + o.radius - self.tol {
+                continue;
+            }
+            if o.radius >= r + dist {
+                out.push((0.0, TAU));
+                return out;
+            }
+            if r >= o.radius + dist {
+                continue;
+            }
+            let cos =
+                ((r * r + dist * dist - o.radius * o.radius) / (2.0 * r * dist)).clamp(-1.0, 1.0);
+            let half = cos.acos();
+            out.push((wrap_0_tau(v.y.atan2(v.x) - half), 2.0 * half));
+        }
+        let b = &self.bounds;
+        // (inward distance from the wall to the centre, the wall's outward direction angle)
+        for (inside, dir) in [
+            (c.x - b.min.x, PI),
+            (b.max.x - c.x, 0.0),
+            (c.y - b.min.y, 1.5 * PI),
+            (b.max.y - c.y, 0.5 * PI),
+        ] {
+            if inside >= r {
+                continue;
+            }
+            if inside <= -r {
+                out.push((0.0, TAU));
+                return out;
+            }
+            let half = (inside / r).clamp(-1.0, 1.0).acos();
+            out.push((wrap_0_tau(dir - half), 2.0 * half));
+        }
+        out
+    }
+
+    fn solve(&self) -> Option<ShortestPath> {
+        let n = self.points.len();
+        let mut dist = vec![f64::INFINITY; n];
+        let mut prev: Vec<Option<(usize, Edge)>> = vec![None; n];
+        let mut heap = BinaryHeap::new();
+        dist[0] = 0.0;
+        heap.push(State { cost: 0.0, node: 0 });
+        while let Some(State { cost, node }) = heap.pop() {
+            if node == 1 {
+                break;
+            }
+            if cost > dist[node] {
+                continue;
+            }
+            for &(next, len, edge) in &self.adj[node] {
+                let c = cost + len;
+                if c < dist[next] {
+                    dist[next] = c;
+                    prev[next] = Some((node, edge));
+                    heap.push(State {
+                        cost: c,
+                        node: next,
+                    });
+                }
+            }
+        }
+        if !dist[1].is_finite() {
+            return None;
+        }
+        // Read the chain back from the goal.
+        let mut chain = Vec::new();
+        let mut at = 1;
+        while let Some((p, e)) = prev[at] {
+            chain.push((p, at, e));
+            at = p;
+        }
+        chain.reverse();
+        let mut vertices = vec![self.points[0]];
+        let mut path = vec![self.points[0]];
+        for (_, to, edge) in chain {
+            if let Edge::Arc { disc, from, sweep } = edge {
+                let d = self.discs[disc];
+                if d.radius > 0.0 && sweep != 0.0 {
+                    push_arc(&mut path, d.center, d.radius, from, sweep, &self.bounds);
+                }
+            }
+            let p = self.points[to];
+            if path.last() != Some(&p) {
+                path.push(p);
+            }
+            if vertices.last() != Some(&p) {
+                vertices.push(p);
+            }
+        }
+        Some(ShortestPath {
+            length: dist[1],
+            vertices,
+            path,
+        })
+    }
+}
+
+/// The circumscribed polygon's corners of an arc (the end point itself is pushed by the
+/// caller), clamped to the bounds.
+fn push_arc(path: &mut Vec<DVec2>, c: DVec2, r: f64, from: f64, sweep: f64, b: &Bounds) {
+    let pieces = (sweep.abs() / ARC_STEP).ceil().max(1.0) as usize;
+    let delta = sweep / pieces as f64;
+    let corner = r / (delta / 2.0).cos();
+    for k in 0..pieces {
+        let a = from + delta * (k as f64 + 0.5);
+        let p = c + DVec2::new(a.cos(), a.sin()) * corner;
+        path.push(p.clamp(b.min, b.max));
+    }
+}
+
+/// Whether the counter-clockwise arc from `a0` over `sweep` misses every blocked interval.
+fn arc_free(a0: f64, sweep: f64, blocked: &[(f64, f64)]) -> bool {
+    const EPS: f64 = 1e-12;
+    blocked.iter().all(|&(s, w)| {
+        // Interval start relative to the arc start, in [0, 2 pi).
+        let rel = wrap_0_tau(s - a0);
+        let starts_inside = rel + EPS < sweep;
+        let covers_start = rel + w > TAU + EPS;
+        !(starts_inside || covers_start)
+    })
+}
+
+/// Common tangent segments of discs `(c1, r1)` and `(c2, r2)`: outer ones, or the inner
+/// (crossing) ones when `inner`. Each is `(point on disc 1, point on disc 2)`. None when one
+/// disc holds the other (outer) or the discs overlap (inner).
+pub(crate) fn tangents(c1: DVec2, r1: f64, c2: DVec2, r2: f64, inner: bool) -> Vec<(DVec2, DVec2)> {
+    let v = c2 - c1;
+    let d = v.length();
+    let cos = if inner { (r1 + r2) / d } else { (r1 - r2) / d };
+    if d == 0.0 || !cos.is_finite() || cos.abs() >= 1.0 {
+        return Vec::new();
+    }
+    let u = v / d;
+    let theta = cos.acos();
+    let sign2 = if inner { -1.0 } else { 1.0 };
+    [theta, -theta]
+        .into_iter()
+        .map(|t| {
+            let n = rotate(u, t);
+            (c1 + n * r1, c2 + n * (r2 * sign2))
+        })
+        .collect()
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct State {
+    cost: f64,
+    node: usize,
+}
+
+impl Eq for State {}
+
+impl Ord for State {
+    fn cmp(&self, other: &Self) -> Ordering {
+        // Smallest cost first; ties by node for a deterministic order.
+        other
+            .cost
+            .total_cmp(&self.cost)
+            .then_with(|| other.node.cmp(&self.node))
+    }
+}
+
+impl PartialOrd for State {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
