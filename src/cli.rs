@@ -151,6 +151,12 @@ enum Command {
         /// Scenario for the noise test (the paper uses S5).
         #[arg(long, default_value = "scenarios/s5_complex.json")]
         scenario: PathBuf,
+        /// Ours: cluttered 30 x 30 m scenes per density in the density sweep.
+        #[arg(long, default_value_t = 100)]
+        clutter_fields: usize,
+        /// Ours: densities of the sweep, discs per square metre, comma-separated.
+        #[arg(long, default_value = "0.015,0.03,0.045", value_delimiter = ',')]
+        densities: Vec<f64>,
         #[command(flatten)]
         common: ExperimentArgs,
     },
@@ -258,8 +264,25 @@ fn run_experiment(command: Command) -> Result<(), String> {
             sigma,
             noise_trials,
             scenario,
+            clutter_fields,
+            densities,
             common,
         } => {
+            if clutter_fields == 0 || clutter_fields > 100_000 {
+                return Err(format!(
+                    "--clutter-fields must be between 1 and 100000, got {clutter_fields}"
+                ));
+            }
+            if densities.is_empty()
+                || densities.len() > 50
+                || densities
+                    .iter()
+                    .any(|d| !(d.is_finite() && *d > 0.0 && *d <= 1.0))
+            {
+                return Err(format!(
+                    "--densities must be 1 to 50 numbers in (0, 1] discs per square metre, got {densities:?}"
+                ));
+            }
             if fields == 0 || fields > 100_000 {
                 return Err(format!(
                     "--fields must be between 1 and 100000, got {fields}"
@@ -279,6 +302,8 @@ fn run_experiment(command: Command) -> Result<(), String> {
                 seed,
                 sigma,
                 noise_trials,
+                clutter_fields,
+                densities,
                 ..report::Settings::default()
             };
             emit(

@@ -404,6 +404,36 @@ pub const OUR_TOGGLES: [&str; 9] = [
     "waypoints",
 ];
 
+/// One toggle for a learner: its name, a short label, what it does in plain words, and
+/// whether it is ours (beyond the paper).
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct ToggleInfo {
+    /// JSON / CLI name.
+    pub name: &'static str,
+    /// Short label.
+    pub label: &'static str,
+    /// What switching it on does.
+    pub description: &'static str,
+    /// Beyond the paper.
+    pub ours: bool,
+}
+
+/// Every toggle, the paper's three first (the page's checkboxes read this).
+pub const TOGGLE_INFO: [ToggleInfo; 12] = [
+    ToggleInfo { name: "field", label: "Improved repulsive field (Eq. 5-8)", description: "Repulsion is multiplied by the distance to the goal to the power n, so it vanishes at the goal (Theorem 1).", ours: false },
+    ToggleInfo { name: "subgoal", label: "Virtual sub-goal escape (Eq. 9-10)", description: "When the robot stops making progress, a temporary goal beside it leads it out of the trap.", ours: false },
+    ToggleInfo { name: "adaptive", label: "Adaptive step size (Eq. 11)", description: "Small steps next to obstacles, large steps in the open.", ours: false },
+    ToggleInfo { name: "bounded", label: "Bounded goal-distance factor", description: "The goal-distance factor becomes rho_g^n / (d^n + rho_g^n): still zero at the goal, but never stronger than classic repulsion far away.", ours: true },
+    ToggleInfo { name: "sliding", label: "Sliding repulsion", description: "Obstacles act only when they block the line of sight to the target, and then only cancel the motion into them: the robot slides along instead of bouncing back.", ours: true },
+    ToggleInfo { name: "walls", label: "Bounds are walls", description: "No step leaves the map; a step that would is turned along the wall.", ours: true },
+    ToggleInfo { name: "damping", label: "Oscillation damping", description: "A heading that turns by more than 60 degrees is averaged with the previous one, so the path cannot zig-zag.", ours: true },
+    ToggleInfo { name: "inflate", label: "Safety margin (inflated obstacles)", description: "Every disc is grown by safety_margin and no step enters a grown disc (paper section 5.1).", ours: true },
+    ToggleInfo { name: "sensing", label: "Limited sensing", description: "The robot knows only the obstacles within sensing_radius, like a real sensor.", ours: true },
+    ToggleInfo { name: "tangent", label: "Tangent heading (TangentBug)", description: "When an obstacle blocks the way, head for the edge of what is seen that promises the shortest way round.", ours: true },
+    ToggleInfo { name: "follow", label: "Boundary following (TangentBug leave rule)", description: "In a local minimum, follow the obstacle's edge and leave it only where the way to the goal gets shorter than ever before; a full loop proves the goal unreachable.", ours: true },
+    ToggleInfo { name: "waypoints", label: "Global guidance (waypoints)", description: "Steer for the farthest visible point of the shortest path around the grown discs (paper section 5.2).", ours: true },
+];
+
 /// The paper's three toggles, by name.
 pub const PAPER_TOGGLES: [&str; 3] = ["field", "subgoal", "adaptive"];
 

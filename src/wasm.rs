@@ -20,8 +20,9 @@ use crate::field::{force_breakdown, sample_field, sample_potential, FieldKind};
 use crate::geometry::Obstacle;
 use crate::heatmap;
 use crate::params::{limits, Improvements, Params};
-use crate::planner::{plan_in, PlanResult};
-use crate::rrt::rrt_in;
+use crate::planners::apf::PlanResult;
+use crate::planners::rrt::rrt_in;
+use crate::planners::{Context, Planner, PLANNERS};
 use crate::scenario::Scenario;
 use crate::spatial::ObstacleSet;
 
@@ -79,8 +80,9 @@ fn field_kind(name: &str) -> Result<FieldKind, Error> {
     match name {
         "traditional" => Ok(FieldKind::Traditional),
         "improved" => Ok(FieldKind::Improved),
+        "bounded" => Ok(FieldKind::Bounded),
         other => Err(Error::Invalid(format!(
-            "field must be \"traditional\" or \"improved\", got \"{other}\""
+            "field must be \"traditional\", \"improved\" or \"bounded\", got \"{other}\""
         ))),
     }
 }
@@ -177,19 +179,19 @@ impl FieldImage {
 pub struct World {
     scenario: Scenario,
     improvements: Improvements,
-    obstacles: ObstacleSet,
+    /// The validated scene, indexed, with the cached shortest and guidance paths.
+    ctx: Context,
     last: Option<PlanResult>,
 }
 
 // Rust-only helpers.
 impl World {
     fn build(scenario: Scenario) -> Result<Self, Error> {
-        scenario.validate()?;
-        let obstacles = ObstacleSet::new(&scenario.obstacles, scenario.params.rho0);
+        let ctx = Context::new(&scenario)?;
         Ok(Self {
             scenario,
             improvements: Improvements::IMPROVED,
-            obstacles,
+            ctx,
             last: None,
         })
     }
@@ -202,9 +204,15 @@ impl World {
         let reindex = next.obstacles != self.scenario.obstacles
             || next.params.rho0 != self.scenario.params.rho0;
         self.scenario = next;
-        if reindex {
-            self.obstacles = ObstacleSet::new(&self.scenario.obstacles, self.scenario.params.rho0);
-        }
+        let s = &self.scenario;
+        // Any edit can change the shortest path, so the context (and its caches) is new; the
+        // obstacle index is rebuilt only when the obstacles or rho0 changed.
+        let obstacles = if reindex {
+            ObstacleSet::new(&s.obstacles, s.params.rho0)
+        } else {
+            self.ctx.obstacles.clone()
+        };
+        self.ctx = Context::from_parts(s.start, s.goal, s.bounds_rect(), obstacles, s.params);
         self.last = None;
         Ok(())
     }
@@ -226,17 +234,10 @@ impl World {
         Ok(())
     }
 
-    fn run_plan(&mut self) -> &PlanResult {
-        let s = &self.scenario;
-        let result = plan_in(
-            s.start,
-            s.goal,
-            &s.bounds_rect(),
-            &self.obstacles,
-            &s.params,
-            self.improvements,
-        );
-        self.last.insert(result)
+    fn run_plan(&mut self) -> Result<&PlanResult, Error> {
+        let mut result = self.ctx.run_toggles(self.improvements)?;
+        result.metrics.set_yardstick(self.ctx.yardstick());
+        Ok(self.last.insert(result))
     }
 
     fn target_or_goal(&self, tx: Option<f64>, ty: Option<f64>) -> Result<DVec2, Error> {
@@ -382,18 +383,20 @@ impl World {
         to_js(&Params::default())
     }
 
-    /// Switch the three improvements.
+    /// Switch the paper's three improvements; the ingredients of ours are switched off (use
+    /// `setToggle` / `setToggles` for those).
     #[wasm_bindgen(js_name = setImprovements)]
     pub fn set_improvements(&mut self, field: bool, subgoal: bool, adaptive: bool) {
         self.improvements = Improvements {
             field,
             subgoal,
             adaptive,
+            ..Improvements::TRADITIONAL
         };
         self.last = None;
     }
 
-    /// The toggles as `{field, subgoal, adaptive}`.
+    /// Every toggle as `{field, subgoal, adaptive, bounded, ...}`.
     pub fn improvements(&self) -> Result<JsValue, JsError> {
         to_js(&self.improvements)
     }
@@ -401,15 +404,83 @@ impl World {
     /// Plan with the current scene and toggles: `{planner, improvements, outcome, path, steps,
     /// events, metrics}`, the CLI's JSON shape.
     pub fn plan(&mut self) -> Result<JsValue, JsError> {
-        let r = self.run_plan();
+        let r = self.run_plan().map_err(js_err)?;
         to_js(r)
+    }
+
+    /// Run the planner named `name` (`traditional`, `improved`, `rrt`, `shortest`, `robust`,
+    /// `guided`; see [`planners`]) with its own preset toggles, without changing this world's
+    /// toggles or last plan. `seed` (default 0) drives RRT. Same result shape as `plan()`.
+    #[wasm_bindgen(js_name = planWith)]
+    pub fn plan_with(&self, name: &str, seed: Option<f64>) -> Result<JsValue, JsError> {
+        let planner = Planner::from_name(name).map_err(js_err)?;
+        let seed = whole_seed(seed.unwrap_or(0.0))?;
+        let run = self.ctx.run(planner, None, seed).map_err(js_err)?;
+        to_js(&run.result)
+    }
+
+    /// The exact shortest path (ours): `{length, path}` with `path` a `Float64Array`
+    /// `[x0, y0, ...]` that touches but never enters a disc, or `null` when the goal is
+    /// unreachable. Throws for scenes beyond the size the exact search handles.
+    #[wasm_bindgen(js_name = shortestPath)]
+    pub fn shortest_path(&self) -> Result<JsValue, JsError> {
+        let Some(sp) = self.ctx.shortest().map_err(js_err)? else {
+            return Ok(JsValue::NULL);
+        };
+        let out = js_sys::Object::new();
+        js_sys::Reflect::set(&out, &"length".into(), &sp.length.into())
+            .and_then(|_| js_sys::Reflect::set(&out, &"path".into(), &flat(&sp.path)))
+            .map_err(|_| JsError::new("cannot build the shortest-path object"))?;
+        Ok(out.into())
+    }
+
+    /// The shortest length for the yardstick, or `undefined` when the goal is unreachable or
+    /// the scene has more obstacles than the automatic yardstick handles.
+    pub fn yardstick(&self) -> Option<f64> {
+        self.ctx.yardstick()
+    }
+
+    /// Switch one toggle by name (the paper's `field`, `subgoal`, `adaptive` or ours:
+    /// `bounded`, `sliding`, `walls`, `damping`, `inflate`, `sensing`, `tangent`, `follow`,
+    /// `waypoints`). Throws for an unknown name.
+    #[wasm_bindgen(js_name = setToggle)]
+    pub fn set_toggle(&mut self, name: &str, on: bool) -> Result<(), JsError> {
+        let mut next = self.improvements;
+        next.set(name, on).map_err(js_err)?;
+        self.improvements = next;
+        self.last = None;
+        Ok(())
+    }
+
+    /// Replace every toggle from an object `{field: true, ...}` (missing keys are off) or a
+    /// preset name (`traditional`, `improved`, `robust`, `guided`).
+    #[wasm_bindgen(js_name = setToggles)]
+    pub fn set_toggles(&mut self, toggles: JsValue) -> Result<(), JsError> {
+        let next = if let Some(name) = toggles.as_string() {
+            let planner = Planner::from_name(&name).map_err(js_err)?;
+            let info = planner.info();
+            if !info.toggles {
+                return Err(JsError::new(&format!(
+                    "`{name}` is not an APF planner; its toggles cannot be set"
+                )));
+            }
+            info.preset
+        } else {
+            let imp: Improvements = serde_wasm_bindgen::from_value(toggles.clone())
+                .map_err(|e| JsError::new(&format!("invalid toggles: {e}")))?;
+            reject_unknown_keys::<Improvements>(&toggles).map_err(js_err)?;
+            imp
+        };
+        self.improvements = next;
+        self.last = None;
+        Ok(())
     }
 
     /// The last plan's path as `[x0, y0, x1, y1, ...]` (plans first if the scene changed).
     #[wasm_bindgen(js_name = pathArray)]
     pub fn path_array(&mut self) -> Float64Array {
         if self.last.is_none() {
-            self.run_plan();
+            let _ = self.run_plan();
         }
         flat(self.last.as_ref().map_or(&[][..], |r| &r.path))
     }
@@ -418,7 +489,7 @@ impl World {
     #[wasm_bindgen(js_name = stepsArray)]
     pub fn steps_array(&mut self) -> Float64Array {
         if self.last.is_none() {
-            self.run_plan();
+            let _ = self.run_plan();
         }
         Float64Array::from(self.last.as_ref().map_or(&[][..], |r| &r.steps[..]))
     }
@@ -433,7 +504,7 @@ impl World {
             s.start,
             s.goal,
             &s.bounds_rect(),
-            &self.obstacles,
+            &self.ctx.obstacles,
             &s.params,
             seed,
         );
@@ -468,7 +539,7 @@ impl World {
             nx,
             ny,
             target,
-            &self.obstacles,
+            &self.ctx.obstacles,
             &s.params,
             kind,
         )
@@ -506,7 +577,7 @@ impl World {
             nx,
             ny,
             target,
-            &self.obstacles,
+            &self.ctx.obstacles,
             &s.params,
             kind,
         )
@@ -540,7 +611,7 @@ impl World {
         let kind = field_kind(field).map_err(js_err)?;
         let q = finite_point("point", x, y).map_err(js_err)?;
         let target = self.target_or_goal(tx, ty).map_err(js_err)?;
-        let b = force_breakdown(q, target, &self.obstacles, &self.scenario.params, kind);
+        let b = force_breakdown(q, target, &self.ctx.obstacles, &self.scenario.params, kind);
         to_js(&b)
     }
 }
@@ -585,6 +656,19 @@ fn whole_seed(seed: f64) -> Result<u64, JsError> {
             "seed must be a whole number in [0, 2^53], got {seed}"
         )))
     }
+}
+
+/// The planner registry: `[{planner, name, label, description, toggles, preset, ours}]`, the
+/// same list the CLI's `--planner` reads.
+#[wasm_bindgen]
+pub fn planners() -> Result<JsValue, JsError> {
+    to_js(&PLANNERS)
+}
+
+/// Every toggle: `[{name, label, description, ours}]`, the paper's three first.
+#[wasm_bindgen(js_name = toggleInfo)]
+pub fn toggle_info() -> Result<JsValue, JsError> {
+    to_js(&crate::params::TOGGLE_INFO)
 }
 
 /// The crate version.

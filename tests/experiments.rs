@@ -39,9 +39,13 @@ fn table_csv_has_its_header_and_sane_values() {
     let mut lines = out.lines();
     assert_eq!(
         lines.next().unwrap(),
-        "scenario,method,success_rate,length_mean,length_std,time_ms_mean,time_ms_std,smoothness_mean,smoothness_std,min_clearance_mean,min_clearance_std"
+        "scenario,method,success_rate,length_mean,length_std,time_ms_mean,time_ms_std,smoothness_mean,smoothness_std,min_clearance_mean,min_clearance_std,length_ratio_mean,length_ratio_std,flags"
     );
-    assert_eq!(lines.count(), 18, "6 scenarios x 3 methods");
+    assert_eq!(
+        lines.count(),
+        36,
+        "6 scenarios x 6 methods (the paper's 3, then shortest, robust, guided)"
+    );
 }
 
 #[test]
@@ -53,10 +57,14 @@ fn table_json_lengths_are_at_least_the_straight_line() {
     )))
     .unwrap();
     let rows = v["rows"].as_array().unwrap();
-    assert_eq!(rows.len(), 3 * scenarios.len());
+    assert_eq!(rows.len(), 6 * scenarios.len());
     for (i, row) in rows.iter().enumerate() {
         rate_ok(&row["success_rate"]);
-        let s = &scenarios[i / 3].1;
+        let s = &scenarios[i / 6].1;
+        if let Some(ratio) = row["length_ratio"]["mean"].as_f64() {
+            // Nothing beats the exact shortest path (gap to the goal included).
+            assert!(ratio >= 1.0 - 1e-9, "row {i}: length ratio {ratio} below 1");
+        }
         // A run may stop within goal_tolerance of the goal.
         let straight = (s.goal - s.start).length() - s.params.goal_tolerance;
         if let Some(len) = row["length"]["mean"].as_f64() {
@@ -76,11 +84,22 @@ fn table_json_lengths_are_at_least_the_straight_line() {
 #[test]
 fn ablation_steps_sensitivity_and_robustness_parse() {
     let a = json(&["ablation", "--format", "json"]);
+    let a = a
+        .as_array()
+        .expect("two tables: the paper's toggles and ours");
     assert_eq!(
-        a["rows"].as_array().unwrap().len(),
+        a[0]["rows"].as_array().unwrap().len(),
         6 * 8,
         "eight combinations per scenario"
     );
+    let ours = a[1]["rows"].as_array().unwrap();
+    assert_eq!(ours.len(), 21, "robust + 10 leave-one-out, guided + 9");
+    assert_eq!(ours[0]["variant"], "robust");
+    assert_eq!(
+        ours[0]["scenarios"], "all",
+        "robust reaches all six scenarios"
+    );
+    assert_eq!(ours[0]["clutter_success"], 100.0);
     let (code, out, _) = apf(&["steps", "--format", "csv"]);
     assert_eq!(code, 0);
     assert!(out.starts_with("scenario,strategy,outcome,length,smoothness,steps,"));
@@ -103,14 +122,41 @@ fn ablation_steps_sensitivity_and_robustness_parse() {
         "6",
         "--noise-trials",
         "3",
+        "--clutter-fields",
+        "5",
+        "--densities",
+        "0.02,0.04",
         "--format",
         "json",
     ]);
-    for t in r.as_array().unwrap() {
+    let tables = r.as_array().unwrap();
+    for t in tables {
         for row in t["rows"].as_array().unwrap() {
             rate_ok(&row["success_rate"]);
         }
     }
+    let density = &tables[2]["rows"];
+    assert_eq!(
+        density.as_array().unwrap().len(),
+        2 * 6,
+        "two densities x six planners"
+    );
+    for row in density.as_array().unwrap() {
+        if row["planner"] == "Shortest path (yardstick)" {
+            assert_eq!(
+                row["success_rate"], 100.0,
+                "the yardstick reaches every reachable goal"
+            );
+            let ratio = row["ratio_median"].as_f64().unwrap();
+            assert!(
+                (ratio - 1.0).abs() < 1e-4,
+                "the drawn shortest path is within 1e-4 of the exact length, got ratio {ratio}"
+            );
+        }
+    }
+    let (code, _, err) = apf(&["robustness", "--densities", "0,0.1"]);
+    assert_eq!(code, 2, "a zero density is refused");
+    assert!(err.contains("--densities"), "{err}");
     let (code, out, _) = apf(&["robustness", "--fields", "4", "--noise-trials", "2"]);
     assert_eq!(code, 0);
     assert!(out.contains("| Planner |"), "markdown by default: {out}");

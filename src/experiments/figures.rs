@@ -338,3 +338,64 @@ pub fn line_svg(
     }
     Ok(buf)
 }
+
+/// Several named series of `(x, y)` points as lines with markers (ours: success against
+/// density, length-ratio distributions).
+pub fn lines_svg(
+    title: &str,
+    x_desc: &str,
+    y_desc: &str,
+    series: &[(String, Vec<(f64, f64)>)],
+    y_range: (f64, f64),
+) -> Result<String, String> {
+    let mut buf = String::new();
+    {
+        let root = SVGBackend::with_string(&mut buf, (680, 420)).into_drawing_area();
+        let all = series.iter().flat_map(|s| s.1.iter());
+        let (xmin, xmax) = all.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
+            (a.min(p.0), b.max(p.0))
+        });
+        let (xmin, xmax) = if xmin.is_finite() {
+            (xmin, xmax.max(xmin + 1e-9))
+        } else {
+            (0.0, 1.0)
+        };
+        let draw = || -> Result<(), Box<dyn std::error::Error + '_>> {
+            root.fill(&WHITE)?;
+            let pad = (xmax - xmin) * 0.04;
+            let mut chart = ChartBuilder::on(&root)
+                .caption(title, ("sans-serif", 17))
+                .margin(12)
+                .x_label_area_size(40)
+                .y_label_area_size(50)
+                .build_cartesian_2d((xmin - pad)..(xmax + pad), y_range.0..y_range.1)?;
+            chart
+                .configure_mesh()
+                .x_desc(x_desc)
+                .y_desc(y_desc)
+                .draw()?;
+            for (i, (name, pts)) in series.iter().enumerate() {
+                let color = PALETTE[i % PALETTE.len()];
+                chart
+                    .draw_series(LineSeries::new(pts.iter().copied(), color.stroke_width(2)))?
+                    .label(name.clone())
+                    .legend(move |(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(3))
+                    });
+                if pts.len() <= 12 {
+                    chart.draw_series(pts.iter().map(|&p| Circle::new(p, 4, color.filled())))?;
+                }
+            }
+            chart
+                .configure_series_labels()
+                .position(SeriesLabelPosition::LowerRight)
+                .background_style(WHITE.mix(0.85))
+                .border_style(BLACK)
+                .draw()?;
+            Ok(())
+        };
+        let result = draw().map_err(|e| e.to_string());
+        finish(&root, result)?;
+    }
+    Ok(buf)
+}

@@ -5,6 +5,8 @@
 //! - [`steps`]: adaptive vs fixed 0.1 m vs fixed 0.5 m steps (section 3.3).
 //! - [`sensitivity`]: the k_att x k_rep grid and the rho0 sweep on S5 (section 4.6).
 //! - [`robustness`]: seeded random fields and Gaussian obstacle noise on S5 (section 4.7).
+//! - [`density`]: ours, the clutter-density sweep of every planner with the length ratio.
+//! - [`ours`]: ours, leave-one-out ablation of the robust and guided ingredients.
 //! - [`report`]: regenerate `RESULTS.md` and the `results/` tables and figures.
 //!
 //! Every runner returns [`Table`]s (markdown, CSV or JSON) plus the data its figure needs.
@@ -12,7 +14,9 @@
 //! parallel run gives the same tables as `jobs = 1` (planning times aside).
 
 pub mod ablation;
+pub mod density;
 pub mod figures;
+pub mod ours;
 pub mod report;
 pub mod robustness;
 pub mod sensitivity;

@@ -8,8 +8,9 @@
 
 use std::path::Path;
 
-use super::figures::{bars_svg, heatmap_svg, line_svg, paths_svg};
-use super::{ablation, robustness, sensitivity, short_name, steps, table2, write_tables};
+use super::figures::{bars_svg, heatmap_svg, line_svg, lines_svg, paths_svg};
+use super::write_tables;
+use super::{ablation, density, ours, robustness, sensitivity, short_name, steps, table2};
 use super::{RunOptions, Table};
 use crate::params::Improvements;
 use crate::scenario::Scenario;
@@ -27,6 +28,10 @@ pub struct Settings {
     pub sigma: f64,
     /// Noise draws.
     pub noise_trials: usize,
+    /// Ours: cluttered scenes per density in the density sweep.
+    pub clutter_fields: usize,
+    /// Ours: the densities of the sweep (discs per square metre).
+    pub densities: Vec<f64>,
 }
 
 impl Default for Settings {
@@ -37,6 +42,8 @@ impl Default for Settings {
             seed: 0,
             sigma: 0.3,
             noise_trials: 50,
+            clutter_fields: 100,
+            densities: density::DENSITIES.to_vec(),
         }
     }
 }
@@ -58,12 +65,16 @@ pub fn table2_output(
     Ok((vec![table], figs))
 }
 
+/// Cluttered scenes in the ablation of our ingredients.
+pub const ABLATION_CLUTTER_FIELDS: usize = 40;
+
 /// The ablation with a bar chart of path lengths per combination.
 pub fn ablation_output(
     scenarios: &[(String, Scenario)],
     opts: RunOptions,
 ) -> Result<Output, String> {
     let (table, runs) = ablation::run(scenarios, opts);
+    let ours_table = ours::run(scenarios, ABLATION_CLUTTER_FIELDS, opts);
     let groups: Vec<String> = scenarios.iter().map(|(n, _)| short_name(n)).collect();
     let mut series = Vec::new();
     for t in Improvements::all_combinations() {
@@ -83,7 +94,7 @@ pub fn ablation_output(
         &groups,
         &series,
     )?;
-    Ok((vec![table], vec![("ablation.svg".into(), svg)]))
+    Ok((vec![table, ours_table], vec![("ablation.svg".into(), svg)]))
 }
 
 /// The step-size study with a bar chart of path lengths.
@@ -172,7 +183,56 @@ pub fn robustness_output(
         &["random fields".to_string()],
         &rates,
     )?;
-    Ok((vec![random, noise], vec![("robustness.svg".into(), svg)]))
+    let (dens, cells) = density::run(&s.densities, s.clutter_fields, s.seed, opts);
+    let mut success = Vec::new();
+    let mut cdf = Vec::new();
+    for p in crate::planners::Planner::ALL {
+        let mine: Vec<&density::Cellwise> = cells.iter().filter(|c| c.planner == p).collect();
+        success.push((
+            p.info().label.to_string(),
+            mine.iter()
+                .map(|c| {
+                    (
+                        c.density,
+                        100.0 * c.successes as f64 / c.reachable.max(1) as f64,
+                    )
+                })
+                .collect(),
+        ));
+        // Length-ratio distribution over every density, as an empirical CDF (capped at 3).
+        let mut all: Vec<f64> = mine.iter().flat_map(|c| c.ratios.iter().copied()).collect();
+        all.sort_by(f64::total_cmp);
+        let n = all.len().max(1) as f64;
+        cdf.push((
+            p.info().label.to_string(),
+            all.iter()
+                .enumerate()
+                .map(|(k, r)| (r.min(3.0), (k + 1) as f64 / n))
+                .collect(),
+        ));
+    }
+    let success_svg = lines_svg(
+        "Ours: strict success vs clutter density",
+        "discs per square metre",
+        "success (% of reachable goals)",
+        &success,
+        (0.0, 105.0),
+    )?;
+    let cdf_svg = lines_svg(
+        "Ours: length ratio of successful paths (all densities; ratio capped at 3)",
+        "length ratio (path + gap) / shortest",
+        "fraction of successes",
+        &cdf,
+        (0.0, 1.02),
+    )?;
+    Ok((
+        vec![random, noise, dens],
+        vec![
+            ("robustness.svg".into(), svg),
+            ("density_success.svg".into(), success_svg),
+            ("density_ratio.svg".into(), cdf_svg),
+        ],
+    ))
 }
 
 /// Write tables and figures of `out` into `dir`.
