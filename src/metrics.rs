@@ -96,13 +96,9 @@ pub const TOUCH_TOLERANCE: f64 = 1e-7;
 #[must_use]
 pub fn segments_clear(path: &[DVec2], obstacles: &ObstacleSet) -> bool {
     path.windows(2).all(|w| {
-        let mut clear = true;
-        obstacles.for_each_near_segment(w[0], w[1], |o| {
-            if clear && segment_distance(w[0], w[1], o.center) < o.radius - TOUCH_TOLERANCE {
-                clear = false;
-            }
-        });
-        clear
+        !obstacles.any_near_segment(w[0], w[1], |o| {
+            segment_distance(w[0], w[1], o.center) < o.radius - TOUCH_TOLERANCE
+        })
     })
 }
 

@@ -286,6 +286,26 @@ impl ObstacleSet {
         free
     }
 
+    /// Whether `pred` holds for some obstacle that can touch the segment `a`-`b`, stopping at
+    /// the first (same candidates as [`ObstacleSet::for_each_near_segment`]).
+    pub fn any_near_segment(
+        &self,
+        a: DVec2,
+        b: DVec2,
+        mut pred: impl FnMut(&Obstacle) -> bool,
+    ) -> bool {
+        let len = (b - a).length();
+        let samples = (len / self.reach).ceil();
+        if self.grid.is_none() || samples.is_nan() || samples >= 1e5 {
+            return self.obstacles.iter().any(pred);
+        }
+        let n = samples as usize;
+        (0..=n).any(|k| {
+            let t = if n == 0 { 0.0 } else { k as f64 / n as f64 };
+            self.candidates(a + (b - a) * t).any(&mut pred)
+        })
+    }
+
     /// Call `f` for every obstacle that can touch the segment `a`-`b` (some more than once):
     /// all obstacles without the grid, else the candidates of points spaced `reach` apart along
     /// the segment. Exact: a point where an obstacle touches the segment lies within

@@ -174,6 +174,10 @@ impl FieldImage {
     }
 }
 
+/// Scenes up to this many obstacles get the shortest-path yardstick with every `plan()` (a few
+/// milliseconds at most); larger ones only when `yardstick()` or `shortestPath()` is called.
+pub const LIVE_YARDSTICK_MAX_OBSTACLES: usize = 50;
+
 /// The scene being edited, with its parameters, toggles and last plan.
 #[wasm_bindgen]
 pub struct World {
@@ -236,8 +240,17 @@ impl World {
 
     fn run_plan(&mut self) -> Result<&PlanResult, Error> {
         let mut result = self.ctx.run_toggles(self.improvements)?;
-        result.metrics.set_yardstick(self.ctx.yardstick());
+        result.metrics.set_yardstick(self.live_yardstick());
         Ok(self.last.insert(result))
+    }
+
+    /// The yardstick for plans made while editing: only for scenes small enough that the exact
+    /// search fits in a frame ([`LIVE_YARDSTICK_MAX_OBSTACLES`]); `yardstick()` asks for any.
+    fn live_yardstick(&self) -> Option<f64> {
+        if self.scenario.obstacles.len() > LIVE_YARDSTICK_MAX_OBSTACLES {
+            return None;
+        }
+        self.ctx.yardstick()
     }
 
     fn target_or_goal(&self, tx: Option<f64>, ty: Option<f64>) -> Result<DVec2, Error> {
@@ -435,7 +448,8 @@ impl World {
     }
 
     /// The shortest length for the yardstick, or `undefined` when the goal is unreachable or
-    /// the scene has more obstacles than the automatic yardstick handles.
+    /// the scene has more obstacles than the automatic yardstick handles (300). `plan()`
+    /// includes it only up to 50 obstacles, so a drag stays within a frame.
     pub fn yardstick(&self) -> Option<f64> {
         self.ctx.yardstick()
     }

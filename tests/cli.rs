@@ -226,3 +226,109 @@ fn check_reports_every_problem() {
     let all_ok = apf(&["check", "scenarios/s1_open.json", "scenarios/s2_gnron.json"]);
     assert_eq!(all_ok.status.code(), Some(0));
 }
+
+#[test]
+fn every_registry_planner_runs_from_the_cli_with_the_yardstick() {
+    for name in [
+        "traditional",
+        "improved",
+        "rrt",
+        "shortest",
+        "robust",
+        "guided",
+    ] {
+        let out = apf(&["plan", "scenarios/s5_complex.json", "--planner", name]);
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("stdout is JSON");
+        let m = &v["metrics"];
+        for key in [
+            "inside_bounds",
+            "points_outside",
+            "segments_clear",
+            "goal_gap",
+            "strict_success",
+            "shortest_length",
+            "length_ratio",
+        ] {
+            assert!(m.get(key).is_some(), "{name}: metrics.{key} missing: {m}");
+        }
+        let reached = v["outcome"] == "reached";
+        assert_eq!(
+            out.status.code(),
+            Some(if reached { 0 } else { 1 }),
+            "{name}"
+        );
+        assert!(
+            m["shortest_length"].as_f64().unwrap() > 38.0,
+            "{name}: S5's yardstick"
+        );
+    }
+    let out = apf(&["plan", "scenarios/s5_complex.json", "--planner", "robust"]);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["planner"], "robust");
+    assert_eq!(v["improvements"]["tangent"], true);
+    assert_eq!(v["metrics"]["strict_success"], true);
+}
+
+#[test]
+fn an_unreachable_goal_exits_1_with_outcome_unreachable() {
+    let mut obstacles = Vec::new();
+    for k in 0..16 {
+        let a = k as f64 / 16.0 * std::f64::consts::TAU;
+        obstacles.push(format!(
+            "{{\"center\": [{}, {}], \"radius\": 0.8}}",
+            10.0 + 3.0 * a.cos(),
+            10.0 + 3.0 * a.sin()
+        ));
+    }
+    let f = tmp_file(
+        "ring.json",
+        &format!(
+            "{{\"bounds\": [0, 0, 20, 20], \"start\": [2, 2], \"goal\": [10, 10], \"obstacles\": [{}]}}",
+            obstacles.join(",")
+        ),
+    );
+    let out = apf(&["plan", &f, "--planner", "shortest"]);
+    assert_eq!(
+        out.status.code(),
+        Some(1),
+        "unreachable is a planning failure"
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["outcome"], "unreachable");
+    assert_eq!(v["metrics"]["length_ratio"], serde_json::Value::Null);
+    let text = apf(&["plan", &f, "--planner", "robust", "--format", "text"]);
+    let t = String::from_utf8_lossy(&text.stdout);
+    assert!(t.contains("outcome     unreachable"), "{t}");
+    assert!(t.contains("boundary following ended"), "{t}");
+}
+
+#[test]
+fn planner_and_toggle_mistakes_exit_2_with_a_specific_message() {
+    for (args, needle) in [
+        (vec!["--planner", "astar"], "unknown planner `astar`"),
+        (
+            vec!["--planner", "rrt", "--improvements", "field"],
+            "not rrt",
+        ),
+        (
+            vec!["--planner", "shortest", "--improvements", "field"],
+            "not shortest",
+        ),
+        (
+            vec!["--improvements", "field,warp"],
+            "unknown improvement `warp`",
+        ),
+        (vec!["--param", "safety_margin=-1"], "safety_margin"),
+        (vec!["--param", "sensing_radius=0"], "sensing_radius"),
+    ] {
+        let mut all = vec!["plan", "scenarios/s1_open.json"];
+        all.extend(args.iter());
+        let out = apf(&all);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{all:?}: {err}");
+        assert!(
+            err.contains(needle),
+            "{all:?}: expected `{needle}` in {err}"
+        );
+    }
+}

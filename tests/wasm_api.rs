@@ -329,3 +329,68 @@ fn hostile_input_through_the_api_gets_specific_errors() {
         "grid above the limit"
     );
 }
+
+#[test]
+fn plan_with_runs_every_registry_planner_and_keeps_the_worlds_toggles() {
+    let w = world("s5_complex");
+    let list = json(&apf::wasm::planners().unwrap());
+    let names: Vec<&str> = list
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| p["name"].as_str().unwrap())
+        .collect();
+    assert_eq!(
+        names,
+        [
+            "traditional",
+            "improved",
+            "rrt",
+            "shortest",
+            "robust",
+            "guided"
+        ]
+    );
+    for name in names {
+        let r = json(&w.plan_with(name, None).unwrap());
+        assert!(
+            r["metrics"]["shortest_length"].as_f64().unwrap() > 38.0,
+            "{name}: every result carries the yardstick"
+        );
+        if name == "robust" || name == "guided" || name == "shortest" {
+            assert_eq!(r["outcome"], "reached", "{name} reaches S5");
+            assert_eq!(r["metrics"]["strict_success"], true, "{name}");
+        }
+    }
+    assert!(message(w.plan_with("astar", None).unwrap_err()).contains("unknown planner"));
+    assert!(message(w.plan_with("rrt", Some(-1.0)).unwrap_err()).contains("seed"));
+    let sp = json(&w.shortest_path().unwrap());
+    assert!(sp["length"].as_f64().unwrap() > 38.0);
+    assert_eq!(w.yardstick(), sp["length"].as_f64());
+}
+
+#[test]
+fn toggles_of_ours_switch_by_name_and_by_preset() {
+    let mut w = world("s6_symmetric");
+    w.set_toggles(JsValue::from_str("robust")).unwrap();
+    let t = json(&w.improvements().unwrap());
+    assert_eq!(t["tangent"], true);
+    assert_eq!(t["follow"], true);
+    let r = json(&w.plan().unwrap());
+    assert_eq!(r["planner"], "robust");
+    assert_eq!(r["outcome"], "reached");
+    w.set_toggle("damping", false).unwrap();
+    assert_eq!(json(&w.plan().unwrap())["improvements"]["damping"], false);
+    assert!(message(w.set_toggle("warp", true).unwrap_err()).contains("unknown improvement"));
+    assert!(message(w.set_toggles(JsValue::from_str("rrt")).unwrap_err()).contains("not an APF"));
+    // The old three-argument call still means the paper's toggles only.
+    w.set_improvements(true, true, true);
+    let r = json(&w.plan().unwrap());
+    assert_eq!(r["planner"], "improved");
+    assert_matches_golden("s6_symmetric", "improved", &r);
+    let info = json(&apf::wasm::toggle_info().unwrap());
+    assert_eq!(info.as_array().unwrap().len(), 12);
+    assert_eq!(info[0]["name"], "field");
+    assert_eq!(info[0]["ours"], false);
+    assert_eq!(info[3]["ours"], true);
+}

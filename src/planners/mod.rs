@@ -311,16 +311,16 @@ impl Context {
                     tree: r.tree,
                 }
             }
-            Planner::Shortest => {
-                self.too_many_for_shortest()?;
-                let (result, sp) =
-                    shortest::plan_shortest(self.start, self.goal, &self.bounds, &self.obstacles);
-                let _ = self.yardstick.set(sp);
-                Run {
-                    result,
-                    tree: Vec::new(),
-                }
-            }
+            Planner::Shortest => Run {
+                result: shortest::plan_shortest(
+                    self.start,
+                    self.goal,
+                    &self.bounds,
+                    &self.obstacles,
+                    self.shortest()?,
+                ),
+                tree: Vec::new(),
+            },
             _ => Run {
                 result: self.run_toggles(toggles.unwrap_or(info.preset))?,
                 tree: Vec::new(),

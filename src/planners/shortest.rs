@@ -50,6 +50,8 @@ pub struct ShortestPath {
     pub vertices: Vec<DVec2>,
     /// A drawable polyline that never enters a disc (arcs as circumscribed polygons).
     pub path: Vec<DVec2>,
+    /// Time to build and search the graph (ms).
+    pub time_ms: f64,
 }
 
 /// Validate `scenario` and find its shortest path; `Ok(None)` when the goal is unreachable.
@@ -93,29 +95,39 @@ pub fn shortest_in(
         })
         .filter(|o| (start - o.center).length() > o.radius && (goal - o.center).length() > o.radius)
         .collect::<Vec<_>>();
-    if grown.len() != discs.len() {
+    let discs = if grown.len() == discs.len() {
+        &grown[..]
+    } else {
         // Start or goal within a hair of a disc: solve on the true discs.
-        return Graph::build(start, goal, bounds, discs).solve();
+        discs
+    };
+    timed(|| Graph::build(start, goal, bounds, discs).solve())
+}
+
+fn timed(f: impl FnOnce() -> Option<ShortestPath>) -> Option<ShortestPath> {
+    let clock = web_time::Instant::now();
+    let mut out = f();
+    if let Some(p) = &mut out {
+        p.time_ms = clock.elapsed().as_secs_f64() * 1e3;
     }
-    Graph::build(start, goal, bounds, &grown).solve()
+    out
 }
 
 /// Relative growth of the discs for the search (see [`shortest_in`]).
 const HAIR: f64 = 1e-7;
 
-/// The shortest path as a planner result: `reached` with the polyline, or `unreachable`
-/// with the start alone. `time_ms` covers building and searching the graph.
+/// A solved shortest path (`None`: unreachable) as a planner result: `reached` with the
+/// polyline, or `unreachable` with the start alone; `time_ms` is the search's.
 #[must_use]
 pub fn plan_shortest(
     start: DVec2,
     goal: DVec2,
     bounds: &Bounds,
     obstacles: &ObstacleSet,
-) -> (PlanResult, Option<ShortestPath>) {
-    let clock = web_time::Instant::now();
-    let sp = shortest_in(start, goal, bounds, obstacles.all());
-    let time_ms = clock.elapsed().as_secs_f64() * 1e3;
-    let (outcome, path) = match &sp {
+    sp: Option<&ShortestPath>,
+) -> PlanResult {
+    let time_ms = sp.map_or(0.0, |p| p.time_ms);
+    let (outcome, path) = match sp {
         Some(p) => (Outcome::Reached, p.path.clone()),
         None => (Outcome::Unreachable, vec![start]),
     };
@@ -127,20 +139,17 @@ pub fn plan_shortest(
         outcome == Outcome::Reached,
         time_ms,
     );
-    metrics.set_yardstick(sp.as_ref().map(|p| p.length));
+    metrics.set_yardstick(sp.map(|p| p.length));
     let steps = path.windows(2).map(|w| (w[1] - w[0]).length()).collect();
-    (
-        PlanResult {
-            planner: "shortest".into(),
-            improvements: Improvements::TRADITIONAL,
-            outcome,
-            path,
-            steps,
-            events: Vec::new(),
-            metrics,
-        },
-        sp,
-    )
+    PlanResult {
+        planner: "shortest".into(),
+        improvements: Improvements::TRADITIONAL,
+        outcome,
+        path,
+        steps,
+        events: Vec::new(),
+        metrics,
+    }
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -184,8 +193,9 @@ fn rotate(v: DVec2, angle: f64) -> DVec2 {
 impl<'a> Graph<'a> {
     fn build(start: DVec2, goal: DVec2, bounds: &Bounds, discs: &'a [Obstacle]) -> Self {
         let scale = bounds.size().max_element().max(1.0);
-        // The grid index wants a reach; about a typical disc size keeps its cells small.
-        let reach = (scale / 16.0).max(1e-6);
+        // The grid index wants a reach: about a disc's diameter keeps its cells small.
+        let widest = discs.iter().map(|d| d.radius).fold(0.0, f64::max);
+        let reach = (2.0 * widest).max(scale / 100.0).max(1e-6);
         let mut g = Self {
             discs,
             bounds: *bounds,
@@ -200,6 +210,9 @@ impl<'a> Graph<'a> {
         for (endpoint, p) in [(0usize, start), (1usize, goal)] {
             for (i, d) in discs.iter().enumerate() {
                 for (_, q) in tangents(p, 0.0, d.center, d.radius, false) {
+                    if !g.point_free(q) {
+                        continue;
+                    }
                     let a = g.add_point(Some(i), q);
                     g.try_segment(endpoint, a, p, q);
                 }
@@ -251,28 +264,19 @@ impl<'a> Graph<'a> {
         {
             return false;
         }
-        let mut free = true;
-        self.near.for_each_near_segment(p, p, |o| {
-            if free && (p - o.center).length() < o.radius - self.tol {
-                free = false;
-            }
-        });
-        free
+        !self
+            .near
+            .any_near_segment(p, p, |o| (p - o.center).length() < o.radius - self.tol)
     }
 
-    /// Add the segment `a`-`b` between nodes `na`, `nb` when it enters no disc.
+    /// Add the segment `a`-`b` between nodes `na`, `nb` when it enters no disc (its ends are
+    /// already known to be free).
     fn try_segment(&mut self, na: usize, nb: usize, a: DVec2, b: DVec2) {
-        if !self.point_free(a) || !self.point_free(b) {
-            return;
-        }
-        let mut free = true;
         let tol = self.tol;
-        self.near.for_each_near_segment(a, b, |o| {
-            if free && segment_distance(a, b, o.center) < o.radius - tol {
-                free = false;
-            }
-        });
-        if free {
+        let blocked = self
+            .near
+            .any_near_segment(a, b, |o| segment_distance(a, b, o.center) < o.radius - tol);
+        if !blocked {
             let len = (b - a).length();
             self.adj[na].push((nb, len, Edge::Segment));
             self.adj[nb].push((na, len, Edge::Segment));
@@ -450,6 +454,7 @@ impl<'a> Graph<'a> {
             length: dist[1],
             vertices,
             path,
+            time_ms: 0.0,
         })
     }
 }

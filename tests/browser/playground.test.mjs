@@ -105,7 +105,9 @@ test('each toggle changes the result where it matters', async () => {
   const adaptive = await run('s1_open.json', [/adaptive step/]);
   assert.ok(adaptive.result.metrics.steps < fixed.result.metrics.steps / 2,
     `adaptive ${adaptive.result.metrics.steps} steps vs fixed ${fixed.result.metrics.steps}`);
-  assert.deepEqual(adaptive.improvements, { field: false, subgoal: false, adaptive: true });
+  for (const [name, on] of Object.entries(adaptive.improvements)) {
+    assert.equal(on, name === 'adaptive', `only the adaptive step is on, got ${name} = ${on}`);
+  }
   await page.context().close();
 });
 
@@ -254,13 +256,13 @@ test('playback moves the robot and shows the force readout', async () => {
   await page.context().close();
 });
 
-test('compare mode lists traditional, improved and RRT metrics', async () => {
+test('compare mode lists traditional, improved, ours, the yardstick and RRT metrics', async () => {
   const { page } = await session.openPage();
   await selectScenario(page, 's3_u_trap.json');
   await page.getByLabel(/Compare traditional/).check();
-  await page.waitForFunction(() => document.querySelectorAll('#metrics tbody tr').length === 4);
+  await page.waitForFunction(() => document.querySelectorAll('#metrics tbody tr').length === 7);
   const rows = await page.locator('#metrics tbody tr td:first-child').allTextContents();
-  assert.deepEqual(rows.slice(1), ['traditional', 'improved', 'RRT']);
+  assert.deepEqual(rows.slice(1), ['traditional', 'improved', 'robust', 'guided', 'shortest', 'RRT']);
   await page.context().close();
 });
 

@@ -1,6 +1,6 @@
 // The playground: wires the page's controls and pointer input to the wasm World and paints
 // what it returns. All physics (planning, fields, forces) happens in Rust.
-import init, { World, validateScenario, randomScenario, colorRamp } from '../pkg/apf.js';
+import init, { World, validateScenario, randomScenario, colorRamp, planners, toggleInfo } from '../pkg/apf.js';
 import { PARAMS, EXPLAIN } from './params.js';
 import { makeView, draw } from './view.js';
 
@@ -20,8 +20,9 @@ const state = {
   improvements: { field: true, subgoal: true, adaptive: true },
   result: null,
   rrt: null,
-  compare: { traditional: null, improved: null },
-  layers: { heat: true, contours: false, arrows: false, influence: true, path: true, events: true, rrt: false },
+  shortest: null,
+  compare: {},
+  layers: { heat: true, contours: false, arrows: false, influence: true, path: true, events: true, rrt: false, shortest: true },
   heatField: 'auto',
   compareOn: false,
   tool: 'move',
@@ -37,6 +38,17 @@ const state = {
   timings: [],
   legend: { min: 0, max: 1 },
 };
+// The registry of planners and toggles, read from the wasm module at start-up.
+let PRESETS = {};
+let TOGGLES = [];
+// Ghost colours of the compare view (the legend in the Compare panel uses the same words).
+const GHOSTS = [
+  ['traditional', 'rgba(230,120,0,0.9)'],
+  ['improved', 'rgba(0,110,255,0.9)'],
+  ['robust', 'rgba(20,150,70,0.9)'],
+  ['guided', 'rgba(0,160,175,0.9)'],
+];
+const LIVE_YARDSTICK = 50;
 let rrtTimer = 0;
 let saveTimer = 0;
 let frameQueued = false;
@@ -71,9 +83,13 @@ function tryEdit(what, fn) {
 
 // ---- computing ------------------------------------------------------------------------------
 
+function fieldKind() {
+  if (state.improvements.bounded) return 'bounded';
+  return state.improvements.field ? 'improved' : 'traditional';
+}
+
 function heatKind() {
-  if (state.heatField === 'auto') return state.improvements.field ? 'improved' : 'traditional';
-  return state.heatField;
+  return state.heatField === 'auto' ? fieldKind() : state.heatField;
 }
 
 function gridSize(cells) {
@@ -126,14 +142,20 @@ function computeField() {
 function planAll() {
   const t0 = performance.now();
   state.result = state.world.plan();
+  state.compare = {};
   if (state.compareOn) {
-    const keep = state.improvements;
-    state.world.setImprovements(false, false, false);
-    state.compare.traditional = state.world.plan();
-    state.world.setImprovements(true, true, true);
-    state.compare.improved = state.world.plan();
-    state.world.setImprovements(keep.field, keep.subgoal, keep.adaptive);
-    state.world.plan(); // keep the world's last plan = the current toggles (pathArray, CSV)
+    // planWith runs a registry planner with its own preset and leaves the world's toggles alone.
+    for (const [name] of GHOSTS) state.compare[name] = state.world.planWith(name);
+  }
+  state.shortest = null;
+  // The exact search is O(n^2): live up to 50 obstacles (the wasm plan() includes the ratio up
+  // to the same size), beyond that not drawn while editing.
+  if ((state.layers.shortest || state.compareOn) && state.scene.obstacles.length <= LIVE_YARDSTICK) {
+    try {
+      state.shortest = state.world.shortestPath();
+    } catch (e) {
+      state.shortest = null; // a scene too large for the exact search: no yardstick drawn
+    }
   }
   return performance.now() - t0;
 }
@@ -197,8 +219,15 @@ function render() {
   resizeCanvas();
   const ghosts = [];
   if (state.compareOn) {
-    if (state.compare.traditional) ghosts.push({ path: state.compare.traditional.path, color: 'rgba(230,120,0,0.9)' });
-    if (state.compare.improved) ghosts.push({ path: state.compare.improved.path, color: 'rgba(0,110,255,0.9)' });
+    for (const [name, color] of GHOSTS) {
+      if (state.compare[name]) ghosts.push({ path: state.compare[name].path, color });
+    }
+  }
+  if (state.shortest && (state.layers.shortest || state.compareOn)) {
+    const p = state.shortest.path;
+    const pts = [];
+    for (let i = 0; i + 1 < p.length; i += 2) pts.push([p[i], p[i + 1]]);
+    ghosts.push({ path: pts, color: 'rgba(20,20,20,0.85)', dash: [2, 4], width: 2 });
   }
   const { trap } = targetAt(state.robot.index);
   draw($('scene').getContext('2d'), state.view, {
@@ -248,15 +277,33 @@ const OUTCOME_WORDS = {
   collision: 'did not reach the goal: collision with an obstacle',
   stalled: 'did not reach the goal: stalled (the resultant force vanished)',
   max_iterations: 'did not reach the goal: stopped after the iteration budget (max_iterations)',
+  unreachable: 'did not reach the goal: no collision-free path exists (the start or the goal is enclosed)',
 };
+
+// What a plain "success" would hide: leaving the map, cutting a disc between two points, or
+// a path more than twice the shortest possible one.
+function caveats(r) {
+  const m = r.metrics;
+  const out = [];
+  if (!m.inside_bounds) out.push(`it left the map (${m.points_outside} points outside)`);
+  if (!m.segments_clear) out.push('a step cuts through an obstacle between two path points');
+  if (m.length_ratio !== null && m.length_ratio > 2) out.push(`it is ${m.length_ratio.toFixed(1)}x the shortest possible path`);
+  return out;
+}
 
 function updateOutcome() {
   const r = state.result;
   const el = $('outcome');
-  const verdict = r.outcome === 'reached' ? 'success' : 'failed';
-  el.textContent = `Outcome (${r.planner}): ${verdict}, ${OUTCOME_WORDS[r.outcome] ?? r.outcome} after ${r.metrics.steps} steps`;
-  el.className = `outcome ${r.outcome === 'reached' ? 'good' : 'bad'}`;
+  const reached = r.outcome === 'reached';
+  const warn = reached ? caveats(r) : [];
+  const verdict = reached ? (warn.length ? 'success with caveats' : 'success') : 'failed';
+  const ratio = r.metrics.length_ratio;
+  const yard = reached && ratio !== null ? `; ${ratio.toFixed(2)}x the shortest possible length` : '';
+  el.textContent = `Outcome (${r.planner}): ${verdict}, ${OUTCOME_WORDS[r.outcome] ?? r.outcome} after ${r.metrics.steps} steps${yard}${warn.length ? ` (but ${warn.join('; ')})` : ''}`;
+  el.className = `outcome ${reached ? (warn.length ? 'warn' : 'good') : 'bad'}`;
   el.dataset.outcome = r.outcome;
+  el.dataset.strict = String(r.metrics.strict_success);
+  el.dataset.ratio = ratio === null ? '' : String(ratio);
 }
 
 function updateStory() {
@@ -275,8 +322,14 @@ function updateStory() {
       add(e.escape
         ? `Trap detected at ${pt(e.point)} after step ${e.step}; sub-goal placed ${side} at ${pt(e.subgoal)}${e.blocked[0] && e.side !== 'clockwise' ? ' (clockwise was blocked)' : ''}.`
         : `Trap detected at ${pt(e.point)} after step ${e.step}; the sub-goal strategy is off, so the robot stays stuck.`);
-    } else {
+    } else if (e.kind === 'release') {
       add(`Goal restored at step ${e.step} at ${pt(e.point)}: ${REASONS[e.reason] ?? e.reason}.`);
+    } else if (e.kind === 'follow_start') {
+      add(`Local minimum at ${pt(e.point)} after step ${e.step}: following the obstacle's edge (obstacle on the ${e.side}), ${e.goal_distance.toFixed(2)} m from the goal.`);
+    } else if (e.kind === 'follow_end') {
+      add(e.reason === 'left'
+        ? `Left the edge at ${pt(e.point)} (step ${e.step}): the way to the goal is now shorter than anywhere along the edge.`
+        : `Back where the edge following began (step ${e.step}): the edge is a closed loop, so the goal cannot be reached.`);
     }
   }
   const end = state.result.path[state.result.path.length - 1];
@@ -297,7 +350,10 @@ function metricRow(label, r) {
   const tr = document.createElement('tr');
   const m = r.metrics;
   const ok = r.outcome === 'reached';
-  for (const v of [label, r.outcome, ok ? fmt(m.length) : '—', ok ? fmt(m.smoothness) : '—',
+  const flags = ok ? caveats(r) : [];
+  const outcome = flags.length ? `${r.outcome} ⚠` : r.outcome;
+  tr.title = flags.join('; ');
+  for (const v of [label, outcome, ok ? fmt(m.length) : '—', ok ? fmt(m.length_ratio) : '—', ok ? fmt(m.smoothness) : '—',
     ok ? fmt(m.min_clearance) : '—', String(m.steps), fmt(m.time_ms, 3)]) {
     const td = document.createElement('td');
     td.textContent = v;
@@ -310,8 +366,10 @@ function updateMetrics() {
   const body = $('metrics').querySelector('tbody');
   body.replaceChildren(metricRow(`current (${state.result.planner})`, state.result));
   if (state.compareOn) {
-    if (state.compare.traditional) body.append(metricRow('traditional', state.compare.traditional));
-    if (state.compare.improved) body.append(metricRow('improved', state.compare.improved));
+    for (const [name] of GHOSTS) if (state.compare[name]) body.append(metricRow(name, state.compare[name]));
+  }
+  if (state.shortest && (state.compareOn || state.layers.shortest)) {
+    body.append(metricRow('shortest', state.world.planWith('shortest')));
   }
   if (state.rrt && (state.compareOn || state.layers.rrt)) body.append(metricRow('RRT', state.rrt.result));
 }
@@ -321,16 +379,16 @@ function updateReadout() {
   const idx = Math.min(state.robot.index, r.path.length - 1);
   const q = r.path[idx];
   const { target } = targetAt(idx);
-  const kind = state.improvements.field ? 'improved' : 'traditional';
+  const kind = fieldKind();
   const f = state.world.forceAt(q[0], q[1], kind, target[0], target[1]);
   const mag = (v) => Math.hypot(v[0], v[1]);
   const vec = (v) => `(${fmt(v[0])}, ${fmt(v[1])}) |${fmt(mag(v))}|`;
   const lines = [
     `robot ${pt(q)} at step ${idx} of ${r.path.length - 1}, target ${pt(target)}`,
     `attractive F_att (Eq. 2)   ${vec(f.attractive)}`,
-    `repulsive  F_rep (${kind === 'improved' ? 'Eq. 6' : 'Eq. 4'})   ${vec(f.repulsive)}`,
+    `repulsive  F_rep (${{ improved: 'Eq. 6', bounded: 'Eq. 6, bounded factor (ours)' }[kind] ?? 'Eq. 4'})   ${vec(f.repulsive)}`,
   ];
-  if (kind === 'improved') {
+  if (kind !== 'traditional') {
     lines.push(`  away from obstacles F_rep1 (Eq. 7) ${vec(f.rep1)}`);
     lines.push(`  toward the target  F_rep2 (Eq. 8) ${vec(f.rep2)}`);
   }
@@ -400,13 +458,38 @@ function syncParamInputs() {
 
 // ---- toggles --------------------------------------------------------------------------------
 
+// Every toggle (the paper's three and ours) as booleans; unknown keys are dropped.
+function fullToggles(imp) {
+  const out = {};
+  for (const t of TOGGLES) out[t.name] = !!(imp && imp[t.name]);
+  return out;
+}
+
 function setImprovements(imp) {
-  state.improvements = { ...imp };
-  if (state.world) state.world.setImprovements(imp.field, imp.subgoal, imp.adaptive);
-  $('t-field').checked = imp.field;
-  $('t-subgoal').checked = imp.subgoal;
-  $('t-adaptive').checked = imp.adaptive;
+  state.improvements = fullToggles(imp);
+  if (state.world) state.world.setToggles(state.improvements);
+  for (const t of TOGGLES) {
+    const box = $(`t-${t.name}`);
+    if (box) box.checked = state.improvements[t.name];
+  }
   updateExplain();
+}
+
+function buildOurToggles() {
+  const box = $('ours-toggles');
+  for (const t of TOGGLES.filter((x) => x.ours)) {
+    const label = document.createElement('label');
+    label.className = 'check';
+    label.title = t.description;
+    const input = document.createElement('input');
+    input.type = 'checkbox';
+    input.id = `t-${t.name}`;
+    label.append(input, ` ${t.label}`);
+    const hint = document.createElement('p');
+    hint.className = 'hint';
+    hint.textContent = t.description;
+    box.append(label, hint);
+  }
 }
 
 // ---- loading scenes -------------------------------------------------------------------------
@@ -420,7 +503,7 @@ function loadScene(scene, { keepSelection = false } = {}) {
   if (!keepSelection) state.selected = null;
   state.robot = { index: 0, playing: false, last: 0 };
   $('play').textContent = 'Play';
-  state.world.setImprovements(state.improvements.field, state.improvements.subgoal, state.improvements.adaptive);
+  state.world.setToggles(state.improvements);
   clearError();
   refresh({ rrtNow: true });
 }
@@ -497,8 +580,7 @@ function shareUrl() {
 
 function applySettings(saved) {
   if (saved.improvements) {
-    const i = saved.improvements;
-    state.improvements = { field: !!i.field, subgoal: !!i.subgoal, adaptive: !!i.adaptive };
+    state.improvements = fullToggles(saved.improvements);
   }
   if (saved.layers) Object.assign(state.layers, saved.layers);
   if (saved.heatField) state.heatField = saved.heatField;
@@ -689,17 +771,19 @@ function setupPlayback() {
 // ---- controls -------------------------------------------------------------------------------
 
 function setupControls() {
-  for (const [id, key] of [['t-field', 'field'], ['t-subgoal', 'subgoal'], ['t-adaptive', 'adaptive']]) {
-    $(id).addEventListener('change', () => {
-      setImprovements({ ...state.improvements, [key]: $(id).checked });
+  for (const t of TOGGLES) {
+    const box = $(`t-${t.name}`);
+    box.addEventListener('change', () => {
+      setImprovements({ ...state.improvements, [t.name]: box.checked });
       refresh();
     });
   }
-  $('preset-traditional').addEventListener('click', () => { setImprovements({ field: false, subgoal: false, adaptive: false }); refresh(); });
-  $('preset-improved').addEventListener('click', () => { setImprovements({ field: true, subgoal: true, adaptive: true }); refresh(); });
+  for (const name of ['traditional', 'improved', 'robust', 'guided']) {
+    $(`preset-${name}`).addEventListener('click', () => { setImprovements(PRESETS[name]); refresh(); });
+  }
 
   for (const [id, key] of [['l-heat', 'heat'], ['l-contours', 'contours'], ['l-arrows', 'arrows'], ['l-influence', 'influence'],
-    ['l-path', 'path'], ['l-events', 'events'], ['l-rrt', 'rrt']]) {
+    ['l-path', 'path'], ['l-events', 'events'], ['l-rrt', 'rrt'], ['l-shortest', 'shortest']]) {
     $(id).checked = state.layers[key];
     $(id).addEventListener('change', () => { state.layers[key] = $(id).checked; refresh({ rrtNow: true }); });
   }
@@ -803,6 +887,14 @@ function installHook() {
       return [rect.left + px, rect.top + py];
     },
     setImprovements: (imp) => { setImprovements({ ...state.improvements, ...imp }); refresh(); },
+    // Switch every toggle to a registry preset: 'traditional', 'improved', 'robust', 'guided'.
+    setPlanner: (name) => {
+      if (!PRESETS[name]) throw new Error(`unknown planner preset "${name}"; use ${Object.keys(PRESETS).join(', ')}`);
+      setImprovements(PRESETS[name]);
+      refresh();
+    },
+    // The exact shortest length of the scene on screen (null: unreachable or too large).
+    yardstick: () => state.world.yardstick() ?? null,
     timings: () => state.timings.slice(),
   };
 }
@@ -817,6 +909,10 @@ async function main() {
     $('outcome').textContent = 'Outcome: unavailable (wasm did not load)';
     return;
   }
+  TOGGLES = toggleInfo();
+  for (const p of planners()) if (p.toggles) PRESETS[p.name] = fullToggles(p.preset);
+  state.improvements = fullToggles(state.improvements);
+  buildOurToggles();
   buildParams();
   drawLegend();
   await buildScenarioSelect();

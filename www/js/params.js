@@ -17,6 +17,9 @@ export const PARAMS = [
   { group: 'RRT baseline', name: 'rrt_step', label: 'RRT extend step', unit: 'm', min: 0.1, max: 3, step: 0.1 },
   { group: 'RRT baseline', name: 'rrt_goal_bias', label: 'RRT goal bias', unit: 'p', min: 0, max: 1, step: 0.01 },
   { group: 'RRT baseline', name: 'rrt_max_samples', label: 'RRT sample budget', unit: 'n', min: 100, max: 50000, step: 100 },
+  { group: 'Beyond the paper (ours)', name: 'safety_margin', label: 'Safety margin (inflate)', unit: 'm', min: 0, max: 2, step: 0.05 },
+  { group: 'Beyond the paper (ours)', name: 'sensing_radius', label: 'Sensing radius (sensing)', unit: 'm', min: 0.5, max: 30, step: 0.5 },
+  { group: 'Beyond the paper (ours)', name: 'factor_distance', label: 'Bounded-factor distance d (bounded)', unit: 'm', min: 0.2, max: 20, step: 0.1 },
 ];
 
 // What each toggle changes, in plain words, with its equation.

@@ -177,7 +177,7 @@ export function draw(ctx, view, s) {
     polyline(ctx, view, s.rrt.path, 'rgb(130,40,170)', 2.5);
   }
 
-  for (const g of s.ghosts) polyline(ctx, view, g.path, g.color, 3, [7, 5]);
+  for (const g of s.ghosts) polyline(ctx, view, g.path, g.color, g.width ?? 3, g.dash ?? [7, 5]);
 
   const res = s.result;
   if (layers.path && res && res.path.length > 1) {
