@@ -105,13 +105,10 @@ impl World<'_> {
         match &self.sense {
             Some(set) => {
                 let r = self.params.sensing_radius;
-                let mut v: Vec<usize> = set
-                    .candidate_indices(q)
+                // A grid cell lists each disc once, in ascending order.
+                set.candidate_indices(q)
                     .filter(|&i| distance_point_circle(q, &self.discs[i]) <= r)
-                    .collect();
-                v.sort_unstable();
-                v.dedup();
-                v
+                    .collect()
             }
             None => (0..self.discs.len()).collect(),
         }
@@ -225,9 +222,11 @@ impl World<'_> {
             let perp = DVec2::new(-u.y, u.x);
             return [(perp, 0.0), (-perp, 0.0)];
         }
-        let beta = (o.radius / d).asin();
+        // u rotated by +-beta with sin(beta) = r / d, without trigonometry.
+        let (sin, cos) = (o.radius / d, (1.0 - (o.radius / d).powi(2)).max(0.0).sqrt());
+        let perp = DVec2::new(-u.y, u.x);
         let len = (d * d - o.radius * o.radius).max(0.0).sqrt();
-        [(rotate(u, beta), len), (rotate(u, -beta), len)]
+        [(u * cos + perp * sin, len), (u * cos - perp * sin, len)]
     }
 
     /// TangentBug's motion-to-goal target: the goal when the way to it is free within sensing
@@ -254,43 +253,46 @@ impl World<'_> {
         if self.first_hit(q, probe, known).is_none() {
             return (target, None);
         }
-        let blob = self.blobs(known);
-        let mut best: Option<(f64, DVec2, usize, Hand)> = None;
+        // Candidates by heuristic first; the first that passes the (costlier) visibility and
+        // pocket tests is the best one, so most candidates are never tested.
+        let mut cands: Vec<(f64, usize, usize, DVec2, f64)> = Vec::with_capacity(2 * known.len());
         for (bi, &i) in known.iter().enumerate() {
             if self.discs[i].radius == 0.0 {
                 continue;
             }
             for (k, (dir, len)) in self.tangent_dirs(q, i).into_iter().enumerate() {
                 let t = q + dir * len.max(self.params.step_min);
-                if !self.bounds.contains(t) {
-                    continue;
-                }
-                if self
-                    .first_hit(q, t, known)
-                    .is_some_and(|(s, j)| j != i || s < len - 1e-6)
-                {
-                    continue;
-                }
-                // Only an end of a blob's silhouette is a way around: when the ray past T runs
-                // into a disc of the same blob (overlapping discs), T is the mouth of a pocket.
-                let beyond = t + dir * (2.0 * reach.min(1e3).max(self.params.rho0));
-                if let Some((_, j)) = self.first_hit(t + dir * 1e-9, beyond, known) {
-                    let bj = known.iter().position(|&x| x == j).map(|p| blob[p]);
-                    if bj == Some(blob[bi]) {
-                        continue;
-                    }
-                }
-                let h = len + (target - t).length();
-                let hand = if k == 0 { Hand::Right } else { Hand::Left };
-                if best.map_or(true, |(b, ..)| h < b) {
-                    best = Some((h, t, i, hand));
-                }
+                cands.push((len + (target - t).length(), bi, k, dir, len));
             }
         }
-        match best {
-            Some((_, t, i, hand)) => (t, Some((i, hand))),
-            None => (target, None),
+        cands.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let mut blob: Option<Vec<usize>> = None;
+        for (_, bi, k, dir, len) in cands {
+            let i = known[bi];
+            let t = q + dir * len.max(self.params.step_min);
+            if !self.bounds.contains(t) {
+                continue;
+            }
+            if self
+                .first_hit(q, t, known)
+                .is_some_and(|(s, j)| j != i || s < len - 1e-6)
+            {
+                continue;
+            }
+            // Only an end of a blob's silhouette is a way around: when the ray past T runs
+            // into a disc of the same blob (overlapping discs), T is the mouth of a pocket.
+            let beyond = t + dir * (2.0 * reach.min(1e3).max(self.params.rho0));
+            if let Some((_, j)) = self.first_hit(t + dir * 1e-9, beyond, known) {
+                let blob = blob.get_or_insert_with(|| self.blobs(known));
+                let bj = known.iter().position(|&x| x == j).map(|p| blob[p]);
+                if bj == Some(blob[bi]) {
+                    continue;
+                }
+            }
+            let hand = if k == 0 { Hand::Right } else { Hand::Left };
+            return (t, Some((i, hand)));
         }
+        (target, None)
     }
 
     /// Connected groups of overlapping known discs: `blob[k]` labels `known[k]`.
@@ -416,11 +418,6 @@ impl World<'_> {
         }
         dist - free
     }
-}
-
-fn rotate(v: DVec2, angle: f64) -> DVec2 {
-    let (s, c) = angle.sin_cos();
-    DVec2::new(c * v.x - s * v.y, s * v.x + c * v.y)
 }
 
 /// Outward normals of the bounds' sides within `reach` of `q` (or beyond them).
