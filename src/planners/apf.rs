@@ -331,26 +331,58 @@ pub fn plan_in(
             break;
         }
     }
-    if outcome == Outcome::MaxIterations && (q - goal).length() <= params.goal_tolerance {
-        outcome = Outcome::Reached;
-    }
-    let time_ms = clock.elapsed().as_secs_f64() * 1e3;
-    let metrics = Metrics::of_path(
-        &path,
-        obstacles,
-        bounds,
-        goal,
-        outcome == Outcome::Reached,
-        time_ms,
-    );
-    PlanResult {
-        planner: improvements.label(),
-        improvements,
+    let run = Run {
         outcome,
         path,
         steps,
         events,
-        metrics,
+    };
+    run.finish(improvements, goal, bounds, obstacles, params, clock)
+}
+
+/// What a planning loop produced, before its metrics (shared by the paper's loop and ours).
+pub(crate) struct Run {
+    pub(crate) outcome: Outcome,
+    pub(crate) path: Vec<DVec2>,
+    pub(crate) steps: Vec<f64>,
+    pub(crate) events: Vec<Event>,
+}
+
+impl Run {
+    /// The result: a budget that ran out within `goal_tolerance` counts as reached, and the
+    /// metrics (time measured from `clock`).
+    pub(crate) fn finish(
+        mut self,
+        improvements: Improvements,
+        goal: DVec2,
+        bounds: &Bounds,
+        obstacles: &ObstacleSet,
+        params: &Params,
+        clock: web_time::Instant,
+    ) -> PlanResult {
+        let end = self.path.last().copied().unwrap_or(goal);
+        if self.outcome == Outcome::MaxIterations && (end - goal).length() <= params.goal_tolerance
+        {
+            self.outcome = Outcome::Reached;
+        }
+        let time_ms = clock.elapsed().as_secs_f64() * 1e3;
+        let metrics = Metrics::of_path(
+            &self.path,
+            obstacles,
+            bounds,
+            goal,
+            self.outcome == Outcome::Reached,
+            time_ms,
+        );
+        PlanResult {
+            planner: improvements.label(),
+            improvements,
+            outcome: self.outcome,
+            path: self.path,
+            steps: self.steps,
+            events: self.events,
+            metrics,
+        }
     }
 }
 

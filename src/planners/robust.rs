@@ -27,11 +27,10 @@ use glam::DVec2;
 
 use crate::field::FieldKind;
 use crate::geometry::{distance_point_circle, segment_circle_entry, Bounds, Obstacle};
-use crate::metrics::Metrics;
 use crate::params::{Improvements, Params};
 use crate::planners::apf::{
     place_subgoal, unit_direction, Event, FollowEndReason, Hand, Outcome, PlanResult,
-    ReleaseReason, Side,
+    ReleaseReason, Run, Side,
 };
 use crate::spatial::ObstacleSet;
 
@@ -748,27 +747,13 @@ pub fn plan_extended(
             break;
         }
     }
-    if outcome == Outcome::MaxIterations && (q - goal).length() <= params.goal_tolerance {
-        outcome = Outcome::Reached;
-    }
-    let time_ms = clock.elapsed().as_secs_f64() * 1e3;
-    let metrics = Metrics::of_path(
-        &path,
-        obstacles,
-        bounds,
-        goal,
-        outcome == Outcome::Reached,
-        time_ms,
-    );
-    PlanResult {
-        planner: imp.label(),
-        improvements: imp,
+    let run = Run {
         outcome,
         path,
         steps,
         events,
-        metrics,
-    }
+    };
+    run.finish(imp, goal, bounds, obstacles, params, clock)
 }
 
 impl World<'_> {
