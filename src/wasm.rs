@@ -514,7 +514,7 @@ impl World {
     pub fn plan_rrt(&self, seed: f64) -> Result<JsValue, JsError> {
         let seed = whole_seed(seed)?;
         let s = &self.scenario;
-        let run = rrt_in(
+        let mut run = rrt_in(
             s.start,
             s.goal,
             &s.bounds_rect(),
@@ -522,6 +522,7 @@ impl World {
             &s.params,
             seed,
         );
+        run.result.metrics.set_yardstick(self.live_yardstick());
         let out = js_sys::Object::new();
         js_sys::Reflect::set(&out, &"result".into(), &to_js(&run.result)?)
             .map_err(|_| JsError::new("cannot build the RRT result object"))?;

@@ -364,6 +364,11 @@ fn plan_with_runs_every_registry_planner_and_keeps_the_worlds_toggles() {
     }
     assert!(message(w.plan_with("astar", None).unwrap_err()).contains("unknown planner"));
     assert!(message(w.plan_with("rrt", Some(-1.0)).unwrap_err()).contains("seed"));
+    let rrt = json(&w.plan_rrt(0.0).unwrap());
+    assert!(
+        rrt["result"]["metrics"]["length_ratio"].as_f64().unwrap() > 1.0,
+        "planRrt carries the yardstick too"
+    );
     let sp = json(&w.shortest_path().unwrap());
     assert!(sp["length"].as_f64().unwrap() > 38.0);
     assert_eq!(w.yardstick(), sp["length"].as_f64());

@@ -70,6 +70,12 @@ test('compare lists every planner with its length ratio and draws the yardstick'
   }
   const head = await page.locator('#metrics thead').textContent();
   assert.match(head, /Ratio/);
+  const ratios = await page.locator('#metrics tbody tr td:nth-child(4)').allTextContents();
+  const names = await page.locator('#metrics tbody tr td:first-child').allTextContents();
+  for (const name of ['robust', 'guided', 'shortest', 'RRT']) {
+    const r = Number(ratios[names.indexOf(name)]);
+    assert.ok(r >= 0.99 && r < 2, `${name} shows its length ratio, got "${ratios[names.indexOf(name)]}"`);
+  }
   const shortestRow = rows.find((r) => r.startsWith('shortest'));
   assert.match(shortestRow, /1\.00/, `the yardstick's own ratio is 1.00: ${shortestRow}`);
   await page.screenshot({ path: `${artifacts}/beyond-compare-s6.png` });
