@@ -20,9 +20,9 @@
 //! angles of at most [`ARC_STEP`]), so it touches the disc without entering it and is longer
 //! than the exact curve by a factor `tan(a/2)/(a/2)`, under 3e-5 for 1 degree.
 //!
-//! Cost: O(n^2) candidate segments for n discs, each checked against the discs near it (grid
-//! index beyond 48 discs), then Dijkstra over O(n^2) nodes: about 1 ms for 40 discs and
-//! 0.1 s for 200 (see the README's table, `make bench`).
+//! Cost: O(n^2) candidate segments for n discs, each checked against the discs in the grid
+//! cells it crosses, then Dijkstra over O(n^2) nodes: about 3 ms for 40 discs and 0.2 s for
+//! 200 (README; `cargo run --release --example beyond_cost`).
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
@@ -171,7 +171,7 @@ struct Graph<'a> {
     adj: Vec<Vec<(usize, f64, Edge)>>,
     /// Which disc a node lies on and at which angle (start and goal: none).
     on_disc: Vec<Vec<(f64, usize)>>,
-    near: ObstacleSet,
+    near: DiscGrid,
     tol: f64,
 }
 
@@ -193,16 +193,13 @@ fn rotate(v: DVec2, angle: f64) -> DVec2 {
 impl<'a> Graph<'a> {
     fn build(start: DVec2, goal: DVec2, bounds: &Bounds, discs: &'a [Obstacle]) -> Self {
         let scale = bounds.size().max_element().max(1.0);
-        // The grid index wants a reach: about a disc's diameter keeps its cells small.
-        let widest = discs.iter().map(|d| d.radius).fold(0.0, f64::max);
-        let reach = (2.0 * widest).max(scale / 100.0).max(1e-6);
         let mut g = Self {
             discs,
             bounds: *bounds,
             points: vec![start, goal],
             adj: vec![Vec::new(), Vec::new()],
             on_disc: vec![Vec::new(); discs.len()],
-            near: ObstacleSet::new(discs, reach),
+            near: DiscGrid::new(discs),
             tol: 1e-9 * scale,
         };
         g.try_segment(0, 1, start, goal);
@@ -264,18 +261,18 @@ impl<'a> Graph<'a> {
         {
             return false;
         }
-        !self
-            .near
-            .any_near_segment(p, p, |o| (p - o.center).length() < o.radius - self.tol)
+        !self.near.any_on_segment(self.discs, p, p, |o| {
+            (p - o.center).length() < o.radius - self.tol
+        })
     }
 
     /// Add the segment `a`-`b` between nodes `na`, `nb` when it enters no disc (its ends are
     /// already known to be free).
     fn try_segment(&mut self, na: usize, nb: usize, a: DVec2, b: DVec2) {
         let tol = self.tol;
-        let blocked = self
-            .near
-            .any_near_segment(a, b, |o| segment_distance(a, b, o.center) < o.radius - tol);
+        let blocked = self.near.any_on_segment(self.discs, a, b, |o| {
+            segment_distance(a, b, o.center) < o.radius - tol
+        });
         if !blocked {
             let len = (b - a).length();
             self.adj[na].push((nb, len, Edge::Segment));
@@ -459,6 +456,189 @@ impl<'a> Graph<'a> {
     }
 }
 
+/// Discs by grid cell, for the O(n^2) segment tests: a segment visits only the cells it
+/// crosses (a DDA walk, Amanatides & Woo 1987) and stops at the first blocking disc, so a
+/// test costs about its length in cells instead of a scan of every disc.
+struct DiscGrid {
+    origin: DVec2,
+    cell: f64,
+    nx: usize,
+    ny: usize,
+    /// `starts[k]..starts[k + 1]` indexes `items` for cell `k`.
+    starts: Vec<usize>,
+    items: Vec<usize>,
+}
+
+impl DiscGrid {
+    /// Cells of about a disc's diameter, at most 256 per side; each lists the discs whose
+    /// bounding box (grown by a hair) overlaps it.
+    fn new(discs: &[Obstacle]) -> Self {
+        let mut lo = DVec2::splat(f64::INFINITY);
+        let mut hi = DVec2::splat(f64::NEG_INFINITY);
+        for d in discs {
+            lo = lo.min(d.center - DVec2::splat(d.radius));
+            hi = hi.max(d.center + DVec2::splat(d.radius));
+        }
+        if discs.is_empty() || !(lo.is_finite() && hi.is_finite()) {
+            return Self {
+                origin: DVec2::ZERO,
+                cell: 1.0,
+                nx: 1,
+                ny: 1,
+                starts: vec![0, 0],
+                items: Vec::new(),
+            };
+        }
+        let span = (hi - lo).max(DVec2::splat(1e-9));
+        let mean_r = discs.iter().map(|d| d.radius).sum::<f64>() / discs.len() as f64;
+        let cell = (2.0 * mean_r).max(span.max_element() / 256.0).max(1e-9);
+        let nx = ((span.x / cell).ceil() as usize).clamp(1, 256);
+        let ny = ((span.y / cell).ceil() as usize).clamp(1, 256);
+        let range = |d: &Obstacle| {
+            let pad = 1e-9 * (1.0 + d.radius);
+            let a = ((d.center - DVec2::splat(d.radius + pad) - lo) / cell).floor();
+            let b = ((d.center + DVec2::splat(d.radius + pad) - lo) / cell).floor();
+            let c = |v: f64, n: usize| (v.max(0.0) as usize).min(n - 1);
+            (c(a.x, nx), c(b.x, nx), c(a.y, ny), c(b.y, ny))
+        };
+        let mut counts = vec![0usize; nx * ny + 1];
+        for d in discs {
+            let (x0, x1, y0, y1) = range(d);
+            for y in y0..=y1 {
+                for x in x0..=x1 {
+                    counts[y * nx + x + 1] += 1;
+                }
+            }
+        }
+        for k in 1..counts.len() {
+            counts[k] += counts[k - 1];
+        }
+        let starts = counts.clone();
+        let mut fill = counts;
+        let mut items = vec![0usize; *starts.last().unwrap_or(&0)];
+        for (i, d) in discs.iter().enumerate() {
+            let (x0, x1, y0, y1) = range(d);
+            for y in y0..=y1 {
+                for x in x0..=x1 {
+                    let k = y * nx + x;
+                    items[fill[k]] = i;
+                    fill[k] += 1;
+                }
+            }
+        }
+        Self {
+            origin: lo,
+            cell,
+            nx,
+            ny,
+            starts,
+            items,
+        }
+    }
+
+    /// Whether `pred` holds for a disc in a cell the segment `a`-`b` crosses (every disc the
+    /// segment can touch lies in such a cell); stops at the first.
+    fn any_on_segment(
+        &self,
+        discs: &[Obstacle],
+        a: DVec2,
+        b: DVec2,
+        mut pred: impl FnMut(&Obstacle) -> bool,
+    ) -> bool {
+        let mut test_cell = |x: usize, y: usize| {
+            let k = y * self.nx + x;
+            self.items[self.starts[k]..self.starts[k + 1]]
+                .iter()
+                .any(|&i| pred(&discs[i]))
+        };
+        // Clip the segment to the grid's rectangle; outside it there are no discs.
+        let size = DVec2::new(self.nx as f64, self.ny as f64) * self.cell;
+        let (pa, pb) = ((a - self.origin) / self.cell, (b - self.origin) / self.cell);
+        let d = pb - pa;
+        let (mut t0, mut t1) = (0.0f64, 1.0f64);
+        let hi = size / self.cell;
+        for (p, dv, h) in [(pa.x, d.x, hi.x), (pa.y, d.y, hi.y)] {
+            if dv == 0.0 {
+                if p < 0.0 || p > h {
+                    return false;
+                }
+            } else {
+                let (u, v) = ((0.0 - p) / dv, (h - p) / dv);
+                t0 = t0.max(u.min(v));
+                t1 = t1.min(u.max(v));
+            }
+        }
+        if t0 > t1 {
+            return false;
+        }
+        let start = pa + d * t0;
+        let clamp = |v: f64, n: usize| (v.floor().max(0.0) as usize).min(n - 1);
+        let (mut x, mut y) = (clamp(start.x, self.nx), clamp(start.y, self.ny));
+        let end = pa + d * t1;
+        let (ex, ey) = (clamp(end.x, self.nx), clamp(end.y, self.ny));
+        let step_x: isize = if d.x > 0.0 { 1 } else { -1 };
+        let step_y: isize = if d.y > 0.0 { 1 } else { -1 };
+        let next = |c: usize, s: isize| if s > 0 { c as f64 + 1.0 } else { c as f64 };
+        let mut tmax_x = if d.x != 0.0 {
+            (next(x, step_x) - pa.x) / d.x
+        } else {
+            f64::INFINITY
+        };
+        let mut tmax_y = if d.y != 0.0 {
+            (next(y, step_y) - pa.y) / d.y
+        } else {
+            f64::INFINITY
+        };
+        let tdx = if d.x != 0.0 {
+            (1.0 / d.x).abs()
+        } else {
+            f64::INFINITY
+        };
+        let tdy = if d.y != 0.0 {
+            (1.0 / d.y).abs()
+        } else {
+            f64::INFINITY
+        };
+        // Every visited cell and, at a corner crossing, both neighbours (a conservative walk).
+        for _ in 0..(self.nx + self.ny + 4) {
+            if test_cell(x, y) {
+                return true;
+            }
+            if x == ex && y == ey {
+                return false;
+            }
+            let corner = (tmax_x - tmax_y).abs() < 1e-12;
+            if corner {
+                let nx_ = x as isize + step_x;
+                let ny_ = y as isize + step_y;
+                if nx_ >= 0 && (nx_ as usize) < self.nx && test_cell(nx_ as usize, y) {
+                    return true;
+                }
+                if ny_ >= 0 && (ny_ as usize) < self.ny && test_cell(x, ny_ as usize) {
+                    return true;
+                }
+            }
+            if tmax_x < tmax_y {
+                tmax_x += tdx;
+                let nx_ = x as isize + step_x;
+                if nx_ < 0 || nx_ as usize >= self.nx {
+                    return false;
+                }
+                x = nx_ as usize;
+            } else {
+                tmax_y += tdy;
+                let ny_ = y as isize + step_y;
+                if ny_ < 0 || ny_ as usize >= self.ny {
+                    return false;
+                }
+                y = ny_ as usize;
+            }
+        }
+        // Rounding left the walk short of the end cell: fall back to every disc.
+        discs.iter().any(pred)
+    }
+}
+
 /// The circumscribed polygon's corners of an arc (the end point itself is pushed by the
 /// caller), clamped to the bounds.
 fn push_arc(path: &mut Vec<DVec2>, c: DVec2, r: f64, from: f64, sweep: f64, b: &Bounds) {
@@ -527,5 +707,49 @@ impl Ord for State {
 impl PartialOrd for State {
     fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
         Some(self.cmp(other))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    #[test]
+    fn the_grid_walk_finds_exactly_the_discs_a_scan_finds() {
+        let mut rng = ChaCha8Rng::seed_from_u64(11);
+        for round in 0..20 {
+            let n = 1 + round * 7;
+            let discs: Vec<Obstacle> = (0..n)
+                .map(|_| {
+                    Obstacle::new(
+                        rng.gen::<f64>() * 30.0,
+                        rng.gen::<f64>() * 30.0,
+                        rng.gen::<f64>() * 1.5,
+                    )
+                })
+                .collect();
+            let grid = DiscGrid::new(&discs);
+            for _ in 0..400 {
+                let mut p =
+                    || DVec2::new(rng.gen::<f64>() * 40.0 - 5.0, rng.gen::<f64>() * 40.0 - 5.0);
+                let (a, b) = (p(), p());
+                // Any segment, a point, and axis-parallel ones (the DDA's special cases).
+                for (a, b) in [
+                    (a, b),
+                    (a, a),
+                    (a, DVec2::new(b.x, a.y)),
+                    (a, DVec2::new(a.x, b.y)),
+                ] {
+                    let hits = |o: &Obstacle| segment_distance(a, b, o.center) < o.radius;
+                    assert_eq!(
+                        grid.any_on_segment(&discs, a, b, hits),
+                        discs.iter().any(hits),
+                        "segment {a} - {b} among {n} discs: the grid walk and the scan disagree"
+                    );
+                }
+            }
+        }
     }
 }
