@@ -54,21 +54,14 @@ pub fn random_scenario(spec: &FieldSpec, seed: u64) -> Scenario {
     let start = DVec2::splat(spec.margin);
     let goal = DVec2::splat(spec.size - spec.margin);
     let count = rng.gen_range(spec.count.0..=spec.count.1.max(spec.count.0));
-    let mut obstacles = Vec::with_capacity(count);
-    for _ in 0..count {
-        for _ in 0..1000 {
-            let c = DVec2::new(rng.gen::<f64>() * spec.size, rng.gen::<f64>() * spec.size);
-            let r = spec.radius.0 + rng.gen::<f64>() * (spec.radius.1 - spec.radius.0);
-            let clear = |p: DVec2| (p - c).length() - r >= spec.clearance;
-            if clear(start) && clear(goal) {
-                obstacles.push(Obstacle {
-                    center: c,
-                    radius: r,
-                });
-                break;
-            }
-        }
-    }
+    let obstacles = draw_discs(
+        &mut rng,
+        count,
+        spec.size,
+        spec.radius,
+        spec.clearance,
+        [start, goal],
+    );
     Scenario {
         name: format!("Random field (seed {seed})"),
         description: format!(
@@ -130,21 +123,14 @@ pub fn clutter_scenario(spec: &ClutterSpec, seed: u64) -> Scenario {
     let start = DVec2::new(spec.margin, y(&mut rng));
     let goal = DVec2::new(size - spec.margin, y(&mut rng));
     let count = (spec.density * size * size).round().max(0.0) as usize;
-    let mut obstacles = Vec::with_capacity(count);
-    for _ in 0..count {
-        for _ in 0..1000 {
-            let c = DVec2::new(rng.gen::<f64>() * size, rng.gen::<f64>() * size);
-            let r = spec.radius.0 + rng.gen::<f64>() * (spec.radius.1 - spec.radius.0);
-            let clear = |p: DVec2| (p - c).length() - r >= spec.clearance;
-            if clear(start) && clear(goal) {
-                obstacles.push(Obstacle {
-                    center: c,
-                    radius: r,
-                });
-                break;
-            }
-        }
-    }
+    let obstacles = draw_discs(
+        &mut rng,
+        count,
+        size,
+        spec.radius,
+        spec.clearance,
+        [start, goal],
+    );
     Scenario {
         name: format!("Clutter {} /m2 (seed {seed})", spec.density),
         description: format!(
@@ -161,4 +147,35 @@ pub fn clutter_scenario(spec: &ClutterSpec, seed: u64) -> Scenario {
         params: Params::default(),
         expect: Default::default(),
     }
+}
+
+/// `count` discs with centres uniform in the `size` x `size` square and radii uniform in
+/// `radius`; a disc is redrawn (up to 1000 times, then dropped) while it comes within
+/// `clearance` of one of `keep_clear`.
+fn draw_discs(
+    rng: &mut ChaCha8Rng,
+    count: usize,
+    size: f64,
+    radius: (f64, f64),
+    clearance: f64,
+    keep_clear: [DVec2; 2],
+) -> Vec<Obstacle> {
+    let mut obstacles = Vec::with_capacity(count);
+    for _ in 0..count {
+        for _ in 0..1000 {
+            let c = DVec2::new(rng.gen::<f64>() * size, rng.gen::<f64>() * size);
+            let r = radius.0 + rng.gen::<f64>() * (radius.1 - radius.0);
+            if keep_clear
+                .iter()
+                .all(|&p| (p - c).length() - r >= clearance)
+            {
+                obstacles.push(Obstacle {
+                    center: c,
+                    radius: r,
+                });
+                break;
+            }
+        }
+    }
+    obstacles
 }

@@ -209,14 +209,14 @@ impl World {
             || next.params.rho0 != self.scenario.params.rho0;
         self.scenario = next;
         let s = &self.scenario;
-        // Any edit can change the shortest path, so the context (and its caches) is new; the
-        // obstacle index is rebuilt only when the obstacles or rho0 changed.
-        let obstacles = if reindex {
-            ObstacleSet::new(&s.obstacles, s.params.rho0)
+        // Any edit can change the shortest path, so the caches go; the obstacle index is
+        // rebuilt only when the obstacles or rho0 changed (a start or goal drag reuses it).
+        if reindex {
+            let obstacles = ObstacleSet::new(&s.obstacles, s.params.rho0);
+            self.ctx = Context::from_parts(s.start, s.goal, s.bounds_rect(), obstacles, s.params);
         } else {
-            self.ctx.obstacles.clone()
-        };
-        self.ctx = Context::from_parts(s.start, s.goal, s.bounds_rect(), obstacles, s.params);
+            self.ctx.reset(s.start, s.goal, s.bounds_rect(), s.params);
+        }
         self.last = None;
         Ok(())
     }

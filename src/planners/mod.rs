@@ -235,6 +235,17 @@ impl Context {
         }
     }
 
+    /// The same obstacles (and their index) with new start, goal, bounds and parameters; the
+    /// cached shortest and guidance paths are dropped. `params.rho0` must be the index's.
+    pub fn reset(&mut self, start: DVec2, goal: DVec2, bounds: Bounds, params: Params) {
+        self.start = start;
+        self.goal = goal;
+        self.bounds = bounds;
+        self.params = params;
+        self.yardstick = OnceCell::new();
+        self.guidance = OnceCell::new();
+    }
+
     fn too_many_for_shortest(&self) -> Result<(), Error> {
         let n = self.obstacles.all().len();
         if n > SHORTEST_MAX_OBSTACLES {
