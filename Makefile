@@ -7,7 +7,6 @@
 SHELL := /bin/bash
 export PATH := $(CURDIR)/node_modules/.bin:$(HOME)/.cargo/bin:$(PATH)
 PORT ?= 8080
-WASM_FEATURES := -- --no-default-features
 
 .PHONY: serve build wasm-web wasm-node stage tools tools-browser test lint test-native \
         test-wasm test-node test-browser golden bench bench-wasm results scaling fuzz clean
@@ -21,10 +20,10 @@ tools-browser:
 ## Build -------------------------------------------------------------------------------------
 
 wasm-web: tools
-	wasm-pack build --release --target web --out-dir www/pkg --out-name apf $(WASM_FEATURES)
+	wasm-pack build --release --target web --out-dir www/pkg --out-name apf
 
 wasm-node: tools
-	wasm-pack build --release --target nodejs --out-dir pkg-node --out-name apf $(WASM_FEATURES)
+	wasm-pack build --release --target nodejs --out-dir pkg-node --out-name apf
 
 # Copy the scenario files next to the page, with an index the page reads.
 stage:
@@ -44,7 +43,7 @@ serve: build
 lint: tools
 	cargo fmt --all -- --check
 	cargo clippy --all-targets -- -D warnings
-	cargo clippy --all-targets --target wasm32-unknown-unknown --no-default-features -- -D warnings
+	cargo clippy --all-targets --target wasm32-unknown-unknown -- -D warnings
 	RUSTDOCFLAGS="-D warnings" cargo doc --no-deps --quiet
 
 test-native:
