@@ -101,6 +101,73 @@ mod native {
                 .unwrap()
             })
         });
+        // The same grid into buffers kept between calls (what the wasm World does per frame):
+        // fresh 4 MB buffers cost about as much as the sampling itself.
+        let mut raster = apf::raster::Raster::new();
+        c.bench_function("field/s5_256x256_reused", |b| {
+            b.iter(|| {
+                raster
+                    .sample(
+                        &s.bounds_rect(),
+                        256,
+                        256,
+                        s.goal,
+                        &s.obstacles,
+                        &s.params,
+                        FieldKind::Improved,
+                        true,
+                    )
+                    .unwrap()
+            })
+        });
+        // What the page paints per frame: potential only, reused buffers, then the colours.
+        for side in [256usize, 512] {
+            c.bench_function(&format!("heatmap/s5_{side}x{side}"), |b| {
+                b.iter(|| {
+                    raster
+                        .sample(
+                            &s.bounds_rect(),
+                            side,
+                            side,
+                            s.goal,
+                            &s.obstacles,
+                            &s.params,
+                            FieldKind::Improved,
+                            false,
+                        )
+                        .unwrap();
+                    black_box(raster.colorize())
+                })
+            });
+        }
+        let cloud = apf::random_field::clutter_scenario(
+            &apf::random_field::ClutterSpec {
+                size: 180.0,
+                density: 0.03,
+                ..Default::default()
+            },
+            1,
+        );
+        c.bench_function(
+            &format!("heatmap/cloud{}_512x512", cloud.obstacles.len()),
+            |b| {
+                b.iter(|| {
+                    raster
+                        .sample(
+                            &cloud.bounds_rect(),
+                            512,
+                            512,
+                            cloud.goal,
+                            &cloud.obstacles,
+                            &cloud.params,
+                            FieldKind::Improved,
+                            false,
+                        )
+                        .unwrap();
+                    black_box(raster.colorize())
+                })
+            },
+        );
     }
 
     criterion_group!(benches, bench_plan, bench_rrt, bench_field);

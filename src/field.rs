@@ -18,7 +18,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::Error;
 use crate::geometry::{distance_point_circle, gradient_point_circle, Bounds, Obstacle};
-use crate::params::{limits, Params};
+use crate::params::Params;
 use crate::spatial::ObstacleSet;
 
 /// Which repulsive field is in use.
@@ -223,6 +223,25 @@ pub fn repulsive_potential_bounded(
     })
 }
 
+/// The per-point factor that multiplies `(1/rho - 1/rho0)^2 / 2` in the repulsive potential of
+/// `kind`, and the vector its Eq. (8)-like term is built from: `(1, 0)` for the traditional
+/// field, `(rho_g^n, rho_g^(n-2) (q - target))` for the improved one, `(phi, grad phi)` for the
+/// bounded one (ours). Used by [`crate::raster`] to evaluate it once per cell.
+#[must_use]
+#[inline]
+pub(crate) fn factor_and_gradient(
+    q: DVec2,
+    target: DVec2,
+    params: &Params,
+    kind: FieldKind,
+) -> (f64, DVec2) {
+    match kind {
+        FieldKind::Traditional => (1.0, DVec2::ZERO),
+        FieldKind::Improved => distance_factor(q, target, params.n),
+        FieldKind::Bounded => bounded_factor(q, target, params.n, params.factor_distance),
+    }
+}
+
 /// Every force term at one point, summed over all obstacles.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
 pub struct ForceBreakdown {
@@ -353,20 +372,9 @@ fn grid_point(b: &Bounds, nx: usize, ny: usize, i: usize, j: usize) -> DVec2 {
     )
 }
 
-fn check_grid(nx: usize, ny: usize) -> Result<(), Error> {
-    for (what, v) in [("grid width", nx), ("grid height", ny)] {
-        if v == 0 || v > limits::MAX_GRID {
-            return Err(Error::Invalid(format!(
-                "{what} must be between 1 and {}, got {v}",
-                limits::MAX_GRID
-            )));
-        }
-    }
-    Ok(())
-}
-
 /// Only the potential over `bounds` on an `nx` x `ny` grid (the heat map), same layout as
-/// [`sample_field`], at about half its cost.
+/// [`sample_field`], at about half its cost. Each obstacle visits only the cells within its
+/// influence disc ([`crate::raster::Raster`]).
 pub fn sample_potential(
     bounds: &Bounds,
     nx: usize,
@@ -376,42 +384,41 @@ pub fn sample_potential(
     params: &Params,
     kind: FieldKind,
 ) -> Result<FieldGrid, Error> {
-    sample_grid(bounds, nx, ny, false, |q| {
-        (potential(q, target, obstacles, params, kind), DVec2::ZERO)
-    })
+    sample_grid(bounds, nx, ny, target, obstacles, params, kind, false)
 }
 
-/// Evaluate `at` (potential, force) at every cell centre; forces kept when `with_force`.
+#[allow(clippy::too_many_arguments)]
 fn sample_grid(
     bounds: &Bounds,
     nx: usize,
     ny: usize,
+    target: DVec2,
+    obstacles: &ObstacleSet,
+    params: &Params,
+    kind: FieldKind,
     with_force: bool,
-    at: impl Fn(DVec2) -> (f64, DVec2),
 ) -> Result<FieldGrid, Error> {
-    check_grid(nx, ny)?;
-    let mut potential_out = Vec::with_capacity(nx * ny);
-    let mut force = Vec::with_capacity(if with_force { 2 * nx * ny } else { 0 });
-    for j in 0..ny {
-        for i in 0..nx {
-            let (u, f) = at(grid_point(bounds, nx, ny, i, j));
-            potential_out.push(u);
-            if with_force {
-                force.push(f.x);
-                force.push(f.y);
-            }
-        }
-    }
+    let mut r = crate::raster::Raster::new();
+    r.sample(
+        bounds,
+        nx,
+        ny,
+        target,
+        obstacles.all(),
+        params,
+        kind,
+        with_force,
+    )?;
     Ok(FieldGrid {
         nx,
         ny,
         bounds: *bounds,
-        potential: potential_out,
-        force,
+        potential: r.potential,
+        force: r.force,
     })
 }
 
-/// Sample the field over `bounds` on an `nx` x `ny` grid.
+/// Sample the field (potential and resultant force) over `bounds` on an `nx` x `ny` grid.
 ///
 /// Errors when a side is 0 or above [`limits::MAX_GRID`].
 pub fn sample_field(
@@ -423,10 +430,5 @@ pub fn sample_field(
     params: &Params,
     kind: FieldKind,
 ) -> Result<FieldGrid, Error> {
-    sample_grid(bounds, nx, ny, true, |q| {
-        (
-            potential(q, target, obstacles, params, kind),
-            resultant_force(q, target, obstacles, params, kind),
-        )
-    })
+    sample_grid(bounds, nx, ny, target, obstacles, params, kind, true)
 }

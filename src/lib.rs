@@ -10,6 +10,7 @@
 //! - [`random_field`]: seeded random obstacle fields.
 //! - [`metrics`]: path length, smoothness, minimum safety distance.
 //! - [`heatmap`]: log-scaled colours and contours for drawing the field.
+//! - [`raster`]: the field on a pixel grid, per-obstacle influence discs, reusable buffers.
 //! - [`scenario`]: the JSON scenario format and its validation.
 //! - [`params`]: Table 1 parameters and limits.
 //! - [`spatial`]: the uniform-grid obstacle index.
@@ -26,6 +27,7 @@ pub mod metrics;
 pub mod params;
 pub mod planners;
 pub mod random_field;
+pub mod raster;
 pub mod scenario;
 pub mod spatial;
 

@@ -1,0 +1,295 @@
+//! The field on a pixel grid, fast enough for every frame (ours; the paper has no pictures to
+//! draw live).
+//!
+//! [`Raster`] keeps its buffers between frames (no allocation once the size is stable) and
+//! visits, for each obstacle, only the cells inside its influence disc `radius + rho0`:
+//! everywhere else the repulsive terms are zero (Eqs. 3 and 5 vanish beyond `rho0`). The sums
+//! are split so the per-cell factors are evaluated once per cell rather than once per
+//! obstacle:
+//!
+//! - `S = sum t^2` and `A = sum t / rho^2 grad rho` over the acting obstacles, t = 1/rho - 1/rho0;
+//! - traditional: `U_rep = k_rep S / 2`, `F_rep = k_rep A` (Eqs. 3-4);
+//! - improved: `U_rep = k_rep rho_g^n S / 2`, `F_rep1 = k_rep rho_g^n A`,
+//!   `F_rep2 = -(n/2) k_rep S rho_g^(n-1) grad rho_g` (Eqs. 5-8);
+//! - bounded (ours): the same with `phi` in place of `rho_g^n`.
+//!
+//! Values equal the point-wise [`crate::field::potential`] / [`crate::field::resultant_force`]
+//! up to the order of the floating-point sums (relative 1e-12 in the tests).
+//! [`Raster::colorize`] turns the potential into RGBA bytes for one `putImageData`.
+
+use glam::DVec2;
+
+use crate::error::Error;
+use crate::field::{attractive_force, attractive_potential, factor_and_gradient, FieldKind};
+use crate::geometry::{Bounds, Obstacle};
+use crate::heatmap::{self, Scale};
+use crate::params::{limits, Params};
+
+/// Entries of the colour lookup table (finer than 8-bit colour steps).
+const LUT: usize = 2048;
+
+/// `ln(1 + x)` for `x >= 0` to about 1e-7 (absolute), about twice as fast as `f64::ln_1p`
+/// (which has no instruction on wasm32 either): the exponent from the bits and four terms of
+/// the `atanh` series for the mantissa, centred on 1 without a branch so the series argument
+/// stays below 0.172. Plenty for choosing one of [`LUT`] colours; infinities stay infinite.
+#[inline]
+fn fast_ln_1p(x: f64) -> f64 {
+    let y = 1.0 + x;
+    if !y.is_finite() {
+        return y;
+    }
+    let bits = y.to_bits();
+    let e = ((bits >> 52) & 0x7ff) as f64 - 1023.0;
+    let m = f64::from_bits((bits & 0x000f_ffff_ffff_ffff) | 0x3ff0_0000_0000_0000);
+    let big = m > std::f64::consts::SQRT_2;
+    let m = if big { m * 0.5 } else { m };
+    let e = e + if big { 1.0 } else { 0.0 };
+    let s = (m - 1.0) / (m + 1.0);
+    let s2 = s * s;
+    let series = 2.0 * s * (1.0 + s2 * (1.0 / 3.0 + s2 * (0.2 + s2 * (1.0 / 7.0))));
+    e * std::f64::consts::LN_2 + series
+}
+
+/// Reusable buffers for sampling and painting the field.
+#[derive(Debug, Clone, Default)]
+pub struct Raster {
+    /// Cells per row.
+    pub nx: usize,
+    /// Rows (row 0 at the top, largest y).
+    pub ny: usize,
+    /// The sampled rectangle.
+    pub bounds: Option<Bounds>,
+    xs: Vec<f64>,
+    ys: Vec<f64>,
+    sum_t2: Vec<f64>,
+    sum_grad: Vec<DVec2>,
+    /// `nx * ny` potentials, row-major from the top row.
+    pub potential: Vec<f64>,
+    /// `2 * nx * ny` force components (`fx, fy`), only after `sample(.., true)`.
+    pub force: Vec<f64>,
+    scratch: Vec<f64>,
+    /// `4 * nx * ny` bytes after [`Raster::colorize`].
+    pub rgba: Vec<u8>,
+    lut: Vec<[u8; 3]>,
+}
+
+fn check_grid(nx: usize, ny: usize) -> Result<(), Error> {
+    for (what, v) in [("grid width", nx), ("grid height", ny)] {
+        if v == 0 || v > limits::MAX_GRID {
+            return Err(Error::Invalid(format!(
+                "{what} must be between 1 and {}, got {v}",
+                limits::MAX_GRID
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// The first and last cell index whose centre `c0 + (k + 0.5) step` lies in `[lo, hi]`,
+/// widened by one cell against rounding and clamped to `0..n`; `None` when outside.
+fn cell_range(lo: f64, hi: f64, c0: f64, step: f64, n: usize) -> Option<(usize, usize)> {
+    let a = ((lo - c0) / step - 0.5).floor() - 1.0;
+    let b = ((hi - c0) / step - 0.5).ceil() + 1.0;
+    if !(a.is_finite() && b.is_finite()) || b < 0.0 || a > (n - 1) as f64 {
+        return None;
+    }
+    Some((a.max(0.0) as usize, (b.min((n - 1) as f64)) as usize))
+}
+
+impl Raster {
+    /// Empty buffers.
+    #[must_use]
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Sample the potential (and, with `with_force`, the resultant force) of the field `kind`
+    /// toward `target` at the centres of an `nx` x `ny` grid over `bounds`.
+    ///
+    /// Errors when a side is 0 or above [`limits::MAX_GRID`].
+    #[allow(clippy::too_many_arguments)]
+    pub fn sample(
+        &mut self,
+        bounds: &Bounds,
+        nx: usize,
+        ny: usize,
+        target: DVec2,
+        obstacles: &[Obstacle],
+        params: &Params,
+        kind: FieldKind,
+        with_force: bool,
+    ) -> Result<(), Error> {
+        check_grid(nx, ny)?;
+        let cells = nx * ny;
+        self.nx = nx;
+        self.ny = ny;
+        self.bounds = Some(*bounds);
+        let size = bounds.size();
+        // The cell centres, computed exactly as `field::FieldGrid::point` does.
+        self.xs.clear();
+        self.xs
+            .extend((0..nx).map(|i| bounds.min.x + (i as f64 + 0.5) * size.x / nx as f64));
+        self.ys.clear();
+        self.ys
+            .extend((0..ny).map(|j| bounds.max.y - (j as f64 + 0.5) * size.y / ny as f64));
+        self.sum_t2.clear();
+        self.sum_t2.resize(cells, 0.0);
+        self.sum_grad.clear();
+        if with_force {
+            self.sum_grad.resize(cells, DVec2::ZERO);
+        }
+        let (dx, dy) = (size.x / nx as f64, size.y / ny as f64);
+        let rho0 = params.rho0;
+        let inv_rho0 = 1.0 / rho0;
+        for o in obstacles {
+            let reach = o.radius + rho0;
+            let c = o.center;
+            let Some((j0, j1)) = cell_range(
+                bounds.max.y - (c.y + reach),
+                bounds.max.y - (c.y - reach),
+                0.0,
+                dy,
+                ny,
+            ) else {
+                continue;
+            };
+            let reach2 = reach * reach;
+            for j in j0..=j1 {
+                let qy = self.ys[j] - c.y;
+                let half2 = reach2 - qy * qy;
+                if half2 < 0.0 {
+                    continue;
+                }
+                let half = half2.sqrt();
+                let Some((i0, i1)) = cell_range(c.x - half, c.x + half, bounds.min.x, dx, nx)
+                else {
+                    continue;
+                };
+                let row = j * nx;
+                for i in i0..=i1 {
+                    let qx = self.xs[i] - c.x;
+                    // The same expression as geometry::distance_point_circle.
+                    let len = DVec2::new(qx, qy).length();
+                    let rho = len - o.radius;
+                    if rho > 0.0 && rho <= rho0 {
+                        let inv_rho = 1.0 / rho;
+                        let t = inv_rho - inv_rho0;
+                        self.sum_t2[row + i] += t * t;
+                        if with_force {
+                            // t / rho^2 along the unit direction (q - c) / len; len > rho > 0.
+                            let w = t * inv_rho * inv_rho / len;
+                            self.sum_grad[row + i] += DVec2::new(qx * w, qy * w);
+                        }
+                    }
+                }
+            }
+        }
+        self.potential.clear();
+        self.potential.reserve(cells);
+        self.force.clear();
+        if with_force {
+            self.force.reserve(2 * cells);
+        }
+        let k = params.k_rep;
+        for j in 0..ny {
+            for i in 0..nx {
+                let cell = j * nx + i;
+                let q = DVec2::new(self.xs[i], self.ys[j]);
+                let s = self.sum_t2[cell];
+                let mut u = attractive_potential(q, target, params.k_att);
+                let mut f = if with_force {
+                    attractive_force(q, target, params.k_att)
+                } else {
+                    DVec2::ZERO
+                };
+                if s > 0.0 {
+                    let (factor, grad) = factor_and_gradient(q, target, params, kind);
+                    u += 0.5 * k * s * factor;
+                    if with_force {
+                        let a = self.sum_grad[cell];
+                        f += match kind {
+                            FieldKind::Traditional => a * k,
+                            FieldKind::Improved => {
+                                a * (k * factor) + grad * (-0.5 * params.n * k * s)
+                            }
+                            FieldKind::Bounded => a * (k * factor) + grad * (-0.5 * k * s),
+                        };
+                    }
+                }
+                self.potential.push(u);
+                if with_force {
+                    self.force.push(f.x);
+                    self.force.push(f.y);
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The colour scale of the last sample: the minimum and the 98th percentile of the finite
+    /// potentials, the same values as [`heatmap::scale_of`] (a selection instead of a sort).
+    #[must_use]
+    pub fn scale(&mut self) -> Scale {
+        self.scratch.clear();
+        self.scratch
+            .extend(self.potential.iter().copied().filter(|v| v.is_finite()));
+        if self.scratch.is_empty() {
+            return Scale { min: 0.0, max: 1.0 };
+        }
+        let min = self.scratch.iter().copied().fold(f64::INFINITY, f64::min);
+        let k = ((self.scratch.len() - 1) as f64 * 0.98) as usize;
+        let (_, hi, _) = self.scratch.select_nth_unstable_by(k, f64::total_cmp);
+        let hi = *hi;
+        Scale {
+            min,
+            max: if hi > min { hi } else { min + 1.0 },
+        }
+    }
+
+    /// Paint the last sample into [`Raster::rgba`] on the log scale of [`heatmap::log_scale`],
+    /// through a lookup table of the colour ramp; returns the scale for the legend.
+    pub fn colorize(&mut self) -> Scale {
+        let scale = self.scale();
+        if self.lut.len() != LUT {
+            self.lut = (0..LUT)
+                .map(|i| heatmap::color_at(i as f64 / (LUT - 1) as f64))
+                .collect();
+        }
+        let top = (scale.max - scale.min).ln_1p();
+        let to_index = (LUT - 1) as f64 / top;
+        self.rgba.clear();
+        self.rgba.resize(self.potential.len() * 4, 255);
+        for (px, &v) in self.rgba.chunks_exact_mut(4).zip(&self.potential) {
+            let x = (v - scale.min).max(0.0);
+            // NaN maps to colour 0, like heatmap::color_at; `+ 0.5` then truncation rounds
+            // (f64::round is a library call on baseline x86-64 and on wasm32).
+            let idx = if x.is_nan() {
+                0
+            } else {
+                ((fast_ln_1p(x) * to_index + 0.5) as usize).min(LUT - 1)
+            };
+            px[..3].copy_from_slice(&self.lut[idx]);
+        }
+        scale
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::fast_ln_1p;
+
+    #[test]
+    fn fast_ln_1p_tracks_the_library_function() {
+        let mut x = 1e-12;
+        while x < 1e300 {
+            let (got, want) = (fast_ln_1p(x), x.ln_1p());
+            assert!(
+                (got - want).abs() <= 1e-7 + 1e-9 * want,
+                "ln_1p({x}): fast {got}, library {want}"
+            );
+            x *= 1.37;
+        }
+        assert_eq!(fast_ln_1p(0.0), 0.0);
+        assert_eq!(fast_ln_1p(f64::INFINITY), f64::INFINITY);
+    }
+}
