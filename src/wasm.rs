@@ -4,7 +4,11 @@
 //!   `setImprovements`...) validate first and throw a JS `Error` on bad input, leaving the scene
 //!   unchanged; `plan()` returns the CLI's JSON result shape.
 //! - [`World::sampleField`] / [`World::fieldImage`]: the field on a grid as typed arrays.
+//! - [`World::paintField`]: the heat map painted from Rust into an `OffscreenCanvas` 2-D context
+//!   through web-sys (the page's worker calls it; no per-pixel work in JavaScript).
 //! - [`World::forceAt`]: the force breakdown (Eq. 2, Eq. 4 or Eqs. 7-8) at one point.
+//! - `planPacked()` / `planWithPacked()`: results with the path and steps as `Float64Array`s,
+//!   one structured value instead of one JS array per point.
 //! - [`validateScenario`]: the CLI's validation messages for a scenario object or JSON text.
 //!
 //! Bulk data crosses as typed arrays (`Float64Array`, `Uint8ClampedArray`); structured values
@@ -23,6 +27,7 @@ use crate::params::{limits, Improvements, Params};
 use crate::planners::apf::PlanResult;
 use crate::planners::rrt::rrt_in;
 use crate::planners::{Context, Planner, PLANNERS};
+use crate::raster::Raster;
 use crate::scenario::Scenario;
 use crate::spatial::ObstacleSet;
 
@@ -97,6 +102,36 @@ fn finite_point(what: &str, x: f64, y: f64) -> Result<DVec2, Error> {
         }
     }
     Ok(DVec2::new(x, y))
+}
+
+/// A plan result with `path` (`[x0, y0, ...]`) and `steps` as `Float64Array`s; every other key
+/// as in the CLI's JSON shape.
+fn packed(r: &PlanResult) -> Result<JsValue, JsError> {
+    #[derive(Serialize)]
+    struct Head<'a> {
+        planner: &'a str,
+        improvements: &'a Improvements,
+        outcome: &'a crate::planners::apf::Outcome,
+        events: &'a [crate::planners::apf::Event],
+        metrics: &'a crate::metrics::Metrics,
+    }
+    let out = to_js(&Head {
+        planner: &r.planner,
+        improvements: &r.improvements,
+        outcome: &r.outcome,
+        events: &r.events,
+        metrics: &r.metrics,
+    })?;
+    js_sys::Reflect::set(&out, &"path".into(), &flat(&r.path))
+        .and_then(|_| {
+            js_sys::Reflect::set(
+                &out,
+                &"steps".into(),
+                &Float64Array::from(r.steps.as_slice()),
+            )
+        })
+        .map_err(|_| JsError::new("cannot build the packed result object"))?;
+    Ok(out)
 }
 
 fn flat(points: &[DVec2]) -> Float64Array {
@@ -186,6 +221,8 @@ pub struct World {
     /// The validated scene, indexed, with the cached shortest and guidance paths.
     ctx: Context,
     last: Option<PlanResult>,
+    /// Field buffers reused from frame to frame (`paintField`, `fieldImage`).
+    raster: Raster,
 }
 
 // Rust-only helpers.
@@ -197,6 +234,7 @@ impl World {
             improvements: Improvements::IMPROVED,
             ctx,
             last: None,
+            raster: Raster::new(),
         })
     }
 
@@ -251,6 +289,41 @@ impl World {
             return None;
         }
         self.ctx.yardstick()
+    }
+
+    /// Sample and colour the field into the reused raster; the colour scale.
+    fn fill_raster(
+        &mut self,
+        nx: usize,
+        ny: usize,
+        kind: FieldKind,
+        target: DVec2,
+    ) -> Result<heatmap::Scale, JsError> {
+        let s = &self.scenario;
+        self.raster
+            .sample(
+                &s.bounds_rect(),
+                nx,
+                ny,
+                target,
+                &s.obstacles,
+                &s.params,
+                kind,
+                false,
+            )
+            .map_err(js_err)?;
+        Ok(self.raster.colorize())
+    }
+
+    /// The last raster as a [`crate::field::FieldGrid`] (for contours).
+    fn raster_grid(&self) -> crate::field::FieldGrid {
+        crate::field::FieldGrid {
+            nx: self.raster.nx,
+            ny: self.raster.ny,
+            bounds: self.scenario.bounds_rect(),
+            potential: self.raster.potential.clone(),
+            force: Vec::new(),
+        }
     }
 
     fn target_or_goal(&self, tx: Option<f64>, ty: Option<f64>) -> Result<DVec2, Error> {
@@ -421,6 +494,24 @@ impl World {
         to_js(r)
     }
 
+    /// `plan()` with the path and the steps as `Float64Array`s (`path` is `[x0, y0, x1, ...]`):
+    /// one structured value crosses instead of one array per point, which is most of the cost
+    /// of `plan()` in JavaScript. Every other key as in `plan()`.
+    #[wasm_bindgen(js_name = planPacked)]
+    pub fn plan_packed(&mut self) -> Result<JsValue, JsError> {
+        let r = self.run_plan().map_err(js_err)?;
+        packed(r)
+    }
+
+    /// `planWith(name, seed)` in the packed shape of `planPacked()`.
+    #[wasm_bindgen(js_name = planWithPacked)]
+    pub fn plan_with_packed(&self, name: &str, seed: Option<f64>) -> Result<JsValue, JsError> {
+        let planner = Planner::from_name(name).map_err(js_err)?;
+        let seed = whole_seed(seed.unwrap_or(0.0))?;
+        let run = self.ctx.run(planner, None, seed).map_err(js_err)?;
+        packed(&run.result)
+    }
+
     /// Run the planner named `name` (`traditional`, `improved`, `rrt`, `shortest`, `robust`,
     /// `guided`; see [`planners`]) with its own preset toggles, without changing this world's
     /// toggles or last plan. `seed` (default 0) drives RRT. Same result shape as `plan()`.
@@ -509,9 +600,10 @@ impl World {
     }
 
     /// RRT with `seed` (a whole number in `[0, 2^53]`): `{result, tree}` where `result` has the
-    /// plan shape and `tree` is a `Float64Array` of edges `[x0, y0, x1, y1, ...]`.
+    /// plan shape (the packed shape of `planPacked()` when `packed` is true) and `tree` is a
+    /// `Float64Array` of edges `[x0, y0, x1, y1, ...]`.
     #[wasm_bindgen(js_name = planRrt)]
-    pub fn plan_rrt(&self, seed: f64) -> Result<JsValue, JsError> {
+    pub fn plan_rrt(&self, seed: f64, packed_result: Option<bool>) -> Result<JsValue, JsError> {
         let seed = whole_seed(seed)?;
         let s = &self.scenario;
         let mut run = rrt_in(
@@ -524,7 +616,12 @@ impl World {
         );
         run.result.metrics.set_yardstick(self.live_yardstick());
         let out = js_sys::Object::new();
-        js_sys::Reflect::set(&out, &"result".into(), &to_js(&run.result)?)
+        let result = if packed_result.unwrap_or(false) {
+            packed(&run.result)?
+        } else {
+            to_js(&run.result)?
+        };
+        js_sys::Reflect::set(&out, &"result".into(), &result)
             .map_err(|_| JsError::new("cannot build the RRT result object"))?;
         let mut edges = Vec::with_capacity(run.tree.len() * 4);
         for (a, b) in &run.tree {
@@ -571,7 +668,7 @@ impl World {
     /// range and, when `contour_levels > 0`, that many equipotential lines.
     #[wasm_bindgen(js_name = fieldImage)]
     pub fn field_image(
-        &self,
+        &mut self,
         nx: usize,
         ny: usize,
         field: &str,
@@ -581,11 +678,79 @@ impl World {
     ) -> Result<FieldImage, JsError> {
         let kind = field_kind(field).map_err(js_err)?;
         let target = self.target_or_goal(tx, ty).map_err(js_err)?;
-        if contour_levels > 64 {
-            return Err(JsError::new(&format!(
-                "contour_levels must be at most 64, got {contour_levels}"
-            )));
+        check_levels(contour_levels)?;
+        let scale = self.fill_raster(nx, ny, kind, target)?;
+        let contours = if contour_levels > 0 {
+            heatmap::contours(&self.raster_grid(), contour_levels)
+        } else {
+            Vec::new()
+        };
+        Ok(FieldImage {
+            rgba: self.raster.rgba.clone(),
+            min: scale.min,
+            max: scale.max,
+            contours,
+        })
+    }
+
+    /// Paint the potential of `field` toward `(tx, ty)` (default: the goal) into `ctx`, an
+    /// `OffscreenCanvas` 2-D context, at `nx` x `ny` pixels (the canvas is resized to that):
+    /// sampling, colours and `putImageData` all happen here, in Rust, with buffers reused from
+    /// the previous call. Returns `{min, max}`, the potentials at the ends of the colour ramp.
+    #[wasm_bindgen(js_name = paintField)]
+    #[allow(clippy::too_many_arguments)]
+    pub fn paint_field(
+        &mut self,
+        ctx: &web_sys::OffscreenCanvasRenderingContext2d,
+        nx: usize,
+        ny: usize,
+        field: &str,
+        tx: Option<f64>,
+        ty: Option<f64>,
+    ) -> Result<JsValue, JsError> {
+        let kind = field_kind(field).map_err(js_err)?;
+        let target = self.target_or_goal(tx, ty).map_err(js_err)?;
+        let scale = self.fill_raster(nx, ny, kind, target)?;
+        let canvas = ctx.canvas();
+        let (w, h) = (nx as u32, ny as u32);
+        if canvas.width() != w {
+            canvas.set_width(w);
         }
+        if canvas.height() != h {
+            canvas.set_height(h);
+        }
+        let image = web_sys::ImageData::new_with_u8_clamped_array_and_sh(
+            wasm_bindgen::Clamped(&self.raster.rgba),
+            w,
+            h,
+        )
+        .map_err(|_| JsError::new("cannot wrap the heat map in an ImageData"))?;
+        ctx.put_image_data(&image, 0.0, 0.0)
+            .map_err(|_| JsError::new("cannot paint the heat map into the canvas"))?;
+        to_js(&scale)
+    }
+
+    /// The potentials of the last `paintField` / `fieldImage` grid, row-major from the top row
+    /// (for checking the picture against the native sampler).
+    #[wasm_bindgen(js_name = fieldPotential)]
+    pub fn field_potential(&self) -> Float64Array {
+        Float64Array::from(self.raster.potential.as_slice())
+    }
+
+    /// Equipotential segments `[x0, y0, x1, y1, ...]` of `field` on an `nx` x `ny` grid at
+    /// `levels` log-spaced levels (contours need far fewer cells than the picture).
+    pub fn contours(
+        &self,
+        nx: usize,
+        ny: usize,
+        field: &str,
+        levels: usize,
+        tx: Option<f64>,
+        ty: Option<f64>,
+    ) -> Result<Float64Array, JsError> {
+        let kind = field_kind(field).map_err(js_err)?;
+        let target = self.target_or_goal(tx, ty).map_err(js_err)?;
+        check_levels(levels)?;
         let s = &self.scenario;
         let g = sample_potential(
             &s.bounds_rect(),
@@ -597,18 +762,7 @@ impl World {
             kind,
         )
         .map_err(js_err)?;
-        let (rgba, scale) = heatmap::colorize(&g.potential);
-        let contours = if contour_levels > 0 {
-            heatmap::contours(&g, contour_levels)
-        } else {
-            Vec::new()
-        };
-        Ok(FieldImage {
-            rgba,
-            min: scale.min,
-            max: scale.max,
-            contours,
-        })
+        Ok(Float64Array::from(heatmap::contours(&g, levels).as_slice()))
     }
 
     /// The force breakdown at `(x, y)` toward `(tx, ty)` (default: the goal) for `field`:
@@ -661,6 +815,15 @@ pub fn random_scenario(seed: f64) -> Result<JsValue, JsError> {
         &crate::random_field::FieldSpec::default(),
         seed,
     ))
+}
+
+fn check_levels(levels: usize) -> Result<(), JsError> {
+    if levels > 64 {
+        return Err(JsError::new(&format!(
+            "contour_levels must be at most 64, got {levels}"
+        )));
+    }
+    Ok(())
 }
 
 fn whole_seed(seed: f64) -> Result<u64, JsError> {

@@ -127,12 +127,11 @@ fn raster_colours_equal_the_exact_ramp_within_one_lookup_step() {
     assert_eq!(r.rgba.len(), 4 * 128 * 96);
     for (k, &v) in r.potential.iter().enumerate() {
         let want = color_at(log_scale(v, scale));
-        for c in 0..3 {
+        for (c, &w) in want.iter().enumerate() {
             let got = r.rgba[4 * k + c];
             assert!(
-                got.abs_diff(want[c]) <= 1,
-                "cell {k} channel {c}: lookup colour {got}, exact {}",
-                want[c]
+                got.abs_diff(w) <= 1,
+                "cell {k} channel {c}: lookup colour {got}, exact {w}"
             );
         }
         assert_eq!(r.rgba[4 * k + 3], 255, "opaque");

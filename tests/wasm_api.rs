@@ -6,7 +6,7 @@ mod common;
 use apf::wasm::{validate_scenario, World};
 use common::{assert_matches_golden, scenario, GOLDEN, SCENARIOS};
 use glam::DVec2;
-use wasm_bindgen::JsValue;
+use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
 fn json(v: &JsValue) -> serde_json::Value {
@@ -57,7 +57,7 @@ fn every_scenario_matches_the_native_golden_results() {
             "{name}: Float64Array has x,y per point"
         );
         assert_eq!(flat[0], path[0][0].as_f64().unwrap());
-        let rrt = json(&w.plan_rrt(0.0).unwrap());
+        let rrt = json(&w.plan_rrt(0.0, None).unwrap());
         assert_matches_golden(name, "rrt_seed0", &rrt["result"]);
     }
 }
@@ -89,6 +89,105 @@ fn plan_has_the_cli_json_shape() {
         json(&empty)["metrics"]["min_clearance"].is_null(),
         "None is null, not undefined"
     );
+}
+
+#[test]
+fn packed_results_carry_the_same_plan_as_typed_arrays() {
+    for (name, _) in SCENARIOS {
+        let mut w = world(name);
+        for on in [false, true] {
+            w.set_improvements(on, on, on);
+            let full = json(&w.plan().unwrap());
+            let p = w.plan_packed().unwrap();
+            let path =
+                js_sys::Float64Array::from(js_sys::Reflect::get(&p, &"path".into()).unwrap());
+            let steps =
+                js_sys::Float64Array::from(js_sys::Reflect::get(&p, &"steps".into()).unwrap());
+            // Bit for bit the plan's own arrays (the JSON text of `full` rounds the last digit).
+            assert_eq!(
+                path.to_vec(),
+                w.path_array().to_vec(),
+                "{name} on={on}: packed path"
+            );
+            assert_eq!(
+                steps.to_vec(),
+                w.steps_array().to_vec(),
+                "{name} on={on}: packed steps"
+            );
+            assert_eq!(
+                path.length() as usize,
+                2 * full["path"].as_array().unwrap().len()
+            );
+            // Everything else is the same structured value (path and steps aside).
+            let mut head = json(&p);
+            let mut full = full;
+            // Each call replans, so only the wall-clock time may differ.
+            head["metrics"]["time_ms"] = 0.into();
+            full["metrics"]["time_ms"] = 0.into();
+            for key in ["planner", "improvements", "outcome", "events", "metrics"] {
+                assert_eq!(head[key], full[key], "{name} on={on}: key {key}");
+            }
+        }
+        let a = json(&w.plan_with("robust", None).unwrap());
+        let b = w.plan_with_packed("robust", None).unwrap();
+        assert_eq!(json(&b)["outcome"], a["outcome"], "{name}: planWithPacked");
+        let rrt = w.plan_rrt(3.0, Some(true)).unwrap();
+        let result = js_sys::Reflect::get(&rrt, &"result".into()).unwrap();
+        assert!(
+            js_sys::Reflect::get(&result, &"path".into())
+                .unwrap()
+                .is_instance_of::<js_sys::Float64Array>(),
+            "{name}: planRrt(seed, true) packs its path"
+        );
+    }
+}
+
+#[test]
+fn field_image_potentials_equal_the_point_wise_field() {
+    use apf::field::{potential, FieldKind};
+    use apf::spatial::ObstacleSet;
+    let mut w = world("s5_complex");
+    let s = scenario("s5_complex");
+    let set = ObstacleSet::new(&s.obstacles, s.params.rho0);
+    let b = s.bounds_rect();
+    for (field, kind) in [
+        ("traditional", FieldKind::Traditional),
+        ("improved", FieldKind::Improved),
+        ("bounded", FieldKind::Bounded),
+    ] {
+        let (nx, ny) = (97, 64);
+        let img = w.field_image(nx, ny, field, 0, None, None).unwrap();
+        assert_eq!(img.rgba().length() as usize, nx * ny * 4);
+        let u = w.field_potential().to_vec();
+        assert_eq!(u.len(), nx * ny);
+        for (cell, &got) in u.iter().enumerate().step_by(37) {
+            let (i, j) = (cell % nx, cell / nx);
+            let q = DVec2::new(
+                b.min.x + (i as f64 + 0.5) * b.size().x / nx as f64,
+                b.max.y - (j as f64 + 0.5) * b.size().y / ny as f64,
+            );
+            let want = potential(q, s.goal, &set, &s.params, kind);
+            assert!(
+                (got - want).abs() <= 1e-11 * (1.0 + want.abs()),
+                "{field} cell ({i}, {j}): wasm raster {got}, point-wise {want}"
+            );
+        }
+    }
+    assert!(
+        w.contours(40, 40, "improved", 8, None, None)
+            .unwrap()
+            .length()
+            > 0
+    );
+    assert!(
+        message(w.contours(40, 40, "improved", 65, None, None).unwrap_err()).contains("at most 64")
+    );
+    assert!(message(
+        w.field_image(0, 40, "improved", 0, None, None)
+            .err()
+            .expect("0 columns")
+    )
+    .contains("between 1 and"));
 }
 
 #[test]
@@ -203,7 +302,7 @@ fn bad_scenarios_throw_with_the_cli_messages() {
 
 #[test]
 fn field_sampling_covers_grid_sizes_and_matches_the_core_force() {
-    let w = world("s5_complex");
+    let mut w = world("s5_complex");
     let s = scenario("s5_complex");
     let set = apf::spatial::ObstacleSet::new(&s.obstacles, s.params.rho0);
     for (nx, ny) in [(1, 1), (2, 3), (17, 9), (64, 64), (512, 512)] {
@@ -230,11 +329,13 @@ fn field_sampling_covers_grid_sizes_and_matches_the_core_force() {
                 );
                 let core = apf::field::resultant_force(q, s.goal, &set, &s.params, kind);
                 let k = j * nx + i;
-                assert_eq!(
-                    (force[2 * k], force[2 * k + 1]),
-                    (core.x, core.y),
-                    "{field} at {q}"
-                );
+                // The grid sums per obstacle in another order than the point-wise force.
+                for (got, want) in [(force[2 * k], core.x), (force[2 * k + 1], core.y)] {
+                    assert!(
+                        (got - want).abs() <= 1e-11 * (1.0 + want.abs()),
+                        "{field} at {q}: grid {got}, core {want}"
+                    );
+                }
             }
         }
     }
@@ -270,15 +371,15 @@ fn force_breakdown_has_both_improved_parts() {
 #[test]
 fn rrt_returns_its_tree_and_rejects_bad_seeds() {
     let w = world("s1_open");
-    let v = w.plan_rrt(5.0).unwrap();
+    let v = w.plan_rrt(5.0, None).unwrap();
     let tree = js_sys::Reflect::get(&v, &"tree".into()).unwrap();
     let tree = js_sys::Float64Array::from(tree).to_vec();
     assert!(
         !tree.is_empty() && tree.len() % 4 == 0,
         "edges as x0,y0,x1,y1"
     );
-    assert!(w.plan_rrt(-1.0).is_err());
-    assert!(w.plan_rrt(0.5).is_err());
+    assert!(w.plan_rrt(-1.0, None).is_err());
+    assert!(w.plan_rrt(0.5, None).is_err());
 }
 
 #[test]
@@ -364,7 +465,7 @@ fn plan_with_runs_every_registry_planner_and_keeps_the_worlds_toggles() {
     }
     assert!(message(w.plan_with("astar", None).unwrap_err()).contains("unknown planner"));
     assert!(message(w.plan_with("rrt", Some(-1.0)).unwrap_err()).contains("seed"));
-    let rrt = json(&w.plan_rrt(0.0).unwrap());
+    let rrt = json(&w.plan_rrt(0.0, None).unwrap());
     assert!(
         rrt["result"]["metrics"]["length_ratio"].as_f64().unwrap() > 1.0,
         "planRrt carries the yardstick too"
