@@ -93,6 +93,32 @@ enum Command {
         #[arg(long, value_enum, default_value = "json")]
         format: PlanFormat,
     },
+    /// Sample the potential (and force) of a scenario on a grid, as the page's heat map
+    /// does (cell centres, row 0 at the top): JSON `{nx, ny, bounds, field, target, potential,
+    /// force}` or CSV rows `i,j,x,y,potential,fx,fy`.
+    Field {
+        /// Scenario JSON file.
+        file: PathBuf,
+        /// Columns.
+        #[arg(long, default_value_t = 64)]
+        nx: usize,
+        /// Rows.
+        #[arg(long, default_value_t = 64)]
+        ny: usize,
+        /// traditional (Eq. 3), improved (Eq. 5) or bounded (ours).
+        #[arg(long, default_value = "improved")]
+        field: String,
+        /// Attract toward this point instead of the goal, e.g. --target 10,4 (--target=-1,2
+        /// for a negative first coordinate).
+        #[arg(long, value_delimiter = ',')]
+        target: Option<Vec<f64>>,
+        /// Override a parameter, e.g. --param rho0=2 (repeatable).
+        #[arg(long = "param", value_name = "NAME=VALUE")]
+        params: Vec<String>,
+        /// Output format: json or csv.
+        #[arg(long, default_value = "json")]
+        format: String,
+    },
     /// Validate scenario files and report every problem found.
     Check {
         /// Scenario JSON files.
@@ -337,7 +363,7 @@ fn run_experiment(command: Command) -> Result<(), String> {
             }
             Ok(())
         }
-        Command::Plan { .. } | Command::Check { .. } => Ok(()),
+        Command::Plan { .. } | Command::Check { .. } | Command::Field { .. } => Ok(()),
     }
 }
 
@@ -485,6 +511,86 @@ fn run_plan(
         .result)
 }
 
+/// `apf field`: the sampled field as JSON or CSV text.
+fn run_field(
+    file: &Path,
+    nx: usize,
+    ny: usize,
+    field: &str,
+    target: Option<&[f64]>,
+    overrides: &[String],
+    format: &str,
+) -> Result<String, String> {
+    use crate::field::{sample_field, FieldKind};
+    let kind = match field {
+        "traditional" => FieldKind::Traditional,
+        "improved" => FieldKind::Improved,
+        "bounded" => FieldKind::Bounded,
+        other => {
+            return Err(format!(
+                "--field must be traditional, improved or bounded, got `{other}`"
+            ))
+        }
+    };
+    if format != "json" && format != "csv" {
+        return Err(format!("--format must be json or csv, got `{format}`"));
+    }
+    let mut scenario = load_scenario(file)?;
+    apply_params(&mut scenario, overrides).map_err(|e| e.to_string())?;
+    scenario.validate().map_err(|e| e.to_string())?;
+    let target = match target {
+        Some([x, y]) if x.is_finite() && y.is_finite() => glam::DVec2::new(*x, *y),
+        Some(t) => {
+            return Err(format!(
+                "--target must be two finite numbers x,y, got {t:?}"
+            ))
+        }
+        None => scenario.goal,
+    };
+    let set = crate::spatial::ObstacleSet::new(&scenario.obstacles, scenario.params.rho0);
+    let g = sample_field(
+        &scenario.bounds_rect(),
+        nx,
+        ny,
+        target,
+        &set,
+        &scenario.params,
+        kind,
+    )
+    .map_err(|e| e.to_string())?;
+    if format == "csv" {
+        let mut out = String::from("i,j,x,y,potential,fx,fy");
+        for j in 0..ny {
+            for i in 0..nx {
+                let q = g.point(i, j);
+                let k = j * nx + i;
+                out.push_str(&format!(
+                    "\n{i},{j},{},{},{},{},{}",
+                    q.x,
+                    q.y,
+                    g.potential[k],
+                    g.force[2 * k],
+                    g.force[2 * k + 1]
+                ));
+            }
+        }
+        return Ok(out);
+    }
+    // Infinite potentials (none occur outside the discs, but a disc edge may land on a cell)
+    // are written as null, as JSON has no infinity.
+    let finite = |v: f64| v.is_finite().then_some(v);
+    let value = serde_json::json!({
+        "nx": nx,
+        "ny": ny,
+        "bounds": scenario.bounds,
+        "field": field,
+        "target": [target.x, target.y],
+        "potential": g.potential.iter().map(|&v| finite(v)).collect::<Vec<_>>(),
+        "force": g.force.iter().map(|&v| finite(v)).collect::<Vec<_>>(),
+    });
+    Ok(value.to_string())
+}
+
 /// Entry point of the binary.
 pub fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
@@ -496,6 +602,24 @@ pub fn main() -> ExitCode {
         }
     };
     match cli.command {
+        Command::Field {
+            file,
+            nx,
+            ny,
+            field,
+            target,
+            params,
+            format,
+        } => match run_field(&file, nx, ny, &field, target.as_deref(), &params, &format) {
+            Ok(text) => {
+                println!("{text}");
+                ExitCode::SUCCESS
+            }
+            Err(msg) => {
+                eprintln!("error: {msg}");
+                ExitCode::from(2)
+            }
+        },
         Command::Plan {
             file,
             planner,

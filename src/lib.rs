@@ -14,6 +14,7 @@
 //! - [`scenario`]: the JSON scenario format and its validation.
 //! - [`params`]: Table 1 parameters and limits.
 //! - [`spatial`]: the uniform-grid obstacle index.
+//! - [`sweep`]: seed sweeps a scene at a time (`apf robustness` and the page's panel).
 //! - [`error`]: the one error type.
 //!
 //! The core is pure Rust over `f64`; the WebAssembly boundary lives in `wasm` (wasm32 only),
@@ -30,6 +31,7 @@ pub mod random_field;
 pub mod raster;
 pub mod scenario;
 pub mod spatial;
+pub mod sweep;
 
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;

@@ -70,7 +70,7 @@ pub struct Raster {
     scratch: Vec<f64>,
     /// `4 * nx * ny` bytes after [`Raster::colorize`].
     pub rgba: Vec<u8>,
-    lut: Vec<[u8; 3]>,
+    lut: Option<Box<[[u8; 4]; LUT]>>,
 }
 
 fn check_grid(nx: usize, ny: usize) -> Result<(), Error> {
@@ -250,25 +250,30 @@ impl Raster {
     /// through a lookup table of the colour ramp; returns the scale for the legend.
     pub fn colorize(&mut self) -> Scale {
         let scale = self.scale();
-        if self.lut.len() != LUT {
-            self.lut = (0..LUT)
-                .map(|i| heatmap::color_at(i as f64 / (LUT - 1) as f64))
-                .collect();
-        }
+        let lut = self.lut.get_or_insert_with(|| {
+            let mut t = Box::new([[0u8, 0, 0, 255]; LUT]);
+            for (i, slot) in t.iter_mut().enumerate() {
+                let [r, g, b] = heatmap::color_at(i as f64 / (LUT - 1) as f64);
+                *slot = [r, g, b, 255];
+            }
+            t
+        });
         let top = (scale.max - scale.min).ln_1p();
         let to_index = (LUT - 1) as f64 / top;
+        let min = scale.min;
         self.rgba.clear();
         self.rgba.resize(self.potential.len() * 4, 255);
         for (px, &v) in self.rgba.chunks_exact_mut(4).zip(&self.potential) {
-            let x = (v - scale.min).max(0.0);
-            // NaN maps to colour 0, like heatmap::color_at; `+ 0.5` then truncation rounds
-            // (f64::round is a library call on baseline x86-64 and on wasm32).
-            let idx = if x.is_nan() {
-                0
-            } else {
+            let x = v - min;
+            // NaN (and anything below the minimum) maps to colour 0, like heatmap::color_at;
+            // `+ 0.5` then truncation rounds (f64::round is a library call on baseline x86-64
+            // and on wasm32); the float-to-int cast saturates, so +inf lands on the top colour.
+            let idx = if x > 0.0 {
                 ((fast_ln_1p(x) * to_index + 0.5) as usize).min(LUT - 1)
+            } else {
+                0
             };
-            px[..3].copy_from_slice(&self.lut[idx]);
+            px.copy_from_slice(&lut[idx]);
         }
         scale
     }

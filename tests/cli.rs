@@ -332,3 +332,84 @@ fn planner_and_toggle_mistakes_exit_2_with_a_specific_message() {
         );
     }
 }
+
+#[test]
+fn field_prints_the_sampled_potential_as_json_or_csv_and_refuses_bad_options() {
+    use apf::field::{potential, FieldKind};
+    let out = apf(&[
+        "field",
+        "scenarios/s5_complex.json",
+        "--nx",
+        "7",
+        "--ny",
+        "5",
+        "--field",
+        "traditional",
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("stdout is JSON");
+    assert_eq!(v["nx"], 7);
+    assert_eq!(v["ny"], 5);
+    let pot = v["potential"].as_array().expect("potential array");
+    assert_eq!(pot.len(), 35);
+    assert_eq!(v["force"].as_array().map(Vec::len), Some(70));
+    // Cell (3, 1) against the point-wise potential at its centre.
+    let s =
+        apf::Scenario::from_json(&std::fs::read_to_string("scenarios/s5_complex.json").unwrap())
+            .unwrap();
+    let set = apf::spatial::ObstacleSet::new(&s.obstacles, s.params.rho0);
+    let q = glam::DVec2::new(30.0 * 3.5 / 7.0, 30.0 - 30.0 * 1.5 / 5.0);
+    let want = potential(q, s.goal, &set, &s.params, FieldKind::Traditional);
+    let got = pot[7 + 3].as_f64().unwrap();
+    assert!(
+        (got - want).abs() <= 1e-9 * (1.0 + want.abs()),
+        "cell (3,1): {got} vs {want}"
+    );
+
+    let csv = apf(&[
+        "field",
+        "scenarios/s1_open.json",
+        "--nx",
+        "2",
+        "--ny",
+        "2",
+        "--format",
+        "csv",
+        "--target=-1,2",
+    ]);
+    assert_eq!(
+        csv.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&csv.stderr)
+    );
+    let text = String::from_utf8_lossy(&csv.stdout);
+    assert!(text.starts_with("i,j,x,y,potential,fx,fy\n"), "{text}");
+    assert_eq!(text.trim_end().lines().count(), 5, "header and 4 cells");
+
+    for (args, pattern) in [
+        (vec!["--field", "magnetic"], "--field must be"),
+        (vec!["--nx", "0"], "grid width must be between 1 and"),
+        (
+            vec!["--target", "1,2,3"],
+            "--target must be two finite numbers",
+        ),
+        (vec!["--format", "xml"], "--format must be json or csv"),
+        (vec!["--param", "rho0=-1"], "rho0"),
+    ] {
+        let mut all = vec!["field", "scenarios/s1_open.json"];
+        all.extend(args.iter());
+        let out = apf(&all);
+        assert_eq!(out.status.code(), Some(2), "{args:?} exits 2");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(
+            err.contains(pattern),
+            "{args:?}: expected `{pattern}` in {err}"
+        );
+    }
+}

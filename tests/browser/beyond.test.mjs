@@ -2,13 +2,13 @@
 // honest outcome, with real clicks in headless Chromium.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { startSession, selectScenario, artifacts } from './harness.mjs';
+import { startSession, selectScenario, settle, settledState, artifacts } from './harness.mjs';
 
 let session;
 before(async () => { session = await startSession(); });
 after(async () => { await session?.close(); });
 
-const state = (page) => page.evaluate(() => window.playground.getState());
+const state = (page) => settledState(page);
 
 test('Robust and Guided reach S3 with a ratio near 1 and a green outcome', async () => {
   const { page, errors } = await session.openPage();
@@ -35,6 +35,7 @@ test('a success that is more than twice the shortest is shown as a success with 
   const { page } = await session.openPage();
   await selectScenario(page, 's4_narrow.json');
   await page.getByRole('button', { name: 'Improved', exact: true }).click();
+  await settle(page);
   const outcome = page.locator('#outcome');
   assert.equal(await outcome.getAttribute('data-outcome'), 'reached');
   assert.equal(await outcome.getAttribute('class'), 'outcome warn', 'not plain green');
@@ -64,6 +65,7 @@ test('compare lists every planner with its length ratio and draws the yardstick'
   const { page } = await session.openPage();
   await selectScenario(page, 's6_symmetric.json');
   await page.getByLabel(/Compare traditional/).check();
+  await settle(page);
   const rows = await page.locator('#metrics tbody tr').allTextContents();
   for (const name of ['traditional', 'improved', 'robust', 'guided', 'RRT', 'shortest']) {
     assert.ok(rows.some((r) => r.startsWith(name)), `a metrics row for ${name}: ${rows.join(' | ')}`);

@@ -10,7 +10,7 @@ export const root = fileURLToPath(new URL('../..', import.meta.url));
 export const artifacts = `${root}/artifacts/browser`;
 
 const FLAGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
-  '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic'];
+  '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic', ...(process.env.EXTRA_FLAGS ? process.env.EXTRA_FLAGS.split(' ') : [])];
 
 async function freePort() {
   return new Promise((resolve, reject) => {
@@ -62,14 +62,32 @@ export async function startSession() {
   return { base, browser, openPage, close };
 }
 
+// Wait until the planning worker has answered and the picture shows the current scene.
+export async function settle(page) {
+  await page.evaluate(() => window.playground.settled());
+}
+
+// The hook's state once settled: scene, toggles, params and the plan (CLI JSON shape).
+export async function settledState(page) {
+  return page.evaluate(async () => { await window.playground.settled(); return window.playground.getState(); });
+}
+
 // Pick a scenario from the "Scenario" select by file name and wait for the plan.
 export async function selectScenario(page, file) {
   await page.evaluate(() => { delete document.body.dataset.scenario; });
   await page.getByLabel('Scenario', { exact: true }).selectOption(file);
   await page.waitForFunction((f) => document.body.dataset.scenario === f, file);
+  await settle(page);
 }
 
-// The outcome word shown on the page ("reached", "max_iterations", ...).
+// The outcome word shown on the page ("reached", "max_iterations", ...), once settled.
 export async function shownOutcome(page) {
+  await settle(page);
   return page.locator('#outcome').getAttribute('data-outcome');
+}
+
+// The outcome sentence shown on the page, once settled.
+export async function shownOutcomeText(page) {
+  await settle(page);
+  return page.locator('#outcome').textContent();
 }

@@ -2,13 +2,13 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { writeFileSync } from 'node:fs';
-import { startSession, selectScenario, shownOutcome, artifacts } from './harness.mjs';
+import { startSession, selectScenario, settle, shownOutcome, shownOutcomeText, settledState, artifacts } from './harness.mjs';
 
 let session;
 before(async () => { session = await startSession(); });
 after(async () => { await session?.close(); });
 
-const state = (page) => page.evaluate(() => window.playground.getState());
+const state = (page) => settledState(page);
 
 async function drag(page, from, to, steps = 12) {
   const a = await page.evaluate((p) => window.playground.worldToClient(p), from);
@@ -44,10 +44,10 @@ test('S2, S3 and S6 fail with Traditional and succeed with Improved, as the page
     await selectScenario(page, file);
     await page.getByRole('button', { name: 'Traditional' }).click();
     assert.notEqual(await shownOutcome(page), 'reached', `${file} traditional`);
-    assert.match(await page.locator('#outcome').textContent(), /did not reach the goal/, `${file} traditional text`);
+    assert.match(await shownOutcomeText(page), /did not reach the goal/, `${file} traditional text`);
     await page.getByRole('button', { name: 'Improved' }).click();
     assert.equal(await shownOutcome(page), 'reached', `${file} improved`);
-    assert.match(await page.locator('#outcome').textContent(), /reached the goal/, `${file} improved text`);
+    assert.match(await shownOutcomeText(page), /reached the goal/, `${file} improved text`);
   }
   assert.deepEqual(errors, []);
   await page.context().close();
@@ -246,6 +246,8 @@ test('playback moves the robot and shows the force readout', async () => {
   const { page } = await session.openPage();
   await selectScenario(page, 's3_u_trap.json');
   for (let i = 0; i < 25; i++) await page.getByRole('button', { name: 'Step' }).click();
+  assert.match(await page.locator('#readout').textContent(), /step 25 of/, 'the position follows the click at once');
+  await settle(page);
   const text = await page.locator('#readout').textContent();
   assert.match(text, /step 25 of/);
   assert.match(text, /F_rep1 \(Eq\. 7\)/);
@@ -276,49 +278,13 @@ test('random field from a seed, and the page at phone width', async () => {
   await page.context().close();
 });
 
-test('screenshots of every scenario and the frame budget while dragging in S5', async () => {
-  const { page } = await session.openPage();
+test('screenshots of every scenario', async () => {
+  const { page, errors } = await session.openPage();
   const files = await page.evaluate(() => [...document.getElementById('scenario').options].map((o) => o.value).filter((v) => v !== 'random'));
   for (const f of files) {
     await selectScenario(page, f);
     await page.screenshot({ path: `${artifacts}/${f.replace('.json', '')}.png` });
   }
-  await selectScenario(page, 's5_complex.json');
-  await page.evaluate(() => window.playground.timings().length); // warm
-  const o = (await state(page)).scene.obstacles[4].center;
-  const start = (await page.evaluate(() => window.playground.timings())).length;
-  await drag(page, o, [o[0] + 4, o[1] - 3], 60);
-  const t = (await page.evaluate(() => window.playground.timings())).slice(start);
-  const med = (k) => { const v = t.map((x) => x[k]).sort((a, b) => a - b); return v[v.length >> 1]; };
-  const total = t.map((x) => x.plan + x.field + x.draw).sort((a, b) => a - b);
-  const report = { frames: t.length, plan_ms: med('plan'), field_ms: med('field'), draw_ms: med('draw'), total_ms: total[total.length >> 1] };
-  writeFileSync(`${artifacts}/frame-budget.json`, JSON.stringify(report, null, 2));
-  console.log(`frame budget while dragging in S5: ${JSON.stringify(report)}`);
-  assert.ok(t.length >= 20, `expected replans during the drag, got ${t.length}`);
-
-  // Larger scenes: a seeded cloud of N obstacles in S5's 30 x 30 m, one obstacle dragged.
-  const sizes = {};
-  for (const n of [100, 300, 1000]) {
-    await page.evaluate((n) => {
-      let x = 12345;
-      const rnd = () => { x = (x * 1103515245 + 12345) % 2147483648; return x / 2147483648; };
-      const obstacles = [];
-      while (obstacles.length < n) {
-        const c = [rnd() * 30, rnd() * 30];
-        if (Math.hypot(c[0] - 1, c[1] - 1) > 1.5 && Math.hypot(c[0] - 28, c[1] - 28) > 1.5) obstacles.push({ center: c, radius: 0.1 });
-      }
-      window.playground.loadScenario({ name: `cloud ${n}`, bounds: [0, 0, 30, 30], start: [1, 1], goal: [28, 28], obstacles });
-    }, n);
-    const c0 = (await state(page)).scene.obstacles[0].center;
-    const s0 = (await page.evaluate(() => window.playground.timings())).length;
-    await drag(page, c0, [c0[0] + 0.8, c0[1] + 0.5], 30);
-    const tt = (await page.evaluate(() => window.playground.timings())).slice(s0);
-    const tot = tt.map((x) => x.plan + x.field + x.draw).sort((a, b) => a - b);
-    const m = (k) => { const v = tt.map((x) => x[k]).sort((a, b) => a - b); return v[v.length >> 1]; };
-    sizes[n] = { frames: tt.length, plan_ms: m('plan'), field_ms: m('field'), draw_ms: m('draw'), total_ms: tot[tot.length >> 1] };
-  }
-  report.clouds = sizes;
-  writeFileSync(`${artifacts}/frame-budget.json`, JSON.stringify(report, null, 2));
-  console.log(`frame budget for obstacle clouds: ${JSON.stringify(sizes)}`);
+  assert.deepEqual(errors, []);
   await page.context().close();
 });

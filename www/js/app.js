@@ -1,17 +1,24 @@
-// The playground: wires the page's controls and pointer input to the wasm World and paints
-// what it returns. All physics (planning, fields, forces) happens in Rust.
+// The playground's main thread: takes input, keeps the scene being edited, posts jobs to the
+// planning worker (www/js/worker.js) and paints what comes back. Planning, field sampling and
+// painting the heat map happen in Rust inside the worker, so no plan, however long, freezes
+// the page. The main thread's own wasm World is only the scene's model: it validates every edit
+// synchronously (a bad edit is refused at once, the last good scene kept) and never plans.
 import init, { World, validateScenario, randomScenario, colorRamp, planners, toggleInfo } from '../pkg/apf.js';
 import { PARAMS, EXPLAIN } from './params.js';
-import { makeView, draw } from './view.js';
+import { makeView, draw, pointAt, pointCount } from './view.js';
+import { setupRobustness } from './robustness.js';
 
 const $ = (id) => document.getElementById(id);
 const STORAGE_KEY = 'apf-playground-v1';
-const HEAT_CELLS = 160;   // heat-map cells along the longer side
-const DRAG_CELLS = 80;    // while dragging in a crowded scene (full resolution on release)
-const CROWDED = 60;       // obstacles above which dragging uses DRAG_CELLS
-const ARROW_CELLS = 22;   // force arrows along the longer side
+const HEAT_MAX = 512;      // heat-map pixels along the longer side (device pixels, at most)
+const HEAT_DRAG = 256;     // while a drag is moving; refined REFINE_MS after the last move
+const REFINE_MS = 90;
+const ARROW_CELLS = 22;    // force arrows along the longer side
+const CONTOUR_CELLS = 160; // contours are lines: they need far fewer cells than the picture
 const CONTOUR_LEVELS = 12;
-const RRT_DELAY_MS = 150; // RRT waits until edits pause (it can take longer than a frame)
+const SUPERSEDE_MS = 250;  // a job running this long is abandoned (worker restarted) once a newer one waits
+const STALE_PAINT_MS = 80; // no result this long after an edit: paint the scene without the old path
+const CANCEL_AFTER_MS = 150; // show the Cancel button once a plan has run this long
 
 const state = {
   world: null,
@@ -37,7 +44,23 @@ const state = {
   view: null,
   timings: [],
   legend: { min: 0, max: 1 },
+  // Versions: every change that can alter the plan bumps `version`; a result, field or RRT
+  // tree is drawn only while its version is the one on screen.
+  version: 0,
+  resultVersion: -1,
+  heatVersion: -1,
+  rrtVersion: -1,
+  inputAt: 0,
+  staleShown: false,
+  staleTimer: 0,
+  refineTimer: 0,
+  cancelled: -1,
+  force: null,
+  shortestResult: null,
+  dropped: 0,
 };
+// The job pipeline to the worker: at most one job in flight, the newest waiting (latest wins).
+const pipe = { module: null, worker: null, starting: null, busy: null, pending: null, seq: 0, restarts: 0, timer: 0, waiters: [] };
 // The registry of planners and toggles, read from the wasm module at start-up.
 let PRESETS = {};
 let TOGGLES = [];
@@ -49,7 +72,6 @@ const GHOSTS = [
   ['guided', 'rgba(0,160,175,0.9)'],
 ];
 const LIVE_YARDSTICK = 50;
-let rrtTimer = 0;
 let saveTimer = 0;
 let frameQueued = false;
 
@@ -71,6 +93,7 @@ function errorText(e) {
 // Run an edit on the world; on error show it and keep the last good scene (the world itself
 // rejects invalid edits without changing anything).
 function tryEdit(what, fn) {
+  state.inputAt = performance.now();
   try {
     fn();
     clearError();
@@ -98,11 +121,25 @@ function gridSize(cells) {
   return w >= h ? [cells, Math.max(1, Math.round(cells * h / w))] : [Math.max(1, Math.round(cells * w / h)), cells];
 }
 
+// The heat map's pixel size: the bounds' size on the canvas in device pixels, at most HEAT_MAX
+// (HEAT_DRAG while a drag is moving) along the longer side.
+function heatSize() {
+  const v = state.view;
+  const dragging = state.drag && performance.now() - state.drag.movedAt < REFINE_MS;
+  const cap = dragging ? HEAT_DRAG : HEAT_MAX;
+  const w = Math.max(1, v.rect.w * v.dpr);
+  const h = Math.max(1, v.rect.h * v.dpr);
+  const k = Math.min(1, cap / Math.max(w, h));
+  return [Math.max(1, Math.round(w * k)), Math.max(1, Math.round(h * k))];
+}
+
+const resultOk = () => state.result && state.resultVersion === state.version;
+
 // The target the robot is heading for at path index `idx`: the active sub-goal or the goal.
 function targetAt(idx) {
   let target = state.scene.goal;
   let trap = null;
-  if (!state.result) return { target, trap };
+  if (!resultOk()) return { target, trap };
   state.result.events.forEach((e, i) => {
     if (e.step > idx) return;
     if (e.kind === 'trap' && e.escape) { target = e.subgoal; trap = i; }
@@ -111,95 +148,192 @@ function targetAt(idx) {
   return { target, trap };
 }
 
-function computeField() {
-  const t0 = performance.now();
+// Everything the page shows for the current state, as one job for the worker.
+function buildJob() {
+  resizeCanvas();
   const kind = heatKind();
-  const playingTarget = state.robot.index > 0 ? targetAt(state.robot.index).target : null;
+  const idx = state.robot.index;
+  const playingTarget = idx > 0 ? targetAt(idx).target : null;
   const [tx, ty] = playingTarget ?? [undefined, undefined];
+  const wants = { field: null, arrows: null, compare: [], shortest: false, rrtSeed: null, force: null };
   if (state.layers.heat || state.layers.contours) {
-    const coarse = state.drag && state.scene.obstacles.length > CROWDED;
-    const [nx, ny] = gridSize(coarse ? DRAG_CELLS : HEAT_CELLS);
-    const img = state.world.fieldImage(nx, ny, kind, state.layers.contours ? CONTOUR_LEVELS : 0, tx, ty);
-    const off = state.heat && state.heat.width === nx && state.heat.height === ny ? state.heat : document.createElement('canvas');
-    off.width = nx; off.height = ny;
-    off.getContext('2d').putImageData(new ImageData(img.rgba, nx, ny), 0, 0);
-    state.heat = off;
-    state.contours = state.layers.contours ? img.contours : null;
-    state.legend = { min: img.min, max: img.max };
-    img.free();
+    const [nx, ny] = heatSize();
+    const [cx, cy] = gridSize(CONTOUR_CELLS);
+    wants.field = { nx, ny, kind, tx, ty, contours: state.layers.contours ? CONTOUR_LEVELS : 0, contourNx: cx, contourNy: cy,
+      key: `${nx}x${ny}|${kind}|${tx}|${ty}|${state.layers.contours}` };
   }
   if (state.layers.arrows) {
     const [nx, ny] = gridSize(ARROW_CELLS);
-    const f = state.world.sampleField(nx, ny, kind, tx, ty);
-    state.arrows = { nx, ny, force: f.force };
-    f.free();
-  } else {
-    state.arrows = null;
+    wants.arrows = { nx, ny, kind, tx, ty };
   }
-  return performance.now() - t0;
+  if (state.compareOn) wants.compare = GHOSTS.map(([name]) => name);
+  wants.shortest = (state.layers.shortest || state.compareOn) && state.scene.obstacles.length <= LIVE_YARDSTICK;
+  if ((state.layers.rrt || state.compareOn) && !state.drag) wants.rrtSeed = Number($('rrt-seed').value);
+  // The readout's forces at the robot (the start before playback).
+  const q = resultOk() && idx > 0 ? pointAt(state.result.path, Math.min(idx, pointCount(state.result.path) - 1)) : state.scene.start;
+  const t = playingTarget ?? state.scene.goal;
+  wants.force = { x: q[0], y: q[1], kind: fieldKind(), tx: t[0], ty: t[1], index: resultOk() ? idx : 0 };
+  pipe.seq += 1;
+  return { type: 'job', seq: pipe.seq, version: state.version, sceneText: state.world.scenarioJson(),
+    toggles: { ...state.improvements }, wants, inputAt: state.inputAt || performance.now() };
 }
 
-function planAll() {
-  const t0 = performance.now();
-  state.result = state.world.plan();
-  state.compare = {};
-  if (state.compareOn) {
-    // planWith runs a registry planner with its own preset and leaves the world's toggles alone.
-    for (const [name] of GHOSTS) state.compare[name] = state.world.planWith(name);
-  }
-  state.shortest = null;
-  // The exact search is O(n^2): live up to 50 obstacles (the wasm plan() includes the ratio up
-  // to the same size), beyond that not drawn while editing.
-  if ((state.layers.shortest || state.compareOn) && state.scene.obstacles.length <= LIVE_YARDSTICK) {
-    try {
-      state.shortest = state.world.shortestPath();
-    } catch (e) {
-      state.shortest = null; // a scene too large for the exact search: no yardstick drawn
-    }
-  }
-  return performance.now() - t0;
+function spawnWorker() {
+  const w = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+  pipe.worker = w;
+  pipe.starting = new Promise((resolve, reject) => {
+    w.onmessage = (ev) => {
+      const m = ev.data;
+      if (m.type === 'ready') { w.onmessage = onWorkerMessage; resolve(); }
+      else if (m.type === 'fatal') reject(new Error(m.message));
+    };
+    w.onerror = (e) => reject(new Error(e.message || 'the planning worker did not start'));
+  }).then(() => {
+    pipe.starting = null;
+    w.onerror = (e) => showError(`The planning worker failed: ${e.message || 'unknown error'}; reload the page.`);
+    pump();
+  });
+  w.postMessage({ type: 'init', module: pipe.module });
+  return pipe.starting;
 }
 
-function computeRrt() {
-  if (!(state.layers.rrt || state.compareOn)) { state.rrt = null; return; }
-  const seed = Number($('rrt-seed').value);
-  try {
-    const out = state.world.planRrt(seed);
-    state.rrt = { result: out.result, path: out.result.path, tree: out.tree };
-  } catch (e) {
-    state.rrt = null;
-    showError(`RRT: ${errorText(e)}`);
+// Stop the running job at once (terminate the worker) and start a fresh worker.
+function restartWorker() {
+  if (pipe.worker) pipe.worker.terminate();
+  pipe.busy = null;
+  pipe.restarts += 1;
+  spawnWorker().catch((e) => showError(`The planning worker could not restart: ${errorText(e)}`));
+}
+
+// Ask for everything the screen needs; the newest request replaces a waiting one.
+function request() {
+  pipe.pending = buildJob();
+  pump();
+  updateBusy();
+}
+
+function pump() {
+  clearTimeout(pipe.timer);
+  if (!pipe.pending || pipe.starting) return;
+  if (pipe.busy) {
+    const age = performance.now() - pipe.busy.sentAt;
+    // A superseded job that is still running after SUPERSEDE_MS is abandoned rather than
+    // waited for: its result would be dropped anyway.
+    if (age >= SUPERSEDE_MS && pipe.busy.version !== pipe.pending.version) { restartWorker(); return; }
+    pipe.timer = setTimeout(pump, Math.max(5, SUPERSEDE_MS - age + 1));
+    return;
+  }
+  const job = pipe.pending;
+  pipe.pending = null;
+  pipe.busy = { seq: job.seq, version: job.version, sentAt: performance.now(), inputAt: job.inputAt };
+  pipe.worker.postMessage(job);
+}
+
+function settledNow() {
+  const answered = resultOk() || state.cancelled === state.version || state.errorVersion === state.version;
+  return !pipe.busy && !pipe.pending && !pipe.starting && answered;
+}
+
+function updateBusy() {
+  const busy = !settledNow();
+  document.body.dataset.pending = String(busy);
+  const slow = pipe.busy && performance.now() - pipe.busy.sentAt >= CANCEL_AFTER_MS;
+  $('cancel').hidden = !(busy && (slow || state.staleShown));
+  $('replan').hidden = state.cancelled !== state.version;
+  if (slow) setTimeout(updateBusy, 100);
+  else if (pipe.busy) setTimeout(updateBusy, CANCEL_AFTER_MS);
+  if (!busy) {
+    const w = pipe.waiters.splice(0);
+    for (const f of w) f();
   }
 }
 
-function scheduleRrt(immediate = false) {
-  clearTimeout(rrtTimer);
-  if (!(state.layers.rrt || state.compareOn)) { state.rrt = null; return; }
-  if (immediate) { computeRrt(); return; }
-  rrtTimer = setTimeout(() => { computeRrt(); render(); updateMetrics(); }, RRT_DELAY_MS);
+function cancelPlanning() {
+  pipe.pending = null;
+  restartWorker();
+  state.cancelled = state.version;
+  state.staleShown = true;
+  render();
+  updateOutcome();
+  updateBusy();
 }
 
-// Replan and repaint after any change of the scene, the toggles or the parameters.
-function refresh({ rrtNow = false } = {}) {
+function onWorkerMessage(ev) {
+  const m = ev.data;
+  const current = m.version === state.version;
+  if (m.type === 'field') {
+    if (!current) { m.bitmap.close(); state.dropped += 1; return; }
+    if (state.heat && state.heat.close) state.heat.close();
+    state.heat = m.bitmap;
+    state.heatVersion = m.version;
+    state.heatInfo = { nx: m.nx, ny: m.ny, key: m.key, ms: m.ms };
+    state.contours = m.contours;
+    state.legend = { min: m.min, max: m.max };
+    state.timingsField = m.ms;
+    if (state.staleShown || resultOk()) render();
+  } else if (m.type === 'result') {
+    if (!current) { state.dropped += 1; return; }
+    state.result = m.result;
+    state.resultVersion = m.version;
+    state.compare = m.compare;
+    state.shortest = m.shortest;
+    state.shortestResult = m.shortestResult;
+    state.arrows = m.arrows;
+    state.force = m.force;
+    state.forceIndex = m.forceIndex;
+    state.forceVersion = m.version;
+    clearTimeout(state.staleTimer);
+    state.staleShown = false;
+    state.robot.index = Math.min(state.robot.index, pointCount(m.result.path) - 1);
+    const drawMs = render();
+    const latency = performance.now() - (pipe.busy && pipe.busy.seq === m.seq ? pipe.busy.inputAt : performance.now());
+    state.timings.push({ plan: m.ms.plan, field: state.timingsField ?? 0, draw: drawMs, latency, dragging: !!state.drag,
+      load: m.ms.load, worker: m.ms.worker, paint: m.ms.paint, bitmap: m.ms.bitmap });
+    if (state.timings.length > 500) state.timings.shift();
+    $('plan-time').textContent = `plan ${m.ms.plan.toFixed(1)} ms`;
+    $('field-time').textContent = `field ${(state.timingsField ?? 0).toFixed(1)} ms`;
+    $('draw-time').textContent = `draw ${drawMs.toFixed(1)} ms · input to picture ${latency.toFixed(1)} ms`;
+    updateOutcome();
+    updateStory();
+    updateMetrics();
+    updateReadout();
+  } else if (m.type === 'rrt') {
+    if (!current) { state.dropped += 1; return; }
+    if (m.rrt.error) { state.rrt = null; showError(`RRT: ${m.rrt.error}`); }
+    else state.rrt = { result: m.rrt.result, path: m.rrt.result.path, tree: m.rrt.tree };
+    state.rrtVersion = m.version;
+    render();
+    updateMetrics();
+  } else if (m.type === 'error') {
+    if (current) { state.errorVersion = m.version; showError(`Planning failed: ${m.message}`); }
+  } else if (m.type === 'done') {
+    if (pipe.busy && pipe.busy.seq === m.seq) pipe.busy = null;
+    if (state.drag && state.drag.pending) applyDrag(); // the moves that waited for this answer
+    pump();
+  }
+  updateBusy();
+}
+
+// After any change of the scene, the toggles or the parameters: the scene on screen is new,
+// so nothing computed for the old one may be drawn; ask the worker for the new picture.
+function changed({ keepPlayback = false } = {}) {
+  state.version += 1;
   state.scene = state.world.scenario();
   state.params = state.world.params();
-  const planMs = planAll();
-  state.robot.index = Math.min(state.robot.index, state.result.path.length - 1);
-  const fieldMs = computeField();
-  scheduleRrt(rrtNow || !state.drag);
-  const drawMs = render();
-  state.timings.push({ plan: planMs, field: fieldMs, draw: drawMs });
-  if (state.timings.length > 500) state.timings.shift();
-  $('plan-time').textContent = `plan ${planMs.toFixed(1)} ms`;
-  $('field-time').textContent = `field ${fieldMs.toFixed(1)} ms`;
-  $('draw-time').textContent = `draw ${drawMs.toFixed(1)} ms`;
-  updateOutcome();
-  updateStory();
-  updateMetrics();
-  updateReadout();
+  if (!keepPlayback) state.robot.index = 0;
+  clearTimeout(state.staleTimer);
+  // Until the result arrives the old picture stays; if it takes longer than STALE_PAINT_MS
+  // the scene is repainted without the old path (and "Planning..." is shown).
+  state.staleTimer = setTimeout(() => { state.staleShown = true; render(); updateOutcome(); updateBusy(); }, STALE_PAINT_MS);
+  request();
   updateSelection();
   syncParamInputs();
   persistSoon();
+}
+
+// The same scene, another view of it (playback target, layer, canvas size): new field only.
+function repaintField() {
+  request();
 }
 
 // ---- painting -------------------------------------------------------------------------------
@@ -217,36 +351,39 @@ function resizeCanvas() {
 function render() {
   const t0 = performance.now();
   resizeCanvas();
+  const ok = resultOk();
   const ghosts = [];
-  if (state.compareOn) {
+  if (ok && state.compareOn) {
     for (const [name, color] of GHOSTS) {
       if (state.compare[name]) ghosts.push({ path: state.compare[name].path, color });
     }
   }
-  if (state.shortest && (state.layers.shortest || state.compareOn)) {
-    const p = state.shortest.path;
-    const pts = [];
-    for (let i = 0; i + 1 < p.length; i += 2) pts.push([p[i], p[i + 1]]);
-    ghosts.push({ path: pts, color: 'rgba(20,20,20,0.85)', dash: [2, 4], width: 2 });
+  if (ok && state.shortest && (state.layers.shortest || state.compareOn)) {
+    ghosts.push({ path: state.shortest.path, color: 'rgba(20,20,20,0.85)', dash: [2, 4], width: 2 });
   }
+  const rrtOk = state.rrt && state.rrtVersion === state.version;
   const { trap } = targetAt(state.robot.index);
+  const heatOk = state.heat && state.heatVersion === state.version;
   draw($('scene').getContext('2d'), state.view, {
     scene: state.scene,
     params: state.params,
-    result: state.result,
+    // Never a path, a tree or a field computed for a scene that is no longer on screen.
+    result: ok ? state.result : null,
     improvements: state.improvements,
-    heat: state.heat,
-    contours: state.contours,
-    arrows: state.arrows,
-    rrt: state.layers.rrt || state.compareOn ? state.rrt : null,
+    heat: heatOk ? state.heat : null,
+    contours: heatOk ? state.contours : null,
+    arrows: ok ? state.arrows : null,
+    rrt: (state.layers.rrt || state.compareOn) && rrtOk ? state.rrt : null,
     ghosts,
     layers: { ...state.layers, rrt: state.layers.rrt || state.compareOn },
     selected: state.selected,
-    robot: state.robot.index > 0 || state.robot.playing ? state.robot : null,
+    robot: ok && (state.robot.index > 0 || state.robot.playing) ? state.robot : null,
     activeTrap: state.robot.index > 0 ? trap : null,
   });
-  $('legend-max').textContent = `U ${state.legend.max.toPrecision(3)}`;
-  $('legend-min').textContent = `U ${state.legend.min.toPrecision(3)}`;
+  $('legend-max').textContent = heatOk ? `U ${state.legend.max.toPrecision(3)}` : 'U —';
+  $('legend-min').textContent = heatOk ? `U ${state.legend.min.toPrecision(3)}` : 'U —';
+  document.body.dataset.drawnVersion = String(state.version);
+  document.body.dataset.pathShown = String(ok);
   return performance.now() - t0;
 }
 
@@ -292,8 +429,19 @@ function caveats(r) {
 }
 
 function updateOutcome() {
-  const r = state.result;
   const el = $('outcome');
+  if (!resultOk()) {
+    const cancelled = state.cancelled === state.version;
+    el.textContent = cancelled
+      ? 'Planning cancelled: no path is shown for this scene. Press Replan, or edit the scene, to plan again.'
+      : 'Planning… (the path for the scene on screen is being computed; Cancel stops it)';
+    el.className = 'outcome pending';
+    el.dataset.outcome = cancelled ? 'cancelled' : 'pending';
+    el.dataset.strict = '';
+    el.dataset.ratio = '';
+    return;
+  }
+  const r = state.result;
   const reached = r.outcome === 'reached';
   const warn = reached ? caveats(r) : [];
   const verdict = reached ? (warn.length ? 'success with caveats' : 'success') : 'failed';
@@ -332,7 +480,7 @@ function updateStory() {
         : `Back where the edge following began (step ${e.step}): the edge is a closed loop, so the goal cannot be reached.`);
     }
   }
-  const end = state.result.path[state.result.path.length - 1];
+  const end = pointAt(state.result.path, pointCount(state.result.path) - 1);
   add(`Finished at ${pt(end)}: ${OUTCOME_WORDS[state.result.outcome]}.`);
 }
 
@@ -368,23 +516,32 @@ function updateMetrics() {
   if (state.compareOn) {
     for (const [name] of GHOSTS) if (state.compare[name]) body.append(metricRow(name, state.compare[name]));
   }
-  if (state.shortest && (state.compareOn || state.layers.shortest)) {
-    body.append(metricRow('shortest', state.world.planWith('shortest')));
+  if (state.shortestResult && (state.compareOn || state.layers.shortest)) {
+    body.append(metricRow('shortest', state.shortestResult));
   }
-  if (state.rrt && (state.compareOn || state.layers.rrt)) body.append(metricRow('RRT', state.rrt.result));
+  if (state.rrt && state.rrtVersion === state.version && (state.compareOn || state.layers.rrt)) {
+    body.append(metricRow('RRT', state.rrt.result));
+  }
 }
 
 function updateReadout() {
   const r = state.result;
-  const idx = Math.min(state.robot.index, r.path.length - 1);
-  const q = r.path[idx];
+  const n = pointCount(r.path);
+  const idx = Math.min(state.robot.index, n - 1);
+  const q = pointAt(r.path, idx);
   const { target } = targetAt(idx);
   const kind = fieldKind();
-  const f = state.world.forceAt(q[0], q[1], kind, target[0], target[1]);
+  // The forces come from the worker for one robot position; until the answer for this one
+  // arrives only the position is shown (never the forces at another point).
+  const f = state.force && state.forceIndex === idx && state.forceVersion === state.version ? state.force : null;
+  if (!f) {
+    $('readout').textContent = `robot ${pt(q)} at step ${idx} of ${n - 1}, target ${pt(target)}\n(forces being computed…)`;
+    return;
+  }
   const mag = (v) => Math.hypot(v[0], v[1]);
   const vec = (v) => `(${fmt(v[0])}, ${fmt(v[1])}) |${fmt(mag(v))}|`;
   const lines = [
-    `robot ${pt(q)} at step ${idx} of ${r.path.length - 1}, target ${pt(target)}`,
+    `robot ${pt(q)} at step ${idx} of ${n - 1}, target ${pt(target)}`,
     `attractive F_att (Eq. 2)   ${vec(f.attractive)}`,
     `repulsive  F_rep (${{ improved: 'Eq. 6', bounded: 'Eq. 6, bounded factor (ours)' }[kind] ?? 'Eq. 4'})   ${vec(f.repulsive)}`,
   ];
@@ -438,7 +595,7 @@ function buildParams() {
     const range = row.querySelector('input[type=range]');
     const num = row.querySelector('input[type=number]');
     const apply = (value) => {
-      if (tryEdit(`Parameter ${p.name}`, () => state.world.setParam(p.name, Number(value)))) refresh();
+      if (tryEdit(`Parameter ${p.name}`, () => state.world.setParam(p.name, Number(value)))) changed();
       else syncParamInputs();
     };
     range.addEventListener('input', () => apply(range.value));
@@ -503,9 +660,8 @@ function loadScene(scene, { keepSelection = false } = {}) {
   if (!keepSelection) state.selected = null;
   state.robot = { index: 0, playing: false, last: 0 };
   $('play').textContent = 'Play';
-  state.world.setToggles(state.improvements);
   clearError();
-  refresh({ rrtNow: true });
+  changed();
 }
 
 async function loadNamed(key) {
@@ -630,22 +786,26 @@ function applyDrag() {
   if (!d || !d.pending) return;
   const p = d.pending;
   d.pending = null;
-  moveSelected(d.kind, d.index, [p[0] - d.offset[0], p[1] - d.offset[1]]);
-  refresh();
+  state.inputAt = d.pendingAt;
+  d.movedAt = performance.now();
+  if (moveSelected(d.kind, d.index, [p[0] - d.offset[0], p[1] - d.offset[1]])) changed({ keepPlayback: false });
+  // Refine the coarse drag-time field once the pointer rests.
+  clearTimeout(state.refineTimer);
+  state.refineTimer = setTimeout(() => { if (state.drag) repaintField(); }, REFINE_MS + 5);
 }
 
 function addObstacleAt(p) {
   let index = -1;
   if (tryEdit('Add obstacle', () => { index = state.world.addObstacle(p[0], p[1], 0.5); })) {
     state.selected = { kind: 'obstacle', index };
-    refresh();
+    changed();
   }
 }
 
 function deleteObstacle(index) {
   if (tryEdit('Delete obstacle', () => state.world.removeObstacle(index))) {
     state.selected = null;
-    refresh();
+    changed();
   }
 }
 
@@ -661,7 +821,7 @@ function setupPointer() {
     state.selected = hit;
     if (hit) {
       const at = hit.kind === 'obstacle' ? state.scene.obstacles[hit.index].center : state.scene[hit.kind];
-      state.drag = { ...hit, offset: [p[0] - at[0], p[1] - at[1]], pending: null };
+      state.drag = { ...hit, offset: [p[0] - at[0], p[1] - at[1]], pending: null, movedAt: 0 };
       c.setPointerCapture(ev.pointerId);
       ev.preventDefault();
     }
@@ -673,15 +833,20 @@ function setupPointer() {
       c.style.cursor = hitTest(eventWorld(ev)) ? 'grab' : 'crosshair';
       return;
     }
+    // The first move since the last applied one stamps the input time; while the worker is
+    // busy the moves coalesce (latest wins) and are applied when it answers.
+    if (!state.drag.pending) state.drag.pendingAt = performance.now();
     state.drag.pending = eventWorld(ev);
-    queueFrame();
+    if (!pipe.busy && !pipe.starting) applyDrag(); else queueFrame();
   });
   const end = (ev) => {
     if (!state.drag) return;
     if (state.drag.pending) applyDrag();
     state.drag = null;
+    clearTimeout(state.refineTimer);
     if (c.hasPointerCapture(ev.pointerId)) c.releasePointerCapture(ev.pointerId);
-    refresh({ rrtNow: true }); // full-resolution field and the deferred RRT
+    state.inputAt = performance.now();
+    changed(); // full-resolution field and the RRT that waits for the drag to end
   };
   c.addEventListener('pointerup', end);
   c.addEventListener('pointercancel', end);
@@ -696,7 +861,7 @@ function setupPointer() {
     const o = state.scene.obstacles[hit.index];
     const r = Math.max(0, o.radius + (ev.deltaY < 0 ? 0.1 : -0.1));
     state.selected = hit;
-    if (tryEdit(`Obstacle ${hit.index} radius`, () => state.world.resizeObstacle(hit.index, r))) refresh();
+    if (tryEdit(`Obstacle ${hit.index} radius`, () => state.world.resizeObstacle(hit.index, r))) changed();
   }, { passive: false });
   c.addEventListener('keydown', (ev) => {
     const n = state.scene.obstacles.length;
@@ -714,12 +879,12 @@ function setupPointer() {
     const moves = { ArrowLeft: [-d, 0], ArrowRight: [d, 0], ArrowUp: [0, d], ArrowDown: [0, -d] };
     if (moves[ev.key]) {
       const at = sel.kind === 'obstacle' ? state.scene.obstacles[sel.index].center : state.scene[sel.kind];
-      if (moveSelected(sel.kind, sel.index, [at[0] + moves[ev.key][0], at[1] + moves[ev.key][1]])) refresh();
+      if (moveSelected(sel.kind, sel.index, [at[0] + moves[ev.key][0], at[1] + moves[ev.key][1]])) changed();
       ev.preventDefault();
     } else if (sel.kind === 'obstacle' && (ev.key === '+' || ev.key === '=' || ev.key === '-')) {
       const o = state.scene.obstacles[sel.index];
       const r = Math.max(0, o.radius + (ev.key === '-' ? -0.1 : 0.1));
-      if (tryEdit(`Obstacle ${sel.index} radius`, () => state.world.resizeObstacle(sel.index, r))) refresh();
+      if (tryEdit(`Obstacle ${sel.index} radius`, () => state.world.resizeObstacle(sel.index, r))) changed();
       ev.preventDefault();
     } else if (sel.kind === 'obstacle' && (ev.key === 'Delete' || ev.key === 'Backspace')) {
       deleteObstacle(sel.index);
@@ -737,9 +902,10 @@ function tick(now) {
   state.robot.acc = (state.robot.acc ?? 0) + dt * Number($('speed').value);
   const advance = Math.floor(state.robot.acc);
   state.robot.acc -= advance;
-  const lastIndex = state.result.path.length - 1;
+  if (!resultOk()) { state.robot.playing = false; $('play').textContent = 'Play'; return; }
+  const lastIndex = pointCount(state.result.path) - 1;
   state.robot.index = Math.min(lastIndex, state.robot.index + advance);
-  if (advance > 0) { computeField(); render(); updateReadout(); }
+  if (advance > 0) { render(); updateReadout(); repaintField(); }
   if (state.robot.index >= lastIndex) { state.robot.playing = false; $('play').textContent = 'Play'; return; }
   requestAnimationFrame(tick);
 }
@@ -748,8 +914,9 @@ function setupPlayback() {
   $('play').addEventListener('click', () => {
     state.robot.playing = !state.robot.playing;
     $('play').textContent = state.robot.playing ? 'Pause' : 'Play';
+    if (state.robot.playing && !resultOk()) { state.robot.playing = false; $('play').textContent = 'Play'; return; }
     if (state.robot.playing) {
-      if (state.robot.index >= state.result.path.length - 1) state.robot.index = 0;
+      if (state.robot.index >= pointCount(state.result.path) - 1) state.robot.index = 0;
       state.robot.last = performance.now();
       requestAnimationFrame(tick);
     }
@@ -757,13 +924,14 @@ function setupPlayback() {
   $('step').addEventListener('click', () => {
     state.robot.playing = false;
     $('play').textContent = 'Play';
-    state.robot.index = Math.min(state.result.path.length - 1, state.robot.index + 1);
-    computeField(); render(); updateReadout();
+    if (!resultOk()) return;
+    state.robot.index = Math.min(pointCount(state.result.path) - 1, state.robot.index + 1);
+    render(); updateReadout(); repaintField();
   });
   $('reset').addEventListener('click', () => {
     state.robot = { index: 0, playing: false, last: 0 };
     $('play').textContent = 'Play';
-    computeField(); render(); updateReadout();
+    render(); if (resultOk()) updateReadout(); repaintField();
   });
   $('speed').addEventListener('input', () => { $('speed-value').textContent = $('speed').value; });
 }
@@ -775,23 +943,23 @@ function setupControls() {
     const box = $(`t-${t.name}`);
     box.addEventListener('change', () => {
       setImprovements({ ...state.improvements, [t.name]: box.checked });
-      refresh();
+      changed();
     });
   }
   for (const name of ['traditional', 'improved', 'robust', 'guided']) {
-    $(`preset-${name}`).addEventListener('click', () => { setImprovements(PRESETS[name]); refresh(); });
+    $(`preset-${name}`).addEventListener('click', () => { setImprovements(PRESETS[name]); changed(); });
   }
 
   for (const [id, key] of [['l-heat', 'heat'], ['l-contours', 'contours'], ['l-arrows', 'arrows'], ['l-influence', 'influence'],
     ['l-path', 'path'], ['l-events', 'events'], ['l-rrt', 'rrt'], ['l-shortest', 'shortest']]) {
     $(id).checked = state.layers[key];
-    $(id).addEventListener('change', () => { state.layers[key] = $(id).checked; refresh({ rrtNow: true }); });
+    $(id).addEventListener('change', () => { state.layers[key] = $(id).checked; changed(); });
   }
   $('heat-field').value = state.heatField;
-  $('heat-field').addEventListener('change', () => { state.heatField = $('heat-field').value; refresh(); });
+  $('heat-field').addEventListener('change', () => { state.heatField = $('heat-field').value; changed(); });
   $('compare').checked = state.compareOn;
-  $('compare').addEventListener('change', () => { state.compareOn = $('compare').checked; refresh({ rrtNow: true }); });
-  $('rrt-seed').addEventListener('change', () => refresh({ rrtNow: true }));
+  $('compare').addEventListener('change', () => { state.compareOn = $('compare').checked; changed(); });
+  $('rrt-seed').addEventListener('change', () => changed());
 
   $('scenario').addEventListener('change', () => {
     loadNamed($('scenario').value).catch((e) => showError(`Scenario: ${errorText(e)}`));
@@ -809,12 +977,12 @@ function setupControls() {
   $('sel-radius').addEventListener('change', () => {
     const sel = state.selected;
     if (!sel || sel.kind !== 'obstacle') return;
-    if (tryEdit(`Obstacle ${sel.index} radius`, () => state.world.resizeObstacle(sel.index, Number($('sel-radius').value)))) refresh();
+    if (tryEdit(`Obstacle ${sel.index} radius`, () => state.world.resizeObstacle(sel.index, Number($('sel-radius').value)))) changed();
     else updateSelection();
   });
 
   $('reset-params').addEventListener('click', () => {
-    if (tryEdit('Reset parameters', () => state.world.setParams(World.defaultParams()))) refresh();
+    if (tryEdit('Reset parameters', () => state.world.setParams(World.defaultParams()))) changed();
   });
 
   $('export').addEventListener('click', () => {
@@ -850,35 +1018,57 @@ function setupControls() {
     $('scene').toBlob((blob) => blob && download('apf-scene.png', blob), 'image/png');
   });
   $('save-csv').addEventListener('click', () => {
+    if (!resultOk()) { showError('Save path CSV: the path for this scene is still being planned; try again in a moment.'); return; }
     const r = state.result;
     const rows = ['step,x,y,step_size'];
-    r.path.forEach((p, i) => rows.push(`${i},${p[0]},${p[1]},${i < r.steps.length ? r.steps[i] : ''}`));
+    for (let i = 0; i < pointCount(r.path); i++) rows.push(`${i},${r.path[2 * i]},${r.path[2 * i + 1]},${i < r.steps.length ? r.steps[i] : ''}`);
     download('apf-path.csv', new Blob([rows.join('\n') + '\n'], { type: 'text/csv' }));
   });
-  window.addEventListener('resize', () => { render(); });
+  window.addEventListener('resize', () => { render(); repaintField(); });
+  $('cancel').addEventListener('click', cancelPlanning);
+  $('replan').addEventListener('click', () => { state.inputAt = performance.now(); changed({ keepPlayback: true }); });
 }
 
 // ---- automation hook ------------------------------------------------------------------------
 
+// The packed result (flat Float64Array path) in the CLI's JSON shape: path as [x, y] pairs.
+function unpack(r) {
+  if (!r) return null;
+  const path = [];
+  for (let i = 0; i < pointCount(r.path); i++) path.push(pointAt(r.path, i));
+  return { ...r, path, steps: Array.from(r.steps) };
+}
+
+// Resolves once the worker has answered every request and the picture shows the current scene.
+function settled() {
+  if (settledNow()) return Promise.resolve();
+  return new Promise((resolve) => pipe.waiters.push(resolve));
+}
+
 function installHook() {
+  // Installed once the first scene is planned and painted. Calls that change the scene return
+  // a Promise that resolves when its new plan is on screen.
   window.playground = {
-    // The current scene (scenario format), toggles, parameters and plan (CLI JSON shape).
+    // The current scene (scenario format), toggles, parameters and plan (CLI JSON shape);
+    // `result` is null while the plan for the scene on screen is pending (see `settled`).
     getState: () => ({
       scene: state.world.scenario(),
       improvements: { ...state.improvements },
       params: state.world.params(),
-      result: state.result,
+      result: resultOk() ? unpack(state.result) : null,
+      pending: !settledNow(),
     }),
-    // Load a scenario object; throws (and shows the message) when it is invalid.
+    // Load a scenario object; throws (and shows the message) when it is invalid; the Promise
+    // resolves to true once the new plan is on screen.
     loadScenario: (obj) => {
       try {
         loadScene(obj);
         state.scenarioKey = 'custom';
-        return true;
       } catch (e) {
         showError(`Scenario: ${errorText(e)}`);
         throw e;
       }
+      return settled().then(() => true);
     },
     // Client (CSS pixel) coordinates of a world point, for tests that drag like a user.
     worldToClient: ([x, y]) => {
@@ -886,16 +1076,45 @@ function installHook() {
       const [px, py] = state.view.toPx([x, y]);
       return [rect.left + px, rect.top + py];
     },
-    setImprovements: (imp) => { setImprovements({ ...state.improvements, ...imp }); refresh(); },
+    setImprovements: (imp) => { setImprovements({ ...state.improvements, ...imp }); changed(); return settled(); },
     // Switch every toggle to a registry preset: 'traditional', 'improved', 'robust', 'guided'.
     setPlanner: (name) => {
       if (!PRESETS[name]) throw new Error(`unknown planner preset "${name}"; use ${Object.keys(PRESETS).join(', ')}`);
       setImprovements(PRESETS[name]);
-      refresh();
+      changed();
+      return settled();
+    },
+    // Set one parameter by name (validated like the number box); resolves once replanned.
+    setParam: (name, value) => {
+      if (!tryEdit(`Parameter ${name}`, () => state.world.setParam(name, Number(value)))) {
+        throw new Error($('message').textContent);
+      }
+      changed();
+      return settled();
     },
     // The exact shortest length of the scene on screen (null: unreachable or too large).
-    yardstick: () => state.world.yardstick() ?? null,
+    yardstick: () => settled().then(() => (resultOk() ? state.result.metrics.shortest_length ?? null : null)),
+    // Resolves when no job is pending and the current scene's plan is drawn.
+    settled,
+    // Stop a long plan now (as the Cancel button does).
+    cancel: () => cancelPlanning(),
+    // Per result: {plan, field, draw, latency (input to repainted picture), dragging} in ms.
     timings: () => state.timings.slice(),
+    // The worker pipeline: restarts (superseded or cancelled jobs) and dropped stale messages.
+    pipeline: () => ({ restarts: pipe.restarts, dropped: state.dropped, version: state.version,
+      resultVersion: state.resultVersion, heatVersion: state.heatVersion, heat: state.heatInfo ?? null }),
+    // The heat map as painted (RGBA of the worker's bitmap) at the given cells [[i, j], ...],
+    // with its size and colour scale, for checking it against the native sampler.
+    heatPixels: (cells) => {
+      if (!(state.heat && state.heatVersion === state.version)) return null;
+      const { width, height } = state.heat;
+      const c = new OffscreenCanvas(width, height);
+      const g = c.getContext('2d');
+      g.drawImage(state.heat, 0, 0);
+      const d = g.getImageData(0, 0, width, height).data;
+      return { nx: width, ny: height, min: state.legend.min, max: state.legend.max,
+        kind: heatKind(), pixels: cells.map(([i, j]) => Array.from(d.subarray(4 * (j * width + i), 4 * (j * width + i) + 4))) };
+    },
   };
 }
 
@@ -903,7 +1122,15 @@ function installHook() {
 
 async function main() {
   try {
-    await init();
+    // Compile once; the main thread's model and every worker instantiate the same module.
+    const url = new URL('../pkg/apf_bg.wasm', import.meta.url);
+    try {
+      pipe.module = await WebAssembly.compileStreaming(fetch(url));
+    } catch {
+      pipe.module = await WebAssembly.compile(await (await fetch(url)).arrayBuffer());
+    }
+    await init({ module_or_path: pipe.module });
+    await spawnWorker();
   } catch (e) {
     showError(`The WebAssembly module failed to load: ${errorText(e)}`);
     $('outcome').textContent = 'Outcome: unavailable (wasm did not load)';
@@ -931,7 +1158,7 @@ async function main() {
   setupControls();
   setupPointer();
   setupPlayback();
-  installHook();
+  setupRobustness({ module: () => pipe.module, showError });
 
   const attempts = [];
   if (shared && shared.scene) attempts.push(['share link', () => { loadScene(shared.scene); state.scenarioKey = 'custom'; }]);
@@ -947,6 +1174,8 @@ async function main() {
     }
   }
   if (state.scenarioKey in state.scenarioNames || state.scenarioKey === 'random') $('scenario').value = state.scenarioKey;
+  await settled();
+  installHook();
   document.body.dataset.ready = 'true';
 }
 

@@ -1,5 +1,11 @@
 // Painting the scene on a 2-D canvas. Nothing here computes physics: every number comes from
-// the wasm World (paths, events, field images, force grids).
+// the planning worker (paths, events, the heat-map bitmap painted by Rust, force grids).
+// Paths are flat Float64Arrays [x0, y0, x1, y1, ...] (the packed results of the wasm API).
+
+// Point i of a flat path.
+export const pointAt = (flat, i) => [flat[2 * i], flat[2 * i + 1]];
+// Number of points of a flat path.
+export const pointCount = (flat) => flat.length >> 1;
 
 const MARGIN = 14; // CSS px around the bounds
 
@@ -31,18 +37,19 @@ function stepColor(t) {
 }
 
 function polyline(ctx, view, path, style, width, dash = []) {
-  if (path.length < 2) return;
+  const n = pointCount(path);
+  if (n < 2) return;
   ctx.save();
   ctx.strokeStyle = style;
   ctx.lineWidth = width;
   ctx.setLineDash(dash);
   ctx.beginPath();
-  const k = Math.max(1, Math.ceil(path.length / 6000)); // see the main path below
-  for (let i = 0; i < path.length; i += k) {
-    const [x, y] = view.toPx(path[i]);
+  const k = Math.max(1, Math.ceil(n / 6000)); // see the main path below
+  for (let i = 0; i < n; i += k) {
+    const [x, y] = view.toPx(pointAt(path, i));
     if (i === 0) ctx.moveTo(x, y); else ctx.lineTo(x, y);
   }
-  const [ex, ey] = view.toPx(path[path.length - 1]);
+  const [ex, ey] = view.toPx(pointAt(path, n - 1));
   ctx.lineTo(ex, ey);
   ctx.stroke();
   ctx.restore();
@@ -69,7 +76,7 @@ function marker(ctx, [x, y], kind, color, size = 7) {
 }
 
 // Draw one frame. `s` holds what the app computed:
-// { scene, params, result, improvements, heat: {canvas}|null, contours: Float64Array|null,
+// { scene, params, result, improvements, heat: ImageBitmap|null, contours: Float64Array|null,
 //   arrows: {nx, ny, force}|null, rrt: {path, tree}|null, ghosts: [{path, color, label}],
 //   layers: {...}, selected: {kind, index}|null, robot: {index}|null, activeTrap: index|null }
 export function draw(ctx, view, s) {
@@ -180,7 +187,7 @@ export function draw(ctx, view, s) {
   for (const g of s.ghosts) polyline(ctx, view, g.path, g.color, g.width ?? 3, g.dash ?? [7, 5]);
 
   const res = s.result;
-  if (layers.path && res && res.path.length > 1) {
+  if (layers.path && res && pointCount(res.path) > 1) {
     ctx.save();
     ctx.lineWidth = 3;
     ctx.lineCap = 'round';
@@ -188,12 +195,12 @@ export function draw(ctx, view, s) {
     const span = Math.max(1e-9, params.step_max - params.step_min);
     // A path of a huge iteration budget is drawn through every k-th point (at most 6000
     // segments), so a million-step run still repaints in milliseconds.
-    const n = res.path.length;
+    const n = pointCount(res.path);
     const k = Math.max(1, Math.ceil(n / 6000));
     for (let i = k; i < n + k - 1; i += k) {
       const j = Math.min(i, n - 1);
-      const [ax, ay] = view.toPx(res.path[j - Math.min(k, j)]);
-      const [bx, by] = view.toPx(res.path[j]);
+      const [ax, ay] = view.toPx(pointAt(res.path, j - Math.min(k, j)));
+      const [bx, by] = view.toPx(pointAt(res.path, j));
       ctx.strokeStyle = adaptive ? stepColor((res.steps[j - 1] - params.step_min) / span) : '#d62828';
       ctx.beginPath(); ctx.moveTo(ax, ay); ctx.lineTo(bx, by); ctx.stroke();
     }
@@ -236,8 +243,8 @@ export function draw(ctx, view, s) {
       ctx.beginPath(); ctx.arc(x, y, 11, 0, 2 * Math.PI); ctx.stroke();
     }
   }
-  if (s.robot && res && res.path.length) {
-    const p = res.path[Math.min(s.robot.index, res.path.length - 1)];
+  if (s.robot && res && pointCount(res.path)) {
+    const p = pointAt(res.path, Math.min(s.robot.index, pointCount(res.path) - 1));
     const [x, y] = view.toPx(p);
     ctx.fillStyle = '#ffffff'; ctx.strokeStyle = '#111'; ctx.lineWidth = 2;
     ctx.beginPath(); ctx.arc(x, y, 7, 0, 2 * Math.PI); ctx.fill(); ctx.stroke();

@@ -1,0 +1,177 @@
+// The Robustness panel: seed sweeps of every planner in a worker of their own (the editing
+// worker stays free), with progress, cancel, a chart and CSV export. The numbers come from the
+// wasm Sweep, the same trials as `apf robustness` for the same seeds.
+const $ = (id) => document.getElementById(id);
+
+const COLORS = {
+  traditional: 'rgb(230,120,0)', improved: 'rgb(0,110,255)', rrt: 'rgb(130,40,170)',
+  shortest: 'rgb(20,20,20)', robust: 'rgb(20,150,70)', guided: 'rgb(0,160,175)',
+};
+const fmt = (v, d = 3) => (v === null || v === undefined || !Number.isFinite(v) ? '—' : v.toFixed(d));
+
+// Success rate bars (strict success, % of reachable, with the 95 % interval) and, on a second
+// axis, the length ratio's median and p90 among the successes.
+function drawChart(canvas, rows) {
+  const ctx = canvas.getContext('2d');
+  const W = canvas.width; const H = canvas.height;
+  ctx.clearRect(0, 0, W, H);
+  ctx.fillStyle = '#fff'; ctx.fillRect(0, 0, W, H);
+  if (!rows.length) return;
+  const groups = [...new Set(rows.map((r) => (r.random ? 'random fields' : `${r.density}/m²`)))];
+  const planners = [...new Set(rows.map((r) => r.planner))];
+  const left = 34; const right = 34; const top = 14; const bottom = 34;
+  const plotH = H - top - bottom; const plotW = W - left - right;
+  const gw = plotW / groups.length; const bw = Math.max(2, (gw - 8) / planners.length);
+  const maxRatio = Math.max(1.5, ...rows.map((r) => r.ratio_p90 ?? 1));
+  const yRate = (v) => top + plotH * (1 - v / 100);
+  const yRatio = (v) => top + plotH * (1 - (v - 1) / (maxRatio - 1));
+  ctx.strokeStyle = '#d0d7de'; ctx.fillStyle = '#57606a'; ctx.font = '10px sans-serif';
+  for (const v of [0, 50, 100]) {
+    ctx.beginPath(); ctx.moveTo(left, yRate(v)); ctx.lineTo(W - right, yRate(v)); ctx.stroke();
+    ctx.fillText(`${v}%`, 2, yRate(v) + 3);
+  }
+  ctx.fillText(`x${maxRatio.toFixed(2)}`, W - right + 3, top + 3);
+  ctx.fillText('x1.00', W - right + 3, top + plotH + 3);
+  groups.forEach((g, gi) => {
+    ctx.fillStyle = '#24292f';
+    ctx.fillText(g, left + gi * gw + 4, H - bottom + 22);
+    planners.forEach((p, pi) => {
+      const r = rows.find((x) => x.planner === p && (x.random ? 'random fields' : `${x.density}/m²`) === g);
+      if (!r) return;
+      const x = left + gi * gw + 4 + pi * bw;
+      ctx.fillStyle = COLORS[p] ?? '#888';
+      ctx.globalAlpha = 0.75;
+      ctx.fillRect(x, yRate(r.success_rate), bw - 2, yRate(0) - yRate(r.success_rate));
+      ctx.globalAlpha = 1;
+      // 95 % interval
+      ctx.strokeStyle = '#24292f';
+      ctx.beginPath(); ctx.moveTo(x + bw / 2 - 1, yRate(r.ci_low)); ctx.lineTo(x + bw / 2 - 1, yRate(r.ci_high)); ctx.stroke();
+      // length ratio median (dot) to p90 (tick), right axis
+      if (r.ratio_median !== null) {
+        ctx.fillStyle = '#000';
+        ctx.beginPath(); ctx.arc(x + bw / 2 - 1, yRatio(r.ratio_median), 2.5, 0, 2 * Math.PI); ctx.fill();
+        ctx.beginPath(); ctx.moveTo(x + bw / 2 - 1, yRatio(r.ratio_median)); ctx.lineTo(x + bw / 2 - 1, yRatio(r.ratio_p90)); ctx.stroke();
+      }
+    });
+  });
+  // Legend
+  let lx = left;
+  planners.forEach((p) => {
+    ctx.fillStyle = COLORS[p] ?? '#888';
+    ctx.fillRect(lx, H - bottom + 4, 8, 8);
+    ctx.fillStyle = '#24292f';
+    ctx.fillText(p, lx + 10, H - bottom + 12);
+    lx += ctx.measureText(p).width + 18;
+  });
+}
+
+function fillTable(rows) {
+  const body = $('sweep-table').querySelector('tbody');
+  body.replaceChildren();
+  for (const r of rows) {
+    const tr = document.createElement('tr');
+    tr.dataset.planner = r.planner;
+    tr.dataset.density = r.random ? 'random' : String(r.density);
+    for (const v of [r.random ? '—' : String(r.density), r.label,
+      `${r.reachable}/${r.fields}`, `${r.successes} (${r.success_rate.toFixed(1)}%)`,
+      `${r.ci_low.toFixed(1)}-${r.ci_high.toFixed(1)}%`, `${r.paper_successes}`, fmt(r.ratio_median), fmt(r.ratio_p90)]) {
+      const td = document.createElement('td');
+      td.textContent = v;
+      tr.append(td);
+    }
+    body.append(tr);
+  }
+}
+
+const CSV_KEYS = ['density', 'planner', 'fields', 'reachable', 'reachable_margin', 'successes', 'success_rate',
+  'ci_low', 'ci_high', 'paper_successes', 'ratio_median', 'ratio_p90', 'ratio_min', 'ratio_max', 'min_clearance'];
+
+function toCsv(rows, meta) {
+  const lines = [`# ${meta}`, CSV_KEYS.join(',')];
+  for (const r of rows) lines.push(CSV_KEYS.map((k) => (r[k] === null || r[k] === undefined ? '' : (k === 'density' && r.random ? 'random' : r[k]))).join(','));
+  return `${lines.join('\n')}\n`;
+}
+
+// Parse the panel's inputs; throws with a message naming the bad field.
+function readInputs() {
+  const kind = $('sweep-kind').value;
+  const fields = Number($('sweep-fields').value);
+  const seed = Number($('sweep-seed').value);
+  if (!Number.isInteger(fields) || fields < 1 || fields > 10000) throw new Error(`scenes must be a whole number from 1 to 10000, got "${$('sweep-fields').value}"`);
+  if (!Number.isInteger(seed) || seed < 0 || seed > 2 ** 53) throw new Error(`the first seed must be a whole number from 0 to 2^53, got "${$('sweep-seed').value}"`);
+  let densities = null;
+  if (kind === 'density') {
+    densities = $('sweep-densities').value.split(',').map((t) => t.trim()).filter((t) => t.length).map(Number);
+    if (!densities.length || densities.some((d) => !(Number.isFinite(d) && d > 0 && d <= 1))) {
+      throw new Error(`densities must be numbers in (0, 1] discs per m², comma-separated, got "${$('sweep-densities').value}"`);
+    }
+  }
+  return { kind, fields, seed, densities };
+}
+
+export function setupRobustness({ module, showError }) {
+  let worker = null;
+  let rows = [];
+  let meta = '';
+  const status = (t) => { $('sweep-status').textContent = t; };
+  const finish = (text, state) => {
+    if (worker) worker.terminate();
+    worker = null;
+    $('sweep-run').disabled = false;
+    $('sweep-cancel').disabled = true;
+    $('sweep-csv').disabled = rows.length === 0;
+    document.body.dataset.sweep = state;
+    status(text);
+  };
+  const show = (summary) => {
+    rows = summary;
+    fillTable(rows);
+    drawChart($('sweep-chart'), rows);
+  };
+  $('sweep-run').addEventListener('click', () => {
+    let inputs;
+    try { inputs = readInputs(); } catch (e) { showError(`Robustness: ${e.message}`); return; }
+    if (worker) worker.terminate();
+    rows = [];
+    show([]);
+    meta = `apf robustness equivalent: ${inputs.kind} scenes, ${inputs.fields} per density from seed ${inputs.seed}${inputs.densities ? `, densities ${inputs.densities.join(' ')}` : ''}`;
+    worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+    $('sweep-run').disabled = true;
+    $('sweep-cancel').disabled = false;
+    $('sweep-csv').disabled = true;
+    $('sweep-progress').value = 0;
+    document.body.dataset.sweep = 'running';
+    status('starting…');
+    const t0 = performance.now();
+    worker.onmessage = (ev) => {
+      const m = ev.data;
+      if (m.type === 'ready') {
+        worker.postMessage({ type: 'sweep', ...inputs });
+      } else if (m.type === 'progress') {
+        $('sweep-progress').value = m.done / m.total;
+        status(`${m.done} of ${m.total} scenes`);
+        show(m.summary);
+      } else if (m.type === 'summary') {
+        show(m.summary);
+        $('sweep-progress').value = 1;
+        finish(`done: ${rows.length ? rows[0].fields : 0} scenes per group in ${((performance.now() - t0) / 1000).toFixed(1)} s`, 'done');
+      } else if (m.type === 'error' || m.type === 'fatal') {
+        showError(`Robustness: ${m.message}`);
+        finish('failed', 'failed');
+      }
+    };
+    worker.onerror = (e) => { showError(`Robustness: the sweep worker failed (${e.message || 'unknown error'})`); finish('failed', 'failed'); };
+    worker.postMessage({ type: 'init', module: module() });
+  });
+  $('sweep-cancel').addEventListener('click', () => finish(`cancelled after ${$('sweep-status').textContent}`, 'cancelled'));
+  $('sweep-csv').addEventListener('click', () => {
+    const blob = new Blob([toCsv(rows, meta)], { type: 'text/csv' });
+    const a = document.createElement('a');
+    a.href = URL.createObjectURL(blob);
+    a.download = 'apf-robustness.csv';
+    document.body.append(a);
+    a.click();
+    a.remove();
+    setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+  });
+}

@@ -1,0 +1,161 @@
+// The planning worker: owns a wasm World, plans, paints the heat map from Rust into an
+// OffscreenCanvas and runs RRT, so the page's main thread only takes input and paints.
+//
+// Protocol (every message is a plain object with a `type`):
+//   main -> worker  {type: 'init', module}            the compiled WebAssembly.Module
+//                   {type: 'job', seq, version, sceneText, toggles, wants}
+//                   {type: 'sweep', kind, fields, seed, densities}   (sweep workers only)
+//   worker -> main  {type: 'ready'} | {type: 'fatal', message}
+//                   {type: 'field', seq, version, key, bitmap, min, max, contours, ms}
+//                   {type: 'result', seq, version, result, compare, shortest, shortestResult,
+//                    arrows, force, ms}
+//                   {type: 'rrt', seq, version, rrt}
+//                   {type: 'error', seq, version, message}
+//                   {type: 'done', seq}
+//                   {type: 'progress', done, total} / {type: 'summary', summary}
+// A job is one complete description of what the page shows; the worker caches the plan per
+// scene text and toggles so a playback frame (same scene, new field target) only repaints the
+// field. Cancelling is the page's business: it terminates this worker and starts a new one.
+import init, { World, Sweep } from '../pkg/apf.js';
+
+let world = null;
+let sceneText = null;
+let planKey = null;
+let cached = null; // { result, compare, shortest, shortestResult, planMs }
+let heat = null; // { canvas, ctx }
+let lastSplit = { paint: 0, bitmap: 0 }; // ms of the last field: Rust paint, bitmap transfer
+
+const post = (msg, transfer = []) => self.postMessage(msg, transfer);
+const message = (e) => (e instanceof Error ? e.message : String(e));
+
+function ensureWorld(text) {
+  if (text === sceneText && world) return;
+  if (world) world.loadScenario(text); else world = new World(text);
+  sceneText = text;
+  planKey = null;
+}
+
+function paintField(job, f) {
+  if (!heat) {
+    const canvas = new OffscreenCanvas(f.nx, f.ny);
+    heat = { canvas, ctx: canvas.getContext('2d') };
+  }
+  const t0 = performance.now();
+  const scale = world.paintField(heat.ctx, f.nx, f.ny, f.kind, f.tx, f.ty);
+  const contours = f.contours > 0 ? world.contours(f.contourNx, f.contourNy, f.kind, f.contours, f.tx, f.ty) : null;
+  const t1 = performance.now();
+  const bitmap = heat.canvas.transferToImageBitmap();
+  const ms = performance.now() - t0;
+  lastSplit = { paint: t1 - t0, bitmap: performance.now() - t1 };
+  post({ type: 'field', seq: job.seq, version: job.version, key: f.key, bitmap, min: scale.min, max: scale.max,
+    contours, nx: f.nx, ny: f.ny, ms }, contours ? [bitmap, contours.buffer] : [bitmap]);
+}
+
+function plan(job) {
+  const key = `${JSON.stringify(job.toggles)}|${job.wants.compare.join(',')}|${job.wants.shortest}`;
+  if (key === planKey && cached) return cached;
+  const t0 = performance.now();
+  world.setToggles(job.toggles);
+  const result = world.planPacked();
+  const compare = {};
+  for (const name of job.wants.compare) compare[name] = world.planWithPacked(name);
+  let shortest = null;
+  let shortestResult = null;
+  if (job.wants.shortest) {
+    try {
+      shortest = world.shortestPath();
+      shortestResult = world.planWithPacked('shortest');
+    } catch {
+      shortest = null; // a scene beyond the exact search's size: no yardstick drawn
+    }
+  }
+  cached = { result, compare, shortest, shortestResult, planMs: performance.now() - t0 };
+  planKey = key;
+  return cached;
+}
+
+function runJob(job) {
+  const t0 = performance.now();
+  try {
+    ensureWorld(job.sceneText);
+    const tLoad = performance.now() - t0;
+    const w = job.wants;
+    // The field first: it is cheap, so the heat map follows an edit even while a long plan
+    // (a huge iteration budget) is still running below.
+    if (w.field) paintField(job, w.field);
+    const p = plan(job);
+    let arrows = null;
+    if (w.arrows) {
+      const a = w.arrows;
+      const f = world.sampleField(a.nx, a.ny, a.kind, a.tx, a.ty);
+      arrows = { nx: a.nx, ny: a.ny, force: f.force };
+      f.free();
+    }
+    const force = w.force ? world.forceAt(w.force.x, w.force.y, w.force.kind, w.force.tx, w.force.ty) : null;
+    // Paths cross by transfer (no copy on the main thread, which matters for a million-step
+    // path); the worker keeps its own copy in the cache for playback frames.
+    const transfer = [];
+    const give = (r) => {
+      if (!r) return r;
+      const out = { ...r, path: r.path.slice(), steps: r.steps.slice() };
+      transfer.push(out.path.buffer, out.steps.buffer);
+      return out;
+    };
+    const compare = {};
+    for (const [name, r] of Object.entries(p.compare)) compare[name] = give(r);
+    post({ type: 'result', seq: job.seq, version: job.version, result: give(p.result), compare,
+      shortest: p.shortest, shortestResult: give(p.shortestResult), arrows, force, forceIndex: w.force ? w.force.index : -1,
+      ms: { plan: p.planMs, load: tLoad, paint: w.field ? lastSplit.paint : 0, bitmap: w.field ? lastSplit.bitmap : 0, worker: performance.now() - t0, sentAt: performance.timeOrigin + t0 } });
+    if (w.rrtSeed !== null && w.rrtSeed !== undefined) {
+      let rrt = null;
+      try {
+        const out = world.planRrt(w.rrtSeed, true);
+        rrt = { result: out.result, tree: out.tree };
+      } catch (e) {
+        rrt = { error: message(e) };
+      }
+      post({ type: 'rrt', seq: job.seq, version: job.version, rrt });
+    }
+  } catch (e) {
+    post({ type: 'error', seq: job.seq, version: job.version, message: message(e) });
+  }
+  post({ type: 'done', seq: job.seq });
+}
+
+// A seed sweep (the Robustness panel): trial by trial, reporting progress; the page cancels
+// it by terminating this worker.
+function runSweep(m) {
+  try {
+    const sweep = new Sweep(m.kind, m.fields, m.seed, m.densities ? Float64Array.from(m.densities) : undefined);
+    const total = sweep.total();
+    let last = 0;
+    while (sweep.done() < total) {
+      sweep.step(1);
+      const now = performance.now();
+      if (now - last > 50 || sweep.done() === total) {
+        post({ type: 'progress', done: sweep.done(), total, summary: sweep.summary() });
+        last = now;
+      }
+    }
+    post({ type: 'summary', summary: sweep.summary() });
+    sweep.free();
+  } catch (e) {
+    post({ type: 'error', message: message(e) });
+  }
+}
+
+self.onmessage = async (ev) => {
+  const m = ev.data;
+  if (m.type === 'init') {
+    try {
+      await init({ module_or_path: m.module });
+      post({ type: 'ready' });
+    } catch (e) {
+      post({ type: 'fatal', message: `the planning worker could not start WebAssembly: ${message(e)}` });
+    }
+  } else if (m.type === 'job') {
+    runJob(m);
+  } else if (m.type === 'sweep') {
+    runSweep(m);
+  }
+};
