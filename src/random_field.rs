@@ -53,7 +53,10 @@ pub fn random_scenario(spec: &FieldSpec, seed: u64) -> Scenario {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let start = DVec2::splat(spec.margin);
     let goal = DVec2::splat(spec.size - spec.margin);
-    let count = rng.gen_range(spec.count.0..=spec.count.1.max(spec.count.0));
+    // Drawn as u64, not usize: a usize range samples 32-bit words on wasm32 and 64-bit words
+    // natively, which gave the page other scenes than `apf` for the same seed.
+    let (lo, hi) = (spec.count.0 as u64, spec.count.1.max(spec.count.0) as u64);
+    let count = rng.gen_range(lo..=hi) as usize;
     let obstacles = draw_discs(
         &mut rng,
         count,

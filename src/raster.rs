@@ -14,7 +14,9 @@
 //! - bounded (ours): the same with `phi` in place of `rho_g^n`.
 //!
 //! Values equal the point-wise [`crate::field::potential`] / [`crate::field::resultant_force`]
-//! up to the order of the floating-point sums (relative 1e-12 in the tests).
+//! up to the order of the floating-point sums (relative 1e-11 in the tests). When only a few
+//! obstacles changed since the last potential-only sample of the same grid (a drag), only the
+//! cells of their old and new discs are summed again, bit for bit as a full pass would.
 //! [`Raster::colorize`] turns the potential into RGBA bytes for one `putImageData`.
 
 use glam::DVec2;
@@ -71,7 +73,21 @@ pub struct Raster {
     /// `4 * nx * ny` bytes after [`Raster::colorize`].
     pub rgba: Vec<u8>,
     lut: Option<Box<[[u8; 4]; LUT]>>,
+    memo: Option<Memo>,
 }
+
+/// What the running sums of the last potential-only sample were built from.
+#[derive(Debug, Clone)]
+struct Memo {
+    bounds: Bounds,
+    nx: usize,
+    ny: usize,
+    rho0: f64,
+    obstacles: Vec<Obstacle>,
+}
+
+/// At most this many obstacles may change for an incremental update of the sums.
+const MAX_CHANGED: usize = 4;
 
 fn check_grid(nx: usize, ny: usize) -> Result<(), Error> {
     for (what, v) in [("grid width", nx), ("grid height", ny)] {
@@ -121,68 +137,78 @@ impl Raster {
     ) -> Result<(), Error> {
         check_grid(nx, ny)?;
         let cells = nx * ny;
+        let size = bounds.size();
+        let rho0 = params.rho0;
+        // A drag moves one obstacle: when only a few changed since the last potential-only
+        // sample of the same grid, only the cells of their old and new discs are summed again.
+        let incremental = !with_force
+            && self.memo.as_ref().is_some_and(|m| {
+                m.bounds == *bounds
+                    && m.nx == nx
+                    && m.ny == ny
+                    && m.rho0.to_bits() == rho0.to_bits()
+                    && m.obstacles.len() == obstacles.len()
+                    && m.obstacles
+                        .iter()
+                        .zip(obstacles)
+                        .filter(|(a, b)| a != b)
+                        .take(MAX_CHANGED + 1)
+                        .count()
+                        <= MAX_CHANGED
+            });
         self.nx = nx;
         self.ny = ny;
         self.bounds = Some(*bounds);
-        let size = bounds.size();
-        // The cell centres, computed exactly as `field::FieldGrid::point` does.
-        self.xs.clear();
-        self.xs
-            .extend((0..nx).map(|i| bounds.min.x + (i as f64 + 0.5) * size.x / nx as f64));
-        self.ys.clear();
-        self.ys
-            .extend((0..ny).map(|j| bounds.max.y - (j as f64 + 0.5) * size.y / ny as f64));
-        self.sum_t2.clear();
-        self.sum_t2.resize(cells, 0.0);
-        self.sum_grad.clear();
-        if with_force {
-            self.sum_grad.resize(cells, DVec2::ZERO);
-        }
-        let (dx, dy) = (size.x / nx as f64, size.y / ny as f64);
-        let rho0 = params.rho0;
-        let inv_rho0 = 1.0 / rho0;
-        for o in obstacles {
-            let reach = o.radius + rho0;
-            let c = o.center;
-            let Some((j0, j1)) = cell_range(
-                bounds.max.y - (c.y + reach),
-                bounds.max.y - (c.y - reach),
-                0.0,
-                dy,
-                ny,
-            ) else {
-                continue;
-            };
-            let reach2 = reach * reach;
-            for j in j0..=j1 {
-                let qy = self.ys[j] - c.y;
-                let half2 = reach2 - qy * qy;
-                if half2 < 0.0 {
-                    continue;
+        if incremental {
+            let mut memo = self.memo.take().expect("checked above");
+            let mut boxes = Vec::new();
+            for (k, o) in obstacles.iter().enumerate() {
+                if memo.obstacles[k] != *o {
+                    boxes.extend(self.disc_box(&memo.obstacles[k], rho0));
+                    boxes.extend(self.disc_box(o, rho0));
+                    memo.obstacles[k] = *o;
                 }
-                let half = half2.sqrt();
-                let Some((i0, i1)) = cell_range(c.x - half, c.x + half, bounds.min.x, dx, nx)
-                else {
-                    continue;
-                };
-                let row = j * nx;
-                for i in i0..=i1 {
-                    let qx = self.xs[i] - c.x;
-                    // The same expression as geometry::distance_point_circle.
-                    let len = DVec2::new(qx, qy).length();
-                    let rho = len - o.radius;
-                    if rho > 0.0 && rho <= rho0 {
-                        let inv_rho = 1.0 / rho;
-                        let t = inv_rho - inv_rho0;
-                        self.sum_t2[row + i] += t * t;
-                        if with_force {
-                            // t / rho^2 along the unit direction (q - c) / len; len > rho > 0.
-                            let w = t * inv_rho * inv_rho / len;
-                            self.sum_grad[row + i] += DVec2::new(qx * w, qy * w);
+            }
+            // Each dirty box is summed again from every obstacle reaching into it, in index
+            // order as the full pass adds them: the sums are bit for bit the full pass's.
+            for clip in boxes {
+                for j in clip.2..=clip.3 {
+                    self.sum_t2[j * nx + clip.0..=j * nx + clip.1].fill(0.0);
+                }
+                for o in obstacles {
+                    if let Some(b) = self.disc_box(o, rho0) {
+                        if b.0 <= clip.1 && clip.0 <= b.1 && b.2 <= clip.3 && clip.2 <= b.3 {
+                            self.splat(o, rho0, false, clip);
                         }
                     }
                 }
             }
+            self.memo = Some(memo);
+        } else {
+            // The cell centres, computed exactly as `field::FieldGrid::point` does.
+            self.xs.clear();
+            self.xs
+                .extend((0..nx).map(|i| bounds.min.x + (i as f64 + 0.5) * size.x / nx as f64));
+            self.ys.clear();
+            self.ys
+                .extend((0..ny).map(|j| bounds.max.y - (j as f64 + 0.5) * size.y / ny as f64));
+            self.sum_t2.clear();
+            self.sum_t2.resize(cells, 0.0);
+            self.sum_grad.clear();
+            if with_force {
+                self.sum_grad.resize(cells, DVec2::ZERO);
+            }
+            let all = (0, nx - 1, 0, ny - 1);
+            for o in obstacles {
+                self.splat(o, rho0, with_force, all);
+            }
+            self.memo = (!with_force).then(|| Memo {
+                bounds: *bounds,
+                nx,
+                ny,
+                rho0,
+                obstacles: obstacles.to_vec(),
+            });
         }
         self.potential.clear();
         self.potential.reserve(cells);
@@ -224,6 +250,80 @@ impl Raster {
             }
         }
         Ok(())
+    }
+
+    /// The cell box `(i0, i1, j0, j1)` that can hold one obstacle's influence disc.
+    fn disc_box(&self, o: &Obstacle, rho0: f64) -> Option<(usize, usize, usize, usize)> {
+        let bounds = self.bounds?;
+        let size = bounds.size();
+        let (dx, dy) = (size.x / self.nx as f64, size.y / self.ny as f64);
+        let reach = o.radius + rho0;
+        let c = o.center;
+        let (j0, j1) = cell_range(
+            bounds.max.y - (c.y + reach),
+            bounds.max.y - (c.y - reach),
+            0.0,
+            dy,
+            self.ny,
+        )?;
+        let (i0, i1) = cell_range(c.x - reach, c.x + reach, bounds.min.x, dx, self.nx)?;
+        Some((i0, i1, j0, j1))
+    }
+
+    /// Add one obstacle's terms to the running sums over the cells of its influence disc that
+    /// lie in `clip` (`(i0, i1, j0, j1)`, inclusive).
+    fn splat(
+        &mut self,
+        o: &Obstacle,
+        rho0: f64,
+        with_force: bool,
+        clip: (usize, usize, usize, usize),
+    ) {
+        let Some(bounds) = self.bounds else { return };
+        let (nx, ny) = (self.nx, self.ny);
+        let size = bounds.size();
+        let (dx, dy) = (size.x / nx as f64, size.y / ny as f64);
+        let inv_rho0 = 1.0 / rho0;
+        let reach = o.radius + rho0;
+        let c = o.center;
+        let Some((j0, j1)) = cell_range(
+            bounds.max.y - (c.y + reach),
+            bounds.max.y - (c.y - reach),
+            0.0,
+            dy,
+            ny,
+        ) else {
+            return;
+        };
+        let reach2 = reach * reach;
+        for j in j0.max(clip.2)..=j1.min(clip.3) {
+            let qy = self.ys[j] - c.y;
+            let half2 = reach2 - qy * qy;
+            if half2 < 0.0 {
+                continue;
+            }
+            let half = half2.sqrt();
+            let Some((i0, i1)) = cell_range(c.x - half, c.x + half, bounds.min.x, dx, nx) else {
+                continue;
+            };
+            let row = j * nx;
+            for i in i0.max(clip.0)..=i1.min(clip.1) {
+                let qx = self.xs[i] - c.x;
+                // The same expression as geometry::distance_point_circle.
+                let len = DVec2::new(qx, qy).length();
+                let rho = len - o.radius;
+                if rho > 0.0 && rho <= rho0 {
+                    let inv_rho = 1.0 / rho;
+                    let t = inv_rho - inv_rho0;
+                    self.sum_t2[row + i] += t * t;
+                    if with_force {
+                        // t / rho^2 along the unit direction (q - c) / len; len > rho > 0.
+                        let w = t * inv_rho * inv_rho / len;
+                        self.sum_grad[row + i] += DVec2::new(qx * w, qy * w);
+                    }
+                }
+            }
+        }
     }
 
     /// The colour scale of the last sample: the minimum and the 98th percentile of the finite

@@ -199,3 +199,54 @@ fn raster_rejects_empty_and_huge_grids_and_reuses_its_buffers() {
         "no reallocation at a stable size"
     );
 }
+
+#[test]
+fn dragging_one_obstacle_updates_the_sums_incrementally_to_the_fresh_result() {
+    let spec = ClutterSpec {
+        size: 30.0,
+        density: 0.08,
+        ..ClutterSpec::default()
+    };
+    let mut s = clutter_scenario(&spec, 3);
+    let b = s.bounds_rect();
+    let mut live = Raster::new();
+    for step in 0..150 {
+        // Move obstacle 0 (and every tenth frame a second one), as a drag does.
+        s.obstacles[0].center.x += 0.05 * ((step % 7) as f64 - 3.0);
+        s.obstacles[0].center.y += 0.04;
+        if step % 10 == 0 {
+            s.obstacles[5].radius = 0.3 + 0.01 * step as f64 % 1.0;
+        }
+        live.sample(
+            &b,
+            90,
+            90,
+            s.goal,
+            &s.obstacles,
+            &s.params,
+            FieldKind::Improved,
+            false,
+        )
+        .unwrap();
+        let mut fresh = Raster::new();
+        fresh
+            .sample(
+                &b,
+                90,
+                90,
+                s.goal,
+                &s.obstacles,
+                &s.params,
+                FieldKind::Improved,
+                false,
+            )
+            .unwrap();
+        for (k, (a, f)) in live.potential.iter().zip(&fresh.potential).enumerate() {
+            assert_eq!(
+                a.to_bits(),
+                f.to_bits(),
+                "frame {step}, cell {k}: incremental {a}, fresh {f} (must be bit for bit)"
+            );
+        }
+    }
+}

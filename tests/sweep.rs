@@ -78,3 +78,50 @@ fn the_sweep_equals_apf_robustness_for_the_same_seeds() {
         assert_eq!(a, b, "density sweep row");
     }
 }
+
+#[test]
+fn random_fields_and_their_sweep_are_the_same_on_every_target() {
+    use apf::random_field::{random_scenario, FieldSpec};
+    // Values of the native build: wasm32 must draw the very same scenes (a usize range once
+    // sampled 32-bit words there and gave the page other scenes than `apf`).
+    for (seed, count, x, y, r) in [
+        (
+            0u64,
+            8usize,
+            17.582214359172372,
+            10.99062537578893,
+            1.0631875808191995,
+        ),
+        (
+            4,
+            15,
+            15.230342116718486,
+            3.788222178306211,
+            1.0905689939972434,
+        ),
+        (
+            9,
+            14,
+            6.884577837616828,
+            3.4709091001583037,
+            0.8687334198243518,
+        ),
+    ] {
+        let s = random_scenario(&FieldSpec::default(), seed);
+        assert_eq!(s.obstacles.len(), count, "seed {seed}: obstacle count");
+        let o = s.obstacles[0];
+        assert_eq!(
+            (o.center.x, o.center.y, o.radius),
+            (x, y, r),
+            "seed {seed}: first obstacle"
+        );
+    }
+    let mut s = Sweep::new(SweepKind::Random, 6, 4).unwrap();
+    s.step(6);
+    let paper: Vec<usize> = s.summary().iter().map(|c| c.paper_successes).collect();
+    assert_eq!(
+        paper,
+        vec![5, 4, 6, 6, 6, 6],
+        "random fields 4..10: goal reached per planner"
+    );
+}

@@ -74,6 +74,9 @@ const GHOSTS = [
 const LIVE_YARDSTICK = 50;
 let saveTimer = 0;
 let frameQueued = false;
+// What each repaint showed: the scene version on screen and the versions of the path, field
+// and RRT tree drawn with it (null: not drawn). For the automation hook.
+const renderLog = [];
 
 // ---- messages -------------------------------------------------------------------------------
 
@@ -384,6 +387,9 @@ function render() {
   $('legend-min').textContent = heatOk ? `U ${state.legend.min.toPrecision(3)}` : 'U —';
   document.body.dataset.drawnVersion = String(state.version);
   document.body.dataset.pathShown = String(ok);
+  renderLog.push({ version: state.version, path: ok ? state.resultVersion : null, heat: heatOk ? state.heatVersion : null,
+    rrt: rrtOk ? state.rrtVersion : null });
+  if (renderLog.length > 2000) renderLog.shift();
   return performance.now() - t0;
 }
 
@@ -464,7 +470,10 @@ function updateStory() {
     escape_timeout: 'the escape budget ran out',
     retrapped: 'a new trap was found on the way',
   };
-  for (const e of state.result.events) {
+  // Hundreds of traps in a cloud would be hundreds of lines: the first 40 and a count.
+  const LIMIT = 40;
+  const events = state.result.events;
+  for (const e of events.slice(0, LIMIT)) {
     if (e.kind === 'trap') {
       const side = e.side === 'clockwise' ? 'clockwise' : 'counter-clockwise';
       add(e.escape
@@ -480,6 +489,7 @@ function updateStory() {
         : `Back where the edge following began (step ${e.step}): the edge is a closed loop, so the goal cannot be reached.`);
     }
   }
+  if (events.length > LIMIT) add(`… and ${events.length - LIMIT} more events (traps and releases) not listed.`);
   const end = pointAt(state.result.path, pointCount(state.result.path) - 1);
   add(`Finished at ${pt(end)}: ${OUTCOME_WORDS[state.result.outcome]}.`);
 }
@@ -1096,6 +1106,8 @@ function installHook() {
     yardstick: () => settled().then(() => (resultOk() ? state.result.metrics.shortest_length ?? null : null)),
     // Resolves when no job is pending and the current scene's plan is drawn.
     settled,
+    // The last repaints: {version, path, heat, rrt}, each the version of what was drawn.
+    renders: () => renderLog.slice(),
     // Stop a long plan now (as the Cancel button does).
     cancel: () => cancelPlanning(),
     // Per result: {plan, field, draw, latency (input to repainted picture), dragging} in ms.

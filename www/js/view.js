@@ -114,30 +114,44 @@ export function draw(ctx, view, s) {
     ctx.restore();
   }
 
-  // Obstacles and their influence discs (radius r + rho0, measured from the surface).
-  // Influence rings of hundreds of obstacles are clutter (and cost a frame): drawn up to 300.
-  const rings = layers.influence && scene.obstacles.length <= 300;
-  scene.obstacles.forEach((o, i) => {
-    const [cx, cy] = view.toPx(o.center);
-    if (rings) {
-      ctx.save();
-      ctx.setLineDash([4, 4]);
-      ctx.strokeStyle = 'rgba(30,30,30,0.35)';
-      ctx.beginPath();
-      ctx.arc(cx, cy, (o.radius + params.rho0) * view.scale, 0, 2 * Math.PI);
-      ctx.stroke();
-      ctx.restore();
+  // Obstacles and their influence discs (radius r + rho0, measured from the surface), each
+  // kind batched into one path: a cloud of a thousand discs is two fills and one stroke.
+  // Influence rings of hundreds of obstacles are clutter (and cost a frame): drawn up to 300,
+  // dashed up to 60 (dashes are slow to rasterise).
+  const n = scene.obstacles.length;
+  if (layers.influence && n <= 300) {
+    ctx.save();
+    if (n <= 60) ctx.setLineDash([4, 4]);
+    ctx.strokeStyle = 'rgba(30,30,30,0.35)';
+    ctx.lineWidth = 1;
+    ctx.beginPath();
+    for (const o of scene.obstacles) {
+      const [cx, cy] = view.toPx(o.center);
+      const rr = (o.radius + params.rho0) * view.scale;
+      ctx.moveTo(cx + rr, cy);
+      ctx.arc(cx, cy, rr, 0, 2 * Math.PI);
     }
-    ctx.fillStyle = '#3d4450';
+    ctx.stroke();
+    ctx.restore();
+  }
+  ctx.fillStyle = '#3d4450';
+  ctx.beginPath();
+  for (const o of scene.obstacles) {
+    const [cx, cy] = view.toPx(o.center);
+    const rr = Math.max(2, o.radius * view.scale);
+    ctx.moveTo(cx + rr, cy);
+    ctx.arc(cx, cy, rr, 0, 2 * Math.PI);
+  }
+  ctx.fill();
+  if (s.selected && s.selected.kind === 'obstacle' && s.selected.index < n) {
+    const o = scene.obstacles[s.selected.index];
+    const [cx, cy] = view.toPx(o.center);
+    ctx.strokeStyle = '#ffb000';
+    ctx.lineWidth = 3;
     ctx.beginPath();
     ctx.arc(cx, cy, Math.max(2, o.radius * view.scale), 0, 2 * Math.PI);
-    ctx.fill();
-    if (s.selected && s.selected.kind === 'obstacle' && s.selected.index === i) {
-      ctx.strokeStyle = '#ffb000';
-      ctx.lineWidth = 3;
-      ctx.stroke();
-    }
-  });
+    ctx.stroke();
+  }
 
   if (layers.arrows && s.arrows) {
     const { nx, ny, force } = s.arrows;
@@ -194,37 +208,75 @@ export function draw(ctx, view, s) {
     const adaptive = s.improvements.adaptive;
     const span = Math.max(1e-9, params.step_max - params.step_min);
     // A path of a huge iteration budget is drawn through every k-th point (at most 6000
-    // segments), so a million-step run still repaints in milliseconds.
-    const n = pointCount(res.path);
-    const k = Math.max(1, Math.ceil(n / 6000));
-    for (let i = k; i < n + k - 1; i += k) {
-      const j = Math.min(i, n - 1);
-      const [ax, ay] = view.toPx(pointAt(res.path, j - Math.min(k, j)));
-      const [bx, by] = view.toPx(pointAt(res.path, j));
-      ctx.strokeStyle = adaptive ? stepColor((res.steps[j - 1] - params.step_min) / span) : '#d62828';
-      ctx.beginPath(); ctx.moveTo(ax, ay); ctx.lineTo(bx, by); ctx.stroke();
+    // segments), so a million-step run still repaints in milliseconds; segments are grouped
+    // into 16 colour bands (one stroke each) instead of one stroke per segment.
+    const np = pointCount(res.path);
+    const k = Math.max(1, Math.ceil(np / 6000));
+    const BANDS = 16;
+    const bands = Array.from({ length: adaptive ? BANDS : 1 }, () => []);
+    for (let i = k; i < np + k - 1; i += k) {
+      const j = Math.min(i, np - 1);
+      const b = adaptive ? Math.min(BANDS - 1, Math.max(0, Math.floor(((res.steps[j - 1] - params.step_min) / span) * BANDS))) : 0;
+      bands[b].push(j - Math.min(k, j), j);
     }
+    bands.forEach((segs, b) => {
+      if (!segs.length) return;
+      ctx.strokeStyle = adaptive ? stepColor((b + 0.5) / BANDS) : '#d62828';
+      ctx.beginPath();
+      for (let q = 0; q < segs.length; q += 2) {
+        const [ax, ay] = view.toPx(pointAt(res.path, segs[q]));
+        const [bx, by] = view.toPx(pointAt(res.path, segs[q + 1]));
+        ctx.moveTo(ax, ay); ctx.lineTo(bx, by);
+      }
+      ctx.stroke();
+    });
     ctx.restore();
   }
 
   if (layers.events && res) {
     // During playback a trap appears when the robot gets there and stays highlighted until
-    // its release; otherwise every trap of the run is shown.
+    // its release; otherwise every trap of the run is shown. Markers are batched per style.
     const upTo = s.robot ? s.robot.index : Infinity;
-    res.events.forEach((e, i) => {
-      if (e.kind !== 'trap' || e.step > upTo) return;
-      const active = s.activeTrap === i;
-      const p = view.toPx(e.point);
-      marker(ctx, p, 'x', active ? '#ff006e' : '#c1121f', active ? 9 : 7);
-      const q = view.toPx(e.subgoal);
+    const traps = res.events.map((e, i) => [e, i]).filter(([e]) => e.kind === 'trap' && e.step <= upTo);
+    const dashed = traps.length <= 60;
+    const styles = [
+      { pick: ([e, i]) => s.activeTrap !== i && e.escape, color: '#ff006e', size: 7, width: 1.5 },
+      { pick: ([e, i]) => s.activeTrap !== i && !e.escape, color: 'rgba(193,18,31,0.6)', size: 7, width: 1.5 },
+      { pick: ([, i]) => s.activeTrap === i, color: '#ff006e', size: 9, width: 2.5 },
+    ];
+    for (const st of styles) {
+      const mine = traps.filter(st.pick);
+      if (!mine.length) continue;
       ctx.save();
-      ctx.setLineDash([3, 3]);
-      ctx.strokeStyle = e.escape ? '#ff006e' : 'rgba(193,18,31,0.6)';
-      ctx.lineWidth = active ? 2.5 : 1.5;
-      ctx.beginPath(); ctx.moveTo(p[0], p[1]); ctx.lineTo(q[0], q[1]); ctx.stroke();
+      ctx.lineWidth = st.width;
+      ctx.strokeStyle = st.color;
+      if (dashed) ctx.setLineDash([3, 3]);
+      ctx.beginPath();
+      for (const [e] of mine) {
+        const p = view.toPx(e.point); const q = view.toPx(e.subgoal);
+        ctx.moveTo(p[0], p[1]); ctx.lineTo(q[0], q[1]);
+      }
+      ctx.stroke();
+      ctx.setLineDash([]);
+      ctx.lineWidth = 2.5;
+      ctx.beginPath();
+      const z = st.size;
+      for (const [e] of mine) {
+        const [qx, qy] = view.toPx(e.subgoal);
+        ctx.moveTo(qx, qy - z); ctx.lineTo(qx + z, qy); ctx.lineTo(qx, qy + z); ctx.lineTo(qx - z, qy); ctx.closePath();
+      }
+      ctx.stroke();
+      // The trap point itself: an x in the trap colour.
+      ctx.strokeStyle = st.size > 7 ? '#ff006e' : '#c1121f';
+      ctx.beginPath();
+      for (const [e] of mine) {
+        const [x, y] = view.toPx(e.point);
+        ctx.moveTo(x - z, y - z); ctx.lineTo(x + z, y + z);
+        ctx.moveTo(x + z, y - z); ctx.lineTo(x - z, y + z);
+      }
+      ctx.stroke();
       ctx.restore();
-      marker(ctx, q, 'diamond', e.escape ? '#ff006e' : 'rgba(193,18,31,0.6)', active ? 9 : 7);
-    });
+    }
   }
 
   // Goal with its tolerance ring, start, robot.

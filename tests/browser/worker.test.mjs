@@ -1,0 +1,260 @@
+// The page never freezes: planning in the worker, superseded results dropped, Cancel, the
+// full-resolution heat map against the native sampler, and the Robustness panel against
+// `apf robustness` (headless Chromium, real pointer events).
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { spawnSync } from 'node:child_process';
+import { writeFileSync, writeFileSync as write } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { startSession, selectScenario, settle, settledState, root, artifacts } from './harness.mjs';
+
+let session;
+before(async () => { session = await startSession(); });
+after(async () => { await session?.close(); });
+
+// The native CLI (built by `cargo test --release` earlier in `make test`; built here if not).
+function apf(args) {
+  const out = spawnSync('cargo', ['run', '--release', '--quiet', '--', ...args], { cwd: root, encoding: 'utf8', maxBuffer: 1 << 28 });
+  if (out.status !== 0) throw new Error(`apf ${args.join(' ')} failed (${out.status}): ${out.stderr}`);
+  return out.stdout;
+}
+
+async function setParam(page, name, value) {
+  await page.locator(`#p-${name}`).fill(String(value));
+  await page.locator(`#p-${name}`).dispatchEvent('change');
+}
+
+async function observeLongTasks(page) {
+  await page.evaluate(() => {
+    window.__longTasks = [];
+    new PerformanceObserver((list) => { for (const e of list.getEntries()) window.__longTasks.push(e.duration); })
+      .observe({ type: 'longtask', buffered: false });
+  });
+}
+
+async function dragMoves(page, from, moves, frames = 1) {
+  const a = await page.evaluate((p) => window.playground.worldToClient(p), from);
+  await page.mouse.move(a[0], a[1]);
+  await page.mouse.down();
+  for (let i = 1; i <= moves; i++) {
+    await page.mouse.move(a[0] + 60 * Math.sin(i / 7), a[1] + 40 * Math.sin(i / 11));
+    for (let f = 0; f < frames; f++) await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r())));
+  }
+  await page.mouse.up();
+}
+
+test('the hook appears only once the first plan is on screen', async () => {
+  const { page, errors } = await session.openPage();
+  const s = await page.evaluate(() => ({ st: window.playground.getState(), ready: document.body.dataset.ready }));
+  assert.equal(s.ready, 'true');
+  assert.ok(s.st.result && s.st.result.path.length > 1, 'getState() has a plan as soon as the hook exists');
+  assert.equal(s.st.pending, false);
+  assert.deepEqual(errors, []);
+  await page.context().close();
+});
+
+test('a 60-move drag with max_iterations = 10^6 causes no long task and never shows a stale path', async () => {
+  const { page, errors } = await session.openPage();
+  await selectScenario(page, 's3_u_trap.json');
+  await page.getByRole('button', { name: 'Traditional' }).click();
+  await setParam(page, 'max_iterations', 1000000);
+  await settle(page); // about a second of planning in the worker
+  const st = await settledState(page);
+  assert.equal(st.params.max_iterations, 1000000);
+  assert.equal(st.result.outcome, 'max_iterations', 'traditional APF stays in the U-trap');
+  await observeLongTasks(page);
+  const before = await page.evaluate(() => window.playground.pipeline());
+  const t0 = Date.now();
+  await dragMoves(page, st.scene.obstacles[0].center, 60);
+  const dragMs = Date.now() - t0;
+  // Right after the drag the new plan is still running: the page says so and shows no path.
+  const mid = await page.evaluate(() => ({ shown: document.body.dataset.pathShown, outcome: document.getElementById('outcome').dataset.outcome,
+    result: window.playground.getState().result }));
+  const longTasks = await page.evaluate(() => window.__longTasks);
+  const after = await page.evaluate(() => window.playground.pipeline());
+  await settle(page);
+  const renders = await page.evaluate(() => window.playground.renders());
+  for (const r of renders) {
+    for (const k of ['path', 'heat', 'rrt']) {
+      assert.ok(r[k] === null || r[k] === r.version, `a ${k} of version ${r[k]} was drawn with scene version ${r.version}`);
+    }
+  }
+  console.log(`10^6 budget drag: ${dragMs} ms for 60 moves, long tasks ${JSON.stringify(longTasks)}, worker restarts ${after.restarts - before.restarts}, dropped ${after.dropped - before.dropped}`);
+  assert.deepEqual(longTasks, [], 'no main-thread task over 50 ms');
+  assert.ok(after.restarts > before.restarts, 'superseded long plans were abandoned (worker restarted)');
+  assert.equal(mid.shown, 'false', 'no path drawn while the plan for the moved obstacle is pending');
+  assert.equal(mid.outcome, 'pending');
+  assert.equal(mid.result, null, 'getState() has no result for a scene that is still being planned');
+  const final = await settledState(page);
+  assert.ok(final.result, 'the last scene of the drag gets its plan');
+  assert.deepEqual(errors, []);
+  await page.context().close();
+});
+
+test('Cancel stops a long plan at once and Replan starts it again', async () => {
+  const { page, errors } = await session.openPage();
+  await selectScenario(page, 's3_u_trap.json');
+  await page.getByRole('button', { name: 'Traditional' }).click();
+  await settle(page);
+  await setParam(page, 'max_iterations', 1000000);
+  await page.getByRole('button', { name: 'Cancel planning' }).waitFor({ state: 'visible', timeout: 5000 });
+  const restarts = (await page.evaluate(() => window.playground.pipeline())).restarts;
+  await page.getByRole('button', { name: 'Cancel planning' }).click();
+  await settle(page);
+  assert.equal(await page.locator('#outcome').getAttribute('data-outcome'), 'cancelled');
+  assert.match(await page.locator('#outcome').textContent(), /Planning cancelled/);
+  assert.equal(await page.evaluate(() => document.body.dataset.pathShown), 'false');
+  assert.equal((await page.evaluate(() => window.playground.pipeline())).restarts, restarts + 1);
+  // The page answers right away: a smaller budget plans normally.
+  await setParam(page, 'max_iterations', 3000);
+  const s = await settledState(page);
+  assert.equal(s.result.outcome, 'max_iterations');
+  assert.equal(s.result.metrics.steps, 3000);
+  // Replan after another cancel.
+  await setParam(page, 'max_iterations', 1000000);
+  await page.getByRole('button', { name: 'Cancel planning' }).waitFor({ state: 'visible', timeout: 5000 });
+  await page.getByRole('button', { name: 'Cancel planning' }).click();
+  await page.getByRole('button', { name: 'Replan' }).click();
+  assert.equal((await settledState(page)).result.metrics.steps, 1000000);
+  assert.deepEqual(errors, []);
+  await page.context().close();
+});
+
+test('the heat map is painted at full resolution and matches the native field sampler', async () => {
+  const { page, errors } = await session.openPage();
+  await selectScenario(page, 's5_complex.json');
+  for (const kind of ['improved', 'traditional']) {
+    await page.getByLabel('Heat map field').selectOption(kind);
+    await settle(page);
+    const size = await page.evaluate(() => {
+      const c = document.getElementById('scene');
+      const r = c.getBoundingClientRect();
+      return { w: r.width * devicePixelRatio, h: r.height * devicePixelRatio };
+    });
+    const cells = [];
+    for (let k = 0; k < 40; k++) cells.push([Math.floor((k * 97) % 400), Math.floor((k * 61) % 400)]);
+    const heat = await page.evaluate((c) => window.playground.heatPixels(c), cells);
+    assert.ok(heat, 'a heat map for the scene on screen');
+    assert.ok(Math.max(heat.nx, heat.ny) === 512 || Math.max(heat.nx, heat.ny) >= Math.min(size.w, size.h) - 30,
+      `full resolution: ${heat.nx}x${heat.ny} for a ${size.w}x${size.h} canvas`);
+    const native = JSON.parse(apf(['field', 'scenarios/s5_complex.json', '--nx', String(heat.nx), '--ny', String(heat.ny), '--field', kind]));
+    // The colour the native potential gets on the page's own scale (log ramp, heatmap.rs).
+    const ramp = await page.evaluate(() => Array.from(window.__rampForTests ?? []));
+    const colour = (u) => {
+      const t = Math.min(1, Math.max(0, Math.log1p(Math.max(0, u - heat.min)) / Math.log1p(heat.max - heat.min)));
+      const x = t * 5; const i = Math.min(4, Math.floor(x)); const f = x - i;
+      const S = [[68, 1, 84], [65, 68, 135], [42, 120, 142], [34, 168, 132], [122, 209, 81], [253, 231, 37]];
+      return S[i].map((v, c) => Math.round(v + (S[i + 1][c] - v) * f));
+    };
+    cells.forEach(([i, j], k) => {
+      if (i >= heat.nx || j >= heat.ny) return;
+      const u = native.potential[j * heat.nx + i];
+      if (u === null) return;
+      const want = colour(u);
+      const got = heat.pixels[k];
+      for (let c = 0; c < 3; c++) {
+        assert.ok(Math.abs(got[c] - want[c]) <= 2, `${kind} pixel (${i}, ${j}): painted ${got.slice(0, 3)}, native potential ${u} gives ${want}`);
+      }
+      assert.equal(got[3], 255);
+    });
+    void ramp;
+  }
+  assert.deepEqual(errors, []);
+  await page.context().close();
+});
+
+test('the Robustness panel gives the numbers of apf robustness for the same seeds', async () => {
+  const { page, errors } = await session.openPage();
+  const cli = JSON.parse(apf(['robustness', '--fields', '6', '--seed', '4', '--noise-trials', '1', '--clutter-fields', '3',
+    '--densities', '0.02,0.04', '--format', 'json']));
+  const table = (name) => cli.find((t) => t.name === name).rows;
+  const run = async (kind, densities) => {
+    await page.getByLabel('Scenes', { exact: true }).selectOption(kind);
+    await page.getByLabel('Scenes (per density)').fill(kind === 'random' ? '6' : '3');
+    await page.getByLabel('First seed').fill('4');
+    if (densities) await page.getByLabel(/Densities/).fill(densities);
+    await page.getByRole('button', { name: 'Run sweep' }).click();
+    await page.waitForFunction(() => document.body.dataset.sweep === 'done', null, { timeout: 120000 });
+    return page.evaluate(() => [...document.querySelectorAll('#sweep-table tbody tr')].map((tr) => ({
+      planner: tr.dataset.planner, density: tr.dataset.density, cells: [...tr.children].map((td) => td.textContent) })));
+  };
+  const random = await run('random');
+  const names = { traditional: 'Traditional APF', improved: 'Improved APF', rrt: 'RRT' };
+  for (const [planner, label] of Object.entries(names)) {
+    const row = random.find((r) => r.planner === planner);
+    const want = table('robustness_random').find((r) => r.planner === label);
+    assert.equal(Number(row.cells[5]), want.reached, `random fields, ${planner}: reached ${row.cells[5]} vs CLI ${want.reached}`);
+  }
+  const dens = await run('density', '0.02,0.04');
+  const rows = table('robustness_density');
+  assert.equal(dens.length, rows.length, 'one row per density and planner');
+  dens.forEach((r, k) => {
+    const want = rows[k];
+    assert.equal(Number(r.density), want.density);
+    assert.equal(r.cells[1], want.planner);
+    assert.equal(r.cells[2], `${want.reachable}/${want.fields}`, `${r.planner} at ${r.density}: reachable`);
+    assert.match(r.cells[3], new RegExp(`^${want.successes} \\(`), `${r.planner} at ${r.density}: strict successes`);
+    assert.equal(r.cells[4], `${want.ci95}%`);
+    const med = want.ratio_median === null ? '—' : want.ratio_median.toFixed(3);
+    assert.equal(r.cells[6], med, `${r.planner} at ${r.density}: ratio median`);
+  });
+  // Export, cancel and bad input.
+  const [download] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Export CSV' }).click()]);
+  const path = `${tmpdir()}/apf-robustness-${process.pid}.csv`;
+  await download.saveAs(path);
+  const csv = (await import('node:fs')).readFileSync(path, 'utf8');
+  assert.match(csv, /^# apf robustness equivalent: density scenes, 3 per density from seed 4/);
+  assert.equal(csv.trim().split('\n').length, 2 + rows.length, 'comment, header and one line per row');
+  await page.getByLabel('Scenes (per density)').fill('500');
+  await page.getByRole('button', { name: 'Run sweep' }).click();
+  await page.waitForFunction(() => /of \d+ scenes/.test(document.getElementById('sweep-status').textContent));
+  await page.getByRole('button', { name: 'Cancel' , exact: true }).click();
+  assert.equal(await page.evaluate(() => document.body.dataset.sweep), 'cancelled');
+  await page.getByLabel('Scenes (per density)').fill('0');
+  await page.getByRole('button', { name: 'Run sweep' }).click();
+  assert.match(await page.locator('#message').textContent(), /scenes must be a whole number from 1 to 10000/);
+  assert.deepEqual(errors, []);
+  await page.context().close();
+});
+
+test('frame budget: S5 drag and obstacle clouds (figures for the README)', async () => {
+  const { page, errors } = await session.openPage();
+  await selectScenario(page, 's5_complex.json');
+  const st = await settledState(page);
+  await observeLongTasks(page);
+  const n0 = (await page.evaluate(() => window.playground.timings())).length;
+  await dragMoves(page, st.scene.obstacles[4].center, 60);
+  await settle(page);
+  const all = (await page.evaluate(() => window.playground.timings())).slice(n0);
+  const t = all.filter((x) => x.dragging);
+  const med = (v) => { const s = [...v].sort((a, b) => a - b); return s[s.length >> 1]; };
+  const pick = (list, k) => +med(list.map((x) => x[k])).toFixed(2);
+  const report = { s5_drag: { frames: t.length, latency_ms: pick(t, 'latency'), plan_ms: pick(t, 'plan'), field_ms: pick(t, 'field'),
+    draw_ms: pick(t, 'draw'), worker_ms: pick(t, 'worker') }, clouds: {} };
+  assert.ok(t.length >= 20, `expected replans during the drag, got ${t.length}`);
+  for (const n of [100, 300, 1000]) {
+    await page.evaluate((n) => {
+      let x = 12345;
+      const rnd = () => { x = (x * 1103515245 + 12345) % 2147483648; return x / 2147483648; };
+      const obstacles = [];
+      while (obstacles.length < n) {
+        const c = [rnd() * 30, rnd() * 30];
+        if (Math.hypot(c[0] - 1, c[1] - 1) > 1.5 && Math.hypot(c[0] - 28, c[1] - 28) > 1.5) obstacles.push({ center: c, radius: 0.1 });
+      }
+      return window.playground.loadScenario({ name: `cloud ${n}`, bounds: [0, 0, 30, 30], start: [1, 1], goal: [28, 28], obstacles });
+    }, n);
+    const c0 = (await settledState(page)).scene.obstacles[0].center;
+    const s0 = (await page.evaluate(() => window.playground.timings())).length;
+    await dragMoves(page, c0, 30);
+    await settle(page);
+    const tt = (await page.evaluate(() => window.playground.timings())).slice(s0).filter((x) => x.dragging);
+    report.clouds[n] = { frames: tt.length, latency_ms: pick(tt, 'latency'), plan_ms: pick(tt, 'plan'), field_ms: pick(tt, 'field'), draw_ms: pick(tt, 'draw') };
+  }
+  report.long_tasks = await page.evaluate(() => window.__longTasks);
+  writeFileSync(`${artifacts}/frame-budget.json`, JSON.stringify(report, null, 2));
+  console.log(`frame budget: ${JSON.stringify(report)}`);
+  assert.deepEqual(report.long_tasks, [], 'no main-thread task over 50 ms while dragging');
+  assert.deepEqual(errors, []);
+  await page.context().close();
+});
+void write;
