@@ -148,17 +148,44 @@ mod native {
             },
             1,
         );
+        // A full pass over the cloud (fresh buffers), and a drag frame (one disc moved: only
+        // its old and new cells are summed again).
         c.bench_function(
-            &format!("heatmap/cloud{}_512x512", cloud.obstacles.len()),
+            &format!("heatmap/cloud{}_512x512_full", cloud.obstacles.len()),
             |b| {
                 b.iter(|| {
-                    raster
+                    let mut fresh = apf::raster::Raster::new();
+                    fresh
                         .sample(
                             &cloud.bounds_rect(),
                             512,
                             512,
                             cloud.goal,
                             &cloud.obstacles,
+                            &cloud.params,
+                            FieldKind::Improved,
+                            false,
+                        )
+                        .unwrap();
+                    black_box(fresh.colorize())
+                })
+            },
+        );
+        let mut moving = cloud.obstacles.clone();
+        let mut flip = 1.0;
+        c.bench_function(
+            &format!("heatmap/cloud{}_512x512_drag_frame", cloud.obstacles.len()),
+            |b| {
+                b.iter(|| {
+                    flip = -flip;
+                    moving[0].center.x += 0.01 * flip;
+                    raster
+                        .sample(
+                            &cloud.bounds_rect(),
+                            512,
+                            512,
+                            cloud.goal,
+                            &moving,
                             &cloud.params,
                             FieldKind::Improved,
                             false,

@@ -420,7 +420,7 @@ fn sample_grid(
 
 /// Sample the field (potential and resultant force) over `bounds` on an `nx` x `ny` grid.
 ///
-/// Errors when a side is 0 or above [`limits::MAX_GRID`].
+/// Errors when a side is 0 or above [`crate::params::limits::MAX_GRID`].
 pub fn sample_field(
     bounds: &Bounds,
     nx: usize,

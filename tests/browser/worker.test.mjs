@@ -4,7 +4,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawnSync } from 'node:child_process';
-import { writeFileSync, writeFileSync as write } from 'node:fs';
+import { writeFileSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { startSession, selectScenario, settle, settledState, root, artifacts } from './harness.mjs';
 
@@ -139,7 +139,6 @@ test('the heat map is painted at full resolution and matches the native field sa
       `full resolution: ${heat.nx}x${heat.ny} for a ${size.w}x${size.h} canvas`);
     const native = JSON.parse(apf(['field', 'scenarios/s5_complex.json', '--nx', String(heat.nx), '--ny', String(heat.ny), '--field', kind]));
     // The colour the native potential gets on the page's own scale (log ramp, heatmap.rs).
-    const ramp = await page.evaluate(() => Array.from(window.__rampForTests ?? []));
     const colour = (u) => {
       const t = Math.min(1, Math.max(0, Math.log1p(Math.max(0, u - heat.min)) / Math.log1p(heat.max - heat.min)));
       const x = t * 5; const i = Math.min(4, Math.floor(x)); const f = x - i;
@@ -157,7 +156,6 @@ test('the heat map is painted at full resolution and matches the native field sa
       }
       assert.equal(got[3], 255);
     });
-    void ramp;
   }
   assert.deepEqual(errors, []);
   await page.context().close();
@@ -202,7 +200,7 @@ test('the Robustness panel gives the numbers of apf robustness for the same seed
   const [download] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Export CSV' }).click()]);
   const path = `${tmpdir()}/apf-robustness-${process.pid}.csv`;
   await download.saveAs(path);
-  const csv = (await import('node:fs')).readFileSync(path, 'utf8');
+  const csv = readFileSync(path, 'utf8');
   assert.match(csv, /^# apf robustness equivalent: density scenes, 3 per density from seed 4/);
   assert.equal(csv.trim().split('\n').length, 2 + rows.length, 'comment, header and one line per row');
   await page.getByLabel('Scenes (per density)').fill('500');
@@ -232,6 +230,7 @@ test('frame budget: S5 drag and obstacle clouds (figures for the README)', async
   const report = { s5_drag: { frames: t.length, latency_ms: pick(t, 'latency'), plan_ms: pick(t, 'plan'), field_ms: pick(t, 'field'),
     draw_ms: pick(t, 'draw'), worker_ms: pick(t, 'worker') }, clouds: {} };
   assert.ok(t.length >= 20, `expected replans during the drag, got ${t.length}`);
+  report.drag_long_tasks = await page.evaluate(() => window.__longTasks.splice(0));
   for (const n of [100, 300, 1000]) {
     await page.evaluate((n) => {
       let x = 12345;
@@ -245,16 +244,18 @@ test('frame budget: S5 drag and obstacle clouds (figures for the README)', async
     }, n);
     const c0 = (await settledState(page)).scene.obstacles[0].center;
     const s0 = (await page.evaluate(() => window.playground.timings())).length;
+    // Long tasks are counted while dragging (loading a 1000-disc scene is a one-off).
+    await page.waitForTimeout(100);
+    await page.evaluate(() => { window.__longTasks.length = 0; });
     await dragMoves(page, c0, 30);
     await settle(page);
+    report.drag_long_tasks.push(...await page.evaluate(() => window.__longTasks.splice(0)));
     const tt = (await page.evaluate(() => window.playground.timings())).slice(s0).filter((x) => x.dragging);
     report.clouds[n] = { frames: tt.length, latency_ms: pick(tt, 'latency'), plan_ms: pick(tt, 'plan'), field_ms: pick(tt, 'field'), draw_ms: pick(tt, 'draw') };
   }
-  report.long_tasks = await page.evaluate(() => window.__longTasks);
   writeFileSync(`${artifacts}/frame-budget.json`, JSON.stringify(report, null, 2));
   console.log(`frame budget: ${JSON.stringify(report)}`);
-  assert.deepEqual(report.long_tasks, [], 'no main-thread task over 50 ms while dragging');
+  assert.deepEqual(report.drag_long_tasks, [], 'no main-thread task over 50 ms while dragging');
   assert.deepEqual(errors, []);
   await page.context().close();
 });
-void write;

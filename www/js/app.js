@@ -387,6 +387,8 @@ function render() {
   $('legend-min').textContent = heatOk ? `U ${state.legend.min.toPrecision(3)}` : 'U —';
   document.body.dataset.drawnVersion = String(state.version);
   document.body.dataset.pathShown = String(ok);
+  // A picture without the path never sits under an outcome line of another scene.
+  if (!ok && $('outcome').dataset.outcome !== 'pending' && $('outcome').dataset.outcome !== 'cancelled') updateOutcome();
   renderLog.push({ version: state.version, path: ok ? state.resultVersion : null, heat: heatOk ? state.heatVersion : null,
     rrt: rrtOk ? state.rrtVersion : null });
   if (renderLog.length > 2000) renderLog.shift();

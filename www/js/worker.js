@@ -105,7 +105,8 @@ function runJob(job) {
     for (const [name, r] of Object.entries(p.compare)) compare[name] = give(r);
     post({ type: 'result', seq: job.seq, version: job.version, result: give(p.result), compare,
       shortest: p.shortest, shortestResult: give(p.shortestResult), arrows, force, forceIndex: w.force ? w.force.index : -1,
-      ms: { plan: p.planMs, load: tLoad, paint: w.field ? lastSplit.paint : 0, bitmap: w.field ? lastSplit.bitmap : 0, worker: performance.now() - t0, sentAt: performance.timeOrigin + t0 } });
+      ms: { plan: p.planMs, load: tLoad, paint: w.field ? lastSplit.paint : 0, bitmap: w.field ? lastSplit.bitmap : 0,
+        worker: performance.now() - t0 } }, transfer);
     if (w.rrtSeed !== null && w.rrtSeed !== undefined) {
       let rrt = null;
       try {
