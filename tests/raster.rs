@@ -22,6 +22,21 @@ const KINDS: [FieldKind; 3] = [
     FieldKind::Bounded,
 ];
 
+/// Sample `s` toward its goal on an `nx` x `ny` grid over its bounds.
+fn sample_scene(r: &mut Raster, s: &Scenario, nx: usize, ny: usize, kind: FieldKind) {
+    r.sample(
+        &s.bounds_rect(),
+        nx,
+        ny,
+        s.goal,
+        &s.obstacles,
+        &s.params,
+        kind,
+        false,
+    )
+    .expect("valid grid");
+}
+
 /// Relative closeness with an absolute floor, so huge values next to a surface compare by
 /// their leading digits and zeros compare exactly enough.
 fn close(a: f64, b: f64) -> bool {
@@ -107,17 +122,7 @@ fn raster_equals_the_point_wise_field_on_random_clouds_and_other_exponents() {
 fn raster_colours_equal_the_exact_ramp_within_one_lookup_step() {
     let s = scenario("s5_complex");
     let mut r = Raster::new();
-    r.sample(
-        &s.bounds_rect(),
-        128,
-        96,
-        s.goal,
-        &s.obstacles,
-        &s.params,
-        FieldKind::Improved,
-        false,
-    )
-    .unwrap();
+    sample_scene(&mut r, &s, 128, 96, FieldKind::Improved);
     let scale = r.colorize();
     assert_eq!(
         scale,
@@ -158,41 +163,11 @@ fn raster_rejects_empty_and_huge_grids_and_reuses_its_buffers() {
             .expect_err("grid size out of range");
         assert!(e.to_string().contains("must be between 1 and"), "{e}");
     }
-    r.sample(
-        &b,
-        1,
-        1,
-        s.goal,
-        &s.obstacles,
-        &s.params,
-        FieldKind::Traditional,
-        false,
-    )
-    .unwrap();
+    sample_scene(&mut r, &s, 1, 1, FieldKind::Traditional);
     assert_eq!(r.potential.len(), 1);
-    r.sample(
-        &b,
-        64,
-        64,
-        s.goal,
-        &s.obstacles,
-        &s.params,
-        FieldKind::Traditional,
-        false,
-    )
-    .unwrap();
+    sample_scene(&mut r, &s, 64, 64, FieldKind::Traditional);
     let cap = r.potential.capacity();
-    r.sample(
-        &b,
-        64,
-        64,
-        s.goal,
-        &s.obstacles,
-        &s.params,
-        FieldKind::Improved,
-        false,
-    )
-    .unwrap();
+    sample_scene(&mut r, &s, 64, 64, FieldKind::Improved);
     assert_eq!(
         r.potential.capacity(),
         cap,
@@ -208,7 +183,6 @@ fn dragging_one_obstacle_updates_the_sums_incrementally_to_the_fresh_result() {
         ..ClutterSpec::default()
     };
     let mut s = clutter_scenario(&spec, 3);
-    let b = s.bounds_rect();
     let mut live = Raster::new();
     for step in 0..150 {
         // Move obstacle 0 (and every tenth frame a second one), as a drag does.
@@ -217,30 +191,9 @@ fn dragging_one_obstacle_updates_the_sums_incrementally_to_the_fresh_result() {
         if step % 10 == 0 {
             s.obstacles[5].radius = 0.3 + 0.01 * step as f64 % 1.0;
         }
-        live.sample(
-            &b,
-            90,
-            90,
-            s.goal,
-            &s.obstacles,
-            &s.params,
-            FieldKind::Improved,
-            false,
-        )
-        .unwrap();
+        sample_scene(&mut live, &s, 90, 90, FieldKind::Improved);
         let mut fresh = Raster::new();
-        fresh
-            .sample(
-                &b,
-                90,
-                90,
-                s.goal,
-                &s.obstacles,
-                &s.params,
-                FieldKind::Improved,
-                false,
-            )
-            .unwrap();
+        sample_scene(&mut fresh, &s, 90, 90, FieldKind::Improved);
         for (k, (a, f)) in live.potential.iter().zip(&fresh.potential).enumerate() {
             assert_eq!(
                 a.to_bits(),
