@@ -157,6 +157,22 @@ test('the heat map is painted at full resolution and matches the native field sa
       assert.equal(got[3], 255);
     });
   }
+  // While a drag moves the field is coarser (256 px); once the pointer rests, still held,
+  // the full-resolution picture is back within 100 ms.
+  const o = (await settledState(page)).scene.obstacles[2].center;
+  const a = await page.evaluate((p) => window.playground.worldToClient(p), o);
+  await page.mouse.move(a[0], a[1]);
+  await page.mouse.down();
+  for (let i = 1; i <= 8; i++) {
+    await page.mouse.move(a[0] + 3 * i, a[1] + 2 * i);
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r())));
+  }
+  const coarse = await page.evaluate(() => window.playground.pipeline().heat);
+  await page.waitForTimeout(100);
+  const fine = await page.evaluate(() => window.playground.pipeline().heat);
+  await page.mouse.up();
+  assert.ok(Math.max(coarse.nx, coarse.ny) <= 256, `coarse while moving: ${coarse.nx}x${coarse.ny}`);
+  assert.ok(Math.max(fine.nx, fine.ny) > 256, `refined within 100 ms of the last move: ${fine.nx}x${fine.ny}`);
   assert.deepEqual(errors, []);
   await page.context().close();
 });

@@ -12,7 +12,7 @@ const $ = (id) => document.getElementById(id);
 const STORAGE_KEY = 'apf-playground-v1';
 const HEAT_MAX = 512;      // heat-map pixels along the longer side (device pixels, at most)
 const HEAT_DRAG = 256;     // while a drag is moving; refined REFINE_MS after the last move
-const REFINE_MS = 90;
+const REFINE_MS = 60;
 const ARROW_CELLS = 22;    // force arrows along the longer side
 const CONTOUR_CELLS = 160; // contours are lines: they need far fewer cells than the picture
 const CONTOUR_LEVELS = 12;
@@ -803,7 +803,7 @@ function applyDrag() {
   if (moveSelected(d.kind, d.index, [p[0] - d.offset[0], p[1] - d.offset[1]])) changed({ keepPlayback: false });
   // Refine the coarse drag-time field once the pointer rests.
   clearTimeout(state.refineTimer);
-  state.refineTimer = setTimeout(() => { if (state.drag) repaintField(); }, REFINE_MS + 5);
+  state.refineTimer = setTimeout(() => { if (state.drag) repaintField(); }, REFINE_MS + 2);
 }
 
 function addObstacleAt(p) {
