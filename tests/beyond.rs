@@ -12,6 +12,7 @@ use apf::{Improvements, Obstacle, Outcome, Params, Scenario};
 use common::{assert_close, scenario, SCENARIOS};
 use glam::DVec2;
 use proptest::prelude::*;
+use proptest::test_runner::RngSeed;
 
 fn scene(
     bounds: [f64; 4],
@@ -257,8 +258,44 @@ fn clutter() -> impl Strategy<Value = Scenario> {
     })
 }
 
+/// The property tests below draw 60 scenes each from a fixed RNG seed, so a CI run is
+/// reproducible; `PROPTEST_RNG_SEED=N cargo test --test beyond` explores other draws.
+fn pinned() -> ProptestConfig {
+    let base = ProptestConfig::default();
+    let rng_seed = match base.rng_seed {
+        RngSeed::Random => RngSeed::Fixed(20_261_213),
+        fixed => fixed,
+    };
+    ProptestConfig {
+        cases: 60,
+        rng_seed,
+        ..base
+    }
+}
+
+/// Seed 3180 at 0.045 /m2 once made `robust` slide around a disc beside it for 3000 steps: its
+/// tangent point a step away looked cheaper than any way around the disc that blocked the goal.
+#[test]
+fn robust_takes_the_way_around_the_blocking_disc_not_the_disc_beside_it() {
+    let s = clutter_scenario(
+        &ClutterSpec {
+            density: 0.045,
+            ..ClutterSpec::default()
+        },
+        3180,
+    );
+    let ctx = Context::new(&s).unwrap();
+    let m = ctx.run(Planner::Robust, None, 0).unwrap().result.metrics;
+    assert!(m.strict_success, "expected a strict success, got {m:?}");
+    assert!(
+        m.length_ratio.unwrap() < 1.1,
+        "expected a near-shortest path, got ratio {:?}",
+        m.length_ratio
+    );
+}
+
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 40, ..ProptestConfig::default() })]
+    #![proptest_config(pinned())]
 
     #[test]
     fn shortest_is_never_beaten_and_never_enters_a_disc(s in clutter()) {

@@ -249,14 +249,38 @@ impl World<'_> {
         } else {
             target
         };
-        if self.first_hit(q, probe, known).is_none() {
+        let Some((_, blocker)) = self.first_hit(q, probe, known) else {
             return (target, None);
+        };
+        // First the silhouette of the blob that blocks the way (a disc beside the vehicle
+        // offers a tangent point a step away that looks cheapest and leads nowhere); any
+        // known disc only when no end of that blob is usable.
+        let blob = self.blobs(known);
+        let blocking = known.iter().position(|&x| x == blocker).map(|p| blob[p]);
+        let found = self.best_tangent(q, target, known, &blob, blocking, reach);
+        if found.is_some() || blocking.is_none() {
+            return found.unwrap_or((target, None));
         }
+        self.best_tangent(q, target, known, &blob, None, reach)
+            .unwrap_or((target, None))
+    }
+
+    /// The best usable tangent point (by the TangentBug heuristic) among the known discs, or
+    /// only those of blob `only` when given.
+    fn best_tangent(
+        &self,
+        q: DVec2,
+        target: DVec2,
+        known: &[usize],
+        blob: &[usize],
+        only: Option<usize>,
+        reach: f64,
+    ) -> Option<(DVec2, Option<(usize, Hand)>)> {
         // Candidates by heuristic first; the first that passes the (costlier) visibility and
         // pocket tests is the best one, so most candidates are never tested.
         let mut cands: Vec<(f64, usize, usize, DVec2, f64)> = Vec::with_capacity(2 * known.len());
         for (bi, &i) in known.iter().enumerate() {
-            if self.discs[i].radius == 0.0 {
+            if self.discs[i].radius == 0.0 || only.is_some_and(|b| blob[bi] != b) {
                 continue;
             }
             for (k, (dir, len)) in self.tangent_dirs(q, i).into_iter().enumerate() {
@@ -265,7 +289,6 @@ impl World<'_> {
             }
         }
         cands.sort_by(|a, b| a.0.total_cmp(&b.0));
-        let mut blob: Option<Vec<usize>> = None;
         for (_, bi, k, dir, len) in cands {
             let i = known[bi];
             let t = q + dir * len.max(self.params.step_min);
@@ -282,16 +305,15 @@ impl World<'_> {
             // into a disc of the same blob (overlapping discs), T is the mouth of a pocket.
             let beyond = t + dir * (2.0 * reach.min(1e3).max(self.params.rho0));
             if let Some((_, j)) = self.first_hit(t + dir * 1e-9, beyond, known) {
-                let blob = blob.get_or_insert_with(|| self.blobs(known));
                 let bj = known.iter().position(|&x| x == j).map(|p| blob[p]);
                 if bj == Some(blob[bi]) {
                     continue;
                 }
             }
             let hand = if k == 0 { Hand::Right } else { Hand::Left };
-            return (t, Some((i, hand)));
+            return Some((t, Some((i, hand))));
         }
-        (target, None)
+        None
     }
 
     /// Connected groups of overlapping known discs: `blob[k]` labels `known[k]`.
