@@ -9,7 +9,7 @@ wasm-pack test --node 2>&1 | tee "$log"
 passed=$(grep -Eo 'test result: ok\. [0-9]+ passed' "$log" | awk '{s += $4} END {print s + 0}')
 failed=$(grep -Eo '[0-9]+ failed' "$log" | awk '{s += $1} END {print s + 0}')
 echo "wasm-pack test --node: $passed passed, $failed failed"
-if [ "$passed" -lt 67 ]; then
-  echo "error: expected at least 67 wasm tests to run, saw $passed (tests skipped or not compiled?)" >&2
+if [ "$passed" -lt 70 ]; then
+  echo "error: expected at least 70 wasm tests to run, saw $passed (tests skipped or not compiled?)" >&2
   exit 1
 fi

@@ -314,6 +314,30 @@ pub fn resultant_force(
     force_breakdown(q, target, obstacles, params, kind).total
 }
 
+/// Ours, for the page's charts: the potential and the magnitude of the resultant force at each
+/// point of `path`, each toward its own target (`targets[i]`, the goal or the active
+/// sub-goal); `[U_0, |F|_0, U_1, |F|_1, ...]`. `targets` shorter than `path` repeats its last
+/// entry (an empty one is an error of the caller and yields an empty profile).
+#[must_use]
+pub fn profile(
+    path: &[DVec2],
+    targets: &[DVec2],
+    obstacles: &ObstacleSet,
+    params: &Params,
+    kind: FieldKind,
+) -> Vec<f64> {
+    let Some(&last) = targets.last() else {
+        return Vec::new();
+    };
+    let mut out = Vec::with_capacity(2 * path.len());
+    for (i, &q) in path.iter().enumerate() {
+        let t = targets.get(i).copied().unwrap_or(last);
+        out.push(potential(q, t, obstacles, params, kind));
+        out.push(resultant_force(q, t, obstacles, params, kind).length());
+    }
+    out
+}
+
 /// The total potential `U = U_att + sum U_rep` at `q`.
 #[must_use]
 pub fn potential(

@@ -349,7 +349,16 @@ impl Raster {
     /// Paint the last sample into [`Raster::rgba`] on the log scale of [`heatmap::log_scale`],
     /// through a lookup table of the colour ramp; returns the scale for the legend.
     pub fn colorize(&mut self) -> Scale {
-        let scale = self.scale();
+        self.colorize_on(None)
+    }
+
+    /// [`Raster::colorize`] on a given scale (`fixed`, e.g. one shared by several fields; values
+    /// outside it saturate) or, with `None`, on the sample's own.
+    pub fn colorize_on(&mut self, fixed: Option<Scale>) -> Scale {
+        let scale = match fixed {
+            Some(s) if s.min.is_finite() && s.max.is_finite() && s.max > s.min => s,
+            _ => self.scale(),
+        };
         let lut = self.lut.get_or_insert_with(|| {
             let mut t = Box::new([[0u8, 0, 0, 255]; LUT]);
             for (i, slot) in t.iter_mut().enumerate() {

@@ -298,6 +298,7 @@ impl World {
         ny: usize,
         kind: FieldKind,
         target: DVec2,
+        fixed: Option<heatmap::Scale>,
     ) -> Result<heatmap::Scale, JsError> {
         let s = &self.scenario;
         self.raster
@@ -312,7 +313,7 @@ impl World {
                 false,
             )
             .map_err(js_err)?;
-        Ok(self.raster.colorize())
+        Ok(self.raster.colorize_on(fixed))
     }
 
     /// The last raster as a [`crate::field::FieldGrid`] (for contours).
@@ -679,7 +680,7 @@ impl World {
         let kind = field_kind(field).map_err(js_err)?;
         let target = self.target_or_goal(tx, ty).map_err(js_err)?;
         check_levels(contour_levels)?;
-        let scale = self.fill_raster(nx, ny, kind, target)?;
+        let scale = self.fill_raster(nx, ny, kind, target, None)?;
         let contours = if contour_levels > 0 {
             heatmap::contours(&self.raster_grid(), contour_levels)
         } else {
@@ -696,7 +697,9 @@ impl World {
     /// Paint the potential of `field` toward `(tx, ty)` (default: the goal) into `ctx`, an
     /// `OffscreenCanvas` 2-D context, at `nx` x `ny` pixels (the canvas is resized to that):
     /// sampling, colours and `putImageData` all happen here, in Rust, with buffers reused from
-    /// the previous call. Returns `{min, max}`, the potentials at the ends of the colour ramp.
+    /// the previous call. Returns `{min, max}`, the potentials at the ends of the colour ramp:
+    /// the field's own (its minimum and 98th percentile), or `scale_min`..`scale_max` when both
+    /// are given (a scale shared across fields; values beyond it saturate).
     #[wasm_bindgen(js_name = paintField)]
     #[allow(clippy::too_many_arguments)]
     pub fn paint_field(
@@ -707,10 +710,13 @@ impl World {
         field: &str,
         tx: Option<f64>,
         ty: Option<f64>,
+        scale_min: Option<f64>,
+        scale_max: Option<f64>,
     ) -> Result<JsValue, JsError> {
         let kind = field_kind(field).map_err(js_err)?;
         let target = self.target_or_goal(tx, ty).map_err(js_err)?;
-        let scale = self.fill_raster(nx, ny, kind, target)?;
+        let fixed = fixed_scale(scale_min, scale_max)?;
+        let scale = self.fill_raster(nx, ny, kind, target, fixed)?;
         let canvas = ctx.canvas();
         let (w, h) = (nx as u32, ny as u32);
         if canvas.width() != w {
@@ -765,6 +771,42 @@ impl World {
         Ok(Float64Array::from(heatmap::contours(&g, levels).as_slice()))
     }
 
+    /// Ours, for the page's charts: `[U_0, |F|_0, U_1, |F|_1, ...]` along `path` (flat
+    /// `[x0, y0, x1, y1, ...]`), point `i` toward `targets` point `i` (flat too; a shorter list
+    /// repeats its last point, an empty one means the goal).
+    pub fn profile(
+        &self,
+        path: &[f64],
+        field: &str,
+        targets: &[f64],
+    ) -> Result<Float64Array, JsError> {
+        let kind = field_kind(field).map_err(js_err)?;
+        let pts = |flat: &[f64], what: &str| -> Result<Vec<DVec2>, JsError> {
+            if flat.len() % 2 != 0 {
+                return Err(JsError::new(&format!(
+                    "{what} must hold x, y pairs; got {} numbers",
+                    flat.len()
+                )));
+            }
+            flat.chunks_exact(2)
+                .map(|c| finite_point(what, c[0], c[1]).map_err(js_err))
+                .collect()
+        };
+        let path = pts(path, "path")?;
+        let mut targets = pts(targets, "target")?;
+        if targets.is_empty() {
+            targets.push(self.scenario.goal);
+        }
+        let out = crate::field::profile(
+            &path,
+            &targets,
+            &self.ctx.obstacles,
+            &self.scenario.params,
+            kind,
+        );
+        Ok(Float64Array::from(out.as_slice()))
+    }
+
     /// The force breakdown at `(x, y)` toward `(tx, ty)` (default: the goal) for `field`:
     /// `{attractive, repulsive, rep1, rep2, total}`, each `[fx, fy]`; `rep1`/`rep2` are the
     /// improved field's Eq. (7)/(8) parts (zero for the traditional field).
@@ -782,6 +824,19 @@ impl World {
         let target = self.target_or_goal(tx, ty).map_err(js_err)?;
         let b = force_breakdown(q, target, &self.ctx.obstacles, &self.scenario.params, kind);
         to_js(&b)
+    }
+}
+
+/// A colour scale given by the caller: both ends finite with `min < max`, or neither given.
+fn fixed_scale(min: Option<f64>, max: Option<f64>) -> Result<Option<heatmap::Scale>, JsError> {
+    match (min, max) {
+        (None, None) => Ok(None),
+        (Some(min), Some(max)) if min.is_finite() && max.is_finite() && min < max => {
+            Ok(Some(heatmap::Scale { min, max }))
+        }
+        (min, max) => Err(JsError::new(&format!(
+            "a shared colour scale needs finite scale_min < scale_max; got {min:?} and {max:?}"
+        ))),
     }
 }
 

@@ -214,3 +214,35 @@ fn breakdown_parts_add_up() {
         "traditional has no Eq. 7/8 parts"
     );
 }
+
+#[test]
+fn the_chart_profile_is_the_potential_and_force_magnitude_at_each_point() {
+    let s = scenario("s3_u_trap");
+    let set = ObstacleSet::new(&s.obstacles, s.params.rho0);
+    let path = [s.start, DVec2::new(5.0, 5.0), DVec2::new(7.5, 6.0)];
+    let sub = DVec2::new(2.0, 9.0);
+    // The second and third points head for a sub-goal: a shorter target list repeats its last.
+    let targets = [s.goal, sub];
+    for kind in [
+        FieldKind::Traditional,
+        FieldKind::Improved,
+        FieldKind::Bounded,
+    ] {
+        let got = apf::field::profile(&path, &targets, &set, &s.params, kind);
+        assert_eq!(got.len(), 6, "two numbers per point");
+        for (i, q) in path.iter().enumerate() {
+            let t = if i == 0 { s.goal } else { sub };
+            assert_eq!(
+                got[2 * i],
+                potential(*q, t, &set, &s.params, kind),
+                "U at point {i}"
+            );
+            let f = force_breakdown(*q, t, &set, &s.params, kind).total.length();
+            assert_eq!(got[2 * i + 1], f, "|F| at point {i}");
+        }
+    }
+    assert!(
+        apf::field::profile(&path, &[], &set, &s.params, FieldKind::Improved).is_empty(),
+        "no target: no profile"
+    );
+}

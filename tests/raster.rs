@@ -203,3 +203,36 @@ fn dragging_one_obstacle_updates_the_sums_incrementally_to_the_fresh_result() {
         }
     }
 }
+
+#[test]
+fn a_shared_colour_scale_paints_on_the_given_ends_and_its_own_scale_changes_nothing() {
+    let s = scenario("s5_complex");
+    let mut r = Raster::new();
+    sample_scene(&mut r, &s, 64, 48, FieldKind::Improved);
+    let own = r.colorize();
+    let own_rgba = r.rgba.clone();
+    assert_eq!(
+        r.colorize_on(Some(own)),
+        own,
+        "the field's own scale, given back"
+    );
+    assert_eq!(r.rgba, own_rgba, "the same scale paints the same picture");
+    // A scale ten times wider: every pixel is at most as far up the ramp, and the legend ends
+    // are the given ones.
+    let wide = apf::heatmap::Scale {
+        min: own.min,
+        max: own.min + 10.0 * (own.max - own.min),
+    };
+    assert_eq!(r.colorize_on(Some(wide)), wide);
+    let top = color_at(1.0);
+    let saturated = |rgba: &[u8]| rgba.chunks_exact(4).filter(|p| p[..3] == top).count();
+    assert!(
+        saturated(&r.rgba) < saturated(&own_rgba),
+        "a wider scale saturates fewer pixels ({} vs {})",
+        saturated(&r.rgba),
+        saturated(&own_rgba)
+    );
+    // A degenerate scale is ignored in favour of the field's own.
+    let bad = apf::heatmap::Scale { min: 1.0, max: 1.0 };
+    assert_eq!(r.colorize_on(Some(bad)), own);
+}

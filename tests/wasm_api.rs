@@ -369,6 +369,33 @@ fn force_breakdown_has_both_improved_parts() {
 }
 
 #[test]
+fn the_chart_profile_follows_the_path_and_rejects_odd_input() {
+    let w = world("s2_gnron");
+    let path = [1.0, 1.0, 14.0, 14.5, 15.0, 15.0];
+    let p = w.profile(&path, "improved", &[]).unwrap().to_vec();
+    assert_eq!(p.len(), 6, "U and |F| per point: {p:?}");
+    let at = json(&w.force_at(14.0, 14.5, "improved", None, None).unwrap());
+    let (fx, fy) = point(&at["total"]);
+    assert!(
+        (p[3] - fx.hypot(fy)).abs() < 1e-9,
+        "|F| as forceAt gives it"
+    );
+    assert_eq!(p[5], 0.0, "no force at the goal (Theorem 1)");
+    assert!(
+        w.profile(&[1.0, 2.0, 3.0], "improved", &[]).is_err(),
+        "odd length"
+    );
+    assert!(
+        w.profile(&[f64::NAN, 2.0], "improved", &[]).is_err(),
+        "NaN point"
+    );
+    assert!(
+        w.profile(&path, "no-such-field", &[]).is_err(),
+        "unknown field"
+    );
+}
+
+#[test]
 fn rrt_returns_its_tree_and_rejects_bad_seeds() {
     let w = world("s1_open");
     let v = w.plan_rrt(5.0, None).unwrap();
