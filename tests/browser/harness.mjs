@@ -91,3 +91,16 @@ export async function shownOutcomeText(page) {
   await settle(page);
   return page.locator('#outcome').textContent();
 }
+
+// Drag with the mouse from world point `from` to `to` in `steps` moves, a frame apart.
+export async function drag(page, from, to, steps = 12) {
+  const a = await page.evaluate((p) => window.playground.worldToClient(p), from);
+  const b = await page.evaluate((p) => window.playground.worldToClient(p), to);
+  await page.mouse.move(a[0], a[1]);
+  await page.mouse.down();
+  for (let i = 1; i <= steps; i++) {
+    await page.mouse.move(a[0] + (b[0] - a[0]) * i / steps, a[1] + (b[1] - a[1]) * i / steps);
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r())));
+  }
+  await page.mouse.up();
+}

@@ -2,7 +2,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { writeFileSync } from 'node:fs';
-import { startSession, selectScenario, settle, shownOutcome, shownOutcomeText, settledState, artifacts } from './harness.mjs';
+import { startSession, selectScenario, settle, shownOutcome, shownOutcomeText, settledState, artifacts, drag } from './harness.mjs';
 
 let session;
 before(async () => { session = await startSession(); });
@@ -10,17 +10,6 @@ after(async () => { await session?.close(); });
 
 const state = (page) => settledState(page);
 
-async function drag(page, from, to, steps = 12) {
-  const a = await page.evaluate((p) => window.playground.worldToClient(p), from);
-  const b = await page.evaluate((p) => window.playground.worldToClient(p), to);
-  await page.mouse.move(a[0], a[1]);
-  await page.mouse.down();
-  for (let i = 1; i <= steps; i++) {
-    await page.mouse.move(a[0] + (b[0] - a[0]) * i / steps, a[1] + (b[1] - a[1]) * i / steps);
-    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r())));
-  }
-  await page.mouse.up();
-}
 
 test('the page loads without console errors and paints a non-blank canvas', async () => {
   const { page, errors } = await session.openPage();
@@ -83,7 +72,7 @@ test('dragging an obstacle onto the goal shows a message and keeps the last good
   const after = await state(page);
   const d = Math.hypot(after.scene.obstacles[0].center[0] - after.scene.goal[0], after.scene.obstacles[0].center[1] - after.scene.goal[1]);
   assert.ok(d > after.scene.obstacles[0].radius, 'the obstacle never covers the goal');
-  assert.match(await page.locator('#message').textContent(), /goal .* lies inside obstacles\[0\]/);
+  assert.match(await page.locator('#message').textContent(), /the goal \(\d+\.\d, \d+\.\d\) is inside obstacle 1 .*Put it where/);
   await page.context().close();
 });
 

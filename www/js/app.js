@@ -5,8 +5,11 @@
 // synchronously (a bad edit is refused at once, the last good scene kept) and never plans.
 import init, { World, validateScenario, randomScenario, colorRamp, planners, toggleInfo } from '../pkg/apf.js';
 import { PARAMS, EXPLAIN } from './params.js';
-import { makeView, draw, pointAt, pointCount } from './view.js';
+import { makeView, draw, drawKey, keyHeight, keyLabels, pointAt, pointCount } from './view.js';
 import { setupRobustness } from './robustness.js';
+import { stepBins, humanize, nextStep } from './util.js';
+import { makeCharts } from './charts.js';
+import { setupLessons } from './lessons.js';
 
 const $ = (id) => document.getElementById(id);
 const STORAGE_KEY = 'apf-playground-v1';
@@ -19,6 +22,8 @@ const CONTOUR_LEVELS = 12;
 const SUPERSEDE_MS = 250;  // a job running this long is abandoned (worker restarted) once a newer one waits
 const STALE_PAINT_MS = 80; // no result this long after an edit: paint the scene without the old path
 const CANCEL_AFTER_MS = 150; // show the Cancel button once a plan has run this long
+const UNDO_LIMIT = 200;    // edits kept for undo
+const COALESCE_MS = 800;   // slider moves of one parameter within this long are one undo step
 
 const state = {
   world: null,
@@ -29,7 +34,8 @@ const state = {
   rrt: null,
   shortest: null,
   compare: {},
-  layers: { heat: true, contours: false, arrows: false, influence: true, path: true, events: true, rrt: false, shortest: true },
+  layers: { heat: true, contours: false, arrows: false, influence: true, path: true, events: true, rrt: false, shortest: true, legend: true },
+  sharedScale: null, // {min, max}: the heat-map scale kept across fields, or null (each field its own)
   heatField: 'auto',
   compareOn: false,
   tool: 'move',
@@ -58,7 +64,14 @@ const state = {
   force: null,
   shortestResult: null,
   dropped: 0,
+  bins: null,     // step-size bins of the result on screen (legend and path colours)
+  profile: null,  // {stride, u, f} along the path, from the worker
+  mark: null,     // a lesson's target spot {at, r}
+  // Undo/redo: snapshots {scene (JSON text), improvements}; `current` is the state on screen.
+  history: { undo: [], redo: [], current: null, key: null, at: 0 },
 };
+let charts = null;
+let lessons = null;
 // The job pipeline to the worker: at most one job in flight, the newest waiting (latest wins).
 const pipe = { module: null, worker: null, starting: null, busy: null, pending: null, seq: 0, restarts: 0, timer: 0, waiters: [] };
 // The registry of planners and toggles, read from the wasm module at start-up.
@@ -102,7 +115,7 @@ function tryEdit(what, fn) {
     clearError();
     return true;
   } catch (e) {
-    showError(`${what}: ${errorText(e)}`);
+    showError(`${what}: ${humanize(errorText(e))}. ${nextStep(what)}`);
     return false;
   }
 }
@@ -162,8 +175,10 @@ function buildJob() {
   if (state.layers.heat || state.layers.contours) {
     const [nx, ny] = heatSize();
     const [cx, cy] = gridSize(CONTOUR_CELLS);
+    const sc = state.sharedScale;
     wants.field = { nx, ny, kind, tx, ty, contours: state.layers.contours ? CONTOUR_LEVELS : 0, contourNx: cx, contourNy: cy,
-      key: `${nx}x${ny}|${kind}|${tx}|${ty}|${state.layers.contours}` };
+      scaleMin: sc ? sc.min : undefined, scaleMax: sc ? sc.max : undefined,
+      key: `${nx}x${ny}|${kind}|${tx}|${ty}|${state.layers.contours}|${sc ? `${sc.min},${sc.max}` : ''}` };
   }
   if (state.layers.arrows) {
     const [nx, ny] = gridSize(ARROW_CELLS);
@@ -282,6 +297,8 @@ function onWorkerMessage(ev) {
     state.shortest = m.shortest;
     state.shortestResult = m.shortestResult;
     state.arrows = m.arrows;
+    state.profile = m.profile;
+    state.bins = stepBins(m.result.steps);
     state.force = m.force;
     state.forceIndex = m.forceIndex;
     state.forceVersion = m.version;
@@ -300,6 +317,8 @@ function onWorkerMessage(ev) {
     updateStory();
     updateMetrics();
     updateReadout();
+    scheduleCharts();
+    if (lessons) lessons.update();
   } else if (m.type === 'rrt') {
     if (!current) { state.dropped += 1; return; }
     if (m.rrt.error) { state.rrt = null; showError(`RRT: ${m.rrt.error}`); }
@@ -319,11 +338,13 @@ function onWorkerMessage(ev) {
 
 // After any change of the scene, the toggles or the parameters: the scene on screen is new,
 // so nothing computed for the old one may be drawn; ask the worker for the new picture.
-function changed({ keepPlayback = false } = {}) {
+function changed({ keepPlayback = false, record = true, undoKey = null } = {}) {
   state.version += 1;
   state.scene = state.world.scenario();
   state.params = state.world.params();
-  if (!keepPlayback) state.robot.index = 0;
+  if (record) recordHistory(undoKey);
+  // An edit during playback restarts playback on the new path (the tick waits for it).
+  if (!keepPlayback) { state.robot.index = 0; state.robot.acc = 0; }
   clearTimeout(state.staleTimer);
   // Until the result arrives the old picture stays; if it takes longer than STALE_PAINT_MS
   // the scene is repainted without the old path (and "Planning..." is shown).
@@ -334,6 +355,69 @@ function changed({ keepPlayback = false } = {}) {
   persistSoon();
 }
 
+// ---- undo / redo ----------------------------------------------------------------------------
+
+// The scene is kept as an object (exact numbers through serde-wasm-bindgen) and compared by
+// its JSON text.
+function snapshotForUndo() {
+  const scene = state.world.scenario();
+  return { scene, text: JSON.stringify(scene), improvements: { ...state.improvements } };
+}
+const sameSnapshot = (a, b) => a && b && a.text === b.text && JSON.stringify(a.improvements) === JSON.stringify(b.improvements);
+
+// After an edit: the state before it goes on the undo stack (a drag is one step, recorded when
+// it ends; repeated moves of one slider within COALESCE_MS are one step too).
+function recordHistory(undoKey) {
+  const h = state.history;
+  if (state.drag) return;
+  const now = snapshotForUndo();
+  if (!h.current) { h.current = now; return; }
+  if (sameSnapshot(now, h.current)) return;
+  const t = performance.now();
+  const coalesce = undoKey && undoKey === h.key && t - h.at < COALESCE_MS && h.undo.length;
+  if (!coalesce) {
+    h.undo.push(h.current);
+    if (h.undo.length > UNDO_LIMIT) h.undo.shift();
+  }
+  h.current = now;
+  h.redo = [];
+  h.key = undoKey;
+  h.at = t;
+  updateUndoButtons();
+}
+
+function restore(snap) {
+  state.world.loadScenario(snap.scene);
+  setImprovements(snap.improvements);
+  state.history.current = snap;
+  state.history.key = null;
+  if (state.selected && state.selected.kind === 'obstacle' && state.selected.index >= state.world.obstacleCount()) state.selected = null;
+  clearError();
+  changed({ record: false });
+  updateUndoButtons();
+}
+
+function undo() {
+  const h = state.history;
+  if (!h.undo.length) return false;
+  h.redo.push(h.current);
+  restore(h.undo.pop());
+  return true;
+}
+
+function redo() {
+  const h = state.history;
+  if (!h.redo.length) return false;
+  h.undo.push(h.current);
+  restore(h.redo.pop());
+  return true;
+}
+
+function updateUndoButtons() {
+  $('undo').disabled = !state.history.undo.length;
+  $('redo').disabled = !state.history.redo.length;
+}
+
 // The same scene, another view of it (playback target, layer, canvas size): new field only.
 function repaintField() {
   request();
@@ -341,9 +425,19 @@ function repaintField() {
 
 // ---- painting -------------------------------------------------------------------------------
 
+const NARROW = window.matchMedia('(max-width: 900px)');
 function resizeCanvas() {
   const c = $('scene');
   const dpr = window.devicePixelRatio || 1;
+  if (NARROW.matches && state.scene) {
+    // On a phone the map fills the width: the canvas takes the scene's aspect ratio.
+    const [x0, y0, x1, y1] = state.scene.bounds;
+    const cw = c.getBoundingClientRect().width;
+    const want = `${Math.round(Math.min(0.85 * window.innerHeight, 8 + (cw - 8) * (y1 - y0) / (x1 - x0)))}px`;
+    if (c.style.height !== want) c.style.height = want;
+  } else if (c.style.height) {
+    c.style.height = '';
+  }
   const rect = c.getBoundingClientRect();
   const w = Math.max(1, Math.round(rect.width * dpr));
   const h = Math.max(1, Math.round(rect.height * dpr));
@@ -358,16 +452,18 @@ function render() {
   const ghosts = [];
   if (ok && state.compareOn) {
     for (const [name, color] of GHOSTS) {
-      if (state.compare[name]) ghosts.push({ path: state.compare[name].path, color });
+      if (state.compare[name]) ghosts.push({ path: state.compare[name].path, color, label: name });
     }
   }
   if (ok && state.shortest && (state.layers.shortest || state.compareOn)) {
-    ghosts.push({ path: state.shortest.path, color: 'rgba(20,20,20,0.85)', dash: [2, 4], width: 2 });
+    ghosts.push({ path: state.shortest.path, color: 'rgba(20,20,20,0.85)', dash: [2, 4], width: 2, label: 'shortest possible (yardstick)' });
   }
   const rrtOk = state.rrt && state.rrtVersion === state.version;
   const { trap } = targetAt(state.robot.index);
   const heatOk = state.heat && state.heatVersion === state.version;
-  draw($('scene').getContext('2d'), state.view, {
+  const showRobot = ok && (state.robot.index > 0 || state.robot.playing);
+  const forceOk = state.force && state.forceVersion === state.version && state.forceIndex === state.robot.index;
+  const frame = {
     scene: state.scene,
     params: state.params,
     // Never a path, a tree or a field computed for a scene that is no longer on screen.
@@ -380,11 +476,17 @@ function render() {
     ghosts,
     layers: { ...state.layers, rrt: state.layers.rrt || state.compareOn },
     selected: state.selected,
-    robot: ok && (state.robot.index > 0 || state.robot.playing) ? state.robot : null,
+    robot: showRobot ? state.robot : null,
     activeTrap: state.robot.index > 0 ? trap : null,
-  });
-  $('legend-max').textContent = heatOk ? `U ${state.legend.max.toPrecision(3)}` : 'U —';
-  $('legend-min').textContent = heatOk ? `U ${state.legend.min.toPrecision(3)}` : 'U —';
+    bins: ok ? state.bins : null,
+    mark: state.mark,
+    // The force parts at the robot, drawn to scale as arrows during playback.
+    robotForces: showRobot && forceOk ? { ...state.force, kind: fieldKind() } : null,
+  };
+  draw($('scene').getContext('2d'), state.view, frame);
+  state.lastFrame = frame;
+  state.lastHeatOk = !!heatOk;
+  scheduleKey();
   document.body.dataset.drawnVersion = String(state.version);
   document.body.dataset.pathShown = String(ok);
   // A picture without the path never sits under an outcome line of another scene.
@@ -401,22 +503,45 @@ function queueFrame() {
   requestAnimationFrame(() => { frameQueued = false; applyDrag(); });
 }
 
-function drawLegend() {
-  const c = $('legend');
+// The key under the map: every symbol on the canvas, the step-size bins of this run, the
+// heat-map scale with ticks (when the heat map is shown) and the compare ghosts.
+let RAMP = null;
+function keyInfo(frame, heatOk) {
+  return { frame, heat: heatOk && state.layers.heat ? { ...state.legend, ramp: RAMP ??= colorRamp(256), shared: !!state.sharedScale } : null };
+}
+// The key follows the picture on the next frame (every 150 ms while a drag moves), off the
+// critical path from an edit to the repainted map.
+let keyTimer = 0;
+let keyFrame = 0;
+let keySig = '';
+function scheduleKey() {
+  if (keyTimer || keyFrame) return;
+  const run = () => { keyTimer = 0; keyFrame = 0; drawKeyCanvas(state.lastFrame, state.lastHeatOk); };
+  if (state.drag) keyTimer = setTimeout(run, 150); else keyFrame = requestAnimationFrame(run);
+}
+function drawKeyCanvas(frame, heatOk) {
+  const c = $('key');
+  c.hidden = !state.layers.legend;
+  if (!state.layers.legend) return;
+  const info = keyInfo(frame, heatOk);
+  const dpr = window.devicePixelRatio || 1;
+  const w = Math.max(1, c.getBoundingClientRect().width || $('scene').getBoundingClientRect().width);
+  // Nothing new to say: keep the key as drawn.
+  const sig = `${w}|${dpr}|${keyLabels(info).join('|')}|${info.heat ? `${info.heat.min},${info.heat.max}` : ''}`;
+  if (sig === keySig) return;
+  keySig = sig;
+  const h = keyHeight(w, info);
+  if (c.style.height !== `${h}px`) c.style.height = `${h}px`;
+  if (c.width !== Math.round(w * dpr) || c.height !== Math.round(h * dpr)) { c.width = Math.round(w * dpr); c.height = Math.round(h * dpr); }
   const ctx = c.getContext('2d');
-  const ramp = colorRamp(c.height);
-  const img = ctx.createImageData(c.width, c.height);
-  for (let y = 0; y < c.height; y++) {
-    const k = (c.height - 1 - y) * 4;
-    for (let x = 0; x < c.width; x++) img.data.set(ramp.subarray(k, k + 4), (y * c.width + x) * 4);
-  }
-  ctx.putImageData(img, 0, 0);
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  c.dataset.items = String(drawKey(ctx, 0, 0, w, info));
 }
 
 // ---- text panels ----------------------------------------------------------------------------
 
 const fmt = (v, d = 2) => (v === null || v === undefined || !Number.isFinite(v) ? '—' : v.toFixed(d));
-const pt = (p) => `(${p[0].toFixed(2)}, ${p[1].toFixed(2)})`;
+const pt = (p) => `(${p[0].toFixed(1)}, ${p[1].toFixed(1)})`;
 const OUTCOME_WORDS = {
   reached: 'reached the goal',
   collision: 'did not reach the goal: collision with an obstacle',
@@ -511,12 +636,16 @@ function metricRow(label, r) {
   const m = r.metrics;
   const ok = r.outcome === 'reached';
   const flags = ok ? caveats(r) : [];
-  const outcome = flags.length ? `${r.outcome} ⚠` : r.outcome;
-  tr.title = flags.join('; ');
-  for (const v of [label, outcome, ok ? fmt(m.length) : '—', ok ? fmt(m.length_ratio) : '—', ok ? fmt(m.smoothness) : '—',
-    ok ? fmt(m.min_clearance) : '—', String(m.steps), fmt(m.time_ms, 3)]) {
+  const short = { reached: 'reached', max_iterations: 'budget', stalled: 'stalled', collision: 'collision', unreachable: 'unreachable' };
+  const outcome = `${short[r.outcome] ?? r.outcome}${flags.length ? ' ⚠' : ''}`;
+  tr.title = [OUTCOME_WORDS[r.outcome] ?? r.outcome, ...flags].join('; ');
+  const cells = [[label], [outcome, OUTCOME_WORDS[r.outcome]], [ok ? fmt(m.length) : '—', 'length (m)'], [ok ? fmt(m.length_ratio) : '—', 'length ratio to the shortest path'],
+    [ok ? fmt(m.smoothness) : '—', 'smoothness: total turning (rad)'], [ok ? fmt(m.min_clearance) : '—', 'minimum safety (m)'], [String(m.steps), 'steps'],
+    [fmt(m.time_ms, m.time_ms < 10 ? 2 : 0), 'planning time (ms)']];
+  for (const [v, title] of cells) {
     const td = document.createElement('td');
     td.textContent = v;
+    if (title) td.title = title;
     tr.append(td);
   }
   return tr;
@@ -564,6 +693,51 @@ function updateReadout() {
   lines.push(`resultant F                ${vec(f.total)}`);
   if (idx < r.steps.length) lines.push(`next step ${fmt(r.steps[idx], 3)} m`);
   $('readout').textContent = lines.join('\n');
+  if (charts) charts.cursor(idx);
+}
+
+// The charts under the canvas: potential and |F| (from the worker), step size and distance to
+// the goal, at most CHART_POINTS points each.
+const CHART_POINTS = 2000;
+// Charts are redrawn off the result's critical path: on the next frame, and while a drag is
+// moving at most every 150 ms (the picture of the scene comes first).
+let chartTimer = 0;
+let chartFrame = 0;
+function scheduleCharts() {
+  if (chartTimer || chartFrame) return;
+  if (state.drag) chartTimer = setTimeout(() => { chartTimer = 0; updateCharts(); }, 150);
+  else chartFrame = requestAnimationFrame(() => { chartFrame = 0; updateCharts(); });
+}
+function updateCharts() {
+  if (!charts) return;
+  if (!resultOk()) { charts.update(null); return; }
+  const r = state.result;
+  const n = pointCount(r.path);
+  const stride = Math.max(1, Math.ceil(n / CHART_POINTS));
+  const m = Math.ceil(n / stride);
+  const dist = new Float64Array(m);
+  const step = new Float64Array(Math.max(1, Math.ceil((n - 1) / stride)));
+  const [gx, gy] = state.scene.goal;
+  for (let k = 0; k < m; k++) { const i = k * stride; dist[k] = Math.hypot(r.path[2 * i] - gx, r.path[2 * i + 1] - gy); }
+  for (let k = 0; k < step.length && k * stride < r.steps.length; k++) step[k] = r.steps[k * stride];
+  const p = state.profile;
+  const u = p ? p.u : new Float64Array(0);
+  const f = p ? p.f : new Float64Array(0);
+  const events = r.events.filter((e) => e.kind === 'trap' || e.kind === 'release' || e.kind === 'follow_start' || e.kind === 'follow_end').slice(0, 200);
+  charts.update({ n, events, cursor: state.robot.index, u, f, step, dist,
+    stride: { u: p ? p.stride : 1, f: p ? p.stride : 1, step: stride, dist: stride } });
+}
+
+// Move the robot to path index `i` (chart hover, lessons): repaint, readout, field target.
+function seekRobot(i) {
+  if (!resultOk()) return;
+  const idx = Math.max(0, Math.min(pointCount(state.result.path) - 1, i));
+  if (idx === state.robot.index) return;
+  state.robot.index = idx;
+  state.robot.playing = false;
+  $('play').textContent = 'Play';
+  render(); updateReadout(); repaintField();
+  if (charts) charts.cursor(idx);
 }
 
 function updateSelection() {
@@ -571,7 +745,7 @@ function updateSelection() {
   const input = $('sel-radius');
   if (sel && sel.kind === 'obstacle' && sel.index < state.scene.obstacles.length) {
     const o = state.scene.obstacles[sel.index];
-    $('selection').textContent = `obstacle ${sel.index} at ${pt(o.center)}`;
+    $('selection').textContent = `obstacle ${sel.index + 1} at ${pt(o.center)}`;
     input.disabled = false;
     if (document.activeElement !== input) input.value = o.radius.toFixed(2);
   } else {
@@ -607,7 +781,7 @@ function buildParams() {
     const range = row.querySelector('input[type=range]');
     const num = row.querySelector('input[type=number]');
     const apply = (value) => {
-      if (tryEdit(`Parameter ${p.name}`, () => state.world.setParam(p.name, Number(value)))) changed();
+      if (tryEdit(`Parameter ${p.name}`, () => state.world.setParam(p.name, Number(value)))) changed({ undoKey: `param:${p.name}` });
       else syncParamInputs();
     };
     range.addEventListener('input', () => apply(range.value));
@@ -768,6 +942,33 @@ function download(name, blob) {
   setTimeout(() => URL.revokeObjectURL(a.href), 1000);
 }
 
+// The picture for Save PNG: the map as on screen, the key under it (always, even when the key
+// is hidden on the page) and the outcome and metrics as text.
+function exportCanvas() {
+  const scene = $('scene');
+  const dpr = window.devicePixelRatio || 1;
+  const w = scene.width / dpr; const h = scene.height / dpr;
+  const info = keyInfo(state.lastFrame, !!(state.heat && state.heatVersion === state.version));
+  const kh = keyHeight(w, info);
+  const lines = [$('outcome').textContent];
+  for (const tr of $('metrics').querySelectorAll('tbody tr')) {
+    const c = [...tr.children].map((td) => td.textContent);
+    lines.push(`${c[0]}: ${c[1]}, length ${c[2]} m, ratio ${c[3]}, smoothness ${c[4]} rad, min. safety ${c[5]} m, ${c[6]} steps, ${c[7]} ms`);
+  }
+  const th = 16 * lines.length + 10;
+  const out = document.createElement('canvas');
+  out.width = Math.round(w * dpr); out.height = Math.round((h + kh + th) * dpr);
+  const ctx = out.getContext('2d');
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  ctx.fillStyle = '#ffffff'; ctx.fillRect(0, 0, w, h + kh + th);
+  ctx.drawImage(scene, 0, 0, w, h);
+  const items = drawKey(ctx, 0, h, w, info);
+  ctx.fillStyle = '#1d232b'; ctx.font = '12px system-ui, sans-serif'; ctx.textBaseline = 'top';
+  lines.forEach((l, i) => ctx.fillText(l, 6, h + kh + 4 + 16 * i, w - 12));
+  state.lastExport = { width: out.width, height: out.height, dpr, sceneHeight: h, keyTop: h, keyHeight: kh, keyItems: items, lines };
+  return out;
+}
+
 // ---- pointer and keyboard editing -----------------------------------------------------------
 
 function eventWorld(ev) {
@@ -775,8 +976,9 @@ function eventWorld(ev) {
   return state.view.toWorld(ev.clientX - rect.left, ev.clientY - rect.top);
 }
 
-function hitTest([x, y]) {
-  const tol = 9 / state.view.scale; // 9 CSS px in metres
+function hitTest([x, y], pointerType = 'mouse') {
+  // 9 CSS px around a target for a mouse, 14 for a finger (at least a 28 px wide target).
+  const tol = (pointerType === 'mouse' || pointerType === 'pen' ? 9 : 14) / state.view.scale;
   const near = (p, r) => Math.hypot(p[0] - x, p[1] - y) <= r + tol;
   if (near(state.scene.start, 0)) return { kind: 'start' };
   if (near(state.scene.goal, 0)) return { kind: 'goal' };
@@ -790,7 +992,7 @@ function hitTest([x, y]) {
 function moveSelected(kind, index, p) {
   if (kind === 'start') return tryEdit('Start', () => state.world.setStart(p[0], p[1]));
   if (kind === 'goal') return tryEdit('Goal', () => state.world.setGoal(p[0], p[1]));
-  return tryEdit(`Obstacle ${index}`, () => state.world.moveObstacle(index, p[0], p[1]));
+  return tryEdit(`Obstacle ${index + 1}`, () => state.world.moveObstacle(index, p[0], p[1]));
 }
 
 function applyDrag() {
@@ -823,11 +1025,32 @@ function deleteObstacle(index) {
 
 function setupPointer() {
   const c = $('scene');
+  // Touch: a finger on empty map scrolls the page (touch-action: pan-x pan-y); on a start, goal
+  // or obstacle it drags it (the touchstart is claimed so the page does not scroll). Two
+  // fingers resize the selected obstacle (pinch).
+  const touches = new Map();
+  let pinch = null;
+  c.addEventListener('touchstart', (ev) => {
+    const t = ev.touches[0];
+    const claim = ev.touches.length > 1 ? !!(state.selected && state.selected.kind === 'obstacle') : !!hitTest(eventWorld(t), 'touch');
+    if (claim && ev.cancelable) ev.preventDefault();
+  }, { passive: false });
   c.addEventListener('pointerdown', (ev) => {
+    if (ev.pointerType === 'touch') {
+      touches.set(ev.pointerId, [ev.clientX, ev.clientY]);
+      const sel = state.selected;
+      if (touches.size === 2 && sel && sel.kind === 'obstacle') {
+        const [a, b] = [...touches.values()];
+        state.drag = null;
+        pinch = { d0: Math.max(1, Math.hypot(a[0] - b[0], a[1] - b[1])), r0: state.scene.obstacles[sel.index].radius, index: sel.index };
+        c.setPointerCapture(ev.pointerId);
+        return;
+      }
+    }
     if (ev.button !== 0) return;
-    c.focus();
+    c.focus({ preventScroll: true });
     const p = eventWorld(ev);
-    const hit = hitTest(p);
+    const hit = hitTest(p, ev.pointerType);
     if (state.tool === 'add' && !hit) { addObstacleAt(p); return; }
     if (state.tool === 'delete') { if (hit && hit.kind === 'obstacle') deleteObstacle(hit.index); return; }
     state.selected = hit;
@@ -841,6 +1064,16 @@ function setupPointer() {
     render();
   });
   c.addEventListener('pointermove', (ev) => {
+    if (touches.has(ev.pointerId)) touches.set(ev.pointerId, [ev.clientX, ev.clientY]);
+    if (pinch && touches.size >= 2) {
+      const [a, b] = [...touches.values()];
+      const r = Math.max(0.05, pinch.r0 * Math.hypot(a[0] - b[0], a[1] - b[1]) / pinch.d0);
+      if (tryEdit(`Obstacle ${pinch.index + 1} radius`, () => state.world.resizeObstacle(pinch.index, Math.round(r * 100) / 100))) {
+        pinch.moved = true;
+        changed({ undoKey: `pinch:${pinch.index}` });
+      }
+      return;
+    }
     if (!state.drag) {
       c.style.cursor = hitTest(eventWorld(ev)) ? 'grab' : 'crosshair';
       return;
@@ -852,6 +1085,8 @@ function setupPointer() {
     if (!pipe.busy && !pipe.starting) applyDrag(); else queueFrame();
   });
   const end = (ev) => {
+    touches.delete(ev.pointerId);
+    if (pinch) { if (touches.size < 2) pinch = null; return; }
     if (!state.drag) return;
     if (state.drag.pending) applyDrag();
     state.drag = null;
@@ -873,11 +1108,21 @@ function setupPointer() {
     const o = state.scene.obstacles[hit.index];
     const r = Math.max(0, o.radius + (ev.deltaY < 0 ? 0.1 : -0.1));
     state.selected = hit;
-    if (tryEdit(`Obstacle ${hit.index} radius`, () => state.world.resizeObstacle(hit.index, r))) changed();
+    if (tryEdit(`Obstacle ${hit.index + 1} radius`, () => state.world.resizeObstacle(hit.index, r))) changed();
   }, { passive: false });
   c.addEventListener('keydown', (ev) => {
     const n = state.scene.obstacles.length;
     const sel = state.selected;
+    if (ev.key === 'Escape') {
+      state.selected = null;
+      updateSelection(); render(); ev.preventDefault();
+      return;
+    }
+    if ((ev.key === 's' || ev.key === 'g') && !ev.ctrlKey && !ev.metaKey && !ev.altKey) {
+      state.selected = { kind: ev.key === 's' ? 'start' : 'goal' };
+      updateSelection(); render(); ev.preventDefault();
+      return;
+    }
     if (ev.key === ']' || ev.key === '[') {
       if (!n) return;
       const cur = sel && sel.kind === 'obstacle' ? sel.index : -1;
@@ -896,7 +1141,7 @@ function setupPointer() {
     } else if (sel.kind === 'obstacle' && (ev.key === '+' || ev.key === '=' || ev.key === '-')) {
       const o = state.scene.obstacles[sel.index];
       const r = Math.max(0, o.radius + (ev.key === '-' ? -0.1 : 0.1));
-      if (tryEdit(`Obstacle ${sel.index} radius`, () => state.world.resizeObstacle(sel.index, r))) changed();
+      if (tryEdit(`Obstacle ${sel.index + 1} radius`, () => state.world.resizeObstacle(sel.index, r))) changed();
       ev.preventDefault();
     } else if (sel.kind === 'obstacle' && (ev.key === 'Delete' || ev.key === 'Backspace')) {
       deleteObstacle(sel.index);
@@ -914,7 +1159,8 @@ function tick(now) {
   state.robot.acc = (state.robot.acc ?? 0) + dt * Number($('speed').value);
   const advance = Math.floor(state.robot.acc);
   state.robot.acc -= advance;
-  if (!resultOk()) { state.robot.playing = false; $('play').textContent = 'Play'; return; }
+  // An edit during playback: wait for the new path, then play it from its start.
+  if (!resultOk()) { requestAnimationFrame(tick); return; }
   const lastIndex = pointCount(state.result.path) - 1;
   state.robot.index = Math.min(lastIndex, state.robot.index + advance);
   if (advance > 0) { render(); updateReadout(); repaintField(); }
@@ -963,10 +1209,26 @@ function setupControls() {
   }
 
   for (const [id, key] of [['l-heat', 'heat'], ['l-contours', 'contours'], ['l-arrows', 'arrows'], ['l-influence', 'influence'],
-    ['l-path', 'path'], ['l-events', 'events'], ['l-rrt', 'rrt'], ['l-shortest', 'shortest']]) {
+    ['l-path', 'path'], ['l-events', 'events'], ['l-rrt', 'rrt'], ['l-shortest', 'shortest'], ['l-legend', 'legend']]) {
     $(id).checked = state.layers[key];
     $(id).addEventListener('change', () => { state.layers[key] = $(id).checked; changed(); });
   }
+  // One colour scale for every field: the scale on screen now is kept until unticked.
+  $('heat-shared').checked = !!state.sharedScale;
+  $('heat-shared').addEventListener('change', () => {
+    state.sharedScale = $('heat-shared').checked && state.legend ? { min: state.legend.min, max: state.legend.max } : null;
+    repaintField();
+    persistSoon();
+  });
+  $('undo').addEventListener('click', () => undo());
+  $('redo').addEventListener('click', () => redo());
+  document.addEventListener('keydown', (ev) => {
+    const t = ev.target;
+    const typing = t && (t.tagName === 'TEXTAREA' || (t.tagName === 'INPUT' && !['checkbox', 'range', 'radio', 'button', 'file'].includes(t.type)));
+    if (typing || !(ev.ctrlKey || ev.metaKey)) return;
+    const k = ev.key.toLowerCase();
+    if (k === 'z' && !ev.shiftKey) { if (undo()) ev.preventDefault(); } else if ((k === 'z' && ev.shiftKey) || k === 'y') { if (redo()) ev.preventDefault(); }
+  });
   $('heat-field').value = state.heatField;
   $('heat-field').addEventListener('change', () => { state.heatField = $('heat-field').value; changed(); });
   $('compare').checked = state.compareOn;
@@ -989,7 +1251,7 @@ function setupControls() {
   $('sel-radius').addEventListener('change', () => {
     const sel = state.selected;
     if (!sel || sel.kind !== 'obstacle') return;
-    if (tryEdit(`Obstacle ${sel.index} radius`, () => state.world.resizeObstacle(sel.index, Number($('sel-radius').value)))) changed();
+    if (tryEdit(`Obstacle ${sel.index + 1} radius`, () => state.world.resizeObstacle(sel.index, Number($('sel-radius').value)))) changed();
     else updateSelection();
   });
 
@@ -999,6 +1261,10 @@ function setupControls() {
 
   $('export').addEventListener('click', () => {
     download('scene.json', new Blob([state.world.scenarioJson()], { type: 'application/json' }));
+  });
+  // The visible Import button is a focusable label: Enter or Space opens the file dialog.
+  $('import-button').addEventListener('keydown', (ev) => {
+    if (ev.key === 'Enter' || ev.key === ' ') { ev.preventDefault(); $('import').click(); }
   });
   $('import').addEventListener('change', async () => {
     const file = $('import').files[0];
@@ -1019,7 +1285,8 @@ function setupControls() {
   });
   $('share').addEventListener('click', async () => {
     const url = shareUrl();
-    history.replaceState(null, '', url);
+    // The link is copied, not kept in the address bar: a reload shows the latest edits (from
+    // local storage), never the scene as it was when the link was made.
     const box = $('share-url');
     box.hidden = false;
     box.value = url;
@@ -1027,7 +1294,7 @@ function setupControls() {
     try { await navigator.clipboard.writeText(url); } catch { /* clipboard may be unavailable */ }
   });
   $('save-png').addEventListener('click', () => {
-    $('scene').toBlob((blob) => blob && download('apf-scene.png', blob), 'image/png');
+    exportCanvas().toBlob((blob) => blob && download('apf-scene.png', blob), 'image/png');
   });
   $('save-csv').addEventListener('click', () => {
     if (!resultOk()) { showError('Save path CSV: the path for this scene is still being planned; try again in a moment.'); return; }
@@ -1117,6 +1384,23 @@ function installHook() {
     // The worker pipeline: restarts (superseded or cancelled jobs) and dropped stale messages.
     pipeline: () => ({ restarts: pipe.restarts, dropped: state.dropped, version: state.version,
       resultVersion: state.resultVersion, heatVersion: state.heatVersion, heat: state.heatInfo ?? null }),
+    // Undo / redo one edit (as Ctrl+Z / Ctrl+Shift+Z do); resolve once replanned, to false
+    // when there was nothing to undo / redo.
+    undo: () => (undo() ? settled().then(() => true) : Promise.resolve(false)),
+    redo: () => (redo() ? settled().then(() => true) : Promise.resolve(false)),
+    history: () => ({ undo: state.history.undo.length, redo: state.history.redo.length }),
+    // Playback: the robot's path index and whether it is playing.
+    playback: () => ({ index: state.robot.index, playing: state.robot.playing }),
+    // The lesson on screen ({name, index, done}) or null, and the lessons with their steps.
+    lesson: () => (lessons ? lessons.active() : null),
+    lessons: () => (lessons ? lessons.list() : []),
+    // The key's entries in words, as drawn under the map (and into Save PNG).
+    key: () => (state.lastFrame ? keyLabels(keyInfo(state.lastFrame, !!(state.heat && state.heatVersion === state.version))) : []),
+    // Client x of path index i on the charts (for tests that hover like a user).
+    chartX: (i) => (charts ? charts.clientX(i) : null),
+    // The layout of the last Save PNG picture: {width, height, dpr, sceneHeight, keyTop,
+    // keyHeight, keyItems, lines} (CSS px but width/height, which are device px).
+    lastExport: () => state.lastExport ?? null,
     // The heat map as painted (RGBA of the worker's bitmap) at the given cells [[i, j], ...],
     // with its size and colour scale, for checking it against the native sampler.
     heatPixels: (cells) => {
@@ -1155,15 +1439,19 @@ async function main() {
   state.improvements = fullToggles(state.improvements);
   buildOurToggles();
   buildParams();
-  drawLegend();
   await buildScenarioSelect();
 
   let saved = null;
   try { saved = JSON.parse(localStorage.getItem(STORAGE_KEY) || 'null'); } catch { saved = null; }
   let shared = null;
+  let linkProblem = null;
   if (location.hash.startsWith('#state=')) {
-    try { shared = JSON.parse(b64urlDecode(location.hash.slice(7))); } catch (e) {
-      showError(`The share link could not be read (${errorText(e)}); showing the last scene instead.`);
+    try {
+      shared = JSON.parse(b64urlDecode(location.hash.slice(7)));
+      if (!shared || typeof shared !== 'object' || !shared.scene) throw new Error('it holds no scene');
+    } catch (e) {
+      shared = null;
+      linkProblem = `The share link could not be read (${humanize(errorText(e))}: it may be cut short or edited); showing your last scene instead. Ask for the link again, or use Import JSON.`;
     }
   }
   if (saved) applySettings(saved);
@@ -1175,7 +1463,17 @@ async function main() {
   setupRobustness({ module: () => pipe.module, showError });
 
   const attempts = [];
-  if (shared && shared.scene) attempts.push(['share link', () => { loadScene(shared.scene); state.scenarioKey = 'custom'; }]);
+  if (shared && shared.scene) {
+    attempts.push(['share link', () => {
+      try {
+        loadScene(shared.scene);
+      } catch (e) {
+        linkProblem = `The share link's scene is not valid (${humanize(errorText(e))}); showing your last scene instead.`;
+        throw e;
+      }
+      state.scenarioKey = 'custom';
+    }]);
+  }
   if (saved && saved.scene) attempts.push(['saved scene', () => loadScene(saved.scene)]);
   attempts.push(['default scenario', () => loadNamed(state.scenarioKey in state.scenarioNames ? state.scenarioKey : 's3_u_trap.json')]);
   attempts.push(['first scenario', () => loadNamed(Object.keys(state.scenarioNames)[0] ?? 'random')]);
@@ -1188,6 +1486,33 @@ async function main() {
     }
   }
   if (state.scenarioKey in state.scenarioNames || state.scenarioKey === 'random') $('scenario').value = state.scenarioKey;
+  // The link has done its job: the scene now lives in local storage, so a reload shows the
+  // latest edits, not the shared scene again. A broken link says why (after loading, which
+  // clears messages) and the address bar is cleaned too.
+  if (location.hash.startsWith('#state=')) history.replaceState(null, '', location.pathname + location.search);
+  persistSoon();
+  if (linkProblem) showError(linkProblem);
+  await settled();
+  charts = makeCharts($('charts'), { onHover: seekRobot });
+  updateCharts();
+  lessons = setupLessons({
+    loadNamed: (key) => loadNamed(key),
+    setPreset: (name) => { setImprovements(PRESETS[name]); changed(); },
+    setToggles: (t) => { setImprovements({ ...state.improvements, ...t }); changed(); },
+    setParams: (ps) => { for (const [k, v] of Object.entries(ps)) state.world.setParam(k, v); changed(); },
+    moveTo: (target, index, [x, y]) => {
+      if (target === 'start') state.world.setStart(x, y);
+      else if (target === 'goal') state.world.setGoal(x, y);
+      else state.world.moveObstacle(index, x, y);
+      changed();
+    },
+    state: () => ({ scene: state.scene, improvements: state.improvements, params: state.params, result: resultOk() ? state.result : null }),
+    settled,
+    presets: () => PRESETS,
+    setMark: (mark) => { state.mark = mark; render(); },
+    showError,
+  });
+  await lessons.start();
   await settled();
   installHook();
   document.body.dataset.ready = 'true';

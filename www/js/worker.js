@@ -8,7 +8,7 @@
 //   worker -> main  {type: 'ready'} | {type: 'fatal', message}
 //                   {type: 'field', seq, version, key, bitmap, min, max, contours, ms}
 //                   {type: 'result', seq, version, result, compare, shortest, shortestResult,
-//                    arrows, force, ms}
+//                    arrows, force, profile: {stride, u, f}, ms}
 //                   {type: 'rrt', seq, version, rrt}
 //                   {type: 'error', seq, version, message}
 //                   {type: 'done', seq}
@@ -17,6 +17,9 @@
 // scene text and toggles so a playback frame (same scene, new field target) only repaints the
 // field. Cancelling is the page's business: it terminates this worker and starts a new one.
 import init, { World, Sweep } from '../pkg/apf.js';
+import { targetsFor } from './util.js';
+
+const PROFILE_POINTS = 2000; // chart points along a path (every k-th point of a longer one)
 
 let world = null;
 let sceneText = null;
@@ -41,7 +44,7 @@ function paintField(job, f) {
     heat = { canvas, ctx: canvas.getContext('2d') };
   }
   const t0 = performance.now();
-  const scale = world.paintField(heat.ctx, f.nx, f.ny, f.kind, f.tx, f.ty);
+  const scale = world.paintField(heat.ctx, f.nx, f.ny, f.kind, f.tx, f.ty, f.scaleMin, f.scaleMax);
   const contours = f.contours > 0 ? world.contours(f.contourNx, f.contourNy, f.kind, f.contours, f.tx, f.ty) : null;
   const t1 = performance.now();
   const bitmap = heat.canvas.transferToImageBitmap();
@@ -69,9 +72,31 @@ function plan(job) {
       shortest = null; // a scene beyond the exact search's size: no yardstick drawn
     }
   }
-  cached = { result, compare, shortest, shortestResult, planMs: performance.now() - t0 };
+  cached = { result, compare, shortest, shortestResult, planMs: performance.now() - t0, profile: profileOf(result, job.toggles) };
   planKey = key;
   return cached;
+}
+
+// Potential and |F| along the path for the charts, each point toward its own target (the goal
+// or the active sub-goal), at most PROFILE_POINTS points.
+function profileOf(result, toggles) {
+  const n = result.path.length >> 1;
+  const stride = Math.max(1, Math.ceil(n / PROFILE_POINTS));
+  const m = Math.ceil(n / stride);
+  const goal = JSON.parse(sceneText).goal;
+  const all = targetsFor(result.events, n, goal);
+  const pts = new Float64Array(2 * m);
+  const tgs = new Float64Array(2 * m);
+  for (let k = 0; k < m; k++) {
+    const i = k * stride;
+    pts[2 * k] = result.path[2 * i]; pts[2 * k + 1] = result.path[2 * i + 1];
+    tgs[2 * k] = all[2 * i]; tgs[2 * k + 1] = all[2 * i + 1];
+  }
+  const kind = toggles.bounded ? 'bounded' : toggles.field ? 'improved' : 'traditional';
+  const flat = world.profile(pts, kind, tgs);
+  const u = new Float64Array(m); const f = new Float64Array(m);
+  for (let k = 0; k < m; k++) { u[k] = flat[2 * k]; f[k] = flat[2 * k + 1]; }
+  return { stride, u, f };
 }
 
 function runJob(job) {
@@ -105,6 +130,7 @@ function runJob(job) {
     for (const [name, r] of Object.entries(p.compare)) compare[name] = give(r);
     post({ type: 'result', seq: job.seq, version: job.version, result: give(p.result), compare,
       shortest: p.shortest, shortestResult: give(p.shortestResult), arrows, force, forceIndex: w.force ? w.force.index : -1,
+      profile: p.profile,
       ms: { plan: p.planMs, load: tLoad, paint: w.field ? lastSplit.paint : 0, bitmap: w.field ? lastSplit.bitmap : 0,
         worker: performance.now() - t0 } }, transfer);
     if (w.rrtSeed !== null && w.rrtSeed !== undefined) {

@@ -1,0 +1,134 @@
+// The page's pure helpers (www/js/util.js, the lesson checks of www/js/lessons.js) and the
+// lesson files themselves: every lesson is well formed and refers to things that exist.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFileSync, readdirSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { niceTicks, heatPosition, heatTicks, stepBins, targetsFor, humanize, nextStep, roundForHumans } from '../../www/js/util.js';
+import { actionDone, expectationsFailed } from '../../www/js/lessons.js';
+
+const root = fileURLToPath(new URL('../..', import.meta.url));
+const json = (p) => JSON.parse(readFileSync(`${root}/${p}`, 'utf8'));
+
+test('niceTicks gives round, increasing ticks inside the range', () => {
+  const t = niceTicks(0.13, 9.7, 4);
+  assert.deepEqual(t, [2, 4, 6, 8], `got ${t}`);
+  assert.deepEqual(niceTicks(5, 5), [5]);
+  assert.deepEqual(niceTicks(NaN, 1), []);
+  for (const [lo, hi] of [[0, 1], [-3, 17], [1e-4, 3e-4], [100, 99300]]) {
+    const ts = niceTicks(lo, hi, 3);
+    assert.ok(ts.length >= 2 && ts.length <= 7, `${lo}..${hi}: ${ts}`);
+    assert.ok(ts.every((v, i) => v >= lo - 1e-9 && v <= hi + 1e-9 && (i === 0 || v > ts[i - 1])), `${lo}..${hi}: ${ts}`);
+  }
+});
+
+test('heat ticks sit where the Rust raster puts their colour, ends included', () => {
+  // The raster's ramp: t = ln(1 + (u - min)) / ln(1 + (max - min)).
+  const [min, max] = [2.17e-3, 9.93e4];
+  assert.equal(heatPosition(min, min, max), 0);
+  assert.equal(heatPosition(max, min, max), 1);
+  assert.equal(heatPosition(2 * max, min, max), 1, 'saturates above the scale');
+  const want = Math.log1p(10 - min) / Math.log1p(max - min);
+  assert.ok(Math.abs(heatPosition(10, min, max) - want) < 1e-12);
+  const ticks = heatTicks(min, max);
+  assert.equal(ticks[0].u, min);
+  assert.equal(ticks[ticks.length - 1].u, max);
+  assert.ok(ticks.length >= 4, `ticks: ${JSON.stringify(ticks)}`);
+  for (let i = 1; i < ticks.length; i++) assert.ok(ticks[i].t - ticks[i - 1].t >= 0.08 - 1e-12, 'ticks never crowd');
+  assert.deepEqual(heatTicks(1, 1), []);
+});
+
+test('step bins follow the run\'s own steps and spread a skewed run over several colours', () => {
+  // S5-like: most steps at the top of the range, a few short ones near obstacles.
+  const steps = [...Array(153).fill(0.5), ...Array.from({ length: 33 }, (_, i) => 0.1 + i * 0.012)];
+  const b = stepBins(Float64Array.from(steps), 5);
+  assert.equal(b.edges[0], 0.1);
+  assert.equal(b.edges[b.edges.length - 1], 0.5);
+  assert.ok(b.edges.length >= 3, `more than one bin: ${b.edges}`);
+  // Lower edges increase; the top edge may equal the last lower one (a bin of one step size).
+  for (let i = 1; i < b.edges.length; i++) assert.ok(b.edges[i] > b.edges[i - 1] || i === b.edges.length - 1, `edges increase: ${b.edges}`);
+  const counts = new Array(b.edges.length - 1).fill(0);
+  for (const s of steps) counts[b.bin(s)] += 1;
+  assert.ok(counts.every((c) => c > 0), `every bin is used: ${counts}`);
+  assert.equal(b.bin(0.5), b.edges.length - 2, 'the longest step is in the top bin');
+  assert.equal(b.bin(0.1), 0, 'the shortest step is in the bottom bin');
+  const fixed = stepBins(Float64Array.from([0.1, 0.1, 0.1]));
+  assert.equal(fixed.edges.length, 2, 'a fixed step is one bin');
+  assert.equal(stepBins(new Float64Array(0)).edges.length, 0);
+});
+
+test('targetsFor follows escapes from their trap to their release', () => {
+  const goal = [9, 9];
+  const events = [
+    { kind: 'trap', step: 2, escape: true, subgoal: [1, 5] },
+    { kind: 'release', step: 4 },
+    { kind: 'trap', step: 6, escape: false, subgoal: [7, 7] },
+  ];
+  const t = targetsFor(events, 8, goal);
+  const at = (i) => [t[2 * i], t[2 * i + 1]];
+  assert.deepEqual(at(0), goal);
+  assert.deepEqual(at(2), [1, 5]);
+  assert.deepEqual(at(3), [1, 5]);
+  assert.deepEqual(at(4), goal, 'released');
+  assert.deepEqual(at(7), goal, 'a trap without escape keeps the goal');
+});
+
+test('errors read like a person wrote them and say what to do next', () => {
+  const raw = 'goal (16.99999954108905, 4.300000001) lies inside obstacles[3] (centre (17.2, 4.1), radius 0.6)';
+  assert.equal(humanize(raw), 'the goal (17.0, 4.3) is inside obstacle 4 (centre (17.2, 4.1), radius 0.6)');
+  assert.equal(humanize('step_min (0.9) must not exceed step_max (0.5)'), 'step_min (0.9) must not exceed step_max (0.5)', 'short numbers stay');
+  assert.equal(roundForHumans(0.0004567), '0.000457');
+  assert.match(nextStep('Goal'), /Move the goal out of the obstacle/);
+  assert.match(nextStep('Obstacle 2'), /smaller/);
+  assert.match(nextStep('Parameter k_rep'), /range/);
+});
+
+const TOGGLES = ['field', 'subgoal', 'adaptive', 'bounded', 'sliding', 'walls', 'damping', 'inflate', 'sensing', 'tangent', 'follow', 'waypoints'];
+const PRESETS = ['traditional', 'improved', 'robust', 'guided'];
+const PARAMS = Object.keys(json('scenarios/s1_open.json').params ?? {});
+
+test('every lesson file is listed, well formed and refers to scenes, toggles and presets that exist', () => {
+  const order = json('www/lessons/index.json');
+  const files = readdirSync(`${root}/www/lessons`).filter((f) => f.endsWith('.json') && f !== 'index.json').map((f) => f.replace('.json', ''));
+  assert.deepEqual([...files].sort(), [...order].sort(), 'index.json lists exactly the lesson files');
+  const scenarios = readdirSync(`${root}/scenarios`);
+  for (const name of order) {
+    const l = json(`www/lessons/${name}.json`);
+    assert.equal(l.name, name, `${name}: its name matches its file`);
+    assert.ok(l.title && l.steps.length >= 2, `${name}: a title and at least two steps`);
+    assert.ok(l.steps[0].setup && l.steps[0].setup.scenario, `${name}: the first step loads a scene`);
+    l.steps.forEach((s, i) => {
+      const where = `${name} step ${i + 1}`;
+      assert.ok(s.text, `${where}: has text`);
+      if (s.setup) {
+        if (s.setup.scenario) assert.ok(scenarios.includes(s.setup.scenario), `${where}: scenario ${s.setup.scenario} exists`);
+        if (s.setup.planner) assert.ok(PRESETS.includes(s.setup.planner), `${where}: preset ${s.setup.planner}`);
+        for (const k of Object.keys(s.setup.improvements ?? {})) assert.ok(TOGGLES.includes(k), `${where}: toggle ${k}`);
+        for (const k of Object.keys(s.setup.params ?? {})) assert.ok(PARAMS.length === 0 || PARAMS.includes(k), `${where}: parameter ${k}`);
+      }
+      if (s.do) {
+        assert.ok(s.task, `${where}: an action comes with a task in words`);
+        const d = s.do;
+        assert.ok(['toggle', 'preset', 'drag', 'param'].includes(d.kind), `${where}: action kind ${d.kind}`);
+        if (d.kind === 'toggle') assert.ok(TOGGLES.includes(d.toggle) && typeof d.on === 'boolean', `${where}: toggle action`);
+        if (d.kind === 'preset') assert.ok(PRESETS.includes(d.preset), `${where}: preset action`);
+        if (d.kind === 'drag') assert.ok(['start', 'goal', 'obstacle'].includes(d.target) && d.to.length === 2 && d.within > 0, `${where}: drag action`);
+      }
+    });
+  }
+});
+
+test('lesson checks read the page state as a learner would expect', () => {
+  const st = { improvements: { field: true, subgoal: false }, params: { n: 2 }, scene: { start: [1, 1], goal: [11.3, 10.8], obstacles: [{ center: [5, 5], radius: 1 }] } };
+  assert.ok(actionDone({ kind: 'toggle', toggle: 'field', on: true }, st, {}));
+  assert.ok(!actionDone({ kind: 'toggle', toggle: 'subgoal', on: true }, st, {}));
+  assert.ok(actionDone({ kind: 'drag', target: 'goal', to: [11, 11], within: 0.8 }, st, {}));
+  assert.ok(!actionDone({ kind: 'drag', target: 'obstacle', index: 0, to: [11, 11], within: 0.8 }, st, {}));
+  assert.ok(actionDone({ kind: 'preset', preset: 'x' }, st, { x: { field: true, subgoal: false } }));
+  assert.ok(actionDone({ kind: 'param', param: 'n', value: 2 }, st, {}));
+  const r = { outcome: 'reached', metrics: { strict_success: true, inside_bounds: true, length_ratio: 1.4, steps: 80 } };
+  assert.deepEqual(expectationsFailed({ reached: true, ratio_above: 1.2, steps_below: 100 }, r), []);
+  assert.deepEqual(expectationsFailed({ reached: false }, r), ['the goal should not be reached']);
+  assert.deepEqual(expectationsFailed({ ratio_below: 1.1 }, r), ['the length should be below 1.1x the shortest']);
+  assert.deepEqual(expectationsFailed({ reached: true }, null), ['the plan is still being computed']);
+});

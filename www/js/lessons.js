@@ -1,0 +1,216 @@
+// Lesson mode: one lesson per phenomenon, each a JSON file in www/lessons/ (listed, in order,
+// by www/lessons/index.json), so a teacher adds a lesson without touching the code. A step
+// may set the scene up, asks for one action (`do`), says what to look for and checks the
+// outcome the page computed (`expect`); Next unlocks when both hold. `#lesson=NAME` opens a
+// lesson directly. The format is documented in the README ("Lessons").
+//
+// step = { setup?: {scenario?, planner?, improvements?, params?}, text, task?, look?, success?,
+//          do?: {kind: 'toggle', toggle, on} | {kind: 'preset', preset}
+//             | {kind: 'drag', target: 'start'|'goal'|'obstacle', index?, to: [x, y], within}
+//             | {kind: 'param', param, value},
+//          expect?: {reached?, strict?, inside_bounds?, ratio_below?, ratio_above?,
+//                    steps_below?, steps_above?} }
+
+const SEEN_KEY = 'apf-lessons-seen';
+
+// Whether the page's state satisfies a step's action.
+export function actionDone(d, st, presets) {
+  if (!d) return true;
+  if (d.kind === 'toggle') return st.improvements[d.toggle] === d.on;
+  if (d.kind === 'preset') {
+    const p = presets[d.preset];
+    return !!p && Object.entries(p).every(([k, v]) => st.improvements[k] === v);
+  }
+  if (d.kind === 'param') return Math.abs(st.params[d.param] - d.value) <= 1e-9 * Math.max(1, Math.abs(d.value));
+  if (d.kind === 'drag') {
+    const p = d.target === 'obstacle' ? st.scene.obstacles[d.index]?.center : st.scene[d.target];
+    return !!p && Math.hypot(p[0] - d.to[0], p[1] - d.to[1]) <= d.within;
+  }
+  return false;
+}
+
+// Which expectations the result fails, in words (empty: all hold).
+export function expectationsFailed(e, r) {
+  if (!e) return [];
+  if (!r) return ['the plan is still being computed'];
+  const m = r.metrics;
+  const reached = r.outcome === 'reached';
+  const out = [];
+  if (e.reached === true && !reached) out.push('the goal should be reached');
+  if (e.reached === false && reached) out.push('the goal should not be reached');
+  if (e.strict === true && !m.strict_success) out.push('the path should stay on the map and clear of every obstacle');
+  if (e.inside_bounds === true && !m.inside_bounds) out.push('the path should stay on the map');
+  if (e.inside_bounds === false && m.inside_bounds) out.push('the path should leave the map');
+  const ratio = m.length_ratio;
+  if (e.ratio_below !== undefined && !(ratio !== null && ratio < e.ratio_below)) out.push(`the length should be below ${e.ratio_below}x the shortest`);
+  if (e.ratio_above !== undefined && !(ratio !== null && ratio > e.ratio_above)) out.push(`the length should be above ${e.ratio_above}x the shortest`);
+  if (e.steps_below !== undefined && !(m.steps < e.steps_below)) out.push(`fewer than ${e.steps_below} steps`);
+  if (e.steps_above !== undefined && !(m.steps > e.steps_above)) out.push(`more than ${e.steps_above} steps`);
+  return out;
+}
+
+// api: {loadNamed(key), setPreset(name), setToggles(obj), setParams(obj), moveTo(target, index,
+//       [x, y]), state() -> {scene, improvements, params, result}, settled(), presets(),
+//       setMark(mark|null), showError(text)}
+export function setupLessons(api) {
+  const $ = (id) => document.getElementById(id);
+  const box = $('lesson');
+  const select = $('lesson-select');
+  const lessons = new Map();
+  let order = [];
+  let current = null; // {lesson, step}
+  let applying = false;
+
+  async function loadIndex() {
+    try {
+      order = await (await fetch('lessons/index.json')).json();
+    } catch (e) {
+      api.showError(`The lessons could not be listed (lessons/index.json: ${e.message}); the playground works without them.`);
+      order = [];
+    }
+    for (const name of order) {
+      try {
+        const l = await (await fetch(`lessons/${name}.json`)).json();
+        if (!Array.isArray(l.steps) || !l.steps.length) throw new Error('it has no steps');
+        lessons.set(name, l);
+        select.append(new Option(l.title || name, name));
+      } catch (e) {
+        api.showError(`Lesson "${name}" could not be read (${e.message}); the other lessons still work.`);
+      }
+    }
+    order = order.filter((n) => lessons.has(n));
+  }
+
+  // The state a step starts from: the latest scenario at or before it, then every setup and
+  // every earlier step's action in order (so Back, and a link to any step, land where a
+  // learner who followed the lesson would be).
+  async function enter(name, index) {
+    const lesson = lessons.get(name);
+    const steps = lesson.steps;
+    let first = 0;
+    for (let j = index; j >= 0; j--) if (steps[j].setup && steps[j].setup.scenario) { first = j; break; }
+    applying = true;
+    try {
+      for (let j = first; j <= index; j++) {
+        const s = steps[j].setup || {};
+        if (s.scenario) await api.loadNamed(s.scenario);
+        if (s.planner) api.setPreset(s.planner);
+        if (s.improvements) api.setToggles(s.improvements);
+        if (s.params) api.setParams(s.params);
+        if (j < index) apply(steps[j].do);
+      }
+    } finally {
+      applying = false;
+    }
+    current = { name, index };
+    box.hidden = false;
+    document.body.dataset.lesson = name;
+    history.replaceState(null, '', `#lesson=${encodeURIComponent(name)}`);
+    try { localStorage.setItem(SEEN_KEY, '1'); } catch { /* storage blocked */ }
+    $('lesson-offer').hidden = true;
+    render();
+    await api.settled();
+    update();
+  }
+
+  function apply(d) {
+    if (!d) return;
+    if (d.kind === 'toggle') api.setToggles({ [d.toggle]: d.on });
+    else if (d.kind === 'preset') api.setPreset(d.preset);
+    else if (d.kind === 'param') api.setParams({ [d.param]: d.value });
+    else if (d.kind === 'drag') api.moveTo(d.target, d.index, d.to);
+  }
+
+  function step() {
+    return current ? lessons.get(current.name).steps[current.index] : null;
+  }
+
+  function render() {
+    const l = lessons.get(current.name);
+    const s = step();
+    $('lesson-title').textContent = l.title || current.name;
+    $('lesson-progress').textContent = `Step ${current.index + 1} of ${l.steps.length}`;
+    $('lesson-text').textContent = s.text || '';
+    $('lesson-task').textContent = s.task ? `Do: ${s.task}` : 'Do: read, look, then press Next.';
+    $('lesson-look').textContent = s.look ? `Look for: ${s.look}` : '';
+    $('lesson-back').disabled = current.index === 0;
+    const d = s.do;
+    api.setMark(d && d.kind === 'drag' ? { at: d.to, r: d.within } : null);
+  }
+
+  // Re-check the current step against the page's state (called after every settled plan).
+  function update() {
+    if (!current || applying) return;
+    const s = step();
+    const st = api.state();
+    const did = actionDone(s.do, st, api.presets());
+    const failed = expectationsFailed(s.expect, st.result);
+    const done = did && failed.length === 0 && !!st.result;
+    const last = current.index === lessons.get(current.name).steps.length - 1;
+    const status = $('lesson-status');
+    status.dataset.done = String(done);
+    box.dataset.done = String(done);
+    box.dataset.step = String(current.index);
+    if (done) status.textContent = `✓ ${s.success || 'Done.'}${last ? ' That was the last step of this lesson.' : ' Press Next.'}`;
+    else if (!did) status.textContent = `Waiting for you: ${s.task || 'follow the text.'}`;
+    else status.textContent = `Not yet: ${failed.join('; ')}.`;
+    const next = $('lesson-next');
+    next.disabled = !done;
+    next.textContent = last ? (nextLesson() ? 'Next lesson' : 'Finish') : 'Next';
+  }
+
+  function nextLesson() {
+    const i = order.indexOf(current.name);
+    return i >= 0 && i + 1 < order.length ? order[i + 1] : null;
+  }
+
+  function exit() {
+    current = null;
+    box.hidden = true;
+    delete document.body.dataset.lesson;
+    api.setMark(null);
+    if (location.hash.startsWith('#lesson=')) history.replaceState(null, '', location.pathname + location.search);
+  }
+
+  $('lesson-next').addEventListener('click', () => {
+    if (!current) return;
+    const l = lessons.get(current.name);
+    if (current.index + 1 < l.steps.length) enter(current.name, current.index + 1);
+    else {
+      const n = nextLesson();
+      if (n) enter(n, 0); else { exit(); $('lesson-done').hidden = false; }
+    }
+  });
+  $('lesson-back').addEventListener('click', () => { if (current && current.index > 0) enter(current.name, current.index - 1); });
+  $('lesson-exit').addEventListener('click', exit);
+  $('lesson-start').addEventListener('click', () => { $('lesson-done').hidden = true; if (select.value) enter(select.value, 0); });
+  $('lesson-offer-yes').addEventListener('click', () => { if (order.length) enter(order[0], 0); });
+  $('lesson-offer-no').addEventListener('click', () => {
+    $('lesson-offer').hidden = true;
+    try { localStorage.setItem(SEEN_KEY, '1'); } catch { /* storage blocked */ }
+  });
+
+  return {
+    // Load the lesson list; then open `#lesson=NAME` or offer the first lesson on a first visit.
+    async start() {
+      await loadIndex();
+      const m = /^#lesson=([^&]+)(?:&step=(\d+))?/.exec(location.hash);
+      if (m) {
+        const name = decodeURIComponent(m[1]);
+        if (lessons.has(name)) {
+          const k = Math.min(Number(m[2] ?? 1) - 1, lessons.get(name).steps.length - 1);
+          await enter(name, Math.max(0, k));
+          return;
+        }
+        api.showError(`There is no lesson called "${name}"; the lessons are: ${order.join(', ')}. Pick one under Lessons.`);
+      }
+      let seen = false;
+      try { seen = localStorage.getItem(SEEN_KEY) === '1'; } catch { seen = true; }
+      if (!seen && order.length) $('lesson-offer').hidden = false;
+    },
+    update,
+    active: () => (current ? { ...current, done: box.dataset.done === 'true' } : null),
+    list: () => order.map((n) => ({ name: n, title: lessons.get(n).title, steps: lessons.get(n).steps })),
+    open: (name, index = 0) => enter(name, index),
+  };
+}
