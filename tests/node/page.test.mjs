@@ -78,6 +78,7 @@ test('errors read like a person wrote them and say what to do next', () => {
   assert.equal(humanize(raw), 'the goal (17.0, 4.3) is inside obstacle 4 (centre (17.2, 4.1), radius 0.6)');
   assert.equal(humanize('step_min (0.9) must not exceed step_max (0.5)'), 'step_min (0.9) must not exceed step_max (0.5)', 'short numbers stay');
   assert.equal(roundForHumans(0.0004567), '0.000457');
+  assert.equal(humanize('obstacles[0].radius must be >= 0, got -1'), "obstacle 1's radius must be >= 0, got -1");
   assert.match(nextStep('Goal'), /Move the goal out of the obstacle/);
   assert.match(nextStep('Obstacle 2'), /smaller/);
   assert.match(nextStep('Parameter k_rep'), /range/);

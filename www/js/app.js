@@ -220,7 +220,7 @@ function restartWorker() {
   if (pipe.worker) pipe.worker.terminate();
   pipe.busy = null;
   pipe.restarts += 1;
-  spawnWorker().catch((e) => showError(`The planning worker could not restart: ${errorText(e)}`));
+  spawnWorker().catch((e) => showError(`The planning worker could not restart: ${errorText(e)}; reload the page (your scene is saved).`));
 }
 
 // Ask for everything the screen needs; the newest request replaces a waiting one.
@@ -321,13 +321,13 @@ function onWorkerMessage(ev) {
     if (lessons) lessons.update();
   } else if (m.type === 'rrt') {
     if (!current) { state.dropped += 1; return; }
-    if (m.rrt.error) { state.rrt = null; showError(`RRT: ${m.rrt.error}`); }
+    if (m.rrt.error) { state.rrt = null; showError(`RRT: ${humanize(m.rrt.error)}. Try another RRT seed or a larger rrt_max_samples.`); }
     else state.rrt = { result: m.rrt.result, path: m.rrt.result.path, tree: m.rrt.tree };
     state.rrtVersion = m.version;
     render();
     updateMetrics();
   } else if (m.type === 'error') {
-    if (current) { state.errorVersion = m.version; showError(`Planning failed: ${m.message}`); }
+    if (current) { state.errorVersion = m.version; showError(`Planning failed: ${humanize(m.message)}. Undo the last edit (Ctrl+Z) or press Replan.`); }
   } else if (m.type === 'done') {
     if (pipe.busy && pipe.busy.seq === m.seq) pipe.busy = null;
     if (state.drag && state.drag.pending) applyDrag(); // the moves that waited for this answer
@@ -870,7 +870,7 @@ async function buildScenarioSelect() {
   try {
     files = await (await fetch('scenarios/index.json')).json();
   } catch (e) {
-    showError(`Cannot list the scenarios: ${errorText(e)}`);
+    showError(`Cannot list the scenarios: ${errorText(e)}. Run \`make serve\` (it copies them next to the page), or use Import JSON.`);
   }
   for (const f of files) {
     let name = f;
@@ -1236,10 +1236,10 @@ function setupControls() {
   $('rrt-seed').addEventListener('change', () => changed());
 
   $('scenario').addEventListener('change', () => {
-    loadNamed($('scenario').value).catch((e) => showError(`Scenario: ${errorText(e)}`));
+    loadNamed($('scenario').value).catch((e) => showError(`Scenario: ${humanize(errorText(e))}. Pick another scenario or reload the page.`));
   });
   $('seed').addEventListener('change', () => {
-    if ($('scenario').value === 'random') loadNamed('random').catch((e) => showError(`Random field: ${errorText(e)}`));
+    if ($('scenario').value === 'random') loadNamed('random').catch((e) => showError(`Random field: ${humanize(errorText(e))}. Try another seed.`));
   });
 
   for (const [id, tool] of [['tool-move', 'move'], ['tool-add', 'add'], ['tool-delete', 'delete']]) {
@@ -1274,13 +1274,13 @@ function setupControls() {
     try {
       JSON.parse(text);
     } catch (e) {
-      showError(`Import of ${file.name} failed: the file is not JSON (${errorText(e)}); the scene is unchanged.`);
+      showError(`Import of ${file.name} failed: the file is not JSON (${errorText(e)}); the scene is unchanged. Pick a scenario file (Export JSON shows the format).`);
       return;
     }
     try {
       loadScene(text);
     } catch (e) {
-      showError(`Import of ${file.name} failed: ${errorText(e)}; the scene is unchanged.`);
+      showError(`Import of ${file.name} failed: ${humanize(errorText(e))}; the scene is unchanged. Fix that in the file (README, "The scenario format") and import it again.`);
     }
   });
   $('share').addEventListener('click', async () => {
@@ -1344,7 +1344,7 @@ function installHook() {
         loadScene(obj);
         state.scenarioKey = 'custom';
       } catch (e) {
-        showError(`Scenario: ${errorText(e)}`);
+        showError(`Scenario: ${humanize(errorText(e))}. The scene is unchanged.`);
         throw e;
       }
       return settled().then(() => true);
@@ -1430,7 +1430,7 @@ async function main() {
     await init({ module_or_path: pipe.module });
     await spawnWorker();
   } catch (e) {
-    showError(`The WebAssembly module failed to load: ${errorText(e)}`);
+    showError(`The WebAssembly module failed to load: ${errorText(e)}. Build it with \`make serve\` and reload.`);
     $('outcome').textContent = 'Outcome: unavailable (wasm did not load)';
     return;
   }
@@ -1482,7 +1482,7 @@ async function main() {
       await fn();
       break;
     } catch (e) {
-      showError(`The ${what} could not be loaded: ${errorText(e)}`);
+      showError(`The ${what} could not be loaded: ${humanize(errorText(e))}; the next one is tried. Pick a scenario to start afresh.`);
     }
   }
   if (state.scenarioKey in state.scenarioNames || state.scenarioKey === 'random') $('scenario').value = state.scenarioKey;

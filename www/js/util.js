@@ -133,6 +133,7 @@ export function humanize(text) {
     // A point "(x, y)" in metres: one decimal each, "(17.0, 4.3)".
     .replace(new RegExp(`\\((${num}), (${num})\\)`, 'g'), (_, a, b) => `(${roundForHumans(Number(a))}, ${roundForHumans(Number(b))})`)
     .replace(/-?\d+\.\d{3,}(?:e[-+]?\d+)?/g, (s) => roundForHumans(Number(s)))
+    .replace(/obstacles\[(\d+)\]\.(\w+)/g, (_, i, f) => `obstacle ${Number(i) + 1}'s ${f}`)
     .replace(/obstacles\[(\d+)\]/g, (_, i) => `obstacle ${Number(i) + 1}`)
     .replace(/\b(start|goal) \(/g, 'the $1 (')
     .replace(/ lies inside /g, ' is inside ');
