@@ -15,6 +15,8 @@
 //! - [`params`]: Table 1 parameters and limits.
 //! - [`spatial`]: the uniform-grid obstacle index.
 //! - [`sweep`]: seed sweeps a scene at a time (`apf robustness` and the page's panel).
+//! - [`vehicle`]: ours, the vehicle: footprint, turning limit, sensing range, LiDAR, moving
+//!   obstacles.
 //! - [`error`]: the one error type.
 //!
 //! The core is pure Rust over `f64`; the WebAssembly boundary lives in `wasm` (wasm32 only),
@@ -32,6 +34,7 @@ pub mod raster;
 pub mod scenario;
 pub mod spatial;
 pub mod sweep;
+pub mod vehicle;
 
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;

@@ -46,6 +46,10 @@ pub struct Metrics {
     /// `(length + goal_gap) / shortest_length`: 1 is the physical limit; `null` without a
     /// yardstick.
     pub length_ratio: Option<f64>,
+    /// Ours: the largest curvature of the path (1/m): at each point, the turn between the
+    /// segments meeting there divided by the length of the segment that follows; 0 for a
+    /// straight path. `min_turn_radius` R keeps it at most 1/R.
+    pub max_curvature: f64,
 }
 
 impl Metrics {
@@ -76,6 +80,7 @@ impl Metrics {
             strict_success: success && points_outside == 0 && segments_clear,
             shortest_length: None,
             length_ratio: None,
+            max_curvature: max_curvature(path),
         }
     }
 
@@ -139,6 +144,27 @@ pub fn smoothness(path: &[DVec2]) -> f64 {
         prev = Some(heading);
     }
     total
+}
+
+/// The largest turn-per-metre of `path`: at each interior point, the heading change between
+/// the segment arriving and the one leaving (zero-length segments skipped), over the leaving
+/// segment's length.
+#[must_use]
+pub fn max_curvature(path: &[DVec2]) -> f64 {
+    let mut best = 0.0f64;
+    let mut prev: Option<f64> = None;
+    for w in path.windows(2) {
+        let d = w[1] - w[0];
+        if d == DVec2::ZERO {
+            continue;
+        }
+        let heading = d.y.atan2(d.x);
+        if let Some(p) = prev {
+            best = best.max(wrap_angle(heading - p).abs() / d.length());
+        }
+        prev = Some(heading);
+    }
+    best
 }
 
 /// Wrap an angle to `[-pi, pi]`.

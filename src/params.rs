@@ -27,6 +27,10 @@ pub mod limits {
     pub const MAX_N: f64 = 10.0;
     /// Largest trap window `K` and escape-step budget.
     pub const MAX_WINDOW: usize = 100_000;
+    /// Largest obstacle speed and `robot_speed` (m/s).
+    pub const MAX_SPEED: f64 = 1e4;
+    /// Most LiDAR beams.
+    pub const MAX_BEAMS: usize = 4096;
 }
 
 /// All planner parameters. Field names are the scenario format's JSON names.
@@ -75,6 +79,41 @@ pub struct Params {
     /// Ours: the distance d (m) of the `bounded` goal-distance factor
     /// `rho_g^n / (d^n + rho_g^n)`: about half strength at d from the goal.
     pub factor_distance: f64,
+    /// Ours (the vehicle, section 5.1): radius (m) of the vehicle's disc; every planner works
+    /// on the obstacles inflated by it. 0 = a point.
+    pub robot_radius: f64,
+    /// Ours: smallest turning radius (m); the heading may turn by at most
+    /// `step / min_turn_radius` per step. 0 = turns on the spot.
+    pub min_turn_radius: f64,
+    /// Ours: how far (m, to an obstacle's surface) the local planners see; JSON `null` or
+    /// absent = everything (stored as infinity).
+    #[serde(
+        serialize_with = "serialize_range",
+        deserialize_with = "deserialize_range"
+    )]
+    pub sensor_range: f64,
+    /// Ours: LiDAR beams over 360 degrees within `sensor_range`; the planner then sees the hit
+    /// points as point obstacles. 0 = no LiDAR (the sensed discs themselves).
+    pub lidar_beams: usize,
+    /// Ours: standard deviation (m) of the Gaussian noise on each LiDAR range.
+    pub lidar_noise: f64,
+    /// Ours: seed of the LiDAR noise (a run replays exactly).
+    pub lidar_seed: u64,
+    /// Ours: the vehicle's speed (m/s): a step of length d takes d / robot_speed seconds, while
+    /// moving obstacles travel `velocity * d / robot_speed`.
+    pub robot_speed: f64,
+}
+
+fn serialize_range<S: serde::Serializer>(v: &f64, s: S) -> Result<S::Ok, S::Error> {
+    if v.is_finite() {
+        s.serialize_some(v)
+    } else {
+        s.serialize_none()
+    }
+}
+
+fn deserialize_range<'de, D: serde::Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+    Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::INFINITY))
 }
 
 impl Default for Params {
@@ -99,12 +138,19 @@ impl Default for Params {
             safety_margin: 0.25,
             sensing_radius: 8.0,
             factor_distance: 3.0,
+            robot_radius: 0.0,
+            min_turn_radius: 0.0,
+            sensor_range: f64::INFINITY,
+            lidar_beams: 0,
+            lidar_noise: 0.0,
+            lidar_seed: 0,
+            robot_speed: 1.0,
         }
     }
 }
 
 /// Every parameter name, in documentation order.
-pub const PARAM_NAMES: [&str; 19] = [
+pub const PARAM_NAMES: [&str; 26] = [
     "k_att",
     "k_rep",
     "rho0",
@@ -124,6 +170,13 @@ pub const PARAM_NAMES: [&str; 19] = [
     "safety_margin",
     "sensing_radius",
     "factor_distance",
+    "robot_radius",
+    "min_turn_radius",
+    "sensor_range",
+    "lidar_beams",
+    "lidar_noise",
+    "lidar_seed",
+    "robot_speed",
 ];
 
 fn bad(name: &str, value: f64, reason: impl Into<String>) -> Error {
@@ -132,6 +185,16 @@ fn bad(name: &str, value: f64, reason: impl Into<String>) -> Error {
         value,
         reason: reason.into(),
     }
+}
+
+fn to_whole(name: &str, value: f64, min: usize, max: usize) -> Result<usize, Error> {
+    if !value.is_finite() || value.fract() != 0.0 {
+        return Err(bad(name, value, "must be a whole number"));
+    }
+    if value < min as f64 || value > max as f64 {
+        return Err(bad(name, value, format!("must be between {min} and {max}")));
+    }
+    Ok(value as usize)
 }
 
 fn to_count(name: &str, value: f64, max: usize) -> Result<usize, Error> {
@@ -170,6 +233,13 @@ impl Params {
             "safety_margin" => self.safety_margin,
             "sensing_radius" => self.sensing_radius,
             "factor_distance" => self.factor_distance,
+            "robot_radius" => self.robot_radius,
+            "min_turn_radius" => self.min_turn_radius,
+            "sensor_range" => self.sensor_range,
+            "lidar_beams" => self.lidar_beams as f64,
+            "lidar_noise" => self.lidar_noise,
+            "lidar_seed" => self.lidar_seed as f64,
+            "robot_speed" => self.robot_speed,
             other => return Err(Error::UnknownParam(other.to_string())),
         })
     }
@@ -205,6 +275,15 @@ impl Params {
             "safety_margin" => next.safety_margin = value,
             "sensing_radius" => next.sensing_radius = value,
             "factor_distance" => next.factor_distance = value,
+            "robot_radius" => next.robot_radius = value,
+            "min_turn_radius" => next.min_turn_radius = value,
+            "sensor_range" => next.sensor_range = value,
+            "lidar_beams" => next.lidar_beams = to_whole(name, value, 0, limits::MAX_BEAMS)?,
+            "lidar_noise" => next.lidar_noise = value,
+            "lidar_seed" => {
+                next.lidar_seed = to_whole(name, value, 0, 1 << 53)? as u64;
+            }
+            "robot_speed" => next.robot_speed = value,
             other => return Err(Error::UnknownParam(other.to_string())),
         }
         next.validate()?;
@@ -329,6 +408,52 @@ impl Params {
             limits::MAX_COORD,
             &mut errors,
         );
+        let length = |name: &str, v: f64, errors: &mut Vec<Error>| {
+            if !v.is_finite() || !(0.0..=limits::MAX_COORD).contains(&v) {
+                errors.push(bad(
+                    name,
+                    v,
+                    format!("must be between 0 and {:e} m", limits::MAX_COORD),
+                ));
+            }
+        };
+        length("robot_radius", self.robot_radius, &mut errors);
+        length("min_turn_radius", self.min_turn_radius, &mut errors);
+        length("lidar_noise", self.lidar_noise, &mut errors);
+        if self.sensor_range.is_nan()
+            || self.sensor_range <= 0.0
+            || (self.sensor_range.is_finite() && self.sensor_range > limits::MAX_COORD)
+        {
+            errors.push(bad(
+                "sensor_range",
+                self.sensor_range,
+                "must be > 0 m (or unset, JSON null / infinity, to see everything)",
+            ));
+        }
+        if self.lidar_beams > limits::MAX_BEAMS {
+            errors.push(bad(
+                "lidar_beams",
+                self.lidar_beams as f64,
+                format!("must be between 0 and {}", limits::MAX_BEAMS),
+            ));
+        }
+        if self.lidar_beams > 0 && !self.sensor_range.is_finite() {
+            errors.push(bad(
+                "lidar_beams",
+                self.lidar_beams as f64,
+                "a LiDAR needs a finite sensor_range (its beams' reach)",
+            ));
+        }
+        if !self.robot_speed.is_finite()
+            || self.robot_speed <= 0.0
+            || self.robot_speed > limits::MAX_SPEED
+        {
+            errors.push(bad(
+                "robot_speed",
+                self.robot_speed,
+                format!("must be > 0 and at most {:e} m/s", limits::MAX_SPEED),
+            ));
+        }
         errors
     }
 

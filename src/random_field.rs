@@ -80,6 +80,8 @@ pub fn random_scenario(spec: &FieldSpec, seed: u64) -> Scenario {
         start,
         goal,
         obstacles,
+        velocities: Vec::new(),
+        start_heading: None,
         params: Params::default(),
         expect: Default::default(),
     }
@@ -147,6 +149,8 @@ pub fn clutter_scenario(spec: &ClutterSpec, seed: u64) -> Scenario {
         start,
         goal,
         obstacles,
+        velocities: Vec::new(),
+        start_heading: None,
         params: Params::default(),
         expect: Default::default(),
     }

@@ -43,9 +43,112 @@ impl Expect {
 }
 
 /// One planning problem, as stored in `scenarios/*.json`.
+///
+/// In the file an obstacle may carry `velocity: [vx, vy]` (ours, moving obstacles); here the
+/// velocities sit beside the discs in [`Scenario::velocities`], so the planners' disc type
+/// stays two numbers and a point.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(from = "ScenarioFile", into = "ScenarioFile")]
+pub struct Scenario {
+    /// Short title.
+    pub name: String,
+    /// What the scene is and what it tests.
+    pub description: String,
+    /// `[xmin, ymin, xmax, ymax]` in metres.
+    pub bounds: [f64; 4],
+    /// Start `[x, y]`.
+    pub start: DVec2,
+    /// Goal `[x, y]`.
+    pub goal: DVec2,
+    /// Circle obstacles (their positions at time 0).
+    pub obstacles: Vec<Obstacle>,
+    /// Ours: the obstacles' velocities (m/s), one per obstacle, or empty when nothing moves.
+    pub velocities: Vec<DVec2>,
+    /// Ours: the vehicle's heading at the start (radians from +x, counter-clockwise); `None`:
+    /// toward the goal. Used by `min_turn_radius`.
+    pub start_heading: Option<f64>,
+    /// Overrides of the Table 1 defaults.
+    pub params: Params,
+    /// Expected outcomes, checked by the test suite.
+    pub expect: Expect,
+}
+
+/// An obstacle as written in the file: a disc, moving when it has a velocity.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ObstacleFile {
+    #[serde(with = "crate::geometry::point")]
+    center: DVec2,
+    radius: f64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    velocity: Option<[f64; 2]>,
+}
+
+impl From<ScenarioFile> for Scenario {
+    fn from(f: ScenarioFile) -> Self {
+        let moving = f.obstacles.iter().any(|o| o.velocity.is_some());
+        Self {
+            name: f.name,
+            description: f.description,
+            bounds: f.bounds,
+            start: f.start,
+            goal: f.goal,
+            velocities: if moving {
+                f.obstacles
+                    .iter()
+                    .map(|o| o.velocity.map_or(DVec2::ZERO, DVec2::from))
+                    .collect()
+            } else {
+                Vec::new()
+            },
+            obstacles: f
+                .obstacles
+                .iter()
+                .map(|o| Obstacle {
+                    center: o.center,
+                    radius: o.radius,
+                })
+                .collect(),
+            start_heading: f.start_heading,
+            params: f.params,
+            expect: f.expect,
+        }
+    }
+}
+
+impl From<Scenario> for ScenarioFile {
+    fn from(s: Scenario) -> Self {
+        Self {
+            obstacles: s
+                .obstacles
+                .iter()
+                .enumerate()
+                .map(|(i, o)| ObstacleFile {
+                    center: o.center,
+                    radius: o.radius,
+                    velocity: s
+                        .velocities
+                        .get(i)
+                        .filter(|v| **v != DVec2::ZERO)
+                        .map(|v| v.to_array()),
+                })
+                .collect(),
+            name: s.name,
+            description: s.description,
+            bounds: s.bounds,
+            start: s.start,
+            goal: s.goal,
+            start_heading: s.start_heading,
+            params: s.params,
+            expect: s.expect,
+        }
+    }
+}
+
+/// The file format of [`Scenario`].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct Scenario {
+struct ScenarioFile {
     /// Short title.
     #[serde(default, skip_serializing_if = "String::is_empty")]
     pub name: String,
@@ -60,9 +163,12 @@ pub struct Scenario {
     /// Goal `[x, y]`.
     #[serde(with = "crate::geometry::point")]
     pub goal: DVec2,
-    /// Circle obstacles.
+    /// Circle obstacles, each optionally with `velocity`.
     #[serde(default)]
-    pub obstacles: Vec<Obstacle>,
+    obstacles: Vec<ObstacleFile>,
+    /// Ours: the start heading (radians).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    start_heading: Option<f64>,
     /// Overrides of the Table 1 defaults; written back as only the values that differ.
     #[serde(
         default,
@@ -102,7 +208,12 @@ fn serialize_overrides<S: Serializer>(params: &Params, s: S) -> Result<S::Ok, S:
 fn is_count(name: &str) -> bool {
     matches!(
         name,
-        "max_iterations" | "trap_window" | "max_escape_steps" | "rrt_max_samples"
+        "max_iterations"
+            | "trap_window"
+            | "max_escape_steps"
+            | "rrt_max_samples"
+            | "lidar_beams"
+            | "lidar_seed"
     )
 }
 
@@ -184,6 +295,38 @@ impl Scenario {
                 });
             }
         }
+        if !self.velocities.is_empty() && self.velocities.len() != self.obstacles.len() {
+            errors.push(Error::Invalid(format!(
+                "velocities: {} given for {} obstacles (one per obstacle, or none)",
+                self.velocities.len(),
+                self.obstacles.len()
+            )));
+        }
+        for (i, v) in self.velocities.iter().enumerate() {
+            for (c, x) in [v.x, v.y].into_iter().enumerate() {
+                if !x.is_finite() {
+                    errors.push(Error::NonFinite {
+                        field: format!("obstacles[{i}].velocity[{c}]"),
+                        value: x,
+                    });
+                }
+            }
+            if v.is_finite() && v.length() > limits::MAX_SPEED {
+                errors.push(Error::Invalid(format!(
+                    "obstacles[{i}].velocity: speed {} m/s exceeds the limit of {:e} m/s",
+                    v.length(),
+                    limits::MAX_SPEED
+                )));
+            }
+        }
+        if let Some(h) = self.start_heading {
+            if !h.is_finite() {
+                errors.push(Error::NonFinite {
+                    field: "start_heading".into(),
+                    value: h,
+                });
+            }
+        }
         errors.extend(self.params.problems());
         if !errors.is_empty() {
             // Geometry checks below assume finite, sane numbers.
@@ -220,10 +363,33 @@ impl Scenario {
                         centre: Pt(o.center.x, o.center.y),
                         radius: o.radius,
                     });
+                } else if distance_point_circle(p, o) <= self.params.robot_radius {
+                    errors.push(Error::Invalid(format!(
+                        "the vehicle (robot_radius {} m) at the {what} {} would overlap obstacles[{i}] (centre {}, radius {}): its surface is only {} m away",
+                        self.params.robot_radius,
+                        Pt(p.x, p.y),
+                        Pt(o.center.x, o.center.y),
+                        o.radius,
+                        distance_point_circle(p, o)
+                    )));
                 }
             }
         }
+        let r = self.params.min_turn_radius;
+        if 2.0 * r > (x1 - x0).min(y1 - y0) {
+            errors.push(Error::Invalid(format!(
+                "min_turn_radius {r} m: a turn of the vehicle needs a circle {} m across, more than the map's smaller side ({} m), so no path can start",
+                2.0 * r,
+                (x1 - x0).min(y1 - y0)
+            )));
+        }
         errors
+    }
+
+    /// Ours: whether any obstacle moves.
+    #[must_use]
+    pub fn moving(&self) -> bool {
+        self.velocities.iter().any(|v| *v != DVec2::ZERO)
     }
 
     /// `Ok` when the scenario is valid, else every problem (see [`Error::Many`]).

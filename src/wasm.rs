@@ -7,7 +7,7 @@
 //! - [`World::paintField`]: the heat map painted from Rust into an `OffscreenCanvas` 2-D context
 //!   through web-sys (the page's worker calls it; no per-pixel work in JavaScript).
 //! - [`World::forceAt`]: the force breakdown (Eq. 2, Eq. 4 or Eqs. 7-8) at one point.
-//! - `planPacked()` / `planWithPacked()`: results with the path and steps as `Float64Array`s,
+//! - `planPacked()` / `planWithPacked()`: results with the path, steps and times as `Float64Array`s,
 //!   one structured value instead of one JS array per point.
 //! - [`validateScenario`]: the CLI's validation messages for a scenario object or JSON text.
 //!
@@ -29,7 +29,6 @@ use crate::planners::rrt::rrt_in;
 use crate::planners::{Context, Planner, PLANNERS};
 use crate::raster::Raster;
 use crate::scenario::Scenario;
-use crate::spatial::ObstacleSet;
 
 /// Installs the panic hook in development builds so a bug shows a Rust message in the console.
 #[wasm_bindgen(start)]
@@ -128,6 +127,13 @@ fn packed(r: &PlanResult) -> Result<JsValue, JsError> {
                 &out,
                 &"steps".into(),
                 &Float64Array::from(r.steps.as_slice()),
+            )
+        })
+        .and_then(|_| {
+            js_sys::Reflect::set(
+                &out,
+                &"times".into(),
+                &Float64Array::from(r.times.as_slice()),
             )
         })
         .map_err(|_| JsError::new("cannot build the packed result object"))?;
@@ -244,17 +250,20 @@ impl World {
         edit(&mut next)?;
         next.validate()?;
         let reindex = next.obstacles != self.scenario.obstacles
-            || next.params.rho0 != self.scenario.params.rho0;
+            || next.params.rho0 != self.scenario.params.rho0
+            || next.params.robot_radius != self.scenario.params.robot_radius;
         self.scenario = next;
         let s = &self.scenario;
         // Any edit can change the shortest path, so the caches go; the obstacle index is
         // rebuilt only when the obstacles or rho0 changed (a start or goal drag reuses it).
         if reindex {
-            let obstacles = ObstacleSet::new(&s.obstacles, s.params.rho0);
+            let obstacles = crate::planners::planning_obstacles(s);
             self.ctx = Context::from_parts(s.start, s.goal, s.bounds_rect(), obstacles, s.params);
         } else {
             self.ctx.reset(s.start, s.goal, s.bounds_rect(), s.params);
         }
+        self.ctx.velocities.clone_from(&s.velocities);
+        self.ctx.start_heading = s.start_heading;
         self.last = None;
         Ok(())
     }
@@ -399,6 +408,9 @@ impl World {
                 });
             }
             s.obstacles.push(Obstacle { center: c, radius });
+            if !s.velocities.is_empty() {
+                s.velocities.push(DVec2::ZERO);
+            }
             Ok(())
         })
         .map_err(js_err)?;
@@ -411,6 +423,9 @@ impl World {
         self.check_index(index).map_err(js_err)?;
         self.apply(|s| {
             s.obstacles.remove(index);
+            if index < s.velocities.len() {
+                s.velocities.remove(index);
+            }
         })
     }
 
@@ -805,6 +820,64 @@ impl World {
             kind,
         );
         Ok(Float64Array::from(out.as_slice()))
+    }
+
+    /// Ours: the discs at time `t` (s) of a scene with moving obstacles, flat `[x, y, r, ...]`
+    /// (the scene's radii, not inflated); the same positions the planner met (a result's
+    /// `times` give each path point's time).
+    #[wasm_bindgen(js_name = obstaclesAt)]
+    pub fn obstacles_at(&self, t: f64) -> Result<Float64Array, JsError> {
+        if !t.is_finite() || t < 0.0 {
+            return Err(JsError::new(&format!(
+                "time must be a finite number >= 0, got {t}"
+            )));
+        }
+        let s = &self.scenario;
+        let now = crate::vehicle::obstacles_at(&s.obstacles, &s.velocities, &s.bounds_rect(), t);
+        let mut v = Vec::with_capacity(now.len() * 3);
+        for o in &now {
+            v.extend_from_slice(&[o.center.x, o.center.y, o.radius]);
+        }
+        Ok(Float64Array::from(v.as_slice()))
+    }
+
+    /// Ours: the LiDAR hit points `[x0, y0, ...]` seen from `(x, y)` at time `t` for scan
+    /// number `step` (the planner's step index), exactly as the planner saw them; empty when
+    /// `lidar_beams` is 0.
+    #[wasm_bindgen(js_name = lidarScan)]
+    pub fn lidar_scan(&self, x: f64, y: f64, t: f64, step: f64) -> Result<Float64Array, JsError> {
+        let q = finite_point("point", x, y).map_err(js_err)?;
+        if !t.is_finite() || t < 0.0 || !step.is_finite() || step < 0.0 || step.fract() != 0.0 {
+            return Err(JsError::new(&format!(
+                "lidarScan needs a time >= 0 and a whole step >= 0, got {t} and {step}"
+            )));
+        }
+        let s = &self.scenario;
+        if s.params.lidar_beams == 0 {
+            return Ok(Float64Array::new_with_length(0));
+        }
+        let base = crate::vehicle::inflate(&s.obstacles, s.params.robot_radius);
+        let now = crate::vehicle::obstacles_at(&base, &s.velocities, &s.bounds_rect(), t);
+        let hits = crate::vehicle::lidar_scan(q, &now, &s.params, step as u64);
+        let flat: Vec<f64> = hits.iter().flat_map(|p| [p.x, p.y]).collect();
+        Ok(Float64Array::from(flat.as_slice()))
+    }
+
+    /// Ours: set obstacle `index`'s velocity (m/s); `(0, 0)` stops it.
+    #[wasm_bindgen(js_name = setVelocity)]
+    pub fn set_velocity(&mut self, index: usize, vx: f64, vy: f64) -> Result<(), JsError> {
+        self.check_index(index).map_err(js_err)?;
+        self.edit(|s| {
+            if s.velocities.is_empty() {
+                s.velocities = vec![DVec2::ZERO; s.obstacles.len()];
+            }
+            s.velocities[index] = DVec2::new(vx, vy);
+            if s.velocities.iter().all(|v| *v == DVec2::ZERO) {
+                s.velocities.clear();
+            }
+            Ok(())
+        })
+        .map_err(js_err)
     }
 
     /// The force breakdown at `(x, y)` toward `(tx, ty)` (default: the goal) for `field`:

@@ -31,6 +31,8 @@ fn scene(
             .map(|&(x, y, r)| Obstacle::new(x, y, r))
             .collect(),
         params: Params::default(),
+        velocities: Vec::new(),
+        start_heading: None,
         expect: Default::default(),
     }
 }

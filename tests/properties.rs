@@ -26,6 +26,8 @@ fn scene() -> impl Strategy<Value = Scenario> {
                 .map(|(x, y, r)| Obstacle::new(x * w, y * h, r))
                 .collect(),
             params: Params::default(),
+            velocities: Vec::new(),
+            start_heading: None,
             expect: Default::default(),
         })
 }

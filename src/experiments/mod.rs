@@ -331,8 +331,18 @@ pub fn run_all<T: Sync, R: Send>(
     out
 }
 
-/// Load every `*.json` scenario of `dir`, sorted by file name; the stem names it.
+/// Load every static `*.json` scenario of `dir`, sorted by file name; the stem names it. Scenes
+/// with moving obstacles (ours) are left to `apf vehicle`: the paper's experiments are about a
+/// static world.
 pub fn load_dir(dir: &Path) -> Result<Vec<(String, Scenario)>, String> {
+    Ok(load_all(dir)?
+        .into_iter()
+        .filter(|(_, s)| !s.moving())
+        .collect())
+}
+
+/// Every `*.json` scenario of `dir`, moving ones included, sorted by file name.
+pub fn load_all(dir: &Path) -> Result<Vec<(String, Scenario)>, String> {
     let mut files: Vec<_> = std::fs::read_dir(dir)
         .map_err(|e| format!("{}: cannot read: {e}", dir.display()))?
         .filter_map(|e| e.ok().map(|e| e.path()))

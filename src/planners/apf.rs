@@ -168,6 +168,10 @@ pub struct PlanResult {
     pub events: Vec<Event>,
     /// Path metrics.
     pub metrics: Metrics,
+    /// Ours: the time (s) at each path point when obstacles move (replay them with
+    /// `crate::vehicle::obstacles_at`); empty, and absent from JSON, otherwise.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub times: Vec<f64>,
 }
 
 impl PlanResult {
@@ -190,6 +194,12 @@ impl PlanResult {
 /// assert_eq!(r.outcome, apf::Outcome::Reached);
 /// ```
 pub fn plan(scenario: &Scenario, improvements: Improvements) -> Result<PlanResult, Error> {
+    // Ours: a footprint, a sensor, a turning limit or moving obstacles go through the vehicle.
+    if scenario.params.robot_radius > 0.0
+        || crate::vehicle::active(&scenario.params, &scenario.velocities)
+    {
+        return crate::planners::Context::new(scenario)?.run_toggles(improvements);
+    }
     scenario.validate()?;
     let obstacles = ObstacleSet::new(&scenario.obstacles, scenario.params.rho0);
     Ok(plan_in(
@@ -219,6 +229,60 @@ pub fn plan_in(
     improvements: Improvements,
 ) -> PlanResult {
     let clock = web_time::Instant::now();
+    let run = plan_loop(
+        start,
+        goal,
+        bounds,
+        params,
+        improvements,
+        &mut Static(obstacles),
+    );
+    run.finish(improvements, goal, bounds, obstacles, params, clock)
+}
+
+/// What the loop of Algorithm 1 perceives and collides with. The paper's static, all-seeing
+/// point robot is [`Static`]; ours (`crate::vehicle`) adds a sensor, moving obstacles and a
+/// turning limit. Everything is generic, so the paper's run compiles to the same arithmetic.
+pub(crate) trait Surroundings {
+    /// The obstacles the planner uses now, from `q`.
+    fn sensed(&mut self, q: DVec2) -> &ObstacleSet;
+    /// The direction the vehicle can actually take toward `dir` for a step of `delta`.
+    fn steer(&mut self, dir: DVec2, delta: f64) -> DVec2;
+    /// Time passes by one step of length `delta`.
+    fn advance(&mut self, delta: f64);
+    /// The vehicle at `q` touches an obstacle (true positions, now).
+    fn collides(&self, q: DVec2) -> bool;
+}
+
+/// The paper's world: every obstacle known, nothing moves, the robot turns on the spot.
+pub(crate) struct Static<'a>(pub(crate) &'a ObstacleSet);
+
+impl Surroundings for Static<'_> {
+    #[inline]
+    fn sensed(&mut self, _q: DVec2) -> &ObstacleSet {
+        self.0
+    }
+    #[inline]
+    fn steer(&mut self, dir: DVec2, _delta: f64) -> DVec2 {
+        dir
+    }
+    #[inline]
+    fn advance(&mut self, _delta: f64) {}
+    #[inline]
+    fn collides(&self, q: DVec2) -> bool {
+        self.0.nearest_distance_capped(q) <= 0.0
+    }
+}
+
+/// Algorithm 1 in `world` (see [`Surroundings`]); the caller computes the metrics.
+pub(crate) fn plan_loop<W: Surroundings>(
+    start: DVec2,
+    goal: DVec2,
+    bounds: &Bounds,
+    params: &Params,
+    improvements: Improvements,
+    world: &mut W,
+) -> Run {
     let kind = FieldKind::from_toggle(improvements.field);
     let mut q = start;
     let mut path = vec![start];
@@ -261,6 +325,7 @@ pub fn plan_in(
             }
         }
 
+        let obstacles = world.sensed(q);
         // (2b) Trap detection, Eq. (9), read as net displacement over the window.
         let k = params.trap_window;
         if step_no >= window_origin + k && (q - path[step_no - k]).length() < params.trap_threshold
@@ -320,24 +385,25 @@ pub fn plan_in(
             params.step_fixed
         };
 
-        // (5) Move along the unit force.
+        // (5) Move along the unit force (as far as the vehicle can turn toward it).
+        let dir = world.steer(dir, delta);
         q += dir * delta;
         path.push(q);
         steps.push(delta);
+        world.advance(delta);
 
         // (6) Collision: on or inside an obstacle's disc.
-        if obstacles.nearest_distance_capped(q) <= 0.0 {
+        if world.collides(q) {
             outcome = Outcome::Collision;
             break;
         }
     }
-    let run = Run {
+    Run {
         outcome,
         path,
         steps,
         events,
-    };
-    run.finish(improvements, goal, bounds, obstacles, params, clock)
+    }
 }
 
 /// What a planning loop produced, before its metrics (shared by the paper's loop and ours).
@@ -382,6 +448,7 @@ impl Run {
             steps: self.steps,
             events: self.events,
             metrics,
+            times: Vec::new(),
         }
     }
 }

@@ -198,6 +198,10 @@ pub struct Context {
     pub obstacles: ObstacleSet,
     /// Parameters.
     pub params: Params,
+    /// Ours: one velocity (m/s) per obstacle, or empty when nothing moves.
+    pub velocities: Vec<DVec2>,
+    /// Ours: the start heading (radians) for `min_turn_radius`; `None`: toward the goal.
+    pub start_heading: Option<f64>,
     yardstick: OnceCell<Option<ShortestPath>>,
     guidance: OnceCell<Option<ShortestPath>>,
 }
@@ -206,13 +210,16 @@ impl Context {
     /// Validate and index `scenario`.
     pub fn new(scenario: &Scenario) -> Result<Self, Error> {
         scenario.validate()?;
-        Ok(Self::from_parts(
+        let mut ctx = Self::from_parts(
             scenario.start,
             scenario.goal,
             scenario.bounds_rect(),
-            ObstacleSet::new(&scenario.obstacles, scenario.params.rho0),
+            planning_obstacles(scenario),
             scenario.params,
-        ))
+        );
+        ctx.velocities.clone_from(&scenario.velocities);
+        ctx.start_heading = scenario.start_heading;
+        Ok(ctx)
     }
 
     /// From already validated parts (the wasm handle keeps its own index).
@@ -230,6 +237,8 @@ impl Context {
             bounds,
             obstacles,
             params,
+            velocities: Vec::new(),
+            start_heading: None,
             yardstick: OnceCell::new(),
             guidance: OnceCell::new(),
         }
@@ -337,6 +346,9 @@ impl Context {
                 tree: Vec::new(),
             },
         };
+        if matches!(planner, Planner::Rrt | Planner::Shortest) {
+            crate::vehicle::replay_over_time(&mut run.result, &self.drive());
+        }
         run.result.metrics.set_yardstick(self.yardstick());
         Ok(run)
     }
@@ -344,6 +356,13 @@ impl Context {
     /// An APF run with `toggles`: the paper's Algorithm 1 when only its three are on, the
     /// extended loop of ours otherwise.
     pub fn run_toggles(&self, toggles: Improvements) -> Result<PlanResult, Error> {
+        let vehicle = crate::vehicle::active(&self.params, &self.velocities);
+        if vehicle && !toggles.beyond_paper() {
+            return Ok(crate::vehicle::plan_vehicle(&self.drive(), toggles));
+        }
+        if vehicle {
+            return self.run_extended_vehicle(toggles);
+        }
         if !toggles.beyond_paper() {
             return Ok(apf::plan_in(
                 self.start,
@@ -373,6 +392,56 @@ impl Context {
         ))
     }
 
+    /// The scene as the vehicle drives it.
+    fn drive(&self) -> crate::vehicle::Drive<'_> {
+        crate::vehicle::Drive {
+            start: self.start,
+            goal: self.goal,
+            bounds: self.bounds,
+            obstacles: &self.obstacles,
+            velocities: &self.velocities,
+            start_heading: self.start_heading,
+            params: &self.params,
+        }
+    }
+
+    /// Our extended loop with the vehicle: a sensor range narrows its own `sensing`; moving
+    /// obstacles, the turning limit and LiDAR are the paper loop's only (a specific error).
+    fn run_extended_vehicle(&self, toggles: Improvements) -> Result<PlanResult, Error> {
+        let p = &self.params;
+        let mut missing = Vec::new();
+        if self.velocities.iter().any(|v| *v != DVec2::ZERO) {
+            missing.push("moving obstacles");
+        }
+        if p.min_turn_radius > 0.0 {
+            missing.push("min_turn_radius");
+        }
+        if p.lidar_beams > 0 {
+            missing.push("lidar_beams");
+        }
+        if !missing.is_empty() {
+            return Err(Error::Invalid(format!(
+                "{} work with the paper's planners (traditional, improved and their toggles); the ingredients of ours ({}) do not support them yet",
+                missing.join(", "),
+                toggles.label()
+            )));
+        }
+        let mut ctx = Self::from_parts(
+            self.start,
+            self.goal,
+            self.bounds,
+            self.obstacles.clone(),
+            *p,
+        );
+        if toggles.sensing {
+            ctx.params.sensing_radius = p.sensing_radius.min(p.sensor_range);
+        }
+        let mut plain = ctx.params;
+        plain.sensor_range = f64::INFINITY;
+        ctx.params = plain;
+        ctx.run_toggles(toggles)
+    }
+
     fn unreachable(&self, toggles: Improvements) -> PlanResult {
         let path = vec![self.start];
         PlanResult {
@@ -383,7 +452,23 @@ impl Context {
             path,
             steps: Vec::new(),
             events: Vec::new(),
+            times: Vec::new(),
         }
+    }
+}
+
+/// The discs every planner works on: the scene's, inflated by `robot_radius` when the vehicle
+/// has a footprint (ours), indexed with reach rho0.
+#[must_use]
+pub fn planning_obstacles(scenario: &Scenario) -> ObstacleSet {
+    let r = scenario.params.robot_radius;
+    if r > 0.0 {
+        ObstacleSet::new(
+            &crate::vehicle::inflate(&scenario.obstacles, r),
+            scenario.params.rho0,
+        )
+    } else {
+        ObstacleSet::new(&scenario.obstacles, scenario.params.rho0)
     }
 }
 

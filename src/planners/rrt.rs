@@ -37,6 +37,15 @@ pub struct RrtRun {
 /// Validate `scenario` and run RRT with its parameters and `seed`.
 pub fn rrt(scenario: &Scenario, seed: u64) -> Result<RrtRun, Error> {
     scenario.validate()?;
+    // Ours: with a footprint or moving obstacles, through the registry (inflated discs; the
+    // static plan driven through the moving scene).
+    if scenario.params.robot_radius > 0.0 || scenario.moving() {
+        let run = crate::planners::run(scenario, crate::planners::Planner::Rrt, None, seed)?;
+        return Ok(RrtRun {
+            result: run.result,
+            tree: run.tree,
+        });
+    }
     let obstacles = ObstacleSet::new(&scenario.obstacles, scenario.params.rho0);
     Ok(rrt_in(
         scenario.start,
@@ -153,6 +162,7 @@ pub fn rrt_in(
             steps,
             events: Vec::new(),
             metrics,
+            times: Vec::new(),
         },
         tree,
     }

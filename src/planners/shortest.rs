@@ -149,6 +149,7 @@ pub fn plan_shortest(
         steps,
         events: Vec::new(),
         metrics,
+        times: Vec::new(),
     }
 }
 

@@ -1,0 +1,428 @@
+//! Ours (issue 11): footprint, turning limit, sensing range, LiDAR and moving obstacles.
+//! All defaults off: the paper's results are untouched (the golden suite checks the paths).
+
+mod common;
+
+#[cfg(target_family = "wasm")]
+use wasm_bindgen_test::wasm_bindgen_test as test;
+
+use apf::geometry::{distance_point_circle, Bounds};
+use apf::planners::{run, Context, Planner};
+use apf::random_field::{random_scenario, FieldSpec};
+use apf::vehicle::{inflate, lidar_scan, obstacles_at, position_at};
+use apf::{plan, Improvements, Obstacle, Outcome, Params, Scenario};
+use common::scenario;
+use glam::DVec2;
+
+fn scene(json: &str) -> Scenario {
+    Scenario::from_json(json).unwrap_or_else(|e| panic!("scene must load: {e}"))
+}
+
+#[test]
+fn vehicle_parameters_at_their_defaults_change_nothing() {
+    let s = scenario("s3_u_trap");
+    let mut explicit = s.clone();
+    for (name, v) in [
+        ("robot_radius", 0.0),
+        ("min_turn_radius", 0.0),
+        ("sensor_range", f64::INFINITY),
+        ("lidar_beams", 0.0),
+        ("lidar_noise", 0.0),
+        ("robot_speed", 1.0),
+    ] {
+        explicit.params.set(name, v).unwrap();
+    }
+    assert_eq!(
+        explicit.params,
+        Params::default(),
+        "the defaults are the defaults"
+    );
+    for imp in [Improvements::TRADITIONAL, Improvements::IMPROVED] {
+        let a = plan(&s, imp).unwrap();
+        let b = Context::new(&explicit).unwrap().run_toggles(imp).unwrap();
+        assert_eq!(a.path, b.path, "bit for bit the paper's path");
+        assert!(a.times.is_empty(), "no times without motion");
+    }
+}
+
+#[test]
+fn the_turning_limit_bounds_curvature_on_random_scenes() {
+    for seed in 0..24u64 {
+        let mut s = random_scenario(&FieldSpec::default(), seed);
+        let r = 0.5 + (seed % 5) as f64 * 0.5;
+        s.params.min_turn_radius = r;
+        s.start_heading = Some(seed as f64 * 0.7);
+        for imp in [Improvements::TRADITIONAL, Improvements::IMPROVED] {
+            let res = plan(&s, imp).unwrap();
+            assert!(
+                res.metrics.max_curvature <= 1.0 / r + 1e-9,
+                "seed {seed}, R {r}: curvature {} above 1/R = {}",
+                res.metrics.max_curvature,
+                1.0 / r
+            );
+            // The first step already respects the start heading.
+            if res.path.len() > 1 {
+                let d = res.path[1] - res.path[0];
+                let h = DVec2::from_angle(seed as f64 * 0.7);
+                let turn = h.perp_dot(d).atan2(h.dot(d)).abs();
+                assert!(
+                    turn <= d.length() / r + 1e-9,
+                    "seed {seed}: first turn {turn}"
+                );
+            }
+        }
+    }
+    // Without the limit the paper's S3 path turns much harder.
+    let free = plan(&scenario("s3_u_trap"), Improvements::IMPROVED).unwrap();
+    assert!(
+        free.metrics.max_curvature > 2.0,
+        "{}",
+        free.metrics.max_curvature
+    );
+}
+
+#[test]
+fn with_a_footprint_no_path_point_comes_within_the_radius_of_a_disc() {
+    for seed in 0..24u64 {
+        let mut s = random_scenario(&FieldSpec::default(), seed);
+        s.params.robot_radius = 0.3;
+        if s.validate().is_err() {
+            continue; // start or goal too close to a disc for this vehicle
+        }
+        for p in [
+            Planner::Traditional,
+            Planner::Improved,
+            Planner::Robust,
+            Planner::Rrt,
+        ] {
+            let r = run(&s, p, None, 0).unwrap().result;
+            let upto = if r.outcome == Outcome::Collision {
+                r.path.len() - 1
+            } else {
+                r.path.len()
+            };
+            for q in &r.path[..upto] {
+                for o in &s.obstacles {
+                    assert!(
+                        distance_point_circle(*q, o) >= 0.3 - 1e-9,
+                        "seed {seed} {}: a point {q} comes within {} of a disc",
+                        p.name(),
+                        distance_point_circle(*q, o)
+                    );
+                }
+            }
+            if r.outcome != Outcome::Collision {
+                let raw = r.path.iter().flat_map(|q| {
+                    s.obstacles
+                        .iter()
+                        .map(move |o| distance_point_circle(*q, o))
+                });
+                let raw = raw.fold(f64::INFINITY, f64::min);
+                let reported = r.metrics.min_clearance.unwrap();
+                assert!(
+                    (reported - (raw - 0.3)).abs() < 1e-9,
+                    "clearance is the vehicle disc's: {reported} vs {}",
+                    raw - 0.3
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn a_start_too_close_for_the_footprint_is_a_specific_error() {
+    let mut s = scenario("s1_open");
+    s.params.robot_radius = 100.0;
+    let err = s.validate().unwrap_err().to_string();
+    assert!(
+        err.contains("the vehicle (robot_radius 100 m) at the start"),
+        "{err}"
+    );
+}
+
+const MOVING: [&str; 3] = [
+    include_str!("../scenarios/s7_crossing.json"),
+    include_str!("../scenarios/s8_oncoming.json"),
+    include_str!("../scenarios/s9_overtaking.json"),
+];
+
+#[test]
+fn with_moving_obstacles_a_reached_run_never_touched_one() {
+    let mut scenes: Vec<Scenario> = MOVING.iter().map(|t| scene(t)).collect();
+    // And random fields whose discs all move.
+    for seed in 0..12u64 {
+        let mut s = random_scenario(&FieldSpec::default(), seed);
+        s.velocities = (0..s.obstacles.len())
+            .map(|i| DVec2::from_angle(i as f64 * 2.1 + seed as f64) * 0.6)
+            .collect();
+        scenes.push(s);
+    }
+    let mut reached = 0;
+    for s in &scenes {
+        for imp in [Improvements::TRADITIONAL, Improvements::IMPROVED] {
+            let r = plan(s, imp).unwrap();
+            assert_eq!(
+                r.times.len(),
+                r.path.len(),
+                "{}: one time per point",
+                s.name
+            );
+            for (k, w) in r.steps.iter().enumerate() {
+                let dt = r.times[k + 1] - r.times[k];
+                assert!(
+                    (dt - w / s.params.robot_speed).abs() < 1e-12,
+                    "a step takes its length / robot_speed"
+                );
+            }
+            if r.outcome != Outcome::Reached {
+                continue;
+            }
+            reached += 1;
+            for (q, t) in r.path.iter().zip(&r.times) {
+                for o in obstacles_at(&s.obstacles, &s.velocities, &s.bounds_rect(), *t) {
+                    assert!(
+                        distance_point_circle(*q, &o) > 0.0,
+                        "{}: the vehicle at {q} touched a disc at t = {t}",
+                        s.name
+                    );
+                }
+            }
+            assert!(r.metrics.min_clearance.unwrap() > 0.0);
+        }
+    }
+    assert!(reached >= 6, "most moving scenes are reached ({reached})");
+    // Ours: robust and guided do not support motion yet, and say so.
+    let err = run(&scenes[0], Planner::Robust, None, 0)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        err.contains("moving obstacles work with the paper's planners"),
+        "{err}"
+    );
+}
+
+#[test]
+fn a_static_global_plan_is_judged_against_the_moving_scene() {
+    let s = scene(MOVING[1]); // the oncoming disc
+    let r = run(&s, Planner::Rrt, None, 0).unwrap().result;
+    assert_eq!(r.times.len(), r.path.len());
+    assert!(
+        !r.metrics.strict_success,
+        "RRT plans at t = 0 and drives into the oncoming disc"
+    );
+    assert!(r.metrics.min_clearance.unwrap() < 0.0);
+}
+
+#[test]
+fn discs_bounce_off_the_bounds_and_replay_in_closed_form() {
+    let b = Bounds::from_array([0.0, 0.0, 10.0, 10.0]);
+    let o = Obstacle {
+        center: DVec2::new(5.0, 5.0),
+        radius: 1.0,
+    };
+    let v = DVec2::new(1.0, 0.5);
+    assert_eq!(position_at(&o, v, &b, 0.0), o.center);
+    for k in 0..200 {
+        let p = position_at(&o, v, &b, k as f64 * 0.37);
+        assert!(
+            p.x >= 1.0 - 1e-9 && p.x <= 9.0 + 1e-9 && p.y >= 1.0 - 1e-9 && p.y <= 9.0 + 1e-9,
+            "inside at step {k}: {p}"
+        );
+    }
+    // Period: 2 * (10 - 2) / |v| on each axis; x after 16 s, y after 32 s.
+    assert!((position_at(&o, v, &b, 32.0) - o.center).length() < 1e-9);
+    assert!(
+        (position_at(&o, v, &b, 4.0) - DVec2::new(9.0, 7.0)).length() < 1e-9,
+        "at the wall"
+    );
+    assert!(
+        (position_at(&o, v, &b, 5.0) - DVec2::new(8.0, 7.5)).length() < 1e-9,
+        "bounced back"
+    );
+}
+
+#[test]
+fn a_sensing_range_never_uses_an_obstacle_it_could_not_see() {
+    // A disc 2 m off the straight path: within rho0 (3 m), so an all-seeing planner bends
+    // away from it; a 1.5 m sensor never sees it.
+    let with = scene(
+        r#"{"bounds": [0,0,20,10], "start": [1,5], "goal": [19,5],
+        "obstacles": [{"center": [10, 7.5], "radius": 0.5}]}"#,
+    );
+    let without = scene(r#"{"bounds": [0,0,20,10], "start": [1,5], "goal": [19,5]}"#);
+    let mut blind = with.clone();
+    blind.params.sensor_range = 1.5;
+    for imp in [Improvements::TRADITIONAL, Improvements::IMPROVED] {
+        let seeing = plan(&with, imp).unwrap();
+        let sensed = plan(&blind, imp).unwrap();
+        let empty = plan(&without, imp).unwrap();
+        assert_ne!(
+            seeing.path, empty.path,
+            "the far disc changes the all-seeing path"
+        );
+        assert_eq!(sensed.path, empty.path, "unseen, it changes nothing");
+    }
+    // Robust narrows its own sensing to the sensor range.
+    let mut r = with.clone();
+    r.params.sensor_range = 1.5;
+    let a = run(&r, Planner::Robust, None, 0).unwrap().result;
+    let b = run(&without, Planner::Robust, None, 0).unwrap().result;
+    assert_eq!(
+        a.path, b.path,
+        "robust with a 1.5 m sensor ignores the disc too"
+    );
+}
+
+#[test]
+fn lidar_replays_exactly_and_its_noise_follows_the_seed() {
+    let mut s = scenario("s5_complex");
+    s.params.sensor_range = 5.0;
+    s.params.lidar_beams = 120;
+    s.params.lidar_noise = 0.05;
+    s.params.lidar_seed = 7;
+    let a = plan(&s, Improvements::IMPROVED).unwrap();
+    let b = plan(&s, Improvements::IMPROVED).unwrap();
+    assert_eq!(a.path, b.path, "same seed, same run");
+    s.params.lidar_seed = 8;
+    let c = plan(&s, Improvements::IMPROVED).unwrap();
+    assert_ne!(a.path, c.path, "another seed, other noise");
+    // A scan sees only within range, hits lie on (noisy) disc surfaces, and replays per step.
+    let p = s.params;
+    let o = s.obstacles[0];
+    let q = o.center + DVec2::new(0.0, o.radius + 1.0);
+    let discs = inflate(&s.obstacles, 0.0);
+    let hits = lidar_scan(q, &discs, &p, 3);
+    assert_eq!(hits, lidar_scan(q, &discs, &p, 3));
+    assert_ne!(
+        hits,
+        lidar_scan(q, &discs, &p, 4),
+        "each scan has its own noise"
+    );
+    assert!(!hits.is_empty());
+    for h in &hits {
+        assert!((*h - q).length() <= 5.0 + 1e-9);
+        let surface = discs
+            .iter()
+            .map(|o| distance_point_circle(*h, o).abs())
+            .fold(f64::INFINITY, f64::min);
+        assert!(surface < 0.5, "a hit near a surface: {surface}");
+    }
+    let mut noiseless = p;
+    noiseless.lidar_noise = 0.0;
+    for h in lidar_scan(q, &discs, &noiseless, 0) {
+        let surface = discs
+            .iter()
+            .map(|o| distance_point_circle(h, o).abs())
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            surface < 1e-9,
+            "without noise a hit is on a surface ({surface})"
+        );
+    }
+}
+
+#[test]
+fn bad_vehicle_inputs_get_specific_errors() {
+    let base = r#"{"bounds": [0,0,20,20], "start": [1,1], "goal": [19,19],
+        "obstacles": [{"center": [10,10], "radius": 1, "velocity": VEL}], "params": PARAMS}"#;
+    let try_scene = |vel: &str, params: &str| {
+        Scenario::from_json(&base.replace("VEL", vel).replace("PARAMS", params))
+            .map(|_| ())
+            .map_err(|e| e.to_string())
+    };
+    assert!(try_scene("[0.5, 0]", "{}").is_ok());
+    for (vel, params, want) in [
+        (
+            "[0, 0]",
+            r#"{"robot_radius": -1}"#,
+            "parameter robot_radius = -1",
+        ),
+        (
+            "[0, 0]",
+            r#"{"robot_speed": 0}"#,
+            "parameter robot_speed = 0",
+        ),
+        (
+            "[0, 0]",
+            r#"{"robot_speed": -2}"#,
+            "parameter robot_speed = -2",
+        ),
+        (
+            "[0, 0]",
+            r#"{"min_turn_radius": 15}"#,
+            "min_turn_radius 15 m: a turn of the vehicle needs a circle 30 m across",
+        ),
+        (
+            "[0, 0]",
+            r#"{"lidar_beams": 64}"#,
+            "a LiDAR needs a finite sensor_range",
+        ),
+        (
+            "[0, 0]",
+            r#"{"sensor_range": 0}"#,
+            "parameter sensor_range = 0",
+        ),
+        (
+            "[0, 0]",
+            r#"{"lidar_noise": -0.1}"#,
+            "parameter lidar_noise = -0.1",
+        ),
+        (
+            "[1e9, 0]",
+            "{}",
+            "obstacles[0].velocity: speed 1000000000 m/s exceeds the limit",
+        ),
+        ("[1, 2, 3]", "{}", "invalid scenario JSON"),
+        ("\"fast\"", "{}", "invalid scenario JSON"),
+    ] {
+        let err = try_scene(vel, params).unwrap_err();
+        assert!(
+            err.contains(want),
+            "{vel} {params}: expected `{want}`, got `{err}`"
+        );
+    }
+    // Non-finite numbers cannot be written in JSON; through the API they are refused too.
+    let mut s = scene(&base.replace("VEL", "[0.5, 0]").replace("PARAMS", "{}"));
+    s.velocities[0] = DVec2::new(f64::NAN, 0.0);
+    assert!(s
+        .validate()
+        .unwrap_err()
+        .to_string()
+        .contains("obstacles[0].velocity[0] must be a finite number"));
+    s.velocities[0] = DVec2::new(0.5, 0.0);
+    s.start_heading = Some(f64::INFINITY);
+    assert!(s
+        .validate()
+        .unwrap_err()
+        .to_string()
+        .contains("start_heading must be a finite number"));
+    let mut p = Params::default();
+    assert!(p
+        .set("lidar_beams", 2.5)
+        .unwrap_err()
+        .to_string()
+        .contains("whole number"));
+    assert!(
+        p.set("sensor_range", f64::INFINITY).is_ok(),
+        "infinity clears the range"
+    );
+}
+
+#[test]
+fn the_file_format_round_trips_velocities_and_the_heading() {
+    let s = scene(MOVING[0]);
+    assert!(s.moving());
+    let back = Scenario::from_json(&s.to_json()).unwrap();
+    assert_eq!(back, s);
+    assert!(s.to_json().contains("\"velocity\""));
+    let mut h = scenario("s1_open");
+    assert!(
+        !h.to_json().contains("velocity") && !h.to_json().contains("start_heading"),
+        "a static scene's JSON is unchanged"
+    );
+    h.start_heading = Some(1.25);
+    assert_eq!(
+        Scenario::from_json(&h.to_json()).unwrap().start_heading,
+        Some(1.25)
+    );
+}
