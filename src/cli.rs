@@ -186,6 +186,24 @@ enum Command {
         #[command(flatten)]
         common: ExperimentArgs,
     },
+    /// Ours: success and clearance against obstacle speed and against sensing range
+    /// (seeded random fields of section 4.7)
+    Vehicle {
+        /// Random fields per speed and per range.
+        #[arg(long, default_value_t = 100)]
+        fields: usize,
+        /// First seed (field i uses seed + i).
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// Obstacle speeds (m/s), comma-separated.
+        #[arg(long, default_value = "0,0.25,0.5,1,1.5", value_delimiter = ',')]
+        speeds: Vec<f64>,
+        /// Sensor ranges (m), comma-separated; `inf` = unlimited.
+        #[arg(long, default_value = "1,2,4,8,inf", value_delimiter = ',')]
+        ranges: Vec<f64>,
+        #[command(flatten)]
+        common: ExperimentArgs,
+    },
     /// Run every experiment with the paper's settings; refresh RESULTS.md and results/.
     Report {
         /// Folder of scenario files.
@@ -340,6 +358,41 @@ fn run_experiment(command: Command) -> Result<(), String> {
                     &settings,
                     run_opts(common.jobs)?,
                 )?,
+            )
+        }
+        Command::Vehicle {
+            fields,
+            seed,
+            speeds,
+            ranges,
+            common,
+        } => {
+            if fields == 0 || fields > 100_000 {
+                return Err(format!(
+                    "--fields must be between 1 and 100000, got {fields}"
+                ));
+            }
+            if speeds.is_empty()
+                || speeds.len() > 50
+                || speeds.iter().any(|v| {
+                    !(v.is_finite() && (0.0..=crate::params::limits::MAX_SPEED).contains(v))
+                })
+            {
+                return Err(format!(
+                    "--speeds must be 1 to 50 finite speeds in [0, 1e4] m/s, got {speeds:?}"
+                ));
+            }
+            if ranges.is_empty()
+                || ranges.len() > 50
+                || ranges.iter().any(|r| r.is_nan() || *r <= 0.0)
+            {
+                return Err(format!(
+                    "--ranges must be 1 to 50 ranges > 0 m (inf = unlimited), got {ranges:?}"
+                ));
+            }
+            emit(
+                &common,
+                report::vehicle_output(fields, seed, &speeds, &ranges, run_opts(common.jobs)?)?,
             )
         }
         Command::Report {

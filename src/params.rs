@@ -281,7 +281,7 @@ impl Params {
             "lidar_beams" => next.lidar_beams = to_whole(name, value, 0, limits::MAX_BEAMS)?,
             "lidar_noise" => next.lidar_noise = value,
             "lidar_seed" => {
-                next.lidar_seed = to_whole(name, value, 0, 1 << 53)? as u64;
+                next.lidar_seed = to_whole(name, value, 0, u32::MAX as usize)? as u64;
             }
             "robot_speed" => next.robot_speed = value,
             other => return Err(Error::UnknownParam(other.to_string())),

@@ -107,7 +107,8 @@ pub fn lidar_scan(q: DVec2, discs: &[Obstacle], params: &Params, step: u64) -> V
     let mut hits = Vec::with_capacity(n);
     for b in 0..n {
         let a = std::f64::consts::TAU * b as f64 / n as f64;
-        let dir = DVec2::new(a.cos(), a.sin());
+        // libm, not the platform's maths: the same beams natively and in the browser.
+        let dir = DVec2::new(libm::cos(a), libm::sin(a));
         let mut best = f64::INFINITY;
         for o in &near {
             if let Some(s) = ray_circle(q, dir, o) {

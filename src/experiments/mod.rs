@@ -22,6 +22,7 @@ pub mod robustness;
 pub mod sensitivity;
 pub mod steps;
 pub mod table2;
+pub mod vehicle;
 
 use std::path::Path;
 

@@ -10,7 +10,7 @@ use std::path::Path;
 
 use super::figures::{bars_svg, heatmap_svg, line_svg, lines_svg, paths_svg};
 use super::write_tables;
-use super::{ablation, density, ours, robustness, sensitivity, short_name, steps, table2};
+use super::{ablation, density, ours, robustness, sensitivity, short_name, steps, table2, vehicle};
 use super::{RunOptions, Table};
 use crate::params::Improvements;
 use crate::scenario::Scenario;
@@ -32,6 +32,8 @@ pub struct Settings {
     pub clutter_fields: usize,
     /// Ours: the densities of the sweep (discs per square metre).
     pub densities: Vec<f64>,
+    /// Ours: random fields per speed and per range in the vehicle sweeps.
+    pub vehicle_fields: usize,
 }
 
 impl Default for Settings {
@@ -44,6 +46,7 @@ impl Default for Settings {
             noise_trials: 50,
             clutter_fields: 100,
             densities: density::DENSITIES.to_vec(),
+            vehicle_fields: 100,
         }
     }
 }
@@ -235,6 +238,68 @@ pub fn robustness_output(
     ))
 }
 
+/// Ours: the vehicle sweeps (obstacle speed, sensing range) with their figures.
+pub fn vehicle_output(
+    fields: usize,
+    seed: u64,
+    speeds: &[f64],
+    ranges: &[f64],
+    opts: RunOptions,
+) -> Result<Output, String> {
+    let (speed, speed_cells) = vehicle::speed(fields, seed, speeds, opts);
+    let (sense, sense_cells) = vehicle::sensing(fields, seed, ranges, opts);
+    let series = |cells: &[vehicle::Cellwise],
+                  planners: &[crate::planners::Planner],
+                  x: &dyn Fn(f64) -> f64| {
+        planners
+            .iter()
+            .map(|p| {
+                (
+                    p.info().label.to_string(),
+                    cells
+                        .iter()
+                        .filter(|c| c.planner == *p)
+                        .map(|c| (x(c.x), 100.0 * c.successes as f64 / c.fields.max(1) as f64))
+                        .collect(),
+                )
+            })
+            .collect::<Vec<_>>()
+    };
+    let speed_svg = lines_svg(
+        "Ours: strict success against obstacle speed (vehicle 1 m/s)",
+        "obstacle speed (m/s)",
+        "strict success (%)",
+        &series(&speed_cells, &vehicle::SPEED_PLANNERS, &|x| x),
+        (0.0, 105.0),
+    )?;
+    // Unlimited range is drawn at twice the largest finite one.
+    let top = ranges
+        .iter()
+        .copied()
+        .filter(|r| r.is_finite())
+        .fold(1.0, f64::max);
+    let sense_svg = lines_svg(
+        "Ours: strict success against sensing range (rightmost point: unlimited)",
+        "sensor range (m)",
+        "strict success (%)",
+        &series(&sense_cells, &vehicle::RANGE_PLANNERS, &|x| {
+            if x.is_finite() {
+                x
+            } else {
+                2.0 * top
+            }
+        }),
+        (0.0, 105.0),
+    )?;
+    Ok((
+        vec![speed, sense],
+        vec![
+            ("vehicle_speed.svg".into(), speed_svg),
+            ("vehicle_sensing.svg".into(), sense_svg),
+        ],
+    ))
+}
+
 /// Write tables and figures of `out` into `dir`.
 pub fn save(dir: &Path, out: &Output) -> Result<(), String> {
     write_tables(dir, &out.0).map_err(|e| format!("{}: {e}", dir.display()))?;
@@ -261,6 +326,16 @@ pub fn all(
         (
             "robustness",
             robustness_output(&name, &focus.1, settings, opts)?,
+        ),
+        (
+            "vehicle",
+            vehicle_output(
+                settings.vehicle_fields,
+                settings.seed,
+                &vehicle::SPEEDS,
+                &vehicle::RANGES,
+                opts,
+            )?,
         ),
     ])
 }

@@ -1,6 +1,6 @@
 // Shared set-up for the browser suite: serve www/ on a free loopback port with http-server and
 // drive Debian's Chromium through playwright-core (no browser download).
-import { spawn } from 'node:child_process';
+import { spawn, spawnSync } from 'node:child_process';
 import { mkdirSync } from 'node:fs';
 import { createServer } from 'node:net';
 import { fileURLToPath } from 'node:url';
@@ -103,4 +103,11 @@ export async function drag(page, from, to, steps = 12) {
     await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r())));
   }
   await page.mouse.up();
+}
+
+// The native CLI (built by `cargo test --release` earlier in `make test`; built here if not).
+export function apf(args) {
+  const out = spawnSync('cargo', ['run', '--release', '--quiet', '--', ...args], { cwd: root, encoding: 'utf8', maxBuffer: 1 << 28 });
+  if (out.status !== 0) throw new Error(`apf ${args.join(' ')} failed (${out.status}): ${out.stderr}`);
+  return out.stdout;
 }

@@ -3,21 +3,14 @@
 // `apf robustness` (headless Chromium, real pointer events).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { spawnSync } from 'node:child_process';
 import { writeFileSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { startSession, selectScenario, settle, settledState, root, artifacts } from './harness.mjs';
+import { startSession, selectScenario, settle, settledState, artifacts, apf } from './harness.mjs';
 
 let session;
 before(async () => { session = await startSession(); });
 after(async () => { await session?.close(); });
 
-// The native CLI (built by `cargo test --release` earlier in `make test`; built here if not).
-function apf(args) {
-  const out = spawnSync('cargo', ['run', '--release', '--quiet', '--', ...args], { cwd: root, encoding: 'utf8', maxBuffer: 1 << 28 });
-  if (out.status !== 0) throw new Error(`apf ${args.join(' ')} failed (${out.status}): ${out.stderr}`);
-  return out.stdout;
-}
 
 async function setParam(page, name, value) {
   await page.locator(`#p-${name}`).fill(String(value));

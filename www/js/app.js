@@ -463,8 +463,10 @@ function render() {
   const heatOk = state.heat && state.heatVersion === state.version;
   const showRobot = ok && (state.robot.index > 0 || state.robot.playing);
   const forceOk = state.force && state.forceVersion === state.version && state.forceIndex === state.robot.index;
+  const vehicle = vehicleView(ok, showRobot);
   const frame = {
-    scene: state.scene,
+    scene: vehicle.scene,
+    vehicle,
     params: state.params,
     // Never a path, a tree or a field computed for a scene that is no longer on screen.
     result: ok ? state.result : null,
@@ -501,6 +503,29 @@ function queueFrame() {
   if (frameQueued) return;
   frameQueued = true;
   requestAnimationFrame(() => { frameQueued = false; applyDrag(); });
+}
+
+// Ours (the vehicle): where the obstacles are at the robot's moment (moving scenes), the
+// vehicle's disc, its sensor range and LiDAR hits, all from the model World (same formulas as
+// the planner in the worker).
+function vehicleView(ok, showRobot) {
+  const p = state.params;
+  const idx = ok && showRobot ? Math.min(state.robot.index, pointCount(state.result.path) - 1) : 0;
+  const at = idx > 0 ? pointAt(state.result.path, idx) : state.scene.start;
+  const times = ok && state.result.times && state.result.times.length ? state.result.times : null;
+  const t = times ? times[Math.min(idx, times.length - 1)] : 0;
+  const moving = state.scene.obstacles.some((o) => o.velocity && (o.velocity[0] || o.velocity[1]));
+  let scene = state.scene;
+  if (moving && t > 0) {
+    const flat = state.world.obstaclesAt(t);
+    scene = { ...state.scene, obstacles: state.scene.obstacles.map((o, i) => ({ ...o, center: [flat[3 * i], flat[3 * i + 1]] })) };
+  }
+  const range = Number.isFinite(p.sensor_range) ? p.sensor_range : null;
+  let rays = null;
+  if (p.lidar_beams > 0 && range !== null) {
+    try { rays = state.world.lidarScan(at[0], at[1], t, idx); } catch { rays = null; }
+  }
+  return { scene, moving, t, at, radius: p.robot_radius ?? 0, range, rays, heading: p.min_turn_radius > 0 ? state.scene.start_heading ?? null : null };
 }
 
 // The key under the map: every symbol on the canvas, the step-size bins of this run, the
@@ -748,7 +773,13 @@ function updateSelection() {
     $('selection').textContent = `obstacle ${sel.index + 1} at ${pt(o.center)}`;
     input.disabled = false;
     if (document.activeElement !== input) input.value = o.radius.toFixed(2);
+    const vel = o.velocity ?? [0, 0];
+    for (const [id, k] of [['sel-vx', 0], ['sel-vy', 1]]) {
+      $(id).disabled = false;
+      if (document.activeElement !== $(id)) $(id).value = String(+vel[k].toPrecision(6));
+    }
   } else {
+    for (const id of ['sel-vx', 'sel-vy']) { $(id).disabled = true; $(id).value = ''; }
     if (sel && sel.kind === 'obstacle') state.selected = null;
     $('selection').textContent = sel && sel.kind !== 'obstacle' ? `${sel.kind} selected` : 'nothing selected';
     input.disabled = true;
@@ -781,9 +812,12 @@ function buildParams() {
     const range = row.querySelector('input[type=range]');
     const num = row.querySelector('input[type=number]');
     const apply = (value) => {
-      if (tryEdit(`Parameter ${p.name}`, () => state.world.setParam(p.name, Number(value)))) changed({ undoKey: `param:${p.name}` });
+      let v = Number(value);
+      if (p.unlimitedAt !== undefined && (String(value).trim() === '' || v >= p.unlimitedAt)) v = Infinity;
+      if (tryEdit(`Parameter ${p.name}`, () => state.world.setParam(p.name, v))) changed({ undoKey: `param:${p.name}` });
       else syncParamInputs();
     };
+    if (p.unlimitedAt !== undefined) num.placeholder = 'unlimited';
     range.addEventListener('input', () => apply(range.value));
     num.addEventListener('change', () => apply(num.value));
   }
@@ -794,8 +828,9 @@ function syncParamInputs() {
     const v = state.params[p.name];
     const num = $(`p-${p.name}`);
     const range = $(`p-${p.name}-range`);
-    if (document.activeElement !== num) num.value = String(+v.toPrecision(6));
-    if (document.activeElement !== range) range.value = String(v);
+    const finite = Number.isFinite(v);
+    if (document.activeElement !== num) num.value = finite ? String(+v.toPrecision(6)) : '';
+    if (document.activeElement !== range) range.value = String(finite ? v : (p.unlimitedAt ?? p.max));
   }
 }
 
@@ -982,8 +1017,10 @@ function hitTest([x, y], pointerType = 'mouse') {
   const near = (p, r) => Math.hypot(p[0] - x, p[1] - y) <= r + tol;
   if (near(state.scene.start, 0)) return { kind: 'start' };
   if (near(state.scene.goal, 0)) return { kind: 'goal' };
-  for (let i = state.scene.obstacles.length - 1; i >= 0; i--) {
-    const o = state.scene.obstacles[i];
+  // Obstacles where they are drawn (a moving scene shows them at the robot's moment).
+  const drawn = state.lastFrame ? state.lastFrame.scene.obstacles : state.scene.obstacles;
+  for (let i = drawn.length - 1; i >= 0; i--) {
+    const o = drawn[i];
     if (near(o.center, o.radius)) return { kind: 'obstacle', index: i };
   }
   return null;
@@ -1002,7 +1039,9 @@ function applyDrag() {
   d.pending = null;
   state.inputAt = d.pendingAt;
   d.movedAt = performance.now();
-  if (moveSelected(d.kind, d.index, [p[0] - d.offset[0], p[1] - d.offset[1]])) changed({ keepPlayback: false });
+  // Paused in a moving scene: stay at the robot's moment, so the dragged obstacle stays put.
+  const keep = !!(state.lastFrame && state.lastFrame.vehicle.moving && !state.robot.playing && state.robot.index > 0);
+  if (moveSelected(d.kind, d.index, [p[0] - d.offset[0], p[1] - d.offset[1]])) changed({ keepPlayback: keep });
   // Refine the coarse drag-time field once the pointer rests.
   clearTimeout(state.refineTimer);
   state.refineTimer = setTimeout(() => { if (state.drag) repaintField(); }, REFINE_MS + 2);
@@ -1055,8 +1094,11 @@ function setupPointer() {
     if (state.tool === 'delete') { if (hit && hit.kind === 'obstacle') deleteObstacle(hit.index); return; }
     state.selected = hit;
     if (hit) {
-      const at = hit.kind === 'obstacle' ? state.scene.obstacles[hit.index].center : state.scene[hit.kind];
-      state.drag = { ...hit, offset: [p[0] - at[0], p[1] - at[1]], pending: null, movedAt: 0 };
+      const drawnAt = hit.kind === 'obstacle' && state.lastFrame ? state.lastFrame.scene.obstacles[hit.index].center : null;
+      const at = hit.kind === 'obstacle' ? (drawnAt ?? state.scene.obstacles[hit.index].center) : state.scene[hit.kind];
+      // A moving obstacle is dragged where it is drawn; the scene keeps its position at t = 0.
+      const base = hit.kind === 'obstacle' ? state.scene.obstacles[hit.index].center : at;
+      state.drag = { ...hit, offset: [p[0] - at[0] + (at[0] - base[0]), p[1] - at[1] + (at[1] - base[1])], pending: null, movedAt: 0 };
       c.setPointerCapture(ev.pointerId);
       ev.preventDefault();
     }
@@ -1093,7 +1135,8 @@ function setupPointer() {
     clearTimeout(state.refineTimer);
     if (c.hasPointerCapture(ev.pointerId)) c.releasePointerCapture(ev.pointerId);
     state.inputAt = performance.now();
-    changed(); // full-resolution field and the RRT that waits for the drag to end
+    const keep = !!(state.lastFrame && state.lastFrame.vehicle.moving && !state.robot.playing && state.robot.index > 0);
+    changed({ keepPlayback: keep }); // full-resolution field and the RRT that waits for the drag to end
   };
   c.addEventListener('pointerup', end);
   c.addEventListener('pointercancel', end);
@@ -1255,6 +1298,15 @@ function setupControls() {
     else updateSelection();
   });
 
+  for (const id of ['sel-vx', 'sel-vy']) {
+    $(id).addEventListener('change', () => {
+      const sel = state.selected;
+      if (!sel || sel.kind !== 'obstacle') return;
+      const vx = Number($('sel-vx').value || 0); const vy = Number($('sel-vy').value || 0);
+      if (tryEdit(`Obstacle ${sel.index + 1} velocity`, () => state.world.setVelocity(sel.index, vx, vy))) changed();
+      else updateSelection();
+    });
+  }
   $('reset-params').addEventListener('click', () => {
     if (tryEdit('Reset parameters', () => state.world.setParams(World.defaultParams()))) changed();
   });
@@ -1315,7 +1367,10 @@ function unpack(r) {
   if (!r) return null;
   const path = [];
   for (let i = 0; i < pointCount(r.path); i++) path.push(pointAt(r.path, i));
-  return { ...r, path, steps: Array.from(r.steps) };
+  const out = { ...r, path, steps: Array.from(r.steps) };
+  // As in the CLI's JSON: `times` only for a scene whose obstacles move.
+  if (r.times && r.times.length) out.times = Array.from(r.times); else delete out.times;
+  return out;
 }
 
 // Resolves once the worker has answered every request and the picture shows the current scene.
@@ -1394,6 +1449,9 @@ function installHook() {
     // The lesson on screen ({name, index, done}) or null, and the lessons with their steps.
     lesson: () => (lessons ? lessons.active() : null),
     lessons: () => (lessons ? lessons.list() : []),
+    // Ours (the vehicle): the obstacles as drawn now ({center, radius, velocity?}; a moving
+    // scene shows them at the robot's moment) and that moment's time in seconds.
+    drawnObstacles: () => (state.lastFrame ? { t: state.lastFrame.vehicle.t, obstacles: state.lastFrame.scene.obstacles } : null),
     // The key's entries in words, as drawn under the map (and into Save PNG).
     key: () => (state.lastFrame ? keyLabels(keyInfo(state.lastFrame, !!(state.heat && state.heatVersion === state.version))) : []),
     // Client x of path index i on the charts (for tests that hover like a user).

@@ -20,6 +20,14 @@ export const PARAMS = [
   { group: 'Beyond the paper (ours)', name: 'safety_margin', label: 'Safety margin (inflate)', unit: 'm', min: 0, max: 2, step: 0.05 },
   { group: 'Beyond the paper (ours)', name: 'sensing_radius', label: 'Sensing radius (sensing)', unit: 'm', min: 0.5, max: 30, step: 0.5 },
   { group: 'Beyond the paper (ours)', name: 'factor_distance', label: 'Bounded-factor distance d (bounded)', unit: 'm', min: 0.2, max: 20, step: 0.1 },
+  { group: 'The vehicle (ours)', name: 'robot_radius', label: 'Vehicle radius (footprint)', unit: 'm', min: 0, max: 2, step: 0.05 },
+  { group: 'The vehicle (ours)', name: 'min_turn_radius', label: 'Smallest turning radius (0: turns on the spot)', unit: 'm', min: 0, max: 5, step: 0.1 },
+  // The slider's top position (and an empty number box) means "sees everything".
+  { group: 'The vehicle (ours)', name: 'sensor_range', label: 'Sensor range (top of the slider or empty: unlimited)', unit: 'm', min: 0.5, max: 30.5, step: 0.5, unlimitedAt: 30.5 },
+  { group: 'The vehicle (ours)', name: 'lidar_beams', label: 'LiDAR beams (0: off; needs a sensor range)', unit: 'n', min: 0, max: 720, step: 1 },
+  { group: 'The vehicle (ours)', name: 'lidar_noise', label: 'LiDAR range noise (std. dev.)', unit: 'm', min: 0, max: 0.5, step: 0.01 },
+  { group: 'The vehicle (ours)', name: 'lidar_seed', label: 'LiDAR noise seed', unit: '#', min: 0, max: 100, step: 1 },
+  { group: 'The vehicle (ours)', name: 'robot_speed', label: 'Vehicle speed (sets how far obstacles move per step)', unit: 'm/s', min: 0.1, max: 5, step: 0.1 },
 ];
 
 // What each toggle changes, in plain words, with its equation.

@@ -311,6 +311,53 @@ export function draw(ctx, view, s) {
     }
   }
 
+  // Ours (the vehicle): obstacle velocities (an arrow for one second of motion), the start
+  // heading, the vehicle's disc to scale, its sensor range and LiDAR hits.
+  const v = s.vehicle;
+  if (v) {
+    for (const o of scene.obstacles) {
+      if (!o.velocity || !(o.velocity[0] || o.velocity[1])) continue;
+      const [cx, cy] = view.toPx(o.center);
+      arrow(ctx, cx, cy, o.velocity[0] * view.scale, -o.velocity[1] * view.scale, '#7a3cc8', 2);
+    }
+    const [vx, vy] = view.toPx(v.at);
+    if (v.range !== null) {
+      ctx.save();
+      ctx.strokeStyle = 'rgba(31,111,235,0.8)'; ctx.lineWidth = 1.5; ctx.setLineDash([6, 4]);
+      ctx.beginPath(); ctx.arc(vx, vy, v.range * view.scale, 0, 2 * Math.PI); ctx.stroke();
+      ctx.restore();
+    }
+    if (v.rays && v.rays.length) {
+      ctx.save();
+      ctx.strokeStyle = 'rgba(224,122,0,0.45)'; ctx.lineWidth = 1;
+      ctx.beginPath();
+      for (let i = 0; i + 1 < v.rays.length; i += 2) {
+        const [hx, hy] = view.toPx([v.rays[i], v.rays[i + 1]]);
+        ctx.moveTo(vx, vy); ctx.lineTo(hx, hy);
+      }
+      ctx.stroke();
+      ctx.fillStyle = '#e07a00';
+      ctx.beginPath();
+      for (let i = 0; i + 1 < v.rays.length; i += 2) {
+        const [hx, hy] = view.toPx([v.rays[i], v.rays[i + 1]]);
+        ctx.moveTo(hx + 2, hy); ctx.arc(hx, hy, 2, 0, 2 * Math.PI);
+      }
+      ctx.fill();
+      ctx.restore();
+    }
+    if (v.radius > 0) {
+      ctx.save();
+      ctx.fillStyle = 'rgba(255,255,255,0.35)'; ctx.strokeStyle = '#111'; ctx.lineWidth = 1.5; ctx.setLineDash([3, 2]);
+      ctx.beginPath(); ctx.arc(vx, vy, v.radius * view.scale, 0, 2 * Math.PI); ctx.fill(); ctx.stroke();
+      ctx.restore();
+    }
+    if (v.heading !== null || s.params.min_turn_radius > 0) {
+      const h = v.heading ?? Math.atan2(scene.goal[1] - scene.start[1], scene.goal[0] - scene.start[0]);
+      const [sx, sy] = view.toPx(scene.start);
+      arrow(ctx, sx, sy, 26 * Math.cos(h), -26 * Math.sin(h), '#067647', 2.5);
+    }
+  }
+
   // Goal with its tolerance ring, start, robot.
   const g = view.toPx(scene.goal);
   ctx.save();
@@ -405,6 +452,14 @@ function keyItems(info) {
   if (L.contours && f.contours) items.push([line('rgba(120,120,120,0.9)', [], 1), 'equipotential contour']);
   if (f.robot) items.push([sw((c, x, y) => { c.fillStyle = '#fff'; c.strokeStyle = '#111'; c.lineWidth = 2; c.beginPath(); c.arc(x + 11, y, 6, 0, 7); c.fill(); c.stroke(); }), 'robot (playback)']);
   for (const [label, , color] of forceParts(f.robotForces)) items.push([sw((c, x, y) => arrow(c, x + 2, y, 18, 0, color, 2.5)), `${label}, to scale`]);
+  const v = f.vehicle;
+  if (v) {
+    if (f.scene.obstacles.some((o) => o.velocity && (o.velocity[0] || o.velocity[1]))) items.push([sw((c, x, y) => arrow(c, x + 2, y, 18, 0, '#7a3cc8', 2)), `obstacle velocity (1 s of motion)${v.t > 0 ? `; shown at t = ${v.t.toFixed(1)} s` : ''}`]);
+    if (v.radius > 0) items.push([sw((c, x, y) => { c.strokeStyle = '#111'; c.setLineDash([3, 2]); c.beginPath(); c.arc(x + 11, y, 7, 0, 7); c.stroke(); }), `vehicle, to scale (robot_radius ${v.radius} m)`]);
+    if (v.range !== null) items.push([sw((c, x, y) => { c.strokeStyle = 'rgba(31,111,235,0.8)'; c.setLineDash([4, 3]); c.beginPath(); c.arc(x + 11, y, 8, 0, 7); c.stroke(); }), `sensor range ${v.range} m`]);
+    if (v.rays && v.rays.length) items.push([sw((c, x, y) => { c.fillStyle = '#e07a00'; c.beginPath(); c.arc(x + 11, y, 3, 0, 7); c.fill(); }), `LiDAR hits (${v.rays.length / 2} of ${f.params.lidar_beams} beams)`]);
+    if (f.params.min_turn_radius > 0) items.push([sw((c, x, y) => arrow(c, x + 2, y, 18, 0, '#067647', 2.5)), `start heading (turning radius ${f.params.min_turn_radius} m)`]);
+  }
   if (f.mark) items.push([sw((c, x, y) => { c.strokeStyle = '#111'; c.lineWidth = 2.5; c.setLineDash([4, 3]); c.beginPath(); c.arc(x + 11, y, 7, 0, 7); c.stroke(); }), 'lesson: the spot to drag to']);
   return items;
 }

@@ -61,7 +61,12 @@ function plan(job) {
   world.setToggles(job.toggles);
   const result = world.planPacked();
   const compare = {};
-  for (const name of job.wants.compare) compare[name] = world.planWithPacked(name);
+  // A planner that cannot run this scene (ours with moving obstacles, say) is left out of
+  // the comparison with its reason instead of failing the whole job.
+  const skipped = {};
+  for (const name of job.wants.compare) {
+    try { compare[name] = world.planWithPacked(name); } catch (e) { skipped[name] = message(e); }
+  }
   let shortest = null;
   let shortestResult = null;
   if (job.wants.shortest) {
@@ -72,7 +77,7 @@ function plan(job) {
       shortest = null; // a scene beyond the exact search's size: no yardstick drawn
     }
   }
-  cached = { result, compare, shortest, shortestResult, planMs: performance.now() - t0, profile: profileOf(result, job.toggles) };
+  cached = { result, compare, skipped, shortest, shortestResult, planMs: performance.now() - t0, profile: profileOf(result, job.toggles) };
   planKey = key;
   return cached;
 }
@@ -122,13 +127,13 @@ function runJob(job) {
     const transfer = [];
     const give = (r) => {
       if (!r) return r;
-      const out = { ...r, path: r.path.slice(), steps: r.steps.slice() };
-      transfer.push(out.path.buffer, out.steps.buffer);
+      const out = { ...r, path: r.path.slice(), steps: r.steps.slice(), times: r.times ? r.times.slice() : new Float64Array(0) };
+      transfer.push(out.path.buffer, out.steps.buffer, out.times.buffer);
       return out;
     };
     const compare = {};
     for (const [name, r] of Object.entries(p.compare)) compare[name] = give(r);
-    post({ type: 'result', seq: job.seq, version: job.version, result: give(p.result), compare,
+    post({ type: 'result', seq: job.seq, version: job.version, result: give(p.result), compare, skipped: p.skipped,
       shortest: p.shortest, shortestResult: give(p.shortestResult), arrows, force, forceIndex: w.force ? w.force.index : -1,
       profile: p.profile,
       ms: { plan: p.planMs, load: tLoad, paint: w.field ? lastSplit.paint : 0, bitmap: w.field ? lastSplit.bitmap : 0,
