@@ -373,6 +373,11 @@ impl Context {
                 toggles,
             ));
         }
+        self.run_extended(toggles, &self.params)
+    }
+
+    /// Our extended loop with `toggles` and `params` (the context's, or narrowed by a sensor).
+    fn run_extended(&self, toggles: Improvements, params: &Params) -> Result<PlanResult, Error> {
         let guidance = if toggles.waypoints {
             match self.guidance()? {
                 Some(p) => Some(p.path.as_slice()),
@@ -386,7 +391,7 @@ impl Context {
             self.goal,
             &self.bounds,
             &self.obstacles,
-            &self.params,
+            params,
             toggles,
             guidance,
         ))
@@ -426,20 +431,11 @@ impl Context {
                 toggles.label()
             )));
         }
-        let mut ctx = Self::from_parts(
-            self.start,
-            self.goal,
-            self.bounds,
-            self.obstacles.clone(),
-            *p,
-        );
+        let mut narrowed = *p;
         if toggles.sensing {
-            ctx.params.sensing_radius = p.sensing_radius.min(p.sensor_range);
+            narrowed.sensing_radius = p.sensing_radius.min(p.sensor_range);
         }
-        let mut plain = ctx.params;
-        plain.sensor_range = f64::INFINITY;
-        ctx.params = plain;
-        ctx.run_toggles(toggles)
+        self.run_extended(toggles, &narrowed)
     }
 
     fn unreachable(&self, toggles: Improvements) -> PlanResult {
