@@ -210,6 +210,8 @@ function spawnWorker() {
     pipe.starting = null;
     w.onerror = (e) => showError(`The planning worker failed: ${e.message || 'unknown error'}; reload the page.`);
     pump();
+    // A restart with nothing to send (Cancel) settles here: tell whoever waits.
+    updateBusy();
   });
   w.postMessage({ type: 'init', module: pipe.module });
   return pipe.starting;
@@ -706,16 +708,19 @@ function updateReadout() {
   }
   const mag = (v) => Math.hypot(v[0], v[1]);
   const vec = (v) => `(${fmt(v[0])}, ${fmt(v[1])}) |${fmt(mag(v))}|`;
+  // Short lines (the key names each part in words), so two columns fit beside each other.
   const lines = [
-    `robot ${pt(q)} at step ${idx} of ${n - 1}, target ${pt(target)}`,
-    `attractive F_att (Eq. 2)   ${vec(f.attractive)}`,
-    `repulsive  F_rep (${{ improved: 'Eq. 6', bounded: 'Eq. 6, bounded factor (ours)' }[kind] ?? 'Eq. 4'})   ${vec(f.repulsive)}`,
+    `robot ${pt(q)} at step ${idx} of ${n - 1}`,
+    `target ${pt(target)}`,
+    `F_att  (Eq. 2) attractive    ${vec(f.attractive)}`,
+    `F_rep  (${{ improved: 'Eq. 6', bounded: 'Eq. 6*' }[kind] ?? 'Eq. 4'}) repulsive     ${vec(f.repulsive)}`,
   ];
   if (kind !== 'traditional') {
-    lines.push(`  away from obstacles F_rep1 (Eq. 7) ${vec(f.rep1)}`);
-    lines.push(`  toward the target  F_rep2 (Eq. 8) ${vec(f.rep2)}`);
+    lines.push(`F_rep1 (Eq. 7) from obstacles ${vec(f.rep1)}`);
+    lines.push(`F_rep2 (Eq. 8) to the target  ${vec(f.rep2)}`);
   }
-  lines.push(`resultant F                ${vec(f.total)}`);
+  lines.push(`F      resultant             ${vec(f.total)}`);
+  if (kind === 'bounded') lines.push('* with the bounded factor (ours)');
   if (idx < r.steps.length) lines.push(`next step ${fmt(r.steps[idx], 3)} m`);
   $('readout').textContent = lines.join('\n');
   if (charts) charts.cursor(idx);
