@@ -130,20 +130,7 @@ pub fn path_length(path: &[DVec2]) -> f64 {
 /// to `[-pi, pi]`. Zero-length segments carry no heading and are skipped.
 #[must_use]
 pub fn smoothness(path: &[DVec2]) -> f64 {
-    let mut total = 0.0;
-    let mut prev: Option<f64> = None;
-    for w in path.windows(2) {
-        let d = w[1] - w[0];
-        if d == DVec2::ZERO {
-            continue;
-        }
-        let heading = d.y.atan2(d.x);
-        if let Some(p) = prev {
-            total += wrap_angle(heading - p).abs();
-        }
-        prev = Some(heading);
-    }
-    total
+    turns(path).fold(0.0, |total, (turn, _)| total + turn)
 }
 
 /// The largest turn-per-metre of `path`: at each interior point, the heading change between
@@ -151,20 +138,23 @@ pub fn smoothness(path: &[DVec2]) -> f64 {
 /// segment's length.
 #[must_use]
 pub fn max_curvature(path: &[DVec2]) -> f64 {
-    let mut best = 0.0f64;
+    turns(path).fold(0.0, |best, (turn, len)| best.max(turn / len))
+}
+
+/// Each absolute heading change of `path` (wrapped to `[-pi, pi]`) with the length of the
+/// segment that leaves the turn; zero-length segments carry no heading and are skipped.
+fn turns(path: &[DVec2]) -> impl Iterator<Item = (f64, f64)> + '_ {
     let mut prev: Option<f64> = None;
-    for w in path.windows(2) {
+    path.windows(2).filter_map(move |w| {
         let d = w[1] - w[0];
         if d == DVec2::ZERO {
-            continue;
+            return None;
         }
         let heading = d.y.atan2(d.x);
-        if let Some(p) = prev {
-            best = best.max(wrap_angle(heading - p).abs() / d.length());
-        }
+        let turn = prev.map(|p| (wrap_angle(heading - p).abs(), d.length()));
         prev = Some(heading);
-    }
-    best
+        turn
+    })
 }
 
 /// Wrap an angle to `[-pi, pi]`.

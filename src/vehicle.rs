@@ -32,16 +32,10 @@ use crate::planners::apf::{plan_loop, PlanResult, Surroundings};
 use crate::spatial::ObstacleSet;
 
 /// The discs grown by `r` (the vehicle's radius): planning a point among them is planning the
-/// vehicle's disc among the originals.
+/// vehicle's disc among the originals (the same growth as the `inflate` ingredient's margin).
 #[must_use]
 pub fn inflate(obstacles: &[Obstacle], r: f64) -> Vec<Obstacle> {
-    obstacles
-        .iter()
-        .map(|o| Obstacle {
-            center: o.center,
-            radius: o.radius + r,
-        })
-        .collect()
+    crate::planners::robust::inflated(obstacles, r)
 }
 
 /// Where a disc that starts at `o.center` with velocity `v` is at time `t`: a straight line,
