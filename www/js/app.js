@@ -536,16 +536,19 @@ let RAMP = null;
 function keyInfo(frame, heatOk) {
   return { frame, heat: heatOk && state.layers.heat ? { ...state.legend, ramp: RAMP ??= colorRamp(256), shared: !!state.sharedScale } : null };
 }
-// The key follows the picture on the next frame (every 150 ms while a drag moves), off the
-// critical path from an edit to the repainted map.
-let keyTimer = 0;
-let keyFrame = 0;
-let keySig = '';
-function scheduleKey() {
-  if (keyTimer || keyFrame) return;
-  const run = () => { keyTimer = 0; keyFrame = 0; drawKeyCanvas(state.lastFrame, state.lastHeatOk); };
-  if (state.drag) keyTimer = setTimeout(run, 150); else keyFrame = requestAnimationFrame(run);
+// Work that follows the picture but is off the critical path from an edit to the repainted
+// map (the key, the charts): one run on the next frame, at most every 150 ms while a drag moves.
+function deferred(fn) {
+  let waiting = false;
+  return () => {
+    if (waiting) return;
+    waiting = true;
+    const run = () => { waiting = false; fn(); };
+    if (state.drag) setTimeout(run, 150); else requestAnimationFrame(run);
+  };
 }
+let keySig = '';
+const scheduleKey = deferred(() => drawKeyCanvas(state.lastFrame, state.lastHeatOk));
 function drawKeyCanvas(frame, heatOk) {
   const c = $('key');
   c.hidden = !state.layers.legend;
@@ -729,15 +732,7 @@ function updateReadout() {
 // The charts under the canvas: potential and |F| (from the worker), step size and distance to
 // the goal, at most CHART_POINTS points each.
 const CHART_POINTS = 2000;
-// Charts are redrawn off the result's critical path: on the next frame, and while a drag is
-// moving at most every 150 ms (the picture of the scene comes first).
-let chartTimer = 0;
-let chartFrame = 0;
-function scheduleCharts() {
-  if (chartTimer || chartFrame) return;
-  if (state.drag) chartTimer = setTimeout(() => { chartTimer = 0; updateCharts(); }, 150);
-  else chartFrame = requestAnimationFrame(() => { chartFrame = 0; updateCharts(); });
-}
+const scheduleCharts = deferred(() => updateCharts());
 function updateCharts() {
   if (!charts) return;
   if (!resultOk()) { charts.update(null); return; }
