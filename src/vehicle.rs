@@ -82,6 +82,25 @@ pub fn obstacles_at(
         .collect()
 }
 
+/// The discs at time `t` as the vehicle's footprint meets them: each disc where the scene puts
+/// it ([`obstacles_at`], from its own radius), then grown by `robot_radius`.
+#[must_use]
+pub fn footprint_at(
+    discs: &[Obstacle],
+    velocities: &[DVec2],
+    bounds: &Bounds,
+    t: f64,
+    params: &Params,
+) -> Vec<Obstacle> {
+    let now = obstacles_at(discs, velocities, bounds, t);
+    let r = params.robot_radius;
+    if r > 0.0 {
+        inflate(&now, r)
+    } else {
+        now
+    }
+}
+
 /// One LiDAR scan from `q` over `discs`: `params.lidar_beams` beams evenly over 360 degrees
 /// (beam 0 along +x), each reaching `sensor_range`; a beam that hits a disc returns the hit
 /// distance plus Gaussian noise of `lidar_noise` (clamped to the range). Returns the hit points.
@@ -147,6 +166,7 @@ pub fn active(params: &Params, velocities: &[DVec2]) -> bool {
 
 /// The loop's world with the vehicle: what it senses, how it turns, how time moves the discs.
 pub struct Vehicle<'a> {
+    /// The scene's discs at time 0, as the scene gives them (not inflated).
     base: &'a [Obstacle],
     velocities: &'a [DVec2],
     bounds: Bounds,
@@ -165,10 +185,13 @@ pub struct Vehicle<'a> {
 
 impl<'a> Vehicle<'a> {
     /// A vehicle at `start` (heading `start_heading`, default toward `goal`) among `base` (the
-    /// discs already inflated by the footprint) moving with `velocities`.
+    /// scene's true discs at time 0) moving with `velocities`; `inflated` is `base` grown by the
+    /// footprint, indexed with reach rho0 (the discs as the planner meets them at time 0).
     #[must_use]
+    #[allow(clippy::too_many_arguments)]
     pub fn new(
         base: &'a [Obstacle],
+        inflated: &ObstacleSet,
         velocities: &'a [DVec2],
         bounds: Bounds,
         params: &'a Params,
@@ -188,7 +211,7 @@ impl<'a> Vehicle<'a> {
             time: 0.0,
             step: 0,
             heading,
-            truth: ObstacleSet::new(base, params.rho0),
+            truth: inflated.clone(),
             view: None,
             times: vec![0.0],
         }
@@ -246,7 +269,9 @@ impl Surroundings for Vehicle<'_> {
         self.step += 1;
         self.times.push(self.time);
         if self.moving() {
-            let now = obstacles_at(self.base, self.velocities, &self.bounds, self.time);
+            // Issue 21: every disc moves as the scene says (its own radius decides where it
+            // bounces); the footprint is added to the positions afterwards.
+            let now = footprint_at(self.base, self.velocities, &self.bounds, self.time, self.params);
             self.truth = ObstacleSet::new(&now, self.params.rho0);
         }
     }
@@ -264,6 +289,8 @@ pub struct Drive<'a> {
     pub goal: DVec2,
     /// Bounds.
     pub bounds: Bounds,
+    /// The scene's true discs at time 0 (positions over time come from these).
+    pub discs: &'a [Obstacle],
     /// The discs at time 0, inflated by `robot_radius`.
     pub obstacles: &'a ObstacleSet,
     /// One velocity per disc, or empty.
@@ -282,7 +309,8 @@ pub struct Drive<'a> {
 pub fn plan_vehicle(d: &Drive<'_>, improvements: Improvements) -> PlanResult {
     let clock = web_time::Instant::now();
     let mut world = Vehicle::new(
-        d.obstacles.all(),
+        d.discs,
+        d.obstacles,
         d.velocities,
         d.bounds,
         d.params,
@@ -335,11 +363,13 @@ pub fn replay_over_time(result: &mut PlanResult, d: &Drive<'_>) {
 
 /// Clearance and segment checks against the discs where they were at each point's time.
 fn over_time(m: &mut Metrics, path: &[DVec2], times: &[f64], d: &Drive<'_>) {
-    let base = d.obstacles.all();
-    if base.is_empty() {
+    if d.discs.is_empty() {
         return;
     }
-    let at = |k: usize| obstacles_at(base, d.velocities, &d.bounds, times[k.min(times.len() - 1)]);
+    let at = |k: usize| {
+        let t = times[k.min(times.len() - 1)];
+        footprint_at(d.discs, d.velocities, &d.bounds, t, d.params)
+    };
     let mut clearance = f64::INFINITY;
     let mut clear = true;
     let mut prev = at(0);

@@ -262,6 +262,7 @@ impl World {
         } else {
             self.ctx.reset(s.start, s.goal, s.bounds_rect(), s.params);
         }
+        self.ctx.discs.clone_from(&s.obstacles);
         self.ctx.velocities.clone_from(&s.velocities);
         self.ctx.start_heading = s.start_heading;
         self.last = None;
@@ -856,8 +857,13 @@ impl World {
         if s.params.lidar_beams == 0 {
             return Ok(Float64Array::new_with_length(0));
         }
-        let base = crate::vehicle::inflate(&s.obstacles, s.params.robot_radius);
-        let now = crate::vehicle::obstacles_at(&base, &s.velocities, &s.bounds_rect(), t);
+        let now = crate::vehicle::footprint_at(
+            &s.obstacles,
+            &s.velocities,
+            &s.bounds_rect(),
+            t,
+            &s.params,
+        );
         let hits = crate::vehicle::lidar_scan(q, &now, &s.params, step as u64);
         let flat: Vec<f64> = hits.iter().flat_map(|p| [p.x, p.y]).collect();
         Ok(Float64Array::from(flat.as_slice()))

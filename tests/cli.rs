@@ -413,3 +413,46 @@ fn field_prints_the_sampled_potential_as_json_or_csv_and_refuses_bad_options() {
         );
     }
 }
+
+/// Issue 21: the judge measures the vehicle against the discs where the scene puts them. The
+/// CLI's `times`, with the discs' closed-form motion written out here, give the clearance.
+#[test]
+fn moving_clearance_comes_from_the_real_discs_whatever_the_vehicle() {
+    // One disc of 0.3 m at (10, 5), 1 m/s to the right, in [0, 0, 12, 10]; its centre reflects
+    // at x = 0.3 and x = 11.7. The vehicle (0.3 m) drives up through its lane.
+    let file = tmp_file(
+        "bouncer.json",
+        r#"{"bounds": [0, 0, 12, 10], "start": [11, 1], "goal": [11, 9],
+            "obstacles": [{"center": [10, 5], "radius": 0.3, "velocity": [1, 0]}],
+            "params": {"robot_radius": 0.3}}"#,
+    );
+    let x_at = |t: f64| {
+        let (lo, span) = (0.3, 11.4);
+        let u = (10.0 - lo + t).rem_euclid(2.0 * span);
+        lo + if u <= span { u } else { 2.0 * span - u }
+    };
+    for planner in ["traditional", "improved"] {
+        let out = apf(&["plan", &file, "--planner", planner]);
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("stdout is JSON");
+        let path = v["path"].as_array().unwrap();
+        let times = v["times"].as_array().expect("a moving scene has times");
+        assert_eq!(path.len(), times.len());
+        let own = path
+            .iter()
+            .zip(times)
+            .map(|(p, t)| {
+                let (x, y) = (p[0].as_f64().unwrap(), p[1].as_f64().unwrap());
+                let cx = x_at(t.as_f64().unwrap());
+                ((x - cx).hypot(y - 5.0) - 0.3) - 0.3
+            })
+            .fold(f64::INFINITY, f64::min);
+        let got = v["metrics"]["min_clearance"].as_f64().unwrap();
+        assert!(
+            got <= own + 1e-9,
+            "{planner}: reported clearance {got} m, but the real disc came within {own} m of the vehicle"
+        );
+        if v["metrics"]["strict_success"] == true {
+            assert!(own > 0.0, "{planner}: strict success while overlapping by {} m", -own);
+        }
+    }
+}

@@ -141,3 +141,55 @@ proptest! {
         let _ = Scenario::from_json(&text);
     }
 }
+
+/// Discs of 0.3 m wandering a 12 x 12 m map in straight lines (bouncing off its sides) while
+/// the vehicle's disc (0.2-0.8 m) crosses it diagonally (issue 21).
+fn wanderers() -> impl Strategy<Value = Scenario> {
+    (
+        prop::collection::vec(
+            (1.0f64..11.0, 1.0f64..11.0, 0.0f64..std::f64::consts::TAU, 0.3f64..1.5),
+            3..12,
+        ),
+        0.2f64..0.8,
+    )
+        .prop_filter_map("start and goal clear of the discs", |(discs, r)| {
+            let mut s = Scenario::from_json(
+                r#"{"bounds": [0, 0, 12, 12], "start": [1, 1], "goal": [11, 11]}"#,
+            )
+            .ok()?;
+            s.params.robot_radius = r;
+            s.params.max_iterations = 20_000;
+            for (x, y, a, v) in discs {
+                s.obstacles.push(Obstacle::new(x, y, 0.3));
+                s.velocities.push(DVec2::from_angle(a) * v);
+            }
+            s.validate().ok().map(|_| s)
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 96, ..ProptestConfig::default() })]
+
+    /// A reported strict success never has the vehicle's disc overlapping a real disc at the
+    /// time of any path point (positions from the scene's discs, not their inflated copies).
+    #[test]
+    fn a_strict_success_among_moving_discs_never_overlaps_one(s in wanderers()) {
+        let r = s.params.robot_radius;
+        for imp in [Improvements::TRADITIONAL, Improvements::IMPROVED] {
+            let res = plan(&s, imp).unwrap();
+            if !res.metrics.strict_success {
+                continue;
+            }
+            for (q, t) in res.path.iter().zip(&res.times) {
+                for o in apf::vehicle::obstacles_at(&s.obstacles, &s.velocities, &s.bounds_rect(), *t) {
+                    let gap = apf::geometry::distance_point_circle(*q, &o) - r;
+                    prop_assert!(
+                        gap >= -1e-9,
+                        "{}: reported a strict success, yet at t = {} s the vehicle at {} overlaps the disc at {} by {} m",
+                        imp.label(), t, q, o.center, -gap
+                    );
+                }
+            }
+        }
+    }
+}

@@ -426,3 +426,69 @@ fn the_file_format_round_trips_velocities_and_the_heading() {
         Some(1.25)
     );
 }
+
+/// Issue 21's reproduction: one disc of radius 0.3 m at (10, 5) moving at (1, 0) m/s in
+/// [0, 0, 12, 10], the vehicle driving up the left of the map.
+const BOUNCER: &str = r#"{"bounds": [0, 0, 12, 10], "start": [1, 1], "goal": [1, 9],
+    "obstacles": [{"center": [10, 5], "radius": 0.3, "velocity": [1, 0]}]}"#;
+
+#[test]
+fn moving_discs_bounce_where_the_scene_says_whatever_the_vehicle() {
+    let s = scene(BOUNCER);
+    let b = s.bounds_rect();
+    let o = s.obstacles[0];
+    let v = s.velocities[0];
+    // The disc's centre turns at x = 12 - 0.3 = 11.7 (t = 1.7 s) and is back at 11.4 at 2 s.
+    let at = |t: f64| position_at(&o, v, &b, t);
+    assert!((at(1.7).x - 11.7).abs() < 1e-9, "at the wall at 1.7 s: {}", at(1.7));
+    assert!((at(2.0).x - 11.4).abs() < 1e-9, "back to 11.4 at 2 s: {}", at(2.0));
+    // The footprint grows the disc where it is, it does not move it.
+    for r in [0.0, 0.3, 1.0] {
+        let mut p = s.params;
+        p.robot_radius = r;
+        for t in [0.0, 1.4, 1.7, 2.0, 7.3] {
+            let now = apf::vehicle::footprint_at(&s.obstacles, &s.velocities, &b, t, &p);
+            assert!(
+                (now[0].center - at(t)).length() == 0.0,
+                "robot_radius {r}, t = {t}: the disc is at {} where the scene puts it at {}",
+                now[0].center,
+                at(t)
+            );
+            assert_eq!(now[0].radius, 0.3 + r, "grown by the footprint");
+        }
+    }
+}
+
+#[test]
+fn the_judge_measures_the_vehicle_against_the_real_discs_over_time() {
+    let mut s = scene(BOUNCER);
+    // Send the vehicle across the disc's lane so the clearance is decided near the bounce.
+    s.start = DVec2::new(11.0, 1.0);
+    s.goal = DVec2::new(11.0, 9.0);
+    for r in [0.0, 0.3] {
+        s.params.robot_radius = r;
+        for imp in [Improvements::TRADITIONAL, Improvements::IMPROVED] {
+            let res = plan(&s, imp).unwrap();
+            assert_eq!(res.times.len(), res.path.len());
+            let own = res
+                .path
+                .iter()
+                .zip(&res.times)
+                .flat_map(|(q, t)| {
+                    obstacles_at(&s.obstacles, &s.velocities, &s.bounds_rect(), *t)
+                        .into_iter()
+                        .map(move |o| distance_point_circle(*q, &o) - r)
+                })
+                .fold(f64::INFINITY, f64::min);
+            let got = res.metrics.min_clearance.unwrap();
+            assert!(
+                got <= own + 1e-9,
+                "robot_radius {r}, {}: reported clearance {got} m, but the real disc comes within {own} m of the vehicle's disc",
+                imp.label()
+            );
+            if res.metrics.strict_success {
+                assert!(own > 0.0, "robot_radius {r}: a strict success overlapped the real disc by {} m", -own);
+            }
+        }
+    }
+}

@@ -527,3 +527,26 @@ fn toggles_of_ours_switch_by_name_and_by_preset() {
     assert_eq!(info[0]["ours"], false);
     assert_eq!(info[3]["ours"], true);
 }
+
+/// Issue 21: where a moving disc is at time t is the scene's business, not the vehicle's:
+/// `obstaclesAt` gives the same positions (and the scene's radii) whatever `robot_radius` is.
+#[test]
+fn obstacles_at_does_not_depend_on_the_vehicle() {
+    let mut w = World::new(JsValue::from_str(
+        r#"{"bounds": [0, 0, 12, 10], "start": [1, 1], "goal": [1, 9],
+            "obstacles": [{"center": [10, 5], "radius": 0.3, "velocity": [1, 0]}]}"#,
+    ))
+    .unwrap();
+    let times = [0.0, 1.4, 1.7, 2.0, 5.5];
+    let before: Vec<Vec<f64>> = times
+        .iter()
+        .map(|&t| w.obstacles_at(t).unwrap().to_vec())
+        .collect();
+    assert!((before[2][0] - 11.7).abs() < 1e-9, "bounces at x = 11.7: {:?}", before[2]);
+    assert!((before[3][0] - 11.4).abs() < 1e-9, "back at 11.4 at 2 s: {:?}", before[3]);
+    w.set_param("robot_radius", 0.3).unwrap();
+    for (t, want) in times.iter().zip(&before) {
+        let got = w.obstacles_at(*t).unwrap().to_vec();
+        assert_eq!(&got, want, "t = {t}: robot_radius 0.3 moved the disc");
+    }
+}

@@ -25,7 +25,7 @@ use glam::DVec2;
 use serde::Serialize;
 
 use crate::error::Error;
-use crate::geometry::Bounds;
+use crate::geometry::{Bounds, Obstacle};
 use crate::metrics::Metrics;
 use crate::params::{Improvements, Params};
 use crate::scenario::Scenario;
@@ -198,6 +198,8 @@ pub struct Context {
     pub obstacles: ObstacleSet,
     /// Parameters.
     pub params: Params,
+    /// The scene's true discs at time 0 (not inflated): moving discs' positions come from these.
+    pub discs: Vec<Obstacle>,
     /// Ours: one velocity (m/s) per obstacle, or empty when nothing moves.
     pub velocities: Vec<DVec2>,
     /// Ours: the start heading (radians) for `min_turn_radius`; `None`: toward the goal.
@@ -217,6 +219,7 @@ impl Context {
             planning_obstacles(scenario),
             scenario.params,
         );
+        ctx.discs.clone_from(&scenario.obstacles);
         ctx.velocities.clone_from(&scenario.velocities);
         ctx.start_heading = scenario.start_heading;
         Ok(ctx)
@@ -237,6 +240,7 @@ impl Context {
             bounds,
             obstacles,
             params,
+            discs: Vec::new(),
             velocities: Vec::new(),
             start_heading: None,
             yardstick: OnceCell::new(),
@@ -403,6 +407,7 @@ impl Context {
             start: self.start,
             goal: self.goal,
             bounds: self.bounds,
+            discs: &self.discs,
             obstacles: &self.obstacles,
             velocities: &self.velocities,
             start_heading: self.start_heading,
