@@ -23,7 +23,8 @@ mod native {
     use std::hint::black_box;
     use std::path::Path;
 
-    use apf::field::{resultant_force, sample_field, FieldKind};
+    use apf::field::{resultant_force, FieldKind};
+    use apf::raster::sample_field;
     use apf::scenario::Expectation;
     use apf::spatial::ObstacleSet;
     use apf::{plan, rrt, Improvements, Outcome, Scenario};

@@ -574,7 +574,8 @@ fn run_field(
     overrides: &[String],
     format: &str,
 ) -> Result<String, String> {
-    use crate::field::{sample_field, FieldKind};
+    use crate::field::FieldKind;
+    use crate::raster::sample_field;
     let kind = match field {
         "traditional" => FieldKind::Traditional,
         "improved" => FieldKind::Improved,

@@ -7,7 +7,7 @@
 //!   bounded factor `rho_g^n / (d^n + rho_g^n)`.
 //! - [`force_breakdown`]: every term at one point, summed over obstacles (the page's readout).
 //! - [`potential`]: the total potential U at one point (the page's heat map).
-//! - [`sample_field`]: potential and force on a grid over the scene's bounds.
+//! - Grids of the field (the heat map) are sampled in [`crate::raster`] (`sample_field`).
 //!
 //! Reading (DESIGN.md section 2): an obstacle acts only while its surface distance rho
 //! satisfies `0 < rho <= rho0`; `target` (goal or sub-goal) replaces `q_goal` in the attractive
@@ -16,8 +16,7 @@
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
-use crate::error::Error;
-use crate::geometry::{distance_point_circle, gradient_point_circle, Bounds, Obstacle};
+use crate::geometry::{distance_point_circle, gradient_point_circle, Obstacle};
 use crate::params::Params;
 use crate::spatial::ObstacleSet;
 
@@ -360,99 +359,4 @@ pub fn potential(
         };
     }
     u
-}
-
-/// Potential and force sampled on an `nx` x `ny` grid of cell centres over a rectangle.
-///
-/// Layout is row-major with row 0 at the *top* (largest y), as an image is stored, so the
-/// potential can be painted with one `putImageData`.
-#[derive(Debug, Clone, PartialEq)]
-pub struct FieldGrid {
-    /// Cells per row.
-    pub nx: usize,
-    /// Rows.
-    pub ny: usize,
-    /// The sampled rectangle.
-    pub bounds: Bounds,
-    /// `nx * ny` potential values.
-    pub potential: Vec<f64>,
-    /// `2 * nx * ny` force components, `fx, fy` interleaved.
-    pub force: Vec<f64>,
-}
-
-impl FieldGrid {
-    /// World coordinates of cell `(i, j)` (column `i`, row `j` from the top).
-    #[must_use]
-    pub fn point(&self, i: usize, j: usize) -> DVec2 {
-        grid_point(&self.bounds, self.nx, self.ny, i, j)
-    }
-}
-
-fn grid_point(b: &Bounds, nx: usize, ny: usize, i: usize, j: usize) -> DVec2 {
-    let s = b.size();
-    DVec2::new(
-        b.min.x + (i as f64 + 0.5) * s.x / nx as f64,
-        b.max.y - (j as f64 + 0.5) * s.y / ny as f64,
-    )
-}
-
-/// Only the potential over `bounds` on an `nx` x `ny` grid (the heat map), same layout as
-/// [`sample_field`], at about half its cost. Each obstacle visits only the cells within its
-/// influence disc ([`crate::raster::Raster`]).
-pub fn sample_potential(
-    bounds: &Bounds,
-    nx: usize,
-    ny: usize,
-    target: DVec2,
-    obstacles: &ObstacleSet,
-    params: &Params,
-    kind: FieldKind,
-) -> Result<FieldGrid, Error> {
-    sample_grid(bounds, nx, ny, target, obstacles, params, kind, false)
-}
-
-#[allow(clippy::too_many_arguments)]
-fn sample_grid(
-    bounds: &Bounds,
-    nx: usize,
-    ny: usize,
-    target: DVec2,
-    obstacles: &ObstacleSet,
-    params: &Params,
-    kind: FieldKind,
-    with_force: bool,
-) -> Result<FieldGrid, Error> {
-    let mut r = crate::raster::Raster::new();
-    r.sample(
-        bounds,
-        nx,
-        ny,
-        target,
-        obstacles.all(),
-        params,
-        kind,
-        with_force,
-    )?;
-    Ok(FieldGrid {
-        nx,
-        ny,
-        bounds: *bounds,
-        potential: r.potential,
-        force: r.force,
-    })
-}
-
-/// Sample the field (potential and resultant force) over `bounds` on an `nx` x `ny` grid.
-///
-/// Errors when a side is 0 or above [`crate::params::limits::MAX_GRID`].
-pub fn sample_field(
-    bounds: &Bounds,
-    nx: usize,
-    ny: usize,
-    target: DVec2,
-    obstacles: &ObstacleSet,
-    params: &Params,
-    kind: FieldKind,
-) -> Result<FieldGrid, Error> {
-    sample_grid(bounds, nx, ny, target, obstacles, params, kind, true)
 }

@@ -5,8 +5,11 @@
 //! - [`colorize`]: RGBA bytes for one `putImageData`, plus the [`Scale`] for the legend.
 //! - [`color_at`]: the colour map itself (a viridis-like ramp), for legends.
 //! - [`contours`]: marching-squares segments of equipotential lines.
+//! - [`FieldGrid`]: a sampled field (potential and force on a grid of cell centres).
 
-use crate::field::FieldGrid;
+use glam::DVec2;
+
+use crate::geometry::Bounds;
 
 /// The value range a colour ramp spans.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
@@ -116,4 +119,38 @@ pub fn contours(grid: &FieldGrid, levels: usize) -> Vec<f64> {
         }
     }
     out
+}
+
+/// Potential and force sampled on an `nx` x `ny` grid of cell centres over a rectangle.
+///
+/// Layout is row-major with row 0 at the *top* (largest y), as an image is stored, so the
+/// potential can be painted with one `putImageData`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FieldGrid {
+    /// Cells per row.
+    pub nx: usize,
+    /// Rows.
+    pub ny: usize,
+    /// The sampled rectangle.
+    pub bounds: Bounds,
+    /// `nx * ny` potential values.
+    pub potential: Vec<f64>,
+    /// `2 * nx * ny` force components, `fx, fy` interleaved.
+    pub force: Vec<f64>,
+}
+
+impl FieldGrid {
+    /// World coordinates of cell `(i, j)` (column `i`, row `j` from the top).
+    #[must_use]
+    pub fn point(&self, i: usize, j: usize) -> DVec2 {
+        grid_point(&self.bounds, self.nx, self.ny, i, j)
+    }
+}
+
+pub(crate) fn grid_point(b: &Bounds, nx: usize, ny: usize, i: usize, j: usize) -> DVec2 {
+    let s = b.size();
+    DVec2::new(
+        b.min.x + (i as f64 + 0.5) * s.x / nx as f64,
+        b.max.y - (j as f64 + 0.5) * s.y / ny as f64,
+    )
 }

@@ -4,9 +4,12 @@
 //! - [`geometry`]: circle obstacles, surface distance, segment tests.
 //! - [`field`]: attractive, traditional and improved repulsive potentials and forces
 //!   (Eqs. 1-8), force breakdowns and grid sampling.
-//! - [`planner`]: Algorithm 1 with the three toggles ([`Improvements`]): improved field,
-//!   virtual sub-goal (Eqs. 9-10), adaptive step (Eq. 11).
-//! - [`rrt`](mod@rrt): the seeded RRT baseline.
+//! - [`planners`]: every planner and the one registry; [`planner`] (= `planners::apf`) is
+//!   Algorithm 1 with the three toggles ([`Improvements`]): improved field, virtual sub-goal
+//!   (Eqs. 9-10), adaptive step (Eq. 11); [`rrt`](mod@rrt) the seeded RRT baseline.
+//! - [`sim`]: the simulation loop under every local planner (sense, decide, move, judge) and
+//!   the result types.
+//! - [`world`]: the world model: discs now and at time t, the footprint, what a sensor returns.
 //! - [`random_field`]: seeded random obstacle fields.
 //! - [`metrics`]: path length, smoothness, minimum safety distance.
 //! - [`heatmap`]: log-scaled colours and contours for drawing the field.
@@ -15,8 +18,8 @@
 //! - [`params`]: Table 1 parameters and limits.
 //! - [`spatial`]: the uniform-grid obstacle index.
 //! - [`sweep`]: seed sweeps a scene at a time (`apf robustness` and the page's panel).
-//! - [`vehicle`]: ours, the vehicle: footprint, turning limit, sensing range, LiDAR, moving
-//!   obstacles.
+//! - [`vehicle`]: ours, the vehicle (footprint, turning limit, sensing, LiDAR, moving
+//!   obstacles): one path to what [`world`] and [`sim::vehicle`] hold.
 //! - [`error`]: the one error type.
 //!
 //! The core is pure Rust over `f64`; the WebAssembly boundary lives in `wasm` (wasm32 only),
@@ -32,9 +35,11 @@ pub mod planners;
 pub mod random_field;
 pub mod raster;
 pub mod scenario;
+pub mod sim;
 pub mod spatial;
 pub mod sweep;
 pub mod vehicle;
+pub mod world;
 
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
@@ -49,7 +54,6 @@ pub use geometry::Obstacle;
 pub use params::{Improvements, Params};
 // The planners' old paths stay valid: `apf::planner` is the paper's APF, `apf::rrt` the RRT.
 pub use planners::apf as planner;
-pub use planners::apf::{plan, Outcome, PlanResult};
-pub use planners::rrt;
-pub use planners::rrt::rrt;
+pub use planners::{plan, rrt};
 pub use scenario::Scenario;
+pub use sim::{Outcome, PlanResult};

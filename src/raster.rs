@@ -18,14 +18,18 @@
 //! obstacles changed since the last potential-only sample of the same grid (a drag), only the
 //! cells of their old and new discs are summed again, bit for bit as a full pass would.
 //! [`Raster::colorize`] turns the potential into RGBA bytes for one `putImageData`.
+//!
+//! - [`sample_field`] / [`sample_potential`]: one-off grids as a [`FieldGrid`] (the CLI's
+//!   `apf field`, the wasm `sampleField`).
 
 use glam::DVec2;
 
 use crate::error::Error;
 use crate::field::{attractive_force, attractive_potential, factor_and_gradient, FieldKind};
 use crate::geometry::{Bounds, Obstacle};
-use crate::heatmap::{self, Scale};
+use crate::heatmap::{self, FieldGrid, Scale};
 use crate::params::{limits, Params};
+use crate::spatial::ObstacleSet;
 
 /// Entries of the colour lookup table (finer than 8-bit colour steps).
 const LUT: usize = 2048;
@@ -185,7 +189,7 @@ impl Raster {
             }
             self.memo = Some(memo);
         } else {
-            // The cell centres, computed exactly as `field::FieldGrid::point` does.
+            // The cell centres, computed exactly as `heatmap::FieldGrid::point` does.
             self.xs.clear();
             self.xs
                 .extend((0..nx).map(|i| bounds.min.x + (i as f64 + 0.5) * size.x / nx as f64));
@@ -386,6 +390,67 @@ impl Raster {
         }
         scale
     }
+}
+
+/// Only the potential over `bounds` on an `nx` x `ny` grid (the heat map), same layout as
+/// [`sample_field`], at about half its cost. Each obstacle visits only the cells within its
+/// influence disc ([`Raster`]).
+pub fn sample_potential(
+    bounds: &Bounds,
+    nx: usize,
+    ny: usize,
+    target: DVec2,
+    obstacles: &ObstacleSet,
+    params: &Params,
+    kind: FieldKind,
+) -> Result<FieldGrid, Error> {
+    sample_grid(bounds, nx, ny, target, obstacles, params, kind, false)
+}
+
+#[allow(clippy::too_many_arguments)]
+fn sample_grid(
+    bounds: &Bounds,
+    nx: usize,
+    ny: usize,
+    target: DVec2,
+    obstacles: &ObstacleSet,
+    params: &Params,
+    kind: FieldKind,
+    with_force: bool,
+) -> Result<FieldGrid, Error> {
+    let mut r = Raster::new();
+    r.sample(
+        bounds,
+        nx,
+        ny,
+        target,
+        obstacles.all(),
+        params,
+        kind,
+        with_force,
+    )?;
+    Ok(FieldGrid {
+        nx,
+        ny,
+        bounds: *bounds,
+        potential: r.potential,
+        force: r.force,
+    })
+}
+
+/// Sample the field (potential and resultant force) over `bounds` on an `nx` x `ny` grid.
+///
+/// Errors when a side is 0 or above [`crate::params::limits::MAX_GRID`].
+pub fn sample_field(
+    bounds: &Bounds,
+    nx: usize,
+    ny: usize,
+    target: DVec2,
+    obstacles: &ObstacleSet,
+    params: &Params,
+    kind: FieldKind,
+) -> Result<FieldGrid, Error> {
+    sample_grid(bounds, nx, ny, target, obstacles, params, kind, true)
 }
 
 #[cfg(test)]

@@ -452,7 +452,11 @@ fn moving_clearance_comes_from_the_real_discs_whatever_the_vehicle() {
             "{planner}: reported clearance {got} m, but the real disc came within {own} m of the vehicle"
         );
         if v["metrics"]["strict_success"] == true {
-            assert!(own > 0.0, "{planner}: strict success while overlapping by {} m", -own);
+            assert!(
+                own > 0.0,
+                "{planner}: strict success while overlapping by {} m",
+                -own
+            );
         }
     }
 }

@@ -147,7 +147,12 @@ proptest! {
 fn wanderers() -> impl Strategy<Value = Scenario> {
     (
         prop::collection::vec(
-            (1.0f64..11.0, 1.0f64..11.0, 0.0f64..std::f64::consts::TAU, 0.3f64..1.5),
+            (
+                1.0f64..11.0,
+                1.0f64..11.0,
+                0.0f64..std::f64::consts::TAU,
+                0.3f64..1.5,
+            ),
             3..12,
         ),
         0.2f64..0.8,

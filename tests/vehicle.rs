@@ -440,8 +440,16 @@ fn moving_discs_bounce_where_the_scene_says_whatever_the_vehicle() {
     let v = s.velocities[0];
     // The disc's centre turns at x = 12 - 0.3 = 11.7 (t = 1.7 s) and is back at 11.4 at 2 s.
     let at = |t: f64| position_at(&o, v, &b, t);
-    assert!((at(1.7).x - 11.7).abs() < 1e-9, "at the wall at 1.7 s: {}", at(1.7));
-    assert!((at(2.0).x - 11.4).abs() < 1e-9, "back to 11.4 at 2 s: {}", at(2.0));
+    assert!(
+        (at(1.7).x - 11.7).abs() < 1e-9,
+        "at the wall at 1.7 s: {}",
+        at(1.7)
+    );
+    assert!(
+        (at(2.0).x - 11.4).abs() < 1e-9,
+        "back to 11.4 at 2 s: {}",
+        at(2.0)
+    );
     // The footprint grows the disc where it is, it does not move it.
     for r in [0.0, 0.3, 1.0] {
         let mut p = s.params;
@@ -487,7 +495,11 @@ fn the_judge_measures_the_vehicle_against_the_real_discs_over_time() {
                 imp.label()
             );
             if res.metrics.strict_success {
-                assert!(own > 0.0, "robot_radius {r}: a strict success overlapped the real disc by {} m", -own);
+                assert!(
+                    own > 0.0,
+                    "robot_radius {r}: a strict success overlapped the real disc by {} m",
+                    -own
+                );
             }
         }
     }

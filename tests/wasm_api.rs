@@ -542,8 +542,16 @@ fn obstacles_at_does_not_depend_on_the_vehicle() {
         .iter()
         .map(|&t| w.obstacles_at(t).unwrap().to_vec())
         .collect();
-    assert!((before[2][0] - 11.7).abs() < 1e-9, "bounces at x = 11.7: {:?}", before[2]);
-    assert!((before[3][0] - 11.4).abs() < 1e-9, "back at 11.4 at 2 s: {:?}", before[3]);
+    assert!(
+        (before[2][0] - 11.7).abs() < 1e-9,
+        "bounces at x = 11.7: {:?}",
+        before[2]
+    );
+    assert!(
+        (before[3][0] - 11.4).abs() < 1e-9,
+        "back at 11.4 at 2 s: {:?}",
+        before[3]
+    );
     w.set_param("robot_radius", 0.3).unwrap();
     for (t, want) in times.iter().zip(&before) {
         let got = w.obstacles_at(*t).unwrap().to_vec();

@@ -3,8 +3,9 @@
 
 use super::{col, run_all, short_name, Cell, RunOptions, Table};
 use crate::params::Improvements;
-use crate::planner::{plan, PlanResult};
+use crate::planners::plan;
 use crate::scenario::Scenario;
+use crate::sim::PlanResult;
 
 /// One cell of the ablation: scenario stem, toggles, result.
 pub type AblationRun = (String, Improvements, PlanResult);
@@ -53,7 +54,7 @@ pub fn run(scenarios: &[(String, Scenario)], opts: RunOptions) -> (Table, Vec<Ab
             Cell::Num(
                 r.events
                     .iter()
-                    .filter(|e| matches!(e, crate::planner::Event::Trap { .. }))
+                    .filter(|e| matches!(e, crate::sim::Event::Trap { .. }))
                     .count() as f64,
                 0,
             ),

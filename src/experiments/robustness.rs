@@ -12,9 +12,9 @@ use rand_distr::{Distribution, Normal};
 
 use super::{col, run_all, Cell, RunOptions, Table};
 use crate::params::Improvements;
-use crate::planner::plan;
+use crate::planners::plan;
+use crate::planners::rrt;
 use crate::random_field::{random_scenario, FieldSpec};
-use crate::rrt::rrt;
 use crate::scenario::Scenario;
 
 /// Planner labels in table order.

@@ -4,7 +4,7 @@
 
 use super::{col, run_all, Cell, RunOptions, Table};
 use crate::params::Improvements;
-use crate::planner::plan;
+use crate::planners::plan;
 use crate::scenario::Scenario;
 
 /// k_att values of the grid.

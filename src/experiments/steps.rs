@@ -4,8 +4,9 @@
 
 use super::{col, run_all, short_name, Cell, RunOptions, Table};
 use crate::params::Improvements;
-use crate::planner::{plan, PlanResult};
+use crate::planners::plan;
 use crate::scenario::Scenario;
+use crate::sim::PlanResult;
 
 /// The three strategies: label, adaptive on?, fixed step.
 pub const STRATEGIES: [(&str, bool, f64); 3] = [

@@ -1,216 +1,32 @@
-//! The APF planner of Algorithm 1 with the paper's three improvements as independent toggles.
+//! The APF planner of Algorithm 1 with the paper's three improvements as independent toggles,
+//! as a [`Policy`] of the simulation loop ([`crate::sim::simulate`]).
 //!
-//! - [`plan`]: validate a scenario and run Algorithm 1 with the given [`Improvements`].
-//! - [`plan_in`]: the same on pre-indexed obstacles (repeated runs, the wasm handle).
-//! - [`PlanResult`]: outcome, path, step sizes, trap/release [`Event`]s and [`Metrics`]; its
-//!   JSON form is the CLI's output contract.
+//! - [`plan_in`]: Algorithm 1 on pre-indexed obstacles (repeated runs, the wasm handle); the
+//!   scenario-level entry point is [`crate::planners::plan`] (re-exported as `apf::plan`).
+//! - [`plan_vehicle`]: ours, Algorithm 1 with the vehicle (sensor, turning limit, moving discs).
+//! - [`PlanResult`], [`Outcome`], [`Event`]: the results (defined in [`crate::sim::result`]);
+//!   the JSON form is the CLI's output contract.
 //!
-//! One iteration (DESIGN.md section 2): (1) stop as `reached` within `goal_tolerance`;
-//! (2) sub-goal release, then trap check (Eq. 9, net displacement over `trap_window` steps);
-//! (3) resultant force, `stalled` below 1e-12; (4) step from Eq. (11) or `step_fixed`;
-//! (5) move along the unit force; (6) `collision` when the new point is on or in an obstacle.
+//! One iteration (DESIGN.md section 2): (1) stop as `reached` within `goal_tolerance` (the
+//! loop); (2) sub-goal release, then trap check (Eq. 9, net displacement over `trap_window`
+//! steps); (3) resultant force, `stalled` below 1e-12; (4) step from Eq. (11) or `step_fixed`;
+//! (5) move along the unit force (the loop); (6) `collision` when the new point is on or in an
+//! obstacle (the loop).
 
 use glam::DVec2;
-use serde::Serialize;
 
-use crate::error::Error;
 use crate::field::{force_breakdown, FieldKind};
 use crate::geometry::{segment_circle_entry, Bounds};
-use crate::metrics::Metrics;
 use crate::params::{Improvements, Params};
-use crate::scenario::Scenario;
+pub use crate::sim::result::{
+    Event, FollowEndReason, Hand, Outcome, PlanResult, ReleaseReason, Side,
+};
+use crate::sim::vehicle::{judge_over_time, Drive, Vehicle};
+use crate::sim::{simulate, Decision, Policy, Static};
 use crate::spatial::ObstacleSet;
 
 /// Below this magnitude the resultant force counts as zero (the robot is `stalled`).
 pub const ZERO_FORCE: f64 = 1e-12;
-
-/// How a planning run ended.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Outcome {
-    /// Within `goal_tolerance` of the goal.
-    Reached,
-    /// A step ended on or inside an obstacle.
-    Collision,
-    /// The resultant force vanished away from the goal (an exact equilibrium).
-    Stalled,
-    /// The iteration (or, for RRT, sample) budget ran out.
-    MaxIterations,
-    /// No collision-free path exists (the start or the goal is enclosed); reported by the
-    /// planners that can prove it (`shortest`, and `robust`/`guided` after a closed loop).
-    Unreachable,
-}
-
-impl Outcome {
-    /// The JSON name (`reached`, `collision`, `stalled`, `max_iterations`, `unreachable`).
-    #[must_use]
-    pub fn as_str(&self) -> &'static str {
-        match self {
-            Outcome::Reached => "reached",
-            Outcome::Collision => "collision",
-            Outcome::Stalled => "stalled",
-            Outcome::MaxIterations => "max_iterations",
-            Outcome::Unreachable => "unreachable",
-        }
-    }
-}
-
-/// Which perpendicular of the force direction a sub-goal was placed on (Eq. 10).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Side {
-    /// `g` rotated by -90 degrees: `(g.y, -g.x)`. The paper's first choice.
-    Clockwise,
-    /// `g` rotated by +90 degrees: `(-g.y, g.x)`, used when clockwise is blocked.
-    Counterclockwise,
-}
-
-/// Why the original goal was restored.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum ReleaseReason {
-    /// Within `goal_tolerance` of the sub-goal.
-    SubgoalReached,
-    /// At least `subgoal_distance` away from the trap point.
-    LeftTrapRegion,
-    /// `max_escape_steps` steps passed.
-    EscapeTimeout,
-    /// A new trap was detected while escaping; a new sub-goal replaces this one.
-    Retrapped,
-}
-
-/// Something the planner noticed, for the user to see.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-#[serde(tag = "kind", rename_all = "snake_case")]
-pub enum Event {
-    /// Eq. (9) fired. With the sub-goal toggle off this is a diagnostic only (`escape: false`):
-    /// the sub-goal is where the strategy would have led, but the target stays the goal.
-    Trap {
-        /// Steps taken when the trap was detected.
-        step: usize,
-        /// Where the robot was.
-        point: DVec2,
-        /// The sub-goal of Eq. (10).
-        subgoal: DVec2,
-        /// The side it was placed on.
-        side: Side,
-        /// Which sides were blocked, `[clockwise, counterclockwise]`.
-        blocked: [bool; 2],
-        /// Whether the robot now heads for the sub-goal (sub-goal toggle on).
-        escape: bool,
-    },
-    /// The original goal was restored.
-    Release {
-        /// Steps taken at release.
-        step: usize,
-        /// Where the robot was.
-        point: DVec2,
-        /// Why.
-        reason: ReleaseReason,
-    },
-    /// Ours (`follow`): boundary following began at a local minimum.
-    FollowStart {
-        /// Steps taken.
-        step: usize,
-        /// Where the robot was.
-        point: DVec2,
-        /// Which hand the obstacle is kept on.
-        side: Hand,
-        /// Distance to the goal there (the first `d_followed`).
-        goal_distance: f64,
-    },
-    /// Ours (`follow`): boundary following ended.
-    FollowEnd {
-        /// Steps taken.
-        step: usize,
-        /// Where the robot was.
-        point: DVec2,
-        /// `left`: a free ray reached closer to the goal than the boundary did (the leave rule);
-        /// `loop`: the boundary closed on itself, so the goal is unreachable.
-        reason: FollowEndReason,
-    },
-}
-
-/// Which hand an obstacle being followed is kept on.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Hand {
-    /// The obstacle is on the vehicle's left.
-    Left,
-    /// The obstacle is on the vehicle's right.
-    Right,
-}
-
-/// Why boundary following ended.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum FollowEndReason {
-    /// The leave rule held.
-    Left,
-    /// The followed boundary closed into a loop.
-    Loop,
-}
-
-/// The result of one planning run; serialises to the CLI's JSON shape.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct PlanResult {
-    /// `traditional`, `improved`, a `+`-joined list of the toggles on, or `rrt`.
-    pub planner: String,
-    /// The toggles used (all false for RRT).
-    pub improvements: Improvements,
-    /// How the run ended.
-    pub outcome: Outcome,
-    /// Every position, start included.
-    pub path: Vec<DVec2>,
-    /// The step length used for each move (`path.len() - 1` entries).
-    pub steps: Vec<f64>,
-    /// Trap detections and releases, in order.
-    pub events: Vec<Event>,
-    /// Path metrics.
-    pub metrics: Metrics,
-    /// Ours: the time (s) at each path point when obstacles move (replay them with
-    /// `crate::vehicle::obstacles_at`); empty, and absent from JSON, otherwise.
-    #[serde(skip_serializing_if = "Vec::is_empty")]
-    pub times: Vec<f64>,
-}
-
-impl PlanResult {
-    /// The result as compact JSON (the CLI's `--format json`).
-    #[must_use]
-    pub fn to_json(&self) -> String {
-        serde_json::to_string(self).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"))
-    }
-}
-
-/// Validate `scenario` and run Algorithm 1 with `improvements` and the scenario's parameters.
-///
-/// Errors only for an invalid scenario; every planning failure is an [`Outcome`].
-///
-/// ```
-/// use apf::{plan, Improvements, Scenario};
-/// let s = Scenario::from_json(r#"{"bounds": [0,0,10,10], "start": [1,1], "goal": [9,9],
-///     "obstacles": [{"center": [5,5.5], "radius": 0.5}]}"#).unwrap();
-/// let r = plan(&s, Improvements::IMPROVED).unwrap();
-/// assert_eq!(r.outcome, apf::Outcome::Reached);
-/// ```
-pub fn plan(scenario: &Scenario, improvements: Improvements) -> Result<PlanResult, Error> {
-    // Ours: a footprint, a sensor, a turning limit or moving obstacles go through the vehicle.
-    if scenario.params.robot_radius > 0.0
-        || crate::vehicle::active(&scenario.params, &scenario.velocities)
-    {
-        return crate::planners::Context::new(scenario)?.run_toggles(improvements);
-    }
-    scenario.validate()?;
-    let obstacles = ObstacleSet::new(&scenario.obstacles, scenario.params.rho0);
-    Ok(plan_in(
-        scenario.start,
-        scenario.goal,
-        &scenario.bounds_rect(),
-        &obstacles,
-        &scenario.params,
-        improvements,
-    ))
-}
 
 pub(crate) struct Escape {
     subgoal: DVec2,
@@ -229,81 +45,109 @@ pub fn plan_in(
     improvements: Improvements,
 ) -> PlanResult {
     let clock = web_time::Instant::now();
-    let run = plan_loop(
+    let mut policy = Algorithm1::new(goal, bounds, params, improvements);
+    let run = simulate(
         start,
         goal,
-        bounds,
-        params,
-        improvements,
+        params.goal_tolerance,
+        params.max_iterations,
+        &mut policy,
         &mut Static(obstacles),
     );
     run.finish(improvements, goal, bounds, obstacles, params, clock)
 }
 
-/// What the loop of Algorithm 1 perceives and collides with. The paper's static, all-seeing
-/// point robot is [`Static`]; ours (`crate::vehicle`) adds a sensor, moving obstacles and a
-/// turning limit. Everything is generic, so the paper's run compiles to the same arithmetic.
-pub(crate) trait Surroundings {
-    /// The obstacles the planner uses now, from `q`.
-    fn sensed(&mut self, q: DVec2) -> &ObstacleSet;
-    /// The direction the vehicle can actually take toward `dir` for a step of `delta`.
-    fn steer(&mut self, dir: DVec2, delta: f64) -> DVec2;
-    /// Time passes by one step of length `delta`.
-    fn advance(&mut self, delta: f64);
-    /// The vehicle at `q` touches an obstacle (true positions, now).
-    fn collides(&self, q: DVec2) -> bool;
+/// Ours: Algorithm 1 with the vehicle: sensing, turning limit and moving discs. With moving
+/// discs, clearance is the smallest over time (each path point against the discs at its
+/// moment, [`judge_over_time`]); the result carries the time of every point.
+#[must_use]
+pub fn plan_vehicle(d: &Drive<'_>, improvements: Improvements) -> PlanResult {
+    let clock = web_time::Instant::now();
+    let mut world = Vehicle::new(
+        d.discs,
+        d.obstacles,
+        d.velocities,
+        d.bounds,
+        d.params,
+        d.start,
+        d.goal,
+        d.start_heading,
+    );
+    let mut policy = Algorithm1::new(d.goal, &d.bounds, d.params, improvements);
+    let run = simulate(
+        d.start,
+        d.goal,
+        d.params.goal_tolerance,
+        d.params.max_iterations,
+        &mut policy,
+        &mut world,
+    );
+    let times = world.take_times();
+    let moving = world.moving();
+    let mut result = run.finish(
+        improvements,
+        d.goal,
+        &d.bounds,
+        d.obstacles,
+        d.params,
+        clock,
+    );
+    if moving {
+        judge_over_time(&mut result.metrics, &result.path, &times, d);
+        result.times = times;
+    }
+    result
 }
 
-/// The paper's world: every obstacle known, nothing moves, the robot turns on the spot.
-pub(crate) struct Static<'a>(pub(crate) &'a ObstacleSet);
-
-impl Surroundings for Static<'_> {
-    #[inline]
-    fn sensed(&mut self, _q: DVec2) -> &ObstacleSet {
-        self.0
-    }
-    #[inline]
-    fn steer(&mut self, dir: DVec2, _delta: f64) -> DVec2 {
-        dir
-    }
-    #[inline]
-    fn advance(&mut self, _delta: f64) {}
-    #[inline]
-    fn collides(&self, q: DVec2) -> bool {
-        self.0.nearest_distance_capped(q) <= 0.0
-    }
-}
-
-/// Algorithm 1 in `world` (see [`Surroundings`]); the caller computes the metrics.
-pub(crate) fn plan_loop<W: Surroundings>(
-    start: DVec2,
+/// The decision rule of Algorithm 1 (lines 4-13), with the paper's three toggles.
+struct Algorithm1<'a> {
     goal: DVec2,
-    bounds: &Bounds,
-    params: &Params,
+    bounds: &'a Bounds,
+    params: &'a Params,
     improvements: Improvements,
-    world: &mut W,
-) -> Run {
-    let kind = FieldKind::from_toggle(improvements.field);
-    let mut q = start;
-    let mut path = vec![start];
-    let mut steps = Vec::new();
-    let mut events = Vec::new();
-    let mut target = goal;
-    let mut escape: Option<Escape> = None;
-    // Detection looks back `trap_window` steps from here; reset after every trap/release.
-    let mut window_origin = 0usize;
-    let mut traps: Vec<(DVec2, Side)> = Vec::new();
-    let mut outcome = Outcome::MaxIterations;
+    kind: FieldKind,
+    target: DVec2,
+    escape: Option<Escape>,
+    /// Detection looks back `trap_window` steps from here; reset after every trap/release.
+    window_origin: usize,
+    traps: Vec<(DVec2, Side)>,
+}
 
-    for _ in 0..params.max_iterations {
-        if (q - goal).length() <= params.goal_tolerance {
-            outcome = Outcome::Reached;
-            break;
+impl<'a> Algorithm1<'a> {
+    fn new(
+        goal: DVec2,
+        bounds: &'a Bounds,
+        params: &'a Params,
+        improvements: Improvements,
+    ) -> Self {
+        Self {
+            goal,
+            bounds,
+            params,
+            improvements,
+            kind: FieldKind::from_toggle(improvements.field),
+            target: goal,
+            escape: None,
+            window_origin: 0,
+            traps: Vec::new(),
         }
+    }
+}
+
+impl Policy for Algorithm1<'_> {
+    #[inline]
+    fn decide(
+        &mut self,
+        q: DVec2,
+        path: &[DVec2],
+        obstacles: &ObstacleSet,
+        events: &mut Vec<Event>,
+    ) -> Decision {
+        let params = self.params;
         let step_no = path.len() - 1;
 
         // (2a) Release: Algorithm 1 lines 5-6, plus the escape budget.
-        if let Some(e) = &escape {
+        if let Some(e) = &self.escape {
             let reason = if (q - e.subgoal).length() <= params.goal_tolerance {
                 Some(ReleaseReason::SubgoalReached)
             } else if (q - e.trap_point).length() >= params.subgoal_distance {
@@ -319,44 +163,52 @@ pub(crate) fn plan_loop<W: Surroundings>(
                     point: q,
                     reason,
                 });
-                escape = None;
-                target = goal;
-                window_origin = step_no;
+                self.escape = None;
+                self.target = self.goal;
+                self.window_origin = step_no;
             }
         }
 
-        let obstacles = world.sensed(q);
         // (2b) Trap detection, Eq. (9), read as net displacement over the window.
         let k = params.trap_window;
-        if step_no >= window_origin + k && (q - path[step_no - k]).length() < params.trap_threshold
+        if step_no >= self.window_origin + k
+            && (q - path[step_no - k]).length() < params.trap_threshold
         {
-            let f = force_breakdown(q, target, obstacles, params, kind).total;
-            let (subgoal, side, blocked) =
-                place_subgoal(q, f, target, bounds, obstacles, params, &traps);
-            window_origin = step_no;
+            let f = force_breakdown(q, self.target, obstacles, params, self.kind).total;
+            let (subgoal, side, blocked) = place_subgoal(
+                q,
+                f,
+                self.target,
+                self.bounds,
+                obstacles,
+                params,
+                &self.traps,
+            );
+            self.window_origin = step_no;
             // With sub-goals off the robot stays stuck and Eq. (9) fires every K steps; report
             // a diagnostic trap only where none was reported within trap_threshold.
-            let repeat = !improvements.subgoal
-                && traps
+            let repeat = !self.improvements.subgoal
+                && self
+                    .traps
                     .iter()
                     .any(|(p, _)| (*p - q).length() < params.trap_threshold);
             if !repeat {
-                traps.push((q, side));
+                self.traps.push((q, side));
             }
-            if improvements.subgoal {
-                if escape.is_some() {
+            if self.improvements.subgoal {
+                if self.escape.is_some() {
                     events.push(Event::Release {
                         step: step_no,
                         point: q,
                         reason: ReleaseReason::Retrapped,
                     });
                 }
-                escape = Some(Escape {
+                self.escape = Some(Escape {
                     subgoal,
                     trap_point: q,
                     since: step_no,
                 });
-                target = subgoal;
+                self.target = subgoal;
             }
             if !repeat {
                 events.push(Event::Trap {
@@ -365,91 +217,25 @@ pub(crate) fn plan_loop<W: Surroundings>(
                     subgoal,
                     side,
                     blocked,
-                    escape: improvements.subgoal,
+                    escape: self.improvements.subgoal,
                 });
             }
         }
 
         // (3) Resultant force toward the current target (Algorithm 1 lines 8-10).
-        let f = force_breakdown(q, target, obstacles, params, kind).total;
+        let f = force_breakdown(q, self.target, obstacles, params, self.kind).total;
         let Some(dir) = unit_direction(f) else {
-            outcome = Outcome::Stalled;
-            break;
+            return Decision::Stop(Outcome::Stalled);
         };
 
         // (4) Step size: Eq. (11) or the fixed step.
-        let delta = if improvements.adaptive {
+        let delta = if self.improvements.adaptive {
             let rho_min = obstacles.nearest_distance_capped(q).max(0.0);
             params.step_min + (params.step_max - params.step_min) * (rho_min / params.rho0).min(1.0)
         } else {
             params.step_fixed
         };
-
-        // (5) Move along the unit force (as far as the vehicle can turn toward it).
-        let dir = world.steer(dir, delta);
-        q += dir * delta;
-        path.push(q);
-        steps.push(delta);
-        world.advance(delta);
-
-        // (6) Collision: on or inside an obstacle's disc.
-        if world.collides(q) {
-            outcome = Outcome::Collision;
-            break;
-        }
-    }
-    Run {
-        outcome,
-        path,
-        steps,
-        events,
-    }
-}
-
-/// What a planning loop produced, before its metrics (shared by the paper's loop and ours).
-pub(crate) struct Run {
-    pub(crate) outcome: Outcome,
-    pub(crate) path: Vec<DVec2>,
-    pub(crate) steps: Vec<f64>,
-    pub(crate) events: Vec<Event>,
-}
-
-impl Run {
-    /// The result: a budget that ran out within `goal_tolerance` counts as reached, and the
-    /// metrics (time measured from `clock`).
-    pub(crate) fn finish(
-        mut self,
-        improvements: Improvements,
-        goal: DVec2,
-        bounds: &Bounds,
-        obstacles: &ObstacleSet,
-        params: &Params,
-        clock: web_time::Instant,
-    ) -> PlanResult {
-        let end = self.path.last().copied().unwrap_or(goal);
-        if self.outcome == Outcome::MaxIterations && (end - goal).length() <= params.goal_tolerance
-        {
-            self.outcome = Outcome::Reached;
-        }
-        let time_ms = clock.elapsed().as_secs_f64() * 1e3;
-        let metrics = Metrics::of_path(
-            &self.path,
-            obstacles,
-            bounds,
-            goal,
-            self.outcome == Outcome::Reached,
-            time_ms,
-        );
-        PlanResult {
-            planner: improvements.label(),
-            improvements,
-            outcome: self.outcome,
-            path: self.path,
-            steps: self.steps,
-            events: self.events,
-            metrics,
-            times: Vec::new(),
-        }
+        Decision::Move { dir, delta }
     }
 }
 

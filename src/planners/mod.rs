@@ -5,7 +5,8 @@
 //!   apply, the preset toggles, whether it is ours).
 //! - [`Context`]: a validated scene, indexed once, that runs any planner and caches the
 //!   shortest path (the yardstick) and the guidance path.
-//! - [`run`]: validate a scenario and run one planner.
+//! - [`run`]: validate a scenario and run one planner; [`plan`] (the paper's APF with any
+//!   toggles) and [`rrt()`] are the same for one planner each (`apf::plan`, `apf::rrt`).
 //! - [`apf`]: the paper's Algorithm 1 with its three toggles (traditional, improved and every
 //!   combination); bit-for-bit the paper-faithful reference.
 //! - [`rrt`](mod@rrt): the seeded RRT baseline.
@@ -29,8 +30,10 @@ use crate::geometry::{Bounds, Obstacle};
 use crate::metrics::Metrics;
 use crate::params::{Improvements, Params};
 use crate::scenario::Scenario;
+use crate::sim::vehicle::{active, replay_over_time, Drive};
+use crate::sim::{Outcome, PlanResult};
 use crate::spatial::ObstacleSet;
-use apf::{Outcome, PlanResult};
+pub use crate::world::planning_obstacles;
 use shortest::ShortestPath;
 
 /// Scenes with more obstacles than this get no automatic yardstick (`length_ratio` stays
@@ -299,7 +302,7 @@ impl Context {
             .get_or_init(|| {
                 let m =
                     robust::effective_margin(self.start, self.goal, &self.obstacles, &self.params);
-                let discs = robust::inflated(self.obstacles.all(), m);
+                let discs = crate::world::inflate(self.obstacles.all(), m);
                 shortest::shortest_in(self.start, self.goal, &self.bounds, &discs)
             })
             .as_ref())
@@ -351,7 +354,7 @@ impl Context {
             },
         };
         if matches!(planner, Planner::Rrt | Planner::Shortest) {
-            crate::vehicle::replay_over_time(&mut run.result, &self.drive());
+            replay_over_time(&mut run.result, &self.drive());
         }
         run.result.metrics.set_yardstick(self.yardstick());
         Ok(run)
@@ -360,9 +363,9 @@ impl Context {
     /// An APF run with `toggles`: the paper's Algorithm 1 when only its three are on, the
     /// extended loop of ours otherwise.
     pub fn run_toggles(&self, toggles: Improvements) -> Result<PlanResult, Error> {
-        let vehicle = crate::vehicle::active(&self.params, &self.velocities);
+        let vehicle = active(&self.params, &self.velocities);
         if vehicle && !toggles.beyond_paper() {
-            return Ok(crate::vehicle::plan_vehicle(&self.drive(), toggles));
+            return Ok(apf::plan_vehicle(&self.drive(), toggles));
         }
         if vehicle {
             return self.run_extended_vehicle(toggles);
@@ -402,8 +405,8 @@ impl Context {
     }
 
     /// The scene as the vehicle drives it.
-    fn drive(&self) -> crate::vehicle::Drive<'_> {
-        crate::vehicle::Drive {
+    fn drive(&self) -> Drive<'_> {
+        Drive {
             start: self.start,
             goal: self.goal,
             bounds: self.bounds,
@@ -458,21 +461,6 @@ impl Context {
     }
 }
 
-/// The discs every planner works on: the scene's, inflated by `robot_radius` when the vehicle
-/// has a footprint (ours), indexed with reach rho0.
-#[must_use]
-pub fn planning_obstacles(scenario: &Scenario) -> ObstacleSet {
-    let r = scenario.params.robot_radius;
-    if r > 0.0 {
-        ObstacleSet::new(
-            &crate::vehicle::inflate(&scenario.obstacles, r),
-            scenario.params.rho0,
-        )
-    } else {
-        ObstacleSet::new(&scenario.obstacles, scenario.params.rho0)
-    }
-}
-
 /// Validate `scenario` and run `planner` on it (see [`Context::run`]).
 ///
 /// ```
@@ -491,4 +479,56 @@ pub fn run(
     seed: u64,
 ) -> Result<Run, Error> {
     Context::new(scenario)?.run(planner, toggles, seed)
+}
+
+/// Validate `scenario` and run the paper's APF (Algorithm 1) with `improvements` and the
+/// scenario's parameters; the ingredients of ours, when on, run the extended loop.
+///
+/// Errors only for an invalid scenario; every planning failure is an [`Outcome`].
+///
+/// ```
+/// use apf::{plan, Improvements, Scenario};
+/// let s = Scenario::from_json(r#"{"bounds": [0,0,10,10], "start": [1,1], "goal": [9,9],
+///     "obstacles": [{"center": [5,5.5], "radius": 0.5}]}"#).unwrap();
+/// let r = plan(&s, Improvements::IMPROVED).unwrap();
+/// assert_eq!(r.outcome, apf::Outcome::Reached);
+/// ```
+pub fn plan(scenario: &Scenario, improvements: Improvements) -> Result<PlanResult, Error> {
+    // Ours: a footprint, a sensor, a turning limit or moving obstacles go through the vehicle.
+    if scenario.params.robot_radius > 0.0 || active(&scenario.params, &scenario.velocities) {
+        return Context::new(scenario)?.run_toggles(improvements);
+    }
+    scenario.validate()?;
+    let obstacles = ObstacleSet::new(&scenario.obstacles, scenario.params.rho0);
+    Ok(apf::plan_in(
+        scenario.start,
+        scenario.goal,
+        &scenario.bounds_rect(),
+        &obstacles,
+        &scenario.params,
+        improvements,
+    ))
+}
+
+/// Validate `scenario` and run RRT with its parameters and `seed`.
+pub fn rrt(scenario: &Scenario, seed: u64) -> Result<rrt::RrtRun, Error> {
+    scenario.validate()?;
+    // Ours: with a footprint or moving obstacles, through the registry (inflated discs; the
+    // static plan driven through the moving scene).
+    if scenario.params.robot_radius > 0.0 || scenario.moving() {
+        let run = run(scenario, Planner::Rrt, None, seed)?;
+        return Ok(rrt::RrtRun {
+            result: run.result,
+            tree: run.tree,
+        });
+    }
+    let obstacles = ObstacleSet::new(&scenario.obstacles, scenario.params.rho0);
+    Ok(rrt::rrt_in(
+        scenario.start,
+        scenario.goal,
+        &scenario.bounds_rect(),
+        &obstacles,
+        &scenario.params,
+        seed,
+    ))
 }

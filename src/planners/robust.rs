@@ -28,9 +28,10 @@ use glam::DVec2;
 use crate::field::FieldKind;
 use crate::geometry::{distance_point_circle, segment_circle_entry, Bounds, Obstacle};
 use crate::params::{Improvements, Params};
-use crate::planners::apf::{
-    place_subgoal, unit_direction, Event, FollowEndReason, Hand, Outcome, PlanResult,
-    ReleaseReason, Run, Side,
+use crate::planners::apf::{place_subgoal, unit_direction};
+use crate::sim::{
+    simulate, Decision, Event, FollowEndReason, Hand, Outcome, PlanResult, Policy, ReleaseReason,
+    Side, Static,
 };
 use crate::spatial::ObstacleSet;
 
@@ -481,80 +482,132 @@ pub fn plan_extended(
     guidance: Option<&[DVec2]>,
 ) -> PlanResult {
     let clock = web_time::Instant::now();
-    let margin = if imp.inflate {
-        effective_margin(start, goal, obstacles, params)
-    } else {
-        0.0
-    };
-    let discs = inflated(obstacles.all(), margin);
-    let field = ObstacleSet::new(&discs, params.rho0);
-    let sense = imp
-        .sensing
-        .then(|| ObstacleSet::with_index(&discs, params.sensing_radius, true));
-    let kind = if imp.bounded {
-        FieldKind::Bounded
-    } else {
-        FieldKind::from_toggle(imp.field)
-    };
-    let w = World {
+    let mut policy = Extended::new(start, goal, bounds, obstacles, params, imp, guidance);
+    let run = simulate(
+        start,
         goal,
-        bounds: *bounds,
-        params,
-        imp,
-        discs,
-        field,
-        sense,
-        kind,
-    };
-    let guidance = if imp.waypoints { guidance } else { None };
+        params.goal_tolerance,
+        params.max_iterations,
+        &mut policy,
+        &mut Static(obstacles),
+    );
+    run.finish(imp, goal, bounds, obstacles, params, clock)
+}
 
-    let mut q = start;
-    let mut path = vec![start];
-    let mut steps = Vec::new();
-    let mut events = Vec::new();
-    let mut outcome = Outcome::MaxIterations;
-    let mut mode = Mode::Field;
-    let mut prev_dir: Option<DVec2> = None;
-    let mut next_wp = 0usize;
-    // Progress of the TangentBug heuristic, for the local-minimum test of `follow`.
-    let mut best_h = f64::INFINITY;
-    let mut since_best = 0usize;
-    let mut window_origin = 0usize;
-    // The paper's sub-goal escape, when `subgoal` is on and `follow` is off.
-    let mut escape: Option<(DVec2, DVec2, usize)> = None;
-    let mut traps: Vec<(DVec2, Side)> = Vec::new();
+/// The decision rule of the extended loop (see the module's documentation): perception of the
+/// inflated discs, the target (goal, waypoint, tangent point or sub-goal), field-driven motion
+/// or boundary following, damping and the safe step.
+struct Extended<'a> {
+    goal: DVec2,
+    bounds: Bounds,
+    params: &'a Params,
+    imp: Improvements,
+    w: World<'a>,
+    guidance: Option<&'a [DVec2]>,
+    mode: Mode,
+    prev_dir: Option<DVec2>,
+    next_wp: usize,
+    /// Progress of the TangentBug heuristic, for the local-minimum test of `follow`.
+    best_h: f64,
+    since_best: usize,
+    window_origin: usize,
+    /// The paper's sub-goal escape, when `subgoal` is on and `follow` is off.
+    escape: Option<(DVec2, DVec2, usize)>,
+    traps: Vec<(DVec2, Side)>,
+}
 
-    for _ in 0..params.max_iterations {
-        if (q - goal).length() <= params.goal_tolerance {
-            outcome = Outcome::Reached;
-            break;
+impl<'a> Extended<'a> {
+    fn new(
+        start: DVec2,
+        goal: DVec2,
+        bounds: &Bounds,
+        obstacles: &ObstacleSet,
+        params: &'a Params,
+        imp: Improvements,
+        guidance: Option<&'a [DVec2]>,
+    ) -> Self {
+        let margin = if imp.inflate {
+            effective_margin(start, goal, obstacles, params)
+        } else {
+            0.0
+        };
+        let discs = inflated(obstacles.all(), margin);
+        let field = ObstacleSet::new(&discs, params.rho0);
+        let sense = imp
+            .sensing
+            .then(|| ObstacleSet::with_index(&discs, params.sensing_radius, true));
+        let kind = if imp.bounded {
+            FieldKind::Bounded
+        } else {
+            FieldKind::from_toggle(imp.field)
+        };
+        let w = World {
+            goal,
+            bounds: *bounds,
+            params,
+            imp,
+            discs,
+            field,
+            sense,
+            kind,
+        };
+        Self {
+            goal,
+            bounds: *bounds,
+            params,
+            imp,
+            w,
+            guidance: if imp.waypoints { guidance } else { None },
+            mode: Mode::Field,
+            prev_dir: None,
+            next_wp: 0,
+            best_h: f64::INFINITY,
+            since_best: 0,
+            window_origin: 0,
+            escape: None,
+            traps: Vec::new(),
         }
+    }
+}
+
+impl Policy for Extended<'_> {
+    fn decide(
+        &mut self,
+        q: DVec2,
+        path: &[DVec2],
+        _seen: &ObstacleSet,
+        events: &mut Vec<Event>,
+    ) -> Decision {
+        let (goal, params, imp) = (self.goal, self.params, self.imp);
+        let bounds = self.bounds;
+        let bounds = &bounds;
         let step_no = path.len() - 1;
-        let known = w.sensed(q);
+        let known = self.w.sensed(q);
         let delta = if imp.adaptive {
-            let rho_min = w.nearest(q, &known).max(0.0);
+            let rho_min = self.w.nearest(q, &known).max(0.0);
             params.step_min + (params.step_max - params.step_min) * (rho_min / params.rho0).min(1.0)
         } else {
             params.step_fixed
         };
 
-        // The target: goal, waypoint or the sub-goal of an escape.
+        // The target: goal, waypoint or the sub-goal of an self.escape.
         let mut target = goal;
-        if let Some(wp) = guidance {
-            while next_wp + 1 < wp.len() && (wp[next_wp] - q).length() <= params.step_min {
-                next_wp += 1;
+        if let Some(wp) = self.guidance {
+            while self.next_wp + 1 < wp.len() && (wp[self.next_wp] - q).length() <= params.step_min
+            {
+                self.next_wp += 1;
             }
-            let mut j = next_wp;
+            let mut j = self.next_wp;
             while j + 1 < wp.len()
-                && j < next_wp + 256
-                && w.first_hit(q, wp[j + 1], &known).is_none()
+                && j < self.next_wp + 256
+                && self.w.first_hit(q, wp[j + 1], &known).is_none()
             {
                 j += 1;
             }
-            next_wp = j;
+            self.next_wp = j;
             target = wp[j];
         }
-        if let Some((sub, trap_point, since)) = escape {
+        if let Some((sub, trap_point, since)) = self.escape {
             let reason = if (q - sub).length() <= params.goal_tolerance {
                 Some(ReleaseReason::SubgoalReached)
             } else if (q - trap_point).length() >= params.subgoal_distance {
@@ -571,51 +624,51 @@ pub fn plan_extended(
                         point: q,
                         reason,
                     });
-                    escape = None;
-                    window_origin = step_no;
+                    self.escape = None;
+                    self.window_origin = step_no;
                 }
                 None => target = sub,
             }
         }
 
         let mut follow_start: Option<(Option<usize>, Hand)> = None;
-        let dir = match mode {
+        let dir = match self.mode {
             Mode::Field => {
                 let (t, tangent_of) = if imp.tangent {
-                    w.tangent_target(q, target, &known)
+                    self.w.tangent_target(q, target, &known)
                 } else {
                     (target, None)
                 };
                 let h = (t - q).length() + (goal - t).length();
-                if h < best_h - 1e-9 {
-                    best_h = h;
-                    since_best = 0;
+                if h < self.best_h - 1e-9 {
+                    self.best_h = h;
+                    self.since_best = 0;
                 } else {
-                    since_best += 1;
+                    self.since_best += 1;
                 }
                 let k = params.trap_window;
-                let stuck_eq9 = step_no >= window_origin + k
+                let stuck_eq9 = step_no >= self.window_origin + k
                     && (q - path[step_no - k]).length() < params.trap_threshold;
-                if imp.follow && (since_best >= k || stuck_eq9) {
+                if imp.follow && (self.since_best >= k || stuck_eq9) {
                     follow_start = Some(match tangent_of {
                         Some((i, hand)) => (Some(i), hand),
-                        None => w.choose_follow(q, &known),
+                        None => self.w.choose_follow(q, &known),
                     });
                     None
                 } else {
                     if imp.subgoal && !imp.follow && stuck_eq9 {
-                        let f = w.force(q, target, &known);
+                        let f = self.w.force(q, target, &known);
                         let (sub, side, blocked) =
-                            place_subgoal(q, f, target, bounds, &w.field, params, &traps);
-                        traps.push((q, side));
-                        if escape.is_some() {
+                            place_subgoal(q, f, target, bounds, &self.w.field, params, &self.traps);
+                        self.traps.push((q, side));
+                        if self.escape.is_some() {
                             events.push(Event::Release {
                                 step: step_no,
                                 point: q,
                                 reason: ReleaseReason::Retrapped,
                             });
                         }
-                        escape = Some((sub, q, step_no));
+                        self.escape = Some((sub, q, step_no));
                         events.push(Event::Trap {
                             step: step_no,
                             point: q,
@@ -624,14 +677,14 @@ pub fn plan_extended(
                             blocked,
                             escape: true,
                         });
-                        window_origin = step_no;
+                        self.window_origin = step_no;
                     }
-                    let target_now = escape.map_or(t, |(sub, ..)| sub);
-                    let f = w.force(q, target_now, &known);
+                    let target_now = self.escape.map_or(t, |(sub, ..)| sub);
+                    let f = self.w.force(q, target_now, &known);
                     match unit_direction(f) {
                         Some(mut d) => {
                             if imp.damping {
-                                if let Some(p) = prev_dir {
+                                if let Some(p) = self.prev_dir {
                                     if d.dot(p) < DAMPING_ANGLE.cos() {
                                         d = (d + p).normalize_or(d);
                                     }
@@ -640,8 +693,7 @@ pub fn plan_extended(
                             Some(d)
                         }
                         None => {
-                            outcome = Outcome::Stalled;
-                            break;
+                            return Decision::Stop(Outcome::Stalled);
                         }
                     }
                 }
@@ -656,26 +708,25 @@ pub fn plan_extended(
                 side: hand,
                 goal_distance: d0,
             });
-            mode = Mode::Follow {
+            self.mode = Mode::Follow {
                 disc,
                 wall: None,
                 hand,
                 d_followed: d0,
                 entry: q,
-                entry_heading: prev_dir.unwrap_or(DVec2::ZERO),
+                entry_heading: self.prev_dir.unwrap_or(DVec2::ZERO),
                 travelled: 0.0,
                 since: step_no,
             };
         }
 
-        let dir = match (dir, &mut mode) {
+        let dir = match (dir, &mut self.mode) {
             (Some(d), _) => {
                 if imp.inflate || imp.walls {
-                    match w.safe_direction(q, d, delta, &known) {
+                    match self.w.safe_direction(q, d, delta, &known) {
                         Some(d) => d,
                         None => {
-                            outcome = Outcome::Stalled;
-                            break;
+                            return Decision::Stop(Outcome::Stalled);
                         }
                     }
                 } else {
@@ -699,40 +750,42 @@ pub fn plan_extended(
                 // (the vehicle's own distance, and the nearest point of the followed disc).
                 let mut here = (q - goal).length();
                 if let Some(i) = *disc {
-                    let o = w.discs[i];
+                    let o = self.w.discs[i];
                     here = here.min(((goal - o.center).length() - o.radius).max(0.0));
                 }
                 *d_followed = d_followed.min(here);
                 // Leave rule (TangentBug): a free ray gets closer than the boundary did.
                 if step_no >= *since + params.trap_window
-                    && w.d_reach(q, &known) < *d_followed - params.step_min
+                    && self.w.d_reach(q, &known) < *d_followed - params.step_min
                 {
                     events.push(Event::FollowEnd {
                         step: step_no,
                         point: q,
                         reason: FollowEndReason::Left,
                     });
-                    mode = Mode::Field;
-                    best_h = f64::INFINITY;
-                    since_best = 0;
-                    window_origin = step_no;
-                    prev_dir = None;
-                    continue;
+                    self.mode = Mode::Field;
+                    self.best_h = f64::INFINITY;
+                    self.since_best = 0;
+                    self.window_origin = step_no;
+                    self.prev_dir = None;
+                    return Decision::Again;
                 }
                 // A closed loop: back at the entry, heading the same way.
                 if *travelled > 20.0 * params.step_max
                     && (q - *entry).length() < params.step_max
-                    && prev_dir.is_some_and(|p| p.dot(*entry_heading) > 0.5)
+                    && self.prev_dir.is_some_and(|p| p.dot(*entry_heading) > 0.5)
                 {
                     events.push(Event::FollowEnd {
                         step: step_no,
                         point: q,
                         reason: FollowEndReason::Loop,
                     });
-                    outcome = Outcome::Unreachable;
-                    break;
+                    return Decision::Stop(Outcome::Unreachable);
                 }
-                match w.follow_direction(q, *disc, *wall, *hand, delta, &known) {
+                match self
+                    .w
+                    .follow_direction(q, *disc, *wall, *hand, delta, &known)
+                {
                     Some((d, nd, nw)) => {
                         *disc = nd;
                         *wall = nw;
@@ -740,42 +793,30 @@ pub fn plan_extended(
                         if *entry_heading == DVec2::ZERO {
                             *entry_heading = d;
                         }
-                        match w.safe_direction(q, d, delta, &known) {
+                        match self.w.safe_direction(q, d, delta, &known) {
                             Some(d) => d,
                             None => {
-                                outcome = Outcome::Stalled;
-                                break;
+                                return Decision::Stop(Outcome::Stalled);
                             }
                         }
                     }
                     None => {
-                        outcome = Outcome::Stalled;
-                        break;
+                        return Decision::Stop(Outcome::Stalled);
                     }
                 }
             }
             (None, Mode::Field) => {
-                outcome = Outcome::Stalled;
-                break;
+                return Decision::Stop(Outcome::Stalled);
             }
         };
 
-        q += dir * delta;
-        path.push(q);
-        steps.push(delta);
-        prev_dir = Some(dir);
-        if obstacles.nearest_distance_capped(q) <= 0.0 {
-            outcome = Outcome::Collision;
-            break;
-        }
+        Decision::Move { dir, delta }
     }
-    let run = Run {
-        outcome,
-        path,
-        steps,
-        events,
-    };
-    run.finish(imp, goal, bounds, obstacles, params, clock)
+
+    #[inline]
+    fn moved(&mut self, dir: DVec2) {
+        self.prev_dir = Some(dir);
+    }
 }
 
 impl World<'_> {

@@ -1,7 +1,7 @@
 //! The RRT baseline the paper compares against (section 4.1, refs [16, 17]).
 //!
-//! - [`rrt`]: validate a scenario and grow a seeded tree from the start.
-//! - [`rrt_in`]: the same on pre-indexed obstacles.
+//! - [`rrt_in`]: grow a seeded tree from the start on pre-indexed obstacles; the
+//!   scenario-level entry point is [`crate::planners::rrt()`] (re-exported as `apf::rrt`).
 //! - [`RrtRun`]: the [`PlanResult`] (same JSON shape as APF) plus the tree's edges for drawing.
 //!
 //! Each sample is the goal with probability `rrt_goal_bias`, else uniform in the bounds; the
@@ -15,12 +15,10 @@ use glam::DVec2;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-use crate::error::Error;
 use crate::geometry::Bounds;
 use crate::metrics::Metrics;
 use crate::params::{Improvements, Params};
-use crate::planner::{Outcome, PlanResult};
-use crate::scenario::Scenario;
+use crate::sim::{Outcome, PlanResult};
 use crate::spatial::ObstacleSet;
 use rstar::primitives::GeomWithData;
 use rstar::RTree;
@@ -32,29 +30,6 @@ pub struct RrtRun {
     pub result: PlanResult,
     /// Every tree edge as `(parent, child)`.
     pub tree: Vec<(DVec2, DVec2)>,
-}
-
-/// Validate `scenario` and run RRT with its parameters and `seed`.
-pub fn rrt(scenario: &Scenario, seed: u64) -> Result<RrtRun, Error> {
-    scenario.validate()?;
-    // Ours: with a footprint or moving obstacles, through the registry (inflated discs; the
-    // static plan driven through the moving scene).
-    if scenario.params.robot_radius > 0.0 || scenario.moving() {
-        let run = crate::planners::run(scenario, crate::planners::Planner::Rrt, None, seed)?;
-        return Ok(RrtRun {
-            result: run.result,
-            tree: run.tree,
-        });
-    }
-    let obstacles = ObstacleSet::new(&scenario.obstacles, scenario.params.rho0);
-    Ok(rrt_in(
-        scenario.start,
-        scenario.goal,
-        &scenario.bounds_rect(),
-        &obstacles,
-        &scenario.params,
-        seed,
-    ))
 }
 
 fn edge_free(a: DVec2, b: DVec2, obstacles: &ObstacleSet) -> bool {

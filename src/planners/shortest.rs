@@ -34,8 +34,8 @@ use crate::error::Error;
 use crate::geometry::{Bounds, Obstacle};
 use crate::metrics::{segment_distance, Metrics};
 use crate::params::Improvements;
-use crate::planners::apf::{Outcome, PlanResult};
 use crate::scenario::Scenario;
+use crate::sim::{Outcome, PlanResult};
 use crate::spatial::ObstacleSet;
 
 /// Largest angle (radians) between corners of an arc's drawn polygon: 1 degree.

@@ -1,0 +1,227 @@
+//! Ours: the vehicle in the loop (the paper's section 5.1 lists vehicle dimensions, kinematic
+//! constraints, sensor limits and dynamic obstacles; section 5.2 names dynamic scenes and
+//! LiDAR as future work). All of it is off by default, so the paper's runs never come here.
+//!
+//! - [`Vehicle`]: the [`Surroundings`] of a vehicle: what it senses (`sensor_range`, LiDAR),
+//!   how it turns (`min_turn_radius`), how time moves the discs (obstacle `velocity`,
+//!   `robot_speed`); the discs it meets are the scene's, grown by its footprint where they are
+//!   ([`crate::world::footprint_at`]).
+//! - [`Drive`]: a scene as the vehicle drives it.
+//! - [`judge_over_time`] / [`replay_over_time`]: clearance and segment checks against the
+//!   discs where they were at each point's time.
+//! - [`active`]: whether any vehicle feature is on.
+
+use glam::DVec2;
+
+use crate::geometry::{distance_point_circle, Bounds, Obstacle};
+use crate::metrics::{segment_distance, Metrics, TOUCH_TOLERANCE};
+use crate::params::Params;
+use crate::sim::{PlanResult, Surroundings};
+use crate::spatial::ObstacleSet;
+use crate::world::{footprint_at, in_range, lidar_scan, moving};
+
+/// Whether any vehicle feature is on for `params` and these velocities (else the paper's
+/// static loop runs unchanged).
+#[must_use]
+pub fn active(params: &Params, velocities: &[DVec2]) -> bool {
+    params.min_turn_radius > 0.0
+        || params.sensor_range.is_finite()
+        || params.lidar_beams > 0
+        || moving(velocities)
+}
+
+/// The loop's world with the vehicle: what it senses, how it turns, how time moves the discs.
+pub struct Vehicle<'a> {
+    /// The scene's discs at time 0, as the scene gives them (not inflated).
+    base: &'a [Obstacle],
+    velocities: &'a [DVec2],
+    bounds: Bounds,
+    params: &'a Params,
+    time: f64,
+    step: u64,
+    /// The current heading when the turning limit is on.
+    heading: Option<DVec2>,
+    /// The true discs now.
+    truth: ObstacleSet,
+    /// What the planner uses now (rebuilt per step when sensing is limited).
+    view: Option<ObstacleSet>,
+    /// Time (s) at each path point.
+    pub times: Vec<f64>,
+}
+
+impl<'a> Vehicle<'a> {
+    /// A vehicle at `start` (heading `start_heading`, default toward `goal`) among `base` (the
+    /// scene's true discs at time 0) moving with `velocities`; `inflated` is `base` grown by the
+    /// footprint, indexed with reach rho0 (the discs as the planner meets them at time 0).
+    #[must_use]
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        base: &'a [Obstacle],
+        inflated: &ObstacleSet,
+        velocities: &'a [DVec2],
+        bounds: Bounds,
+        params: &'a Params,
+        start: DVec2,
+        goal: DVec2,
+        start_heading: Option<f64>,
+    ) -> Self {
+        let heading = (params.min_turn_radius > 0.0).then(|| match start_heading {
+            Some(h) => DVec2::new(h.cos(), h.sin()),
+            None => (goal - start).try_normalize().unwrap_or(DVec2::X),
+        });
+        Self {
+            base,
+            velocities,
+            bounds,
+            params,
+            time: 0.0,
+            step: 0,
+            heading,
+            truth: inflated.clone(),
+            view: None,
+            times: vec![0.0],
+        }
+    }
+
+    /// Whether any disc moves.
+    #[must_use]
+    pub fn moving(&self) -> bool {
+        moving(self.velocities)
+    }
+
+    /// Take the time (s) of each path point out of the vehicle.
+    pub fn take_times(&mut self) -> Vec<f64> {
+        std::mem::take(&mut self.times)
+    }
+}
+
+impl Surroundings for Vehicle<'_> {
+    fn sensed(&mut self, q: DVec2) -> &ObstacleSet {
+        let p = self.params;
+        if p.lidar_beams > 0 {
+            let hits = lidar_scan(q, self.truth.all(), p, self.step);
+            let points: Vec<Obstacle> = hits
+                .into_iter()
+                .map(|c| Obstacle {
+                    center: c,
+                    radius: 0.0,
+                })
+                .collect();
+            return self.view.insert(ObstacleSet::new(&points, p.rho0));
+        }
+        if p.sensor_range.is_finite() {
+            let seen = in_range(q, self.truth.all(), p.sensor_range);
+            return self.view.insert(ObstacleSet::new(&seen, p.rho0));
+        }
+        &self.truth
+    }
+
+    fn steer(&mut self, dir: DVec2, delta: f64) -> DVec2 {
+        let Some(h) = self.heading else {
+            return dir;
+        };
+        let max = delta / self.params.min_turn_radius;
+        let turn = h.perp_dot(dir).atan2(h.dot(dir));
+        let next = if turn.abs() <= max {
+            dir
+        } else {
+            DVec2::from_angle(max.copysign(turn)).rotate(h).normalize()
+        };
+        self.heading = Some(next);
+        next
+    }
+
+    fn advance(&mut self, delta: f64) {
+        self.time += delta / self.params.robot_speed;
+        self.step += 1;
+        self.times.push(self.time);
+        if self.moving() {
+            // Issue 21: every disc moves as the scene says (its own radius decides where it
+            // bounces); the footprint is added to the positions afterwards.
+            let now = footprint_at(
+                self.base,
+                self.velocities,
+                &self.bounds,
+                self.time,
+                self.params,
+            );
+            self.truth = ObstacleSet::new(&now, self.params.rho0);
+        }
+    }
+
+    fn collides(&self, q: DVec2) -> bool {
+        self.truth.nearest_distance_capped(q) <= 0.0
+    }
+}
+
+/// The scene as the paper loop's vehicle runs it.
+pub struct Drive<'a> {
+    /// Start.
+    pub start: DVec2,
+    /// Goal.
+    pub goal: DVec2,
+    /// Bounds.
+    pub bounds: Bounds,
+    /// The scene's true discs at time 0 (positions over time come from these).
+    pub discs: &'a [Obstacle],
+    /// The discs at time 0, inflated by `robot_radius`.
+    pub obstacles: &'a ObstacleSet,
+    /// One velocity per disc, or empty.
+    pub velocities: &'a [DVec2],
+    /// The start heading (radians), default toward the goal.
+    pub start_heading: Option<f64>,
+    /// Parameters.
+    pub params: &'a Params,
+}
+
+/// A path planned on the discs at time 0 (RRT, the shortest path: global planners that do not
+/// know about motion), driven at `robot_speed` through the moving scene: the result gets each
+/// point's time and its clearance and segment checks over time, so a static plan that a moving
+/// disc would hit is no strict success.
+pub fn replay_over_time(result: &mut PlanResult, d: &Drive<'_>) {
+    if !moving(d.velocities) {
+        return;
+    }
+    let mut t = 0.0;
+    let mut times = vec![0.0];
+    for w in result.path.windows(2) {
+        t += (w[1] - w[0]).length() / d.params.robot_speed;
+        times.push(t);
+    }
+    judge_over_time(&mut result.metrics, &result.path, &times, d);
+    result.times = times;
+}
+
+/// Clearance and segment checks of `path` (point `k` at `times[k]`) against the discs where
+/// they were at each point's time: `min_clearance` is the smallest over time, `segments_clear`
+/// checks each step against the discs at both of its ends, `strict_success` follows.
+pub fn judge_over_time(m: &mut Metrics, path: &[DVec2], times: &[f64], d: &Drive<'_>) {
+    if d.discs.is_empty() {
+        return;
+    }
+    let at = |k: usize| {
+        let t = times[k.min(times.len() - 1)];
+        footprint_at(d.discs, d.velocities, &d.bounds, t, d.params)
+    };
+    let mut clearance = f64::INFINITY;
+    let mut clear = true;
+    let mut prev = at(0);
+    for (k, q) in path.iter().enumerate() {
+        let now = if k == 0 { prev.clone() } else { at(k) };
+        for o in &now {
+            clearance = clearance.min(distance_point_circle(*q, o));
+        }
+        if k > 0 {
+            let a = path[k - 1];
+            for o in prev.iter().chain(&now) {
+                if segment_distance(a, *q, o.center) < o.radius - TOUCH_TOLERANCE {
+                    clear = false;
+                }
+            }
+        }
+        prev = now;
+    }
+    m.min_clearance = Some(clearance);
+    m.segments_clear = clear;
+    m.strict_success = m.success && m.inside_bounds && clear;
+}

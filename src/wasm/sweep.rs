@@ -1,0 +1,115 @@
+//! The page's Robustness panel: a seed sweep run a trial at a time ([`crate::sweep`]).
+
+use serde::Serialize;
+use wasm_bindgen::prelude::*;
+
+use super::convert::{js_err, to_js, whole_seed};
+
+/// A seed sweep run a trial at a time (the page's Robustness panel runs it in a worker): the
+/// trials and numbers of `apf robustness` for the same seeds ([`crate::sweep`]).
+#[wasm_bindgen(js_name = Sweep)]
+pub struct SweepRun {
+    inner: crate::sweep::Sweep,
+}
+
+#[wasm_bindgen(js_class = Sweep)]
+impl SweepRun {
+    /// `kind` is `"random"` (the paper's random fields) or `"density"` (ours; `densities` in
+    /// discs per m^2, default 0.015, 0.03, 0.045); `fields` scenes per density from `seed`.
+    #[wasm_bindgen(constructor)]
+    pub fn new(
+        kind: &str,
+        fields: usize,
+        seed: f64,
+        densities: Option<Vec<f64>>,
+    ) -> Result<SweepRun, JsError> {
+        use crate::sweep::SweepKind;
+        let seed = whole_seed(seed)?;
+        let kind = match kind {
+            "random" => SweepKind::Random,
+            "density" => SweepKind::Density(
+                densities.unwrap_or_else(|| crate::sweep::DEFAULT_DENSITIES.to_vec()),
+            ),
+            other => {
+                return Err(JsError::new(&format!(
+                    "sweep kind must be \"random\" or \"density\", got \"{other}\""
+                )))
+            }
+        };
+        let inner = crate::sweep::Sweep::new(kind, fields, seed).map_err(js_err)?;
+        Ok(SweepRun { inner })
+    }
+
+    /// Trials in the whole sweep.
+    pub fn total(&self) -> usize {
+        self.inner.total()
+    }
+
+    /// Trials run so far.
+    pub fn done(&self) -> usize {
+        self.inner.done()
+    }
+
+    /// Run up to `n` more trials.
+    pub fn step(&mut self, n: usize) {
+        self.inner.step(n);
+    }
+
+    /// The rows so far: `[{density, random, planner, label, ours, fields, reachable,
+    /// reachable_margin, successes, success_rate, ci_low, ci_high, paper_successes,
+    /// ratio_median, ratio_p90, ratio_min, ratio_max, min_clearance}]` (ratios over the strict
+    /// successes; `null` when there are none).
+    pub fn summary(&self) -> Result<JsValue, JsError> {
+        #[derive(Serialize)]
+        struct Row<'a> {
+            density: Option<f64>,
+            random: bool,
+            planner: &'a str,
+            label: &'a str,
+            ours: bool,
+            fields: usize,
+            reachable: usize,
+            reachable_margin: usize,
+            successes: usize,
+            success_rate: f64,
+            ci_low: f64,
+            ci_high: f64,
+            paper_successes: usize,
+            ratio_median: Option<f64>,
+            ratio_p90: Option<f64>,
+            ratio_min: Option<f64>,
+            ratio_max: Option<f64>,
+            min_clearance: Option<f64>,
+        }
+        let rows: Vec<Row> = self
+            .inner
+            .summary()
+            .iter()
+            .map(|c| {
+                let (ci_low, ci_high) = crate::sweep::wilson(c.successes, c.reachable);
+                let info = c.planner.info();
+                Row {
+                    density: (!c.random).then_some(c.density),
+                    random: c.random,
+                    planner: info.name,
+                    label: info.label,
+                    ours: info.ours,
+                    fields: c.fields,
+                    reachable: c.reachable,
+                    reachable_margin: c.reachable_margin,
+                    successes: c.successes,
+                    success_rate: c.success_rate(),
+                    ci_low,
+                    ci_high,
+                    paper_successes: c.paper_successes,
+                    ratio_median: crate::sweep::quantile(&c.ratios, 0.5),
+                    ratio_p90: crate::sweep::quantile(&c.ratios, 0.9),
+                    ratio_min: c.ratios.first().copied(),
+                    ratio_max: c.ratios.last().copied(),
+                    min_clearance: c.min_clearance,
+                }
+            })
+            .collect();
+        to_js(&rows)
+    }
+}

@@ -1,0 +1,495 @@
+//! The [`World`] handle: the scene being edited, its toggles and last plan, every validated
+//! edit, planning (every planner of the registry), and the moving scene's discs and LiDAR.
+//! The field pictures of the same handle live in `field.rs`.
+
+use glam::DVec2;
+use js_sys::Float64Array;
+use wasm_bindgen::prelude::*;
+
+use super::convert::{
+    field_kind, finite_point, js_err, reject_unknown_keys, scenario_from_js, to_js, whole_seed,
+};
+use super::packed::{flat, packed};
+use crate::error::Error;
+use crate::field::force_breakdown;
+use crate::geometry::Obstacle;
+use crate::params::{limits, Improvements, Params};
+use crate::planners::rrt::rrt_in;
+use crate::planners::{Context, Planner};
+use crate::raster::Raster;
+use crate::scenario::Scenario;
+use crate::sim::PlanResult;
+
+/// Scenes up to this many obstacles get the shortest-path yardstick with every `plan()` (a few
+/// milliseconds at most); larger ones only when `yardstick()` or `shortestPath()` is called.
+pub const LIVE_YARDSTICK_MAX_OBSTACLES: usize = 50;
+
+/// The scene being edited, with its parameters, toggles and last plan.
+#[wasm_bindgen]
+pub struct World {
+    pub(super) scenario: Scenario,
+    pub(super) improvements: Improvements,
+    /// The validated scene, indexed, with the cached shortest and guidance paths.
+    pub(super) ctx: Context,
+    pub(super) last: Option<PlanResult>,
+    /// Field buffers reused from frame to frame (`paintField`, `fieldImage`).
+    pub(super) raster: Raster,
+}
+
+// Rust-only helpers.
+impl World {
+    fn build(scenario: Scenario) -> Result<Self, Error> {
+        let ctx = Context::new(&scenario)?;
+        Ok(Self {
+            scenario,
+            improvements: Improvements::IMPROVED,
+            ctx,
+            last: None,
+            raster: Raster::new(),
+        })
+    }
+
+    /// Apply `edit` to a copy of the scene; keep it only if the result validates.
+    fn edit(&mut self, edit: impl FnOnce(&mut Scenario) -> Result<(), Error>) -> Result<(), Error> {
+        let mut next = self.scenario.clone();
+        edit(&mut next)?;
+        next.validate()?;
+        let reindex = next.obstacles != self.scenario.obstacles
+            || next.params.rho0 != self.scenario.params.rho0
+            || next.params.robot_radius != self.scenario.params.robot_radius;
+        self.scenario = next;
+        let s = &self.scenario;
+        // Any edit can change the shortest path, so the caches go; the obstacle index is
+        // rebuilt only when the obstacles or rho0 changed (a start or goal drag reuses it).
+        if reindex {
+            let obstacles = crate::planners::planning_obstacles(s);
+            self.ctx = Context::from_parts(s.start, s.goal, s.bounds_rect(), obstacles, s.params);
+        } else {
+            self.ctx.reset(s.start, s.goal, s.bounds_rect(), s.params);
+        }
+        self.ctx.discs.clone_from(&s.obstacles);
+        self.ctx.velocities.clone_from(&s.velocities);
+        self.ctx.start_heading = s.start_heading;
+        self.last = None;
+        Ok(())
+    }
+
+    /// An infallible change of the scene, validated as a whole ([`World::edit`]), for JS.
+    fn apply(&mut self, change: impl FnOnce(&mut Scenario)) -> Result<(), JsError> {
+        self.edit(|s| {
+            change(s);
+            Ok(())
+        })
+        .map_err(js_err)
+    }
+
+    fn check_index(&self, index: usize) -> Result<(), Error> {
+        let len = self.scenario.obstacles.len();
+        if index >= len {
+            return Err(Error::IndexOutOfRange { index, len });
+        }
+        Ok(())
+    }
+
+    fn run_plan(&mut self) -> Result<&PlanResult, Error> {
+        let mut result = self.ctx.run_toggles(self.improvements)?;
+        result.metrics.set_yardstick(self.live_yardstick());
+        Ok(self.last.insert(result))
+    }
+
+    /// The yardstick for plans made while editing: only for scenes small enough that the exact
+    /// search fits in a frame ([`LIVE_YARDSTICK_MAX_OBSTACLES`]); `yardstick()` asks for any.
+    fn live_yardstick(&self) -> Option<f64> {
+        if self.scenario.obstacles.len() > LIVE_YARDSTICK_MAX_OBSTACLES {
+            return None;
+        }
+        self.ctx.yardstick()
+    }
+}
+
+// The JavaScript surface.
+#[wasm_bindgen]
+impl World {
+    /// A world from a scenario object (the `scenarios/*.json` format) or its JSON text.
+    /// Throws an `Error` listing every problem when the scenario is invalid.
+    #[wasm_bindgen(constructor)]
+    pub fn new(scenario: JsValue) -> Result<World, JsError> {
+        scenario_from_js(scenario)
+            .and_then(World::build)
+            .map_err(js_err)
+    }
+
+    /// The scene as a scenario object (with the current parameters as overrides).
+    pub fn scenario(&self) -> Result<JsValue, JsError> {
+        to_js(&self.scenario)
+    }
+
+    /// The scene as pretty scenario JSON text.
+    #[wasm_bindgen(js_name = scenarioJson)]
+    pub fn scenario_json(&self) -> String {
+        self.scenario.to_json()
+    }
+
+    /// Replace the whole scene; on error the old scene stays.
+    #[wasm_bindgen(js_name = loadScenario)]
+    pub fn load_scenario(&mut self, scenario: JsValue) -> Result<(), JsError> {
+        let next = scenario_from_js(scenario).map_err(js_err)?;
+        self.apply(|s| *s = next)
+    }
+
+    /// Number of obstacles.
+    #[wasm_bindgen(js_name = obstacleCount)]
+    pub fn obstacle_count(&self) -> usize {
+        self.scenario.obstacles.len()
+    }
+
+    /// Move obstacle `index` so its centre is at `(x, y)`.
+    #[wasm_bindgen(js_name = moveObstacle)]
+    pub fn move_obstacle(&mut self, index: usize, x: f64, y: f64) -> Result<(), JsError> {
+        self.check_index(index).map_err(js_err)?;
+        let c = finite_point("obstacle centre", x, y).map_err(js_err)?;
+        self.apply(|s| s.obstacles[index].center = c)
+    }
+
+    /// Set obstacle `index`'s radius (>= 0).
+    #[wasm_bindgen(js_name = resizeObstacle)]
+    pub fn resize_obstacle(&mut self, index: usize, radius: f64) -> Result<(), JsError> {
+        self.check_index(index).map_err(js_err)?;
+        self.apply(|s| s.obstacles[index].radius = radius)
+    }
+
+    /// Add an obstacle; returns its index.
+    #[wasm_bindgen(js_name = addObstacle)]
+    pub fn add_obstacle(&mut self, x: f64, y: f64, radius: f64) -> Result<usize, JsError> {
+        let c = finite_point("obstacle centre", x, y).map_err(js_err)?;
+        self.edit(|s| {
+            if s.obstacles.len() >= limits::MAX_OBSTACLES {
+                return Err(Error::Limit {
+                    what: "obstacles",
+                    count: s.obstacles.len() + 1,
+                    limit: limits::MAX_OBSTACLES,
+                });
+            }
+            s.obstacles.push(Obstacle { center: c, radius });
+            if !s.velocities.is_empty() {
+                s.velocities.push(DVec2::ZERO);
+            }
+            Ok(())
+        })
+        .map_err(js_err)?;
+        Ok(self.scenario.obstacles.len() - 1)
+    }
+
+    /// Remove obstacle `index` (later indices shift down by one).
+    #[wasm_bindgen(js_name = removeObstacle)]
+    pub fn remove_obstacle(&mut self, index: usize) -> Result<(), JsError> {
+        self.check_index(index).map_err(js_err)?;
+        self.apply(|s| {
+            s.obstacles.remove(index);
+            if index < s.velocities.len() {
+                s.velocities.remove(index);
+            }
+        })
+    }
+
+    /// Obstacles as a flat `Float64Array` `[x, y, r, ...]`.
+    #[wasm_bindgen(js_name = obstaclesArray)]
+    pub fn obstacles_array(&self) -> Float64Array {
+        let mut v = Vec::with_capacity(self.scenario.obstacles.len() * 3);
+        for o in &self.scenario.obstacles {
+            v.extend_from_slice(&[o.center.x, o.center.y, o.radius]);
+        }
+        Float64Array::from(v.as_slice())
+    }
+
+    /// Move the start.
+    #[wasm_bindgen(js_name = setStart)]
+    pub fn set_start(&mut self, x: f64, y: f64) -> Result<(), JsError> {
+        let p = finite_point("start", x, y).map_err(js_err)?;
+        self.apply(|s| s.start = p)
+    }
+
+    /// Move the goal.
+    #[wasm_bindgen(js_name = setGoal)]
+    pub fn set_goal(&mut self, x: f64, y: f64) -> Result<(), JsError> {
+        let p = finite_point("goal", x, y).map_err(js_err)?;
+        self.apply(|s| s.goal = p)
+    }
+
+    /// Set one parameter by its JSON name (`k_att`, `rho0`, ...).
+    #[wasm_bindgen(js_name = setParam)]
+    pub fn set_param(&mut self, name: &str, value: f64) -> Result<(), JsError> {
+        self.edit(|s| s.params.set(name, value)).map_err(js_err)
+    }
+
+    /// One parameter's value.
+    #[wasm_bindgen(js_name = getParam)]
+    pub fn get_param(&self, name: &str) -> Result<f64, JsError> {
+        self.scenario.params.get(name).map_err(js_err)
+    }
+
+    /// All parameters as an object keyed by JSON name.
+    pub fn params(&self) -> Result<JsValue, JsError> {
+        to_js(&self.scenario.params)
+    }
+
+    /// Replace all parameters from an object (missing keys take Table 1 defaults).
+    #[wasm_bindgen(js_name = setParams)]
+    pub fn set_params(&mut self, params: JsValue) -> Result<(), JsError> {
+        let p: Params = serde_wasm_bindgen::from_value(params.clone())
+            .map_err(|e| JsError::new(&format!("invalid parameters: {e}")))?;
+        reject_unknown_keys::<Params>(&params).map_err(js_err)?;
+        self.apply(|s| s.params = p)
+    }
+
+    /// Table 1 defaults as an object.
+    #[wasm_bindgen(js_name = defaultParams)]
+    pub fn default_params() -> Result<JsValue, JsError> {
+        to_js(&Params::default())
+    }
+
+    /// Switch the paper's three improvements; the ingredients of ours are switched off (use
+    /// `setToggle` / `setToggles` for those).
+    #[wasm_bindgen(js_name = setImprovements)]
+    pub fn set_improvements(&mut self, field: bool, subgoal: bool, adaptive: bool) {
+        self.improvements = Improvements {
+            field,
+            subgoal,
+            adaptive,
+            ..Improvements::TRADITIONAL
+        };
+        self.last = None;
+    }
+
+    /// Every toggle as `{field, subgoal, adaptive, bounded, ...}`.
+    pub fn improvements(&self) -> Result<JsValue, JsError> {
+        to_js(&self.improvements)
+    }
+
+    /// Plan with the current scene and toggles: `{planner, improvements, outcome, path, steps,
+    /// events, metrics}`, the CLI's JSON shape.
+    pub fn plan(&mut self) -> Result<JsValue, JsError> {
+        let r = self.run_plan().map_err(js_err)?;
+        to_js(r)
+    }
+
+    /// `plan()` with the path and the steps as `Float64Array`s (`path` is `[x0, y0, x1, ...]`):
+    /// one structured value crosses instead of one array per point, which is most of the cost
+    /// of `plan()` in JavaScript. Every other key as in `plan()`.
+    #[wasm_bindgen(js_name = planPacked)]
+    pub fn plan_packed(&mut self) -> Result<JsValue, JsError> {
+        let r = self.run_plan().map_err(js_err)?;
+        packed(r)
+    }
+
+    /// `planWith(name, seed)` in the packed shape of `planPacked()`.
+    #[wasm_bindgen(js_name = planWithPacked)]
+    pub fn plan_with_packed(&self, name: &str, seed: Option<f64>) -> Result<JsValue, JsError> {
+        let planner = Planner::from_name(name).map_err(js_err)?;
+        let seed = whole_seed(seed.unwrap_or(0.0))?;
+        let run = self.ctx.run(planner, None, seed).map_err(js_err)?;
+        packed(&run.result)
+    }
+
+    /// Run the planner named `name` (`traditional`, `improved`, `rrt`, `shortest`, `robust`,
+    /// `guided`; see [`planners`]) with its own preset toggles, without changing this world's
+    /// toggles or last plan. `seed` (default 0) drives RRT. Same result shape as `plan()`.
+    #[wasm_bindgen(js_name = planWith)]
+    pub fn plan_with(&self, name: &str, seed: Option<f64>) -> Result<JsValue, JsError> {
+        let planner = Planner::from_name(name).map_err(js_err)?;
+        let seed = whole_seed(seed.unwrap_or(0.0))?;
+        let run = self.ctx.run(planner, None, seed).map_err(js_err)?;
+        to_js(&run.result)
+    }
+
+    /// The exact shortest path (ours): `{length, path}` with `path` a `Float64Array`
+    /// `[x0, y0, ...]` that touches but never enters a disc, or `null` when the goal is
+    /// unreachable. Throws for scenes beyond the size the exact search handles.
+    #[wasm_bindgen(js_name = shortestPath)]
+    pub fn shortest_path(&self) -> Result<JsValue, JsError> {
+        let Some(sp) = self.ctx.shortest().map_err(js_err)? else {
+            return Ok(JsValue::NULL);
+        };
+        let out = js_sys::Object::new();
+        js_sys::Reflect::set(&out, &"length".into(), &sp.length.into())
+            .and_then(|_| js_sys::Reflect::set(&out, &"path".into(), &flat(&sp.path)))
+            .map_err(|_| JsError::new("cannot build the shortest-path object"))?;
+        Ok(out.into())
+    }
+
+    /// The shortest length for the yardstick, or `undefined` when the goal is unreachable or
+    /// the scene has more obstacles than the automatic yardstick handles (300). `plan()`
+    /// includes it only up to 50 obstacles, so a drag stays within a frame.
+    pub fn yardstick(&self) -> Option<f64> {
+        self.ctx.yardstick()
+    }
+
+    /// Switch one toggle by name (the paper's `field`, `subgoal`, `adaptive` or ours:
+    /// `bounded`, `sliding`, `walls`, `damping`, `inflate`, `sensing`, `tangent`, `follow`,
+    /// `waypoints`). Throws for an unknown name.
+    #[wasm_bindgen(js_name = setToggle)]
+    pub fn set_toggle(&mut self, name: &str, on: bool) -> Result<(), JsError> {
+        let mut next = self.improvements;
+        next.set(name, on).map_err(js_err)?;
+        self.improvements = next;
+        self.last = None;
+        Ok(())
+    }
+
+    /// Replace every toggle from an object `{field: true, ...}` (missing keys are off) or a
+    /// preset name (`traditional`, `improved`, `robust`, `guided`).
+    #[wasm_bindgen(js_name = setToggles)]
+    pub fn set_toggles(&mut self, toggles: JsValue) -> Result<(), JsError> {
+        let next = if let Some(name) = toggles.as_string() {
+            let planner = Planner::from_name(&name).map_err(js_err)?;
+            let info = planner.info();
+            if !info.toggles {
+                return Err(JsError::new(&format!(
+                    "`{name}` is not an APF planner; its toggles cannot be set"
+                )));
+            }
+            info.preset
+        } else {
+            let imp: Improvements = serde_wasm_bindgen::from_value(toggles.clone())
+                .map_err(|e| JsError::new(&format!("invalid toggles: {e}")))?;
+            reject_unknown_keys::<Improvements>(&toggles).map_err(js_err)?;
+            imp
+        };
+        self.improvements = next;
+        self.last = None;
+        Ok(())
+    }
+
+    /// The last plan's path as `[x0, y0, x1, y1, ...]` (plans first if the scene changed).
+    #[wasm_bindgen(js_name = pathArray)]
+    pub fn path_array(&mut self) -> Float64Array {
+        if self.last.is_none() {
+            let _ = self.run_plan();
+        }
+        flat(self.last.as_ref().map_or(&[][..], |r| &r.path))
+    }
+
+    /// The last plan's step sizes (plans first if the scene changed).
+    #[wasm_bindgen(js_name = stepsArray)]
+    pub fn steps_array(&mut self) -> Float64Array {
+        if self.last.is_none() {
+            let _ = self.run_plan();
+        }
+        Float64Array::from(self.last.as_ref().map_or(&[][..], |r| &r.steps[..]))
+    }
+
+    /// RRT with `seed` (a whole number in `[0, 2^53]`): `{result, tree}` where `result` has the
+    /// plan shape (the packed shape of `planPacked()` when `packed` is true) and `tree` is a
+    /// `Float64Array` of edges `[x0, y0, x1, y1, ...]`.
+    #[wasm_bindgen(js_name = planRrt)]
+    pub fn plan_rrt(&self, seed: f64, packed_result: Option<bool>) -> Result<JsValue, JsError> {
+        let seed = whole_seed(seed)?;
+        let s = &self.scenario;
+        let mut run = rrt_in(
+            s.start,
+            s.goal,
+            &s.bounds_rect(),
+            &self.ctx.obstacles,
+            &s.params,
+            seed,
+        );
+        run.result.metrics.set_yardstick(self.live_yardstick());
+        let out = js_sys::Object::new();
+        let result = if packed_result.unwrap_or(false) {
+            packed(&run.result)?
+        } else {
+            to_js(&run.result)?
+        };
+        js_sys::Reflect::set(&out, &"result".into(), &result)
+            .map_err(|_| JsError::new("cannot build the RRT result object"))?;
+        let mut edges = Vec::with_capacity(run.tree.len() * 4);
+        for (a, b) in &run.tree {
+            edges.extend_from_slice(&[a.x, a.y, b.x, b.y]);
+        }
+        js_sys::Reflect::set(&out, &"tree".into(), &Float64Array::from(edges.as_slice()))
+            .map_err(|_| JsError::new("cannot build the RRT result object"))?;
+        Ok(out.into())
+    }
+
+    /// Ours: the discs at time `t` (s) of a scene with moving obstacles, flat `[x, y, r, ...]`
+    /// (the scene's radii, not inflated); the same positions the planner met (a result's
+    /// `times` give each path point's time).
+    #[wasm_bindgen(js_name = obstaclesAt)]
+    pub fn obstacles_at(&self, t: f64) -> Result<Float64Array, JsError> {
+        if !t.is_finite() || t < 0.0 {
+            return Err(JsError::new(&format!(
+                "time must be a finite number >= 0, got {t}"
+            )));
+        }
+        let s = &self.scenario;
+        let now = crate::vehicle::obstacles_at(&s.obstacles, &s.velocities, &s.bounds_rect(), t);
+        let mut v = Vec::with_capacity(now.len() * 3);
+        for o in &now {
+            v.extend_from_slice(&[o.center.x, o.center.y, o.radius]);
+        }
+        Ok(Float64Array::from(v.as_slice()))
+    }
+
+    /// Ours: the LiDAR hit points `[x0, y0, ...]` seen from `(x, y)` at time `t` for scan
+    /// number `step` (the planner's step index), exactly as the planner saw them; empty when
+    /// `lidar_beams` is 0.
+    #[wasm_bindgen(js_name = lidarScan)]
+    pub fn lidar_scan(&self, x: f64, y: f64, t: f64, step: f64) -> Result<Float64Array, JsError> {
+        let q = finite_point("point", x, y).map_err(js_err)?;
+        if !t.is_finite() || t < 0.0 || !step.is_finite() || step < 0.0 || step.fract() != 0.0 {
+            return Err(JsError::new(&format!(
+                "lidarScan needs a time >= 0 and a whole step >= 0, got {t} and {step}"
+            )));
+        }
+        let s = &self.scenario;
+        if s.params.lidar_beams == 0 {
+            return Ok(Float64Array::new_with_length(0));
+        }
+        let now = crate::vehicle::footprint_at(
+            &s.obstacles,
+            &s.velocities,
+            &s.bounds_rect(),
+            t,
+            &s.params,
+        );
+        let hits = crate::vehicle::lidar_scan(q, &now, &s.params, step as u64);
+        let flat: Vec<f64> = hits.iter().flat_map(|p| [p.x, p.y]).collect();
+        Ok(Float64Array::from(flat.as_slice()))
+    }
+
+    /// Ours: set obstacle `index`'s velocity (m/s); `(0, 0)` stops it.
+    #[wasm_bindgen(js_name = setVelocity)]
+    pub fn set_velocity(&mut self, index: usize, vx: f64, vy: f64) -> Result<(), JsError> {
+        self.check_index(index).map_err(js_err)?;
+        self.edit(|s| {
+            if s.velocities.is_empty() {
+                s.velocities = vec![DVec2::ZERO; s.obstacles.len()];
+            }
+            s.velocities[index] = DVec2::new(vx, vy);
+            if s.velocities.iter().all(|v| *v == DVec2::ZERO) {
+                s.velocities.clear();
+            }
+            Ok(())
+        })
+        .map_err(js_err)
+    }
+
+    /// The force breakdown at `(x, y)` toward `(tx, ty)` (default: the goal) for `field`:
+    /// `{attractive, repulsive, rep1, rep2, total}`, each `[fx, fy]`; `rep1`/`rep2` are the
+    /// improved field's Eq. (7)/(8) parts (zero for the traditional field).
+    #[wasm_bindgen(js_name = forceAt)]
+    pub fn force_at(
+        &self,
+        x: f64,
+        y: f64,
+        field: &str,
+        tx: Option<f64>,
+        ty: Option<f64>,
+    ) -> Result<JsValue, JsError> {
+        let kind = field_kind(field).map_err(js_err)?;
+        let q = finite_point("point", x, y).map_err(js_err)?;
+        let target = self.target_or_goal(tx, ty).map_err(js_err)?;
+        let b = force_breakdown(q, target, &self.ctx.obstacles, &self.scenario.params, kind);
+        to_js(&b)
+    }
+}
