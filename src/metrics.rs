@@ -66,10 +66,15 @@ impl Metrics {
     ) -> Self {
         let points_outside = path.iter().filter(|&&q| !bounds.contains(q)).count();
         let segments_clear = segments_clear(path, obstacles);
+        // One pass over the turns for both (the same sums, in the same order, as the two
+        // functions below).
+        let (smooth, curvature) = turns(path).fold((0.0, 0.0f64), |(total, best), (turn, len)| {
+            (total + turn, best.max(turn / len))
+        });
         Self {
             success,
             length: path_length(path),
-            smoothness: smoothness(path),
+            smoothness: smooth,
             min_clearance: min_clearance(path, obstacles),
             steps: path.len().saturating_sub(1),
             time_ms,
@@ -80,7 +85,7 @@ impl Metrics {
             strict_success: success && points_outside == 0 && segments_clear,
             shortest_length: None,
             length_ratio: None,
-            max_curvature: max_curvature(path),
+            max_curvature: curvature,
         }
     }
 

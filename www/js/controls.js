@@ -1,0 +1,213 @@
+// The controls around the map: the toggles and presets, the parameter sliders, layers,
+// tools, the selected obstacle's radius and velocity, import/export, share, PNG and CSV.
+// Owns no state of its own: each control edits the model (through the World) and calls
+// `app.changed()`; `app` (given to setupControls) supplies the app's actions.
+import { $, tryEdit, showError, errorText } from './dom.js';
+import { World } from '../pkg/apf.js';
+import { PARAMS } from './params.js';
+import { model, ui, registry, fullToggles, stampInput } from './model.js';
+import { results, resultOk } from './results.js';
+import { updateExplain } from './panels.js';
+import { shareUrl, download, persistSoon } from './persist.js';
+import { exportCanvas } from './render.js';
+import { humanize } from './util.js';
+import { pointCount } from './view.js';
+
+const edit = (what, fn) => tryEdit(what, fn, stampInput);
+
+// Put every toggle on (the paper's three and ours) in the model, the World and the boxes.
+export function setImprovements(imp) {
+  model.improvements = fullToggles(imp);
+  if (model.world) model.world.setToggles(model.improvements);
+  for (const t of registry.toggles) {
+    const box = $(`t-${t.name}`);
+    if (box) box.checked = model.improvements[t.name];
+  }
+  updateExplain();
+}
+
+export function buildOurToggles() {
+  const box = $('ours-toggles');
+  for (const t of registry.toggles.filter((x) => x.ours)) {
+    const label = document.createElement('label');
+    label.className = 'check';
+    label.title = t.description;
+    const input = document.createElement('input');
+    input.type = 'checkbox';
+    input.id = `t-${t.name}`;
+    label.append(input, ` ${t.label}`);
+    const hint = document.createElement('p');
+    hint.className = 'hint';
+    hint.textContent = t.description;
+    box.append(label, hint);
+  }
+}
+
+export function buildParams(app) {
+  const box = $('params');
+  let group = '';
+  for (const p of PARAMS) {
+    if (p.group !== group) {
+      group = p.group;
+      const h = document.createElement('h3');
+      h.textContent = group;
+      h.style.fontSize = '0.85rem';
+      h.style.margin = '0.5rem 0 0.1rem';
+      box.append(h);
+    }
+    const row = document.createElement('div');
+    row.className = 'param';
+    const id = `p-${p.name}`;
+    row.innerHTML = `<label for="${id}">${p.label} (${p.name})</label>
+      <input type="range" id="${id}-range" aria-label="${p.label} slider" min="${p.min}" max="${p.max}" step="${p.step}">
+      <input type="number" id="${id}" step="${p.step}">
+      <span class="unit">${p.unit}</span>`;
+    box.append(row);
+    const range = row.querySelector('input[type=range]');
+    const num = row.querySelector('input[type=number]');
+    const apply = (value) => {
+      let v = Number(value);
+      if (p.unlimitedAt !== undefined && (String(value).trim() === '' || v >= p.unlimitedAt)) v = Infinity;
+      if (edit(`Parameter ${p.name}`, () => model.world.setParam(p.name, v))) app.changed({ undoKey: `param:${p.name}` });
+      else syncParamInputs();
+    };
+    if (p.unlimitedAt !== undefined) num.placeholder = 'unlimited';
+    range.addEventListener('input', () => apply(range.value));
+    num.addEventListener('change', () => apply(num.value));
+  }
+}
+
+export function syncParamInputs() {
+  for (const p of PARAMS) {
+    const v = model.params[p.name];
+    const num = $(`p-${p.name}`);
+    const range = $(`p-${p.name}-range`);
+    const finite = Number.isFinite(v);
+    if (document.activeElement !== num) num.value = finite ? String(+v.toPrecision(6)) : '';
+    if (document.activeElement !== range) range.value = String(finite ? v : (p.unlimitedAt ?? p.max));
+  }
+}
+
+export function setupControls(app) {
+  for (const t of registry.toggles) {
+    const box = $(`t-${t.name}`);
+    box.addEventListener('change', () => {
+      setImprovements({ ...model.improvements, [t.name]: box.checked });
+      app.changed();
+    });
+  }
+  for (const name of ['traditional', 'improved', 'robust', 'guided']) {
+    $(`preset-${name}`).addEventListener('click', () => { setImprovements(registry.presets[name]); app.changed(); });
+  }
+
+  for (const [id, key] of [['l-heat', 'heat'], ['l-contours', 'contours'], ['l-arrows', 'arrows'], ['l-influence', 'influence'],
+    ['l-path', 'path'], ['l-events', 'events'], ['l-rrt', 'rrt'], ['l-shortest', 'shortest'], ['l-legend', 'legend']]) {
+    $(id).checked = ui.layers[key];
+    $(id).addEventListener('change', () => { ui.layers[key] = $(id).checked; app.changed(); });
+  }
+  // One colour scale for every field: the scale on screen now is kept until unticked.
+  $('heat-shared').checked = !!ui.sharedScale;
+  $('heat-shared').addEventListener('change', () => {
+    ui.sharedScale = $('heat-shared').checked && results.legend ? { min: results.legend.min, max: results.legend.max } : null;
+    app.repaintField();
+    persistSoon();
+  });
+  $('undo').addEventListener('click', () => app.undo());
+  $('redo').addEventListener('click', () => app.redo());
+  document.addEventListener('keydown', (ev) => {
+    const t = ev.target;
+    const typing = t && (t.tagName === 'TEXTAREA' || (t.tagName === 'INPUT' && !['checkbox', 'range', 'radio', 'button', 'file'].includes(t.type)));
+    if (typing || !(ev.ctrlKey || ev.metaKey)) return;
+    const k = ev.key.toLowerCase();
+    if (k === 'z' && !ev.shiftKey) { if (app.undo()) ev.preventDefault(); } else if ((k === 'z' && ev.shiftKey) || k === 'y') { if (app.redo()) ev.preventDefault(); }
+  });
+  $('heat-field').value = ui.heatField;
+  $('heat-field').addEventListener('change', () => { ui.heatField = $('heat-field').value; app.changed(); });
+  $('compare').checked = ui.compareOn;
+  $('compare').addEventListener('change', () => { ui.compareOn = $('compare').checked; app.changed(); });
+  $('rrt-seed').addEventListener('change', () => app.changed());
+
+  $('scenario').addEventListener('change', () => {
+    app.loadNamed($('scenario').value).catch((e) => showError(`Scenario: ${humanize(errorText(e))}. Pick another scenario or reload the page.`));
+  });
+  $('seed').addEventListener('change', () => {
+    if ($('scenario').value === 'random') app.loadNamed('random').catch((e) => showError(`Random field: ${humanize(errorText(e))}. Try another seed.`));
+  });
+
+  for (const [id, tool] of [['tool-move', 'move'], ['tool-add', 'add'], ['tool-delete', 'delete']]) {
+    $(id).addEventListener('click', () => {
+      ui.tool = tool;
+      for (const other of ['tool-move', 'tool-add', 'tool-delete']) $(other).setAttribute('aria-pressed', String(other === id));
+    });
+  }
+  $('sel-radius').addEventListener('change', () => {
+    const sel = model.selected;
+    if (!sel || sel.kind !== 'obstacle') return;
+    if (edit(`Obstacle ${sel.index + 1} radius`, () => model.world.resizeObstacle(sel.index, Number($('sel-radius').value)))) app.changed();
+    else app.updateSelection();
+  });
+  for (const id of ['sel-vx', 'sel-vy']) {
+    $(id).addEventListener('change', () => {
+      const sel = model.selected;
+      if (!sel || sel.kind !== 'obstacle') return;
+      const vx = Number($('sel-vx').value || 0); const vy = Number($('sel-vy').value || 0);
+      if (edit(`Obstacle ${sel.index + 1} velocity`, () => model.world.setVelocity(sel.index, vx, vy))) app.changed();
+      else app.updateSelection();
+    });
+  }
+  $('reset-params').addEventListener('click', () => {
+    if (edit('Reset parameters', () => model.world.setParams(World.defaultParams()))) app.changed();
+  });
+  setupFiles(app);
+  window.addEventListener('resize', () => { app.render(); app.repaintField(); });
+  $('cancel').addEventListener('click', () => app.cancel());
+  $('replan').addEventListener('click', () => { stampInput(); app.changed({ keepPlayback: true }); });
+}
+
+// Export / import JSON, share link, Save PNG, Save path CSV.
+function setupFiles(app) {
+  $('export').addEventListener('click', () => {
+    download('scene.json', new Blob([model.world.scenarioJson()], { type: 'application/json' }));
+  });
+  // The visible Import button is a focusable label: Enter or Space opens the file dialog.
+  $('import-button').addEventListener('keydown', (ev) => {
+    if (ev.key === 'Enter' || ev.key === ' ') { ev.preventDefault(); $('import').click(); }
+  });
+  $('import').addEventListener('change', async () => {
+    const file = $('import').files[0];
+    if (!file) return;
+    const text = await file.text();
+    $('import').value = '';
+    try {
+      JSON.parse(text);
+    } catch (e) {
+      showError(`Import of ${file.name} failed: the file is not JSON (${errorText(e)}); the scene is unchanged. Pick a scenario file (Export JSON shows the format).`);
+      return;
+    }
+    try {
+      app.loadScene(text);
+    } catch (e) {
+      showError(`Import of ${file.name} failed: ${humanize(errorText(e))}; the scene is unchanged. Fix that in the file (README, "The scenario format") and import it again.`);
+    }
+  });
+  $('share').addEventListener('click', async () => {
+    const url = shareUrl();
+    // The link is copied, not kept in the address bar: a reload shows the latest edits (from
+    // local storage), never the scene as it was when the link was made.
+    const box = $('share-url');
+    box.hidden = false;
+    box.value = url;
+    box.select();
+    try { await navigator.clipboard.writeText(url); } catch { /* clipboard may be unavailable */ }
+  });
+  $('save-png').addEventListener('click', () => {
+    exportCanvas().toBlob((blob) => blob && download('apf-scene.png', blob), 'image/png');
+  });
+  $('save-csv').addEventListener('click', () => {
+    if (!resultOk()) { showError('Save path CSV: the path for this scene is still being planned; try again in a moment.'); return; }
+    const r = results.result;
+    const rows = ['step,x,y,step_size'];
+    for (let i = 0; i < pointCount(r.path); i++) rows.push(`${i},${r.path[2 * i]},${r.path[2 * i + 1]},${i < r.steps.length ? r.steps[i] : ''}`);
+    download('apf-path.csv', new Blob([rows.join('\n') + '\n'], { type: 'text/csv' }));
+  });
+}

@@ -1,0 +1,121 @@
+// The automation hook `window.playground` (a public contract, README "Automation hook"):
+// installed once the first scene is planned and painted. Calls that change the scene return a
+// Promise that resolves when its new plan is on screen. Owns nothing; `app` supplies the
+// actions and the waiting.
+import { $, showError, errorText, tryEdit } from './dom.js';
+import { model, registry, heatKind, stampInput } from './model.js';
+import { results, resultOk, heatOk } from './results.js';
+import { robot } from './playback.js';
+import { canvasState, renderLog, keyInfo } from './render.js';
+import { historySize } from './history.js';
+import { stats } from './pipeline.js';
+import { chartsObject } from './panels.js';
+import { setImprovements } from './controls.js';
+import { humanize } from './util.js';
+import { pointAt, pointCount } from './view.js';
+import { keyLabels } from './key.js';
+
+// The packed result (flat Float64Array path) in the CLI's JSON shape: path as [x, y] pairs.
+function unpack(r) {
+  if (!r) return null;
+  const path = [];
+  for (let i = 0; i < pointCount(r.path); i++) path.push(pointAt(r.path, i));
+  const out = { ...r, path, steps: Array.from(r.steps) };
+  // As in the CLI's JSON: `times` only for a scene whose obstacles move.
+  if (r.times && r.times.length) out.times = Array.from(r.times); else delete out.times;
+  return out;
+}
+
+export function installHook(app) {
+  const { settled } = app;
+  window.playground = {
+    // The current scene (scenario format), toggles, parameters and plan (CLI JSON shape);
+    // `result` is null while the plan for the scene on screen is pending (see `settled`).
+    getState: () => ({
+      scene: model.world.scenario(),
+      improvements: { ...model.improvements },
+      params: model.world.params(),
+      result: resultOk() ? unpack(results.result) : null,
+      pending: !app.settledNow(),
+    }),
+    // Load a scenario object; throws (and shows the message) when it is invalid; the Promise
+    // resolves to true once the new plan is on screen.
+    loadScenario: (obj) => {
+      try {
+        app.loadScene(obj);
+        model.scenarioKey = 'custom';
+      } catch (e) {
+        showError(`Scenario: ${humanize(errorText(e))}. The scene is unchanged.`);
+        throw e;
+      }
+      return settled().then(() => true);
+    },
+    // Client (CSS pixel) coordinates of a world point, for tests that drag like a user.
+    worldToClient: ([x, y]) => {
+      const rect = $('scene').getBoundingClientRect();
+      const [px, py] = canvasState.view.toPx([x, y]);
+      return [rect.left + px, rect.top + py];
+    },
+    setImprovements: (imp) => { setImprovements({ ...model.improvements, ...imp }); app.changed(); return settled(); },
+    // Switch every toggle to a registry preset: 'traditional', 'improved', 'robust', 'guided'.
+    setPlanner: (name) => {
+      if (!registry.presets[name]) throw new Error(`unknown planner preset "${name}"; use ${Object.keys(registry.presets).join(', ')}`);
+      setImprovements(registry.presets[name]);
+      app.changed();
+      return settled();
+    },
+    // Set one parameter by name (validated like the number box); resolves once replanned.
+    setParam: (name, value) => {
+      if (!tryEdit(`Parameter ${name}`, () => model.world.setParam(name, Number(value)), stampInput)) {
+        throw new Error($('message').textContent);
+      }
+      app.changed();
+      return settled();
+    },
+    // The exact shortest length of the scene on screen (null: unreachable or too large).
+    yardstick: () => settled().then(() => (resultOk() ? results.result.metrics.shortest_length ?? null : null)),
+    // Resolves when no job is pending and the current scene's plan is drawn.
+    settled,
+    // The last repaints: {version, path, heat, rrt}, each the version of what was drawn.
+    renders: () => renderLog.slice(),
+    // Stop a long plan now (as the Cancel button does).
+    cancel: () => app.cancel(),
+    // Per result: {plan, field, draw, latency (input to repainted picture), dragging} in ms.
+    timings: () => results.timings.slice(),
+    // The worker pipeline: restarts (superseded or cancelled jobs) and dropped stale messages.
+    pipeline: () => ({ restarts: stats().restarts, dropped: results.dropped, version: model.version,
+      resultVersion: results.resultVersion, heatVersion: results.heatVersion, heat: results.heatInfo ?? null }),
+    // Undo / redo one edit (as Ctrl+Z / Ctrl+Shift+Z do); resolve once replanned, to false
+    // when there was nothing to undo / redo.
+    undo: () => (app.undo() ? settled().then(() => true) : Promise.resolve(false)),
+    redo: () => (app.redo() ? settled().then(() => true) : Promise.resolve(false)),
+    history: () => historySize(),
+    // Playback: the robot's path index and whether it is playing.
+    playback: () => ({ index: robot.index, playing: robot.playing }),
+    // The lesson on screen ({name, index, done}) or null, and the lessons with their steps.
+    lesson: () => (app.lessons() ? app.lessons().active() : null),
+    lessons: () => (app.lessons() ? app.lessons().list() : []),
+    // Ours (the vehicle): the obstacles as drawn now ({center, radius, velocity?}; a moving
+    // scene shows them at the robot's moment) and that moment's time in seconds.
+    drawnObstacles: () => (canvasState.lastFrame ? { t: canvasState.lastFrame.vehicle.t, obstacles: canvasState.lastFrame.scene.obstacles } : null),
+    // The key's entries in words, as drawn under the map (and into Save PNG).
+    key: () => (canvasState.lastFrame ? keyLabels(keyInfo(canvasState.lastFrame, heatOk())) : []),
+    // Client x of path index i on the charts (for tests that hover like a user).
+    chartX: (i) => (chartsObject() ? chartsObject().clientX(i) : null),
+    // The layout of the last Save PNG picture: {width, height, dpr, sceneHeight, keyTop,
+    // keyHeight, keyItems, lines} (CSS px but width/height, which are device px).
+    lastExport: () => canvasState.lastExport ?? null,
+    // The heat map as painted (RGBA of the worker's bitmap) at the given cells [[i, j], ...],
+    // with its size and colour scale, for checking it against the native sampler.
+    heatPixels: (cells) => {
+      if (!heatOk()) return null;
+      const { width, height } = results.heat;
+      const c = new OffscreenCanvas(width, height);
+      const g = c.getContext('2d');
+      g.drawImage(results.heat, 0, 0);
+      const d = g.getImageData(0, 0, width, height).data;
+      return { nx: width, ny: height, min: results.legend.min, max: results.legend.max,
+        kind: heatKind(), pixels: cells.map(([i, j]) => Array.from(d.subarray(4 * (j * width + i), 4 * (j * width + i) + 4))) };
+    },
+  };
+}

@@ -1,0 +1,214 @@
+// Pointer, touch and keyboard editing of the map: owns the drag in progress (what is dragged,
+// its offset, the move waiting to be applied). Every edit goes through the model World
+// (`tryEdit`) and then `app.changed()`; `app` (given to setupInput) also repaints and updates
+// the selection box.
+import { $, tryEdit } from './dom.js';
+import { model, ui, stampInput } from './model.js';
+import { canvasState } from './render.js';
+import { robot } from './playback.js';
+import { accepting } from './pipeline.js';
+
+const REFINE_MS = 60; // the coarse drag-time field is refined this long after the last move
+
+let drag = null;
+let refineTimer = 0;
+let frameQueued = false;
+let app = null;
+
+export const dragState = () => drag;
+// The heat map is coarse while a drag is moving (refined REFINE_MS after the last move).
+export const dragMoving = () => !!drag && performance.now() - drag.movedAt < REFINE_MS;
+
+const edit = (what, fn) => tryEdit(what, fn, stampInput);
+
+function eventWorld(ev) {
+  const rect = $('scene').getBoundingClientRect();
+  return canvasState.view.toWorld(ev.clientX - rect.left, ev.clientY - rect.top);
+}
+
+export function hitTest([x, y], pointerType = 'mouse') {
+  // 9 CSS px around a target for a mouse, 14 for a finger (at least a 28 px wide target).
+  const tol = (pointerType === 'mouse' || pointerType === 'pen' ? 9 : 14) / canvasState.view.scale;
+  const near = (p, r) => Math.hypot(p[0] - x, p[1] - y) <= r + tol;
+  if (near(model.scene.start, 0)) return { kind: 'start' };
+  if (near(model.scene.goal, 0)) return { kind: 'goal' };
+  // Obstacles where they are drawn (a moving scene shows them at the robot's moment).
+  const drawn = canvasState.lastFrame ? canvasState.lastFrame.scene.obstacles : model.scene.obstacles;
+  for (let i = drawn.length - 1; i >= 0; i--) {
+    const o = drawn[i];
+    if (near(o.center, o.radius)) return { kind: 'obstacle', index: i };
+  }
+  return null;
+}
+
+function moveSelected(kind, index, p) {
+  if (kind === 'start') return edit('Start', () => model.world.setStart(p[0], p[1]));
+  if (kind === 'goal') return edit('Goal', () => model.world.setGoal(p[0], p[1]));
+  return edit(`Obstacle ${index + 1}`, () => model.world.moveObstacle(index, p[0], p[1]));
+}
+
+// Paused in a moving scene: stay at the robot's moment, so the dragged obstacle stays put.
+const keepMoment = () => !!(canvasState.lastFrame && canvasState.lastFrame.vehicle.moving && !robot.playing && robot.index > 0);
+
+// Apply the latest move of the drag (the moves in between coalesce while the worker is busy).
+export function applyDrag() {
+  const d = drag;
+  if (!d || !d.pending) return;
+  const p = d.pending;
+  d.pending = null;
+  model.inputAt = d.pendingAt;
+  d.movedAt = performance.now();
+  if (moveSelected(d.kind, d.index, [p[0] - d.offset[0], p[1] - d.offset[1]])) app.changed({ keepPlayback: keepMoment() });
+  // Refine the coarse drag-time field once the pointer rests.
+  clearTimeout(refineTimer);
+  refineTimer = setTimeout(() => { if (drag) app.repaintField(); }, REFINE_MS + 2);
+}
+
+function queueFrame() {
+  if (frameQueued) return;
+  frameQueued = true;
+  requestAnimationFrame(() => { frameQueued = false; applyDrag(); });
+}
+
+function addObstacleAt(p) {
+  let index = -1;
+  if (edit('Add obstacle', () => { index = model.world.addObstacle(p[0], p[1], 0.5); })) {
+    model.selected = { kind: 'obstacle', index };
+    app.changed();
+  }
+}
+
+function deleteObstacle(index) {
+  if (edit('Delete obstacle', () => model.world.removeObstacle(index))) {
+    model.selected = null;
+    app.changed();
+  }
+}
+
+function resize(index, r, undoKey = null) {
+  if (edit(`Obstacle ${index + 1} radius`, () => model.world.resizeObstacle(index, r))) { app.changed({ undoKey }); return true; }
+  return false;
+}
+
+export function setupInput(appApi) {
+  app = appApi;
+  const c = $('scene');
+  // Touch: a finger on empty map scrolls the page (touch-action: pan-x pan-y); on a start, goal
+  // or obstacle it drags it (the touchstart is claimed so the page does not scroll). Two
+  // fingers resize the selected obstacle (pinch).
+  const touches = new Map();
+  let pinch = null;
+  c.addEventListener('touchstart', (ev) => {
+    const t = ev.touches[0];
+    const claim = ev.touches.length > 1 ? !!(model.selected && model.selected.kind === 'obstacle') : !!hitTest(eventWorld(t), 'touch');
+    if (claim && ev.cancelable) ev.preventDefault();
+  }, { passive: false });
+  c.addEventListener('pointerdown', (ev) => {
+    if (ev.pointerType === 'touch') {
+      touches.set(ev.pointerId, [ev.clientX, ev.clientY]);
+      const sel = model.selected;
+      if (touches.size === 2 && sel && sel.kind === 'obstacle') {
+        const [a, b] = [...touches.values()];
+        drag = null;
+        pinch = { d0: Math.max(1, Math.hypot(a[0] - b[0], a[1] - b[1])), r0: model.scene.obstacles[sel.index].radius, index: sel.index };
+        c.setPointerCapture(ev.pointerId);
+        return;
+      }
+    }
+    if (ev.button !== 0) return;
+    c.focus({ preventScroll: true });
+    const p = eventWorld(ev);
+    const hit = hitTest(p, ev.pointerType);
+    if (ui.tool === 'add' && !hit) { addObstacleAt(p); return; }
+    if (ui.tool === 'delete') { if (hit && hit.kind === 'obstacle') deleteObstacle(hit.index); return; }
+    model.selected = hit;
+    if (hit) {
+      const lf = canvasState.lastFrame;
+      const drawnAt = hit.kind === 'obstacle' && lf ? lf.scene.obstacles[hit.index].center : null;
+      const at = hit.kind === 'obstacle' ? (drawnAt ?? model.scene.obstacles[hit.index].center) : model.scene[hit.kind];
+      // A moving obstacle is dragged where it is drawn; the scene keeps its position at t = 0.
+      const base = hit.kind === 'obstacle' ? model.scene.obstacles[hit.index].center : at;
+      drag = { ...hit, offset: [p[0] - at[0] + (at[0] - base[0]), p[1] - at[1] + (at[1] - base[1])], pending: null, movedAt: 0 };
+      c.setPointerCapture(ev.pointerId);
+      ev.preventDefault();
+    }
+    app.updateSelection();
+    app.render();
+  });
+  c.addEventListener('pointermove', (ev) => {
+    if (touches.has(ev.pointerId)) touches.set(ev.pointerId, [ev.clientX, ev.clientY]);
+    if (pinch && touches.size >= 2) {
+      const [a, b] = [...touches.values()];
+      const r = Math.max(0.05, pinch.r0 * Math.hypot(a[0] - b[0], a[1] - b[1]) / pinch.d0);
+      if (resize(pinch.index, Math.round(r * 100) / 100, `pinch:${pinch.index}`)) pinch.moved = true;
+      return;
+    }
+    if (!drag) {
+      c.style.cursor = hitTest(eventWorld(ev)) ? 'grab' : 'crosshair';
+      return;
+    }
+    // The first move since the last applied one stamps the input time; while the worker is
+    // busy the moves coalesce (latest wins) and are applied when it answers.
+    if (!drag.pending) drag.pendingAt = performance.now();
+    drag.pending = eventWorld(ev);
+    if (accepting()) applyDrag(); else queueFrame();
+  });
+  const end = (ev) => {
+    touches.delete(ev.pointerId);
+    if (pinch) { if (touches.size < 2) pinch = null; return; }
+    if (!drag) return;
+    if (drag.pending) applyDrag();
+    drag = null;
+    clearTimeout(refineTimer);
+    if (c.hasPointerCapture(ev.pointerId)) c.releasePointerCapture(ev.pointerId);
+    model.inputAt = performance.now();
+    app.changed({ keepPlayback: keepMoment() }); // full-resolution field and the RRT that waits for the drag to end
+  };
+  c.addEventListener('pointerup', end);
+  c.addEventListener('pointercancel', end);
+  c.addEventListener('dblclick', (ev) => {
+    const p = eventWorld(ev);
+    if (!hitTest(p)) addObstacleAt(p);
+  });
+  c.addEventListener('wheel', (ev) => {
+    const hit = hitTest(eventWorld(ev));
+    if (!hit || hit.kind !== 'obstacle') return;
+    ev.preventDefault();
+    const o = model.scene.obstacles[hit.index];
+    model.selected = hit;
+    resize(hit.index, Math.max(0, o.radius + (ev.deltaY < 0 ? 0.1 : -0.1)));
+  }, { passive: false });
+  c.addEventListener('keydown', (ev) => onKey(ev));
+}
+
+function onKey(ev) {
+  const n = model.scene.obstacles.length;
+  const sel = model.selected;
+  const select = (s) => { model.selected = s; app.updateSelection(); app.render(); ev.preventDefault(); };
+  if (ev.key === 'Escape') { select(null); return; }
+  if ((ev.key === 's' || ev.key === 'g') && !ev.ctrlKey && !ev.metaKey && !ev.altKey) {
+    select({ kind: ev.key === 's' ? 'start' : 'goal' });
+    return;
+  }
+  if (ev.key === ']' || ev.key === '[') {
+    if (!n) return;
+    const cur = sel && sel.kind === 'obstacle' ? sel.index : -1;
+    select({ kind: 'obstacle', index: ev.key === ']' ? (cur + 1) % n : (cur - 1 + n) % n });
+    return;
+  }
+  if (!sel) return;
+  const d = ev.shiftKey ? 1 : 0.1;
+  const moves = { ArrowLeft: [-d, 0], ArrowRight: [d, 0], ArrowUp: [0, d], ArrowDown: [0, -d] };
+  if (moves[ev.key]) {
+    const at = sel.kind === 'obstacle' ? model.scene.obstacles[sel.index].center : model.scene[sel.kind];
+    if (moveSelected(sel.kind, sel.index, [at[0] + moves[ev.key][0], at[1] + moves[ev.key][1]])) app.changed();
+    ev.preventDefault();
+  } else if (sel.kind === 'obstacle' && (ev.key === '+' || ev.key === '=' || ev.key === '-')) {
+    const o = model.scene.obstacles[sel.index];
+    resize(sel.index, Math.max(0, o.radius + (ev.key === '-' ? -0.1 : 0.1)));
+    ev.preventDefault();
+  } else if (sel.kind === 'obstacle' && (ev.key === 'Delete' || ev.key === 'Backspace')) {
+    deleteObstacle(sel.index);
+    ev.preventDefault();
+  }
+}

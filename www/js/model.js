@@ -1,0 +1,69 @@
+// The scene model and the view settings: the one place that owns them.
+//
+// - `model`: the edited scene's wasm World (validation only, it never plans), the scene,
+//   parameters and toggles as last read from it, the scene `version` (bumped by every change
+//   that can alter the plan), the selection, the lesson mark and the loaded scenario's key.
+//   Written by the edit functions below and by app.js's `changed()`; read by every module.
+// - `ui`: what is shown (layers, heat field, shared scale, compare) and the editing tool.
+// - `registry`: the planners' presets and the toggles, read from the wasm module at start.
+export const model = {
+  world: null,
+  scene: null,
+  params: null,
+  improvements: { field: true, subgoal: true, adaptive: true },
+  version: 0,
+  selected: null,
+  scenarioKey: 's3_u_trap.json',
+  scenarioNames: {},
+  inputAt: 0,
+  mark: null, // a lesson's target spot {at, r}
+};
+
+export const ui = {
+  layers: { heat: true, contours: false, arrows: false, influence: true, path: true, events: true, rrt: false, shortest: true, legend: true },
+  sharedScale: null, // {min, max}: the heat-map scale kept across fields, or null (each field its own)
+  heatField: 'auto',
+  compareOn: false,
+  tool: 'move',
+};
+
+export const registry = { presets: {}, toggles: [] };
+
+// Ghost colours of the compare view (the legend in the Compare panel uses the same words).
+export const GHOSTS = [
+  ['traditional', 'rgba(230,120,0,0.9)'],
+  ['improved', 'rgba(0,110,255,0.9)'],
+  ['robust', 'rgba(20,150,70,0.9)'],
+  ['guided', 'rgba(0,160,175,0.9)'],
+];
+
+// Scenes up to this many obstacles get the live yardstick (the exact shortest path).
+export const LIVE_YARDSTICK = 50;
+
+export const stampInput = () => { model.inputAt = performance.now(); };
+
+export function fieldKind() {
+  if (model.improvements.bounded) return 'bounded';
+  return model.improvements.field ? 'improved' : 'traditional';
+}
+
+export function heatKind() {
+  return ui.heatField === 'auto' ? fieldKind() : ui.heatField;
+}
+
+// Cells of a grid over the bounds with `cells` along the longer side.
+export function gridSize(cells) {
+  const [x0, y0, x1, y1] = model.scene.bounds;
+  const w = x1 - x0; const h = y1 - y0;
+  return w >= h ? [cells, Math.max(1, Math.round(cells * h / w))] : [Math.max(1, Math.round(cells * w / h)), cells];
+}
+
+// Every toggle (the paper's three and ours) as booleans; unknown keys are dropped.
+export function fullToggles(imp) {
+  const out = {};
+  for (const t of registry.toggles) out[t.name] = !!(imp && imp[t.name]);
+  return out;
+}
+
+// Whether any obstacle of the scene moves (ours, the vehicle).
+export const sceneMoves = () => model.scene.obstacles.some((o) => o.velocity && (o.velocity[0] || o.velocity[1]));

@@ -1,0 +1,215 @@
+// The text panels beside the map, each a view of the model and the results: the outcome
+// line, "What happened", the explanation of the toggles, the metrics table, the readout at
+// the robot, the charts along the path and the selection box. Owns only the charts object.
+import { $, fmt, pt } from './dom.js';
+import { EXPLAIN } from './params.js';
+import { model, ui, GHOSTS, fieldKind } from './model.js';
+import { results, resultOk, rrtOk, targetAt, forceOk } from './results.js';
+import { robot } from './playback.js';
+import { pointAt, pointCount } from './view.js';
+
+let charts = null;
+export const setCharts = (c) => { charts = c; };
+export const chartsObject = () => charts;
+
+const OUTCOME_WORDS = {
+  reached: 'reached the goal',
+  collision: 'did not reach the goal: collision with an obstacle',
+  stalled: 'did not reach the goal: stalled (the resultant force vanished)',
+  max_iterations: 'did not reach the goal: stopped after the iteration budget (max_iterations)',
+  unreachable: 'did not reach the goal: no collision-free path exists (the start or the goal is enclosed)',
+};
+
+// What a plain "success" would hide: leaving the map, cutting a disc between two points, or
+// a path more than twice the shortest possible one.
+function caveats(r) {
+  const m = r.metrics;
+  const out = [];
+  if (!m.inside_bounds) out.push(`it left the map (${m.points_outside} points outside)`);
+  if (!m.segments_clear) out.push('a step cuts through an obstacle between two path points');
+  if (m.length_ratio !== null && m.length_ratio > 2) out.push(`it is ${m.length_ratio.toFixed(1)}x the shortest possible path`);
+  return out;
+}
+
+export function updateOutcome() {
+  const el = $('outcome');
+  if (!resultOk()) {
+    const cancelled = results.cancelled === model.version;
+    el.textContent = cancelled
+      ? 'Planning cancelled: no path is shown for this scene. Press Replan, or edit the scene, to plan again.'
+      : 'Planning… (the path for the scene on screen is being computed; Cancel stops it)';
+    el.className = 'outcome pending';
+    el.dataset.outcome = cancelled ? 'cancelled' : 'pending';
+    el.dataset.strict = '';
+    el.dataset.ratio = '';
+    return;
+  }
+  const r = results.result;
+  const reached = r.outcome === 'reached';
+  const warn = reached ? caveats(r) : [];
+  const verdict = reached ? (warn.length ? 'success with caveats' : 'success') : 'failed';
+  const ratio = r.metrics.length_ratio;
+  const yard = reached && ratio !== null ? `; ${ratio.toFixed(2)}x the shortest possible length` : '';
+  el.textContent = `Outcome (${r.planner}): ${verdict}, ${OUTCOME_WORDS[r.outcome] ?? r.outcome} after ${r.metrics.steps} steps${yard}${warn.length ? ` (but ${warn.join('; ')})` : ''}`;
+  el.className = `outcome ${reached ? (warn.length ? 'warn' : 'good') : 'bad'}`;
+  el.dataset.outcome = r.outcome;
+  el.dataset.strict = String(r.metrics.strict_success);
+  el.dataset.ratio = ratio === null ? '' : String(ratio);
+}
+
+export function updateStory() {
+  const list = $('story');
+  list.replaceChildren();
+  const add = (text) => { const li = document.createElement('li'); li.textContent = text; list.append(li); };
+  const REASONS = {
+    subgoal_reached: 'the sub-goal was reached',
+    left_trap_region: 'the robot left the trap region',
+    escape_timeout: 'the escape budget ran out',
+    retrapped: 'a new trap was found on the way',
+  };
+  // Hundreds of traps in a cloud would be hundreds of lines: the first 40 and a count.
+  const LIMIT = 40;
+  const events = results.result.events;
+  for (const e of events.slice(0, LIMIT)) {
+    if (e.kind === 'trap') {
+      const side = e.side === 'clockwise' ? 'clockwise' : 'counter-clockwise';
+      add(e.escape
+        ? `Trap detected at ${pt(e.point)} after step ${e.step}; sub-goal placed ${side} at ${pt(e.subgoal)}${e.blocked[0] && e.side !== 'clockwise' ? ' (clockwise was blocked)' : ''}.`
+        : `Trap detected at ${pt(e.point)} after step ${e.step}; the sub-goal strategy is off, so the robot stays stuck.`);
+    } else if (e.kind === 'release') {
+      add(`Goal restored at step ${e.step} at ${pt(e.point)}: ${REASONS[e.reason] ?? e.reason}.`);
+    } else if (e.kind === 'follow_start') {
+      add(`Local minimum at ${pt(e.point)} after step ${e.step}: following the obstacle's edge (obstacle on the ${e.side}), ${e.goal_distance.toFixed(2)} m from the goal.`);
+    } else if (e.kind === 'follow_end') {
+      add(e.reason === 'left'
+        ? `Left the edge at ${pt(e.point)} (step ${e.step}): the way to the goal is now shorter than anywhere along the edge.`
+        : `Back where the edge following began (step ${e.step}): the edge is a closed loop, so the goal cannot be reached.`);
+    }
+  }
+  if (events.length > LIMIT) add(`… and ${events.length - LIMIT} more events (traps and releases) not listed.`);
+  const end = pointAt(results.result.path, pointCount(results.result.path) - 1);
+  add(`Finished at ${pt(end)}: ${OUTCOME_WORDS[results.result.outcome]}.`);
+}
+
+export function updateExplain() {
+  const box = $('explain');
+  box.replaceChildren();
+  for (const key of ['field', 'subgoal', 'adaptive']) {
+    const p = document.createElement('p');
+    p.textContent = EXPLAIN[key][model.improvements[key] ? 'on' : 'off'];
+    box.append(p);
+  }
+}
+
+function metricRow(label, r) {
+  const tr = document.createElement('tr');
+  const m = r.metrics;
+  const ok = r.outcome === 'reached';
+  const flags = ok ? caveats(r) : [];
+  const short = { reached: 'reached', max_iterations: 'budget', stalled: 'stalled', collision: 'collision', unreachable: 'unreachable' };
+  const outcome = `${short[r.outcome] ?? r.outcome}${flags.length ? ' ⚠' : ''}`;
+  tr.title = [OUTCOME_WORDS[r.outcome] ?? r.outcome, ...flags].join('; ');
+  const cells = [[label], [outcome, OUTCOME_WORDS[r.outcome]], [ok ? fmt(m.length) : '—', 'length (m)'], [ok ? fmt(m.length_ratio) : '—', 'length ratio to the shortest path'],
+    [ok ? fmt(m.smoothness) : '—', 'smoothness: total turning (rad)'], [ok ? fmt(m.min_clearance) : '—', 'minimum safety (m)'], [String(m.steps), 'steps'],
+    [fmt(m.time_ms, m.time_ms < 10 ? 2 : 0), 'planning time (ms)']];
+  for (const [v, title] of cells) {
+    const td = document.createElement('td');
+    td.textContent = v;
+    if (title) td.title = title;
+    tr.append(td);
+  }
+  return tr;
+}
+
+export function updateMetrics() {
+  const body = $('metrics').querySelector('tbody');
+  body.replaceChildren(metricRow(`current (${results.result.planner})`, results.result));
+  if (ui.compareOn) {
+    for (const [name] of GHOSTS) if (results.compare[name]) body.append(metricRow(name, results.compare[name]));
+  }
+  if (results.shortestResult && (ui.compareOn || ui.layers.shortest)) {
+    body.append(metricRow('shortest', results.shortestResult));
+  }
+  if (rrtOk() && (ui.compareOn || ui.layers.rrt)) {
+    body.append(metricRow('RRT', results.rrt.result));
+  }
+}
+
+export function updateReadout() {
+  const r = results.result;
+  const n = pointCount(r.path);
+  const idx = Math.min(robot.index, n - 1);
+  const q = pointAt(r.path, idx);
+  const { target } = targetAt(idx);
+  const kind = fieldKind();
+  // The forces come from the worker for one robot position; until the answer for this one
+  // arrives only the position is shown (never the forces at another point).
+  const f = forceOk(idx) ? results.force : null;
+  if (!f) {
+    $('readout').textContent = `robot ${pt(q)} at step ${idx} of ${n - 1}, target ${pt(target)}\n(forces being computed…)`;
+    return;
+  }
+  const mag = (v) => Math.hypot(v[0], v[1]);
+  const vec = (v) => `(${fmt(v[0])}, ${fmt(v[1])}) |${fmt(mag(v))}|`;
+  // Short lines (the key names each part in words), so two columns fit beside each other.
+  const lines = [
+    `robot ${pt(q)} at step ${idx} of ${n - 1}`,
+    `target ${pt(target)}`,
+    `F_att  (Eq. 2) attractive    ${vec(f.attractive)}`,
+    `F_rep  (${{ improved: 'Eq. 6', bounded: 'Eq. 6*' }[kind] ?? 'Eq. 4'}) repulsive     ${vec(f.repulsive)}`,
+  ];
+  if (kind !== 'traditional') {
+    lines.push(`F_rep1 (Eq. 7) from obstacles ${vec(f.rep1)}`);
+    lines.push(`F_rep2 (Eq. 8) to the target  ${vec(f.rep2)}`);
+  }
+  lines.push(`F      resultant             ${vec(f.total)}`);
+  if (kind === 'bounded') lines.push('* with the bounded factor (ours)');
+  if (idx < r.steps.length) lines.push(`next step ${fmt(r.steps[idx], 3)} m`);
+  $('readout').textContent = lines.join('\n');
+  if (charts) charts.cursor(idx);
+}
+
+// The charts under the canvas: potential and |F| (from the worker), step size and distance to
+// the goal, at most CHART_POINTS points each.
+const CHART_POINTS = 2000;
+export function updateCharts() {
+  if (!charts) return;
+  if (!resultOk()) { charts.update(null); return; }
+  const r = results.result;
+  const n = pointCount(r.path);
+  const stride = Math.max(1, Math.ceil(n / CHART_POINTS));
+  const m = Math.ceil(n / stride);
+  const dist = new Float64Array(m);
+  const step = new Float64Array(Math.max(1, Math.ceil((n - 1) / stride)));
+  const [gx, gy] = model.scene.goal;
+  for (let k = 0; k < m; k++) { const i = k * stride; dist[k] = Math.hypot(r.path[2 * i] - gx, r.path[2 * i + 1] - gy); }
+  for (let k = 0; k < step.length && k * stride < r.steps.length; k++) step[k] = r.steps[k * stride];
+  const p = results.profile;
+  const u = p ? p.u : new Float64Array(0);
+  const f = p ? p.f : new Float64Array(0);
+  const events = r.events.filter((e) => e.kind === 'trap' || e.kind === 'release' || e.kind === 'follow_start' || e.kind === 'follow_end').slice(0, 200);
+  charts.update({ n, events, cursor: robot.index, u, f, step, dist,
+    stride: { u: p ? p.stride : 1, f: p ? p.stride : 1, step: stride, dist: stride } });
+}
+
+export function updateSelection() {
+  const sel = model.selected;
+  const input = $('sel-radius');
+  if (sel && sel.kind === 'obstacle' && sel.index < model.scene.obstacles.length) {
+    const o = model.scene.obstacles[sel.index];
+    $('selection').textContent = `obstacle ${sel.index + 1} at ${pt(o.center)}`;
+    input.disabled = false;
+    if (document.activeElement !== input) input.value = o.radius.toFixed(2);
+    const vel = o.velocity ?? [0, 0];
+    for (const [id, k] of [['sel-vx', 0], ['sel-vy', 1]]) {
+      $(id).disabled = false;
+      if (document.activeElement !== $(id)) $(id).value = String(+vel[k].toPrecision(6));
+    }
+  } else {
+    for (const id of ['sel-vx', 'sel-vy']) { $(id).disabled = true; $(id).value = ''; }
+    if (sel && sel.kind === 'obstacle') model.selected = null;
+    $('selection').textContent = sel && sel.kind !== 'obstacle' ? `${sel.kind} selected` : 'nothing selected';
+    input.disabled = true;
+    input.value = '';
+  }
+}

@@ -1,0 +1,88 @@
+// Persistence and sharing: the scene and settings in local storage (a reload shows the latest
+// edits), share links (`#state=` + base64url JSON of the scene and toggles), and applying
+// saved settings. Owns the storage key and the save timer; reads the model and the view
+// settings, writes them only in `applySettings`.
+import { $, errorText } from './dom.js';
+import { model, ui, fullToggles } from './model.js';
+import { humanize } from './util.js';
+
+const STORAGE_KEY = 'apf-playground-v1';
+let saveTimer = 0;
+
+function snapshot() {
+  return {
+    scene: model.world.scenario(),
+    improvements: model.improvements,
+    layers: ui.layers,
+    heatField: ui.heatField,
+    compare: ui.compareOn,
+    scenarioKey: model.scenarioKey,
+    seed: Number($('seed').value),
+    rrtSeed: Number($('rrt-seed').value),
+  };
+}
+
+export function persistSoon() {
+  clearTimeout(saveTimer);
+  saveTimer = setTimeout(() => {
+    try { localStorage.setItem(STORAGE_KEY, JSON.stringify(snapshot())); } catch { /* storage full or blocked */ }
+  }, 200);
+}
+
+export function loadSaved() {
+  try { return JSON.parse(localStorage.getItem(STORAGE_KEY) || 'null'); } catch { return null; }
+}
+
+function b64urlEncode(text) {
+  const bytes = new TextEncoder().encode(text);
+  let bin = '';
+  bytes.forEach((b) => { bin += String.fromCharCode(b); });
+  return btoa(bin).replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
+}
+function b64urlDecode(text) {
+  const bin = atob(text.replace(/-/g, '+').replace(/_/g, '/'));
+  return new TextDecoder().decode(Uint8Array.from(bin, (c) => c.charCodeAt(0)));
+}
+
+export function shareUrl() {
+  const s = snapshot();
+  const payload = b64urlEncode(JSON.stringify({ scene: s.scene, improvements: s.improvements }));
+  return `${location.origin}${location.pathname}#state=${payload}`;
+}
+
+// The share link in the address bar, if any: {shared} or {problem} (a message for people).
+export function readShareLink() {
+  if (!location.hash.startsWith('#state=')) return {};
+  try {
+    const shared = JSON.parse(b64urlDecode(location.hash.slice(7)));
+    if (!shared || typeof shared !== 'object' || !shared.scene) throw new Error('it holds no scene');
+    return { shared };
+  } catch (e) {
+    return { problem: `The share link could not be read (${humanize(errorText(e))}: it may be cut short or edited); showing your last scene instead. Ask for the link again, or use Import JSON.` };
+  }
+}
+
+// The link has done its job once its scene is loaded: clean the address bar.
+export function clearShareLink() {
+  if (location.hash.startsWith('#state=')) history.replaceState(null, '', location.pathname + location.search);
+}
+
+export function applySettings(saved) {
+  if (saved.improvements) model.improvements = fullToggles(saved.improvements);
+  if (saved.layers) Object.assign(ui.layers, saved.layers);
+  if (saved.heatField) ui.heatField = saved.heatField;
+  if (typeof saved.compare === 'boolean') ui.compareOn = saved.compare;
+  if (Number.isFinite(saved.seed)) $('seed').value = saved.seed;
+  if (Number.isFinite(saved.rrtSeed)) $('rrt-seed').value = saved.rrtSeed;
+  if (saved.scenarioKey) model.scenarioKey = saved.scenarioKey;
+}
+
+export function download(name, blob) {
+  const a = document.createElement('a');
+  a.href = URL.createObjectURL(blob);
+  a.download = name;
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+}

@@ -1,0 +1,70 @@
+// Playback: owns the robot's place on the path (index, playing) and the animation clock.
+// `onFrame()` (given to setupPlayback) repaints the map, the readout and the field's target
+// whenever the robot moves.
+import { $ } from './dom.js';
+import { resultOk, lastIndex } from './results.js';
+
+export const robot = { index: 0, playing: false, last: 0, acc: 0 };
+let onFrame = () => {};
+
+export function resetRobot() {
+  robot.index = 0; robot.playing = false; robot.last = 0; robot.acc = 0;
+  $('play').textContent = 'Play';
+}
+
+export function pause() {
+  robot.playing = false;
+  $('play').textContent = 'Play';
+}
+
+// Move the robot to path index `i` (chart hover, lessons, the hook); false when nothing moved.
+export function seek(i) {
+  if (!resultOk()) return false;
+  const idx = Math.max(0, Math.min(lastIndex(), i));
+  if (idx === robot.index) return false;
+  robot.index = idx;
+  pause();
+  onFrame();
+  return true;
+}
+
+function tick(now) {
+  if (!robot.playing) return;
+  const dt = Math.min(0.1, (now - robot.last) / 1000);
+  robot.last = now;
+  robot.acc = (robot.acc ?? 0) + dt * Number($('speed').value);
+  const advance = Math.floor(robot.acc);
+  robot.acc -= advance;
+  // An edit during playback: wait for the new path, then play it from its start.
+  if (!resultOk()) { requestAnimationFrame(tick); return; }
+  const last = lastIndex();
+  robot.index = Math.min(last, robot.index + advance);
+  if (advance > 0) onFrame();
+  if (robot.index >= last) { pause(); return; }
+  requestAnimationFrame(tick);
+}
+
+export function setupPlayback(frame) {
+  onFrame = frame;
+  $('play').addEventListener('click', () => {
+    robot.playing = !robot.playing;
+    $('play').textContent = robot.playing ? 'Pause' : 'Play';
+    if (robot.playing && !resultOk()) { pause(); return; }
+    if (robot.playing) {
+      if (robot.index >= lastIndex()) robot.index = 0;
+      robot.last = performance.now();
+      requestAnimationFrame(tick);
+    }
+  });
+  $('step').addEventListener('click', () => {
+    pause();
+    if (!resultOk()) return;
+    robot.index = Math.min(lastIndex(), robot.index + 1);
+    onFrame();
+  });
+  $('reset').addEventListener('click', () => {
+    resetRobot();
+    onFrame();
+  });
+  $('speed').addEventListener('input', () => { $('speed-value').textContent = $('speed').value; });
+}

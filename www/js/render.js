@@ -1,0 +1,185 @@
+// Painting the map: owns the canvas view (world <-> pixel transform), the last frame drawn
+// and the repaint log. `paint()` draws the scene on screen with only what was computed for it
+// (never a path, field or tree of another version); the key under the map follows on the next
+// frame; `exportCanvas()` is the picture of Save PNG.
+import { $ } from './dom.js';
+import { colorRamp } from '../pkg/apf.js';
+import { model, ui, GHOSTS, fieldKind, sceneMoves } from './model.js';
+import { results, resultOk, heatOk, rrtOk, forceOk, targetAt } from './results.js';
+import { robot } from './playback.js';
+import { makeView, draw, pointAt, pointCount } from './view.js';
+import { drawKey, keyHeight, keyLabels } from './key.js';
+
+export const canvasState = { view: null, lastFrame: null, lastHeatOk: false, lastExport: null };
+// What each repaint showed: the scene version on screen and the versions of the path, field
+// and RRT tree drawn with it (null: not drawn). For the automation hook.
+export const renderLog = [];
+let dragging = () => false;
+
+export function setupRender({ isDragging }) {
+  dragging = isDragging;
+}
+
+const NARROW = window.matchMedia('(max-width: 900px)');
+export function resizeCanvas() {
+  const c = $('scene');
+  const dpr = window.devicePixelRatio || 1;
+  if (NARROW.matches && model.scene) {
+    // On a phone the map fills the width: the canvas takes the scene's aspect ratio.
+    const [x0, y0, x1, y1] = model.scene.bounds;
+    const cw = c.getBoundingClientRect().width;
+    const want = `${Math.round(Math.min(0.85 * window.innerHeight, 8 + (cw - 8) * (y1 - y0) / (x1 - x0)))}px`;
+    if (c.style.height !== want) c.style.height = want;
+  } else if (c.style.height) {
+    c.style.height = '';
+  }
+  const rect = c.getBoundingClientRect();
+  const w = Math.max(1, Math.round(rect.width * dpr));
+  const h = Math.max(1, Math.round(rect.height * dpr));
+  if (c.width !== w || c.height !== h) { c.width = w; c.height = h; }
+  canvasState.view = makeView(c, model.scene.bounds, dpr);
+  return canvasState.view;
+}
+
+// Draw the map; returns the time it took (ms).
+export function paint() {
+  const t0 = performance.now();
+  resizeCanvas();
+  const ok = resultOk();
+  const ghosts = [];
+  if (ok && ui.compareOn) {
+    for (const [name, color] of GHOSTS) {
+      if (results.compare[name]) ghosts.push({ path: results.compare[name].path, color, label: name });
+    }
+  }
+  if (ok && results.shortest && (ui.layers.shortest || ui.compareOn)) {
+    ghosts.push({ path: results.shortest.path, color: 'rgba(20,20,20,0.85)', dash: [2, 4], width: 2, label: 'shortest possible (yardstick)' });
+  }
+  const rrt = rrtOk();
+  const { trap } = targetAt(robot.index);
+  const heat = heatOk();
+  const showRobot = ok && (robot.index > 0 || robot.playing);
+  const vehicle = vehicleView(ok, showRobot);
+  const frame = {
+    scene: vehicle.scene,
+    vehicle,
+    params: model.params,
+    // Never a path, a tree or a field computed for a scene that is no longer on screen.
+    result: ok ? results.result : null,
+    improvements: model.improvements,
+    heat: heat ? results.heat : null,
+    contours: heat ? results.contours : null,
+    arrows: ok ? results.arrows : null,
+    rrt: (ui.layers.rrt || ui.compareOn) && rrt ? results.rrt : null,
+    ghosts,
+    layers: { ...ui.layers, rrt: ui.layers.rrt || ui.compareOn },
+    selected: model.selected,
+    robot: showRobot ? robot : null,
+    activeTrap: robot.index > 0 ? trap : null,
+    bins: ok ? results.bins : null,
+    mark: model.mark,
+    // The force parts at the robot, drawn to scale as arrows during playback.
+    robotForces: showRobot && forceOk(robot.index) ? { ...results.force, kind: fieldKind() } : null,
+  };
+  draw($('scene').getContext('2d'), canvasState.view, frame);
+  canvasState.lastFrame = frame;
+  canvasState.lastHeatOk = heat;
+  scheduleKey();
+  document.body.dataset.drawnVersion = String(model.version);
+  document.body.dataset.pathShown = String(ok);
+  renderLog.push({ version: model.version, path: ok ? results.resultVersion : null, heat: heat ? results.heatVersion : null,
+    rrt: rrt ? results.rrtVersion : null });
+  if (renderLog.length > 2000) renderLog.shift();
+  return performance.now() - t0;
+}
+
+// Ours (the vehicle): where the obstacles are at the robot's moment (moving scenes), the
+// vehicle's disc, its sensor range and LiDAR hits, all from the model World (same formulas as
+// the planner in the worker).
+function vehicleView(ok, showRobot) {
+  const p = model.params;
+  const r = results.result;
+  const idx = ok && showRobot ? Math.min(robot.index, pointCount(r.path) - 1) : 0;
+  const at = idx > 0 ? pointAt(r.path, idx) : model.scene.start;
+  const times = ok && r.times && r.times.length ? r.times : null;
+  const t = times ? times[Math.min(idx, times.length - 1)] : 0;
+  const moving = sceneMoves();
+  let scene = model.scene;
+  if (moving && t > 0) {
+    const flat = model.world.obstaclesAt(t);
+    scene = { ...model.scene, obstacles: model.scene.obstacles.map((o, i) => ({ ...o, center: [flat[3 * i], flat[3 * i + 1]] })) };
+  }
+  const range = Number.isFinite(p.sensor_range) ? p.sensor_range : null;
+  let rays = null;
+  if (p.lidar_beams > 0 && range !== null) {
+    try { rays = model.world.lidarScan(at[0], at[1], t, idx); } catch { rays = null; }
+  }
+  return { scene, moving, t, at, radius: p.robot_radius ?? 0, range, rays, heading: p.min_turn_radius > 0 ? model.scene.start_heading ?? null : null };
+}
+
+// The key under the map: every symbol on the canvas, the step-size bins of this run, the
+// heat-map scale with ticks (when the heat map is shown) and the compare ghosts.
+let RAMP = null;
+export function keyInfo(frame, heat) {
+  return { frame, heat: heat && ui.layers.heat ? { ...results.legend, ramp: RAMP ??= colorRamp(256), shared: !!ui.sharedScale } : null };
+}
+
+// Work that follows the picture but is off the critical path from an edit to the repainted
+// map (the key, the charts): one run on the next frame, at most every 150 ms while a drag moves.
+export function deferred(fn) {
+  let waiting = false;
+  return () => {
+    if (waiting) return;
+    waiting = true;
+    const run = () => { waiting = false; fn(); };
+    if (dragging()) setTimeout(run, 150); else requestAnimationFrame(run);
+  };
+}
+
+let keySig = '';
+const scheduleKey = deferred(() => drawKeyCanvas(canvasState.lastFrame, canvasState.lastHeatOk));
+function drawKeyCanvas(frame, heat) {
+  const c = $('key');
+  c.hidden = !ui.layers.legend;
+  if (!ui.layers.legend) return;
+  const info = keyInfo(frame, heat);
+  const dpr = window.devicePixelRatio || 1;
+  const w = Math.max(1, c.getBoundingClientRect().width || $('scene').getBoundingClientRect().width);
+  // Nothing new to say: keep the key as drawn.
+  const sig = `${w}|${dpr}|${keyLabels(info).join('|')}|${info.heat ? `${info.heat.min},${info.heat.max}` : ''}`;
+  if (sig === keySig) return;
+  keySig = sig;
+  const h = keyHeight(w, info);
+  if (c.style.height !== `${h}px`) c.style.height = `${h}px`;
+  if (c.width !== Math.round(w * dpr) || c.height !== Math.round(h * dpr)) { c.width = Math.round(w * dpr); c.height = Math.round(h * dpr); }
+  const ctx = c.getContext('2d');
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  c.dataset.items = String(drawKey(ctx, 0, 0, w, info));
+}
+
+// The picture for Save PNG: the map as on screen, the key under it (always, even when the key
+// is hidden on the page) and the outcome and metrics as text.
+export function exportCanvas() {
+  const scene = $('scene');
+  const dpr = window.devicePixelRatio || 1;
+  const w = scene.width / dpr; const h = scene.height / dpr;
+  const info = keyInfo(canvasState.lastFrame, heatOk());
+  const kh = keyHeight(w, info);
+  const lines = [$('outcome').textContent];
+  for (const tr of $('metrics').querySelectorAll('tbody tr')) {
+    const c = [...tr.children].map((td) => td.textContent);
+    lines.push(`${c[0]}: ${c[1]}, length ${c[2]} m, ratio ${c[3]}, smoothness ${c[4]} rad, min. safety ${c[5]} m, ${c[6]} steps, ${c[7]} ms`);
+  }
+  const th = 16 * lines.length + 10;
+  const out = document.createElement('canvas');
+  out.width = Math.round(w * dpr); out.height = Math.round((h + kh + th) * dpr);
+  const ctx = out.getContext('2d');
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  ctx.fillStyle = '#ffffff'; ctx.fillRect(0, 0, w, h + kh + th);
+  ctx.drawImage(scene, 0, 0, w, h);
+  const items = drawKey(ctx, 0, h, w, info);
+  ctx.fillStyle = '#1d232b'; ctx.font = '12px system-ui, sans-serif'; ctx.textBaseline = 'top';
+  lines.forEach((l, i) => ctx.fillText(l, 6, h + kh + 4 + 16 * i, w - 12));
+  canvasState.lastExport = { width: out.width, height: out.height, dpr, sceneHeight: h, keyTop: h, keyHeight: kh, keyItems: items, lines };
+  return out;
+}

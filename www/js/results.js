@@ -1,0 +1,88 @@
+// What the planning worker sent for the scene on screen: the plan, the compare plans, the
+// yardstick, RRT, the field picture, the arrows, the forces at the robot, the chart profile.
+// Owned here, written only by `accept()` (worker messages) and the status setters; everything
+// carries the scene version it was computed for, and a reader asks `resultOk()` / `heatOk()`
+// / `rrtOk()` before drawing it, so nothing of another scene is ever shown.
+import { model } from './model.js';
+import { stepBins } from './util.js';
+import { pointCount } from './view.js';
+
+export const results = {
+  result: null, resultVersion: -1,
+  compare: {}, shortest: null, shortestResult: null,
+  rrt: null, rrtVersion: -1,
+  heat: null, heatVersion: -1, heatInfo: null, contours: null, legend: { min: 0, max: 1 },
+  arrows: null, profile: null, bins: null,
+  force: null, forceIndex: -1, forceVersion: -1,
+  timings: [], timingsField: 0, dropped: 0,
+  // Status of the scene on screen: the version whose plan failed or was cancelled, and
+  // whether the stale picture (scene without the old path) is shown.
+  errorVersion: -1, cancelled: -1, staleShown: false,
+};
+
+export const resultOk = () => !!results.result && results.resultVersion === model.version;
+export const heatOk = () => !!results.heat && results.heatVersion === model.version;
+export const rrtOk = () => !!results.rrt && results.rrtVersion === model.version;
+export const forceOk = (index) => !!results.force && results.forceVersion === model.version && results.forceIndex === index;
+
+// The target the robot is heading for at path index `idx`: the active sub-goal or the goal,
+// and the index of the trap event that placed it.
+export function targetAt(idx) {
+  let target = model.scene.goal;
+  let trap = null;
+  if (!resultOk()) return { target, trap };
+  results.result.events.forEach((e, i) => {
+    if (e.step > idx) return;
+    if (e.kind === 'trap' && e.escape) { target = e.subgoal; trap = i; }
+    if (e.kind === 'release') { target = model.scene.goal; trap = null; }
+  });
+  return { target, trap };
+}
+
+// Take one worker message for the current scene; returns what it was ('field', 'result',
+// 'rrt', 'error') or null when it belonged to another version (and was dropped).
+export function accept(m) {
+  const current = m.version === model.version;
+  if (!current) {
+    if (m.type === 'field') m.bitmap.close();
+    if (m.type === 'field' || m.type === 'result' || m.type === 'rrt') results.dropped += 1;
+    return null;
+  }
+  if (m.type === 'field') {
+    if (results.heat && results.heat.close) results.heat.close();
+    results.heat = m.bitmap;
+    results.heatVersion = m.version;
+    results.heatInfo = { nx: m.nx, ny: m.ny, key: m.key, ms: m.ms };
+    results.contours = m.contours;
+    results.legend = { min: m.min, max: m.max };
+    results.timingsField = m.ms;
+  } else if (m.type === 'result') {
+    results.result = m.result;
+    results.resultVersion = m.version;
+    results.compare = m.compare;
+    results.shortest = m.shortest;
+    results.shortestResult = m.shortestResult;
+    results.arrows = m.arrows;
+    results.profile = m.profile;
+    results.bins = stepBins(m.result.steps);
+    results.force = m.force;
+    results.forceIndex = m.forceIndex;
+    results.forceVersion = m.version;
+    results.staleShown = false;
+  } else if (m.type === 'rrt') {
+    results.rrt = m.rrt.error ? null : { result: m.rrt.result, path: m.rrt.result.path, tree: m.rrt.tree };
+    results.rrtVersion = m.version;
+  } else if (m.type === 'error') {
+    results.errorVersion = m.version;
+  }
+  return m.type;
+}
+
+// The last path index of the plan on screen (0 without one).
+export const lastIndex = () => (resultOk() ? pointCount(results.result.path) - 1 : 0);
+
+// Keep the per-result timings for the hook (the newest 500).
+export function recordTiming(t) {
+  results.timings.push(t);
+  if (results.timings.length > 500) results.timings.shift();
+}
