@@ -31,6 +31,7 @@ stage:
 	@rm -f www/scenarios/*.json
 	@cp scenarios/*.json www/scenarios/
 	@cd scenarios && printf '%s\n' *.json | sed 's/.*/"&"/' | paste -sd, | sed 's/^/[/; s/$$/]/' > ../www/scenarios/index.json
+	@rm -rf www/scenarios/barn && mkdir -p www/scenarios/barn && cp scenarios/barn/*.json www/scenarios/barn/
 
 build: wasm-web stage
 

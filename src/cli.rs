@@ -2,6 +2,7 @@
 //!
 //! - `apf plan FILE`: one planning run, JSON or text on stdout.
 //! - `apf check FILE...`: validate scenario files, every problem reported.
+//! - `apf import FILE.world`: ours, a Gazebo/SDF world (a BARN world) as a scenario.
 //! - `apf table | ablation | steps | sensitivity | robustness`: the paper's experiments
 //!   (`--format markdown|csv|json`, `--out DIR` for table files and SVG figures).
 //! - `apf report`: every experiment, refreshing `RESULTS.md` and `results/`.
@@ -118,6 +119,51 @@ enum Command {
         /// Output format: json or csv.
         #[arg(long, default_value = "json")]
         format: String,
+    },
+    /// Ours: the BARN benchmark: success, collision, timeout and the challenge's score per
+    /// planner on the test set (50 worlds), the training set (250) and all 300, beside the
+    /// challenge's published DWA runs.
+    Barn {
+        /// Folder of the BARN scenarios (with index.json and dwa.json).
+        #[arg(long, default_value = "scenarios/barn")]
+        dir: PathBuf,
+        /// Only the first N worlds of the index (a quick look).
+        #[arg(long)]
+        worlds: Option<usize>,
+        /// Travel speed (m/s) for the travel time and the score (default: 0.5, the top speed
+        /// of the challenge's DWA configuration).
+        #[arg(long, default_value_t = 0.5)]
+        robot_speed: f64,
+        /// Also refresh the `barn` block of this RESULTS.md.
+        #[arg(long, value_name = "FILE")]
+        results_md: Option<PathBuf>,
+        #[command(flatten)]
+        common: ExperimentArgs,
+    },
+    /// Ours: a Gazebo/SDF world file (e.g. a BARN world) as a scenario on stdout; what could
+    /// not be expressed is listed on stderr.
+    Import {
+        /// The .world (SDF) file.
+        file: PathBuf,
+        /// A benchmark's task convention: `barn` (start (-2.25, 3), goal (-2.25, 13), success
+        /// within 1 m, the Jackal's 0.27 m footprint, bounds [-4.5, 0, 0, 14]) or `none`.
+        #[arg(long, default_value = "none")]
+        convention: String,
+        /// Start, e.g. --start=-2.25,3 (overrides the convention's).
+        #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+        start: Option<Vec<f64>>,
+        /// Goal, e.g. --goal=-2.25,13 (overrides the convention's).
+        #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+        goal: Option<Vec<f64>>,
+        /// Bounds xmin,ymin,xmax,ymax (default: the convention's, or the discs' extent + 1 m).
+        #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+        bounds: Option<Vec<f64>>,
+        /// Scenario name (default: the world's).
+        #[arg(long)]
+        name: Option<String>,
+        /// Write the scenario to this file instead of stdout.
+        #[arg(long, value_name = "FILE")]
+        out: Option<PathBuf>,
     },
     /// Validate scenario files and report every problem found.
     Check {
@@ -416,7 +462,31 @@ fn run_experiment(command: Command) -> Result<(), String> {
             }
             Ok(())
         }
-        Command::Plan { .. } | Command::Check { .. } | Command::Field { .. } => Ok(()),
+        Command::Barn {
+            dir,
+            worlds,
+            robot_speed,
+            results_md,
+            common,
+        } => {
+            if !(robot_speed.is_finite() && robot_speed > 0.0) {
+                return Err(format!("--robot-speed must be > 0 m/s, got {robot_speed}"));
+            }
+            let list = crate::experiments::barn::load(&dir, worlds)?;
+            let (table, _) =
+                crate::experiments::barn::run(&list, &dir, robot_speed, run_opts(common.jobs)?)?;
+            if let Some(md) = results_md {
+                let text = std::fs::read_to_string(&md)
+                    .map_err(|e| format!("{}: {e}", md.display()))?;
+                let filled = report::fill(&text, &[(table.name.clone(), table.markdown(false))])?;
+                std::fs::write(&md, filled).map_err(|e| format!("{}: {e}", md.display()))?;
+            }
+            emit(&common, (vec![table], Vec::new()))
+        }
+        Command::Plan { .. }
+        | Command::Check { .. }
+        | Command::Field { .. }
+        | Command::Import { .. } => Ok(()),
     }
 }
 
@@ -645,6 +715,67 @@ fn run_field(
     Ok(value.to_string())
 }
 
+fn point_arg(what: &str, v: Option<Vec<f64>>) -> Result<Option<glam::DVec2>, String> {
+    match v.as_deref() {
+        None => Ok(None),
+        Some([x, y]) if x.is_finite() && y.is_finite() => Ok(Some(glam::DVec2::new(*x, *y))),
+        Some(other) => Err(format!(
+            "--{what} must be two finite numbers x,y, got {other:?}"
+        )),
+    }
+}
+
+fn run_import(
+    file: &Path,
+    convention: &str,
+    start: Option<Vec<f64>>,
+    goal: Option<Vec<f64>>,
+    bounds: Option<Vec<f64>>,
+    name: Option<String>,
+    out: Option<&Path>,
+) -> Result<(), String> {
+    use crate::import::{import_sdf, Convention, ImportOptions};
+    let convention = match convention.trim() {
+        "none" => Convention::None,
+        "barn" => Convention::Barn,
+        other => {
+            return Err(format!(
+                "unknown --convention `{other}`; use barn or none"
+            ))
+        }
+    };
+    let bounds = match bounds.as_deref() {
+        None => None,
+        Some([a, b, c, d]) => Some([*a, *b, *c, *d]),
+        Some(other) => {
+            return Err(format!(
+                "--bounds must be four numbers xmin,ymin,xmax,ymax, got {other:?}"
+            ))
+        }
+    };
+    let opts = ImportOptions {
+        convention,
+        start: point_arg("start", start)?,
+        goal: point_arg("goal", goal)?,
+        bounds,
+        name,
+    };
+    let text = std::fs::read_to_string(file)
+        .map_err(|e| format!("{}: cannot read: {e}", file.display()))?;
+    let imported =
+        import_sdf(&text, &opts).map_err(|e| format!("{}: {e}", file.display()))?;
+    for w in &imported.warnings {
+        eprintln!("{}: warning: {w}", file.display());
+    }
+    let json = imported.scenario.to_json();
+    match out {
+        Some(p) => std::fs::write(p, json + "\n")
+            .map_err(|e| format!("{}: cannot write: {e}", p.display()))?,
+        None => println!("{json}"),
+    }
+    Ok(())
+}
+
 /// Entry point of the binary.
 pub fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
@@ -693,6 +824,21 @@ pub fn main() -> ExitCode {
                     ExitCode::from(1)
                 }
             }
+            Err(msg) => {
+                eprintln!("error: {msg}");
+                ExitCode::from(2)
+            }
+        },
+        Command::Import {
+            file,
+            convention,
+            start,
+            goal,
+            bounds,
+            name,
+            out,
+        } => match run_import(&file, &convention, start, goal, bounds, name, out.as_deref()) {
+            Ok(()) => ExitCode::SUCCESS,
             Err(msg) => {
                 eprintln!("error: {msg}");
                 ExitCode::from(2)

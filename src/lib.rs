@@ -15,6 +15,7 @@
 //! - [`heatmap`]: log-scaled colours and contours for drawing the field.
 //! - [`raster`]: the field on a pixel grid, per-obstacle influence discs, reusable buffers.
 //! - [`scenario`]: the JSON scenario format and its validation.
+//! - [`import`]: ours, Gazebo/SDF world files (the BARN benchmark) as scenarios.
 //! - [`params`]: Table 1 parameters and limits.
 //! - [`spatial`]: the uniform-grid obstacle index.
 //! - [`sweep`]: seed sweeps a scene at a time (`apf robustness` and the page's panel).
@@ -29,6 +30,7 @@ pub mod error;
 pub mod field;
 pub mod geometry;
 pub mod heatmap;
+pub mod import;
 pub mod metrics;
 pub mod params;
 pub mod planners;

@@ -20,6 +20,7 @@ const LAYERS: &[&str] = &[
     "field",
     "metrics",
     "random_field",
+    "import",
     "raster",
     // The world model (discs at time t, the footprint, sensors).
     "world",

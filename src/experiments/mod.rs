@@ -14,6 +14,7 @@
 //! parallel run gives the same tables as `jobs = 1` (planning times aside).
 
 pub mod ablation;
+pub mod barn;
 pub mod density;
 pub mod figures;
 pub mod ours;

@@ -18,6 +18,8 @@ use crate::scenario::Scenario;
 /// Default settings of the report (the paper's).
 #[derive(Debug, Clone)]
 pub struct Settings {
+    /// Ours: the BARN scenarios (`index.json`, `dwa.json`, the worlds); `None` skips them.
+    pub barn_dir: Option<std::path::PathBuf>,
     /// Table 2 trials per method.
     pub trials: usize,
     /// Random fields.
@@ -47,6 +49,7 @@ impl Default for Settings {
             clutter_fields: 100,
             densities: density::DENSITIES.to_vec(),
             vehicle_fields: 100,
+            barn_dir: Some("scenarios/barn".into()),
         }
     }
 }
@@ -318,7 +321,7 @@ pub fn all(
     opts: RunOptions,
 ) -> Result<Vec<(&'static str, Output)>, String> {
     let name = short_name(&focus.0);
-    Ok(vec![
+    let mut out = vec![
         ("table2", table2_output(scenarios, settings.trials, opts)?),
         ("ablation", ablation_output(scenarios, opts)?),
         ("steps", steps_output(scenarios, opts)?),
@@ -337,7 +340,13 @@ pub fn all(
                 opts,
             )?,
         ),
-    ])
+    ];
+    if let Some(dir) = &settings.barn_dir {
+        let worlds = super::barn::load(dir, None)?;
+        let (table, _) = super::barn::run(&worlds, dir, super::barn::ROBOT_SPEED, opts)?;
+        out.push(("barn", (vec![table], Vec::new())));
+    }
+    Ok(out)
 }
 
 fn blocks(outputs: &[(&'static str, Output)], mask: bool) -> Vec<(String, String)> {

@@ -231,6 +231,13 @@ async function loadNamed(key) {
   if (key === 'random') {
     const seed = Number($('seed').value);
     loadScene(randomScenario(seed));
+  } else if (key === 'barn') {
+    // Ours: a world of the BARN benchmark (scenarios/barn, staged next to the page).
+    const n = Number($('barn-world').value);
+    if (!(Number.isInteger(n) && n >= 0 && n <= 299)) throw new Error(`BARN worlds are numbered 0 to 299, got ${$('barn-world').value}`);
+    const res = await fetch(`scenarios/barn/world_${n}.json`);
+    if (!res.ok) throw new Error(`cannot load scenarios/barn/world_${n}.json: HTTP ${res.status} (run \`make serve\`, which copies the worlds next to the page)`);
+    loadScene(await res.text());
   } else {
     const res = await fetch(`scenarios/${key}`);
     if (!res.ok) throw new Error(`cannot load scenarios/${key}: HTTP ${res.status}`);
@@ -256,6 +263,7 @@ async function buildScenarioSelect() {
     sel.append(new Option(name, f));
   }
   sel.append(new Option('Random field (seeded)', 'random'));
+  sel.append(new Option('BARN world (numbered; ours)', 'barn'));
 }
 
 // ---- start ---------------------------------------------------------------------------------------
@@ -324,7 +332,7 @@ async function main() {
       showError(`The ${what} could not be loaded: ${humanize(errorText(e))}; the next one is tried. Pick a scenario to start afresh.`);
     }
   }
-  if (model.scenarioKey in model.scenarioNames || model.scenarioKey === 'random') $('scenario').value = model.scenarioKey;
+  if (model.scenarioKey in model.scenarioNames || model.scenarioKey === 'random' || model.scenarioKey === 'barn') $('scenario').value = model.scenarioKey;
   // The link has done its job: the scene now lives in local storage, so a reload shows the
   // latest edits, not the shared scene again. A broken link says why (after loading, which
   // clears messages) and the address bar is cleaned too.

@@ -133,6 +133,9 @@ export function setupControls(app) {
   $('seed').addEventListener('change', () => {
     if ($('scenario').value === 'random') app.loadNamed('random').catch((e) => showError(`Random field: ${humanize(errorText(e))}. Try another seed.`));
   });
+  $('barn-world').addEventListener('change', () => {
+    app.loadNamed('barn').catch((e) => showError(`BARN world: ${humanize(errorText(e))}. Pick a number from 0 to 299.`));
+  });
 
   for (const [id, tool] of [['tool-move', 'move'], ['tool-add', 'add'], ['tool-delete', 'delete']]) {
     $(id).addEventListener('click', () => {

@@ -1,0 +1,306 @@
+//! Ours: the BARN benchmark (Perille et al. 2020; the BARN challenge at ICRA 2022-2024,
+//! repository Daffan/the-barn-challenge, MIT licence), 300 worlds shipped in `scenarios/barn`
+//! (imported with `apf import --convention barn`, `scripts/import-barn.py`).
+//!
+//! Each planner runs once per world with the world's parameters (the BARN convention of
+//! [`crate::import::barn_params`]); RRT with seed = the world's index. Classified as the
+//! challenge does, with our strict reading: **success** (reached within 1 m, inside the bounds,
+//! the vehicle's disc never touching a cylinder, and within the 100 s limit), **collision**
+//! (an outcome `collision`, or a step through a cylinder), **left the map** (a path point
+//! outside the bounds), **timeout** (everything else: the budget ran out, a stall, or more
+//! than 100 s of driving). Travel time is the path length at `robot_speed` (default 0.5 m/s,
+//! the top speed of the challenge's DWA configuration), so the challenge's score
+//! `success * opt / clip(t, 2 opt, 8 opt)`, `opt = reference_length / 2 m/s`, can be
+//! computed; note that it compares a kinematic simulation with Gazebo runs of a real
+//! controller, and says so in the tables. The test set is the 50 worlds with an index
+//! divisible by 6; nothing was tuned on it.
+
+use std::path::Path;
+
+use serde::Deserialize;
+
+use super::{col, run_all, Cell, RunOptions, Table};
+use crate::planners::rrt::rrt_in;
+use crate::planners::{Context, Planner};
+use crate::scenario::Scenario;
+use crate::sim::{Outcome, PlanResult};
+
+/// The default travel speed (m/s): the top speed of the challenge's DWA configuration.
+pub const ROBOT_SPEED: f64 = 0.5;
+/// The challenge's time limit (s).
+pub const TIME_LIMIT: f64 = 100.0;
+/// Planners of the experiment.
+pub const PLANNERS: [Planner; 5] = [
+    Planner::Traditional,
+    Planner::Improved,
+    Planner::Rrt,
+    Planner::Robust,
+    Planner::Guided,
+];
+
+/// One entry of `scenarios/barn/index.json`.
+#[derive(Debug, Clone, Deserialize)]
+pub struct WorldEntry {
+    /// The world's index (0-299).
+    pub world: usize,
+    /// Its scenario file, relative to the index.
+    pub file: String,
+    /// The challenge's reference path length (m).
+    pub reference_length: f64,
+    /// In the test set (index divisible by 6).
+    pub test: bool,
+}
+
+#[derive(Debug, Deserialize)]
+struct Index {
+    worlds: Vec<WorldEntry>,
+}
+
+#[derive(Debug, Deserialize)]
+struct DwaRun {
+    world: usize,
+    success: bool,
+    collision: bool,
+    timeout: bool,
+    time: f64,
+}
+
+#[derive(Debug, Deserialize)]
+struct Dwa {
+    runs: Vec<DwaRun>,
+}
+
+/// A loaded BARN world.
+#[derive(Debug, Clone)]
+pub struct World {
+    /// Its index entry.
+    pub entry: WorldEntry,
+    /// The scenario.
+    pub scenario: Scenario,
+}
+
+/// Load `dir/index.json` and every world it lists (at most `limit` when given).
+pub fn load(dir: &Path, limit: Option<usize>) -> Result<Vec<World>, String> {
+    let text = std::fs::read_to_string(dir.join("index.json"))
+        .map_err(|e| format!("{}: cannot read index.json: {e}", dir.display()))?;
+    let index: Index = serde_json::from_str(&text)
+        .map_err(|e| format!("{}/index.json: {e}", dir.display()))?;
+    index
+        .worlds
+        .into_iter()
+        .take(limit.unwrap_or(usize::MAX))
+        .map(|entry| {
+            let p = dir.join(&entry.file);
+            let text = std::fs::read_to_string(&p)
+                .map_err(|e| format!("{}: cannot read: {e}", p.display()))?;
+            let scenario =
+                Scenario::from_json(&text).map_err(|e| format!("{}: {e}", p.display()))?;
+            Ok(World { entry, scenario })
+        })
+        .collect()
+}
+
+/// How one run ended, as the challenge counts it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Verdict {
+    /// Reached, strictly, within the time limit.
+    Success,
+    /// Hit a cylinder.
+    Collision,
+    /// Left the bounds.
+    LeftMap,
+    /// Anything else (budget, stall, over the time limit).
+    Timeout,
+}
+
+/// One planner on one world.
+#[derive(Debug, Clone, Copy)]
+pub struct Trial {
+    /// The verdict.
+    pub verdict: Verdict,
+    /// Travel time at `robot_speed` (s).
+    pub travel: f64,
+    /// The challenge's score.
+    pub score: f64,
+    /// Planning time (ms).
+    pub ms: f64,
+}
+
+/// The verdict and score of `r` on a world with this reference length.
+#[must_use]
+pub fn judge(r: &PlanResult, reference_length: f64, robot_speed: f64) -> Trial {
+    let m = &r.metrics;
+    let travel = m.length / robot_speed;
+    let verdict = if m.strict_success && travel <= TIME_LIMIT {
+        Verdict::Success
+    } else if r.outcome == Outcome::Collision || !m.segments_clear {
+        Verdict::Collision
+    } else if !m.inside_bounds {
+        Verdict::LeftMap
+    } else {
+        Verdict::Timeout
+    };
+    let opt = reference_length / 2.0;
+    let score = if verdict == Verdict::Success {
+        opt / travel.clamp(2.0 * opt, 8.0 * opt)
+    } else {
+        0.0
+    };
+    Trial {
+        verdict,
+        travel,
+        score,
+        ms: m.time_ms,
+    }
+}
+
+/// Run `planner` on world `w`.
+pub fn trial(w: &World, planner: Planner, robot_speed: f64) -> Result<Trial, String> {
+    let ctx = Context::new(&w.scenario).map_err(|e| e.to_string())?;
+    // Straight to the planner: the automatic yardstick (O(n^2) for 200-400 cylinders) is not
+    // needed for the challenge's measures.
+    let r = match planner {
+        Planner::Rrt => {
+            rrt_in(
+                ctx.start,
+                ctx.goal,
+                &ctx.bounds,
+                &ctx.obstacles,
+                &ctx.params,
+                w.entry.world as u64,
+            )
+            .result
+        }
+        Planner::Shortest => ctx.run(planner, None, 0).map_err(|e| e.to_string())?.result,
+        p => ctx
+            .run_toggles(p.info().preset)
+            .map_err(|e| e.to_string())?,
+    };
+    Ok(judge(&r, w.entry.reference_length, robot_speed))
+}
+
+/// The experiment: table `barn` (per split and planner, and the challenge's DWA on the test
+/// set from `dir/dwa.json`) and every trial (`[world][planner]`).
+pub fn run(
+    worlds: &[World],
+    dir: &Path,
+    robot_speed: f64,
+    opts: RunOptions,
+) -> Result<(Table, Vec<Vec<Trial>>), String> {
+    let trials: Vec<Result<Vec<Trial>, String>> = run_all("barn", worlds, opts, |w| {
+        PLANNERS.iter().map(|&p| trial(w, p, robot_speed)).collect()
+    });
+    let trials: Vec<Vec<Trial>> = trials.into_iter().collect::<Result<_, _>>()?;
+    let mut rows = Vec::new();
+    let splits: [(&str, fn(&WorldEntry) -> bool); 3] = [
+        ("test (index % 6 = 0)", |e| e.test),
+        ("training", |e| !e.test),
+        ("all", |_| true),
+    ];
+    for (split, keep) in splits {
+        let mine: Vec<usize> = (0..worlds.len()).filter(|&i| keep(&worlds[i].entry)).collect();
+        if mine.is_empty() {
+            continue;
+        }
+        for (pi, p) in PLANNERS.iter().enumerate() {
+            let ts: Vec<&Trial> = mine.iter().map(|&i| &trials[i][pi]).collect();
+            let n = ts.len() as f64;
+            let pct = |v: Verdict| 100.0 * ts.iter().filter(|t| t.verdict == v).count() as f64 / n;
+            let mut travel: Vec<f64> = ts
+                .iter()
+                .filter(|t| t.verdict == Verdict::Success)
+                .map(|t| t.travel)
+                .collect();
+            travel.sort_by(f64::total_cmp);
+            rows.push(vec![
+                Cell::text(split),
+                Cell::text(p.info().label),
+                Cell::Num(n, 0),
+                Cell::Num(pct(Verdict::Success), 1),
+                Cell::Num(pct(Verdict::Collision), 1),
+                Cell::Num(pct(Verdict::LeftMap), 1),
+                Cell::Num(pct(Verdict::Timeout), 1),
+                Cell::Num(ts.iter().map(|t| t.score).sum::<f64>() / n, 4),
+                crate::sweep::quantile(&travel, 0.5).map_or(Cell::Missing, |v| Cell::Num(v, 1)),
+                Cell::Num(ts.iter().map(|t| t.ms).sum::<f64>() / n, 1),
+            ]);
+        }
+        if split.starts_with("test") {
+            if let Some(row) = dwa_row(dir, worlds)? {
+                rows.push(row);
+            }
+        }
+    }
+    let table = Table {
+        name: "barn".into(),
+        title: format!(
+            "Ours: the BARN benchmark ({} worlds), strict success as the challenge counts it; travel at {robot_speed} m/s in a kinematic simulation; DWA: the challenge's published Gazebo runs (10 per test world)",
+            worlds.len()
+        ),
+        columns: vec![
+            col("split", "Worlds"),
+            col("planner", "Planner"),
+            col("runs", "Runs"),
+            col("success", "Success (%)"),
+            col("collision", "Collision (%)"),
+            col("left_map", "Left the map (%)"),
+            col("timeout", "Timeout (%)"),
+            col("score", "Score (mean)"),
+            col("travel", "Travel of successes, median (s)"),
+            super::time_col("plan_ms", "Planning time per world (ms)"),
+        ],
+        rows,
+    };
+    Ok((table, trials))
+}
+
+/// The challenge's DWA baseline on the test worlds (`dir/dwa.json`), scored like ours: the
+/// mean over worlds of each world's mean score (the challenge's `report_test.py`).
+fn dwa_row(dir: &Path, worlds: &[World]) -> Result<Option<Vec<Cell>>, String> {
+    let Ok(text) = std::fs::read_to_string(dir.join("dwa.json")) else {
+        return Ok(None);
+    };
+    let dwa: Dwa =
+        serde_json::from_str(&text).map_err(|e| format!("{}/dwa.json: {e}", dir.display()))?;
+    let reference = |w: usize| {
+        worlds
+            .iter()
+            .find(|x| x.entry.world == w)
+            .map(|x| x.entry.reference_length)
+    };
+    let runs: Vec<&DwaRun> = dwa.runs.iter().filter(|r| reference(r.world).is_some()).collect();
+    if runs.is_empty() {
+        return Ok(None);
+    }
+    let n = runs.len() as f64;
+    let pct = |f: &dyn Fn(&DwaRun) -> bool| 100.0 * runs.iter().filter(|r| f(r)).count() as f64 / n;
+    let mut per_world: std::collections::BTreeMap<usize, Vec<f64>> = Default::default();
+    for r in &runs {
+        let opt = reference(r.world).unwrap_or(1.0) / 2.0;
+        let s = if r.success {
+            opt / r.time.clamp(2.0 * opt, 8.0 * opt)
+        } else {
+            0.0
+        };
+        per_world.entry(r.world).or_default().push(s);
+    }
+    let score = per_world
+        .values()
+        .map(|v| v.iter().sum::<f64>() / v.len() as f64)
+        .sum::<f64>()
+        / per_world.len() as f64;
+    let mut travel: Vec<f64> = runs.iter().filter(|r| r.success).map(|r| r.time).collect();
+    travel.sort_by(f64::total_cmp);
+    Ok(Some(vec![
+        Cell::text("test (index % 6 = 0)"),
+        Cell::text("DWA (the challenge's baseline, Gazebo; published)"),
+        Cell::Num(n, 0),
+        Cell::Num(pct(&|r| r.success), 1),
+        Cell::Num(pct(&|r| r.collision), 1),
+        Cell::Missing,
+        Cell::Num(pct(&|r| r.timeout), 1),
+        Cell::Num(score, 4),
+        crate::sweep::quantile(&travel, 0.5).map_or(Cell::Missing, |v| Cell::Num(v, 1)),
+        Cell::Missing,
+    ]))
+}
