@@ -476,8 +476,8 @@ fn run_experiment(command: Command) -> Result<(), String> {
             let (table, _) =
                 crate::experiments::barn::run(&list, &dir, robot_speed, run_opts(common.jobs)?)?;
             if let Some(md) = results_md {
-                let text = std::fs::read_to_string(&md)
-                    .map_err(|e| format!("{}: {e}", md.display()))?;
+                let text =
+                    std::fs::read_to_string(&md).map_err(|e| format!("{}: {e}", md.display()))?;
                 let filled = report::fill(&text, &[(table.name.clone(), table.markdown(false))])?;
                 std::fs::write(&md, filled).map_err(|e| format!("{}: {e}", md.display()))?;
             }
@@ -738,11 +738,7 @@ fn run_import(
     let convention = match convention.trim() {
         "none" => Convention::None,
         "barn" => Convention::Barn,
-        other => {
-            return Err(format!(
-                "unknown --convention `{other}`; use barn or none"
-            ))
-        }
+        other => return Err(format!("unknown --convention `{other}`; use barn or none")),
     };
     let bounds = match bounds.as_deref() {
         None => None,
@@ -762,8 +758,7 @@ fn run_import(
     };
     let text = std::fs::read_to_string(file)
         .map_err(|e| format!("{}: cannot read: {e}", file.display()))?;
-    let imported =
-        import_sdf(&text, &opts).map_err(|e| format!("{}: {e}", file.display()))?;
+    let imported = import_sdf(&text, &opts).map_err(|e| format!("{}: {e}", file.display()))?;
     for w in &imported.warnings {
         eprintln!("{}: warning: {w}", file.display());
     }
@@ -837,7 +832,15 @@ pub fn main() -> ExitCode {
             bounds,
             name,
             out,
-        } => match run_import(&file, &convention, start, goal, bounds, name, out.as_deref()) {
+        } => match run_import(
+            &file,
+            &convention,
+            start,
+            goal,
+            bounds,
+            name,
+            out.as_deref(),
+        ) {
             Ok(()) => ExitCode::SUCCESS,
             Err(msg) => {
                 eprintln!("error: {msg}");

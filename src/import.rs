@@ -143,7 +143,9 @@ fn child<'a, 'i>(node: roxmltree::Node<'a, 'i>, tag: &str) -> Option<roxmltree::
 }
 
 fn text_of(node: roxmltree::Node<'_, '_>, tag: &str) -> Option<String> {
-    child(node, tag).and_then(|c| c.text()).map(|t| t.trim().to_string())
+    child(node, tag)
+        .and_then(|c| c.text())
+        .map(|t| t.trim().to_string())
 }
 
 /// SDF files in the wild carry an empty unquoted attribute (`<pose frame=>`, in the DynaBARN
@@ -188,7 +190,10 @@ pub fn import_sdf(text: &str, opts: &ImportOptions) -> Result<Imported, Error> {
     if let Some(state) = child(world, "state") {
         for m in state.children().filter(|c| c.has_tag_name("model")) {
             if let Some(name) = m.attribute("name") {
-                state_pose.insert(name.to_string(), pose_of(m, &format!("state of model {name}"))?);
+                state_pose.insert(
+                    name.to_string(),
+                    pose_of(m, &format!("state of model {name}"))?,
+                );
             }
         }
     }
@@ -244,9 +249,10 @@ pub fn import_sdf(text: &str, opts: &ImportOptions) -> Result<Imported, Error> {
         }
         [lo.x - 1.0, lo.y - 1.0, hi.x + 1.0, hi.y + 1.0]
     });
-    let name = opts.name.clone().unwrap_or_else(|| {
-        world.attribute("name").unwrap_or("world").to_string()
-    });
+    let name = opts
+        .name
+        .clone()
+        .unwrap_or_else(|| world.attribute("name").unwrap_or("world").to_string());
     let scenario = Scenario {
         name,
         description: format!(
@@ -337,7 +343,11 @@ fn model(
     if out.len() > before && (!is_static || has_plugin) {
         warnings.push(format!(
             "model {name} {}: imported where it stands at t = 0",
-            if has_plugin { "has a plugin that may move it" } else { "is not static" }
+            if has_plugin {
+                "has a plugin that may move it"
+            } else {
+                "is not static"
+            }
         ));
     }
     Ok(())

@@ -470,18 +470,39 @@ fn import_prints_a_valid_scenario_and_refuses_bad_worlds() {
         "<sdf version='1.6'><world name='w'><model name='c'><static>1</static><pose frame=>-1 6 0 0 0 0</pose><link name='l'><collision name='c'><geometry><cylinder><radius>0.075</radius></cylinder></geometry></collision></link></model><include><uri>model://chair</uri></include></world></sdf>",
     );
     let out = apf(&["import", &world, "--convention", "barn"]);
-    assert_eq!(out.status.code(), Some(0), "stderr: {}", String::from_utf8_lossy(&out.stderr));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("model://chair"), "the skipped include is named");
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "stderr: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(
+        String::from_utf8_lossy(&out.stderr).contains("model://chair"),
+        "the skipped include is named"
+    );
     let scene = tmp_file("w.json", &String::from_utf8_lossy(&out.stdout));
-    assert_eq!(apf(&["check", &scene]).status.code(), Some(0), "the scenario validates");
+    assert_eq!(
+        apf(&["check", &scene]).status.code(),
+        Some(0),
+        "the scenario validates"
+    );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["start"], serde_json::json!([-2.25, 3.0]));
     assert_eq!(v["obstacles"][0]["center"], serde_json::json!([-1.0, 6.0]));
     for (args, want) in [
-        (vec!["import", &world, "--convention", "dynabarn"], "unknown --convention"),
-        (vec!["import", &world, "--start=1,2,3", "--goal=0,0"], "--start must be two"),
+        (
+            vec!["import", &world, "--convention", "dynabarn"],
+            "unknown --convention",
+        ),
+        (
+            vec!["import", &world, "--start=1,2,3", "--goal=0,0"],
+            "--start must be two",
+        ),
         (vec!["import", &world], "give the start and the goal"),
-        (vec!["import", "no/such.world", "--convention", "barn"], "cannot read"),
+        (
+            vec!["import", "no/such.world", "--convention", "barn"],
+            "cannot read",
+        ),
     ] {
         let out = apf(&args);
         assert_eq!(out.status.code(), Some(2), "{args:?}");
@@ -498,25 +519,53 @@ fn the_barn_worlds_ship_complete_and_apf_barn_reports_them() {
         serde_json::from_str(&std::fs::read_to_string(dir.join("index.json")).unwrap()).unwrap();
     let worlds = index["worlds"].as_array().unwrap();
     assert_eq!(worlds.len(), 300, "all 300 BARN worlds");
-    assert_eq!(worlds.iter().filter(|w| w["test"] == true).count(), 50, "the test set is 50 worlds");
+    assert_eq!(
+        worlds.iter().filter(|w| w["test"] == true).count(),
+        50,
+        "the test set is 50 worlds"
+    );
     for w in worlds {
         let i = w["world"].as_u64().unwrap();
-        assert_eq!(w["test"], i % 6 == 0, "world {i}: test iff the index is divisible by 6");
+        assert_eq!(
+            w["test"],
+            i % 6 == 0,
+            "world {i}: test iff the index is divisible by 6"
+        );
         let text = std::fs::read_to_string(dir.join(w["file"].as_str().unwrap())).unwrap();
         let s = apf::Scenario::from_json(&text).unwrap_or_else(|e| panic!("world {i}: {e}"));
         assert_eq!(s.params.robot_radius, 0.27);
         assert!(s.obstacles.len() >= 150, "world {i} has its cylinders");
     }
     let out = apf(&["barn", "--worlds", "12", "--format", "csv"]);
-    assert_eq!(out.status.code(), Some(0), "stderr: {}", String::from_utf8_lossy(&out.stderr));
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "stderr: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let csv = String::from_utf8_lossy(&out.stdout);
-    for p in ["Traditional APF", "Improved APF (paper)", "RRT", "Robust APF (ours)", "Guided APF (ours)", "DWA"] {
+    for p in [
+        "Traditional APF",
+        "Improved APF (paper)",
+        "RRT",
+        "Robust APF (ours)",
+        "Guided APF (ours)",
+        "DWA",
+    ] {
         assert!(csv.contains(p), "a row for {p}:\n{csv}");
     }
     // Guided and RRT reach these worlds; the verdicts of every row of ours add up to 100 %.
     for line in csv.lines().skip(1).filter(|l| !l.contains("DWA")) {
-        let c: Vec<f64> = line.split(',').skip(3).take(4).map(|x| x.parse().unwrap()).collect();
-        assert!((c.iter().sum::<f64>() - 100.0).abs() < 1e-9, "verdicts add up: {line}");
+        let c: Vec<f64> = line
+            .split(',')
+            .skip(3)
+            .take(4)
+            .map(|x| x.parse().unwrap())
+            .collect();
+        assert!(
+            (c.iter().sum::<f64>() - 100.0).abs() < 1e-9,
+            "verdicts add up: {line}"
+        );
         if line.contains("Guided") || line.contains(",RRT,") {
             assert_eq!(c[0], 100.0, "{line}");
         }

@@ -27,14 +27,26 @@ fn opts() -> ImportOptions {
 
 #[test]
 fn cylinders_become_discs_of_their_collision_radius_at_their_pose() {
-    let text = world(&format!("{}{}", cylinder("a", 3.0, 1.0, 0.5), cylinder("b", 6.0, -1.0, 0.25)));
+    let text = world(&format!(
+        "{}{}",
+        cylinder("a", 3.0, 1.0, 0.5),
+        cylinder("b", 6.0, -1.0, 0.25)
+    ));
     let w = import_sdf(&text, &opts()).unwrap();
     assert_eq!(w.discs, 2, "two cylinders");
     let o = &w.scenario.obstacles;
     assert_eq!(o.len(), 2);
-    assert_eq!((o[0].center, o[0].radius), (DVec2::new(3.0, 1.0), 0.5), "the collision radius, not the visual one");
+    assert_eq!(
+        (o[0].center, o[0].radius),
+        (DVec2::new(3.0, 1.0), 0.5),
+        "the collision radius, not the visual one"
+    );
     assert_eq!((o[1].center, o[1].radius), (DVec2::new(6.0, -1.0), 0.25));
-    assert!(w.warnings.is_empty(), "ground plane and static cylinders need no warning: {:?}", w.warnings);
+    assert!(
+        w.warnings.is_empty(),
+        "ground plane and static cylinders need no warning: {:?}",
+        w.warnings
+    );
     // Bounds default to the discs, start and goal plus 1 m.
     assert_eq!(w.scenario.bounds, [-1.0, -2.25, 11.0, 2.5]);
 }
@@ -45,13 +57,20 @@ fn poses_compose_and_a_state_block_takes_precedence() {
     let nested = "<model name='m'><static>true</static><pose>2 0 0 0 0 1.5707963267948966</pose><link name='l'><pose>1 0 0 0 0 0</pose><collision name='c'><geometry><sphere><radius>0.3</radius></sphere></geometry></collision></link></model>";
     let w = import_sdf(&world(nested), &opts()).unwrap();
     let c = w.scenario.obstacles[0].center;
-    assert!((c - DVec2::new(2.0, 1.0)).length() < 1e-12, "composed pose: {c}");
+    assert!(
+        (c - DVec2::new(2.0, 1.0)).length() < 1e-12,
+        "composed pose: {c}"
+    );
     let with_state = world(&format!(
         "{}<state world_name='test'><model name='a'><pose frame=''>5 0.5 0 0 0 0</pose></model></state>",
         cylinder("a", 3.0, 1.0, 0.5)
     ));
     let w = import_sdf(&with_state, &opts()).unwrap();
-    assert_eq!(w.scenario.obstacles[0].center, DVec2::new(5.0, 0.5), "the <state> pose wins, as in Gazebo");
+    assert_eq!(
+        w.scenario.obstacles[0].center,
+        DVec2::new(5.0, 0.5),
+        "the <state> pose wins, as in Gazebo"
+    );
 }
 
 #[test]
@@ -63,7 +82,10 @@ fn a_box_becomes_discs_that_cover_it() {
     assert_eq!(discs.len(), 6, "ceil(3 / 0.5) cells along the long side");
     // Every point of the box (sampled) lies in some disc: a conservative superset.
     let (c, yaw) = (DVec2::new(4.0, 2.0), 0.3f64);
-    let (u, v) = (DVec2::from_angle(yaw), DVec2::from_angle(yaw + std::f64::consts::FRAC_PI_2));
+    let (u, v) = (
+        DVec2::from_angle(yaw),
+        DVec2::from_angle(yaw + std::f64::consts::FRAC_PI_2),
+    );
     for i in 0..=60 {
         for j in 0..=10 {
             let p = c + u * (-1.5 + 3.0 * i as f64 / 60.0) + v * (-0.25 + 0.5 * j as f64 / 10.0);
@@ -84,9 +106,16 @@ fn what_cannot_be_expressed_is_said() {
     let w = import_sdf(&text, &opts()).unwrap();
     let all = w.warnings.join("\n");
     assert!(all.contains("model://table"), "an include is named: {all}");
-    assert!(all.contains("mover") && all.contains("plugin"), "a moving model is named: {all}");
+    assert!(
+        all.contains("mover") && all.contains("plugin"),
+        "a moving model is named: {all}"
+    );
     assert!(all.contains("<mesh>"), "a mesh is named: {all}");
-    assert_eq!(w.scenario.obstacles.len(), 2, "the cylinder and the mover where it stands");
+    assert_eq!(
+        w.scenario.obstacles.len(),
+        2,
+        "the cylinder and the mover where it stands"
+    );
 }
 
 #[test]
@@ -101,12 +130,16 @@ fn bad_files_get_specific_errors() {
         let e = import_sdf(text, &opts()).unwrap_err().to_string();
         assert!(e.contains(want), "expected `{want}` in: {e}");
     }
-    let e = import_sdf(&world(""), &ImportOptions::default()).unwrap_err().to_string();
+    let e = import_sdf(&world(""), &ImportOptions::default())
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("--start"), "no start and goal: {e}");
     // A start inside a cylinder is the scenario's own error.
     let mut o = opts();
     o.start = Some(DVec2::new(3.0, 1.0));
-    let e = import_sdf(&world(&cylinder("a", 3.0, 1.0, 0.5)), &o).unwrap_err().to_string();
+    let e = import_sdf(&world(&cylinder("a", 3.0, 1.0, 0.5)), &o)
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("inside obstacle"), "{e}");
 }
 
@@ -121,7 +154,10 @@ fn the_barn_convention_sets_the_task() {
     )
     .unwrap();
     let s = &w.scenario;
-    assert_eq!((s.start, s.goal), (DVec2::new(-2.25, 3.0), DVec2::new(-2.25, 13.0)));
+    assert_eq!(
+        (s.start, s.goal),
+        (DVec2::new(-2.25, 3.0), DVec2::new(-2.25, 13.0))
+    );
     assert_eq!(s.bounds, [-4.5, 0.0, 0.0, 14.0]);
     assert_eq!(s.params.goal_tolerance, 1.0, "the challenge's 1 m");
     assert_eq!(s.params.robot_radius, 0.27, "the Jackal's disc");

@@ -83,8 +83,8 @@ pub struct World {
 pub fn load(dir: &Path, limit: Option<usize>) -> Result<Vec<World>, String> {
     let text = std::fs::read_to_string(dir.join("index.json"))
         .map_err(|e| format!("{}: cannot read index.json: {e}", dir.display()))?;
-    let index: Index = serde_json::from_str(&text)
-        .map_err(|e| format!("{}/index.json: {e}", dir.display()))?;
+    let index: Index =
+        serde_json::from_str(&text).map_err(|e| format!("{}/index.json: {e}", dir.display()))?;
     index
         .worlds
         .into_iter()
@@ -192,13 +192,15 @@ pub fn run(
     });
     let trials: Vec<Vec<Trial>> = trials.into_iter().collect::<Result<_, _>>()?;
     let mut rows = Vec::new();
-    let splits: [(&str, fn(&WorldEntry) -> bool); 3] = [
+    let splits: [(&str, Split); 3] = [
         ("test (index % 6 = 0)", |e| e.test),
         ("training", |e| !e.test),
         ("all", |_| true),
     ];
     for (split, keep) in splits {
-        let mine: Vec<usize> = (0..worlds.len()).filter(|&i| keep(&worlds[i].entry)).collect();
+        let mine: Vec<usize> = (0..worlds.len())
+            .filter(|&i| keep(&worlds[i].entry))
+            .collect();
         if mine.is_empty() {
             continue;
         }
@@ -254,6 +256,9 @@ pub fn run(
     Ok((table, trials))
 }
 
+/// Which worlds a row of the table covers.
+type Split = fn(&WorldEntry) -> bool;
+
 /// The challenge's DWA baseline on the test worlds (`dir/dwa.json`), scored like ours: the
 /// mean over worlds of each world's mean score (the challenge's `report_test.py`).
 fn dwa_row(dir: &Path, worlds: &[World]) -> Result<Option<Vec<Cell>>, String> {
@@ -268,7 +273,11 @@ fn dwa_row(dir: &Path, worlds: &[World]) -> Result<Option<Vec<Cell>>, String> {
             .find(|x| x.entry.world == w)
             .map(|x| x.entry.reference_length)
     };
-    let runs: Vec<&DwaRun> = dwa.runs.iter().filter(|r| reference(r.world).is_some()).collect();
+    let runs: Vec<&DwaRun> = dwa
+        .runs
+        .iter()
+        .filter(|r| reference(r.world).is_some())
+        .collect();
     if runs.is_empty() {
         return Ok(None);
     }

@@ -56,16 +56,10 @@ pub fn effective_margin(
     params.safety_margin.min(0.9 * room).max(0.0)
 }
 
-/// The discs inflated by `margin`.
+/// The discs inflated by `margin` ([`crate::world::inflate`]).
 #[must_use]
 pub fn inflated(obstacles: &[Obstacle], margin: f64) -> Vec<Obstacle> {
-    obstacles
-        .iter()
-        .map(|o| Obstacle {
-            center: o.center,
-            radius: o.radius + margin,
-        })
-        .collect()
+    crate::world::inflate(obstacles, margin)
 }
 
 #[derive(Clone, Copy)]
