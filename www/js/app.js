@@ -159,7 +159,10 @@ function onWorkerMessage(m) {
     render();
     updateMetrics();
   } else if (kind === 'error') {
-    showError(`Planning failed: ${humanize(m.message)}. Undo the last edit (Ctrl+Z) or press Replan.`);
+    clearTimeout(staleTimer);
+    $('readout').textContent = 'No path for the scene on screen (see the outcome above).';
+    render();
+    updateOutcome();
   }
   updateBusy();
 }
@@ -189,7 +192,7 @@ function render() {
   const ms = paint();
   // A picture without the path never sits under an outcome line of another scene.
   const shown = $('outcome').dataset.outcome;
-  if (!resultOk() && shown !== 'pending' && shown !== 'cancelled') updateOutcome();
+  if (!resultOk() && shown !== 'pending' && shown !== 'cancelled' && shown !== 'refused') updateOutcome();
   return ms;
 }
 
@@ -248,6 +251,14 @@ async function loadNamed(key) {
   document.body.dataset.scenario = key;
 }
 
+// The Scenario menu always names what is loaded: a scene from a share link, an import or the
+// hook shows as "Custom scene".
+function markCustom() {
+  model.scenarioKey = 'custom';
+  $('scenario').value = 'custom';
+  document.body.dataset.scenario = 'custom';
+}
+
 async function buildScenarioSelect() {
   const sel = $('scenario');
   let files = [];
@@ -264,11 +275,13 @@ async function buildScenarioSelect() {
   }
   sel.append(new Option('Random field (seeded)', 'random'));
   sel.append(new Option('BARN world (numbered; ours)', 'barn'));
+  sel.append(new Option('Custom scene (a share link, an import or your saved edits)', 'custom'));
 }
 
 // ---- start ---------------------------------------------------------------------------------------
 
 const appApi = {
+  markCustom,
   changed, render, repaintField, updateSelection, undo, redo, loadScene, loadNamed, settled, settledNow,
   cancel: cancelPlanning, lessons: () => lessons,
 };
@@ -318,7 +331,7 @@ async function main() {
         linkProblem = `The share link's scene is not valid (${humanize(errorText(e))}); showing your last scene instead.`;
         throw e;
       }
-      model.scenarioKey = 'custom';
+      markCustom();
     }]);
   }
   if (saved && saved.scene) attempts.push(['saved scene', () => loadScene(saved.scene)]);
@@ -332,7 +345,7 @@ async function main() {
       showError(`The ${what} could not be loaded: ${humanize(errorText(e))}; the next one is tried. Pick a scenario to start afresh.`);
     }
   }
-  if (model.scenarioKey in model.scenarioNames || model.scenarioKey === 'random' || model.scenarioKey === 'barn') $('scenario').value = model.scenarioKey;
+  if (model.scenarioKey in model.scenarioNames || ['random', 'barn', 'custom'].includes(model.scenarioKey)) $('scenario').value = model.scenarioKey;
   // The link has done its job: the scene now lives in local storage, so a reload shows the
   // latest edits, not the shared scene again. A broken link says why (after loading, which
   // clears messages) and the address bar is cleaned too.

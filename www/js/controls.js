@@ -128,6 +128,8 @@ export function setupControls(app) {
   $('rrt-seed').addEventListener('change', () => app.changed());
 
   $('scenario').addEventListener('change', () => {
+    // "Custom scene" names what is loaded; choosing it loads nothing new.
+    if ($('scenario').value === 'custom') return;
     app.loadNamed($('scenario').value).catch((e) => showError(`Scenario: ${humanize(errorText(e))}. Pick another scenario or reload the page.`));
   });
   $('seed').addEventListener('change', () => {
@@ -189,6 +191,7 @@ function setupFiles(app) {
     }
     try {
       app.loadScene(text);
+      app.markCustom();
     } catch (e) {
       showError(`Import of ${file.name} failed: ${humanize(errorText(e))}; the scene is unchanged. Fix that in the file (README, "The scenario format") and import it again.`);
     }

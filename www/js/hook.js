@@ -43,7 +43,7 @@ export function installHook(app) {
     loadScenario: (obj) => {
       try {
         app.loadScene(obj);
-        model.scenarioKey = 'custom';
+        app.markCustom();
       } catch (e) {
         showError(`Scenario: ${humanize(errorText(e))}. The scene is unchanged.`);
         throw e;

@@ -32,12 +32,18 @@ export function hitTest([x, y], pointerType = 'mouse') {
   const near = (p, r) => Math.hypot(p[0] - x, p[1] - y) <= r + tol;
   if (near(model.scene.start, 0)) return { kind: 'start' };
   if (near(model.scene.goal, 0)) return { kind: 'goal' };
-  // Obstacles where they are drawn (a moving scene shows them at the robot's moment).
+  // Obstacles where they are drawn (a moving scene shows them at the robot's moment): the
+  // nearest one whose disc (plus the tolerance) holds the point, by distance to its surface,
+  // so a tap on an obstacle's centre never grabs a neighbour whose rim is also in reach.
   const drawn = canvasState.lastFrame ? canvasState.lastFrame.scene.obstacles : model.scene.obstacles;
-  for (let i = drawn.length - 1; i >= 0; i--) {
+  let best = null;
+  let bestGap = Infinity;
+  for (let i = 0; i < drawn.length; i++) {
     const o = drawn[i];
-    if (near(o.center, o.radius)) return { kind: 'obstacle', index: i };
+    const gap = Math.hypot(o.center[0] - x, o.center[1] - y) - o.radius;
+    if (gap <= tol && gap < bestGap) { best = i; bestGap = gap; }
   }
+  if (best !== null) return { kind: 'obstacle', index: best };
   return null;
 }
 

@@ -3,8 +3,9 @@
 // the robot, the charts along the path and the selection box. Owns only the charts object.
 import { $, fmt, pt } from './dom.js';
 import { EXPLAIN } from './params.js';
-import { model, ui, GHOSTS, fieldKind } from './model.js';
-import { results, resultOk, rrtOk, targetAt, forceOk } from './results.js';
+import { model, ui, registry, GHOSTS, fieldKind } from './model.js';
+import { results, resultOk, rrtOk, targetAt, forceOk, planFailed } from './results.js';
+import { humanize } from './util.js';
 import { robot } from './playback.js';
 import { pointAt, pointCount } from './view.js';
 
@@ -33,6 +34,17 @@ function caveats(r) {
 
 export function updateOutcome() {
   const el = $('outcome');
+  if (!resultOk() && planFailed()) {
+    // A refused or failed plan says so, and why, for the toggles on screen (never "Planning…").
+    const same = (a, b) => Object.keys(a).every((k) => !!a[k] === !!b[k]);
+    const preset = Object.entries(registry.presets).find(([, t]) => same(t, model.improvements));
+    el.textContent = `Outcome (${preset ? preset[0] : 'these toggles'}): not planned: ${humanize(results.errorMessage)}. Pick another planner or undo the last edit (Ctrl+Z).`;
+    el.className = 'outcome bad';
+    el.dataset.outcome = 'refused';
+    el.dataset.strict = '';
+    el.dataset.ratio = '';
+    return;
+  }
   if (!resultOk()) {
     const cancelled = results.cancelled === model.version;
     el.textContent = cancelled

@@ -22,12 +22,23 @@ function snapshot() {
   };
 }
 
+function save() {
+  saveTimer = 0;
+  try { localStorage.setItem(STORAGE_KEY, JSON.stringify(snapshot())); } catch { /* storage full or blocked */ }
+}
+
 export function persistSoon() {
   clearTimeout(saveTimer);
-  saveTimer = setTimeout(() => {
-    try { localStorage.setItem(STORAGE_KEY, JSON.stringify(snapshot())); } catch { /* storage full or blocked */ }
-  }, 200);
+  saveTimer = setTimeout(save, 200);
 }
+
+// The last edit survives an immediate reload or closing the tab: a save still waiting is
+// written at once when the page is hidden or unloaded.
+function flush() {
+  if (saveTimer && model.world) { clearTimeout(saveTimer); save(); }
+}
+addEventListener('pagehide', flush);
+document.addEventListener('visibilitychange', () => { if (document.visibilityState === 'hidden') flush(); });
 
 export function loadSaved() {
   try { return JSON.parse(localStorage.getItem(STORAGE_KEY) || 'null'); } catch { return null; }

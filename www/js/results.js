@@ -17,9 +17,11 @@ export const results = {
   timings: [], timingsField: 0, dropped: 0,
   // Status of the scene on screen: the version whose plan failed or was cancelled, and
   // whether the stale picture (scene without the old path) is shown.
-  errorVersion: -1, cancelled: -1, staleShown: false,
+  errorVersion: -1, errorMessage: '', cancelled: -1, staleShown: false,
 };
 
+// The plan for the scene on screen was refused or failed (the worker said why).
+export const planFailed = () => results.errorVersion === model.version;
 export const resultOk = () => !!results.result && results.resultVersion === model.version;
 export const heatOk = () => !!results.heat && results.heatVersion === model.version;
 export const rrtOk = () => !!results.rrt && results.rrtVersion === model.version;
@@ -74,6 +76,7 @@ export function accept(m) {
     results.rrtVersion = m.version;
   } else if (m.type === 'error') {
     results.errorVersion = m.version;
+    results.errorMessage = m.message;
   }
   return m.type;
 }
