@@ -159,6 +159,8 @@ function onWorkerMessage(m) {
     render();
     updateMetrics();
   } else if (kind === 'error') {
+    // Said on the outcome line (panels.js) and in the message line.
+    showError(`Planning failed: ${humanize(m.message)}. Pick another planner, undo the last edit (Ctrl+Z) or press Replan.`);
     clearTimeout(staleTimer);
     $('readout').textContent = 'No path for the scene on screen (see the outcome above).';
     render();

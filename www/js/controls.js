@@ -128,8 +128,8 @@ export function setupControls(app) {
   $('rrt-seed').addEventListener('change', () => app.changed());
 
   $('scenario').addEventListener('change', () => {
-    // "Custom scene" names what is loaded; choosing it loads nothing new.
-    if ($('scenario').value === 'custom') return;
+    // "Custom scene" names what is loaded; choosing it keeps the scene on screen.
+    if ($('scenario').value === 'custom') { document.body.dataset.scenario = 'custom'; return; }
     app.loadNamed($('scenario').value).catch((e) => showError(`Scenario: ${humanize(errorText(e))}. Pick another scenario or reload the page.`));
   });
   $('seed').addEventListener('change', () => {
