@@ -140,17 +140,24 @@ pub fn judge(r: &PlanResult, reference_length: f64, robot_speed: f64) -> Trial {
     } else {
         Verdict::Timeout
     };
-    let opt = reference_length / 2.0;
-    let score = if verdict == Verdict::Success {
-        opt / travel.clamp(2.0 * opt, 8.0 * opt)
-    } else {
-        0.0
-    };
+    let score = score(verdict == Verdict::Success, travel, reference_length);
     Trial {
         verdict,
         travel,
         score,
         ms: m.time_ms,
+    }
+}
+
+/// The challenge's score of one run: `success * opt / clip(t, 2 opt, 8 opt)` with
+/// `opt = reference_length / 2 m/s`.
+#[must_use]
+pub fn score(success: bool, travel: f64, reference_length: f64) -> f64 {
+    let opt = reference_length / 2.0;
+    if success {
+        opt / travel.clamp(2.0 * opt, 8.0 * opt)
+    } else {
+        0.0
     }
 }
 
@@ -171,7 +178,6 @@ pub fn trial(w: &World, planner: Planner, robot_speed: f64) -> Result<Trial, Str
             )
             .result
         }
-        Planner::Shortest => ctx.run(planner, None, 0).map_err(|e| e.to_string())?.result,
         p => ctx
             .run_toggles(p.info().preset)
             .map_err(|e| e.to_string())?,
@@ -285,12 +291,7 @@ fn dwa_row(dir: &Path, worlds: &[World]) -> Result<Option<Vec<Cell>>, String> {
     let pct = |f: &dyn Fn(&DwaRun) -> bool| 100.0 * runs.iter().filter(|r| f(r)).count() as f64 / n;
     let mut per_world: std::collections::BTreeMap<usize, Vec<f64>> = Default::default();
     for r in &runs {
-        let opt = reference(r.world).unwrap_or(1.0) / 2.0;
-        let s = if r.success {
-            opt / r.time.clamp(2.0 * opt, 8.0 * opt)
-        } else {
-            0.0
-        };
+        let s = score(r.success, r.time, reference(r.world).unwrap_or(1.0));
         per_world.entry(r.world).or_default().push(s);
     }
     let score = per_world

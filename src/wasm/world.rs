@@ -83,6 +83,13 @@ impl World {
         .map_err(js_err)
     }
 
+    /// The registry planner `name` with its preset, `seed` (default 0) for RRT.
+    fn run_named(&self, name: &str, seed: Option<f64>) -> Result<crate::planners::Run, JsError> {
+        let planner = Planner::from_name(name).map_err(js_err)?;
+        let seed = whole_seed(seed.unwrap_or(0.0))?;
+        self.ctx.run(planner, None, seed).map_err(js_err)
+    }
+
     fn check_index(&self, index: usize) -> Result<(), Error> {
         let len = self.scenario.obstacles.len();
         if index >= len {
@@ -285,10 +292,7 @@ impl World {
     /// `planWith(name, seed)` in the packed shape of `planPacked()`.
     #[wasm_bindgen(js_name = planWithPacked)]
     pub fn plan_with_packed(&self, name: &str, seed: Option<f64>) -> Result<JsValue, JsError> {
-        let planner = Planner::from_name(name).map_err(js_err)?;
-        let seed = whole_seed(seed.unwrap_or(0.0))?;
-        let run = self.ctx.run(planner, None, seed).map_err(js_err)?;
-        packed(&run.result)
+        packed(&self.run_named(name, seed)?.result)
     }
 
     /// Run the planner named `name` (`traditional`, `improved`, `rrt`, `shortest`, `robust`,
@@ -296,10 +300,7 @@ impl World {
     /// toggles or last plan. `seed` (default 0) drives RRT. Same result shape as `plan()`.
     #[wasm_bindgen(js_name = planWith)]
     pub fn plan_with(&self, name: &str, seed: Option<f64>) -> Result<JsValue, JsError> {
-        let planner = Planner::from_name(name).map_err(js_err)?;
-        let seed = whole_seed(seed.unwrap_or(0.0))?;
-        let run = self.ctx.run(planner, None, seed).map_err(js_err)?;
-        to_js(&run.result)
+        to_js(&self.run_named(name, seed)?.result)
     }
 
     /// The exact shortest path (ours): `{length, path}` with `path` a `Float64Array`

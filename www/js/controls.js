@@ -2,18 +2,16 @@
 // tools, the selected obstacle's radius and velocity, import/export, share, PNG and CSV.
 // Owns no state of its own: each control edits the model (through the World) and calls
 // `app.changed()`; `app` (given to setupControls) supplies the app's actions.
-import { $, tryEdit, showError, errorText } from './dom.js';
+import { $, showError, errorText } from './dom.js';
 import { World } from '../pkg/apf.js';
 import { PARAMS } from './params.js';
-import { model, ui, registry, fullToggles, stampInput } from './model.js';
+import { model, ui, registry, fullToggles, stampInput, edit } from './model.js';
 import { results, resultOk } from './results.js';
 import { updateExplain } from './panels.js';
 import { shareUrl, download, persistSoon } from './persist.js';
 import { exportCanvas } from './render.js';
 import { humanize } from './util.js';
 import { pointCount } from './view.js';
-
-const edit = (what, fn) => tryEdit(what, fn, stampInput);
 
 // Put every toggle on (the paper's three and ours) in the model, the World and the boxes.
 export function setImprovements(imp) {

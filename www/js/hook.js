@@ -2,8 +2,8 @@
 // installed once the first scene is planned and painted. Calls that change the scene return a
 // Promise that resolves when its new plan is on screen. Owns nothing; `app` supplies the
 // actions and the waiting.
-import { $, showError, errorText, tryEdit } from './dom.js';
-import { model, registry, heatKind, stampInput } from './model.js';
+import { $, showError, errorText } from './dom.js';
+import { model, registry, heatKind, edit } from './model.js';
 import { results, resultOk, heatOk } from './results.js';
 import { robot } from './playback.js';
 import { canvasState, renderLog, keyInfo } from './render.js';
@@ -66,7 +66,7 @@ export function installHook(app) {
     },
     // Set one parameter by name (validated like the number box); resolves once replanned.
     setParam: (name, value) => {
-      if (!tryEdit(`Parameter ${name}`, () => model.world.setParam(name, Number(value)), stampInput)) {
+      if (!edit(`Parameter ${name}`, () => model.world.setParam(name, Number(value)))) {
         throw new Error($('message').textContent);
       }
       app.changed();

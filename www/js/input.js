@@ -1,9 +1,9 @@
 // Pointer, touch and keyboard editing of the map: owns the drag in progress (what is dragged,
 // its offset, the move waiting to be applied). Every edit goes through the model World
-// (`tryEdit`) and then `app.changed()`; `app` (given to setupInput) also repaints and updates
+// (`edit`) and then `app.changed()`; `app` (given to setupInput) also repaints and updates
 // the selection box.
-import { $, tryEdit } from './dom.js';
-import { model, ui, stampInput } from './model.js';
+import { $ } from './dom.js';
+import { model, ui, edit } from './model.js';
 import { canvasState } from './render.js';
 import { robot } from './playback.js';
 import { accepting } from './pipeline.js';
@@ -18,8 +18,6 @@ let app = null;
 export const dragState = () => drag;
 // The heat map is coarse while a drag is moving (refined REFINE_MS after the last move).
 export const dragMoving = () => !!drag && performance.now() - drag.movedAt < REFINE_MS;
-
-const edit = (what, fn) => tryEdit(what, fn, stampInput);
 
 function eventWorld(ev) {
   const rect = $('scene').getBoundingClientRect();

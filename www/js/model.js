@@ -6,6 +6,8 @@
 //   Written by the edit functions below and by app.js's `changed()`; read by every module.
 // - `ui`: what is shown (layers, heat field, shared scale, compare) and the editing tool.
 // - `registry`: the planners' presets and the toggles, read from the wasm module at start.
+import { tryEdit } from './dom.js';
+
 export const model = {
   world: null,
   scene: null,
@@ -41,6 +43,9 @@ export const GHOSTS = [
 export const LIVE_YARDSTICK = 50;
 
 export const stampInput = () => { model.inputAt = performance.now(); };
+
+// An edit of the model World, stamped with the input time (see dom.js `tryEdit`).
+export const edit = (what, fn) => tryEdit(what, fn, stampInput);
 
 export function fieldKind() {
   if (model.improvements.bounded) return 'bounded';
