@@ -250,6 +250,21 @@ enum Command {
         #[command(flatten)]
         common: ExperimentArgs,
     },
+    /// Ours: circle crossing in the style of CrowdNav (N non-reactive humans, 25 s limit):
+    /// strict success, collisions, timeouts and arrival time per planner
+    Crowd {
+        /// Seeded cases per crowd size.
+        #[arg(long, default_value_t = 100)]
+        cases: usize,
+        /// First seed (case i uses seed + i).
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// Crowd sizes, comma-separated.
+        #[arg(long, default_value = "5,10,20", value_delimiter = ',')]
+        humans: Vec<usize>,
+        #[command(flatten)]
+        common: ExperimentArgs,
+    },
     /// Run every experiment with the paper's settings; refresh RESULTS.md and results/.
     Report {
         /// Folder of scenario files.
@@ -441,6 +456,25 @@ fn run_experiment(command: Command) -> Result<(), String> {
                 report::vehicle_output(fields, seed, &speeds, &ranges, run_opts(common.jobs)?)?,
             )
         }
+        Command::Crowd {
+            cases,
+            seed,
+            humans,
+            common,
+        } => {
+            if cases == 0 || cases > 100_000 {
+                return Err(format!("--cases must be between 1 and 100000, got {cases}"));
+            }
+            if humans.is_empty() || humans.len() > 20 || humans.iter().any(|n| *n == 0 || *n > 60) {
+                return Err(format!(
+                    "--humans must be 1 to 20 crowd sizes between 1 and 60 (the 4 m circle holds no more), got {humans:?}"
+                ));
+            }
+            emit(
+                &common,
+                report::crowd_output(cases, seed, &humans, run_opts(common.jobs)?)?,
+            )
+        }
         Command::Report {
             scenarios,
             focus,
@@ -608,6 +642,16 @@ pub fn result_text(r: &PlanResult) -> String {
                     point.x,
                     point.y,
                     json_name(reason)
+                ),
+                Event::Replan {
+                    step,
+                    point,
+                    remembered,
+                    length,
+                } => format!(
+                    "event       step {step}: minimum recurred at ({:.2}, {:.2}); planned {length:.2} m over the {remembered} discs seen so far\n",
+                    point.x,
+                    point.y,
                 ),
             };
     }

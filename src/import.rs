@@ -263,6 +263,7 @@ pub fn import_sdf(text: &str, opts: &ImportOptions) -> Result<Imported, Error> {
         goal,
         obstacles,
         velocities: Vec::new(),
+        trajectories: Vec::new(),
         start_heading: None,
         params,
         expect: Default::default(),

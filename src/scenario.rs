@@ -64,6 +64,9 @@ pub struct Scenario {
     pub obstacles: Vec<Obstacle>,
     /// Ours: the obstacles' velocities (m/s), one per obstacle, or empty when nothing moves.
     pub velocities: Vec<DVec2>,
+    /// Ours: the obstacles' keyframed trajectories, one per obstacle (`None`: the velocity, if
+    /// any, moves it), or empty when no obstacle has one.
+    pub trajectories: Vec<Option<Trajectory>>,
     /// Ours: the vehicle's heading at the start (radians from +x, counter-clockwise); `None`:
     /// toward the goal. Used by `min_turn_radius`.
     pub start_heading: Option<f64>,
@@ -73,8 +76,76 @@ pub struct Scenario {
     pub expect: Expect,
 }
 
-/// An obstacle as written in the file: a disc, moving when it has a velocity.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+/// Ours: an obstacle's motion along keyframes `(t, position)`, linear between them. Times
+/// ascend from 0 and the first keyframe is the obstacle's `center`; with `looped` the motion
+/// repeats with the period of the last keyframe's time (jumping back to the first keyframe),
+/// without it the disc stays at its last keyframe. Keyframed discs do not bounce.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Trajectory {
+    /// `(t, position)`, times ascending from 0.
+    pub keyframes: Vec<(f64, DVec2)>,
+    /// Repeat with the period of the last keyframe's time.
+    pub looped: bool,
+}
+
+impl Trajectory {
+    /// The last keyframe's time (the period when looped).
+    #[must_use]
+    pub fn period(&self) -> f64 {
+        self.keyframes.last().map_or(0.0, |k| k.0)
+    }
+
+    /// The segment `(k, fraction)` at time `t`: between keyframes `k` and `k + 1`; `None` once
+    /// a trajectory without `looped` has ended (or has one keyframe).
+    fn segment(&self, t: f64) -> Option<(usize, f64)> {
+        let period = self.period();
+        let u = if self.looped && period > 0.0 {
+            t.rem_euclid(period)
+        } else {
+            t.max(0.0)
+        };
+        let k = self.keyframes.partition_point(|f| f.0 <= u);
+        if k == 0 || k >= self.keyframes.len() {
+            return None;
+        }
+        let (a, b) = (self.keyframes[k - 1], self.keyframes[k]);
+        let span = b.0 - a.0;
+        Some((k - 1, if span > 0.0 { (u - a.0) / span } else { 0.0 }))
+    }
+
+    /// The position at time `t`.
+    #[must_use]
+    pub fn position(&self, t: f64) -> DVec2 {
+        match self.segment(t) {
+            Some((k, f)) => self.keyframes[k].1.lerp(self.keyframes[k + 1].1, f),
+            None => self.keyframes.last().map_or(DVec2::ZERO, |k| k.1),
+        }
+    }
+
+    /// The velocity at time `t` (zero once it has ended).
+    #[must_use]
+    pub fn velocity(&self, t: f64) -> DVec2 {
+        match self.segment(t) {
+            Some((k, _)) => {
+                let (a, b) = (self.keyframes[k], self.keyframes[k + 1]);
+                (b.1 - a.1) / (b.0 - a.0)
+            }
+            None => DVec2::ZERO,
+        }
+    }
+}
+
+/// A trajectory as written in the file.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct TrajectoryFile {
+    keyframes: Vec<[f64; 3]>,
+    #[serde(default, rename = "loop", skip_serializing_if = "std::ops::Not::not")]
+    looped: bool,
+}
+
+/// An obstacle as written in the file: a disc, moving when it has a velocity or a trajectory.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct ObstacleFile {
     #[serde(with = "crate::geometry::point")]
@@ -82,12 +153,32 @@ struct ObstacleFile {
     radius: f64,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     velocity: Option<[f64; 2]>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    trajectory: Option<TrajectoryFile>,
 }
 
 impl From<ScenarioFile> for Scenario {
     fn from(f: ScenarioFile) -> Self {
         let moving = f.obstacles.iter().any(|o| o.velocity.is_some());
+        let keyframed = f.obstacles.iter().any(|o| o.trajectory.is_some());
         Self {
+            trajectories: if keyframed {
+                f.obstacles
+                    .iter()
+                    .map(|o| {
+                        o.trajectory.as_ref().map(|t| Trajectory {
+                            keyframes: t
+                                .keyframes
+                                .iter()
+                                .map(|k| (k[0], DVec2::new(k[1], k[2])))
+                                .collect(),
+                            looped: t.looped,
+                        })
+                    })
+                    .collect()
+            } else {
+                Vec::new()
+            },
             name: f.name,
             description: f.description,
             bounds: f.bounds,
@@ -131,6 +222,15 @@ impl From<Scenario> for ScenarioFile {
                         .get(i)
                         .filter(|v| **v != DVec2::ZERO)
                         .map(|v| v.to_array()),
+                    trajectory: s
+                        .trajectories
+                        .get(i)
+                        .cloned()
+                        .flatten()
+                        .map(|t| TrajectoryFile {
+                            keyframes: t.keyframes.iter().map(|(t, p)| [*t, p.x, p.y]).collect(),
+                            looped: t.looped,
+                        }),
                 })
                 .collect(),
             name: s.name,
@@ -319,6 +419,17 @@ impl Scenario {
                 )));
             }
         }
+        if !self.trajectories.is_empty() && self.trajectories.len() != self.obstacles.len() {
+            errors.push(Error::Invalid(format!(
+                "trajectories: {} given for {} obstacles (one per obstacle, or none)",
+                self.trajectories.len(),
+                self.obstacles.len()
+            )));
+        }
+        for (i, t) in self.trajectories.iter().enumerate() {
+            let Some(t) = t else { continue };
+            trajectory_problems(&mut errors, i, t, self);
+        }
         if let Some(h) = self.start_heading {
             if !h.is_finite() {
                 errors.push(Error::NonFinite {
@@ -390,10 +501,81 @@ impl Scenario {
     #[must_use]
     pub fn moving(&self) -> bool {
         self.velocities.iter().any(|v| *v != DVec2::ZERO)
+            || self.trajectories.iter().any(Option::is_some)
     }
 
     /// `Ok` when the scenario is valid, else every problem (see [`Error::Many`]).
     pub fn validate(&self) -> Result<(), Error> {
         Error::from_list(self.problems())
+    }
+}
+
+/// The problems of obstacle `i`'s trajectory `t` (specific messages, one per problem).
+fn trajectory_problems(errors: &mut Vec<Error>, i: usize, t: &Trajectory, s: &Scenario) {
+    let field = format!("obstacles[{i}].trajectory");
+    if t.keyframes.is_empty() {
+        errors.push(Error::Invalid(format!(
+            "{field}.keyframes: empty; give at least the first keyframe [0, x, y] at the obstacle's center"
+        )));
+        return;
+    }
+    if s.velocities.get(i).is_some_and(|v| *v != DVec2::ZERO) {
+        errors.push(Error::Invalid(format!(
+            "obstacles[{i}]: give either a velocity or a trajectory, not both"
+        )));
+    }
+    let mut finite = true;
+    for (k, (time, p)) in t.keyframes.iter().enumerate() {
+        for (c, x) in [*time, p.x, p.y].into_iter().enumerate() {
+            if !x.is_finite() {
+                finite = false;
+                errors.push(Error::NonFinite {
+                    field: format!("{field}.keyframes[{k}][{c}]"),
+                    value: x,
+                });
+            }
+        }
+    }
+    if !finite {
+        return;
+    }
+    let (t0, p0) = t.keyframes[0];
+    if t0 != 0.0 {
+        errors.push(Error::Invalid(format!(
+            "{field}.keyframes[0]: the first keyframe's time must be 0, not {t0}"
+        )));
+    }
+    if let Some(o) = s.obstacles.get(i) {
+        if (p0 - o.center).length() > 1e-9 * (1.0 + o.center.length()) {
+            errors.push(Error::Invalid(format!(
+                "{field}.keyframes[0]: the first keyframe ({}, {}) must be the obstacle's center ({}, {})",
+                p0.x, p0.y, o.center.x, o.center.y
+            )));
+        }
+    }
+    for (k, w) in t.keyframes.windows(2).enumerate() {
+        let (a, b) = (w[0], w[1]);
+        if b.0 <= a.0 {
+            errors.push(Error::Invalid(format!(
+                "{field}.keyframes[{}]: times must ascend, but {} follows {}",
+                k + 1,
+                b.0,
+                a.0
+            )));
+            continue;
+        }
+        let speed = (b.1 - a.1).length() / (b.0 - a.0);
+        if speed > limits::MAX_SPEED {
+            errors.push(Error::Invalid(format!(
+                "{field}.keyframes[{}]: a speed of {speed} m/s exceeds the limit of {:e} m/s",
+                k + 1,
+                limits::MAX_SPEED
+            )));
+        }
+    }
+    if t.looped && t.period() <= 0.0 {
+        errors.push(Error::Invalid(format!(
+            "{field}: a looped trajectory needs a last keyframe after time 0 (its period)"
+        )));
     }
 }

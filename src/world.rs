@@ -2,7 +2,7 @@
 //! returns from them. It knows nothing about planners or the loop that runs them.
 //!
 //! - [`position_at`] / [`obstacles_at`]: a disc's position at time `t` (static, or a straight
-//!   line reflected at the bounds, in closed form).
+//!   line reflected at the bounds, in closed form); [`velocity_at`] its velocity then.
 //! - [`inflate`] / [`footprint_at`]: the discs as the vehicle's footprint meets them: each disc
 //!   where the scene puts it, then grown by `robot_radius` (issue 21: never the other way round).
 //! - [`planning_obstacles`]: the discs every planner works on at time 0, indexed.
@@ -17,7 +17,7 @@ use rand_distr::{Distribution, Normal};
 
 use crate::geometry::{distance_point_circle, Bounds, Obstacle};
 use crate::params::Params;
-use crate::scenario::Scenario;
+use crate::scenario::{Scenario, Trajectory};
 use crate::spatial::ObstacleSet;
 
 /// The discs grown by `r` (the vehicle's radius, or a safety margin): planning a point among
@@ -54,6 +54,114 @@ pub fn position_at(o: &Obstacle, v: DVec2, bounds: &Bounds, t: f64) -> DVec2 {
         axis(o.center.x, v.x, bounds.min.x, bounds.max.x),
         axis(o.center.y, v.y, bounds.min.y, bounds.max.y),
     )
+}
+
+/// The velocity of that disc at time `t` (its `v` with each component reversed by the
+/// bounces so far): what a tracking sensor would estimate.
+#[must_use]
+pub fn velocity_at(o: &Obstacle, v: DVec2, bounds: &Bounds, t: f64) -> DVec2 {
+    let axis = |c: f64, v: f64, min: f64, max: f64| -> f64 {
+        if v == 0.0 {
+            return 0.0;
+        }
+        let (lo, hi) = (min + o.radius, max - o.radius);
+        let span = hi - lo;
+        if span.is_nan() || span <= 0.0 || c < lo || c > hi {
+            return v;
+        }
+        let u = (c - lo + v * t).rem_euclid(2.0 * span);
+        if u <= span {
+            v
+        } else {
+            -v
+        }
+    };
+    DVec2::new(
+        axis(o.center.x, v.x, bounds.min.x, bounds.max.x),
+        axis(o.center.y, v.y, bounds.min.y, bounds.max.y),
+    )
+}
+
+/// How the discs move: one velocity per disc (or none), and one keyframed trajectory per disc
+/// (or none), which wins over the velocity.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Motion<'a> {
+    /// Velocities (m/s), one per disc, or empty.
+    pub velocities: &'a [DVec2],
+    /// Trajectories, one per disc, or empty.
+    pub trajectories: &'a [Option<Trajectory>],
+}
+
+impl<'a> Motion<'a> {
+    /// The motion a scenario gives its discs.
+    #[must_use]
+    pub fn of(s: &'a Scenario) -> Self {
+        Self {
+            velocities: &s.velocities,
+            trajectories: &s.trajectories,
+        }
+    }
+
+    /// Whether anything moves.
+    #[must_use]
+    pub fn moving(&self) -> bool {
+        moving(self.velocities) || self.trajectories.iter().any(Option::is_some)
+    }
+
+    /// Disc `i` (`o` at time 0): its position and velocity at time `t`.
+    #[must_use]
+    pub fn state(&self, i: usize, o: &Obstacle, bounds: &Bounds, t: f64) -> (DVec2, DVec2) {
+        if let Some(Some(tr)) = self.trajectories.get(i) {
+            return (tr.position(t), tr.velocity(t));
+        }
+        match self.velocities.get(i) {
+            Some(v) if *v != DVec2::ZERO => {
+                (position_at(o, *v, bounds, t), velocity_at(o, *v, bounds, t))
+            }
+            _ => (o.center, DVec2::ZERO),
+        }
+    }
+
+    /// Whether disc `i` ever moves.
+    #[must_use]
+    pub fn moves(&self, i: usize) -> bool {
+        self.trajectories.get(i).is_some_and(Option::is_some)
+            || self.velocities.get(i).is_some_and(|v| *v != DVec2::ZERO)
+    }
+
+    /// Every disc at time `t`.
+    #[must_use]
+    pub fn discs_at(&self, discs: &[Obstacle], bounds: &Bounds, t: f64) -> Vec<Obstacle> {
+        if !self.moving() {
+            return discs.to_vec();
+        }
+        discs
+            .iter()
+            .enumerate()
+            .map(|(i, o)| Obstacle {
+                center: self.state(i, o, bounds, t).0,
+                radius: o.radius,
+            })
+            .collect()
+    }
+
+    /// The discs at time `t` grown by `robot_radius` ([`footprint_at`] with trajectories).
+    #[must_use]
+    pub fn footprint_at(
+        &self,
+        discs: &[Obstacle],
+        bounds: &Bounds,
+        t: f64,
+        params: &Params,
+    ) -> Vec<Obstacle> {
+        let now = self.discs_at(discs, bounds, t);
+        let r = params.robot_radius;
+        if r > 0.0 {
+            inflate(&now, r)
+        } else {
+            now
+        }
+    }
 }
 
 /// Every disc at time `t` (`velocities` empty: nothing moves).

@@ -33,7 +33,9 @@ const LAYERS: &[&str] = &[
     "planners::shortest",
     "planners::rrt",
     "planners::apf",
+    "planners::memory",
     "planners::robust",
+    "planners::dynamic",
     "planners",
     // Built on the planners.
     "sweep",

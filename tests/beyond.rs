@@ -32,6 +32,7 @@ fn scene(
             .collect(),
         params: Params::default(),
         velocities: Vec::new(),
+        trajectories: Vec::new(),
         start_heading: None,
         expect: Default::default(),
     }

@@ -571,3 +571,34 @@ fn the_barn_worlds_ship_complete_and_apf_barn_reports_them() {
         }
     }
 }
+
+/// Ours (issue 16): `apf crowd` reports every planner per crowd size, and refuses bad sizes.
+#[test]
+fn apf_crowd_reports_the_circle_crossing_and_refuses_bad_sizes() {
+    let out = apf(&["crowd", "--cases", "8", "--humans", "5", "--format", "csv"]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "stderr: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let csv = String::from_utf8_lossy(&out.stdout);
+    let robust = csv
+        .lines()
+        .find(|l| l.contains("Robust APF (ours)"))
+        .unwrap_or_else(|| panic!("a robust row:\n{csv}"));
+    let cells: Vec<&str> = robust.split(',').collect();
+    assert_eq!(
+        cells[3].parse::<f64>().ok(),
+        Some(100.0),
+        "robust crosses 5 humans every time: {robust}"
+    );
+    assert_eq!(
+        cells[5].parse::<f64>().ok(),
+        Some(0.0),
+        "and never touches one: {robust}"
+    );
+    let bad = apf(&["crowd", "--humans", "0"]);
+    assert_eq!(bad.status.code(), Some(2), "a crowd of 0 is a usage error");
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("--humans must be"));
+}

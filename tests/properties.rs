@@ -27,6 +27,7 @@ fn scene() -> impl Strategy<Value = Scenario> {
                 .collect(),
             params: Params::default(),
             velocities: Vec::new(),
+            trajectories: Vec::new(),
             start_heading: None,
             expect: Default::default(),
         })

@@ -191,12 +191,56 @@ fn with_moving_obstacles_a_reached_run_never_touched_one() {
         }
     }
     assert!(reached >= 6, "most moving scenes are reached ({reached})");
-    // Ours: robust and guided do not support motion yet, and say so.
-    let err = run(&scenes[0], Planner::Robust, None, 0)
+    // Ours (issue 16): robust and guided are time-aware; in every one of these scenes they
+    // reach the goal strictly, never touch a disc at any instant, and a wait is time passing
+    // without distance.
+    for s in &scenes {
+        for p in [Planner::Robust, Planner::Guided] {
+            let r = run(s, p, None, 0).unwrap().result;
+            assert!(
+                r.metrics.strict_success,
+                "{} with {}: strict success expected, got {:?}",
+                s.name,
+                p.name(),
+                r.outcome
+            );
+            assert_eq!(r.times.len(), r.path.len(), "one time per point");
+            for (k, w) in r.steps.iter().enumerate() {
+                let dt = r.times[k + 1] - r.times[k];
+                if *w == 0.0 {
+                    assert!(dt > 0.0, "a wait takes time");
+                    assert_eq!(r.path[k], r.path[k + 1], "a wait goes nowhere");
+                } else {
+                    assert!((dt - w / s.params.robot_speed).abs() < 1e-12);
+                }
+            }
+            // Against the true discs at 20 instants per step, not only at the path points.
+            for k in 1..r.path.len() {
+                for j in 0..20 {
+                    let f = j as f64 / 20.0;
+                    let t = r.times[k - 1] + (r.times[k] - r.times[k - 1]) * f;
+                    let q = r.path[k - 1].lerp(r.path[k], f);
+                    for o in obstacles_at(&s.obstacles, &s.velocities, &s.bounds_rect(), t) {
+                        assert!(
+                            distance_point_circle(q, &o) > s.params.robot_radius,
+                            "{} with {}: touched a disc at t = {t}",
+                            s.name,
+                            p.name()
+                        );
+                    }
+                }
+            }
+        }
+    }
+    // The LiDAR still works with the paper's planners only, and says so.
+    let mut lidar = scenes[0].clone();
+    lidar.params.lidar_beams = 36;
+    lidar.params.sensor_range = 5.0;
+    let err = run(&lidar, Planner::Robust, None, 0)
         .unwrap_err()
         .to_string();
     assert!(
-        err.contains("moving obstacles work with the paper's planners"),
+        err.contains("lidar_beams works with the paper's planners"),
         "{err}"
     );
 }

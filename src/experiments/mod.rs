@@ -15,6 +15,7 @@
 
 pub mod ablation;
 pub mod barn;
+pub mod crowd;
 pub mod density;
 pub mod figures;
 pub mod ours;

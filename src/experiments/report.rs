@@ -241,6 +241,24 @@ pub fn robustness_output(
     ))
 }
 
+/// Ours: the crowd sweep (circle crossing) with its figure.
+pub fn crowd_output(
+    cases: usize,
+    seed: u64,
+    humans: &[usize],
+    opts: RunOptions,
+) -> Result<Output, String> {
+    let (table, series) = super::crowd::run(cases, seed, humans, opts);
+    let svg = lines_svg(
+        "Ours: circle crossing, strict success against crowd size (25 s limit)",
+        "humans",
+        "strict success (%)",
+        &series,
+        (0.0, 105.0),
+    )?;
+    Ok((vec![table], vec![("crowd.svg".into(), svg)]))
+}
+
 /// Ours: the vehicle sweeps (obstacle speed, sensing range) with their figures.
 pub fn vehicle_output(
     fields: usize,
@@ -339,6 +357,10 @@ pub fn all(
                 &vehicle::RANGES,
                 opts,
             )?,
+        ),
+        (
+            "crowd",
+            crowd_output(100, settings.seed, &super::crowd::HUMANS, opts)?,
         ),
     ];
     if let Some(dir) = &settings.barn_dir {

@@ -4,8 +4,9 @@
 //! - **Obstacle speed**: every disc moves at the given speed in a direction drawn from the
 //!   field's seed (the same directions at every speed); the vehicle drives at `robot_speed` 1
 //!   m/s. Traditional and improved APF replan every step; RRT (seed `i`) plans once at time 0
-//!   and its path is driven through the moving scene. `robust` and `guided` do not support
-//!   motion yet and are left out.
+//!   and its path is driven through the moving scene. `robust` and `guided` (ours) are
+//!   time-aware: velocity obstacles against the discs' current velocities, waiting when every
+//!   way is worse ([`crate::planners::dynamic`]).
 //! - **Sensing range**: static fields, `sensor_range` from 1 m to unlimited, for the local
 //!   planners (traditional, improved, robust).
 //!
@@ -29,7 +30,13 @@ pub const SPEEDS: [f64; 5] = [0.0, 0.25, 0.5, 1.0, 1.5];
 /// Sensing ranges of the sweep (m; infinity = unlimited).
 pub const RANGES: [f64; 5] = [1.0, 2.0, 4.0, 8.0, f64::INFINITY];
 /// Planners of the speed sweep.
-pub const SPEED_PLANNERS: [Planner; 3] = [Planner::Traditional, Planner::Improved, Planner::Rrt];
+pub const SPEED_PLANNERS: [Planner; 5] = [
+    Planner::Traditional,
+    Planner::Improved,
+    Planner::Rrt,
+    Planner::Robust,
+    Planner::Guided,
+];
 /// Planners of the sensing sweep (the local ones).
 pub const RANGE_PLANNERS: [Planner; 3] = [Planner::Traditional, Planner::Improved, Planner::Robust];
 

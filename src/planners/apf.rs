@@ -66,7 +66,7 @@ pub fn plan_vehicle(d: &Drive<'_>, improvements: Improvements) -> PlanResult {
     let mut world = Vehicle::new(
         d.discs,
         d.obstacles,
-        d.velocities,
+        d.motion(),
         d.bounds,
         d.params,
         d.start,

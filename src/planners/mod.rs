@@ -16,6 +16,8 @@
 //! Adding a planner: one module here and one entry in [`PLANNERS`] and [`Context::run`].
 
 pub mod apf;
+pub mod dynamic;
+pub mod memory;
 pub mod robust;
 pub mod rrt;
 pub mod shortest;
@@ -30,7 +32,7 @@ use crate::geometry::{Bounds, Obstacle};
 use crate::metrics::Metrics;
 use crate::params::{Improvements, Params};
 use crate::scenario::Scenario;
-use crate::sim::vehicle::{active, replay_over_time, Drive};
+use crate::sim::vehicle::{active_with, replay_over_time, Drive};
 use crate::sim::{Outcome, PlanResult};
 use crate::spatial::ObstacleSet;
 pub use crate::world::planning_obstacles;
@@ -205,6 +207,8 @@ pub struct Context {
     pub discs: Vec<Obstacle>,
     /// Ours: one velocity (m/s) per obstacle, or empty when nothing moves.
     pub velocities: Vec<DVec2>,
+    /// Ours: one keyframed trajectory per obstacle, or empty.
+    pub trajectories: Vec<Option<crate::scenario::Trajectory>>,
     /// Ours: the start heading (radians) for `min_turn_radius`; `None`: toward the goal.
     pub start_heading: Option<f64>,
     yardstick: OnceCell<Option<ShortestPath>>,
@@ -224,6 +228,7 @@ impl Context {
         );
         ctx.discs.clone_from(&scenario.obstacles);
         ctx.velocities.clone_from(&scenario.velocities);
+        ctx.trajectories.clone_from(&scenario.trajectories);
         ctx.start_heading = scenario.start_heading;
         Ok(ctx)
     }
@@ -245,6 +250,7 @@ impl Context {
             params,
             discs: Vec::new(),
             velocities: Vec::new(),
+            trajectories: Vec::new(),
             start_heading: None,
             yardstick: OnceCell::new(),
             guidance: OnceCell::new(),
@@ -363,7 +369,7 @@ impl Context {
     /// An APF run with `toggles`: the paper's Algorithm 1 when only its three are on, the
     /// extended loop of ours otherwise.
     pub fn run_toggles(&self, toggles: Improvements) -> Result<PlanResult, Error> {
-        let vehicle = active(&self.params, &self.velocities);
+        let vehicle = active_with(&self.params, self.drive().motion());
         if vehicle && !toggles.beyond_paper() {
             return Ok(apf::plan_vehicle(&self.drive(), toggles));
         }
@@ -413,29 +419,21 @@ impl Context {
             discs: &self.discs,
             obstacles: &self.obstacles,
             velocities: &self.velocities,
+            trajectories: &self.trajectories,
             start_heading: self.start_heading,
             params: &self.params,
         }
     }
 
-    /// Our extended loop with the vehicle: a sensor range narrows its own `sensing`; moving
-    /// obstacles, the turning limit and LiDAR are the paper loop's only (a specific error).
+    /// Our extended loop with the vehicle, time-aware ([`dynamic`]): the static discs are its
+    /// world, the moving ones are avoided by velocity obstacles (waiting when every way is
+    /// worse), the turning limit steers it, a sensor range narrows its own `sensing`. The
+    /// LiDAR is the paper loop's only (a specific error).
     fn run_extended_vehicle(&self, toggles: Improvements) -> Result<PlanResult, Error> {
         let p = &self.params;
-        let mut missing = Vec::new();
-        if self.velocities.iter().any(|v| *v != DVec2::ZERO) {
-            missing.push("moving obstacles");
-        }
-        if p.min_turn_radius > 0.0 {
-            missing.push("min_turn_radius");
-        }
         if p.lidar_beams > 0 {
-            missing.push("lidar_beams");
-        }
-        if !missing.is_empty() {
             return Err(Error::Invalid(format!(
-                "{} work with the paper's planners (traditional, improved and their toggles); the ingredients of ours ({}) do not support them yet",
-                missing.join(", "),
+                "lidar_beams works with the paper's planners (traditional, improved and their toggles); the ingredients of ours ({}) need whole discs, not hit points",
                 toggles.label()
             )));
         }
@@ -443,7 +441,34 @@ impl Context {
         if toggles.sensing {
             narrowed.sensing_radius = p.sensing_radius.min(p.sensor_range);
         }
-        self.run_extended(toggles, &narrowed)
+        let still: Vec<Obstacle> = self
+            .discs
+            .iter()
+            .enumerate()
+            .filter(|(i, _)| !self.drive().motion().moves(*i))
+            .map(|(_, o)| *o)
+            .collect();
+        let still = ObstacleSet::new(&crate::world::inflate(&still, p.robot_radius), p.rho0);
+        let guidance = if toggles.waypoints {
+            if still.all().len() > SHORTEST_MAX_OBSTACLES {
+                self.too_many_for_shortest()?;
+            }
+            let m = robust::effective_margin(self.start, self.goal, &still, p);
+            let discs = crate::world::inflate(still.all(), m);
+            match shortest::shortest_in(self.start, self.goal, &self.bounds, &discs) {
+                Some(path) => Some(path.path),
+                None => return Ok(self.unreachable(toggles)),
+            }
+        } else {
+            None
+        };
+        Ok(dynamic::plan_time_aware(
+            &self.drive(),
+            &still,
+            &narrowed,
+            toggles,
+            guidance.as_deref(),
+        ))
     }
 
     fn unreachable(&self, toggles: Improvements) -> PlanResult {
@@ -495,7 +520,9 @@ pub fn run(
 /// ```
 pub fn plan(scenario: &Scenario, improvements: Improvements) -> Result<PlanResult, Error> {
     // Ours: a footprint, a sensor, a turning limit or moving obstacles go through the vehicle.
-    if scenario.params.robot_radius > 0.0 || active(&scenario.params, &scenario.velocities) {
+    if scenario.params.robot_radius > 0.0
+        || active_with(&scenario.params, crate::world::Motion::of(scenario))
+    {
         return Context::new(scenario)?.run_toggles(improvements);
     }
     scenario.validate()?;

@@ -29,6 +29,7 @@ use crate::field::FieldKind;
 use crate::geometry::{distance_point_circle, segment_circle_entry, Bounds, Obstacle};
 use crate::params::{Improvements, Params};
 use crate::planners::apf::{place_subgoal, unit_direction};
+use crate::planners::memory::{cell_size, Grid};
 use crate::sim::{
     simulate, Decision, Event, FollowEndReason, Hand, Outcome, PlanResult, Policy, ReleaseReason,
     Side, Static,
@@ -491,7 +492,7 @@ pub fn plan_extended(
 /// The decision rule of the extended loop (see the module's documentation): perception of the
 /// inflated discs, the target (goal, waypoint, tangent point or sub-goal), field-driven motion
 /// or boundary following, damping and the safe step.
-struct Extended<'a> {
+pub(crate) struct Extended<'a> {
     goal: DVec2,
     bounds: Bounds,
     params: &'a Params,
@@ -508,10 +509,39 @@ struct Extended<'a> {
     /// The paper's sub-goal escape, when `subgoal` is on and `follow` is off.
     escape: Option<(DVec2, DVec2, usize)>,
     traps: Vec<(DVec2, Side)>,
+    /// Every disc sensed so far, and the grid of them once a minimum recurred.
+    remembered: Vec<bool>,
+    remembered_count: usize,
+    grid: Option<Grid>,
+    /// Where boundary following started (the recurrence test).
+    follow_points: Vec<DVec2>,
+    /// The way planned over the memory, when following one.
+    memory: Option<MemoryWay>,
+    /// Set when the memory found no way (a gap finer than its grid): plain `follow` again.
+    memory_off: bool,
+    replans: usize,
+    margin: f64,
 }
 
+/// A way to the goal planned over the remembered discs.
+struct MemoryWay {
+    path: Vec<DVec2>,
+    /// The vertex headed for.
+    next: usize,
+    /// The farthest vertex headed for so far, the closest the vehicle came to it, and the
+    /// step of the last progress (either).
+    best: usize,
+    best_d: f64,
+    since: usize,
+}
+
+/// Replans of the memory way allowed in one run before it gives up (each one follows new
+/// discs being sensed or a stall).
+const MAX_REPLANS: usize = 200;
+
 impl<'a> Extended<'a> {
-    fn new(
+    /// The policy for one run (see [`plan_extended`] for the arguments).
+    pub(crate) fn new(
         start: DVec2,
         goal: DVec2,
         bounds: &Bounds,
@@ -560,7 +590,173 @@ impl<'a> Extended<'a> {
             window_origin: 0,
             escape: None,
             traps: Vec::new(),
+            remembered: vec![false; obstacles.all().len()],
+            remembered_count: 0,
+            grid: None,
+            follow_points: Vec::new(),
+            memory: None,
+            memory_off: false,
+            replans: 0,
+            margin,
         }
+    }
+
+    /// Whether a step of `delta` from `q` along `dir` stays clear of the (inflated) discs known
+    /// at `q` and, with `walls`, inside the bounds: the time-aware planner's static check.
+    pub(crate) fn step_clear(&self, q: DVec2, dir: DVec2, delta: f64, known: &[usize]) -> bool {
+        self.w.segment_ok(q, q + dir * delta, known)
+    }
+
+    /// The discs known at `q` (for [`Self::step_clear`]).
+    pub(crate) fn known(&self, q: DVec2) -> Vec<usize> {
+        self.w.sensed(q)
+    }
+
+    /// Back to field-driven motion with a fresh local-minimum test (the time-aware layer: a
+    /// detour or a wait around a moving disc is no local minimum of the static world).
+    pub(crate) fn unstick(&mut self, step_no: usize) {
+        self.mode = Mode::Field;
+        self.best_h = f64::INFINITY;
+        self.since_best = 0;
+        self.window_origin = step_no;
+        self.prev_dir = None;
+    }
+
+    /// The margin kept from the discs (0 without `inflate`).
+    pub(crate) fn margin(&self) -> f64 {
+        self.margin
+    }
+
+    /// Remember the discs sensed now; `true` when one of them blocks the memory way ahead.
+    fn remember(&mut self, known: &[usize]) -> bool {
+        let mut blocks = false;
+        for &i in known {
+            if self.remembered[i] {
+                continue;
+            }
+            self.remembered[i] = true;
+            self.remembered_count += 1;
+            let o = self.w.discs[i];
+            if let Some(g) = &mut self.grid {
+                g.add(&o);
+            }
+            if let Some(way) = &self.memory {
+                blocks |= way.path[way.next..]
+                    .windows(2)
+                    .any(|s| segment_circle_entry(s[0], s[1], &o).is_some());
+            }
+        }
+        blocks
+    }
+
+    /// Plan a way from `q` to the goal over the remembered discs; `false` (and the memory
+    /// switched off) when the grid finds none.
+    fn replan(&mut self, q: DVec2, step_no: usize, events: &mut Vec<Event>) -> bool {
+        self.replans += 1;
+        if self.replans > MAX_REPLANS {
+            self.memory = None;
+            self.memory_off = true;
+            return false;
+        }
+        if self.grid.is_none() {
+            let mut g = Grid::new(&self.bounds, cell_size(&self.bounds, self.params.step_max));
+            for (i, &r) in self.remembered.iter().enumerate() {
+                if r {
+                    g.add(&self.w.discs[i]);
+                }
+            }
+            self.grid = Some(g);
+        }
+        let found = self.grid.as_ref().and_then(|g| g.search(q, self.goal));
+        match found {
+            Some(path) => {
+                let length = path.windows(2).map(|s| (s[1] - s[0]).length()).sum();
+                events.push(Event::Replan {
+                    step: step_no,
+                    point: q,
+                    remembered: self.remembered_count,
+                    length,
+                });
+                self.memory = Some(MemoryWay {
+                    path,
+                    next: 1,
+                    best: 1,
+                    best_d: f64::INFINITY,
+                    since: step_no,
+                });
+                true
+            }
+            None => {
+                self.memory = None;
+                self.memory_off = true;
+                false
+            }
+        }
+    }
+
+    /// One step along the memory way: the farthest visible vertex within sensing range is the
+    /// target of the usual field and safe step. `None` when the memory gave up.
+    fn memory_step(
+        &mut self,
+        q: DVec2,
+        step_no: usize,
+        delta: f64,
+        known: &[usize],
+        events: &mut Vec<Event>,
+    ) -> Option<Decision> {
+        let reach = if self.imp.sensing {
+            self.params.sensing_radius
+        } else {
+            f64::INFINITY
+        };
+        for _ in 0..3 {
+            let way = self.memory.as_mut()?;
+            let wp = &way.path;
+            while way.next + 1 < wp.len() && (wp[way.next] - q).length() <= self.params.step_min {
+                way.next += 1;
+            }
+            let mut j = way.next;
+            while j + 1 < wp.len()
+                && j < way.next + 512
+                && (wp[j + 1] - q).length() <= reach
+                && self.w.segment_ok(q, wp[j + 1], known)
+            {
+                j += 1;
+            }
+            let visible = j > way.next || self.w.segment_ok(q, wp[j], known);
+            way.next = j;
+            let d_target = (wp[j] - q).length();
+            if j > way.best {
+                way.best = j;
+                way.best_d = d_target;
+                way.since = step_no;
+            } else if j == way.best && d_target < way.best_d - 1e-9 {
+                way.best_d = d_target;
+                way.since = step_no;
+            }
+            let stalled = step_no > way.since + 4 * self.params.trap_window;
+            if visible && !stalled {
+                // Straight for the vertex: the segment is clear of the inflated discs, so the
+                // field's repulsion would only fight a way already known to be free.
+                let target = wp[j];
+                let mut d = (target - q).normalize_or(DVec2::X);
+                if self.imp.damping {
+                    if let Some(p) = self.prev_dir {
+                        if d.dot(p) < DAMPING_ANGLE.cos() {
+                            d = (d + p).normalize_or(d);
+                        }
+                    }
+                }
+                return Some(match self.w.safe_direction(q, d, delta, known) {
+                    Some(dir) => Decision::Move { dir, delta },
+                    None => Decision::Stop(Outcome::Stalled),
+                });
+            }
+            if !self.replan(q, step_no, events) {
+                return None;
+            }
+        }
+        None
     }
 }
 
@@ -583,6 +779,18 @@ impl Policy for Extended<'_> {
         } else {
             params.step_fixed
         };
+        if imp.follow && self.remember(&known) && !self.replan(q, step_no, events) {
+            self.mode = Mode::Field;
+        }
+        if self.memory.is_some() {
+            if let Some(decision) = self.memory_step(q, step_no, delta, &known, events) {
+                return decision;
+            }
+            // The memory found no way (a gap finer than its grid): plain boundary following.
+            self.best_h = f64::INFINITY;
+            self.since_best = 0;
+            self.window_origin = step_no;
+        }
 
         // The target: goal, waypoint or the sub-goal of an self.escape.
         let mut target = goal;
@@ -694,6 +902,19 @@ impl Policy for Extended<'_> {
             }
             Mode::Follow { .. } => None,
         };
+        if follow_start.is_some() && !self.memory_off {
+            // A minimum near an earlier one: boundary following alone would circle here.
+            let recurs = self
+                .follow_points
+                .iter()
+                .any(|p| (*p - q).length() < params.subgoal_distance);
+            self.follow_points.push(q);
+            if recurs && self.replan(q, step_no, events) {
+                if let Some(decision) = self.memory_step(q, step_no, delta, &known, events) {
+                    return decision;
+                }
+            }
+        }
         if let Some((disc, hand)) = follow_start {
             let d0 = (q - goal).length();
             events.push(Event::FollowStart {
@@ -714,6 +935,37 @@ impl Policy for Extended<'_> {
             };
         }
 
+        // A follow longer than the way it stands for (the straight line from its entry to the
+        // goal) is circling, say round a disc that almost touches a wall: ask the memory.
+        if let (
+            None,
+            Mode::Follow {
+                entry, travelled, ..
+            },
+        ) = (dir, self.mode)
+        {
+            let at = events.len();
+            if !self.memory_off
+                && imp.follow
+                && travelled > (entry - goal).length().max(20.0 * params.step_max)
+                && self.replan(q, step_no, events)
+            {
+                events.insert(
+                    at,
+                    Event::FollowEnd {
+                        step: step_no,
+                        point: q,
+                        reason: FollowEndReason::Replanned,
+                    },
+                );
+                self.mode = Mode::Field;
+                self.prev_dir = None;
+                if let Some(decision) = self.memory_step(q, step_no, delta, &known, events) {
+                    return decision;
+                }
+                return Decision::Again;
+            }
+        }
         let dir = match (dir, &mut self.mode) {
             (Some(d), _) => {
                 if imp.inflate || imp.walls {

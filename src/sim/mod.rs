@@ -30,6 +30,10 @@ pub trait Surroundings {
     fn steer(&mut self, dir: DVec2, delta: f64) -> DVec2;
     /// Time passes by one step of length `delta`.
     fn advance(&mut self, delta: f64);
+    /// Time passes by `seconds` while the vehicle stands still (ours: the time-aware planners
+    /// wait for a moving disc to pass). The paper's world has no time.
+    #[inline]
+    fn wait(&mut self, _seconds: f64) {}
     /// The vehicle at `q` touches an obstacle (true positions, now).
     fn collides(&self, q: DVec2) -> bool;
 }
@@ -66,6 +70,12 @@ pub enum Decision {
     },
     /// Nothing moves this iteration; decide again in the next (the policy changed its mode).
     Again,
+    /// Ours: stand still for `seconds` while the world moves on (a path point repeats, with a
+    /// step of 0 m and the time advanced).
+    Wait {
+        /// How long (s).
+        seconds: f64,
+    },
     /// The run ends with this outcome.
     Stop(Outcome),
 }
@@ -114,6 +124,16 @@ pub fn simulate<P: Policy, W: Surroundings>(
         let (dir, delta) = match policy.decide(q, &path, seen, &mut events) {
             Decision::Move { dir, delta } => (dir, delta),
             Decision::Again => continue,
+            Decision::Wait { seconds } => {
+                path.push(q);
+                steps.push(0.0);
+                world.wait(seconds);
+                if world.collides(q) {
+                    outcome = Outcome::Collision;
+                    break;
+                }
+                continue;
+            }
             Decision::Stop(o) => {
                 outcome = o;
                 break;

@@ -118,6 +118,19 @@ pub enum Event {
         /// `loop`: the boundary closed on itself, so the goal is unreachable.
         reason: FollowEndReason,
     },
+    /// Ours (`follow`): a local minimum recurred near an earlier one, so the vehicle planned a
+    /// way to the goal over every disc it has sensed so far (unseen space assumed free) and
+    /// now heads along it; also when such a plan ran into newly sensed discs.
+    Replan {
+        /// Steps taken.
+        step: usize,
+        /// Where the robot was.
+        point: DVec2,
+        /// How many discs the vehicle remembered.
+        remembered: usize,
+        /// Length (m) of the planned way.
+        length: f64,
+    },
 }
 
 /// Which hand an obstacle being followed is kept on.
@@ -138,6 +151,9 @@ pub enum FollowEndReason {
     Left,
     /// The followed boundary closed into a loop.
     Loop,
+    /// Ours: the follow ran longer than the straight line from its start to the goal, and a
+    /// way over the remembered discs was found (a [`Event::Replan`] follows).
+    Replanned,
 }
 
 /// The result of one planning run; serialises to the CLI's JSON shape.

@@ -14,27 +14,40 @@
 use glam::DVec2;
 
 use crate::geometry::{distance_point_circle, Bounds, Obstacle};
-use crate::metrics::{segment_distance, Metrics, TOUCH_TOLERANCE};
+use crate::metrics::{Metrics, TOUCH_TOLERANCE};
 use crate::params::Params;
+use crate::scenario::Trajectory;
 use crate::sim::{PlanResult, Surroundings};
 use crate::spatial::ObstacleSet;
-use crate::world::{footprint_at, in_range, lidar_scan, moving};
+use crate::world::{in_range, lidar_scan, Motion};
 
 /// Whether any vehicle feature is on for `params` and these velocities (else the paper's
 /// static loop runs unchanged).
 #[must_use]
 pub fn active(params: &Params, velocities: &[DVec2]) -> bool {
+    active_with(
+        params,
+        Motion {
+            velocities,
+            trajectories: &[],
+        },
+    )
+}
+
+/// [`active`] for any motion (velocities and keyframed trajectories).
+#[must_use]
+pub fn active_with(params: &Params, motion: Motion<'_>) -> bool {
     params.min_turn_radius > 0.0
         || params.sensor_range.is_finite()
         || params.lidar_beams > 0
-        || moving(velocities)
+        || motion.moving()
 }
 
 /// The loop's world with the vehicle: what it senses, how it turns, how time moves the discs.
 pub struct Vehicle<'a> {
     /// The scene's discs at time 0, as the scene gives them (not inflated).
     base: &'a [Obstacle],
-    velocities: &'a [DVec2],
+    motion: Motion<'a>,
     bounds: Bounds,
     params: &'a Params,
     time: f64,
@@ -58,7 +71,7 @@ impl<'a> Vehicle<'a> {
     pub fn new(
         base: &'a [Obstacle],
         inflated: &ObstacleSet,
-        velocities: &'a [DVec2],
+        motion: Motion<'a>,
         bounds: Bounds,
         params: &'a Params,
         start: DVec2,
@@ -71,7 +84,7 @@ impl<'a> Vehicle<'a> {
         });
         Self {
             base,
-            velocities,
+            motion,
             bounds,
             params,
             time: 0.0,
@@ -86,7 +99,7 @@ impl<'a> Vehicle<'a> {
     /// Whether any disc moves.
     #[must_use]
     pub fn moving(&self) -> bool {
-        moving(self.velocities)
+        self.motion.moving()
     }
 
     /// Take the time (s) of each path point out of the vehicle.
@@ -132,19 +145,19 @@ impl Surroundings for Vehicle<'_> {
     }
 
     fn advance(&mut self, delta: f64) {
-        self.time += delta / self.params.robot_speed;
+        self.wait(delta / self.params.robot_speed);
+    }
+
+    fn wait(&mut self, seconds: f64) {
+        self.time += seconds;
         self.step += 1;
         self.times.push(self.time);
         if self.moving() {
             // Issue 21: every disc moves as the scene says (its own radius decides where it
             // bounces); the footprint is added to the positions afterwards.
-            let now = footprint_at(
-                self.base,
-                self.velocities,
-                &self.bounds,
-                self.time,
-                self.params,
-            );
+            let now = self
+                .motion
+                .footprint_at(self.base, &self.bounds, self.time, self.params);
             self.truth = ObstacleSet::new(&now, self.params.rho0);
         }
     }
@@ -168,10 +181,23 @@ pub struct Drive<'a> {
     pub obstacles: &'a ObstacleSet,
     /// One velocity per disc, or empty.
     pub velocities: &'a [DVec2],
+    /// One keyframed trajectory per disc, or empty.
+    pub trajectories: &'a [Option<Trajectory>],
     /// The start heading (radians), default toward the goal.
     pub start_heading: Option<f64>,
     /// Parameters.
     pub params: &'a Params,
+}
+
+impl<'a> Drive<'a> {
+    /// How its discs move.
+    #[must_use]
+    pub fn motion(&self) -> Motion<'a> {
+        Motion {
+            velocities: self.velocities,
+            trajectories: self.trajectories,
+        }
+    }
 }
 
 /// A path planned on the discs at time 0 (RRT, the shortest path: global planners that do not
@@ -179,7 +205,7 @@ pub struct Drive<'a> {
 /// point's time and its clearance and segment checks over time, so a static plan that a moving
 /// disc would hit is no strict success.
 pub fn replay_over_time(result: &mut PlanResult, d: &Drive<'_>) {
-    if !moving(d.velocities) {
+    if !d.motion().moving() {
         return;
     }
     let mut t = 0.0;
@@ -192,34 +218,57 @@ pub fn replay_over_time(result: &mut PlanResult, d: &Drive<'_>) {
     result.times = times;
 }
 
+/// Longest stretch of time (s) the judge treats as a straight motion of both the vehicle and a
+/// disc (a bounce inside it is the only thing it may miss).
+pub const JUDGE_PIECE: f64 = 0.05;
+
 /// Clearance and segment checks of `path` (point `k` at `times[k]`) against the discs where
-/// they were at each point's time: `min_clearance` is the smallest over time, `segments_clear`
-/// checks each step against the discs at both of its ends, `strict_success` follows.
+/// they are *at every instant*: each step is cut into pieces of at most [`JUDGE_PIECE`] s, in
+/// which the vehicle and every disc move straight (the disc's ends exactly where the scene puts
+/// it), and the closest approach within each piece is found in closed form. `min_clearance` is
+/// the smallest over time, `segments_clear` says no step entered a disc between its ends
+/// either, `strict_success` follows.
 pub fn judge_over_time(m: &mut Metrics, path: &[DVec2], times: &[f64], d: &Drive<'_>) {
     if d.discs.is_empty() {
         return;
     }
-    let at = |k: usize| {
-        let t = times[k.min(times.len() - 1)];
-        footprint_at(d.discs, d.velocities, &d.bounds, t, d.params)
-    };
+    let motion = d.motion();
+    let at = |t: f64| motion.footprint_at(d.discs, &d.bounds, t, d.params);
+    let time = |k: usize| times[k.min(times.len() - 1)];
     let mut clearance = f64::INFINITY;
     let mut clear = true;
-    let mut prev = at(0);
-    for (k, q) in path.iter().enumerate() {
-        let now = if k == 0 { prev.clone() } else { at(k) };
-        for o in &now {
+    let mut prev = at(time(0));
+    if let Some(q) = path.first() {
+        for o in &prev {
             clearance = clearance.min(distance_point_circle(*q, o));
         }
-        if k > 0 {
-            let a = path[k - 1];
-            for o in prev.iter().chain(&now) {
-                if segment_distance(a, *q, o.center) < o.radius - TOUCH_TOLERANCE {
+    }
+    for k in 1..path.len() {
+        let (a, b) = (path[k - 1], path[k]);
+        let (t0, t1) = (time(k - 1), time(k));
+        let pieces = (((t1 - t0) / JUDGE_PIECE).ceil() as usize).clamp(1, 64);
+        for piece in 1..=pieces {
+            let s = piece as f64 / pieces as f64;
+            let s0 = (piece - 1) as f64 / pieces as f64;
+            let now = at(t0 + (t1 - t0) * s);
+            let (p0, p1) = (a.lerp(b, s0), a.lerp(b, s));
+            for (o0, o1) in prev.iter().zip(&now) {
+                // Relative motion of the vehicle against the disc, straight within the piece.
+                let r0 = p0 - o0.center;
+                let w = (p1 - p0) - (o1.center - o0.center);
+                let u = if w == DVec2::ZERO {
+                    0.0
+                } else {
+                    (-r0.dot(w) / w.length_squared()).clamp(0.0, 1.0)
+                };
+                let closest = (r0 + w * u).length();
+                clearance = clearance.min(closest - o1.radius);
+                if closest < o1.radius - TOUCH_TOLERANCE {
                     clear = false;
                 }
             }
+            prev = now;
         }
-        prev = now;
     }
     m.min_clearance = Some(clearance);
     m.segments_clear = clear;

@@ -69,6 +69,7 @@ impl World {
         }
         self.ctx.discs.clone_from(&s.obstacles);
         self.ctx.velocities.clone_from(&s.velocities);
+        self.ctx.trajectories.clone_from(&s.trajectories);
         self.ctx.start_heading = s.start_heading;
         self.last = None;
         Ok(())
@@ -150,12 +151,21 @@ impl World {
         self.scenario.obstacles.len()
     }
 
-    /// Move obstacle `index` so its centre is at `(x, y)`.
+    /// Move obstacle `index` so its centre is at `(x, y)`; a keyframed trajectory moves with
+    /// it (every keyframe shifted by the same offset).
     #[wasm_bindgen(js_name = moveObstacle)]
     pub fn move_obstacle(&mut self, index: usize, x: f64, y: f64) -> Result<(), JsError> {
         self.check_index(index).map_err(js_err)?;
         let c = finite_point("obstacle centre", x, y).map_err(js_err)?;
-        self.apply(|s| s.obstacles[index].center = c)
+        self.apply(|s| {
+            let offset = c - s.obstacles[index].center;
+            s.obstacles[index].center = c;
+            if let Some(Some(t)) = s.trajectories.get_mut(index) {
+                for k in &mut t.keyframes {
+                    k.1 += offset;
+                }
+            }
+        })
     }
 
     /// Set obstacle `index`'s radius (>= 0).
@@ -181,6 +191,9 @@ impl World {
             if !s.velocities.is_empty() {
                 s.velocities.push(DVec2::ZERO);
             }
+            if !s.trajectories.is_empty() {
+                s.trajectories.push(None);
+            }
             Ok(())
         })
         .map_err(js_err)?;
@@ -195,6 +208,12 @@ impl World {
             s.obstacles.remove(index);
             if index < s.velocities.len() {
                 s.velocities.remove(index);
+            }
+            if index < s.trajectories.len() {
+                s.trajectories.remove(index);
+            }
+            if s.trajectories.iter().all(Option::is_none) {
+                s.trajectories.clear();
             }
         })
     }
@@ -423,7 +442,7 @@ impl World {
             )));
         }
         let s = &self.scenario;
-        let now = crate::vehicle::obstacles_at(&s.obstacles, &s.velocities, &s.bounds_rect(), t);
+        let now = crate::world::Motion::of(s).discs_at(&s.obstacles, &s.bounds_rect(), t);
         let mut v = Vec::with_capacity(now.len() * 3);
         for o in &now {
             v.extend_from_slice(&[o.center.x, o.center.y, o.radius]);
@@ -446,13 +465,8 @@ impl World {
         if s.params.lidar_beams == 0 {
             return Ok(Float64Array::new_with_length(0));
         }
-        let now = crate::vehicle::footprint_at(
-            &s.obstacles,
-            &s.velocities,
-            &s.bounds_rect(),
-            t,
-            &s.params,
-        );
+        let now =
+            crate::world::Motion::of(s).footprint_at(&s.obstacles, &s.bounds_rect(), t, &s.params);
         let hits = crate::vehicle::lidar_scan(q, &now, &s.params, step as u64);
         let flat: Vec<f64> = hits.iter().flat_map(|p| [p.x, p.y]).collect();
         Ok(Float64Array::from(flat.as_slice()))

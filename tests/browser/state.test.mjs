@@ -11,13 +11,15 @@ after(async () => { await session?.close(); });
 test('a refused plan says so and why, with nothing pending and no Cancel', async () => {
   const { page } = await session.openPage();
   await selectScenario(page, 's8_oncoming.json');
+  // Robust plans moving scenes (issue 16) but not from LiDAR hit points: refused, with why.
+  await page.evaluate(async () => { await window.playground.setParam('sensor_range', 5); await window.playground.setParam('lidar_beams', 36); });
   await page.evaluate(() => window.playground.setPlanner('robust'));
   await settle(page);
   const outcome = page.locator('#outcome');
   assert.equal(await outcome.getAttribute('data-outcome'), 'refused');
   const text = await outcome.textContent();
   assert.match(text, /^Outcome \(robust\): not planned: /, text);
-  assert.match(text, /moving obstacles/, `the reason is given: ${text}`);
+  assert.match(text, /lidar_beams/, `the reason is given: ${text}`);
   assert.doesNotMatch(text, /Planning…/, text);
   assert.equal(await page.locator('#cancel').isHidden(), true, 'no Cancel: nothing runs');
   assert.equal(await page.evaluate(() => document.body.dataset.pending), 'false');

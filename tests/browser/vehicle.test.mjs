@@ -46,9 +46,50 @@ test('a moving scene plans as the CLI does and replays its obstacles in playback
     `the dragged disc is drawn at the pointer: ${after.obstacles[0].center} vs ${to}`);
   const moved = (await state(page)).scene.obstacles[0];
   assert.ok(Math.abs(moved.center[0] - 6.5) < 1e-6 && Math.abs(moved.center[1] - 4) < 0.3, `its t = 0 position moved with it: ${moved.center}`);
-  // Our planners say why they cannot plan moving scenes yet.
+  assert.deepEqual(errors, []);
+  await page.context().close();
+});
+
+// Issue 16: robust is time-aware; on S8 (a disc coming head-on) it plans as the CLI does and
+// its playback never brings the vehicle onto a disc drawn at that moment.
+test('a moving scene with robust plays back without a collision', async () => {
+  const { page, errors } = await session.openPage();
+  await selectScenario(page, 's8_oncoming.json');
   await page.getByRole('button', { name: 'Robust (ours)' }).click();
-  await page.waitForFunction(() => /moving obstacles work with the paper's planners/.test(document.getElementById('message').textContent));
+  await settle(page);
+  const s = await state(page);
+  assert.ok(s.result, 'robust plans a moving scene');
+  const cli = JSON.parse(apf(['plan', 'scenarios/s8_oncoming.json', '--planner', 'robust', '--format', 'json']));
+  assert.equal(s.result.outcome, 'reached');
+  assert.equal(s.result.metrics.strict_success, true, 'strict success: never touched a disc at any instant');
+  assert.equal(s.result.path.length, cli.path.length, 'the same plan as the CLI');
+  assert.equal(await page.locator('#outcome').getAttribute('data-outcome'), 'reached');
+  const r = s.params.robot_radius ?? 0;
+  const n = s.result.path.length;
+  for (const i of [1, Math.floor(n / 4), Math.floor(n / 2), Math.floor((3 * n) / 4), n - 1]) {
+    await hoverChart(page, i);
+    const drawn = await page.evaluate(() => window.playground.drawnObstacles());
+    assert.ok(Math.abs(drawn.t - s.result.times[i]) < 1e-9, `the picture is at the robot's moment (${s.result.times[i]} s)`);
+    const q = s.result.path[i];
+    for (const o of drawn.obstacles) {
+      const gap = Math.hypot(q[0] - o.center[0], q[1] - o.center[1]) - o.radius - r;
+      assert.ok(gap > 0, `at step ${i} the vehicle is ${gap.toFixed(3)} m from a disc drawn at ${o.center}`);
+    }
+  }
+  await page.screenshot({ path: `${artifacts}/vehicle-s8-robust.png` });
+  // A disc on a keyframed trajectory is drawn where its keyframes put it at the robot's moment.
+  await page.evaluate(() => window.playground.loadScenario({ name: 'patrol', bounds: [0, 0, 20, 20], start: [2, 10], goal: [18, 10],
+    params: { robot_radius: 0.3 },
+    obstacles: [{ center: [10, 4], radius: 0.8, trajectory: { keyframes: [[0, 10, 4], [4, 10, 16], [8, 10, 4]], loop: true } }] }));
+  await settle(page);
+  const p = await state(page);
+  assert.equal(p.result.metrics.strict_success, true, 'robust crosses the patrol');
+  assert.ok(p.scene.obstacles[0].trajectory.loop, 'the trajectory survives the round trip');
+  await hoverChart(page, 10);
+  const d = await page.evaluate(() => window.playground.drawnObstacles());
+  const t = d.t % 8;
+  const y = t <= 4 ? 4 + 3 * t : 16 - 3 * (t - 4);
+  assert.ok(Math.abs(d.obstacles[0].center[1] - y) < 1e-9, `the patrol is drawn at y = ${d.obstacles[0].center[1]}, expected ${y} at t = ${d.t}`);
   assert.deepEqual(errors, []);
   await page.context().close();
 });

@@ -71,4 +71,4 @@ export function fullToggles(imp) {
 }
 
 // Whether any obstacle of the scene moves (ours, the vehicle).
-export const sceneMoves = () => model.scene.obstacles.some((o) => o.velocity && (o.velocity[0] || o.velocity[1]));
+export const sceneMoves = () => model.scene.obstacles.some((o) => (o.velocity && (o.velocity[0] || o.velocity[1])) || (o.trajectory && o.trajectory.keyframes.length > 1));

@@ -95,7 +95,11 @@ export function updateStory() {
     } else if (e.kind === 'follow_end') {
       add(e.reason === 'left'
         ? `Left the edge at ${pt(e.point)} (step ${e.step}): the way to the goal is now shorter than anywhere along the edge.`
-        : `Back where the edge following began (step ${e.step}): the edge is a closed loop, so the goal cannot be reached.`);
+        : e.reason === 'replanned'
+          ? `Stopped following the edge at ${pt(e.point)} (step ${e.step}): it had run longer than the straight way to the goal.`
+          : `Back where the edge following began (step ${e.step}): the edge is a closed loop, so the goal cannot be reached.`);
+    } else if (e.kind === 'replan') {
+      add(`Stuck again near an earlier minimum at ${pt(e.point)} (step ${e.step}): planned a ${e.length.toFixed(1)} m way over the ${e.remembered} obstacles seen so far (unseen space assumed free), and follows it.`);
     }
   }
   if (events.length > LIMIT) add(`… and ${events.length - LIMIT} more events (traps and releases) not listed.`);
@@ -199,7 +203,7 @@ export function updateCharts() {
   const p = results.profile;
   const u = p ? p.u : new Float64Array(0);
   const f = p ? p.f : new Float64Array(0);
-  const events = r.events.filter((e) => e.kind === 'trap' || e.kind === 'release' || e.kind === 'follow_start' || e.kind === 'follow_end').slice(0, 200);
+  const events = r.events.filter((e) => e.kind === 'trap' || e.kind === 'release' || e.kind === 'follow_start' || e.kind === 'follow_end' || e.kind === 'replan').slice(0, 200);
   charts.update({ n, events, cursor: robot.index, u, f, step, dist,
     stride: { u: p ? p.stride : 1, f: p ? p.stride : 1, step: stride, dist: stride } });
 }

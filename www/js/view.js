@@ -315,6 +315,17 @@ export function draw(ctx, view, s) {
   const v = s.vehicle;
   if (v) {
     for (const o of scene.obstacles) {
+      // A keyframed trajectory (ours): its route, dashed, through every keyframe.
+      if (o.trajectory && o.trajectory.keyframes.length > 1) {
+        ctx.save();
+        ctx.strokeStyle = 'rgba(122,60,200,0.7)'; ctx.lineWidth = 1.5; ctx.setLineDash([4, 4]);
+        ctx.beginPath();
+        o.trajectory.keyframes.forEach(([, x, y], k) => { const [px, py] = view.toPx([x, y]); if (k) ctx.lineTo(px, py); else ctx.moveTo(px, py); });
+        if (o.trajectory.loop) ctx.closePath();
+        ctx.stroke();
+        ctx.restore();
+        continue;
+      }
       if (!o.velocity || !(o.velocity[0] || o.velocity[1])) continue;
       const [cx, cy] = view.toPx(o.center);
       arrow(ctx, cx, cy, o.velocity[0] * view.scale, -o.velocity[1] * view.scale, '#7a3cc8', 2);

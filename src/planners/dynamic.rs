@@ -1,0 +1,287 @@
+//! Ours: `robust` and `guided` among moving discs, with the turning limit and a sensor range —
+//! the extended loop made time-aware.
+//!
+//! The static discs (velocity 0) are the extended loop's world as always (inflation, tangent
+//! heading, boundary following, memory, waypoints of the shortest path among the static discs
+//! for `guided`). Each step that loop proposes a direction; this layer then picks the motion
+//! actually taken among that direction, 32 headings around the circle and **waiting**, by
+//! velocity obstacles (Fiorini & Shiller 1998): for each candidate velocity (the vehicle's
+//! `robot_speed` along a heading, or standing still) it computes the time to first contact
+//! with every moving disc it senses, each assumed to keep its current velocity (a tracking
+//! sensor's estimate of position and velocity; what it does after a bounce is not foreseen).
+//!
+//! - A candidate whose step (or wait) would touch a disc's footprint before the next decision
+//!   is out, and so is one that leaves the static world's free space.
+//! - Among the rest the cost is the turn away from the proposed direction, plus a penalty
+//!   growing as the time to contact with the footprint grown by the safety margin falls below
+//!   [`HORIZON`]; waiting costs as much as turning back, so the vehicle waits only when every
+//!   way forward is worse.
+//! - When nothing is out of reach of a disc (a crowd closing in), the candidate with the latest
+//!   contact is taken.
+//!
+//! In a moving world a decision is made at least every [`DECISION`] seconds (the step is
+//! capped at `robot_speed * DECISION`), and a wait lasts one such interval, so `times` stay
+//! honest: a wait is time passing without distance. Collision and clearance are judged over
+//! time between the steps too ([`crate::sim::vehicle::judge_over_time`]).
+
+use glam::DVec2;
+
+use crate::geometry::{Bounds, Obstacle};
+use crate::params::{Improvements, Params};
+use crate::planners::robust::Extended;
+use crate::sim::vehicle::{judge_over_time, Drive, Vehicle};
+use crate::sim::{simulate, Decision, Event, Outcome, PlanResult, Policy};
+use crate::spatial::ObstacleSet;
+use crate::world::Motion;
+
+/// How far ahead (s) the velocity obstacles look.
+pub const HORIZON: f64 = 2.0;
+/// The longest time (s) between two decisions in a moving world.
+pub const DECISION: f64 = 0.1;
+/// The gap (m) the hard check keeps beyond the footprint (the judge counts a touch).
+const HARD_GAP: f64 = 0.02;
+/// Headings tried besides the proposed one.
+const HEADINGS: usize = 32;
+/// Weight of a contact inside the horizon against a turn (a turn costs 0 to 2).
+const CONTACT_WEIGHT: f64 = 8.0;
+
+/// The time (s) until a disc at relative position `p` with relative velocity `w` comes within
+/// `r`: 0 when already within and closing, infinite when it never does.
+#[must_use]
+pub fn time_to_contact(p: DVec2, w: DVec2, r: f64) -> f64 {
+    let c = p.length_squared() - r * r;
+    let b = p.dot(w);
+    if c <= 0.0 {
+        return if b < 0.0 { 0.0 } else { f64::INFINITY };
+    }
+    let a = w.length_squared();
+    if a == 0.0 || b >= 0.0 {
+        return f64::INFINITY;
+    }
+    let disc = b * b - a * c;
+    if disc < 0.0 {
+        return f64::INFINITY;
+    }
+    (-b - disc.sqrt()) / a
+}
+
+/// A moving disc as the sensor reports it now.
+#[derive(Debug, Clone, Copy)]
+struct Track {
+    center: DVec2,
+    velocity: DVec2,
+    radius: f64,
+}
+
+/// The time-aware policy: the extended loop's proposal, filtered by velocity obstacles.
+struct TimeAware<'a> {
+    inner: Extended<'a>,
+    /// The moving discs at time 0 (true, not inflated) with their indices, and how they move.
+    moving: Vec<(usize, Obstacle)>,
+    motion: Motion<'a>,
+    bounds: Bounds,
+    params: &'a Params,
+    imp: Improvements,
+    goal: DVec2,
+    margin: f64,
+    time: f64,
+    waits: usize,
+}
+
+impl TimeAware<'_> {
+    /// The moving discs the vehicle senses at `q` now.
+    fn tracks(&self, q: DVec2) -> Vec<Track> {
+        let range = if self.imp.sensing {
+            self.params.sensing_radius
+        } else {
+            f64::INFINITY
+        };
+        self.moving
+            .iter()
+            .filter_map(|(i, o)| {
+                let (center, velocity) = self.motion.state(*i, o, &self.bounds, self.time);
+                ((center - q).length() - o.radius <= range).then_some(Track {
+                    center,
+                    velocity,
+                    radius: o.radius + self.params.robot_radius,
+                })
+            })
+            .collect()
+    }
+
+    /// The motion to take instead of `want` for a step of `delta` (a direction, or `None`
+    /// to wait `dt`).
+    fn choose(&self, q: DVec2, want: DVec2, delta: f64, dt: f64) -> Option<DVec2> {
+        let tracks = self.tracks(q);
+        if tracks.is_empty() {
+            return Some(want);
+        }
+        let speed = self.params.robot_speed;
+        // (cost, candidate) among the safe ones; (latest contact, candidate) among all.
+        let mut best: Option<(f64, Option<DVec2>)> = None;
+        let mut flee: Option<(f64, Option<DVec2>)> = None;
+        let mut cands: Vec<Option<DVec2>> = Vec::with_capacity(HEADINGS + 2);
+        cands.push(Some(want));
+        for k in 0..HEADINGS {
+            let a = std::f64::consts::TAU * k as f64 / HEADINGS as f64;
+            cands.push(Some(DVec2::from_angle(a).rotate(want)));
+        }
+        cands.push(None);
+        let known = self.inner.known(q);
+        for c in cands {
+            if let Some(d) = c {
+                if !self.inner.step_clear(q, d, delta, &known) {
+                    continue;
+                }
+            }
+            let u = c.map_or(DVec2::ZERO, |d| d * speed);
+            let (mut hard, mut soft) = (f64::INFINITY, f64::INFINITY);
+            for t in &tracks {
+                let (p, w) = (t.center - q, t.velocity - u);
+                hard = hard.min(time_to_contact(p, w, t.radius + HARD_GAP));
+                soft = soft.min(time_to_contact(p, w, t.radius + self.margin));
+            }
+            if flee.map_or(true, |(h, _)| hard > h) {
+                flee = Some((hard, c));
+            }
+            if hard <= dt {
+                continue;
+            }
+            let turn = c.map_or(2.0, |d| 1.0 - d.dot(want));
+            let contact = if soft < HORIZON {
+                CONTACT_WEIGHT * (HORIZON - soft) / HORIZON
+            } else {
+                0.0
+            };
+            let cost = turn + contact;
+            if best.map_or(true, |(b, _)| cost < b) {
+                best = Some((cost, c));
+            }
+        }
+        match best.or(flee) {
+            Some((_, c)) => c,
+            None => Some(want),
+        }
+    }
+}
+
+impl Policy for TimeAware<'_> {
+    fn decide(
+        &mut self,
+        q: DVec2,
+        path: &[DVec2],
+        seen: &ObstacleSet,
+        events: &mut Vec<Event>,
+    ) -> Decision {
+        let mut decision = self.inner.decide(q, path, seen, events);
+        if !self.moving.is_empty() && decision == Decision::Stop(Outcome::Stalled) {
+            // Stalled by dodging (no static boundary to follow, or none free): back to the
+            // field, heading for the goal this step.
+            self.inner.unstick(path.len() - 1);
+            let to_goal = (self.goal - q).normalize_or(DVec2::X);
+            decision = Decision::Move {
+                dir: to_goal,
+                delta: self.params.step_fixed.min(self.params.step_max),
+            };
+        }
+        match decision {
+            Decision::Move { dir, delta } => {
+                if self.moving.is_empty() {
+                    return Decision::Move { dir, delta };
+                }
+                let delta = delta.min(self.params.robot_speed * DECISION);
+                let dt = delta / self.params.robot_speed;
+                match self.choose(q, dir, delta, dt) {
+                    Some(dir) => {
+                        self.time += dt;
+                        Decision::Move { dir, delta }
+                    }
+                    None => {
+                        self.time += dt;
+                        self.waits += 1;
+                        Decision::Wait { seconds: dt }
+                    }
+                }
+            }
+            other => other,
+        }
+    }
+
+    fn moved(&mut self, dir: DVec2) {
+        self.inner.moved(dir);
+    }
+}
+
+/// Run `toggles` (ours) through the vehicle's world: `static_set` holds the discs that do not
+/// move (inflated by the footprint), `guidance` the shortest path among them for `waypoints`.
+pub(crate) fn plan_time_aware(
+    drive: &Drive<'_>,
+    static_set: &ObstacleSet,
+    params: &Params,
+    toggles: Improvements,
+    guidance: Option<&[DVec2]>,
+) -> PlanResult {
+    let clock = web_time::Instant::now();
+    let inner = Extended::new(
+        drive.start,
+        drive.goal,
+        &drive.bounds,
+        static_set,
+        params,
+        toggles,
+        guidance,
+    );
+    let margin = inner.margin();
+    let motion = drive.motion();
+    let moving: Vec<(usize, Obstacle)> = drive
+        .discs
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| motion.moves(*i))
+        .map(|(i, o)| (i, *o))
+        .collect();
+    let mut policy = TimeAware {
+        inner,
+        moving,
+        motion,
+        bounds: drive.bounds,
+        params,
+        imp: toggles,
+        goal: drive.goal,
+        margin,
+        time: 0.0,
+        waits: 0,
+    };
+    let mut world = Vehicle::new(
+        drive.discs,
+        drive.obstacles,
+        drive.motion(),
+        drive.bounds,
+        drive.params,
+        drive.start,
+        drive.goal,
+        drive.start_heading,
+    );
+    let run = simulate(
+        drive.start,
+        drive.goal,
+        params.goal_tolerance,
+        params.max_iterations,
+        &mut policy,
+        &mut world,
+    );
+    let mut r = run.finish(
+        toggles,
+        drive.goal,
+        &drive.bounds,
+        drive.obstacles,
+        params,
+        clock,
+    );
+    let times = world.take_times();
+    if world.moving() {
+        judge_over_time(&mut r.metrics, &r.path, &times, drive);
+        r.times = times;
+    }
+    r
+}
