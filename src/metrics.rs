@@ -50,6 +50,17 @@ pub struct Metrics {
     /// segments meeting there divided by the length of the segment that follows; 0 for a
     /// straight path. `min_turn_radius` R keeps it at most 1/R.
     pub max_curvature: f64,
+    /// Ours, moving scenes only: the time (s) the goal was reached; absent from JSON otherwise.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub arrival_time: Option<f64>,
+    /// Ours, moving scenes only: the space-time yardstick's arrival (s), the earliest the
+    /// vehicle could be there.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub earliest_arrival: Option<f64>,
+    /// Ours, moving scenes only: `arrival_time / earliest_arrival` (1 is the limit, up to the
+    /// yardstick's grid).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub time_ratio: Option<f64>,
 }
 
 impl Metrics {
@@ -86,7 +97,21 @@ impl Metrics {
             shortest_length: None,
             length_ratio: None,
             max_curvature: curvature,
+            arrival_time: None,
+            earliest_arrival: None,
+            time_ratio: None,
         }
+    }
+
+    /// Ours: record the arrival time and the space-time yardstick's (`None`: not reached /
+    /// unknown) and their ratio.
+    pub fn set_time_yardstick(&mut self, arrival: Option<f64>, earliest: Option<f64>) {
+        self.arrival_time = arrival;
+        self.earliest_arrival = earliest;
+        self.time_ratio = arrival
+            .zip(earliest)
+            .filter(|(_, e)| *e > 0.0)
+            .map(|(a, e)| a / e);
     }
 
     /// Record the shortest possible length (`None`: unknown or unreachable) and the ratio.

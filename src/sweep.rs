@@ -3,7 +3,7 @@
 //! same trials in a worker. Both sides call [`random_trial`] / [`density_trial`] and
 //! [`aggregate`], so the browser's numbers are the command line's for the same seeds.
 //!
-//! A trial runs every registry planner ([`Planner::ALL`]) on one seeded scene through one
+//! A trial runs every registry planner ([`Planner::STATIC`]) on one seeded scene through one
 //! [`Context`] (the index and the shortest path are shared). Scene `i` of a sweep uses seed
 //! `seed + i`, RRT on it seed `i`.
 
@@ -21,7 +21,7 @@ pub struct Trial {
     pub reachable: bool,
     /// The goal is reachable with the safety margin (what robust/guided need).
     pub margin: bool,
-    /// Per planner in [`Planner::ALL`] order; `None` when the planner reported an error.
+    /// Per planner in [`Planner::STATIC`] order; `None` when the planner reported an error.
     pub runs: Vec<Option<Metrics>>,
 }
 
@@ -29,7 +29,7 @@ fn trial(s: &Scenario, i: usize) -> Option<Trial> {
     let ctx = Context::new(s).ok()?;
     let reachable = ctx.shortest().ok().flatten().is_some();
     let margin = ctx.guidance().ok().flatten().is_some();
-    let runs = Planner::ALL
+    let runs = Planner::STATIC
         .iter()
         .map(|&p| ctx.run(p, None, i as u64).ok().map(|r| r.result.metrics))
         .collect();
@@ -113,11 +113,11 @@ pub fn quantile(v: &[f64], q: f64) -> Option<f64> {
     Some(v[k])
 }
 
-/// Per planner (in [`Planner::ALL`] order) over `trials`, the scenes of one density
+/// Per planner (in [`Planner::STATIC`] order) over `trials`, the scenes of one density
 /// (`density = None`: the random fields).
 #[must_use]
 pub fn aggregate(density: Option<f64>, trials: &[Option<Trial>]) -> Vec<Cellwise> {
-    Planner::ALL
+    Planner::STATIC
         .iter()
         .enumerate()
         .map(|(pi, &planner)| {

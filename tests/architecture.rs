@@ -31,6 +31,7 @@ const LAYERS: &[&str] = &[
     "vehicle",
     // The planners and their one registry.
     "planners::shortest",
+    "planners::spacetime",
     "planners::rrt",
     "planners::apf",
     "planners::memory",

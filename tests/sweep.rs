@@ -16,12 +16,12 @@ fn a_sweep_runs_trial_by_trial_and_summarises_every_planner() {
     let partial = s.summary();
     assert_eq!(
         partial.len(),
-        2 * Planner::ALL.len(),
+        2 * Planner::STATIC.len(),
         "rows per density and planner"
     );
     assert_eq!(partial[0].fields, 3, "first density complete");
     assert_eq!(
-        partial[Planner::ALL.len()].fields,
+        partial[Planner::STATIC.len()].fields,
         1,
         "second density has one scene so far"
     );
@@ -62,7 +62,7 @@ fn the_sweep_equals_apf_robustness_for_the_same_seeds() {
     let rows = s.summary();
     // robustness::PLANNERS is traditional, improved, RRT: the registry's first three.
     for (p, want) in summary.successes.iter().enumerate() {
-        assert_eq!(rows[p].planner, Planner::ALL[p]);
+        assert_eq!(rows[p].planner, Planner::STATIC[p]);
         assert_eq!(
             rows[p].paper_successes, *want,
             "random fields, {:?}",

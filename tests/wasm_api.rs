@@ -475,6 +475,7 @@ fn plan_with_runs_every_registry_planner_and_keeps_the_worlds_toggles() {
             "improved",
             "rrt",
             "shortest",
+            "spacetime",
             "robust",
             "guided"
         ]

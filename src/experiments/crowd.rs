@@ -27,10 +27,11 @@ use crate::Outcome;
 /// Crowd sizes of the sweep.
 pub const HUMANS: [usize; 3] = [5, 10, 20];
 /// The planners of the sweep.
-pub const PLANNERS: [Planner; 5] = [
+pub const PLANNERS: [Planner; 6] = [
     Planner::Traditional,
     Planner::Improved,
     Planner::Rrt,
+    Planner::Spacetime,
     Planner::Robust,
     Planner::Guided,
 ];
@@ -129,15 +130,31 @@ pub struct Trial {
     pub verdict: Verdict,
     /// Arrival time (s), for a success.
     pub arrival: Option<f64>,
+    /// Arrival over the space-time yardstick's, for a success.
+    pub time_ratio: Option<f64>,
 }
 
 /// Run `planner` on `s`.
 #[must_use]
 pub fn trial(s: &Scenario, planner: Planner, seed: u64) -> Trial {
-    let Ok(r) = Context::new(s).and_then(|c| c.run(planner, None, seed)) else {
+    match Context::new(s) {
+        Ok(ctx) => trial_in(&ctx, planner, seed),
+        Err(_) => Trial {
+            verdict: Verdict::Timeout,
+            arrival: None,
+            time_ratio: None,
+        },
+    }
+}
+
+/// Run `planner` in an already built context (its yardsticks shared between planners).
+#[must_use]
+pub fn trial_in(ctx: &Context, planner: Planner, seed: u64) -> Trial {
+    let Ok(r) = ctx.run(planner, None, seed) else {
         return Trial {
             verdict: Verdict::Timeout,
             arrival: None,
+            time_ratio: None,
         };
     };
     let r = r.result;
@@ -153,9 +170,11 @@ pub fn trial(s: &Scenario, planner: Planner, seed: u64) -> Trial {
     } else {
         Verdict::Timeout
     };
+    let ok = verdict == Verdict::Success;
     Trial {
         verdict,
-        arrival: (verdict == Verdict::Success).then_some(arrival).flatten(),
+        arrival: ok.then_some(arrival).flatten(),
+        time_ratio: ok.then_some(m.time_ratio).flatten(),
     }
 }
 
@@ -168,10 +187,20 @@ pub fn run(cases: usize, seed: u64, humans: &[usize], opts: RunOptions) -> (Tabl
         .collect();
     let results = run_all("crowd", &jobs, opts, |&(n, case)| {
         let s = crowd_scenario(n, case);
-        PLANNERS
-            .iter()
-            .map(|&p| trial(&s, p, case))
-            .collect::<Vec<_>>()
+        match Context::new(&s) {
+            Ok(ctx) => PLANNERS
+                .iter()
+                .map(|&p| trial_in(&ctx, p, case))
+                .collect::<Vec<_>>(),
+            Err(_) => vec![
+                Trial {
+                    verdict: Verdict::Timeout,
+                    arrival: None,
+                    time_ratio: None,
+                };
+                PLANNERS.len()
+            ],
+        }
     });
     let mut rows = Vec::new();
     let mut series: Vec<Series> = PLANNERS
@@ -191,6 +220,7 @@ pub fn run(cases: usize, seed: u64, humans: &[usize], opts: RunOptions) -> (Tabl
             let ok = count(Verdict::Success);
             let (lo, hi) = wilson(ok, total);
             let arrivals: Vec<f64> = mine.iter().filter_map(|t| t.arrival).collect();
+            let time_ratios: Vec<f64> = mine.iter().filter_map(|t| t.time_ratio).collect();
             let pct = |k: usize| 100.0 * k as f64 / total as f64;
             series[pi].1.push((n as f64, pct(ok)));
             rows.push(vec![
@@ -202,6 +232,7 @@ pub fn run(cases: usize, seed: u64, humans: &[usize], opts: RunOptions) -> (Tabl
                 Cell::Num(pct(count(Verdict::Collision)), 1),
                 Cell::Num(pct(count(Verdict::Timeout)), 1),
                 quantile(&arrivals, 0.5).map_or(Cell::Missing, |v| Cell::Num(v, 2)),
+                quantile(&time_ratios, 0.5).map_or(Cell::Missing, |v| Cell::Num(v, 3)),
             ]);
         }
     }
@@ -220,6 +251,7 @@ pub fn run(cases: usize, seed: u64, humans: &[usize], opts: RunOptions) -> (Tabl
             col("collision_rate", "Collision (%)"),
             col("timeout_rate", "Timeout (%)"),
             col("arrival_median", "Arrival of successes, median (s)"),
+            col("time_ratio_median", "Time ratio median"),
         ],
         rows,
     };

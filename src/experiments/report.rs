@@ -192,7 +192,7 @@ pub fn robustness_output(
     let (dens, cells) = density::run(&s.densities, s.clutter_fields, s.seed, opts);
     let mut success = Vec::new();
     let mut cdf = Vec::new();
-    for p in crate::planners::Planner::ALL {
+    for p in crate::planners::Planner::STATIC {
         let mine: Vec<&density::Cellwise> = cells.iter().filter(|c| c.planner == p).collect();
         success.push((
             p.info().label.to_string(),

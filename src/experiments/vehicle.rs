@@ -6,7 +6,9 @@
 //!   m/s. Traditional and improved APF replan every step; RRT (seed `i`) plans once at time 0
 //!   and its path is driven through the moving scene. `robust` and `guided` (ours) are
 //!   time-aware: velocity obstacles against the discs' current velocities, waiting when every
-//!   way is worse ([`crate::planners::dynamic`]).
+//!   way is worse ([`crate::planners::dynamic`]). `spacetime` (ours) is the yardstick: the
+//!   earliest arrival knowing every disc's future; every success in a moving field gets its
+//!   time ratio (arrival over the yardstick's).
 //! - **Sensing range**: static fields, `sensor_range` from 1 m to unlimited, for the local
 //!   planners (traditional, improved, robust).
 //!
@@ -30,10 +32,11 @@ pub const SPEEDS: [f64; 5] = [0.0, 0.25, 0.5, 1.0, 1.5];
 /// Sensing ranges of the sweep (m; infinity = unlimited).
 pub const RANGES: [f64; 5] = [1.0, 2.0, 4.0, 8.0, f64::INFINITY];
 /// Planners of the speed sweep.
-pub const SPEED_PLANNERS: [Planner; 5] = [
+pub const SPEED_PLANNERS: [Planner; 6] = [
     Planner::Traditional,
     Planner::Improved,
     Planner::Rrt,
+    Planner::Spacetime,
     Planner::Robust,
     Planner::Guided,
 ];
@@ -57,6 +60,8 @@ pub struct Cellwise {
     pub clearances: Vec<f64>,
     /// Length ratios of the successes.
     pub ratios: Vec<f64>,
+    /// Time ratios (arrival over the space-time yardstick's) of the successes in moving scenes.
+    pub time_ratios: Vec<f64>,
 }
 
 /// Field `i` of the sweep with every disc moving at `speed`.
@@ -80,10 +85,14 @@ struct Trial {
     collision: bool,
     clearance: Option<f64>,
     ratio: Option<f64>,
+    time_ratio: Option<f64>,
 }
 
-fn trial(s: &Scenario, p: Planner, seed: u64) -> Trial {
-    match Context::new(s).and_then(|c| c.run(p, None, seed)) {
+fn trial(ctx: Option<&Context>, p: Planner, seed: u64) -> Trial {
+    match ctx
+        .ok_or_else(|| crate::Error::Invalid("invalid scene".into()))
+        .and_then(|c| c.run(p, None, seed))
+    {
         Ok(r) => {
             let m = r.result.metrics;
             Trial {
@@ -94,6 +103,7 @@ fn trial(s: &Scenario, p: Planner, seed: u64) -> Trial {
                     || m.min_clearance.is_some_and(|c| c <= 0.0),
                 clearance: m.min_clearance,
                 ratio: m.strict_success.then_some(m.length_ratio).flatten(),
+                time_ratio: m.strict_success.then_some(m.time_ratio).flatten(),
             }
         }
         Err(_) => Trial {
@@ -101,6 +111,7 @@ fn trial(s: &Scenario, p: Planner, seed: u64) -> Trial {
             collision: false,
             clearance: None,
             ratio: None,
+            time_ratio: None,
         },
     }
 }
@@ -118,9 +129,11 @@ fn sweep(
         .collect();
     let results = run_all(label, &jobs, opts, |&(x, i)| {
         let s = scene(xs[x], i);
+        // One context per scene: its yardsticks are computed once for every planner.
+        let ctx = Context::new(&s).ok();
         planners
             .iter()
-            .map(|&p| trial(&s, p, i as u64))
+            .map(|&p| trial(ctx.as_ref(), p, i as u64))
             .collect::<Vec<_>>()
     });
     let mut cells = Vec::new();
@@ -140,6 +153,7 @@ fn sweep(
                 collisions: mine.iter().filter(|t| t.collision).count(),
                 clearances: mine.iter().filter_map(|t| t.clearance).collect(),
                 ratios: mine.iter().filter_map(|t| t.ratio).collect(),
+                time_ratios: mine.iter().filter_map(|t| t.time_ratio).collect(),
             });
         }
     }
@@ -169,6 +183,7 @@ fn table(
                 Cell::Num(100.0 * c.collisions as f64 / c.fields.max(1) as f64, 1),
                 num(quantile(&c.clearances, 0.5), 3),
                 num(quantile(&c.ratios, 0.5), 3),
+                num(quantile(&c.time_ratios, 0.5), 3),
             ]
         })
         .collect();
@@ -183,6 +198,7 @@ fn table(
             col("collision_rate", "Touched a disc (%)"),
             col("clearance_median", "Min. clearance median (m)"),
             col("ratio_median", "Length ratio median"),
+            col("time_ratio_median", "Time ratio median (moving)"),
         ],
         rows,
     }

@@ -21,6 +21,7 @@ pub mod memory;
 pub mod robust;
 pub mod rrt;
 pub mod shortest;
+pub mod spacetime;
 
 use std::cell::OnceCell;
 
@@ -57,6 +58,8 @@ pub enum Planner {
     Rrt,
     /// Ours: the exact shortest path, the yardstick.
     Shortest,
+    /// Ours: the earliest arrival through a moving scene, the space-time yardstick.
+    Spacetime,
     /// Ours: the local planner that never gets stuck.
     Robust,
     /// Ours: the shortest path's waypoints followed by the APF.
@@ -83,7 +86,7 @@ pub struct PlannerInfo {
 }
 
 /// The registry.
-pub const PLANNERS: [PlannerInfo; 6] = [
+pub const PLANNERS: [PlannerInfo; 7] = [
     PlannerInfo {
         planner: Planner::Traditional,
         name: "traditional",
@@ -121,6 +124,15 @@ pub const PLANNERS: [PlannerInfo; 6] = [
         ours: true,
     },
     PlannerInfo {
+        planner: Planner::Spacetime,
+        name: "spacetime",
+        label: "Space-time (yardstick)",
+        description: "Ours: the earliest arrival possible at robot_speed, knowing where every moving disc will be (a time-expanded grid search that may wait), the limit for moving scenes.",
+        toggles: false,
+        preset: Improvements::TRADITIONAL,
+        ours: true,
+    },
+    PlannerInfo {
         planner: Planner::Robust,
         name: "robust",
         label: "Robust APF (ours)",
@@ -142,7 +154,19 @@ pub const PLANNERS: [PlannerInfo; 6] = [
 
 impl Planner {
     /// Every planner, in registry order.
-    pub const ALL: [Planner; 6] = [
+    pub const ALL: [Planner; 7] = [
+        Planner::Traditional,
+        Planner::Improved,
+        Planner::Rrt,
+        Planner::Shortest,
+        Planner::Spacetime,
+        Planner::Robust,
+        Planner::Guided,
+    ];
+
+    /// The planners of the static sweeps (`apf robustness`, the page's Robustness panel):
+    /// every one but `spacetime`, the yardstick of moving scenes.
+    pub const STATIC: [Planner; 6] = [
         Planner::Traditional,
         Planner::Improved,
         Planner::Rrt,
@@ -213,6 +237,7 @@ pub struct Context {
     pub start_heading: Option<f64>,
     yardstick: OnceCell<Option<ShortestPath>>,
     guidance: OnceCell<Option<ShortestPath>>,
+    earliest: OnceCell<Option<f64>>,
 }
 
 impl Context {
@@ -254,6 +279,7 @@ impl Context {
             start_heading: None,
             yardstick: OnceCell::new(),
             guidance: OnceCell::new(),
+            earliest: OnceCell::new(),
         }
     }
 
@@ -266,6 +292,7 @@ impl Context {
         self.params = params;
         self.yardstick = OnceCell::new();
         self.guidance = OnceCell::new();
+        self.earliest = OnceCell::new();
     }
 
     fn too_many_for_shortest(&self) -> Result<(), Error> {
@@ -297,6 +324,18 @@ impl Context {
             return None;
         }
         self.shortest().ok().flatten().map(|p| p.length)
+    }
+
+    /// Ours: the space-time yardstick's arrival (s) in a moving scene (`None`: unreachable
+    /// within its horizon, or nothing moves), computed once.
+    #[must_use]
+    pub fn earliest_arrival(&self) -> Option<f64> {
+        *self.earliest.get_or_init(|| {
+            let r = spacetime::plan_spacetime(&self.drive());
+            (r.outcome == Outcome::Reached)
+                .then(|| r.times.last().copied())
+                .flatten()
+        })
     }
 
     /// The guidance path of `waypoints`: the shortest path among the discs inflated by the
@@ -354,6 +393,10 @@ impl Context {
                 ),
                 tree: Vec::new(),
             },
+            Planner::Spacetime => Run {
+                result: spacetime::plan_spacetime(&self.drive()),
+                tree: Vec::new(),
+            },
             _ => Run {
                 result: self.run_toggles(toggles.unwrap_or(info.preset))?,
                 tree: Vec::new(),
@@ -363,6 +406,14 @@ impl Context {
             replay_over_time(&mut run.result, &self.drive());
         }
         run.result.metrics.set_yardstick(self.yardstick());
+        if self.drive().motion().moving() {
+            let arrival = (run.result.outcome == Outcome::Reached)
+                .then(|| run.result.times.last().copied())
+                .flatten();
+            run.result
+                .metrics
+                .set_time_yardstick(arrival, self.earliest_arrival());
+        }
         Ok(run)
     }
 

@@ -102,6 +102,15 @@ impl World {
     fn run_plan(&mut self) -> Result<&PlanResult, Error> {
         let mut result = self.ctx.run_toggles(self.improvements)?;
         result.metrics.set_yardstick(self.live_yardstick());
+        if self.scenario.moving() {
+            // Ours: the arrival against the space-time yardstick (a few ms for a page scene).
+            let arrival = (result.outcome == crate::sim::Outcome::Reached)
+                .then(|| result.times.last().copied())
+                .flatten();
+            result
+                .metrics
+                .set_time_yardstick(arrival, self.ctx.earliest_arrival());
+        }
         Ok(self.last.insert(result))
     }
 

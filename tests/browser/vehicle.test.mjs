@@ -64,6 +64,9 @@ test('a moving scene with robust plays back without a collision', async () => {
   assert.equal(s.result.metrics.strict_success, true, 'strict success: never touched a disc at any instant');
   assert.equal(s.result.path.length, cli.path.length, 'the same plan as the CLI');
   assert.equal(await page.locator('#outcome').getAttribute('data-outcome'), 'reached');
+  // The arrival against the space-time yardstick, in words and as a number.
+  assert.match(await page.locator('#outcome').textContent(), /arrived at [\d.]+ s, [\d.]+x the earliest possible/);
+  assert.ok(Number(await page.locator('#outcome').getAttribute('data-time-ratio')) >= 0.97);
   const r = s.params.robot_radius ?? 0;
   const n = s.result.path.length;
   for (const i of [1, Math.floor(n / 4), Math.floor(n / 2), Math.floor((3 * n) / 4), n - 1]) {

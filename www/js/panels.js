@@ -62,11 +62,16 @@ export function updateOutcome() {
   const verdict = reached ? (warn.length ? 'success with caveats' : 'success') : 'failed';
   const ratio = r.metrics.length_ratio;
   const yard = reached && ratio !== null ? `; ${ratio.toFixed(2)}x the shortest possible length` : '';
-  el.textContent = `Outcome (${r.planner}): ${verdict}, ${OUTCOME_WORDS[r.outcome] ?? r.outcome} after ${r.metrics.steps} steps${yard}${warn.length ? ` (but ${warn.join('; ')})` : ''}`;
+  // Ours, moving scenes: the arrival against the space-time yardstick.
+  const m = r.metrics;
+  const time = reached && m.time_ratio != null
+    ? `; arrived at ${m.arrival_time.toFixed(1)} s, ${m.time_ratio.toFixed(2)}x the earliest possible (${m.earliest_arrival.toFixed(1)} s)` : '';
+  el.textContent = `Outcome (${r.planner}): ${verdict}, ${OUTCOME_WORDS[r.outcome] ?? r.outcome} after ${r.metrics.steps} steps${yard}${time}${warn.length ? ` (but ${warn.join('; ')})` : ''}`;
   el.className = `outcome ${reached ? (warn.length ? 'warn' : 'good') : 'bad'}`;
   el.dataset.outcome = r.outcome;
   el.dataset.strict = String(r.metrics.strict_success);
   el.dataset.ratio = ratio === null ? '' : String(ratio);
+  el.dataset.timeRatio = m.time_ratio == null ? '' : String(m.time_ratio);
 }
 
 export function updateStory() {
