@@ -265,6 +265,21 @@ enum Command {
         #[command(flatten)]
         common: ExperimentArgs,
     },
+    /// Ours: looping keyframe worlds in the style of DynaBARN (N discs of 0.5 m at 0.5-2 m/s,
+    /// 20 x 20 m, 60 s limit): strict success, collisions, timeouts, arrival per planner
+    Looping {
+        /// Seeded cases per disc count.
+        #[arg(long, default_value_t = 100)]
+        cases: usize,
+        /// First seed (case i uses seed + i).
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// Disc counts, comma-separated.
+        #[arg(long, default_value = "5,10,15", value_delimiter = ',')]
+        discs: Vec<usize>,
+        #[command(flatten)]
+        common: ExperimentArgs,
+    },
     /// Run every experiment with the paper's settings; refresh RESULTS.md and results/.
     Report {
         /// Folder of scenario files.
@@ -473,6 +488,25 @@ fn run_experiment(command: Command) -> Result<(), String> {
             emit(
                 &common,
                 report::crowd_output(cases, seed, &humans, run_opts(common.jobs)?)?,
+            )
+        }
+        Command::Looping {
+            cases,
+            seed,
+            discs,
+            common,
+        } => {
+            if cases == 0 || cases > 100_000 {
+                return Err(format!("--cases must be between 1 and 100000, got {cases}"));
+            }
+            if discs.is_empty() || discs.len() > 20 || discs.iter().any(|n| *n == 0 || *n > 100) {
+                return Err(format!(
+                    "--discs must be 1 to 20 disc counts between 1 and 100, got {discs:?}"
+                ));
+            }
+            emit(
+                &common,
+                report::looping_output(cases, seed, &discs, run_opts(common.jobs)?)?,
             )
         }
         Command::Report {

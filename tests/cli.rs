@@ -602,3 +602,30 @@ fn apf_crowd_reports_the_circle_crossing_and_refuses_bad_sizes() {
     assert_eq!(bad.status.code(), Some(2), "a crowd of 0 is a usage error");
     assert!(String::from_utf8_lossy(&bad.stderr).contains("--humans must be"));
 }
+
+/// Ours (issue 16): `apf looping` reports the yardstick and robust, and refuses bad counts.
+#[test]
+fn apf_looping_reports_every_planner_and_refuses_bad_counts() {
+    let out = apf(&["looping", "--cases", "4", "--discs", "5", "--format", "csv"]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "stderr: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let csv = String::from_utf8_lossy(&out.stdout);
+    let yard = csv
+        .lines()
+        .find(|l| l.contains("Space-time (yardstick)"))
+        .unwrap_or_else(|| panic!("a yardstick row:\n{csv}"));
+    let cells: Vec<&str> = yard.split(',').collect();
+    assert_eq!(
+        cells[3].parse::<f64>().ok(),
+        Some(100.0),
+        "the yardstick crosses every case: {yard}"
+    );
+    assert!(csv.contains("Robust APF (ours)"));
+    let bad = apf(&["looping", "--discs", "1000"]);
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("--discs must be"));
+}

@@ -134,11 +134,11 @@ pub struct Trial {
     pub time_ratio: Option<f64>,
 }
 
-/// Run `planner` on `s`.
+/// Run `planner` on `s` (a crowd case: the 25 s limit).
 #[must_use]
 pub fn trial(s: &Scenario, planner: Planner, seed: u64) -> Trial {
     match Context::new(s) {
-        Ok(ctx) => trial_in(&ctx, planner, seed),
+        Ok(ctx) => trial_in(&ctx, planner, seed, TIME_LIMIT),
         Err(_) => Trial {
             verdict: Verdict::Timeout,
             arrival: None,
@@ -147,9 +147,10 @@ pub fn trial(s: &Scenario, planner: Planner, seed: u64) -> Trial {
     }
 }
 
-/// Run `planner` in an already built context (its yardsticks shared between planners).
+/// Run `planner` in an already built context (its yardsticks shared between planners); a
+/// success must arrive within `limit` seconds.
 #[must_use]
-pub fn trial_in(ctx: &Context, planner: Planner, seed: u64) -> Trial {
+pub fn trial_in(ctx: &Context, planner: Planner, seed: u64, limit: f64) -> Trial {
     let Ok(r) = ctx.run(planner, None, seed) else {
         return Trial {
             verdict: Verdict::Timeout,
@@ -160,7 +161,7 @@ pub fn trial_in(ctx: &Context, planner: Planner, seed: u64) -> Trial {
     let r = r.result;
     let m = &r.metrics;
     let arrival = r.times.last().copied();
-    let verdict = if m.strict_success && arrival.is_some_and(|t| t <= TIME_LIMIT) {
+    let verdict = if m.strict_success && arrival.is_some_and(|t| t <= limit) {
         Verdict::Success
     } else if r.outcome == Outcome::Collision
         || !m.segments_clear
@@ -181,16 +182,59 @@ pub fn trial_in(ctx: &Context, planner: Planner, seed: u64) -> Trial {
 /// The sweep: table `crowd` (per crowd size and planner) and the success rates per planner
 /// for a figure (`(label, [(n, success %)])`).
 pub fn run(cases: usize, seed: u64, humans: &[usize], opts: RunOptions) -> (Table, Vec<Series>) {
-    let jobs: Vec<(usize, u64)> = humans
+    let (rows, series) = sweep_cases(
+        "crowd",
+        humans,
+        cases,
+        seed,
+        TIME_LIMIT,
+        opts,
+        crowd_scenario,
+    );
+    let table = Table {
+        name: "crowd".into(),
+        title: format!(
+            "Ours: circle crossing in the style of CrowdNav (N humans of 0.3 m at 1 m/s across a 4 m circle, non-reactive; vehicle 0.3 m at 1 m/s, 25 s limit), {cases} seeded cases per N (seeds {seed}..{}); strict success = reached, never touching a human at any instant; a straight crossing takes 8 s",
+            seed + cases as u64
+        ),
+        columns: vec![
+            col("humans", "Humans"),
+            col("planner", "Planner"),
+            col("cases", "Cases"),
+            col("success_rate", "Strict success (%)"),
+            col("success_ci", "95 % CI (%)"),
+            col("collision_rate", "Collision (%)"),
+            col("timeout_rate", "Timeout (%)"),
+            col("arrival_median", "Arrival of successes, median (s)"),
+            col("time_ratio_median", "Time ratio median"),
+        ],
+        rows,
+    };
+    (table, series)
+}
+
+/// Every planner of [`PLANNERS`] on `cases` seeded scenes per size: the rows (size, planner,
+/// cases, success, its Wilson interval, collision, timeout, median arrival, median time ratio)
+/// and the success rates per planner for a figure.
+pub fn sweep_cases(
+    label: &str,
+    sizes: &[usize],
+    cases: usize,
+    seed: u64,
+    limit: f64,
+    opts: RunOptions,
+    scene: impl Fn(usize, u64) -> Scenario + Sync,
+) -> (Vec<Vec<Cell>>, Vec<Series>) {
+    let jobs: Vec<(usize, u64)> = sizes
         .iter()
         .flat_map(|&n| (0..cases as u64).map(move |i| (n, seed + i)))
         .collect();
-    let results = run_all("crowd", &jobs, opts, |&(n, case)| {
-        let s = crowd_scenario(n, case);
+    let results = run_all(label, &jobs, opts, |&(n, case)| {
+        let s = scene(n, case);
         match Context::new(&s) {
             Ok(ctx) => PLANNERS
                 .iter()
-                .map(|&p| trial_in(&ctx, p, case))
+                .map(|&p| trial_in(&ctx, p, case, limit))
                 .collect::<Vec<_>>(),
             Err(_) => vec![
                 Trial {
@@ -207,7 +251,7 @@ pub fn run(cases: usize, seed: u64, humans: &[usize], opts: RunOptions) -> (Tabl
         .iter()
         .map(|p| (p.info().label.to_string(), Vec::new()))
         .collect();
-    for &n in humans {
+    for &n in sizes {
         for (pi, p) in PLANNERS.iter().enumerate() {
             let mine: Vec<Trial> = jobs
                 .iter()
@@ -236,24 +280,5 @@ pub fn run(cases: usize, seed: u64, humans: &[usize], opts: RunOptions) -> (Tabl
             ]);
         }
     }
-    let table = Table {
-        name: "crowd".into(),
-        title: format!(
-            "Ours: circle crossing in the style of CrowdNav (N humans of 0.3 m at 1 m/s across a 4 m circle, non-reactive; vehicle 0.3 m at 1 m/s, 25 s limit), {cases} seeded cases per N (seeds {seed}..{}); strict success = reached, never touching a human at any instant; a straight crossing takes 8 s",
-            seed + cases as u64
-        ),
-        columns: vec![
-            col("humans", "Humans"),
-            col("planner", "Planner"),
-            col("cases", "Cases"),
-            col("success_rate", "Strict success (%)"),
-            col("success_ci", "95 % CI (%)"),
-            col("collision_rate", "Collision (%)"),
-            col("timeout_rate", "Timeout (%)"),
-            col("arrival_median", "Arrival of successes, median (s)"),
-            col("time_ratio_median", "Time ratio median"),
-        ],
-        rows,
-    };
-    (table, series)
+    (rows, series)
 }

@@ -18,6 +18,7 @@ pub mod barn;
 pub mod crowd;
 pub mod density;
 pub mod figures;
+pub mod looping;
 pub mod ours;
 pub mod report;
 pub mod robustness;

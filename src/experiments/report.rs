@@ -259,6 +259,24 @@ pub fn crowd_output(
     Ok((vec![table], vec![("crowd.svg".into(), svg)]))
 }
 
+/// Ours: the looping keyframe worlds (DynaBARN style) with their figure.
+pub fn looping_output(
+    cases: usize,
+    seed: u64,
+    discs: &[usize],
+    opts: RunOptions,
+) -> Result<Output, String> {
+    let (table, series) = super::looping::run(cases, seed, discs, opts);
+    let svg = lines_svg(
+        "Ours: looping worlds, strict success against disc count (60 s limit)",
+        "discs",
+        "strict success (%)",
+        &series,
+        (0.0, 105.0),
+    )?;
+    Ok((vec![table], vec![("looping.svg".into(), svg)]))
+}
+
 /// Ours: the vehicle sweeps (obstacle speed, sensing range) with their figures.
 pub fn vehicle_output(
     fields: usize,
@@ -361,6 +379,10 @@ pub fn all(
         (
             "crowd",
             crowd_output(100, settings.seed, &super::crowd::HUMANS, opts)?,
+        ),
+        (
+            "looping",
+            looping_output(100, settings.seed, &super::looping::DISCS, opts)?,
         ),
     ];
     if let Some(dir) = &settings.barn_dir {

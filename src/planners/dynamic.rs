@@ -10,14 +10,18 @@
 //! with every moving disc it senses, each assumed to keep its current velocity (a tracking
 //! sensor's estimate of position and velocity; what it does after a bounce is not foreseen).
 //!
-//! - A candidate whose step (or wait) would touch a disc's footprint before the next decision
-//!   is out, and so is one that leaves the static world's free space.
-//! - Among the rest the cost is the turn away from the proposed direction, plus a penalty
-//!   growing as the time to contact with the footprint grown by the safety margin falls below
-//!   [`HORIZON`]; waiting costs as much as turning back, so the vehicle waits only when every
-//!   way forward is worse.
-//! - When nothing is out of reach of a disc (a crowd closing in), the candidate with the latest
-//!   contact is taken.
+//! - A candidate whose step (or wait) would come within 2 cm of a disc's footprint before the
+//!   next decision (closest approach in closed form) is out, and so is one that leaves the
+//!   static world's free space.
+//! - Among the rest the cost is the turn away from the proposed direction (0 to 2), plus a
+//!   penalty of up to 16 growing as the time to contact with the footprint grown by the safety
+//!   margin falls below [`HORIZON`] (3 s); waiting costs as much as turning back, so the
+//!   vehicle waits only when every way forward is worse.
+//! - When every candidate is out (a crowd closing in), the one whose closest approach over the
+//!   next half second keeps the most room is taken.
+//!
+//! Tuned (horizon, weight) on seeds 1000-1099 of the crowd and looping sweeps, reported on
+//! seeds 0-99.
 //!
 //! In a moving world a decision is made at least every [`DECISION`] seconds (the step is
 //! capped at `robot_speed * DECISION`), and a wait lasts one such interval, so `times` stay
@@ -35,15 +39,17 @@ use crate::spatial::ObstacleSet;
 use crate::world::Motion;
 
 /// How far ahead (s) the velocity obstacles look.
-pub const HORIZON: f64 = 2.0;
+pub const HORIZON: f64 = 3.0;
 /// The longest time (s) between two decisions in a moving world.
 pub const DECISION: f64 = 0.1;
 /// The gap (m) the hard check keeps beyond the footprint (the judge counts a touch).
 const HARD_GAP: f64 = 0.02;
+/// How far ahead (s) a way out is judged when every motion comes close to a disc.
+const FLEE: f64 = 0.5;
 /// Headings tried besides the proposed one.
 const HEADINGS: usize = 32;
 /// Weight of a contact inside the horizon against a turn (a turn costs 0 to 2).
-const CONTACT_WEIGHT: f64 = 8.0;
+const CONTACT_WEIGHT: f64 = 16.0;
 
 /// The time (s) until a disc at relative position `p` with relative velocity `w` comes within
 /// `r`: 0 when already within and closing, infinite when it never does.
@@ -63,6 +69,19 @@ pub fn time_to_contact(p: DVec2, w: DVec2, r: f64) -> f64 {
         return f64::INFINITY;
     }
     (-b - disc.sqrt()) / a
+}
+
+/// The smallest distance within `[0, horizon]` s between the vehicle and a disc at relative
+/// position `p` moving with relative velocity `w`.
+#[must_use]
+pub fn closest_approach(p: DVec2, w: DVec2, horizon: f64) -> f64 {
+    let a = w.length_squared();
+    let t = if a == 0.0 {
+        0.0
+    } else {
+        (-p.dot(w) / a).clamp(0.0, horizon)
+    };
+    (p + w * t).length()
 }
 
 /// A moving disc as the sensor reports it now.
@@ -117,7 +136,7 @@ impl TimeAware<'_> {
             return Some(want);
         }
         let speed = self.params.robot_speed;
-        // (cost, candidate) among the safe ones; (latest contact, candidate) among all.
+        // (cost, candidate) among the safe ones; (most room, candidate) among all.
         let mut best: Option<(f64, Option<DVec2>)> = None;
         let mut flee: Option<(f64, Option<DVec2>)> = None;
         let mut cands: Vec<Option<DVec2>> = Vec::with_capacity(HEADINGS + 2);
@@ -135,16 +154,20 @@ impl TimeAware<'_> {
                 }
             }
             let u = c.map_or(DVec2::ZERO, |d| d * speed);
-            let (mut hard, mut soft) = (f64::INFINITY, f64::INFINITY);
+            // hard: the closest approach to a footprint before the next decision; soft: the
+            // time to contact with the footprint grown by the margin; room: the closest
+            // approach over the next FLEE seconds (what a way out is judged by).
+            let (mut hard, mut soft, mut room) = (f64::INFINITY, f64::INFINITY, f64::INFINITY);
             for t in &tracks {
                 let (p, w) = (t.center - q, t.velocity - u);
-                hard = hard.min(time_to_contact(p, w, t.radius + HARD_GAP));
+                hard = hard.min(closest_approach(p, w, dt) - t.radius);
+                room = room.min(closest_approach(p, w, FLEE) - t.radius);
                 soft = soft.min(time_to_contact(p, w, t.radius + self.margin));
             }
-            if flee.map_or(true, |(h, _)| hard > h) {
-                flee = Some((hard, c));
+            if flee.map_or(true, |(r, _)| room > r) {
+                flee = Some((room, c));
             }
-            if hard <= dt {
+            if hard <= HARD_GAP {
                 continue;
             }
             let turn = c.map_or(2.0, |d| 1.0 - d.dot(want));
