@@ -559,3 +559,36 @@ fn obstacles_at_does_not_depend_on_the_vehicle() {
         assert_eq!(&got, want, "t = {t}: robot_radius 0.3 moved the disc");
     }
 }
+
+/// Issue 16: the heat map of a moving scene can be drawn at any moment (`setFieldTime`), with
+/// the discs where they are then; a keyframed disc is placed by its keyframes.
+#[test]
+fn the_field_follows_moving_discs_to_the_time_asked() {
+    let mut w = World::new(JsValue::from_str(
+        r#"{"bounds": [0, 0, 10, 10], "start": [1, 1], "goal": [9, 9],
+            "obstacles": [{"center": [2, 5], "radius": 0.5,
+                           "trajectory": {"keyframes": [[0, 2, 5], [4, 8, 5]]}}]}"#,
+    ))
+    .unwrap();
+    let at = |w: &mut World, t: f64| {
+        w.set_field_time(t).unwrap();
+        w.field_image(40, 40, "traditional", 0, None, None).unwrap();
+        w.field_potential().to_vec()
+    };
+    let start = at(&mut w, 0.0);
+    let later = at(&mut w, 4.0);
+    assert_ne!(start, later, "the disc moved from x = 2 to x = 8");
+    // Row of y = 5 (from the top: row 19 or 20 of 40): the peak moved right.
+    let row = |p: &[f64]| -> usize {
+        let r = &p[20 * 40..21 * 40];
+        (0..40).max_by(|&a, &b| r[a].total_cmp(&r[b])).unwrap()
+    };
+    assert!(
+        row(&start) < 12 && row(&later) > 28,
+        "peak columns {} then {}",
+        row(&start),
+        row(&later)
+    );
+    assert_eq!(at(&mut w, 0.0), start, "back at t = 0, the field as edited");
+    assert!(message(w.set_field_time(-1.0).unwrap_err()).contains("finite number >= 0"));
+}

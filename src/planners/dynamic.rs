@@ -4,7 +4,8 @@
 //! The static discs (velocity 0) are the extended loop's world as always (inflation, tangent
 //! heading, boundary following, memory, waypoints of the shortest path among the static discs
 //! for `guided`). Each step that loop proposes a direction; this layer then picks the motion
-//! actually taken among that direction, 32 headings around the circle and **waiting**, by
+//! actually taken among that direction, 32 headings around the circle, each at full or half
+//! speed ([`crate::sim::Decision::Drive`]), and **waiting**, by
 //! velocity obstacles (Fiorini & Shiller 1998): for each candidate velocity (the vehicle's
 //! `robot_speed` along a heading, or standing still) it computes the time to first contact
 //! with every moving disc it senses, each assumed to keep its current velocity (a tracking
@@ -46,6 +47,10 @@ pub const DECISION: f64 = 0.1;
 const HARD_GAP: f64 = 0.02;
 /// How far ahead (s) a way out is judged when every motion comes close to a disc.
 const FLEE: f64 = 0.5;
+/// The slower speed tried (a fraction of `robot_speed`) and what choosing it costs, in units
+/// of a turn back (2).
+const SLOW: f64 = 0.5;
+const SLOW_COST: f64 = 1.0;
 /// Headings tried besides the proposed one.
 const HEADINGS: usize = 32;
 /// Weight of a contact inside the horizon against a turn (a turn costs 0 to 2).
@@ -128,32 +133,35 @@ impl TimeAware<'_> {
             .collect()
     }
 
-    /// The motion to take instead of `want` for a step of `delta` (a direction, or `None`
-    /// to wait `dt`).
-    fn choose(&self, q: DVec2, want: DVec2, delta: f64, dt: f64) -> Option<DVec2> {
+    /// The motion to take instead of `want` for a step of `delta`: a direction and a fraction
+    /// of `robot_speed` (full or [`SLOW`]), or `None` to wait `dt`.
+    fn choose(&self, q: DVec2, want: DVec2, delta: f64, dt: f64) -> Option<(DVec2, f64)> {
         let tracks = self.tracks(q);
         if tracks.is_empty() {
-            return Some(want);
+            return Some((want, 1.0));
         }
         let speed = self.params.robot_speed;
+        type Choice = Option<(DVec2, f64)>;
         // (cost, candidate) among the safe ones; (most room, candidate) among all.
-        let mut best: Option<(f64, Option<DVec2>)> = None;
-        let mut flee: Option<(f64, Option<DVec2>)> = None;
-        let mut cands: Vec<Option<DVec2>> = Vec::with_capacity(HEADINGS + 2);
-        cands.push(Some(want));
-        for k in 0..HEADINGS {
-            let a = std::f64::consts::TAU * k as f64 / HEADINGS as f64;
-            cands.push(Some(DVec2::from_angle(a).rotate(want)));
+        let mut best: Option<(f64, Choice)> = None;
+        let mut flee: Option<(f64, Choice)> = None;
+        let mut cands: Vec<Choice> = Vec::with_capacity(2 * HEADINGS + 3);
+        for f in [1.0, SLOW] {
+            cands.push(Some((want, f)));
+            for k in 0..HEADINGS {
+                let a = std::f64::consts::TAU * k as f64 / HEADINGS as f64;
+                cands.push(Some((DVec2::from_angle(a).rotate(want), f)));
+            }
         }
         cands.push(None);
         let known = self.inner.known(q);
         for c in cands {
-            if let Some(d) = c {
-                if !self.inner.step_clear(q, d, delta, &known) {
+            if let Some((d, f)) = c {
+                if !self.inner.step_clear(q, d, delta * f, &known) {
                     continue;
                 }
             }
-            let u = c.map_or(DVec2::ZERO, |d| d * speed);
+            let u = c.map_or(DVec2::ZERO, |(d, f)| d * speed * f);
             // hard: the closest approach to a footprint before the next decision; soft: the
             // time to contact with the footprint grown by the margin; room: the closest
             // approach over the next FLEE seconds (what a way out is judged by).
@@ -162,7 +170,11 @@ impl TimeAware<'_> {
                 let (p, w) = (t.center - q, t.velocity - u);
                 hard = hard.min(closest_approach(p, w, dt) - t.radius);
                 room = room.min(closest_approach(p, w, FLEE) - t.radius);
-                soft = soft.min(time_to_contact(p, w, t.radius + self.margin));
+                // A disc standing still (a human who has arrived) is kept clear like a still
+                // disc, by the hard check alone: a margin around it could wall off a goal.
+                if t.velocity != DVec2::ZERO {
+                    soft = soft.min(time_to_contact(p, w, t.radius + self.margin));
+                }
             }
             if flee.map_or(true, |(r, _)| room > r) {
                 flee = Some((room, c));
@@ -170,7 +182,8 @@ impl TimeAware<'_> {
             if hard <= HARD_GAP {
                 continue;
             }
-            let turn = c.map_or(2.0, |d| 1.0 - d.dot(want));
+            // Turning costs 0 to 2, going slow half a turn back, waiting as much as turning back.
+            let turn = c.map_or(2.0, |(d, f)| 1.0 - d.dot(want) + (1.0 - f) * SLOW_COST);
             let contact = if soft < HORIZON {
                 CONTACT_WEIGHT * (HORIZON - soft) / HORIZON
             } else {
@@ -183,7 +196,7 @@ impl TimeAware<'_> {
         }
         match best.or(flee) {
             Some((_, c)) => c,
-            None => Some(want),
+            None => Some((want, 1.0)),
         }
     }
 }
@@ -215,9 +228,17 @@ impl Policy for TimeAware<'_> {
                 let delta = delta.min(self.params.robot_speed * DECISION);
                 let dt = delta / self.params.robot_speed;
                 match self.choose(q, dir, delta, dt) {
-                    Some(dir) => {
+                    Some((dir, f)) if f >= 1.0 => {
                         self.time += dt;
                         Decision::Move { dir, delta }
+                    }
+                    Some((dir, f)) => {
+                        self.time += dt;
+                        Decision::Drive {
+                            dir,
+                            delta: delta * f,
+                            seconds: dt,
+                        }
                     }
                     None => {
                         self.time += dt;

@@ -70,6 +70,16 @@ pub enum Decision {
     },
     /// Nothing moves this iteration; decide again in the next (the policy changed its mode).
     Again,
+    /// Ours: move `delta` metres along `dir` taking `seconds` (at least `delta / robot_speed`):
+    /// the time-aware planners' slower speeds.
+    Drive {
+        /// Unit direction wanted.
+        dir: DVec2,
+        /// Step length (m).
+        delta: f64,
+        /// How long the step takes (s).
+        seconds: f64,
+    },
     /// Ours: stand still for `seconds` while the world moves on (a path point repeats, with a
     /// step of 0 m and the time advanced).
     Wait {
@@ -121,8 +131,13 @@ pub fn simulate<P: Policy, W: Surroundings>(
         }
         // Sense, decide.
         let seen = world.sensed(q);
-        let (dir, delta) = match policy.decide(q, &path, seen, &mut events) {
-            Decision::Move { dir, delta } => (dir, delta),
+        let (dir, delta, seconds) = match policy.decide(q, &path, seen, &mut events) {
+            Decision::Move { dir, delta } => (dir, delta, None),
+            Decision::Drive {
+                dir,
+                delta,
+                seconds,
+            } => (dir, delta, Some(seconds)),
             Decision::Again => continue,
             Decision::Wait { seconds } => {
                 path.push(q);
@@ -144,7 +159,10 @@ pub fn simulate<P: Policy, W: Surroundings>(
         q += dir * delta;
         path.push(q);
         steps.push(delta);
-        world.advance(delta);
+        match seconds {
+            None => world.advance(delta),
+            Some(s) => world.wait(s),
+        }
         policy.moved(dir);
         // Judge: on or inside an obstacle's disc.
         if world.collides(q) {

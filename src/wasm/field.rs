@@ -90,13 +90,17 @@ impl World {
         fixed: Option<heatmap::Scale>,
     ) -> Result<heatmap::Scale, JsError> {
         let s = &self.scenario;
+        // Ours: in a moving scene, the discs where they are at the picture's time.
+        let moved = (self.field_time > 0.0 && s.moving()).then(|| {
+            crate::world::Motion::of(s).discs_at(&s.obstacles, &s.bounds_rect(), self.field_time)
+        });
         self.raster
             .sample(
                 &s.bounds_rect(),
                 nx,
                 ny,
                 target,
-                &s.obstacles,
+                moved.as_deref().unwrap_or(&s.obstacles),
                 &s.params,
                 kind,
                 false,
@@ -188,6 +192,20 @@ impl World {
         })
     }
 
+    /// Ours: the time (s) at which `paintField` and `contours` place the discs of a moving
+    /// scene (the page sets it to the robot's moment during playback); 0, the default, is the
+    /// scene as edited.
+    #[wasm_bindgen(js_name = setFieldTime)]
+    pub fn set_field_time(&mut self, t: f64) -> Result<(), JsError> {
+        if !t.is_finite() || t < 0.0 {
+            return Err(JsError::new(&format!(
+                "the field's time must be a finite number >= 0, got {t}"
+            )));
+        }
+        self.field_time = t;
+        Ok(())
+    }
+
     /// Paint the potential of `field` toward `(tx, ty)` (default: the goal) into `ctx`, an
     /// `OffscreenCanvas` 2-D context, at `nx` x `ny` pixels (the canvas is resized to that):
     /// sampling, colours and `putImageData` all happen here, in Rust, with buffers reused from
@@ -252,12 +270,21 @@ impl World {
         let target = self.target_or_goal(tx, ty).map_err(js_err)?;
         check_levels(levels)?;
         let s = &self.scenario;
+        let moved = (self.field_time > 0.0 && s.moving()).then(|| {
+            let now = crate::world::Motion::of(s).footprint_at(
+                &s.obstacles,
+                &s.bounds_rect(),
+                self.field_time,
+                &s.params,
+            );
+            crate::spatial::ObstacleSet::new(&now, s.params.rho0)
+        });
         let g = sample_potential(
             &s.bounds_rect(),
             nx,
             ny,
             target,
-            &self.ctx.obstacles,
+            moved.as_ref().unwrap_or(&self.ctx.obstacles),
             &s.params,
             kind,
         )

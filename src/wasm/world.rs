@@ -34,6 +34,8 @@ pub struct World {
     pub(super) last: Option<PlanResult>,
     /// Field buffers reused from frame to frame (`paintField`, `fieldImage`).
     pub(super) raster: Raster,
+    /// Ours: the time at which the field places moving discs (`setFieldTime`).
+    pub(super) field_time: f64,
 }
 
 // Rust-only helpers.
@@ -46,6 +48,7 @@ impl World {
             ctx,
             last: None,
             raster: Raster::new(),
+            field_time: 0.0,
         })
     }
 

@@ -14,7 +14,7 @@
 // paints. `changed()` below is the one path every edit takes.
 import init, { World, validateScenario, randomScenario, planners, toggleInfo } from '../pkg/apf.js';
 import { $, showError, clearError, errorText } from './dom.js';
-import { model, ui, registry, GHOSTS, LIVE_YARDSTICK, fieldKind, heatKind, gridSize, fullToggles } from './model.js';
+import { model, ui, registry, GHOSTS, LIVE_YARDSTICK, fieldKind, heatKind, gridSize, fullToggles, sceneMoves } from './model.js';
 import { results, resultOk, targetAt, accept, recordTiming } from './results.js';
 import * as pipeline from './pipeline.js';
 import { recordHistory, undo as undoStep, redo as redoStep } from './history.js';
@@ -67,9 +67,12 @@ function buildJob() {
     const [nx, ny] = heatSize();
     const [cx, cy] = gridSize(CONTOUR_CELLS);
     const sc = ui.sharedScale;
-    wants.field = { nx, ny, kind, tx, ty, contours: ui.layers.contours ? CONTOUR_LEVELS : 0, contourNx: cx, contourNy: cy,
+    // Ours: in a moving scene the field follows the discs to the robot's moment.
+    const times = resultOk() && sceneMoves() ? results.result.times : null;
+    const ft = times && times.length && idx > 0 ? times[Math.min(idx, times.length - 1)] : 0;
+    wants.field = { nx, ny, kind, tx, ty, t: ft, contours: ui.layers.contours ? CONTOUR_LEVELS : 0, contourNx: cx, contourNy: cy,
       scaleMin: sc ? sc.min : undefined, scaleMax: sc ? sc.max : undefined,
-      key: `${nx}x${ny}|${kind}|${tx}|${ty}|${ui.layers.contours}|${sc ? `${sc.min},${sc.max}` : ''}` };
+      key: `${nx}x${ny}|${kind}|${tx}|${ty}|${ft}|${ui.layers.contours}|${sc ? `${sc.min},${sc.max}` : ''}` };
   }
   if (ui.layers.arrows) {
     const [nx, ny] = gridSize(ARROW_CELLS);

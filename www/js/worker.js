@@ -44,6 +44,8 @@ function paintField(job, f) {
     heat = { canvas, ctx: canvas.getContext('2d') };
   }
   const t0 = performance.now();
+  // Ours: a moving scene's field at the robot's moment during playback (0: as edited).
+  world.setFieldTime(f.t ?? 0);
   const scale = world.paintField(heat.ctx, f.nx, f.ny, f.kind, f.tx, f.ty, f.scaleMin, f.scaleMax);
   const contours = f.contours > 0 ? world.contours(f.contourNx, f.contourNy, f.kind, f.contours, f.tx, f.ty) : null;
   const t1 = performance.now();
