@@ -149,6 +149,19 @@ export function setupControls(app) {
     if (edit(`Obstacle ${sel.index + 1} radius`, () => model.world.resizeObstacle(sel.index, Number($('sel-radius').value)))) app.changed();
     else app.updateSelection();
   });
+  // Typed coordinates for the selection (a way to place start, goal and obstacles without a
+  // drag, WCAG 2.5.7).
+  for (const id of ['sel-x', 'sel-y']) {
+    $(id).addEventListener('change', () => {
+      const sel = model.selected;
+      if (!sel) return;
+      const x = Number($('sel-x').value); const y = Number($('sel-y').value);
+      const ok = sel.kind === 'start' ? edit('Start', () => model.world.setStart(x, y))
+        : sel.kind === 'goal' ? edit('Goal', () => model.world.setGoal(x, y))
+          : edit(`Obstacle ${sel.index + 1}`, () => model.world.moveObstacle(sel.index, x, y));
+      if (ok) app.changed(); else app.updateSelection();
+    });
+  }
   for (const id of ['sel-vx', 'sel-vy']) {
     $(id).addEventListener('change', () => {
       const sel = model.selected;

@@ -25,11 +25,15 @@ function eventWorld(ev) {
 }
 
 export function hitTest([x, y], pointerType = 'mouse') {
-  // 9 CSS px around a target for a mouse, 14 for a finger (at least a 28 px wide target).
-  const tol = (pointerType === 'mouse' || pointerType === 'pen' ? 9 : 14) / canvasState.view.scale;
-  const near = (p, r) => Math.hypot(p[0] - x, p[1] - y) <= r + tol;
-  if (near(model.scene.start, 0)) return { kind: 'start' };
-  if (near(model.scene.goal, 0)) return { kind: 'goal' };
+  // 9 CSS px around a target for a mouse, 22 for a finger (a 44 px wide target, WCAG 2.5.5).
+  const tol = (pointerType === 'mouse' || pointerType === 'pen' ? 9 : 22) / canvasState.view.scale;
+  // Start and goal: the nearer of the two within reach.
+  const dStart = Math.hypot(model.scene.start[0] - x, model.scene.start[1] - y);
+  const dGoal = Math.hypot(model.scene.goal[0] - x, model.scene.goal[1] - y);
+  let handle = null;
+  let handleGap = Infinity;
+  if (dStart <= tol) { handle = { kind: 'start' }; handleGap = dStart; }
+  if (dGoal <= tol && dGoal < handleGap) { handle = { kind: 'goal' }; handleGap = dGoal; }
   // Obstacles where they are drawn (a moving scene shows them at the robot's moment): the
   // nearest one whose disc (plus the tolerance) holds the point, by distance to its surface,
   // so a tap on an obstacle's centre never grabs a neighbour whose rim is also in reach.
@@ -41,6 +45,8 @@ export function hitTest([x, y], pointerType = 'mouse') {
     const gap = Math.hypot(o.center[0] - x, o.center[1] - y) - o.radius;
     if (gap <= tol && gap < bestGap) { best = i; bestGap = gap; }
   }
+  // Start and goal (small point handles) come first, the nearer of the two.
+  if (handle) return handle;
   if (best !== null) return { kind: 'obstacle', index: best };
   return null;
 }

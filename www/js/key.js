@@ -1,6 +1,6 @@
 // The key under the map (and in Save PNG): every symbol the frame shows, in words, with the
 // step-size bins of the run and the heat-map scale with ticks. Owns no state.
-import { dot, arrow, binColor, forceParts } from './view.js';
+import { dot, square, arrow, binColor, forceParts } from './view.js';
 import { heatTicks } from './util.js';
 
 // ---- the key (legend) -------------------------------------------------------------------------
@@ -17,9 +17,9 @@ function keyItems(info) {
     ctx.strokeStyle = color; ctx.lineWidth = width; ctx.setLineDash(dash);
     ctx.beginPath(); ctx.moveTo(x, y); ctx.lineTo(x + 22, y); ctx.stroke();
   });
-  items.push([sw((c, x, y) => dot(c, [x + 11, y], '#067647', 6)), 'start (drag it, or key s)']);
-  items.push([sw((c, x, y) => { dot(c, [x + 11, y], '#b42318', 6); c.strokeStyle = '#b42318'; c.setLineDash([2, 3]); c.beginPath(); c.arc(x + 11, y, 9, 0, 7); c.stroke(); }),
-    'goal, dashed: goal tolerance (drag it, or key g)']);
+  items.push([sw((c, x, y) => dot(c, [x + 11, y], '#067647', 6)), 'start (disc; drag it, or key s)']);
+  items.push([sw((c, x, y) => { square(c, [x + 11, y], '#b42318', 6); c.strokeStyle = '#b42318'; c.setLineDash([2, 3]); c.beginPath(); c.arc(x + 11, y, 9, 0, 7); c.stroke(); }),
+    'goal (square), dashed: goal tolerance (drag it, or key g)']);
   items.push([sw((c, x, y) => { c.fillStyle = '#3d4450'; c.beginPath(); c.arc(x + 11, y, 6, 0, 7); c.fill(); }), 'obstacle (drag; wheel, +/- or pinch resize)']);
   if (L.influence && f.scene.obstacles.length <= 300) {
     items.push([sw((c, x, y) => { c.strokeStyle = 'rgba(30,30,30,0.6)'; c.setLineDash([4, 4]); c.beginPath(); c.arc(x + 11, y, 7, 0, 7); c.stroke(); }),

@@ -43,6 +43,7 @@ export function updateOutcome() {
     el.dataset.outcome = 'refused';
     el.dataset.strict = '';
     el.dataset.ratio = '';
+    describeScene(el.textContent);
     return;
   }
   if (!resultOk()) {
@@ -72,6 +73,16 @@ export function updateOutcome() {
   el.dataset.strict = String(r.metrics.strict_success);
   el.dataset.ratio = ratio === null ? '' : String(ratio);
   el.dataset.timeRatio = m.time_ratio == null ? '' : String(m.time_ratio);
+  describeScene(el.textContent);
+}
+
+// The scene, the path and the outcome in words, for a screen reader (the map's description).
+function describeScene(outcome) {
+  const s = model.scene;
+  const desc = $('scene-desc');
+  if (!desc) return;
+  const moving = s.obstacles.filter((o) => o.velocity || o.trajectory).length;
+  desc.textContent = `${s.name || 'Custom scene'}: a map ${s.bounds[2] - s.bounds[0]} by ${s.bounds[3] - s.bounds[1]} m with ${s.obstacles.length} obstacle${s.obstacles.length === 1 ? '' : 's'}${moving ? ` (${moving} moving)` : ''}; start at ${pt(s.start)}, goal at ${pt(s.goal)}. ${outcome}`;
 }
 
 export function updateStory() {
@@ -216,6 +227,14 @@ export function updateCharts() {
 export function updateSelection() {
   const sel = model.selected;
   const input = $('sel-radius');
+  // Where the selection is, typed or read (start, goal or an obstacle).
+  const at = !sel ? null : sel.kind === 'start' ? model.scene.start : sel.kind === 'goal' ? model.scene.goal
+    : sel.index < model.scene.obstacles.length ? model.scene.obstacles[sel.index].center : null;
+  for (const [id, k] of [['sel-x', 0], ['sel-y', 1]]) {
+    $(id).disabled = !at;
+    if (!at) $(id).value = '';
+    else if (document.activeElement !== $(id)) $(id).value = String(+at[k].toPrecision(6));
+  }
   if (sel && sel.kind === 'obstacle' && sel.index < model.scene.obstacles.length) {
     const o = model.scene.obstacles[sel.index];
     $('selection').textContent = `obstacle ${sel.index + 1} at ${pt(o.center)}`;

@@ -48,8 +48,8 @@ export function paint() {
   const ok = resultOk();
   const ghosts = [];
   if (ok && ui.compareOn) {
-    for (const [name, color] of GHOSTS) {
-      if (results.compare[name]) ghosts.push({ path: results.compare[name].path, color, label: name });
+    for (const [name, color, dash] of GHOSTS) {
+      if (results.compare[name]) ghosts.push({ path: results.compare[name].path, color, dash, label: name });
     }
   }
   if (ok && results.shortest && (ui.layers.shortest || ui.compareOn)) {

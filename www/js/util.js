@@ -142,8 +142,8 @@ export function humanize(text) {
 // What to do next after a refused edit of `what` ("Start", "Goal", "Obstacle 3", "Parameter
 // k_rep", ...).
 export function nextStep(what) {
-  if (/^(Start|Goal)/.test(what)) return `Move the ${what.toLowerCase()} out of the obstacle (and its reach); the last good position is kept.`;
+  if (/^(Start|Goal)/.test(what)) return `Move the ${what.toLowerCase()} to a free spot inside the map, clear of every obstacle; the last good position is kept.`;
   if (/^Obstacle/.test(what) || /^Add obstacle/.test(what)) return 'Put it where it covers neither the start nor the goal, or make it smaller; the scene is unchanged.';
-  if (/^Parameter|^Reset parameters/.test(what)) return 'Enter a value inside the range shown next to the slider; the last good value is kept.';
+  if (/^Parameter|^Reset parameters/.test(what)) return 'Enter a value within these limits; the last good value is kept.';
   return 'The scene is unchanged; undo (Ctrl+Z) goes back further.';
 }

@@ -59,6 +59,19 @@ function polyline(ctx, view, path, style, width, dash = []) {
   ctx.restore();
 }
 
+// A filled square of half-side `size` with a white rim (the goal's symbol).
+export function square(ctx, [x, y], color, size = 7) {
+  ctx.save();
+  ctx.fillStyle = color;
+  ctx.strokeStyle = '#ffffff';
+  ctx.lineWidth = 1.5;
+  ctx.beginPath();
+  ctx.rect(x - size, y - size, 2 * size, 2 * size);
+  ctx.fill();
+  ctx.stroke();
+  ctx.restore();
+}
+
 export function dot(ctx, [x, y], color, size = 7) {
   ctx.save();
   ctx.fillStyle = color;
@@ -375,7 +388,8 @@ export function draw(ctx, view, s) {
   ctx.setLineDash([2, 3]);
   ctx.beginPath(); ctx.arc(g[0], g[1], params.goal_tolerance * view.scale, 0, 2 * Math.PI); ctx.stroke();
   ctx.restore();
-  dot(ctx, g, '#b42318', 8);
+  // The goal is a square and the start a disc: they differ in shape, not only in colour.
+  square(ctx, g, '#b42318', 8);
   dot(ctx, view.toPx(scene.start), '#067647', 8);
   if (s.mark) {
     const [mx, my] = view.toPx(s.mark.at);

@@ -1,0 +1,115 @@
+// A page no learner can misread (issue 18, more parts): messages where the user acts, touch
+// targets, typed coordinates, a description for screen readers, shapes as well as colours,
+// reduced motion.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { startSession, selectScenario, settle, settledState, artifacts } from './harness.mjs';
+
+let session;
+before(async () => { session = await startSession(); });
+after(async () => { await session?.close(); });
+
+test('a message appears right under the outcome, above the fold, with Cancel beside the outcome', async () => {
+  for (const [width, height] of [[1280, 800], [390, 844]]) {
+    const { page } = await session.openPage({ width, height });
+    await selectScenario(page, 's3_u_trap.json');
+    // A bad edit from the page's own box: a step_min above step_max is refused with a message.
+    const err = await page.evaluate(async () => { try { await window.playground.setParam('step_min', 99); return null; } catch (e) { return String(e); } });
+    assert.ok(err, 'the hook refuses step_min 99');
+    const msg = page.locator('#message');
+    await msg.waitFor({ state: 'visible' });
+    const box = await msg.boundingBox();
+    const outcome = await page.locator('#outcome').boundingBox();
+    assert.ok(box.y >= outcome.y && box.y - (outcome.y + outcome.height) < 80, `the message (y = ${box.y}) sits under the outcome (y = ${outcome.y})`);
+    if (width > 900) assert.ok(box.y + box.height <= height, `at ${width}x${height} the message is on screen without scrolling (bottom ${box.y + box.height})`);
+    // The cancel row sits between the outcome and the message.
+    const order = await page.evaluate(() => {
+      const ids = ['outcome', 'cancel', 'message'];
+      const at = ids.map((id) => document.getElementById(id));
+      return at[0].compareDocumentPosition(at[1]) & Node.DOCUMENT_POSITION_FOLLOWING && at[1].compareDocumentPosition(at[2]) & Node.DOCUMENT_POSITION_FOLLOWING;
+    });
+    assert.ok(order, 'outcome, Cancel, message in that order');
+    await page.screenshot({ path: `${artifacts}/message-under-outcome-${width}.png` });
+    await page.context().close();
+  }
+});
+
+test('on a touch screen every control is at least 44 px tall and taps have 44 px of reach', async () => {
+  const ctx = await session.browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+  const { page } = await session.openPage({ context: ctx });
+  const coarse = await page.evaluate(() => matchMedia('(pointer: coarse)').matches);
+  assert.ok(coarse, 'a touch phone reports a coarse pointer');
+  const small = await page.evaluate(() => [...document.querySelectorAll('button, select, input[type="number"]')]
+    .filter((e) => e.offsetParent !== null)
+    .map((e) => ({ id: e.id || e.textContent.trim().slice(0, 20), h: e.getBoundingClientRect().height }))
+    .filter((e) => e.h < 43.5));
+  assert.deepEqual(small, [], 'no visible control under 44 px');
+  // A tap 18 px from the start, off any obstacle, still takes the start.
+  await selectScenario(page, 's1_open.json');
+  const s = (await settledState(page)).scene;
+  await page.locator('#scene').scrollIntoViewIfNeeded();
+  const at = await page.evaluate((c) => window.playground.worldToClient(c), s.start);
+  await page.touchscreen.tap(at[0] + 18, at[1]);
+  assert.match(await page.locator('#selection').textContent(), /^start/);
+  await ctx.close();
+});
+
+test('start, goal and an obstacle can be placed by typing coordinates, no drag needed', async () => {
+  const { page } = await session.openPage();
+  await selectScenario(page, 's1_open.json');
+  await page.locator('#scene').focus();
+  await page.keyboard.press('s');
+  await page.locator('#sel-x').fill('3.5');
+  await page.locator('#sel-x').press('Enter');
+  await page.locator('#sel-y').fill('4.25');
+  await page.locator('#sel-y').press('Enter');
+  await settle(page);
+  let st = await settledState(page);
+  assert.deepEqual(st.scene.start, [3.5, 4.25], 'the start went where typed');
+  await page.locator('#scene').focus();
+  await page.keyboard.press('g');
+  assert.equal(await page.locator('#sel-x').isDisabled(), false, 'the goal is selected and its box enabled');
+  await page.locator('#sel-y').fill('12');
+  await page.locator('#sel-y').press('Enter');
+  await settle(page);
+  st = await settledState(page);
+  assert.equal(st.scene.goal[1], 12);
+  if (st.scene.obstacles.length) {
+    await page.locator('#scene').focus();
+    await page.keyboard.press(']');
+    await page.locator('#sel-x').fill('9');
+    await page.locator('#sel-x').press('Enter');
+    await settle(page);
+    st = await settledState(page);
+    assert.ok(st.scene.obstacles.some((o) => o.center[0] === 9), 'the selected obstacle moved to x = 9');
+  }
+  await page.context().close();
+});
+
+test('the map is described in words, start and goal differ in shape, compare paths in dash', async () => {
+  const { page } = await session.openPage();
+  await selectScenario(page, 's3_u_trap.json');
+  await settle(page);
+  const desc = await page.locator('#scene-desc').textContent();
+  assert.match(desc, /16 obstacles; start at .* goal at .*Outcome \(/, desc);
+  assert.equal(await page.locator('#scene').getAttribute('aria-describedby'), 'scene-desc');
+  for (const id of ['key', 'charts', 'sweep-chart']) assert.equal(await page.locator(`#${id}`).getAttribute('role'), 'img', `#${id} is an image to assistive technology`);
+  const key = await page.evaluate(() => window.playground.key());
+  assert.ok(key.some((l) => /^goal \(square\)/.test(l)) && key.some((l) => /^start \(disc/.test(l)), key.join(' | '));
+  assert.equal(await page.locator('#selection').getAttribute('aria-live'), 'polite', 'selection changes are announced');
+  await page.context().close();
+});
+
+test('reduced motion is honoured and disabled controls look disabled', async () => {
+  const ctx = await session.browser.newContext({ viewport: { width: 1280, height: 800 }, reducedMotion: 'reduce' });
+  const { page } = await session.openPage({ context: ctx });
+  const undo = await page.evaluate(() => {
+    const b = document.getElementById('undo');
+    const cs = getComputedStyle(b);
+    return { disabled: b.disabled, opacity: Number(cs.opacity), transition: cs.transitionDuration };
+  });
+  assert.equal(undo.disabled, true);
+  assert.ok(undo.opacity < 0.6, `a disabled Undo is dimmed (opacity ${undo.opacity})`);
+  assert.equal(undo.transition, '0s');
+  await ctx.close();
+});
