@@ -16,12 +16,12 @@
 //!   static world's free space.
 //! - Among the rest the cost is the turn away from the proposed direction (0 to 2), plus a
 //!   penalty of up to 16 growing as the time to contact with the footprint grown by the safety
-//!   margin falls below [`HORIZON`] (3 s); waiting costs as much as turning back, so the
+//!   margin (at most 0.1 m for a moving disc) falls below [`HORIZON`] (3 s); waiting costs as much as turning back, so the
 //!   vehicle waits only when every way forward is worse.
 //! - When every candidate is out (a crowd closing in), the one whose closest approach over the
 //!   next half second keeps the most room is taken.
 //!
-//! Tuned (horizon, weight) on seeds 1000-1099 of the crowd and looping sweeps, reported on
+//! Tuned (horizon, weight, the moving margin) on seeds 1000-1099 of the crowd and looping sweeps, reported on
 //! seeds 0-99.
 //!
 //! In a moving world a decision is made at least every [`DECISION`] seconds (the step is
@@ -45,6 +45,8 @@ pub const HORIZON: f64 = 3.0;
 pub const DECISION: f64 = 0.1;
 /// The gap (m) the hard check keeps beyond the footprint (the judge counts a touch).
 const HARD_GAP: f64 = 0.02;
+/// The most margin (m) the soft penalty keeps from a moving disc (the safety margin, capped).
+const MOVING_MARGIN: f64 = 0.1;
 /// How far ahead (s) a way out is judged when every motion comes close to a disc.
 const FLEE: f64 = 0.5;
 /// The slower speed tried (a fraction of `robot_speed`) and what choosing it costs, in units
@@ -173,7 +175,11 @@ impl TimeAware<'_> {
                 // A disc standing still (a human who has arrived) is kept clear like a still
                 // disc, by the hard check alone: a margin around it could wall off a goal.
                 if t.velocity != DVec2::ZERO {
-                    soft = soft.min(time_to_contact(p, w, t.radius + self.margin));
+                    soft = soft.min(time_to_contact(
+                        p,
+                        w,
+                        t.radius + self.margin.min(MOVING_MARGIN),
+                    ));
                 }
             }
             if flee.map_or(true, |(r, _)| room > r) {
