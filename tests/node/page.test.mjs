@@ -79,9 +79,11 @@ test('errors read like a person wrote them and say what to do next', () => {
   assert.equal(humanize('step_min (0.9) must not exceed step_max (0.5)'), 'step_min (0.9) must not exceed step_max (0.5)', 'short numbers stay');
   assert.equal(roundForHumans(0.0004567), '0.000457');
   assert.equal(humanize('obstacles[0].radius must be >= 0, got -1'), "obstacle 1's radius must be >= 0, got -1");
-  assert.match(nextStep('Goal'), /Move the goal out of the obstacle/);
+  // Right for a goal inside an obstacle and for one dragged off the map alike.
+  assert.match(nextStep('Goal'), /Move the goal to a free spot inside the map, clear of every obstacle/);
   assert.match(nextStep('Obstacle 2'), /smaller/);
-  assert.match(nextStep('Parameter k_rep'), /range/);
+  assert.match(nextStep('Parameter k_rep'), /within these limits/);
+  assert.doesNotMatch(nextStep('Parameter k_rep'), /next to the slider/, 'no range is shown next to the slider');
 });
 
 const TOGGLES = ['field', 'subgoal', 'adaptive', 'bounded', 'sliding', 'walls', 'damping', 'inflate', 'sensing', 'tangent', 'follow', 'waypoints'];
