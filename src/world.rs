@@ -129,6 +129,30 @@ impl<'a> Motion<'a> {
             || self.velocities.get(i).is_some_and(|v| *v != DVec2::ZERO)
     }
 
+    /// The discs that ever move, with their indices.
+    #[must_use]
+    pub fn moving_discs(&self, discs: &[Obstacle]) -> Vec<(usize, Obstacle)> {
+        discs
+            .iter()
+            .enumerate()
+            .filter(|(i, _)| self.moves(*i))
+            .map(|(i, o)| (i, *o))
+            .collect()
+    }
+
+    /// The largest speed disc `i` ever has (its velocity, or its fastest keyframe segment).
+    #[must_use]
+    pub fn top_speed(&self, i: usize) -> f64 {
+        match self.trajectories.get(i) {
+            Some(Some(t)) => t
+                .keyframes
+                .windows(2)
+                .map(|w| (w[1].1 - w[0].1).length() / (w[1].0 - w[0].0))
+                .fold(0.0, f64::max),
+            _ => self.velocities.get(i).map_or(0.0, |v| v.length()),
+        }
+    }
+
     /// Every disc at time `t`.
     #[must_use]
     pub fn discs_at(&self, discs: &[Obstacle], bounds: &Bounds, t: f64) -> Vec<Obstacle> {

@@ -197,20 +197,26 @@ pub fn run(cases: usize, seed: u64, humans: &[usize], opts: RunOptions) -> (Tabl
             "Ours: circle crossing in the style of CrowdNav (N humans of 0.3 m at 1 m/s across a 4 m circle, non-reactive; vehicle 0.3 m at 1 m/s, 25 s limit), {cases} seeded cases per N (seeds {seed}..{}); strict success = reached, never touching a human at any instant; a straight crossing takes 8 s",
             seed + cases as u64
         ),
-        columns: vec![
-            col("humans", "Humans"),
-            col("planner", "Planner"),
-            col("cases", "Cases"),
-            col("success_rate", "Strict success (%)"),
-            col("success_ci", "95 % CI (%)"),
-            col("collision_rate", "Collision (%)"),
-            col("timeout_rate", "Timeout (%)"),
-            col("arrival_median", "Arrival of successes, median (s)"),
-            col("time_ratio_median", "Time ratio median"),
-        ],
+        columns: case_columns(("humans", "Humans")),
         rows,
     };
     (table, series)
+}
+
+/// The columns of a [`sweep_cases`] table, the first naming what the size counts.
+#[must_use]
+pub fn case_columns(size: (&'static str, &'static str)) -> Vec<super::Column> {
+    vec![
+        col(size.0, size.1),
+        col("planner", "Planner"),
+        col("cases", "Cases"),
+        col("success_rate", "Strict success (%)"),
+        col("success_ci", "95 % CI (%)"),
+        col("collision_rate", "Collision (%)"),
+        col("timeout_rate", "Timeout (%)"),
+        col("arrival_median", "Arrival of successes, median (s)"),
+        col("time_ratio_median", "Time ratio median"),
+    ]
 }
 
 /// Every planner of [`PLANNERS`] on `cases` seeded scenes per size: the rows (size, planner,

@@ -13,8 +13,8 @@ use glam::DVec2;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-use super::crowd::{sweep_cases, Series};
-use super::{col, RunOptions, Table};
+use super::crowd::{case_columns, sweep_cases, Series};
+use super::{RunOptions, Table};
 use crate::geometry::Obstacle;
 use crate::scenario::{Scenario, Trajectory};
 
@@ -115,17 +115,7 @@ pub fn run(cases: usize, seed: u64, discs: &[usize], opts: RunOptions) -> (Table
             "Ours: looping keyframe worlds in the style of DynaBARN (N discs of 0.5 m looping at 0.5-2 m/s in a 20 x 20 m arena; vehicle 0.27 m at 1 m/s, 60 s limit), {cases} seeded cases per N (seeds {seed}..{}); strict success = reached, never touching a disc at any instant; a straight crossing takes 17 s",
             seed + cases as u64
         ),
-        columns: vec![
-            col("discs", "Discs"),
-            col("planner", "Planner"),
-            col("cases", "Cases"),
-            col("success_rate", "Strict success (%)"),
-            col("success_ci", "95 % CI (%)"),
-            col("collision_rate", "Collision (%)"),
-            col("timeout_rate", "Timeout (%)"),
-            col("arrival_median", "Arrival of successes, median (s)"),
-            col("time_ratio_median", "Time ratio median"),
-        ],
+        columns: case_columns(("discs", "Discs")),
         rows,
     };
     (table, series)

@@ -283,13 +283,7 @@ pub(crate) fn plan_time_aware(
     );
     let margin = inner.margin();
     let motion = drive.motion();
-    let moving: Vec<(usize, Obstacle)> = drive
-        .discs
-        .iter()
-        .enumerate()
-        .filter(|(i, _)| motion.moves(*i))
-        .map(|(i, o)| (i, *o))
-        .collect();
+    let moving = motion.moving_discs(drive.discs);
     let mut policy = TimeAware {
         inner,
         moving,

@@ -137,13 +137,7 @@ pub fn plan_spacetime(d: &Drive<'_>) -> PlanResult {
     );
     let n = nx * ny;
     let motion = d.motion();
-    let moving: Vec<(usize, Obstacle)> = d
-        .discs
-        .iter()
-        .enumerate()
-        .filter(|(i, _)| motion.moves(*i))
-        .map(|(i, o)| (i, *o))
-        .collect();
+    let moving = motion.moving_discs(d.discs);
     let still_discs: Vec<Obstacle> = d
         .discs
         .iter()
@@ -154,17 +148,7 @@ pub fn plan_spacetime(d: &Drive<'_>) -> PlanResult {
             radius: o.radius + p.robot_radius,
         })
         .collect();
-    let speeds: Vec<f64> = moving
-        .iter()
-        .map(|(i, _)| match d.trajectories.get(*i) {
-            Some(Some(t)) => t
-                .keyframes
-                .windows(2)
-                .map(|w| (w[1].1 - w[0].1).length() / (w[1].0 - w[0].0))
-                .fold(0.0, f64::max),
-            _ => d.velocities.get(*i).map_or(0.0, |v| v.length()),
-        })
-        .collect();
+    let speeds: Vec<f64> = moving.iter().map(|(i, _)| motion.top_speed(*i)).collect();
     let check = Clearance {
         d,
         moving,
