@@ -2,15 +2,87 @@
 //! `apf::planners::perception`). Strict success on the paper's random fields (section 4.7,
 //! seeds 0-99) and on BARN's 50 test worlds, for a 360-beam LiDAR reaching 4 m at 0, 0.5
 //! and 1 cm of range noise (and a 180-beam one at 2 cm); traditional APF on the same LiDAR
-//! for comparison. `cargo run --release --example lidar` (README figures, about six minutes).
+//! for comparison. Then among moving discs (discs tracked from the scans,
+//! `apf::planners::tracking`): the crowd and looping sweeps (seeds 0-99; the tracker was tuned
+//! on seeds 1000-1099), with `robust` told every disc within the same 4 m exactly as the
+//! reference. `cargo run --release --example lidar` (README figures, about eight minutes;
+//! `-- moving` for the moving part alone, about two).
 
 #[cfg(not(target_family = "wasm"))]
 fn main() {
+    use apf::planners::Planner;
+
+    let planners = [Planner::Traditional, Planner::Robust, Planner::Guided];
+    if std::env::args().nth(1).as_deref() != Some("moving") {
+        static_part(&planners);
+    }
+    moving_part(&planners);
+}
+
+#[cfg(not(target_family = "wasm"))]
+fn moving_part(planners: &[apf::planners::Planner]) {
+    use apf::experiments::crowd::{crowd_scenario, trial_in, Verdict};
+    use apf::experiments::looping::looping_scenario;
+    use apf::planners::{Context, Planner};
+
+    println!();
+    println!("world | noise (m) | traditional / robust / guided on the LiDAR: success % (collisions) | robust told every disc within 4 m | median arrival (s) robust LiDAR / told");
+    type Make = fn(usize, u64) -> apf::Scenario;
+    let sweeps: [(&str, usize, f64, Make); 6] = [
+        ("crowd", 5, 25.0, crowd_scenario),
+        ("crowd", 10, 25.0, crowd_scenario),
+        ("crowd", 20, 25.0, crowd_scenario),
+        ("looping", 5, 60.0, looping_scenario),
+        ("looping", 10, 60.0, looping_scenario),
+        ("looping", 15, 60.0, looping_scenario),
+    ];
+    for noise in [0.0, 0.01] {
+        for (name, n, limit, make) in sweeps {
+            let (mut ok, mut hit) = ([0; 3], [0; 3]);
+            let mut told = 0;
+            let (mut arrive, mut arrive_told) = (Vec::new(), Vec::new());
+            for seed in 0..100 {
+                let mut s = make(n, seed);
+                s.params.sensor_range = 4.0;
+                let exact = Context::new(&s).expect("a valid case");
+                let t = trial_in(&exact, Planner::Robust, seed, limit);
+                told += usize::from(t.verdict == Verdict::Success);
+                arrive_told.extend(t.arrival);
+                s.params.lidar_beams = 360;
+                s.params.lidar_noise = noise;
+                s.params.lidar_seed = seed;
+                let ctx = Context::new(&s).expect("a valid case");
+                for (k, p) in planners.iter().enumerate() {
+                    let t = trial_in(&ctx, *p, seed, limit);
+                    ok[k] += usize::from(t.verdict == Verdict::Success);
+                    hit[k] += usize::from(t.verdict == Verdict::Collision);
+                    if *p == Planner::Robust {
+                        arrive.extend(t.arrival);
+                    }
+                }
+            }
+            let median = |v: &[f64]| apf::sweep::quantile(v, 0.5).unwrap_or(f64::NAN);
+            println!(
+                "{name} {n} | {noise} | {} ({}) / {} ({}) / {} ({}) | {told} | {:.1} / {:.1}",
+                ok[0],
+                hit[0],
+                ok[1],
+                hit[1],
+                ok[2],
+                hit[2],
+                median(&arrive),
+                median(&arrive_told)
+            );
+        }
+    }
+}
+
+#[cfg(not(target_family = "wasm"))]
+fn static_part(planners: &[apf::planners::Planner]) {
     use apf::experiments::barn::{load, trial, Verdict};
     use apf::planners::{Context, Planner};
     use apf::random_field::{random_scenario, FieldSpec};
 
-    let planners = [Planner::Traditional, Planner::Robust, Planner::Guided];
     let worlds = load(std::path::Path::new("scenarios/barn"), None).expect("scenarios/barn");
     println!("beams | noise (m) | random fields: traditional / robust / guided (of 100) | BARN test: traditional / robust / guided (of 50), robust's failures");
     for (beams, noise) in [(360, 0.0), (360, 0.005), (360, 0.01), (180, 0.02)] {

@@ -36,6 +36,7 @@ const LAYERS: &[&str] = &[
     "planners::apf",
     "planners::memory",
     "planners::perception",
+    "planners::tracking",
     "planners::robust",
     "planners::dynamic",
     "planners",

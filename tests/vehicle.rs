@@ -232,17 +232,22 @@ fn with_moving_obstacles_a_reached_run_never_touched_one() {
             }
         }
     }
-    // Among moving discs the LiDAR still works with the paper's planners only, and says so.
+    // Among moving discs our planners take the LiDAR too: they track the discs from the scans
+    // (`tests/tracking.rs`) and still never touch one.
     let mut lidar = scenes[0].clone();
-    lidar.params.lidar_beams = 36;
+    lidar.params.lidar_beams = 360;
     lidar.params.sensor_range = 5.0;
-    let err = run(&lidar, Planner::Robust, None, 0)
-        .unwrap_err()
-        .to_string();
-    assert!(
-        err.contains("lidar_beams among moving obstacles works with the paper's planners"),
-        "{err}"
-    );
+    for p in [Planner::Robust, Planner::Guided] {
+        let r = run(&lidar, p, None, 0)
+            .expect("a LiDAR among moving discs runs with ours")
+            .result;
+        assert!(
+            r.metrics.min_clearance.is_some_and(|c| c > 0.0) && r.metrics.segments_clear,
+            "{} on a LiDAR among moving discs keeps clear of every disc over time (clearance {:?})",
+            p.name(),
+            r.metrics.min_clearance
+        );
+    }
 }
 
 #[test]

@@ -39,6 +39,7 @@ use crate::geometry::{Bounds, Obstacle};
 use crate::params::{Improvements, Params};
 use crate::planners::perception::DiscMap;
 use crate::planners::robust::Extended;
+use crate::planners::tracking::Tracker;
 use crate::sim::vehicle::{judge_over_time, Drive, Vehicle};
 use crate::sim::{simulate, Decision, Event, Outcome, PlanResult, Policy};
 use crate::spatial::ObstacleSet;
@@ -124,8 +125,18 @@ struct TimeAware<'a> {
     margin: f64,
     time: f64,
     waits: usize,
-    /// With a LiDAR (static scenes only): the discs perceived from the scans so far.
-    map: Option<DiscMap>,
+    /// With a LiDAR: what the scans have shown so far.
+    perception: Perception,
+}
+
+/// What the vehicle knows of its surroundings besides the scene's still discs.
+enum Perception {
+    /// Every disc exactly (positions and velocities, as a tracking sensor would report them).
+    Exact,
+    /// A LiDAR in a static scene: the union map of the discs perceived ([`DiscMap`]).
+    Map(DiscMap),
+    /// A LiDAR among moving discs: still discs and tracks with velocities ([`Tracker`]).
+    Tracks(Tracker),
 }
 
 impl TimeAware<'_> {
@@ -136,6 +147,24 @@ impl TimeAware<'_> {
         } else {
             f64::INFINITY
         };
+        if let Perception::Tracks(tracker) = &self.perception {
+            return tracker
+                .seen(self.time, self.params)
+                .into_iter()
+                .filter(|s| (s.center - q).length() - s.radius <= range)
+                .map(|s| Track {
+                    center: s.center,
+                    velocity: s.velocity,
+                    radius: s.radius,
+                    // A disc seen once may move as fast as the vehicle, any way.
+                    excess: if s.known {
+                        (s.velocity.length() - self.params.robot_speed).max(0.0)
+                    } else {
+                        self.params.robot_speed
+                    },
+                })
+                .collect();
+        }
         self.moving
             .iter()
             .filter_map(|(i, o)| {
@@ -188,15 +217,16 @@ impl TimeAware<'_> {
                 let (p, w) = (t.center - q, t.velocity - u);
                 hard = hard.min(closest_approach(p, w, dt) - t.radius);
                 room = room.min(closest_approach(p, w, FLEE) - t.radius);
+                // A disc faster than the vehicle may turn at any moment and cannot be outrun
+                // (nor can a tracked disc whose velocity is not known yet): also keep clear
+                // of where it is now, grown by what it gains on the vehicle in TURN_REACH
+                // seconds.
+                if t.excess > 0.0 {
+                    snap = snap.min(time_to_contact(p, -u, t.radius + t.excess * TURN_REACH));
+                }
                 // A disc standing still (a human who has arrived) is kept clear like a still
                 // disc, by the hard check alone: a margin around it could wall off a goal.
                 if t.velocity != DVec2::ZERO {
-                    // A disc faster than the vehicle may turn at any moment and cannot be
-                    // outrun: also keep clear of where it is now, grown by what it gains on
-                    // the vehicle in TURN_REACH seconds.
-                    if t.excess > 0.0 {
-                        snap = snap.min(time_to_contact(p, -u, t.radius + t.excess * TURN_REACH));
-                    }
                     soft = soft.min(time_to_contact(
                         p,
                         w,
@@ -242,15 +272,24 @@ impl Policy for TimeAware<'_> {
         seen: &ObstacleSet,
         events: &mut Vec<Event>,
     ) -> Decision {
-        if let Some(map) = &mut self.map {
-            let hits: Vec<DVec2> = seen.all().iter().map(|o| o.center).collect();
-            let new = map.update(q, &hits, self.params);
+        let hits = || seen.all().iter().map(|o| o.center).collect::<Vec<DVec2>>();
+        let new = match &mut self.perception {
+            Perception::Exact => Vec::new(),
+            Perception::Map(map) => map.update(q, &hits(), self.params),
+            Perception::Tracks(tracker) => tracker.update(q, self.time, &hits(), self.params),
+        };
+        if !new.is_empty() {
             self.inner.add_discs(q, &new);
         }
         let mut decision = self.inner.decide(q, path, seen, events);
-        if !self.moving.is_empty() && decision == Decision::Stop(Outcome::Stalled) {
-            // Stalled by dodging (no static boundary to follow, or none free): back to the
-            // field, heading for the goal this step.
+        let stuck = matches!(
+            decision,
+            Decision::Stop(Outcome::Stalled | Outcome::Unreachable)
+        );
+        if !self.moving.is_empty() && stuck {
+            // Stalled by dodging (no static boundary to follow, or none free), or a boundary
+            // followed round in a loop (which proves nothing while things move): back to
+            // the field, heading for the goal this step.
             self.inner.unstick(path.len() - 1);
             let to_goal = (self.goal - q).normalize_or(DVec2::X);
             decision = Decision::Move {
@@ -327,7 +366,11 @@ pub(crate) fn plan_time_aware(
         margin,
         time: 0.0,
         waits: 0,
-        map: (params.lidar_beams > 0).then(DiscMap::new),
+        perception: match (params.lidar_beams > 0, motion.moving()) {
+            (false, _) => Perception::Exact,
+            (true, false) => Perception::Map(DiscMap::new()),
+            (true, true) => Perception::Tracks(Tracker::new()),
+        },
     };
     let mut world = Vehicle::new(
         drive.discs,

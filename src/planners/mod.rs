@@ -23,6 +23,7 @@ pub mod robust;
 pub mod rrt;
 pub mod shortest;
 pub mod spacetime;
+pub mod tracking;
 
 use std::cell::OnceCell;
 
@@ -479,17 +480,12 @@ impl Context {
 
     /// Our extended loop with the vehicle, time-aware ([`dynamic`]): the static discs are its
     /// world, the moving ones are avoided by velocity obstacles (waiting when every way is
-    /// worse), the turning limit steers it, a sensor range narrows its own `sensing`. The
-    /// LiDAR is the paper loop's only (a specific error).
+    /// worse), the turning limit steers it, a sensor range narrows its own `sensing`; with a
+    /// LiDAR the discs are perceived ([`perception`]) and, among moving ones, tracked
+    /// ([`tracking`]).
     fn run_extended_vehicle(&self, toggles: Improvements) -> Result<PlanResult, Error> {
         let p = &self.params;
         let motion = self.drive().motion();
-        if p.lidar_beams > 0 && motion.moving() {
-            return Err(Error::Invalid(format!(
-                "lidar_beams among moving obstacles works with the paper's planners (traditional, improved and their toggles); ours ({}) need each disc's velocity, which a scan of hit points does not give (use sensor_range instead, or no moving obstacles)",
-                toggles.label()
-            )));
-        }
         let mut narrowed = *p;
         if toggles.sensing {
             narrowed.sensing_radius = p.sensing_radius.min(p.sensor_range);

@@ -68,17 +68,49 @@ impl DiscMap {
     /// order). Hits the map already explains (on or inside a known disc, within 5 mm) are
     /// set aside first, so only newly seen surface makes new discs.
     pub fn update(&mut self, q: DVec2, hits: &[DVec2], params: &Params) -> Vec<Obstacle> {
-        let slack = SAME_SLACK + 3.0 * params.lidar_noise.max(0.0);
-        let fresh: Vec<DVec2> = match &self.index {
+        let fresh = self.unexplained(hits);
+        self.insert(discs_from_scan(q, &fresh, params), params)
+    }
+
+    /// The hits the map does not explain yet (farther than 5 mm outside every known disc).
+    #[must_use]
+    pub fn unexplained(&self, hits: &[DVec2]) -> Vec<DVec2> {
+        match &self.index {
             Some(ix) => hits
                 .iter()
                 .copied()
                 .filter(|h| ix.nearest_distance_capped(*h) > EXPLAINED)
                 .collect(),
             None => hits.to_vec(),
-        };
+        }
+    }
+
+    /// The hits that do not lie on the surface of a known disc (at most `tolerance` m outside
+    /// it, at most twice that inside): a hit well inside one is something else in front of it
+    /// (the tracker's test: a moving disc may pass over a still one).
+    #[must_use]
+    pub fn off_surface(&self, hits: &[DVec2], tolerance: f64) -> Vec<DVec2> {
+        match &self.index {
+            Some(ix) => hits
+                .iter()
+                .copied()
+                .filter(|h| {
+                    !ix.candidates(*h).any(|o| {
+                        let d = (*h - o.center).length() - o.radius;
+                        (-2.0 * tolerance..=tolerance).contains(&d)
+                    })
+                })
+                .collect(),
+            None => hits.to_vec(),
+        }
+    }
+
+    /// Append `discs` but those a known disc (or an earlier one of `discs`) already holds;
+    /// returns the appended ones, in order.
+    pub fn insert(&mut self, discs: Vec<Obstacle>, params: &Params) -> Vec<Obstacle> {
+        let slack = SAME_SLACK + 3.0 * params.lidar_noise.max(0.0);
         let mut new: Vec<Obstacle> = Vec::new();
-        for d in discs_from_scan(q, &fresh, params) {
+        for d in discs {
             let inside =
                 |e: &Obstacle| (e.center - d.center).length() + d.radius <= e.radius + slack;
             // A known disc that holds `d` holds its centre, so the index's candidates there
@@ -103,19 +135,44 @@ impl DiscMap {
 /// The discs one scan from `q` shows (steps 1 and 2 of the module's documentation).
 #[must_use]
 pub fn discs_from_scan(q: DVec2, hits: &[DVec2], params: &Params) -> Vec<Obstacle> {
-    let n = params.lidar_beams.max(1);
-    let spacing = std::f64::consts::TAU / n as f64;
-    // Each hit's beam (the direction is exact; only the range is noisy), pulled three noise
-    // deviations toward the vehicle: the surface is then almost surely at or behind it.
+    discs_from_pulled(q, &pulled(q, hits, params), params)
+}
+
+/// Each hit pulled three noise deviations toward the vehicle at `q` (step 0; the direction
+/// is exact, only the range is noisy): the surface is then almost surely at or behind it.
+#[must_use]
+pub fn pulled(q: DVec2, hits: &[DVec2], params: &Params) -> Vec<DVec2> {
     let pull = 3.0 * params.lidar_noise.max(0.0);
-    let mut beams: Vec<(usize, DVec2)> = hits
-        .iter()
+    hits.iter()
         .filter(|h| (**h - q).length() > 1e-9)
         .map(|&h| {
             let v = h - q;
+            q + v * ((v.length() - pull).max(0.5 * v.length()) / v.length())
+        })
+        .collect()
+}
+
+/// Steps 1 and 2 for hits already pulled toward `q`.
+#[must_use]
+pub fn discs_from_pulled(q: DVec2, hits: &[DVec2], params: &Params) -> Vec<Obstacle> {
+    discs_split(q, hits, params, false)
+}
+
+/// Steps 1 and 2 for hits already pulled toward `q`; with `valleys` (the tracker's, on raw
+/// hits) a segment is one circle by the tolerant test of [`on_circle`], a fitted circle is
+/// not grown to cover its hits, and a segment that is not one circle is split first
+/// where it is most concave (the hit farthest behind the line between its ends' ranges, the
+/// seam between two overlapping discs), else in halves.
+#[must_use]
+pub fn discs_split(q: DVec2, hits: &[DVec2], params: &Params, valleys: bool) -> Vec<Obstacle> {
+    let n = params.lidar_beams.max(1);
+    let spacing = std::f64::consts::TAU / n as f64;
+    let mut beams: Vec<(usize, DVec2)> = hits
+        .iter()
+        .map(|&h| {
+            let v = h - q;
             let a = v.y.atan2(v.x).rem_euclid(std::f64::consts::TAU);
-            let near = q + v * ((v.length() - pull).max(0.5 * v.length()) / v.length());
-            (((a / spacing).round() as usize) % n, near)
+            (((a / spacing).round() as usize) % n, h)
         })
         .collect();
     beams.sort_by_key(|(b, _)| *b);
@@ -148,24 +205,34 @@ pub fn discs_from_scan(q: DVec2, hits: &[DVec2], params: &Params) -> Vec<Obstacl
     }
     segments
         .iter()
-        .flat_map(|s| discs_of_segment(q, s, spacing, params))
+        .flat_map(|s| discs_of_segment(q, s, spacing, params, valleys))
         .collect()
 }
 
 /// Discs for one segment of hits seen from `q` (step 2): one fitted circle when the hits lie
 /// on one, else the two halves in turn (a segment over several touching discs, as in BARN),
 /// down to conservative discs of at most two hits.
-fn discs_of_segment(q: DVec2, hits: &[DVec2], spacing: f64, params: &Params) -> Vec<Obstacle> {
+fn discs_of_segment(
+    q: DVec2,
+    hits: &[DVec2],
+    spacing: f64,
+    params: &Params,
+    valleys: bool,
+) -> Vec<Obstacle> {
     if hits.len() >= FIT_MIN_HITS {
-        if let Some(d) = fitted(q, hits, params) {
+        if let Some(d) = fitted(q, hits, params, valleys) {
             return vec![d];
         }
     }
     if hits.len() >= 2 * FIT_MIN_HITS - 1 {
-        let mid = hits.len() / 2;
+        let mid = if valleys {
+            valley(q, hits, params).unwrap_or(hits.len() / 2)
+        } else {
+            hits.len() / 2
+        };
         // The halves share the middle hit, so no gap opens between their discs.
-        let mut out = discs_of_segment(q, &hits[..=mid], spacing, params);
-        out.extend(discs_of_segment(q, &hits[mid..], spacing, params));
+        let mut out = discs_of_segment(q, &hits[..=mid], spacing, params, valleys);
+        out.extend(discs_of_segment(q, &hits[mid..], spacing, params, valleys));
         return out;
     }
     if hits.len() > 2 {
@@ -177,23 +244,64 @@ fn discs_of_segment(q: DVec2, hits: &[DVec2], spacing: f64, params: &Params) -> 
     vec![conservative(q, hits, spacing)]
 }
 
+/// Whether `hits` lie on the circle `(c, r)`: each within three noise deviations plus 1 cm;
+/// or, `tolerant` (the tracker's test, where one scan must do), a root mean square residual of
+/// at most 1.5 deviations plus 5 mm and none beyond five deviations plus 1 cm.
+#[must_use]
+pub fn on_circle(hits: &[DVec2], c: DVec2, r: f64, params: &Params, tolerant: bool) -> bool {
+    let sigma = params.lidar_noise.max(0.0);
+    let residual = |h: &DVec2| ((*h - c).length() - r).abs();
+    if !tolerant {
+        return hits.iter().all(|h| residual(h) <= 3.0 * sigma + 0.01);
+    }
+    let rms = (hits.iter().map(|h| residual(h).powi(2)).sum::<f64>() / hits.len() as f64).sqrt();
+    rms <= 1.5 * sigma + 0.005 && hits.iter().all(|h| residual(h) <= 5.0 * sigma + 0.01)
+}
+
+/// The interior hit of `hits` (leaving at least [`FIT_MIN_HITS`] on each side, itself
+/// included) lying farthest behind the straight interpolation of the ends' ranges, if it lies
+/// behind by more than the fit's tolerance: on one convex arc every hit lies in front.
+fn valley(q: DVec2, hits: &[DVec2], params: &Params) -> Option<usize> {
+    let n = hits.len();
+    let (r0, r1) = ((hits[0] - q).length(), (hits[n - 1] - q).length());
+    let tolerance = 3.0 * params.lidar_noise.max(0.0) + 0.01;
+    (FIT_MIN_HITS - 1..=n - FIT_MIN_HITS)
+        .map(|k| {
+            let f = k as f64 / (n - 1) as f64;
+            (k, (hits[k] - q).length() - (r0 + (r1 - r0) * f))
+        })
+        .filter(|(_, bump)| *bump > tolerance)
+        .max_by(|a, b| a.1.total_cmp(&b.1))
+        .map(|(k, _)| k)
+}
+
 /// The least-squares circle of `hits` if it is plausible (module documentation) and every hit
 /// lies within three noise deviations plus 1 cm of it.
-fn fitted(q: DVec2, hits: &[DVec2], params: &Params) -> Option<Obstacle> {
+fn fitted(q: DVec2, hits: &[DVec2], params: &Params, tracking: bool) -> Option<Obstacle> {
     let (c, r) = fit_circle(hits)?;
+    // The tracker refines it geometrically (the algebraic fit comes out small on a short
+    // noisy arc, and a track keeps its radius).
+    let (c, r) = if tracking && r.is_finite() {
+        fit_circle_geometric(c, r, hits)
+    } else {
+        (c, r)
+    };
     let half = 0.5 * (hits[0] - hits[hits.len() - 1]).length();
     let mean = hits.iter().copied().sum::<DVec2>() / hits.len() as f64;
-    let tolerance = 3.0 * params.lidar_noise.max(0.0) + 0.01;
     let plausible = r.is_finite()
         && r >= half
         && r <= params.sensor_range.min(1e6)
         && (c - q).length() > (mean - q).length()
         && (c - q).length() > r
-        && hits
-            .iter()
-            .all(|h| ((*h - c).length() - r).abs() <= tolerance);
-    // Grown to cover every hit: the surface behind each (pulled) hit is then inside it.
-    let cover = hits.iter().map(|h| (*h - c).length()).fold(r, f64::max);
+        && on_circle(hits, c, r, params, tracking);
+    // Grown to cover every hit: the surface behind each (pulled) hit is then inside it. (The
+    // tracker fits raw hits and keeps the circle itself: it adds its noise margin when it
+    // reports the disc.)
+    let cover = if tracking {
+        r
+    } else {
+        hits.iter().map(|h| (*h - c).length()).fold(r, f64::max)
+    };
     plausible.then_some(Obstacle {
         center: c,
         radius: cover,
@@ -214,6 +322,87 @@ fn conservative(q: DVec2, hits: &[DVec2], spacing: f64) -> Obstacle {
         .map(|h| (*h - center).length())
         .fold(half * std::f64::consts::SQRT_2, f64::max);
     Obstacle { center, radius }
+}
+
+/// The circle (centre, radius) near `(c0, r0)` that fits `hits` best in the geometric sense
+/// (the sum of squared distances to the circle), by Levenberg-Marquardt over all three.
+/// Unlike the algebraic fit it is not biased toward small circles on a short noisy arc.
+#[must_use]
+pub fn fit_circle_geometric(c0: DVec2, r0: f64, hits: &[DVec2]) -> (DVec2, f64) {
+    let cost = |c: DVec2, r: f64| {
+        hits.iter()
+            .map(|h| ((*h - c).length() - r).powi(2))
+            .sum::<f64>()
+    };
+    let (mut c, mut r) = (c0, r0);
+    let mut now = cost(c, r);
+    let mut lambda = 1e-3;
+    for _ in 0..50 {
+        // J_i = [-(h_i - c) / |h_i - c|, -1], e_i = |h_i - c| - r.
+        let mut a = [[0.0f64; 3]; 3];
+        let mut g = [0.0f64; 3];
+        for h in hits {
+            let v = *h - c;
+            let len = v.length();
+            if len < 1e-9 {
+                continue;
+            }
+            let j = [-v.x / len, -v.y / len, -1.0];
+            let e = len - r;
+            for (row, jr) in a.iter_mut().zip(j) {
+                for (cell, jc) in row.iter_mut().zip(j) {
+                    *cell += jr * jc;
+                }
+            }
+            for (gi, ji) in g.iter_mut().zip(j) {
+                *gi += ji * e;
+            }
+        }
+        let mut damped = a;
+        for (i, row) in damped.iter_mut().enumerate() {
+            row[i] += lambda * a[i][i].max(1e-12);
+        }
+        let Some(d) = solve3(damped, [-g[0], -g[1], -g[2]]) else {
+            break;
+        };
+        let (nc, nr) = (c + DVec2::new(d[0], d[1]), r + d[2]);
+        let next = cost(nc, nr);
+        if nr > 0.0 && next < now {
+            (c, r, now) = (nc, nr, next);
+            lambda = (lambda * 0.3).max(1e-9);
+            if d.iter().map(|x| x.abs()).fold(0.0, f64::max) < 1e-10 {
+                break;
+            }
+        } else {
+            lambda *= 10.0;
+            if lambda > 1e9 {
+                break;
+            }
+        }
+    }
+    (c, r)
+}
+
+/// `a x = b` for a 3 x 3 system by Cramer's rule (`None` when singular).
+fn solve3(a: [[f64; 3]; 3], b: [f64; 3]) -> Option<[f64; 3]> {
+    let det = |m: [[f64; 3]; 3]| {
+        m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+            - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+            + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
+    };
+    let d = det(a);
+    if d.abs() < 1e-12 {
+        return None;
+    }
+    let mut x = [0.0; 3];
+    for (k, xk) in x.iter_mut().enumerate() {
+        let mut m = a;
+        for (row, bi) in m.iter_mut().zip(b) {
+            row[k] = bi;
+        }
+        *xk = det(m) / d;
+    }
+    Some(x)
 }
 
 /// The algebraic least-squares circle through `points` (Kåsa 1976): minimise the sum of

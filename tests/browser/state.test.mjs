@@ -6,24 +6,31 @@ import { startSession, selectScenario, settle, artifacts } from './harness.mjs';
 
 let session;
 before(async () => { session = await startSession(); });
+
+// A scene past the exact shortest path's limit (3000 obstacles): guided, which steers by that
+// path, is refused there with the reason; the other planners run.
+function crowded() {
+  const obstacles = [];
+  for (let i = 0; i < 55; i++) for (let j = 0; j < 55; j++) obstacles.push({ center: [5 + 0.18 * i, 5 + 0.18 * j], radius: 0.02 });
+  return { name: 'past the shortest path limit', bounds: [0, 0, 20, 20], start: [1, 1], goal: [19, 2], obstacles };
+}
 after(async () => { await session?.close(); });
 
 test('a refused plan says so and why, with nothing pending and no Cancel', async () => {
   const { page } = await session.openPage();
-  await selectScenario(page, 's8_oncoming.json');
-  // Robust plans moving scenes (issue 16) but not from LiDAR hit points: refused, with why.
-  await page.evaluate(async () => { await window.playground.setParam('sensor_range', 5); await window.playground.setParam('lidar_beams', 36); });
-  await page.evaluate(() => window.playground.setPlanner('robust'));
+  await page.evaluate((scene) => window.playground.loadScenario(scene), crowded());
+  await settle(page);
+  await page.evaluate(() => window.playground.setPlanner('guided'));
   await settle(page);
   const outcome = page.locator('#outcome');
   assert.equal(await outcome.getAttribute('data-outcome'), 'refused');
   const text = await outcome.textContent();
-  assert.match(text, /^Outcome \(robust\): not planned: /, text);
-  assert.match(text, /lidar_beams/, `the reason is given: ${text}`);
+  assert.match(text, /^Outcome \(guided\): not planned: /, text);
+  assert.match(text, /at most 3000 obstacles/, `the reason is given: ${text}`);
   assert.doesNotMatch(text, /Planning…/, text);
   assert.equal(await page.locator('#cancel').isHidden(), true, 'no Cancel: nothing runs');
   assert.equal(await page.evaluate(() => document.body.dataset.pending), 'false');
-  await page.screenshot({ path: `${artifacts}/refused-s8-robust.png` });
+  await page.screenshot({ path: `${artifacts}/refused-guided.png` });
   // A planner that can run replaces the refusal with its own outcome.
   await page.evaluate(() => window.playground.setPlanner('traditional'));
   await settle(page);
@@ -69,18 +76,16 @@ test('the Scenario menu names what is loaded, and an edit survives an immediate 
 
 test('compare shows a row for every planner, with the reason when one cannot run', async () => {
   const { page } = await session.openPage();
-  await selectScenario(page, 's8_oncoming.json');
-  await page.evaluate(async () => { await window.playground.setParam('sensor_range', 5); await window.playground.setParam('lidar_beams', 36); });
+  await page.evaluate((scene) => window.playground.loadScenario(scene), crowded());
+  await settle(page);
   await page.getByLabel(/Compare traditional/).check();
   await settle(page);
   await page.waitForFunction(() => document.querySelectorAll('#metrics tbody tr').length >= 5);
   const rows = await page.evaluate(() => [...document.querySelectorAll('#metrics tbody tr')].map((tr) => [...tr.cells].map((c) => c.textContent)));
   const byName = Object.fromEntries(rows.map((r) => [r[0], r.slice(1).join(' ')]));
   for (const name of ['traditional', 'improved', 'robust', 'guided']) assert.ok(name in byName, `a row for ${name}: ${JSON.stringify(rows)}`);
-  for (const name of ['robust', 'guided']) {
-    assert.match(byName[name], /^not run: .*lidar_beams among moving obstacles/, `${name} says why it did not run: ${byName[name]}`);
-  }
-  assert.match(byName.traditional, /reached|budget|stalled|collision/, 'traditional has its metrics');
+  assert.match(byName.guided, /^not run: .*at most 3000 obstacles/, `guided says why it did not run: ${byName.guided}`);
+  for (const name of ['traditional', 'robust']) assert.match(byName[name], /reached|budget|stalled|collision/, `${name} has its metrics: ${byName[name]}`);
   await page.locator('#metrics').screenshot({ path: `${artifacts}/compare-reasons.png` });
   await page.context().close();
 });

@@ -1,0 +1,433 @@
+//! Ours: tracking discs from LiDAR scans among moving obstacles, so that `robust` and `guided`
+//! get the positions *and velocities* their velocity obstacles need ([`super::dynamic`]).
+//!
+//! A scan is a list of hit points ([`crate::world::lidar_scan`]); [`super::perception`] turns
+//! the hits of one scan into discs. Among moving discs one scan is not enough: a union map
+//! would smear every mover into a wall, and a velocity needs several scans. Each decision the
+//! tracker takes the scan through four steps (raw hits: a circle fitted to hits pulled toward
+//! the vehicle comes out too small and moves as the view does, so the tracker fits the hits
+//! as measured and adds three noise deviations to every radius it reports):
+//!
+//! 1. **Still discs.** Hits on the surface of a disc in the map of still discs are set aside;
+//!    a hit well inside one is something passing in front of it and is kept.
+//! 2. **Association.** Every track is predicted to now at its estimated velocity; each other
+//!    hit goes to the track whose predicted surface is nearest, if within [`GATE`] (plus three
+//!    noise deviations).
+//! 3. **Update.** A track with hits moves its centre to where a circle of its radius fits
+//!    them best (damped Gauss-Newton from the prediction, so one or two hits already correct
+//!    it along the line of sight); hits then off that circle (a neighbour's) are released.
+//!    With six hits or more its radius follows the geometric least-squares circle slowly; a
+//!    plausible circle much larger than the track (a disc first seen as a sliver) replaces
+//!    it. Its velocity is the least-squares slope of its centres over at most [`WINDOW`]
+//!    seconds, restarted from the last centre when a new one lands off the prediction (a turn
+//!    at a keyframe, a bounce) and from scratch when it lands far off (re-acquired). A track
+//!    with fewer than three centres since it appeared or turned is reported as not *known*:
+//!    the planner then keeps clear of it as of a disc that may move as fast as the vehicle.
+//! 4. **New tracks and still discs.** Hits no track keeps become discs as in the static case
+//!    but split at the seams between overlapping discs ([`super::perception::discs_split`]),
+//!    each a new track (tracks inside a new disc were fragments of it and go). A track that
+//!    stayed within a few centimetres for [`SETTLE`] seconds ([`REST`] if it ever moved: a
+//!    human who has arrived) joins the map of still discs, the extended loop's world with its
+//!    boundary following and memory, once the vehicle is clear of it. A track not seen for
+//!    [`COAST`] seconds is dropped ([`GLIMPSE`] if it was never trusted), and so is one whose
+//!    predicted place a beam has just passed through.
+//!
+//! Assumptions (stated in the README): every object is a disc; a disc hidden behind another is
+//! predicted at constant velocity for up to two seconds and is not seen coming out before the
+//! next scan; a still disc that later moves leaves its place in the map (the map only grows).
+//! Which scenes run the tracker: those with moving discs (a static scene runs the map of
+//! [`super::perception`] alone, bit for bit as before).
+
+use std::collections::VecDeque;
+
+use glam::DVec2;
+
+use crate::geometry::Obstacle;
+use crate::params::Params;
+use crate::planners::perception::{
+    discs_split, fit_circle, fit_circle_geometric, on_circle, DiscMap,
+};
+
+/// How far (m) outside a settling disc the vehicle must be for it to join the map.
+const CLEAR: f64 = 0.05;
+/// How far (m, plus three noise deviations) off a still disc's surface a hit may lie and still
+/// be that disc's.
+const EXPLAINED: f64 = 0.01;
+/// How far (m, plus three noise deviations) outside a track's predicted disc a hit may lie and
+/// still be the track's.
+pub const GATE: f64 = 0.2;
+/// The span (s) of the centres a velocity is fitted to.
+pub const WINDOW: f64 = 0.6;
+/// Below this speed (m/s) a track is standing still.
+pub const STILL_SPEED: f64 = 0.15;
+/// How long (s) a track must stay put to join the map of still discs.
+pub const SETTLE: f64 = 0.5;
+/// How long (s) a track that has moved must stand still to join the map (a human who has
+/// arrived).
+pub const REST: f64 = 2.0;
+/// How long (s) an unseen track is kept, predicted at constant velocity.
+pub const COAST: f64 = 2.0;
+/// How long (s) an unseen track is kept that was not seen often enough to be trusted (a
+/// glimpse: a fragment, a grazing edge).
+pub const GLIMPSE: f64 = 0.25;
+/// How far (m, plus six noise deviations) a still track's centre may wander.
+const WANDER: f64 = 0.05;
+/// The fewest centres a velocity is fitted to.
+const MIN_FIXES: usize = 2;
+/// The fewest centres since a track appeared or turned for its velocity to be trusted.
+const SURE_FIXES: usize = 3;
+/// How far (m, plus three noise deviations) from its prediction an established track may be
+/// found before its centres restart (it was re-acquired, not moved).
+const JUMP: f64 = 0.15;
+/// How far (m, plus three noise deviations) from its prediction a track may be found before
+/// it is taken to have turned (its velocity restarts from its last centre).
+const TURN: f64 = 0.02;
+/// A least-squares circle this much (m, plus six noise deviations) larger than a track shows
+/// it was a sliver of a disc.
+const SLIVER: f64 = 0.01;
+/// Hits on a least-squares circle for its radius to count, and how much it counts.
+const RADIUS_HITS: usize = 6;
+const RADIUS_GAIN: f64 = 0.2;
+/// How far (m, beyond the fit's tolerance) off a track's fitted circle a hit may lie and
+/// still be the track's.
+const OFF: f64 = 0.02;
+
+/// A disc followed over several scans.
+#[derive(Debug, Clone)]
+struct Track {
+    center: DVec2,
+    radius: f64,
+    velocity: DVec2,
+    /// When it was last seen (s).
+    seen: f64,
+    /// Since when (s) its centre has stayed within the wander limit of `first`.
+    still_since: f64,
+    /// Its centre at each sighting (s, m), at most [`WINDOW`] seconds back.
+    fixes: VecDeque<(f64, DVec2)>,
+    /// Every centre since `still_since` lay within this distance (m) of `first`.
+    wander: f64,
+    first: DVec2,
+    /// Whether it ever moved faster than [`STILL_SPEED`].
+    moved: bool,
+    /// The farthest (m) of its last hits from its centre, its radius at least.
+    reach: f64,
+}
+
+impl Track {
+    fn new(d: Obstacle, t: f64) -> Self {
+        Self {
+            center: d.center,
+            radius: d.radius,
+            velocity: DVec2::ZERO,
+            seen: t,
+            still_since: t,
+            fixes: VecDeque::from([(t, d.center)]),
+            wander: 0.0,
+            first: d.center,
+            moved: false,
+            reach: d.radius,
+        }
+    }
+
+    fn predicted(&self, t: f64) -> DVec2 {
+        self.center + self.velocity * (t - self.seen)
+    }
+
+    /// Record a sighting at `t` with centre `c`; refit the velocity.
+    fn fix(&mut self, t: f64, c: DVec2, jump: f64, turn: f64, limit: f64) {
+        let off = (c - self.predicted(t)).length();
+        if self.fixes.len() > MIN_FIXES && off > jump {
+            self.fixes.clear();
+        } else if self.fixes.len() > MIN_FIXES && off > turn {
+            // It turned (a keyframe, a bounce): the velocity from the last centre on.
+            let last = self.fixes.pop_back();
+            self.fixes.clear();
+            self.fixes.extend(last);
+        }
+        self.center = c;
+        self.seen = t;
+        self.fixes.push_back((t, c));
+        while self.fixes.front().is_some_and(|(s, _)| t - s > WINDOW) {
+            self.fixes.pop_front();
+        }
+        let away = (c - self.first).length();
+        if away > limit {
+            // It has left the place it stood: standing still starts again from here.
+            self.first = c;
+            self.still_since = t;
+            self.wander = 0.0;
+        } else {
+            self.wander = self.wander.max(away);
+        }
+        // Too few centres since a restart: the estimate so far stands.
+        if self.fixes.len() >= MIN_FIXES {
+            self.velocity = slope(&self.fixes);
+        }
+        if self.velocity.length() >= STILL_SPEED {
+            self.moved = true;
+        }
+    }
+}
+
+/// The range (m) each beam of the scan from `q` measured (the sensor range when it hit nothing).
+fn beam_ranges(q: DVec2, hits: &[DVec2], params: &Params) -> Vec<f64> {
+    let n = params.lidar_beams.max(1);
+    let spacing = std::f64::consts::TAU / n as f64;
+    let mut ranges = vec![params.sensor_range; n];
+    for h in hits {
+        let v = *h - q;
+        let a = v.y.atan2(v.x).rem_euclid(std::f64::consts::TAU);
+        let b = ((a / spacing).round() as usize) % n;
+        ranges[b] = ranges[b].min(v.length());
+    }
+    ranges
+}
+
+/// The least-squares velocity of `fixes` (0 without a time span).
+fn slope(fixes: &VecDeque<(f64, DVec2)>) -> DVec2 {
+    let n = fixes.len() as f64;
+    let tm = fixes.iter().map(|(t, _)| t).sum::<f64>() / n;
+    let cm = fixes.iter().map(|(_, c)| *c).sum::<DVec2>() / n;
+    let (mut stt, mut stc) = (0.0, DVec2::ZERO);
+    for (t, c) in fixes {
+        stt += (t - tm) * (t - tm);
+        stc += (*c - cm) * (t - tm);
+    }
+    if stt <= 1e-12 {
+        DVec2::ZERO
+    } else {
+        stc / stt
+    }
+}
+
+/// The centre near `c0` of the circle of radius `r` that fits `hits` best: a few damped
+/// Gauss-Newton steps on `sum (|h - c| - r)^2` (the damping keeps the directions one or two
+/// hits cannot tell at the prediction).
+fn fit_center(c0: DVec2, r: f64, hits: &[DVec2]) -> DVec2 {
+    let mut c = c0;
+    for _ in 0..5 {
+        // Normal equations (J^T J + mu I) d = -J^T e, with J_i = -(h_i - c) / |h_i - c|.
+        let (mut a11, mut a12, mut a22, mut g) = (0.0, 0.0, 0.0, DVec2::ZERO);
+        for h in hits {
+            let v = *h - c;
+            let len = v.length();
+            if len < 1e-9 {
+                continue;
+            }
+            let j = -v / len;
+            let e = len - r;
+            a11 += j.x * j.x;
+            a12 += j.x * j.y;
+            a22 += j.y * j.y;
+            g += j * e;
+        }
+        let mu = 0.05 * hits.len() as f64;
+        let (a11, a22) = (a11 + mu, a22 + mu);
+        let det = a11 * a22 - a12 * a12;
+        if det <= 1e-12 {
+            break;
+        }
+        let d = DVec2::new(
+            -(a22 * g.x - a12 * g.y) / det,
+            -(a11 * g.y - a12 * g.x) / det,
+        );
+        c += d;
+        if d.length() < 1e-6 {
+            break;
+        }
+    }
+    c
+}
+
+/// A moving (or not yet settled) disc as the tracker reports it now.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Seen {
+    /// Its centre now (predicted to the scan's time).
+    pub center: DVec2,
+    /// Its estimated velocity (m/s), exactly 0 below [`STILL_SPEED`].
+    pub velocity: DVec2,
+    /// Its radius as perceived (the scan sees the footprint-inflated disc).
+    pub radius: f64,
+    /// Whether the velocity is trusted: seen at least three times since it appeared or last
+    /// turned (a track seen once reports 0).
+    pub known: bool,
+}
+
+/// The tracker: the map of still discs and the tracks of the others.
+#[derive(Debug, Default, Clone)]
+pub struct Tracker {
+    still: DiscMap,
+    tracks: Vec<Track>,
+}
+
+impl Tracker {
+    /// An empty tracker.
+    #[must_use]
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// The still discs found so far.
+    #[must_use]
+    pub fn still(&self) -> &[Obstacle] {
+        self.still.discs()
+    }
+
+    /// Take one scan from `q` at time `t` (s); returns the discs that joined the map of still
+    /// discs with it (steps 1-4 of the module's documentation).
+    pub fn update(&mut self, q: DVec2, t: f64, hits: &[DVec2], params: &Params) -> Vec<Obstacle> {
+        let noise = 3.0 * params.lidar_noise.max(0.0);
+        let ranges = beam_ranges(q, hits, params);
+        // Raw hits: a circle fitted to hits pulled toward the vehicle comes out too small and
+        // too near, and moves as the view does; the noise margin is added when reporting.
+        let hits = self.still.off_surface(hits, noise + EXPLAINED + WANDER);
+        // 2. Each hit to the track with the nearest predicted surface, within the gate.
+        let predicted: Vec<DVec2> = self.tracks.iter().map(|k| k.predicted(t)).collect();
+        let mut claimed: Vec<Vec<DVec2>> = vec![Vec::new(); self.tracks.len()];
+        let mut free: Vec<DVec2> = Vec::new();
+        for h in hits {
+            let best = self
+                .tracks
+                .iter()
+                .zip(&predicted)
+                .enumerate()
+                .map(|(i, (k, c))| (i, (h - *c).length() - k.radius))
+                .min_by(|a, b| a.1.total_cmp(&b.1));
+            match best {
+                Some((i, d)) if d <= GATE + noise => claimed[i].push(h),
+                _ => free.push(h),
+            }
+        }
+        // 3. Update the tracks that were seen.
+        let tolerance = noise + 0.01;
+        let wander = WANDER + 2.0 * noise;
+        let mut gone = vec![false; self.tracks.len()];
+        for (i, ((k, c), mine)) in self
+            .tracks
+            .iter_mut()
+            .zip(predicted)
+            .zip(&claimed)
+            .enumerate()
+        {
+            if mine.is_empty() {
+                // Unseen: hidden, out of range, or not there. The beam toward its predicted
+                // centre tells: a beam that passed where its nearer half would be says gone.
+                let v = c - q;
+                let d = v.length();
+                if d > k.radius && d - k.radius < params.sensor_range {
+                    let n = ranges.len();
+                    let a = v.y.atan2(v.x).rem_euclid(std::f64::consts::TAU);
+                    let b = ((a / (std::f64::consts::TAU / n as f64)).round() as usize) % n;
+                    gone[i] = ranges[b] > d - 0.5 * k.radius + noise;
+                }
+                continue;
+            }
+            if mine.len() >= 3 {
+                if let Some((kc, kr)) = fit_circle(mine) {
+                    let fits = on_circle(mine, kc, kr, params, true);
+                    let behind = (kc - q).length() > kr;
+                    if fits
+                        && behind
+                        && kr > k.radius + SLIVER + 2.0 * noise
+                        && kr <= 2.0 * k.radius + 0.5
+                    {
+                        // A better view of a disc first seen as a sliver: its centre jumps,
+                        // which is not motion (the centres restart, the velocity stands).
+                        k.radius = kr;
+                        k.fixes.clear();
+                        k.first = kc;
+                        k.wander = 0.0;
+                        k.still_since = t;
+                        k.fix(t, kc, f64::INFINITY, f64::INFINITY, wander);
+                        continue;
+                    }
+                }
+            }
+            // Its radius kept, the centre that fits its hits; hits that then lie off its
+            // circle (a neighbour's, within the gate) are released to make their own tracks.
+            let center = fit_center(c, k.radius, mine);
+            let (inliers, outliers): (Vec<DVec2>, Vec<DVec2>) = mine
+                .iter()
+                .partition(|h| ((**h - center).length() - k.radius).abs() <= tolerance + OFF);
+            if inliers.is_empty() {
+                free.extend(outliers);
+                continue;
+            }
+            free.extend(outliers);
+            if inliers.len() >= RADIUS_HITS {
+                // A good view: the radius follows the geometric fit slowly (noise averages out).
+                let (_, gr) = fit_circle_geometric(center, k.radius, &inliers);
+                if gr > 0.5 * k.radius && gr < 2.0 * k.radius {
+                    k.radius += RADIUS_GAIN * (gr - k.radius);
+                }
+            }
+            let center = fit_center(c, k.radius, &inliers);
+            k.reach = inliers
+                .iter()
+                .map(|h| (*h - center).length())
+                .fold(k.radius, f64::max);
+            k.fix(t, center, JUMP + noise, TURN + noise, wander);
+        }
+        let mut gone = gone.into_iter();
+        self.tracks.retain(|_| !gone.next().unwrap_or(false));
+        // 4. New tracks from the hits nobody claims (not inside a track already).
+        for d in discs_split(q, &free, params, true) {
+            let inside = self
+                .tracks
+                .iter()
+                .any(|k| (k.predicted(t) - d.center).length() <= k.radius);
+            if !inside {
+                // Tracks inside the new disc were fragments of it.
+                self.tracks
+                    .retain(|k| (k.predicted(t) - d.center).length() + k.radius > d.radius + GATE);
+                self.tracks.push(Track::new(d, t));
+            }
+        }
+        let settle = |k: &Track| Obstacle {
+            center: k.center,
+            radius: k.reach.max(k.radius) + k.wander + noise,
+        };
+        // (Not while the vehicle is at its edge: the extended loop keeps out of discs, it
+        // does not leave one it is in; until then the track's hard check keeps it clear.)
+        let (settled, kept): (Vec<Track>, Vec<Track>) =
+            std::mem::take(&mut self.tracks).into_iter().partition(|k| {
+                let rest = if k.moved { REST } else { SETTLE };
+                k.seen == t
+                    && t - k.still_since >= rest
+                    && k.velocity.length() < STILL_SPEED
+                    && (q - k.center).length() > settle(k).radius + CLEAR
+            });
+        self.tracks = kept
+            .into_iter()
+            .filter(|k| {
+                t - k.seen
+                    <= if k.fixes.len() >= SURE_FIXES {
+                        COAST
+                    } else {
+                        GLIMPSE
+                    }
+            })
+            .collect();
+        let discs = settled.iter().map(settle).collect();
+        self.still.insert(discs, params)
+    }
+
+    /// The tracks (every disc not in the still map) predicted to time `t`.
+    #[must_use]
+    pub fn seen(&self, t: f64, params: &Params) -> Vec<Seen> {
+        let margin = 3.0 * params.lidar_noise.max(0.0);
+        self.tracks
+            .iter()
+            .map(|k| Seen {
+                center: k.predicted(t),
+                velocity: if k.velocity.length() < STILL_SPEED {
+                    DVec2::ZERO
+                } else {
+                    k.velocity
+                },
+                radius: k.radius + margin,
+                known: k.fixes.len() >= SURE_FIXES,
+            })
+            .collect()
+    }
+}

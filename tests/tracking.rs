@@ -1,0 +1,224 @@
+//! Ours (issue 16): tracking discs from LiDAR scans among moving obstacles
+//! (`apf::planners::tracking`), and `robust` / `guided` driving on the tracks.
+
+#[cfg(target_family = "wasm")]
+use wasm_bindgen_test::wasm_bindgen_test as test;
+
+use apf::geometry::Obstacle;
+use apf::params::Params;
+use apf::planners::perception::fit_circle_geometric;
+use apf::planners::tracking::{Seen, Tracker, SETTLE};
+use apf::world::lidar_scan;
+use glam::DVec2;
+
+fn lidar(noise: f64) -> Params {
+    Params {
+        sensor_range: 5.0,
+        lidar_beams: 360,
+        lidar_noise: noise,
+        ..Default::default()
+    }
+}
+
+/// Scan `discs(t)` from `q(t)` every 0.1 s for `steps` steps; the tracks after each scan.
+fn follow(
+    p: &Params,
+    steps: u64,
+    q: impl Fn(f64) -> DVec2,
+    discs: impl Fn(f64) -> Vec<Obstacle>,
+) -> (Tracker, Vec<Vec<Seen>>) {
+    let mut tracker = Tracker::new();
+    let mut all = Vec::new();
+    for step in 0..steps {
+        let t = step as f64 * 0.1;
+        let hits = lidar_scan(q(t), &discs(t), p, step);
+        tracker.update(q(t), t, &hits, p);
+        all.push(tracker.seen(t, p));
+    }
+    (tracker, all)
+}
+
+fn nearest(seen: &[Seen], c: DVec2) -> Option<Seen> {
+    seen.iter()
+        .copied()
+        .min_by(|a, b| (a.center - c).length().total_cmp(&(b.center - c).length()))
+}
+
+#[test]
+fn the_geometric_circle_fit_recovers_a_circle_from_a_short_arc() {
+    let c = DVec2::new(1.0, 2.0);
+    let pts: Vec<DVec2> = (0..9)
+        .map(|k| c + DVec2::from_angle(1.0 + 0.05 * f64::from(k)) * 0.6)
+        .collect();
+    let (fc, r) = fit_circle_geometric(c + DVec2::new(0.1, -0.05), 0.5, &pts);
+    assert!((fc - c).length() < 1e-6, "centre {fc:?}, expected {c:?}");
+    assert!((r - 0.6).abs() < 1e-6, "radius {r}, expected 0.6");
+}
+
+#[test]
+fn a_moving_disc_is_tracked_with_its_velocity() {
+    let v = DVec2::new(-0.8, 0.6);
+    let disc = |t: f64| {
+        vec![Obstacle {
+            center: DVec2::new(3.0, -1.0) + v * t,
+            radius: 0.5,
+        }]
+    };
+    for (noise, pos, vel) in [(0.0, 1e-3, 1e-2), (0.01, 0.05, 0.2)] {
+        let p = lidar(noise);
+        let (tracker, all) = follow(&p, 20, |_| DVec2::ZERO, disc);
+        // From the fourth scan on (three centres), every scan.
+        for (k, seen) in all.iter().enumerate().skip(3) {
+            let c = disc(k as f64 * 0.1)[0].center;
+            let s = nearest(seen, c).expect("the disc has a track");
+            assert!(
+                (s.center - c).length() <= pos,
+                "noise {noise}, scan {k}: track at {:?}, disc at {c:?} (within {pos} m expected)",
+                s.center
+            );
+            assert!(
+                (s.velocity - v).length() <= vel,
+                "noise {noise}, scan {k}: velocity {:?}, expected {v:?} within {vel} m/s",
+                s.velocity
+            );
+            assert!(s.known, "a track seen three times has a trusted velocity");
+            assert!(
+                s.radius >= 0.5 - 1e-6,
+                "the reported radius covers the disc (got {})",
+                s.radius
+            );
+        }
+        assert!(
+            tracker.still().is_empty(),
+            "a moving disc never joins the still map (noise {noise})"
+        );
+    }
+}
+
+#[test]
+fn a_still_disc_joins_the_map_and_a_new_track_trusts_no_velocity() {
+    let p = lidar(0.005);
+    let disc = Obstacle {
+        center: DVec2::new(2.0, 0.5),
+        radius: 0.4,
+    };
+    let steps = (SETTLE / 0.1).ceil() as u64 + 3;
+    let (tracker, all) = follow(&p, steps, |t| DVec2::new(0.2 * t, 0.0), |_| vec![disc]);
+    let first = nearest(&all[0], disc.center).expect("seen at once");
+    assert!(!first.known, "one scan gives no velocity");
+    assert_eq!(first.velocity, DVec2::ZERO);
+    assert_eq!(
+        tracker.still().len(),
+        1,
+        "the still disc settled into the map"
+    );
+    let d = tracker.still()[0];
+    assert!(
+        (d.center - disc.center).length() + disc.radius <= d.radius + 1e-9,
+        "the map's disc {d:?} holds the true one {disc:?}"
+    );
+    assert!(
+        all.last().unwrap().is_empty(),
+        "once settled it is no longer a track"
+    );
+}
+
+#[test]
+fn a_turn_is_followed_within_a_few_scans() {
+    // Straight at (0, 1) m/s for 1 s, then at (1, 0).
+    let at = |t: f64| {
+        let c = DVec2::new(2.5, -1.0);
+        if t <= 1.0 {
+            c + DVec2::Y * t
+        } else {
+            c + DVec2::Y + DVec2::X * (t - 1.0)
+        }
+    };
+    let p = lidar(0.0);
+    let (_, all) = follow(
+        &p,
+        20,
+        |_| DVec2::ZERO,
+        |t| {
+            vec![Obstacle {
+                center: at(t),
+                radius: 0.5,
+            }]
+        },
+    );
+    for (k, seen) in all.iter().enumerate().skip(13) {
+        let s = nearest(seen, at(k as f64 * 0.1)).expect("tracked through the turn");
+        assert!(
+            (s.velocity - DVec2::X).length() < 0.05,
+            "scan {k} (0.3 s after the turn or later): velocity {:?}, expected (1, 0)",
+            s.velocity
+        );
+    }
+}
+
+#[test]
+fn two_overlapping_discs_get_two_tracks() {
+    let p = lidar(0.0);
+    let discs = |t: f64| {
+        vec![
+            Obstacle {
+                center: DVec2::new(3.0, -0.35 + 0.5 * t),
+                radius: 0.5,
+            },
+            Obstacle {
+                center: DVec2::new(3.2, 0.35 - 0.5 * t),
+                radius: 0.5,
+            },
+        ]
+    };
+    let (_, all) = follow(&p, 4, |_| DVec2::ZERO, discs);
+    let d = discs(0.3);
+    for o in &d {
+        let s = nearest(&all[3], o.center).expect("a track");
+        assert!(
+            (s.center - o.center).length() < 0.01,
+            "disc at {:?}: nearest track at {:?} (the seam between them splits the scan)",
+            o.center,
+            s.center
+        );
+    }
+}
+
+/// Held-out seeds (5000-5039; tuned on 1000-1099, reported on 0-99): with a 360-beam LiDAR of
+/// 4 m and 1 cm noise, `robust` crosses crowds of 10 and looping worlds of 10 discs, and
+/// `guided` too, never touching a disc in a success (strict success is judged over time).
+#[cfg(not(target_family = "wasm"))]
+#[test]
+fn robust_and_guided_drive_on_tracks_among_moving_discs() {
+    use apf::experiments::crowd::{crowd_scenario, trial_in, Verdict};
+    use apf::experiments::looping::looping_scenario;
+    use apf::planners::{Context, Planner};
+    let cases = 40;
+    for (name, limit, make) in [
+        (
+            "crowds of 10",
+            25.0,
+            crowd_scenario as fn(usize, u64) -> apf::Scenario,
+        ),
+        ("looping worlds of 10", 60.0, looping_scenario),
+    ] {
+        for planner in [Planner::Robust, Planner::Guided] {
+            let mut ok = 0;
+            for seed in 5000..5000 + cases {
+                let mut s = make(10, seed);
+                s.params.sensor_range = 4.0;
+                s.params.lidar_beams = 360;
+                s.params.lidar_noise = 0.01;
+                s.params.lidar_seed = seed;
+                let ctx = Context::new(&s).expect("a valid case");
+                let t = trial_in(&ctx, planner, seed, limit);
+                ok += usize::from(t.verdict == Verdict::Success);
+            }
+            assert!(
+                ok * 100 >= 85 * cases as usize,
+                "{} on a LiDAR crosses at least 85 % of {name} (got {ok} of {cases})",
+                planner.name()
+            );
+        }
+    }
+}
