@@ -9,7 +9,7 @@ export PATH := $(CURDIR)/node_modules/.bin:$(HOME)/.cargo/bin:$(PATH)
 PORT ?= 8080
 
 .PHONY: serve build wasm-web wasm-node stage tools tools-browser test lint test-native \
-        test-wasm test-node test-browser golden bench bench-wasm results scaling fuzz clean
+        test-wasm test-node test-browser golden bench bench-wasm bench-yardstick results scaling fuzz clean
 
 tools:
 	@scripts/ensure-tools.sh build
@@ -88,6 +88,11 @@ fuzz:
 bench-wasm: wasm-node
 	cargo run --release --example bench_native > target/bench_native.json
 	node examples/node/bench.mjs target/bench_native.json
+
+# The exact shortest path (lazy A*) in wasm under Node against native, 100-1000 discs.
+bench-yardstick: wasm-node
+	cargo run --release --example yardstick_scenes > target/yardstick-native.json
+	node examples/node/yardstick.mjs target/yardstick-native.json
 
 clean:
 	cargo clean

@@ -2,7 +2,8 @@
 //!
 //! - one `plan()` per scenario and planner (traditional, improved), one RRT per scenario;
 //! - one resultant-force evaluation (S5, improved field);
-//! - field sampling at 256 x 256 (S5, improved field).
+//! - field sampling at 256 x 256 (S5, improved field);
+//! - ours: the exact shortest path, lazy A* and the whole graph (40 and 400 clutter discs).
 //!
 //! Each benchmark also checks its answer (the outcome the scenario expects), so a speed-up
 //! that breaks the planner does not go unnoticed.
@@ -198,5 +199,37 @@ mod native {
         );
     }
 
-    criterion_group!(benches, bench_plan, bench_rrt, bench_field);
+    /// Ours: the exact shortest path, lazy A* against the whole graph (which it must equal).
+    fn bench_shortest(c: &mut Criterion) {
+        use apf::planners::shortest::{shortest_in, shortest_in_eager};
+        use apf::random_field::{clutter_scenario, ClutterSpec};
+        let mut g = c.benchmark_group("shortest");
+        g.sample_size(10);
+        for n in [40usize, 400] {
+            let spec = ClutterSpec {
+                size: (n as f64 / 0.03).sqrt(),
+                density: 0.03,
+                ..ClutterSpec::default()
+            };
+            let s = clutter_scenario(&spec, 0);
+            let b = s.bounds_rect();
+            let lazy = shortest_in(s.start, s.goal, &b, &s.obstacles).map(|p| p.length);
+            g.bench_function(format!("lazy/{n}"), |bch| {
+                bch.iter(|| shortest_in(black_box(s.start), s.goal, &b, &s.obstacles))
+            });
+            if n <= 40 {
+                let eager = shortest_in_eager(s.start, s.goal, &b, &s.obstacles).map(|p| p.length);
+                assert_eq!(
+                    lazy, eager,
+                    "the lazy search finds the whole graph's length"
+                );
+                g.bench_function(format!("eager/{n}"), |bch| {
+                    bch.iter(|| shortest_in_eager(black_box(s.start), s.goal, &b, &s.obstacles))
+                });
+            }
+        }
+        g.finish();
+    }
+
+    criterion_group!(benches, bench_plan, bench_rrt, bench_field, bench_shortest);
 }

@@ -42,9 +42,9 @@ pub use crate::world::planning_obstacles;
 use shortest::ShortestPath;
 
 /// Scenes with more obstacles than this get no automatic yardstick (`length_ratio` stays
-/// `null`): the exact shortest path costs O(n^2) segment checks. `--planner shortest` itself
-/// runs up to [`SHORTEST_MAX_OBSTACLES`].
-pub const YARDSTICK_MAX_OBSTACLES: usize = 300;
+/// `null`): the lazy search takes about 50 ms at 1000 discs of clutter and grows with the
+/// square of the count. `--planner shortest` itself runs up to [`SHORTEST_MAX_OBSTACLES`].
+pub const YARDSTICK_MAX_OBSTACLES: usize = 1000;
 /// Largest scene `shortest` (and `guided`, which needs it) accepts.
 pub const SHORTEST_MAX_OBSTACLES: usize = 3000;
 

@@ -20,9 +20,15 @@
 //! angles of at most [`ARC_STEP`]), so it touches the disc without entering it and is longer
 //! than the exact curve by a factor `tan(a/2)/(a/2)`, under 3e-5 for 1 degree.
 //!
-//! Cost: O(n^2) candidate segments for n discs, each checked against the discs in the grid
-//! cells it crosses, then Dijkstra over O(n^2) nodes: about 3 ms for 40 discs and 0.2 s for
-//! 200 (README; `cargo run --release --example beyond_cost`).
+//! Search: A* from the start with the straight distance to the goal as its estimate, over the
+//! graph built as the search reaches it ([`shortest_in`]): a disc's tangent points and arcs
+//! are made when the search first reaches the disc, a segment is tested for collision when
+//! the search relaxes it. The nodes, edges and lengths are those of the whole graph
+//! ([`shortest_in_eager`], Dijkstra over every bitangent: tested equal to the bit on random
+//! scenes), so the length is the same; the work is that of the discs the search reaches.
+//! Cost (native, clutter at 0.03 discs per m2): about 0.2 ms for 40 discs, 7 ms for 400 and
+//! 50-60 ms for 1000, against 2 ms, 0.45 s and seconds for the whole graph (README;
+//! `cargo run --release --example beyond_cost`).
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
@@ -99,6 +105,33 @@ pub fn shortest_in(
         &grown[..]
     } else {
         // Start or goal within a hair of a disc: solve on the true discs.
+        discs
+    };
+    timed(|| Lazy::new(start, goal, bounds, discs).solve())
+}
+
+/// The same as [`shortest_in`] with the whole tangent graph built first (every bitangent of
+/// every pair, `O(n^2)`) and searched by Dijkstra: the reference the lazy search is tested
+/// against, and the cost it saves (`cargo bench --bench planners`).
+#[must_use]
+pub fn shortest_in_eager(
+    start: DVec2,
+    goal: DVec2,
+    bounds: &Bounds,
+    discs: &[Obstacle],
+) -> Option<ShortestPath> {
+    let hair = HAIR * bounds.size().max_element().max(1.0);
+    let grown = discs
+        .iter()
+        .map(|o| Obstacle {
+            center: o.center,
+            radius: o.radius + hair,
+        })
+        .filter(|o| (start - o.center).length() > o.radius && (goal - o.center).length() > o.radius)
+        .collect::<Vec<_>>();
+    let discs = if grown.len() == discs.len() {
+        &grown[..]
+    } else {
         discs
     };
     timed(|| Graph::build(start, goal, bounds, discs).solve())
@@ -306,7 +339,7 @@ impl<'a> Graph<'a> {
                 self.on_disc[i] = nodes;
                 continue;
             }
-            let blocked = self.blocked_intervals(i);
+            let blocked = blocked_intervals(self.discs, &self.bounds, self.tol, i);
             if blocked.iter().any(|&(_, w)| w >= TAU) {
                 self.on_disc[i] = nodes;
                 continue;
@@ -344,54 +377,6 @@ impl<'a> Graph<'a> {
             }
             self.on_disc[i] = nodes;
         }
-    }
-
-    /// Angular intervals `(start, width)` of disc `i`'s boundary that lie inside another disc
-    /// or outside the bounds (width >= 2 pi: all of it).
-    fn blocked_intervals(&self, i: usize) -> Vec<(f64, f64)> {
-        let d = self.discs[i];
-        let (c, r) = (d.center, d.radius);
-        let mut out = Vec::new();
-        for (j, o) in self.discs.iter().enumerate() {
-            if j == i {
-                continue;
-            }
-            let v = o.center - c;
-            let dist = v.length();
-            if dist >= r + o.radius - self.tol {
-                continue;
-            }
-            if o.radius >= r + dist {
-                out.push((0.0, TAU));
-                return out;
-            }
-            if r >= o.radius + dist {
-                continue;
-            }
-            let cos =
-                ((r * r + dist * dist - o.radius * o.radius) / (2.0 * r * dist)).clamp(-1.0, 1.0);
-            let half = cos.acos();
-            out.push((wrap_0_tau(v.y.atan2(v.x) - half), 2.0 * half));
-        }
-        let b = &self.bounds;
-        // (inward distance from the wall to the centre, the wall's outward direction angle)
-        for (inside, dir) in [
-            (c.x - b.min.x, PI),
-            (b.max.x - c.x, 0.0),
-            (c.y - b.min.y, 1.5 * PI),
-            (b.max.y - c.y, 0.5 * PI),
-        ] {
-            if inside >= r {
-                continue;
-            }
-            if inside <= -r {
-                out.push((0.0, TAU));
-                return out;
-            }
-            let half = (inside / r).clamp(-1.0, 1.0).acos();
-            out.push((wrap_0_tau(dir - half), 2.0 * half));
-        }
-        out
     }
 
     fn solve(&self) -> Option<ShortestPath> {
@@ -455,6 +440,358 @@ impl<'a> Graph<'a> {
             time_ms: 0.0,
         })
     }
+}
+
+/// The tangent graph built as the search needs it (ours): A* from the start with the straight
+/// distance to the goal as its (consistent) estimate. A disc's nodes (its tangent points with
+/// the start, the goal and every other disc, in the eager graph's order) and its free arcs are
+/// made when the search first reaches the disc; a tangent segment is tested for collision only
+/// when the search relaxes it. The nodes, edges and lengths are the eager graph's, so the
+/// length found is the same; the work is that of the discs the search reaches.
+struct Lazy<'a> {
+    discs: &'a [Obstacle],
+    bounds: Bounds,
+    near: DiscGrid,
+    tol: f64,
+    points: Vec<DVec2>,
+    /// Per node: the other end of its tangent segment, with the segment's canonical ends
+    /// (`None` for start and goal, which have many).
+    partner: Vec<Option<(usize, DVec2, DVec2)>>,
+    /// Per node: its disc and angle there.
+    place: Vec<Option<(usize, f64)>>,
+    /// Per node: its arcs (to the angular neighbours on its disc), once the disc is open.
+    arcs: Vec<Vec<(usize, f64, Edge)>>,
+    /// Per disc: its nodes `(rank, node)` in the eager graph's insertion order, and whether
+    /// it is open (all its nodes and arcs made).
+    on_disc: Vec<Vec<(usize, usize)>>,
+    open: Vec<bool>,
+    /// The start's tangent nodes (made at its expansion).
+    from_start: Vec<(usize, DVec2)>,
+    goal: DVec2,
+}
+
+impl<'a> Lazy<'a> {
+    fn new(start: DVec2, goal: DVec2, bounds: &Bounds, discs: &'a [Obstacle]) -> Self {
+        let scale = bounds.size().max_element().max(1.0);
+        Self {
+            discs,
+            bounds: *bounds,
+            near: DiscGrid::new(discs),
+            tol: 1e-9 * scale,
+            points: vec![start, goal],
+            partner: vec![None, None],
+            place: vec![None, None],
+            arcs: vec![Vec::new(), Vec::new()],
+            on_disc: vec![Vec::new(); discs.len()],
+            open: vec![false; discs.len()],
+            from_start: Vec::new(),
+            goal,
+        }
+    }
+
+    fn point_free(&self, p: DVec2) -> bool {
+        let b = &self.bounds;
+        if p.x < b.min.x - self.tol
+            || p.x > b.max.x + self.tol
+            || p.y < b.min.y - self.tol
+            || p.y > b.max.y + self.tol
+        {
+            return false;
+        }
+        !self.near.any_at(self.discs, p, |o| {
+            (p - o.center).length() < o.radius - self.tol
+        })
+    }
+
+    fn segment_free(&self, a: DVec2, b: DVec2) -> bool {
+        let tol = self.tol;
+        !self.near.any_on_segment(self.discs, a, b, |o| {
+            segment_distance(a, b, o.center) < o.radius - tol
+        })
+    }
+
+    /// A node at `p` on disc `i` with rank `rank` there (the eager insertion order).
+    fn add_node(&mut self, i: usize, rank: usize, p: DVec2) -> usize {
+        let id = self.points.len();
+        let c = self.discs[i].center;
+        self.points.push(p);
+        self.partner.push(None);
+        self.place
+            .push(Some((i, wrap_0_tau((p - c).y.atan2((p - c).x)))));
+        self.arcs.push(Vec::new());
+        self.on_disc[i].push((rank, id));
+        id
+    }
+
+    /// The nodes of the pair `(i, j)`, `i < j`, as the eager loop makes them (once: when the
+    /// first of the two discs opens).
+    fn pair(&mut self, i: usize, j: usize) {
+        let (a, b) = (self.discs[i], self.discs[j]);
+        let outer = tangent_pair(a.center, a.radius, b.center, b.radius, false);
+        let inner = if a.radius == 0.0 || b.radius == 0.0 {
+            None
+        } else {
+            tangent_pair(a.center, a.radius, b.center, b.radius, true)
+        };
+        let all = outer
+            .into_iter()
+            .flatten()
+            .chain(inner.into_iter().flatten());
+        for (k, (pa, pb)) in all.enumerate() {
+            if self.point_free(pa) && self.point_free(pb) {
+                // Ranks after the start's and goal's (2 each): by partner disc, then tangent.
+                let na = self.add_node(i, 4 + 4 * j + k, pa);
+                let nb = self.add_node(j, 4 + 4 * i + k, pb);
+                self.partner[na] = Some((nb, pa, pb));
+                self.partner[nb] = Some((na, pa, pb));
+            }
+        }
+    }
+
+    /// Make the start's tangent nodes on every disc (its expansion).
+    fn expand_start(&mut self) {
+        let start = self.points[0];
+        for i in 0..self.discs.len() {
+            let d = self.discs[i];
+            let mut rank = 0;
+            for (_, q) in tangents(start, 0.0, d.center, d.radius, false) {
+                if self.point_free(q) {
+                    let id = self.add_node(i, rank, q);
+                    rank += 1;
+                    self.partner[id] = Some((0, start, q));
+                    self.from_start.push((id, q));
+                }
+            }
+        }
+    }
+
+    /// Open disc `i`: its goal tangents, every pair, then its arcs (as the eager graph).
+    fn open_disc(&mut self, i: usize) {
+        self.open[i] = true;
+        let goal = self.goal;
+        let d = self.discs[i];
+        for (k, (_, q)) in tangents(goal, 0.0, d.center, d.radius, false)
+            .into_iter()
+            .enumerate()
+        {
+            if self.point_free(q) {
+                let id = self.add_node(i, 2 + k, q);
+                self.partner[id] = Some((1, goal, q));
+            }
+        }
+        for j in 0..self.discs.len() {
+            if j != i && !self.open[j] {
+                self.pair(i.min(j), i.max(j));
+            }
+        }
+        let mut nodes: Vec<(f64, usize, usize)> = self.on_disc[i]
+            .iter()
+            .map(|&(rank, id)| (self.place[id].map_or(0.0, |p| p.1), rank, id))
+            .collect();
+        // The eager graph sorts by angle, stably over its insertion order.
+        nodes.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+        if nodes.len() < 2 {
+            return;
+        }
+        if d.radius == 0.0 {
+            for w in nodes.windows(2) {
+                let (a, b) = (w[0].2, w[1].2);
+                let arc = Edge::Arc {
+                    disc: i,
+                    from: 0.0,
+                    sweep: 0.0,
+                };
+                self.arcs[a].push((b, 0.0, arc));
+                self.arcs[b].push((a, 0.0, arc));
+            }
+            return;
+        }
+        let blocked = blocked_intervals(self.discs, &self.bounds, self.tol, i);
+        if blocked.iter().any(|&(_, w)| w >= TAU) {
+            return;
+        }
+        let m = nodes.len();
+        for k in 0..m {
+            let (a0, _, na) = nodes[k];
+            let (mut a1, _, nb) = nodes[(k + 1) % m];
+            if k + 1 == m {
+                a1 += TAU;
+            }
+            let sweep = a1 - a0;
+            if sweep < 0.0 || !arc_free(a0, sweep, &blocked) {
+                continue;
+            }
+            let len = d.radius * sweep;
+            self.arcs[na].push((
+                nb,
+                len,
+                Edge::Arc {
+                    disc: i,
+                    from: a0,
+                    sweep,
+                },
+            ));
+            self.arcs[nb].push((
+                na,
+                len,
+                Edge::Arc {
+                    disc: i,
+                    from: a1,
+                    sweep: -sweep,
+                },
+            ));
+        }
+    }
+
+    /// The edges out of `u`, made as needed: `(next, length, edge)`.
+    fn edges(&mut self, u: usize) -> Vec<(usize, f64, Edge)> {
+        let mut out = Vec::new();
+        if u == 0 {
+            let (start, goal) = (self.points[0], self.points[1]);
+            if self.segment_free(start, goal) {
+                out.push((1, (goal - start).length(), Edge::Segment));
+            }
+            self.expand_start();
+            for &(id, q) in &self.from_start {
+                if self.segment_free(start, q) {
+                    out.push((id, (q - start).length(), Edge::Segment));
+                }
+            }
+            return out;
+        }
+        if let Some((i, _)) = self.place[u] {
+            if !self.open[i] {
+                self.open_disc(i);
+            }
+        }
+        if let Some((v, a, b)) = self.partner[u] {
+            if self.segment_free(a, b) {
+                out.push((v, (b - a).length(), Edge::Segment));
+            }
+        }
+        out.extend(self.arcs[u].iter().copied());
+        out
+    }
+
+    fn solve(mut self) -> Option<ShortestPath> {
+        let goal = self.goal;
+        let mut dist: Vec<f64> = vec![f64::INFINITY; 2];
+        let mut prev: Vec<Option<(usize, Edge)>> = vec![None; 2];
+        let mut done: Vec<bool> = vec![false; 2];
+        let mut heap = BinaryHeap::new();
+        dist[0] = 0.0;
+        heap.push(State {
+            cost: (goal - self.points[0]).length(),
+            node: 0,
+        });
+        while let Some(State { node, .. }) = heap.pop() {
+            if done[node] {
+                continue;
+            }
+            done[node] = true;
+            if node == 1 {
+                break;
+            }
+            let g = dist[node];
+            for (next, len, edge) in self.edges(node) {
+                let n = self.points.len();
+                if dist.len() < n {
+                    dist.resize(n, f64::INFINITY);
+                    prev.resize(n, None);
+                    done.resize(n, false);
+                }
+                let c = g + len;
+                if c < dist[next] && !done[next] {
+                    dist[next] = c;
+                    prev[next] = Some((node, edge));
+                    heap.push(State {
+                        cost: c + (goal - self.points[next]).length(),
+                        node: next,
+                    });
+                }
+            }
+        }
+        if !dist[1].is_finite() {
+            return None;
+        }
+        let mut chain = Vec::new();
+        let mut at = 1;
+        while let Some((p, e)) = prev[at] {
+            chain.push((p, at, e));
+            at = p;
+        }
+        chain.reverse();
+        let mut vertices = vec![self.points[0]];
+        let mut path = vec![self.points[0]];
+        for (_, to, edge) in chain {
+            if let Edge::Arc { disc, from, sweep } = edge {
+                let d = self.discs[disc];
+                if d.radius > 0.0 && sweep != 0.0 {
+                    push_arc(&mut path, d.center, d.radius, from, sweep, &self.bounds);
+                }
+            }
+            let p = self.points[to];
+            if path.last() != Some(&p) {
+                path.push(p);
+            }
+            if vertices.last() != Some(&p) {
+                vertices.push(p);
+            }
+        }
+        Some(ShortestPath {
+            length: dist[1],
+            vertices,
+            path,
+            time_ms: 0.0,
+        })
+    }
+}
+
+/// Angular intervals `(start, width)` of disc `i`'s boundary that lie inside another disc
+/// or outside the bounds (width >= 2 pi: all of it).
+fn blocked_intervals(discs: &[Obstacle], bounds: &Bounds, tol: f64, i: usize) -> Vec<(f64, f64)> {
+    let d = discs[i];
+    let (c, r) = (d.center, d.radius);
+    let mut out = Vec::new();
+    for (j, o) in discs.iter().enumerate() {
+        if j == i {
+            continue;
+        }
+        let v = o.center - c;
+        let dist = v.length();
+        if dist >= r + o.radius - tol {
+            continue;
+        }
+        if o.radius >= r + dist {
+            out.push((0.0, TAU));
+            return out;
+        }
+        if r >= o.radius + dist {
+            continue;
+        }
+        let cos = ((r * r + dist * dist - o.radius * o.radius) / (2.0 * r * dist)).clamp(-1.0, 1.0);
+        let half = cos.acos();
+        out.push((wrap_0_tau(v.y.atan2(v.x) - half), 2.0 * half));
+    }
+    let b = bounds;
+    // (inward distance from the wall to the centre, the wall's outward direction angle)
+    for (inside, dir) in [
+        (c.x - b.min.x, PI),
+        (b.max.x - c.x, 0.0),
+        (c.y - b.min.y, 1.5 * PI),
+        (b.max.y - c.y, 0.5 * PI),
+    ] {
+        if inside >= r {
+            continue;
+        }
+        if inside <= -r {
+            out.push((0.0, TAU));
+            return out;
+        }
+        let half = (inside / r).clamp(-1.0, 1.0).acos();
+        out.push((wrap_0_tau(dir - half), 2.0 * half));
+    }
+    out
 }
 
 /// Discs by grid cell, for the O(n^2) segment tests: a segment visits only the cells it
@@ -535,6 +872,27 @@ impl DiscGrid {
             starts,
             items,
         }
+    }
+
+    /// Whether `pred` holds for a disc listed in the cell of point `p` (every disc holding `p`
+    /// is listed there): [`Self::any_on_segment`] for a segment of length 0, without the walk.
+    fn any_at(
+        &self,
+        discs: &[Obstacle],
+        p: DVec2,
+        mut pred: impl FnMut(&Obstacle) -> bool,
+    ) -> bool {
+        let q = (p - self.origin) / self.cell;
+        let (w, h) = (self.nx as f64, self.ny as f64);
+        if !(q.x >= 0.0 && q.y >= 0.0 && q.x <= w && q.y <= h) {
+            return false;
+        }
+        let x = (q.x.floor() as usize).min(self.nx - 1);
+        let y = (q.y.floor() as usize).min(self.ny - 1);
+        let k = y * self.nx + x;
+        self.items[self.starts[k]..self.starts[k + 1]]
+            .iter()
+            .any(|&i| pred(&discs[i]))
     }
 
     /// Whether `pred` holds for a disc in a cell the segment `a`-`b` crosses (every disc the
@@ -669,22 +1027,31 @@ fn arc_free(a0: f64, sweep: f64, blocked: &[(f64, f64)]) -> bool {
 /// (crossing) ones when `inner`. Each is `(point on disc 1, point on disc 2)`. None when one
 /// disc holds the other (outer) or the discs overlap (inner).
 pub(crate) fn tangents(c1: DVec2, r1: f64, c2: DVec2, r2: f64, inner: bool) -> Vec<(DVec2, DVec2)> {
+    tangent_pair(c1, r1, c2, r2, inner).map_or_else(Vec::new, |p| p.to_vec())
+}
+
+/// [`tangents`] without an allocation: both tangents, or `None`.
+fn tangent_pair(
+    c1: DVec2,
+    r1: f64,
+    c2: DVec2,
+    r2: f64,
+    inner: bool,
+) -> Option<[(DVec2, DVec2); 2]> {
     let v = c2 - c1;
     let d = v.length();
     let cos = if inner { (r1 + r2) / d } else { (r1 - r2) / d };
     if d == 0.0 || !cos.is_finite() || cos.abs() >= 1.0 {
-        return Vec::new();
+        return None;
     }
     let u = v / d;
     let theta = cos.acos();
     let sign2 = if inner { -1.0 } else { 1.0 };
-    [theta, -theta]
-        .into_iter()
-        .map(|t| {
-            let n = rotate(u, t);
-            (c1 + n * r1, c2 + n * (r2 * sign2))
-        })
-        .collect()
+    let at = |t: f64| {
+        let n = rotate(u, t);
+        (c1 + n * r1, c2 + n * (r2 * sign2))
+    };
+    Some([at(theta), at(-theta)])
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -716,6 +1083,73 @@ mod tests {
     use super::*;
     use rand::{Rng, SeedableRng};
     use rand_chacha::ChaCha8Rng;
+
+    /// The lazy search finds the eager graph's length to the bit (and reachability) on random
+    /// scenes: sparse and dense, overlapping and touching discs, discs past the bounds, point
+    /// obstacles, enclosed goals.
+    #[test]
+    fn the_lazy_search_finds_the_eager_graphs_length() {
+        let mut rng = ChaCha8Rng::seed_from_u64(7);
+        let bounds = Bounds {
+            min: DVec2::ZERO,
+            max: DVec2::splat(20.0),
+        };
+        let (mut reached, mut enclosed) = (0, 0);
+        for round in 0..300 {
+            let n = rng.gen_range(0..80);
+            let big = round % 3 == 0;
+            let mut discs: Vec<Obstacle> = (0..n)
+                .map(|_| {
+                    let r = if rng.gen_bool(0.05) {
+                        0.0
+                    } else {
+                        rng.gen::<f64>() * if big { 3.0 } else { 1.0 }
+                    };
+                    Obstacle::new(
+                        rng.gen::<f64>() * 22.0 - 1.0,
+                        rng.gen::<f64>() * 22.0 - 1.0,
+                        r,
+                    )
+                })
+                .collect();
+            if round % 10 == 0 {
+                // Two touching discs.
+                discs.push(Obstacle::new(10.0, 10.0, 1.0));
+                discs.push(Obstacle::new(12.0, 10.0, 1.0));
+            }
+            let start = DVec2::new(0.5, rng.gen::<f64>() * 20.0);
+            let goal = DVec2::new(19.5, rng.gen::<f64>() * 20.0);
+            if discs.iter().any(|o| {
+                (o.center - start).length() <= o.radius || (o.center - goal).length() <= o.radius
+            }) {
+                continue;
+            }
+            let lazy = shortest_in(start, goal, &bounds, &discs);
+            let eager = shortest_in_eager(start, goal, &bounds, &discs);
+            match (&lazy, &eager) {
+                (Some(l), Some(e)) => {
+                    assert_eq!(
+                        l.length.to_bits(),
+                        e.length.to_bits(),
+                        "round {round}: lazy {} m, eager {} m",
+                        l.length,
+                        e.length
+                    );
+                    reached += 1;
+                }
+                (None, None) => enclosed += 1,
+                _ => panic!(
+                    "round {round}: lazy {:?}, eager {:?} (reachability differs)",
+                    lazy.map(|p| p.length),
+                    eager.map(|p| p.length)
+                ),
+            }
+        }
+        assert!(
+            reached > 150 && enclosed > 0,
+            "{reached} reached, {enclosed} enclosed"
+        );
+    }
 
     #[test]
     fn the_grid_walk_finds_exactly_the_discs_a_scan_finds() {

@@ -20,9 +20,10 @@ use crate::raster::Raster;
 use crate::scenario::Scenario;
 use crate::sim::PlanResult;
 
-/// Scenes up to this many obstacles get the shortest-path yardstick with every `plan()` (a few
-/// milliseconds at most); larger ones only when `yardstick()` or `shortestPath()` is called.
-pub const LIVE_YARDSTICK_MAX_OBSTACLES: usize = 50;
+/// Scenes up to this many obstacles get the shortest-path yardstick with every `plan()` (the
+/// lazy search: a few milliseconds at BARN's size, about 10 ms for 400 discs of clutter);
+/// larger ones only when `yardstick()` or `shortestPath()` is called.
+pub const LIVE_YARDSTICK_MAX_OBSTACLES: usize = 400;
 
 /// The scene being edited, with its parameters, toggles and last plan.
 #[wasm_bindgen]
@@ -350,8 +351,8 @@ impl World {
     }
 
     /// The shortest length for the yardstick, or `undefined` when the goal is unreachable or
-    /// the scene has more obstacles than the automatic yardstick handles (300). `plan()`
-    /// includes it only up to 50 obstacles, so a drag stays within a frame.
+    /// the scene has more obstacles than the automatic yardstick handles (1000). `plan()`
+    /// includes it up to 400 obstacles, so a drag stays within a frame.
     pub fn yardstick(&self) -> Option<f64> {
         self.ctx.yardstick()
     }

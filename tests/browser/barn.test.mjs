@@ -20,6 +20,13 @@ test('a BARN world loads from the scenario menu and plans as the CLI does', asyn
   assert.equal(s.result.path.length, cli.path.length, 'the same path as the CLI');
   const text = await page.locator('#outcome').textContent();
   assert.match(text, /success/, text);
+  // The yardstick is live at BARN's size (issue 19: the lazy search): the same exact length as
+  // the CLI's, and the plan's ratio against it.
+  assert.ok(s.scene.obstacles.length > 50, `BARN world 42 has ${s.scene.obstacles.length} cylinders`);
+  const yard = await page.evaluate(() => window.playground.yardstick());
+  const short = JSON.parse(apf(['plan', 'scenarios/barn/world_42.json', '--planner', 'shortest', '--format', 'json']));
+  assert.ok(yard !== null && Math.abs(yard - short.metrics.shortest_length) < 1e-9, `the live yardstick ${yard} is the CLI's shortest length ${short.metrics.shortest_length}`);
+  assert.ok(s.result.metrics.length_ratio >= 1, `the plan carries its length ratio: ${s.result.metrics.length_ratio}`);
   await page.screenshot({ path: `${artifacts}/barn-world-42.png` });
   // Another number reloads the menu's world.
   await page.fill('#barn-world', '7');

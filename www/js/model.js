@@ -42,7 +42,7 @@ export const GHOSTS = [
 ];
 
 // Scenes up to this many obstacles get the live yardstick (the exact shortest path).
-export const LIVE_YARDSTICK = 50;
+export const LIVE_YARDSTICK = 400;
 
 export const stampInput = () => { model.inputAt = performance.now(); };
 
