@@ -26,6 +26,7 @@
 //! The core is pure Rust over `f64`; the WebAssembly boundary lives in `wasm` (wasm32 only),
 //! the command line in `cli` and the paper's experiments in `experiments` (native only).
 
+pub mod display;
 pub mod error;
 pub mod field;
 pub mod geometry;

@@ -12,6 +12,7 @@ const LAYERS: &[&str] = &[
     // Plain data and numbers.
     "error",
     "geometry",
+    "display",
     "params",
     "spatial",
     "scenario",

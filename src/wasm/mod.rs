@@ -49,6 +49,23 @@ pub fn validate_scenario(scenario: JsValue) -> Vec<String> {
     }
 }
 
+/// Ours (issue 19): the indices (ascending) of a flat path `[x0, y0, x1, y1, ...]` worth
+/// drawing: the ends, every index in `keep` (the steps of events), and as few others as keep
+/// each dropped point within `tolerance` (m) of the drawn polyline ([`crate::display::decimate`]).
+#[wasm_bindgen(js_name = decimatePath)]
+#[must_use]
+pub fn decimate_path(path: &[f64], keep: &[u32], tolerance: f64) -> Vec<u32> {
+    let points: Vec<glam::DVec2> = path
+        .chunks_exact(2)
+        .map(|c| glam::DVec2::new(c[0], c[1]))
+        .collect();
+    let keep: Vec<usize> = keep.iter().map(|&k| k as usize).collect();
+    crate::display::decimate(&points, &keep, tolerance)
+        .into_iter()
+        .map(|i| u32::try_from(i).unwrap_or(u32::MAX))
+        .collect()
+}
+
 /// The colour ramp of [`World::fieldImage`] as `steps` RGBA pixels, for a legend.
 #[wasm_bindgen(js_name = colorRamp)]
 pub fn color_ramp(steps: usize) -> Uint8ClampedArray {

@@ -106,7 +106,7 @@ export function setupControls(app) {
   }
 
   for (const [id, key] of [['l-heat', 'heat'], ['l-contours', 'contours'], ['l-arrows', 'arrows'], ['l-influence', 'influence'],
-    ['l-path', 'path'], ['l-events', 'events'], ['l-rrt', 'rrt'], ['l-shortest', 'shortest'], ['l-legend', 'legend']]) {
+    ['l-cspace', 'cspace'], ['l-path', 'path'], ['l-events', 'events'], ['l-rrt', 'rrt'], ['l-shortest', 'shortest'], ['l-legend', 'legend']]) {
     $(id).checked = ui.layers[key];
     $(id).addEventListener('change', () => { ui.layers[key] = $(id).checked; app.changed(); });
   }

@@ -21,6 +21,7 @@ function unpack(r) {
   const path = [];
   for (let i = 0; i < pointCount(r.path); i++) path.push(pointAt(r.path, i));
   const out = { ...r, path, steps: Array.from(r.steps) };
+  delete out.display;
   // As in the CLI's JSON: `times` only for a scene whose obstacles move.
   if (r.times && r.times.length) out.times = Array.from(r.times); else delete out.times;
   return out;
@@ -38,6 +39,9 @@ export function installHook(app) {
       result: resultOk() ? unpack(results.result) : null,
       pending: !app.settledNow(),
     }),
+    // Ours (issue 19): the indices of the current path's points the map draws (a long path is
+    // decimated to what the canvas shows, exact at every event), or null when it draws them all.
+    displayPath: () => (resultOk() && results.result.display ? Array.from(results.result.display) : null),
     // Load a scenario object; throws (and shows the message) when it is invalid; the Promise
     // resolves to true once the new plan is on screen.
     loadScenario: (obj) => {

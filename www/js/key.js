@@ -1,7 +1,7 @@
 // The key under the map (and in Save PNG): every symbol the frame shows, in words, with the
 // step-size bins of the run and the heat-map scale with ticks. Owns no state.
 import { dot, square, arrow, binColor, forceParts } from './view.js';
-import { heatTicks } from './util.js';
+import { heatTicks, cspaceGrowth } from './util.js';
 
 // ---- the key (legend) -------------------------------------------------------------------------
 
@@ -24,6 +24,13 @@ function keyItems(info) {
   if (L.influence && f.scene.obstacles.length <= 300) {
     items.push([sw((c, x, y) => { c.strokeStyle = 'rgba(30,30,30,0.6)'; c.setLineDash([4, 4]); c.beginPath(); c.arc(x + 11, y, 7, 0, 7); c.stroke(); }),
       'influence radius rho0 around an obstacle']);
+  }
+  if (L.cspace) {
+    const g = cspaceGrowth(f.scene.obstacles, f.scene.start, f.scene.goal, f.params, f.improvements);
+    const parts = [`the vehicle's radius ${g.footprint.toFixed(2)} m (solid rim)`];
+    if (g.margin > 0) parts.push(`the safety margin ${g.margin.toFixed(2)} m (shaded)`);
+    items.push([sw((c, x, y) => { c.fillStyle = 'rgba(230,120,20,0.35)'; c.beginPath(); c.arc(x + 11, y, 9, 0, 7); c.fill(); c.fillStyle = 'rgba(200,90,10,0.55)'; c.beginPath(); c.arc(x + 11, y, 7, 0, 7); c.fill(); c.strokeStyle = 'rgba(160,70,0,0.9)'; c.stroke(); }),
+      `configuration space: each obstacle grown by ${parts.join(' and ')}; the vehicle's centre stays outside`]);
   }
   if (f.selected) items.push([sw((c, x, y) => { c.strokeStyle = '#ffb000'; c.lineWidth = 3; c.beginPath(); c.arc(x + 11, y, 7, 0, 7); c.stroke(); }), 'selected (Esc deselects)']);
   const res = f.result;

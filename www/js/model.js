@@ -23,7 +23,7 @@ export const model = {
 };
 
 export const ui = {
-  layers: { heat: true, contours: false, arrows: false, influence: true, path: true, events: true, rrt: false, shortest: true, legend: true },
+  layers: { heat: true, contours: false, arrows: false, influence: true, cspace: false, path: true, events: true, rrt: false, shortest: true, legend: true },
   sharedScale: null, // {min, max}: the heat-map scale kept across fields, or null (each field its own)
   heatField: 'auto',
   compareOn: false,

@@ -147,3 +147,21 @@ export function nextStep(what) {
   if (/^Parameter|^Reset parameters/.test(what)) return 'Enter a value within these limits; the last good value is kept.';
   return 'The scene is unchanged; undo (Ctrl+Z) goes back further.';
 }
+
+// Ours (issue 20): how much the planners grow each obstacle, the configuration space: the
+// vehicle's radius (`robot_radius`), and with our `inflate` toggle the safety margin as robust
+// keeps it (`safety_margin`, at most 0.9 of the room the start and goal have from the grown
+// discs, as src/planners/robust.rs effective_margin does).
+export function cspaceGrowth(obstacles, start, goal, params, improvements) {
+  const footprint = Math.max(0, params.robot_radius || 0);
+  let margin = 0;
+  if (improvements && improvements.inflate) {
+    let room = Infinity;
+    for (const o of obstacles) {
+      const r = o.radius + footprint;
+      for (const p of [start, goal]) room = Math.min(room, Math.hypot(p[0] - o.center[0], p[1] - o.center[1]) - r);
+    }
+    margin = Math.max(0, Math.min(params.safety_margin || 0, 0.9 * room));
+  }
+  return { footprint, margin };
+}

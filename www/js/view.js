@@ -1,6 +1,7 @@
 // Painting the scene on a 2-D canvas. Nothing here computes physics: every number comes from
 // the planning worker (paths, events, the heat-map bitmap painted by Rust, force grids).
 // Paths are flat Float64Arrays [x0, y0, x1, y1, ...] (the packed results of the wasm API).
+import { cspaceGrowth } from './util.js';
 
 // Point i of a flat path.
 export const pointAt = (flat, i) => [flat[2 * i], flat[2 * i + 1]];
@@ -192,6 +193,35 @@ export function draw(ctx, view, s) {
     ctx.stroke();
     ctx.restore();
   }
+  // Ours (issue 20): the configuration space, each obstacle grown by the vehicle's radius
+  // (solid rim) and by the safety margin our `inflate` keeps (shaded): where the vehicle's
+  // centre may not go.
+  if (layers.cspace) {
+    const g = cspaceGrowth(scene.obstacles, scene.start, scene.goal, params, s.improvements);
+    ctx.save();
+    ctx.beginPath();
+    for (const o of scene.obstacles) {
+      const [cx, cy] = view.toPx(o.center);
+      const rr = (o.radius + g.footprint + g.margin) * view.scale;
+      ctx.moveTo(cx + rr, cy);
+      ctx.arc(cx, cy, rr, 0, 2 * Math.PI);
+    }
+    ctx.fillStyle = 'rgba(230,120,20,0.28)';
+    ctx.fill();
+    ctx.beginPath();
+    for (const o of scene.obstacles) {
+      const [cx, cy] = view.toPx(o.center);
+      const rr = (o.radius + g.footprint) * view.scale;
+      ctx.moveTo(cx + rr, cy);
+      ctx.arc(cx, cy, rr, 0, 2 * Math.PI);
+    }
+    ctx.fillStyle = 'rgba(200,90,10,0.45)';
+    ctx.fill();
+    ctx.strokeStyle = 'rgba(160,70,0,0.9)';
+    ctx.lineWidth = 1.5;
+    ctx.stroke();
+    ctx.restore();
+  }
   ctx.fillStyle = '#3d4450';
   ctx.beginPath();
   for (const o of scene.obstacles) {
@@ -265,16 +295,21 @@ export function draw(ctx, view, s) {
     const bins = s.bins && s.bins.edges.length > 2 ? s.bins : null;
     const adaptive = !!bins;
     const nb = bins ? bins.edges.length - 1 : 1;
-    // A path of a huge iteration budget is drawn through every k-th point (at most 6000
+    // A path of a huge iteration budget is drawn through its display indices (at most 6000
     // segments), so a million-step run still repaints in milliseconds; segments are grouped
     // into 16 colour bands (one stroke each) instead of one stroke per segment.
     const np = pointCount(res.path);
-    const k = Math.max(1, Math.ceil(np / 6000));
     const bands = Array.from({ length: nb }, () => []);
-    for (let i = k; i < np + k - 1; i += k) {
-      const j = Math.min(i, np - 1);
+    // A long path comes with the worker's display indices (within half a pixel of every point,
+    // exact at every event); more than 6000 of them are strided as well.
+    const at = res.display ? (q) => res.display[q] : (q) => q;
+    const count = res.display ? res.display.length : np;
+    const k = Math.max(1, Math.ceil(count / 6000));
+    for (let q = k; q < count + k - 1; q += k) {
+      const j = at(Math.min(q, count - 1));
+      const i = at(Math.max(0, Math.min(q, count - 1) - k));
       const b = adaptive ? bins.bin(res.steps[j - 1]) : 0;
-      bands[b].push(j - Math.min(k, j), j);
+      bands[b].push(i, j);
     }
     bands.forEach((segs, b) => {
       if (!segs.length) return;

@@ -16,10 +16,12 @@
 // A job is one complete description of what the page shows; the worker caches the plan per
 // scene text and toggles so a playback frame (same scene, new field target) only repaints the
 // field. Cancelling is the page's business: it terminates this worker and starts a new one.
-import init, { World, Sweep } from '../pkg/apf.js';
+import init, { World, Sweep, decimatePath } from '../pkg/apf.js';
 import { targetsFor } from './util.js';
 
 const PROFILE_POINTS = 2000; // chart points along a path (every k-th point of a longer one)
+const DISPLAY_MIN = 6000; // a path of more points gets decimated display indices
+const DISPLAY_PIXELS = 2000; // tolerance: the scene's larger side over this (half a pixel at 1000 px)
 
 let world = null;
 let sceneText = null;
@@ -132,6 +134,15 @@ function runJob(job) {
       if (!r) return r;
       const out = { ...r, path: r.path.slice(), steps: r.steps.slice(), times: r.times ? r.times.slice() : new Float64Array(0) };
       transfer.push(out.path.buffer, out.steps.buffer, out.times.buffer);
+      // What the canvas can show of a long path: the points within half a pixel of the drawn
+      // polyline, exact at every event's step (issue 19).
+      if ((r.path.length >> 1) > DISPLAY_MIN) {
+        const b = JSON.parse(sceneText).bounds;
+        const tolerance = Math.max(b[2] - b[0], b[3] - b[1]) / DISPLAY_PIXELS;
+        const keep = Uint32Array.from((r.events || []).map((e) => e.step).filter((k) => Number.isInteger(k) && k >= 0));
+        out.display = decimatePath(r.path, keep, tolerance);
+        transfer.push(out.display.buffer);
+      }
       return out;
     };
     const compare = {};

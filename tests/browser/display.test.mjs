@@ -1,0 +1,50 @@
+// Ours (issue 19, part): a long path is drawn through decimated display indices computed in
+// the worker: points of the full path, within half a pixel of it, exact at every event.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { startSession, selectScenario, settle, artifacts } from './harness.mjs';
+
+let session;
+before(async () => { session = await startSession(); });
+after(async () => { await session?.close(); });
+
+test('a long path is drawn through display indices that keep every event', async () => {
+  const { page, errors } = await session.openPage();
+  await selectScenario(page, 's5_complex.json');
+  await page.evaluate(() => window.playground.setPlanner('traditional'));
+  await settle(page);
+  assert.equal(await page.evaluate(() => window.playground.displayPath()), null, 'a short path is drawn whole');
+  // A long budget: guided's careful steps, or traditional oscillating, give a long path.
+  await page.evaluate(async () => {
+    await window.playground.setParam('max_iterations', 40000);
+    await window.playground.setParam('step_fixed', 0.002);
+    await window.playground.setParam('step_min', 0.002);
+    await window.playground.setParam('step_max', 0.002);
+  });
+  await settle(page);
+  const s = await page.evaluate(() => window.playground.getState());
+  const n = s.result.path.length;
+  assert.ok(n > 6000, `a long path (${n} points)`);
+  const d = await page.evaluate(() => window.playground.displayPath());
+  assert.ok(Array.isArray(d), 'a long path has display indices');
+  assert.equal(d[0], 0);
+  assert.equal(d[d.length - 1], n - 1);
+  for (let q = 1; q < d.length; q++) assert.ok(d[q] > d[q - 1], 'display indices ascend');
+  for (const e of s.result.events) assert.ok(d.includes(e.step), `event ${e.kind} at step ${e.step} is a drawn vertex`);
+  const b = s.scene.bounds;
+  const tol = Math.max(b[2] - b[0], b[3] - b[1]) / 2000;
+  for (let q = 1; q < d.length; q++) {
+    const [a, c] = [s.result.path[d[q - 1]], s.result.path[d[q]]];
+    for (let i = d[q - 1] + 1; i < d[q]; i++) {
+      const p = s.result.path[i];
+      const ab = [c[0] - a[0], c[1] - a[1]];
+      const len2 = ab[0] * ab[0] + ab[1] * ab[1];
+      const t = len2 > 0 ? Math.max(0, Math.min(1, ((p[0] - a[0]) * ab[0] + (p[1] - a[1]) * ab[1]) / len2)) : 0;
+      const dist = Math.hypot(p[0] - a[0] - ab[0] * t, p[1] - a[1] - ab[1] * t);
+      assert.ok(dist <= tol + 1e-9, `point ${i} is ${dist} m off the drawn polyline (tolerance ${tol})`);
+    }
+  }
+  await page.locator('#scene').screenshot({ path: `${artifacts}/display-long-path.png` });
+  console.log(`display: ${d.length} of ${n} points drawn`);
+  assert.deepEqual(errors, [], 'no page errors');
+});
