@@ -19,6 +19,7 @@ import { results, resultOk, targetAt, accept, recordTiming } from './results.js'
 import * as pipeline from './pipeline.js';
 import { recordHistory, undo as undoStep, redo as redoStep } from './history.js';
 import { persistSoon, loadSaved, readShareLink, clearShareLink, applySettings } from './persist.js';
+import { setupRecording } from './record.js';
 import { paint, resizeCanvas, deferred, setupRender, canvasState } from './render.js';
 import { updateOutcome, updateStory, updateMetrics, updateReadout, updateCharts, updateSelection, setCharts } from './panels.js';
 import { setupInput, applyDrag, dragState, dragMoving } from './input.js';
@@ -327,6 +328,7 @@ async function main() {
   setupControls(appApi);
   setupInput(appApi);
   setupPlayback(onRobotMoved);
+  setupRecording({ showError });
   setupRobustness({ module: pipeline.wasmModule, showError });
 
   const attempts = [];
@@ -360,6 +362,8 @@ async function main() {
   persistSoon();
   if (linkProblem) showError(linkProblem);
   await settled();
+  // A share link made during playback reopens the run at that moment (ours, issue 20).
+  if (shared && Number.isInteger(shared.at) && shared.at > 0) seek(shared.at);
   setCharts(makeCharts($('charts'), { onHover: (i) => seek(i) }));
   updateCharts();
   lessons = setupLessons({
@@ -377,6 +381,7 @@ async function main() {
     settled,
     presets: () => registry.presets,
     setMark: (mark) => { model.mark = mark; render(); },
+    seek: (i) => seek(i),
     showError,
   });
   await lessons.start();

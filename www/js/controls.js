@@ -9,6 +9,7 @@ import { model, ui, registry, fullToggles, stampInput, edit } from './model.js';
 import { results, resultOk } from './results.js';
 import { updateExplain, toggleChanges } from './panels.js';
 import { shareUrl, download, persistSoon } from './persist.js';
+import { robot } from './playback.js';
 import { exportCanvas } from './render.js';
 import { humanize } from './util.js';
 import { pointCount } from './view.js';
@@ -223,7 +224,8 @@ function setupFiles(app) {
     }
   });
   $('share').addEventListener('click', async () => {
-    const url = shareUrl();
+    const lesson = app.lessons ? app.lessons()?.active() : null;
+    const url = shareUrl({ at: robot.index, lesson });
     // The link is copied, not kept in the address bar: a reload shows the latest edits (from
     // local storage), never the scene as it was when the link was made.
     const box = $('share-url');

@@ -7,6 +7,7 @@ import { model, registry, heatKind, edit } from './model.js';
 import { results, resultOk, heatOk } from './results.js';
 import { robot } from './playback.js';
 import { canvasState, renderLog, keyInfo } from './render.js';
+import { lastRecording } from './record.js';
 import { historySize } from './history.js';
 import { stats } from './pipeline.js';
 import { chartsObject } from './panels.js';
@@ -41,6 +42,9 @@ export function installHook(app) {
     }),
     // Ours (issue 19): the indices of the current path's points the map draws (a long path is
     // decimated to what the canvas shows, exact at every event), or null when it draws them all.
+    // Ours (issue 20): the last playback video recorded with Record video, `{type, size,
+    // seconds}`, or null.
+    lastRecording: () => lastRecording(),
     displayPath: () => (resultOk() && results.result.display ? Array.from(results.result.display) : null),
     // Load a scenario object; throws (and shows the message) when it is invalid; the Promise
     // resolves to true once the new plan is on screen.

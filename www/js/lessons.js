@@ -257,12 +257,14 @@ export function setupLessons(api) {
     // Load the lesson list; then open `#lesson=NAME` or offer the first lesson on a first visit.
     async start() {
       await loadIndex();
-      const m = /^#lesson=([^&]+)(?:&step=(\d+))?/.exec(location.hash);
+      const m = /^#lesson=([^&]+)(?:&step=(\d+))?(?:&at=(\d+))?/.exec(location.hash);
       if (m) {
         const name = decodeURIComponent(m[1]);
         if (lessons.has(name)) {
           const k = Math.min(Number(m[2] ?? 1) - 1, lessons.get(name).steps.length - 1);
           await enter(name, Math.max(0, k));
+          // The moment of the run the link was made at (ours, issue 20).
+          if (m[3]) { await api.settled(); api.seek(Number(m[3])); }
           return;
         }
         api.showError(`There is no lesson called "${name}"; the lessons are: ${order.join(', ')}. Pick one under Lessons.`);

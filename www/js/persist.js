@@ -55,10 +55,17 @@ function b64urlDecode(text) {
   return new TextDecoder().decode(Uint8Array.from(bin, (c) => c.charCodeAt(0)));
 }
 
-export function shareUrl() {
+// A link to what is on screen: in a lesson, the lesson step (`#lesson=NAME&step=K`); else the
+// scene and toggles (`#state=...`). Either way `at` is the playback position (path index) to
+// reopen the run at, when the robot has moved (ours, issue 20).
+export function shareUrl({ at = 0, lesson = null } = {}) {
+  const base = `${location.origin}${location.pathname}`;
+  const moment = Number.isInteger(at) && at > 0 ? at : 0;
+  if (lesson) return `${base}#lesson=${encodeURIComponent(lesson.name)}&step=${lesson.index + 1}${moment ? `&at=${moment}` : ''}`;
   const s = snapshot();
-  const payload = b64urlEncode(JSON.stringify({ scene: s.scene, improvements: s.improvements }));
-  return `${location.origin}${location.pathname}#state=${payload}`;
+  const state = { scene: s.scene, improvements: s.improvements };
+  if (moment) state.at = moment;
+  return `${base}#state=${b64urlEncode(JSON.stringify(state))}`;
 }
 
 // The share link in the address bar, if any: {shared} or {problem} (a message for people).

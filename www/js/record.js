@@ -1,0 +1,69 @@
+// Ours (issue 20, part 7): record the playback as a WebM video for slides. The map canvas's
+// stream goes through a MediaRecorder while the run plays from its start; the video is
+// downloaded when the playback ends (or the button is pressed again).
+import { $ } from './dom.js';
+import { robot } from './playback.js';
+import { resultOk, lastIndex } from './results.js';
+import { download } from './persist.js';
+
+let recorder = null;
+let last = null; // {type, size, seconds} of the last recording
+
+export const lastRecording = () => last;
+
+function supported() {
+  return typeof MediaRecorder !== 'undefined' && typeof $('scene').captureStream === 'function';
+}
+
+function mimeType() {
+  for (const t of ['video/webm;codecs=vp9', 'video/webm;codecs=vp8', 'video/webm']) {
+    if (MediaRecorder.isTypeSupported(t)) return t;
+  }
+  return '';
+}
+
+function stop() {
+  if (recorder && recorder.state !== 'inactive') recorder.stop();
+}
+
+export function setupRecording({ showError }) {
+  const button = $('record');
+  if (!supported()) {
+    button.disabled = true;
+    button.title = 'This browser cannot record a canvas (no MediaRecorder): use Save PNG, or another browser.';
+    return;
+  }
+  button.addEventListener('click', () => {
+    if (recorder) { stop(); return; }
+    if (!resultOk()) { showError('Record video: there is no plan on screen yet; wait for it, then record.', button); return; }
+    const type = mimeType();
+    const stream = $('scene').captureStream(30);
+    const chunks = [];
+    const started = performance.now();
+    recorder = type ? new MediaRecorder(stream, { mimeType: type }) : new MediaRecorder(stream);
+    recorder.ondataavailable = (e) => { if (e.data && e.data.size) chunks.push(e.data); };
+    recorder.onstop = () => {
+      const blob = new Blob(chunks, { type: recorder.mimeType || 'video/webm' });
+      last = { type: blob.type, size: blob.size, seconds: (performance.now() - started) / 1000 };
+      recorder = null;
+      for (const t of stream.getTracks()) t.stop();
+      button.textContent = 'Record video';
+      button.setAttribute('aria-pressed', 'false');
+      document.body.dataset.recording = 'false';
+      download('apf-playback.webm', blob);
+    };
+    recorder.start(250);
+    button.textContent = 'Stop recording';
+    button.setAttribute('aria-pressed', 'true');
+    document.body.dataset.recording = 'true';
+    // The run from its start: Reset, then Play; the video ends a moment after the playback.
+    $('reset').click();
+    $('play').click();
+    const watch = () => {
+      if (!recorder) return;
+      if (!robot.playing && robot.index >= lastIndex()) { setTimeout(stop, 300); return; }
+      requestAnimationFrame(watch);
+    };
+    requestAnimationFrame(watch);
+  });
+}
