@@ -5,8 +5,9 @@
 import { $ } from './dom.js';
 import { model, ui, edit } from './model.js';
 import { canvasState } from './render.js';
-import { robot } from './playback.js';
+import { robot, seek } from './playback.js';
 import { accepting } from './pipeline.js';
+import { results, resultOk } from './results.js';
 
 const REFINE_MS = 60; // the coarse drag-time field is refined this long after the last move
 
@@ -49,6 +50,22 @@ export function hitTest([x, y], pointerType = 'mouse') {
   if (handle) return handle;
   if (best !== null) return { kind: 'obstacle', index: best };
   return null;
+}
+
+// Ours (issue 20, part 4): the point of the path on screen nearest `[x, y]` within the same
+// reach as hitTest (9 CSS px for a mouse, 22 for a finger), or -1.
+export function pathHit([x, y], pointerType = 'mouse') {
+  const lf = canvasState.lastFrame;
+  if (!resultOk() || !lf || !lf.layers.path) return -1;
+  const reach = (pointerType === 'mouse' || pointerType === 'pen' ? 9 : 22) / canvasState.view.scale;
+  const path = results.result.path;
+  let best = -1;
+  let gap = reach;
+  for (let i = 0; i < path.length >> 1; i++) {
+    const d = Math.hypot(path[2 * i] - x, path[2 * i + 1] - y);
+    if (d <= gap) { best = i; gap = d; }
+  }
+  return best;
 }
 
 function moveSelected(kind, index, p) {
@@ -132,6 +149,12 @@ export function setupInput(appApi) {
     if (ui.tool === 'add' && !hit) { addObstacleAt(p); return; }
     if (ui.tool === 'delete') { if (hit && hit.kind === 'obstacle') deleteObstacle(hit.index); return; }
     model.selected = hit;
+    // A click on the path (away from the start, goal and obstacles) inspects that moment: the
+    // robot goes there and the readout tells the forces, the step and the decision.
+    if (!hit) {
+      const i = pathHit(p, ev.pointerType);
+      if (i >= 0) { seek(i); app.updateSelection(); app.render(); return; }
+    }
     if (hit) {
       const lf = canvasState.lastFrame;
       const drawnAt = hit.kind === 'obstacle' && lf ? lf.scene.obstacles[hit.index].center : null;

@@ -215,6 +215,31 @@ export function updateMetrics() {
   }
 }
 
+// Ours (issue 20, part 4): what the planner was doing at path index `idx`, in words, from
+// the last event at or before it (trap, sub-goal, boundary following, release, replan).
+export function decisionAt(events, idx) {
+  let last = null;
+  for (const e of events || []) if (e.step <= idx && (!last || e.step >= last.step)) last = e;
+  if (!last) return 'follow the field toward the goal (no trap so far)';
+  const words = (s) => String(s).replace(/_/g, ' ');
+  switch (last.kind) {
+    case 'trap':
+      return last.escape === false
+        ? `trap detected at step ${last.step}; the sub-goal is off, so the robot stays stuck`
+        : `trap detected at step ${last.step}: head for the sub-goal ${pt(last.subgoal)} (${words(last.side)})`;
+    case 'release':
+      return `released at step ${last.step} (${words(last.reason)}): back to the field toward the goal`;
+    case 'follow_start':
+      return `follow the obstacle's boundary (${last.side} hand) since step ${last.step}`;
+    case 'follow_end':
+      return `left the boundary at step ${last.step} (${words(last.reason)}): back to the field`;
+    case 'replan':
+      return `replanned at step ${last.step} over ${last.remembered} remembered obstacles`;
+    default:
+      return `${words(last.kind)} at step ${last.step}`;
+  }
+}
+
 export function updateReadout() {
   const r = results.result;
   const n = pointCount(r.path);
@@ -245,6 +270,7 @@ export function updateReadout() {
   lines.push(`F      resultant             ${vec(f.total)}`);
   if (kind === 'bounded') lines.push('* with the bounded factor (ours)');
   if (idx < r.steps.length) lines.push(`next step ${fmt(r.steps[idx], 3)} m`);
+  lines.push(`decision: ${decisionAt(r.events, idx)}`);
   $('readout').textContent = lines.join('\n');
   if (charts) charts.cursor(idx);
 }
