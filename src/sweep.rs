@@ -43,17 +43,13 @@ fn trial(s: &Scenario, i: usize) -> Option<Trial> {
 /// Random field `i` of a sweep from `seed` (the paper's section 4.7 scenes).
 #[must_use]
 pub fn random_trial(seed: u64, i: usize) -> Option<Trial> {
-    trial(&random_scenario(&FieldSpec::default(), seed + i as u64), i)
+    trial(&sweep_scene(None, seed, i), i)
 }
 
 /// Cluttered scene `i` at `density` discs per m^2 of a sweep from `seed` (ours).
 #[must_use]
 pub fn density_trial(density: f64, seed: u64, i: usize) -> Option<Trial> {
-    let spec = ClutterSpec {
-        density,
-        ..ClutterSpec::default()
-    };
-    trial(&clutter_scenario(&spec, seed + i as u64), i)
+    trial(&sweep_scene(Some(density), seed, i), i)
 }
 
 /// One planner over the scenes of one density (or of the random fields).
@@ -80,6 +76,11 @@ pub struct Cellwise {
     pub ratios: Vec<f64>,
     /// Smallest clearance of a strictly successful path (m).
     pub min_clearance: Option<f64>,
+    /// Ours (issue 20): the scenes (index within its density, from 0) whose goal is
+    /// reachable but where this planner did not succeed strictly, in order; not in the
+    /// command line's output.
+    #[serde(skip)]
+    pub failures: Vec<usize>,
 }
 
 fn planner_name<S: serde::Serializer>(p: &Planner, s: S) -> Result<S::Ok, S::Error> {
@@ -134,8 +135,10 @@ pub fn aggregate(density: Option<f64>, trials: &[Option<Trial>]) -> Vec<Cellwise
                 paper_successes: 0,
                 ratios: Vec::new(),
                 min_clearance: None,
+                failures: Vec::new(),
             };
-            for t in trials.iter().flatten() {
+            for (i, t) in trials.iter().enumerate() {
+                let Some(t) = t else { continue };
                 c.fields += 1;
                 c.reachable_margin += usize::from(t.margin);
                 if t.runs[pi].is_some_and(|m| m.success) {
@@ -145,6 +148,9 @@ pub fn aggregate(density: Option<f64>, trials: &[Option<Trial>]) -> Vec<Cellwise
                     continue;
                 }
                 c.reachable += 1;
+                if !t.runs[pi].is_some_and(|m| m.strict_success) {
+                    c.failures.push(i);
+                }
                 if let Some(m) = t.runs[pi].filter(|m| m.strict_success) {
                     c.successes += 1;
                     if let Some(ratio) = m.length_ratio {
@@ -167,6 +173,35 @@ impl Cellwise {
     pub fn success_rate(&self) -> f64 {
         100.0 * self.successes as f64 / self.reachable.max(1) as f64
     }
+}
+
+/// Scene `i` of a sweep from `seed`: a random field (`density = None`) or a cluttered scene
+/// at `density` (ours; issue 20: a row of the page's sweep opens the scene behind it).
+#[must_use]
+pub fn sweep_scene(density: Option<f64>, seed: u64, i: usize) -> Scenario {
+    let mut s = match density {
+        None => random_scenario(&FieldSpec::default(), seed + i as u64),
+        Some(density) => clutter_scenario(
+            &ClutterSpec {
+                density,
+                ..ClutterSpec::default()
+            },
+            seed + i as u64,
+        ),
+    };
+    s.name = match density {
+        None => format!(
+            "Robustness sweep: random field {} (seed {})",
+            i + 1,
+            seed + i as u64
+        ),
+        Some(d) => format!(
+            "Robustness sweep: {d} discs/m², scene {} (seed {})",
+            i + 1,
+            seed + i as u64
+        ),
+    };
+    s
 }
 
 /// Which scenes a [`Sweep`] draws.

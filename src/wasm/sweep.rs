@@ -57,8 +57,9 @@ impl SweepRun {
 
     /// The rows so far: `[{density, random, planner, label, ours, fields, reachable,
     /// reachable_margin, successes, success_rate, ci_low, ci_high, paper_successes,
-    /// ratio_median, ratio_p90, ratio_min, ratio_max, min_clearance}]` (ratios over the strict
-    /// successes; `null` when there are none).
+    /// ratio_median, ratio_p90, ratio_min, ratio_max, min_clearance, failed}]` (ratios over
+    /// the strict successes, `null` when there are none; `failed`: ours, the first 50 scenes,
+    /// by index within their density from 0, reachable but not a strict success).
     pub fn summary(&self) -> Result<JsValue, JsError> {
         #[derive(Serialize)]
         struct Row<'a> {
@@ -80,6 +81,7 @@ impl SweepRun {
             ratio_min: Option<f64>,
             ratio_max: Option<f64>,
             min_clearance: Option<f64>,
+            failed: Vec<usize>,
         }
         let rows: Vec<Row> = self
             .inner
@@ -107,9 +109,32 @@ impl SweepRun {
                     ratio_min: c.ratios.first().copied(),
                     ratio_max: c.ratios.last().copied(),
                     min_clearance: c.min_clearance,
+                    failed: c.failures.iter().copied().take(50).collect(),
                 }
             })
             .collect();
         to_js(&rows)
     }
+}
+
+/// Ours (issue 20): scene `index` (from 0) of a sweep from `seed` as scenario JSON: a random
+/// field, or with `density` a cluttered scene; the trial of the sweep ran every planner on it
+/// (RRT with seed `index`).
+#[wasm_bindgen(js_name = sweepScene)]
+pub fn sweep_scene(seed: f64, index: usize, density: Option<f64>) -> Result<String, JsError> {
+    let seed = whole_seed(seed)?;
+    if let Some(d) = density {
+        if !(d.is_finite() && d > 0.0 && d <= 1.0) {
+            return Err(JsError::new(&format!(
+                "a density must be in (0, 1] discs per square metre, got {d}"
+            )));
+        }
+    }
+    if index >= crate::sweep::MAX_SWEEP_FIELDS {
+        return Err(JsError::new(&format!(
+            "a scene index must be below {}, got {index}",
+            crate::sweep::MAX_SWEEP_FIELDS
+        )));
+    }
+    Ok(crate::sweep::sweep_scene(density, seed, index).to_json())
 }

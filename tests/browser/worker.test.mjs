@@ -201,6 +201,21 @@ test('the Robustness panel gives the numbers of apf robustness for the same seed
     const want = table('robustness_random').find((r) => r.planner === label);
     assert.equal(Number(row.cells[5]), want.reached, `random fields, ${planner}: reached ${row.cells[5]} vs CLI ${want.reached}`);
   }
+  // Down from the sweep to one run (ours, issue 20): a row's button opens its first failure
+  // with its planner, the same scene the trial planned, and it fails there as it did.
+  const trad = page.locator('#sweep-table tbody tr[data-planner="traditional"] button.see-it');
+  const label = await trad.textContent();
+  await trad.click();
+  await page.waitForFunction(() => document.body.dataset.opened && window.playground.getState().result);
+  await settle(page);
+  const opened = await page.evaluate(() => window.playground.getState());
+  assert.match(opened.scene.name, /^Robustness sweep: random field \d+ \(seed \d+\)$/, opened.scene.name);
+  assert.equal(opened.improvements.subgoal, false, 'with the row\'s planner (traditional)');
+  const scenePath = `${tmpdir()}/apf-sweep-scene-${process.pid}.json`;
+  writeFileSync(scenePath, JSON.stringify(opened.scene));
+  const cliRun = JSON.parse(apf(['plan', scenePath, '--planner', 'traditional', '--format', 'json'], { ok: [0, 1] }));
+  assert.equal(opened.result.metrics.strict_success, cliRun.metrics.strict_success, 'the page plans the opened scene as the CLI does');
+  if (/^failure/.test(label)) assert.equal(opened.result.metrics.strict_success, false, `the row's failure fails on screen too (${label})`);
   const dens = await run('density', '0.02,0.04');
   await page.locator('#sweep-chart').screenshot({ path: `${artifacts}/sweep-chart.png` });
   const rows = table('robustness_density');

@@ -12,7 +12,7 @@
 // Planning, field sampling and painting the heat map happen in Rust inside the worker
 // (worker.js), so no plan, however long, freezes the page; this thread only takes input and
 // paints. `changed()` below is the one path every edit takes.
-import init, { World, validateScenario, randomScenario, planners, toggleInfo } from '../pkg/apf.js';
+import init, { World, validateScenario, randomScenario, planners, toggleInfo, sweepScene } from '../pkg/apf.js';
 import { $, showError, clearError, errorText } from './dom.js';
 import { model, ui, registry, GHOSTS, LIVE_YARDSTICK, fieldKind, heatKind, gridSize, fullToggles, sceneMoves } from './model.js';
 import { results, resultOk, targetAt, accept, recordTiming } from './results.js';
@@ -267,6 +267,24 @@ function markCustom() {
   document.body.dataset.scenario = 'custom';
 }
 
+// Ours (issue 20): a Robustness row's scene in the map with its planner: the sweep's own
+// scene (seed + index, its density), so the run on screen is the trial behind the row.
+function openSweepScene({ seed, index, density, planner }) {
+  try {
+    loadScene(sweepScene(seed, index, density ?? undefined));
+    markCustom();
+  } catch (e) {
+    showError(`Robustness: the scene could not be opened (${humanize(errorText(e))}).`);
+    return;
+  }
+  if (registry.presets[planner]) setImprovements(registry.presets[planner]);
+  else if (planner === 'rrt') { $('rrt-seed').value = index; ui.layers.rrt = true; $('l-rrt').checked = true; }
+  else if (planner === 'shortest') { ui.layers.shortest = true; $('l-shortest').checked = true; }
+  document.body.dataset.opened = JSON.stringify({ seed, index, density, planner });
+  changed();
+  $('scene').scrollIntoView({ block: 'center' });
+}
+
 async function buildScenarioSelect() {
   const sel = $('scenario');
   let files = [];
@@ -329,7 +347,7 @@ async function main() {
   setupInput(appApi);
   setupPlayback(onRobotMoved);
   setupRecording({ showError });
-  setupRobustness({ module: pipeline.wasmModule, showError });
+  setupRobustness({ module: pipeline.wasmModule, showError, openScene: openSweepScene });
 
   const attempts = [];
   if (shared && shared.scene) {

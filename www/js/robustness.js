@@ -71,7 +71,7 @@ function drawChart(canvas, rows) {
   });
 }
 
-function fillTable(rows) {
+function fillTable(rows, open) {
   const body = $('sweep-table').querySelector('tbody');
   body.replaceChildren();
   for (const r of rows) {
@@ -85,6 +85,22 @@ function fillTable(rows) {
       td.textContent = v;
       tr.append(td);
     }
+    // Ours (issue 20): down from the hundred to the one: the row's first failure (or, when it
+    // never failed, its first scene) in the map with this planner.
+    const td = document.createElement('td');
+    if (open) {
+      const b = document.createElement('button');
+      b.type = 'button';
+      b.className = 'see-it';
+      const i = r.failed && r.failed.length ? r.failed[0] : 0;
+      b.textContent = r.failed && r.failed.length ? `failure: scene ${i + 1}` : `scene ${i + 1}`;
+      b.title = r.failed && r.failed.length
+        ? `Open scene ${i + 1}, where ${r.label} did not succeed (${r.failed.length} such scene${r.failed.length === 1 ? '' : 's'} in this row)`
+        : `${r.label} succeeded in every reachable scene: open scene ${i + 1}`;
+      b.addEventListener('click', () => open(r, i));
+      td.append(b);
+    }
+    tr.append(td);
     body.append(tr);
   }
 }
@@ -115,10 +131,13 @@ function readInputs() {
   return { kind, fields, seed, densities };
 }
 
-export function setupRobustness({ module, showError }) {
+export function setupRobustness({ module, showError, openScene }) {
   let worker = null;
   let rows = [];
   let meta = '';
+  let ran = null; // the inputs of the sweep on screen
+  // A row's scene: the same scene the sweep's trial planned (seed + index, its density).
+  const open = openScene ? (r, i) => openScene({ seed: ran.seed, index: i, density: r.random ? null : r.density, planner: r.planner }) : null;
   const status = (t) => { $('sweep-status').textContent = t; };
   const finish = (text, state) => {
     if (worker) worker.terminate();
@@ -131,13 +150,14 @@ export function setupRobustness({ module, showError }) {
   };
   const show = (summary) => {
     rows = summary;
-    fillTable(rows);
+    fillTable(rows, open);
     drawChart($('sweep-chart'), rows);
   };
   $('sweep-run').addEventListener('click', () => {
     let inputs;
     try { inputs = readInputs(); } catch (e) { showError(`Robustness: ${e.message}`, $('sweep-run').parentElement); return; }
     if (worker) worker.terminate();
+    ran = inputs;
     rows = [];
     show([]);
     meta = `apf robustness equivalent: ${inputs.kind} scenes, ${inputs.fields} per density from seed ${inputs.seed}${inputs.densities ? `, densities ${inputs.densities.join(' ')}` : ''}`;
