@@ -23,7 +23,7 @@ import { setupRecording } from './record.js';
 import { paint, resizeCanvas, deferred, setupRender, canvasState } from './render.js';
 import { updateOutcome, updateStory, updateMetrics, updateReadout, updateCharts, updateSelection, setCharts } from './panels.js';
 import { setupInput, applyDrag, dragState, dragMoving } from './input.js';
-import { robot, resetRobot, seek, setupPlayback } from './playback.js';
+import { robot, resetRobot, seek, setupPlayback, syncScrub } from './playback.js';
 import { setImprovements, buildOurToggles, buildParams, syncParamInputs, setupControls } from './controls.js';
 import { installHook } from './hook.js';
 import { setupRobustness } from './robustness.js';
@@ -196,6 +196,7 @@ function changed({ keepPlayback = false, record = true, undoKey = null } = {}) {
 
 function render() {
   const ms = paint();
+  syncScrub();
   // A picture without the path never sits under an outcome line of another scene.
   const shown = $('outcome').dataset.outcome;
   if (!resultOk() && shown !== 'pending' && shown !== 'cancelled' && shown !== 'refused') updateOutcome();

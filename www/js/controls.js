@@ -111,6 +111,29 @@ export function setupControls(app) {
     $(id).checked = ui.layers[key];
     $(id).addEventListener('change', () => { ui.layers[key] = $(id).checked; app.changed(); });
   }
+  // Ours (issue 20): RRT's tree grown edge by edge (the slider, or Grow to play it; the RRT
+  // layer switches on with it).
+  const showGrow = () => { $('rrt-grow-value').textContent = ui.rrtGrow >= 1 ? 'all' : `${Math.round(ui.rrtGrow * 100)} %`; };
+  const growTo = (f) => {
+    ui.rrtGrow = Math.max(0, Math.min(1, f));
+    $('rrt-grow').value = String(Math.round(ui.rrtGrow * 1000));
+    showGrow();
+    if (!ui.layers.rrt) { ui.layers.rrt = true; $('l-rrt').checked = true; app.changed(); } else app.render();
+  };
+  $('rrt-grow').addEventListener('input', () => growTo(Number($('rrt-grow').value) / 1000));
+  let growing = 0;
+  $('rrt-play').addEventListener('click', () => {
+    cancelAnimationFrame(growing);
+    const t0 = performance.now();
+    const step = (now) => {
+      const f = (now - t0) / 3000; // three seconds from the root to the whole tree
+      growTo(f);
+      if (f < 1) growing = requestAnimationFrame(step);
+    };
+    growTo(0);
+    growing = requestAnimationFrame(step);
+  });
+  showGrow();
   // One colour scale for every field: the scale on screen now is kept until unticked.
   $('heat-shared').checked = !!ui.sharedScale;
   $('heat-shared').addEventListener('change', () => {

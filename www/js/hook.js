@@ -45,6 +45,13 @@ export function installHook(app) {
     // Ours (issue 20): the last playback video recorded with Record video, `{type, size,
     // seconds}`, or null.
     lastRecording: () => lastRecording(),
+    // Ours (issue 20): RRT's tree as drawn, `{shown, total}` edges (growth order), or null.
+    rrtGrowth: () => {
+      const lf = canvasState.lastFrame;
+      if (!lf || !lf.rrt || !lf.layers.rrt) return null;
+      const total = Math.floor(lf.rrt.tree.length / 4);
+      return { shown: (lf.rrtGrow ?? 1) >= 1 ? total : Math.floor(total * Math.max(0, lf.rrtGrow)), total };
+    },
     displayPath: () => (resultOk() && results.result.display ? Array.from(results.result.display) : null),
     // Load a scenario object; throws (and shows the message) when it is invalid; the Promise
     // resolves to true once the new plan is on screen.

@@ -23,6 +23,7 @@ export const model = {
 };
 
 export const ui = {
+  rrtGrow: 1, // ours (issue 20): the fraction of RRT's tree drawn, in the order it grew
   layers: { heat: true, contours: false, arrows: false, influence: true, cspace: false, path: true, events: true, rrt: false, shortest: true, legend: true },
   sharedScale: null, // {min, max}: the heat-map scale kept across fields, or null (each field its own)
   heatField: 'auto',

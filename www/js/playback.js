@@ -2,7 +2,7 @@
 // `onFrame()` (given to setupPlayback) repaints the map, the readout and the field's target
 // whenever the robot moves.
 import { $ } from './dom.js';
-import { resultOk, lastIndex } from './results.js';
+import { resultOk, lastIndex, results } from './results.js';
 
 export const robot = { index: 0, playing: false, last: 0, acc: 0 };
 let onFrame = () => {};
@@ -44,8 +44,21 @@ function tick(now) {
   requestAnimationFrame(tick);
 }
 
+// Ours (issue 20): the Moment slider follows the robot (path index; in a moving scene the
+// time there too) and drags it to any moment.
+export function syncScrub() {
+  const last = lastIndex();
+  const s = $('scrub');
+  s.max = String(last);
+  s.value = String(Math.min(robot.index, last));
+  const times = resultOk() ? results.result.times : null;
+  const t = times && times.length > robot.index ? times[robot.index] : null;
+  $('scrub-value').textContent = t === null ? `step ${robot.index} of ${last}` : `t = ${t.toFixed(2)} s, step ${robot.index} of ${last}`;
+}
+
 export function setupPlayback(frame) {
-  onFrame = frame;
+  onFrame = () => { frame(); syncScrub(); };
+  $('scrub').addEventListener('input', () => { if (!seek(Number($('scrub').value))) syncScrub(); });
   $('play').addEventListener('click', () => {
     robot.playing = !robot.playing;
     $('play').textContent = robot.playing ? 'Pause' : 'Play';

@@ -71,6 +71,7 @@ export function paint() {
     contours: heat ? results.contours : null,
     arrows: ok ? results.arrows : null,
     rrt: (ui.layers.rrt || ui.compareOn) && rrt ? results.rrt : null,
+    rrtGrow: ui.rrtGrow,
     ghosts,
     layers: { ...ui.layers, rrt: ui.layers.rrt || ui.compareOn },
     selected: model.selected,

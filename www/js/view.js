@@ -276,14 +276,19 @@ export function draw(ctx, view, s) {
     ctx.lineWidth = 1;
     ctx.beginPath();
     const t = s.rrt.tree;
-    for (let i = 0; i + 3 < t.length; i += 4) {
+    // Ours (issue 20): the tree as grown so far (edges in the order RRT added them); its
+    // path only once the whole tree is shown.
+    const grow = s.rrtGrow ?? 1;
+    const edges = Math.floor(t.length / 4);
+    const shown = grow >= 1 ? edges : Math.floor(edges * Math.max(0, grow));
+    for (let i = 0; i < 4 * shown; i += 4) {
       const [ax, ay] = view.toPx([t[i], t[i + 1]]);
       const [bx, by] = view.toPx([t[i + 2], t[i + 3]]);
       ctx.moveTo(ax, ay); ctx.lineTo(bx, by);
     }
     ctx.stroke();
     ctx.restore();
-    polyline(ctx, view, s.rrt.path, 'rgb(130,40,170)', 2.5);
+    if (shown >= edges) polyline(ctx, view, s.rrt.path, 'rgb(130,40,170)', 2.5);
   }
 
   const res = s.result;
