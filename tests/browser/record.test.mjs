@@ -25,7 +25,7 @@ test('Record video records the playback from its start as a WebM video', async (
   const pb = await page.evaluate(() => window.playground.playback());
   const n = (await page.evaluate(() => window.playground.getState())).result.path.length;
   assert.equal(pb.index, n - 1, 'the recording played the run to its end');
-  assert.equal(await page.locator('#record').textContent(), 'Record video');
+  assert.equal(await page.locator('#record').textContent(), 'Record');
   const d = await download;
   if (d) assert.equal(d.suggestedFilename(), 'apf-playback.webm');
   assert.deepEqual(errors, [], 'no page errors');

@@ -48,6 +48,27 @@ test('every lesson runs to its end by following its own instructions', async () 
       await page.waitForFunction((k) => window.playground.lesson()?.index === k, i);
       await settle(page);
       assert.equal(await page.locator('#lesson-progress').textContent(), `Step ${i + 1} of ${lesson.steps.length}`);
+      if (step.predict) {
+        // Predict, then reveal (issue 20): the run is hidden until the learner predicts.
+        assert.equal(await page.locator('#outcome').getAttribute('data-outcome'), 'hidden', `${lesson.name} step ${i + 1}: the outcome waits for the prediction`);
+        assert.equal(await page.evaluate(() => document.body.dataset.pathShown), 'false', `${lesson.name} step ${i + 1}: no path before the prediction`);
+        assert.equal((await lessonNow(page)).done, false, `${lesson.name} step ${i + 1}: not done before the prediction`);
+        const p = step.predict;
+        if (p.kind === 'choice') {
+          await page.locator('#lesson-options .predict-option').nth(p.answer).click();
+        } else {
+          const r = (await state(page)).result;
+          const at = p.answer === 'trap' ? r.events.find((e) => e.kind === 'trap').point : r.path[r.path.length - 1];
+          await page.locator('#scene').scrollIntoViewIfNeeded();
+          const xy = await page.evaluate((c) => window.playground.worldToClient(c), at);
+          await page.mouse.click(xy[0] + 5, xy[1]);
+        }
+        await page.waitForFunction(() => document.getElementById('lesson-predict').dataset.predicted === 'true');
+        const verdict = await page.locator('#lesson-verdict').textContent();
+        assert.match(verdict, /^(Right: |Your mark is .*well predicted)/, `${lesson.name} step ${i + 1}: ${verdict}`);
+        await page.waitForFunction(() => document.body.dataset.pathShown === 'true');
+        assert.notEqual(await page.locator('#outcome').getAttribute('data-outcome'), 'hidden', 'revealed');
+      }
       if (step.do) {
         assert.equal((await lessonNow(page)).done, false, `${lesson.name} step ${i + 1}: not done before the action`);
         await follow(page, step.do);
@@ -72,7 +93,13 @@ test('the first visit offers the first lesson; Back and a bad lesson link behave
   const first = await lessonNow(page);
   assert.equal(first.name, 'gnron');
   assert.equal(await page.locator('#lesson-back').isDisabled(), true);
-  await page.locator('#lesson-next').click(); // step 1 needs no action
+  // Step 1 asks for a prediction first (issue 20): Next waits for it.
+  assert.equal(await page.locator('#lesson-next').isDisabled(), true, 'Next waits for the prediction');
+  await page.locator('#lesson-options .predict-option').nth(0).click(); // a wrong guess
+  await page.waitForFunction(() => document.getElementById('lesson-predict').dataset.predicted === 'true');
+  assert.match(await page.locator('#lesson-verdict').textContent(), /^Not quite: you chose "reach the goal"; it stops short/);
+  await page.waitForFunction(() => document.getElementById('lesson-status').dataset.done === 'true');
+  await page.locator('#lesson-next').click();
   await page.waitForFunction(() => window.playground.lesson()?.index === 1);
   await page.locator('#t-field').check();
   await page.waitForFunction(() => document.getElementById('lesson-status').dataset.done === 'true');

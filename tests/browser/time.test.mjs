@@ -21,7 +21,8 @@ test('the Moment slider moves a moving scene to any time', async () => {
   await page.locator('#scrub').fill(String(k));
   await page.waitForFunction((k) => window.playground.playback().index === k, k);
   const label = await page.locator('#scrub-value').textContent();
-  assert.match(label, new RegExp(`^t = ${s.result.times[k].toFixed(2)} s, step ${k} of ${n - 1}$`), label);
+  assert.match(label, new RegExp(`^t ${s.result.times[k].toFixed(2)} s \\(${k}/${n - 1}\\)$`), label);
+  assert.equal(await page.locator('#scrub').getAttribute('aria-valuetext'), `t = ${s.result.times[k].toFixed(2)} s, step ${k} of ${n - 1}`);
   const drawn = await page.evaluate(() => window.playground.drawnObstacles());
   assert.ok(Math.abs(drawn.t - s.result.times[k]) < 1e-9, `the discs are drawn at the moment (t = ${drawn.t})`);
   const moved = drawn.obstacles.some((o, i) => Math.hypot(o.center[0] - s.scene.obstacles[i].center[0], o.center[1] - s.scene.obstacles[i].center[1]) > 0.1);

@@ -5,7 +5,7 @@ import assert from 'node:assert/strict';
 import { readFileSync, readdirSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { niceTicks, heatPosition, heatTicks, stepBins, targetsFor, humanize, nextStep, roundForHumans } from '../../www/js/util.js';
-import { actionDone, expectationsFailed, evidence } from '../../www/js/lessons.js';
+import { actionDone, expectationsFailed, evidence, predictionVerdict } from '../../www/js/lessons.js';
 
 const root = fileURLToPath(new URL('../..', import.meta.url));
 const json = (p) => JSON.parse(readFileSync(`${root}/${p}`, 'utf8'));
@@ -109,6 +109,13 @@ test('every lesson file is listed, well formed and refers to scenes, toggles and
         for (const k of Object.keys(s.setup.improvements ?? {})) assert.ok(TOGGLES.includes(k), `${where}: toggle ${k}`);
         for (const k of Object.keys(s.setup.params ?? {})) assert.ok(PARAMS.length === 0 || PARAMS.includes(k), `${where}: parameter ${k}`);
       }
+      if (s.predict) {
+        const p = s.predict;
+        assert.ok(p.question, `${where}: a prediction asks a question`);
+        assert.ok(['choice', 'point'].includes(p.kind), `${where}: prediction kind ${p.kind}`);
+        if (p.kind === 'choice') assert.ok(Array.isArray(p.options) && p.options.length >= 2 && Number.isInteger(p.answer) && p.answer >= 0 && p.answer < p.options.length, `${where}: choice prediction`);
+        if (p.kind === 'point') assert.ok(['trap', 'end'].includes(p.answer) && p.within > 0, `${where}: point prediction`);
+      }
       if (s.do) {
         assert.ok(s.task, `${where}: an action comes with a task in words`);
         const d = s.do;
@@ -146,4 +153,22 @@ test('a lesson quotes the numbers its "look for" points at, and checks playback'
   assert.ok(!actionDone({ kind: 'play', past_step: 70 }, st, {}), 'not yet past step 70');
   assert.ok(actionDone({ kind: 'play', past_step: 70 }, { ...st, playback: 70 }, {}), 'past step 70');
   assert.ok(actionDone({ kind: 'play', past_step: 500 }, { ...st, playback: 100 }, {}), 'the end of a shorter run counts');
+});
+
+test('each of the paper\'s lessons asks for a prediction, and a prediction is judged against the run', () => {
+  for (const name of ['gnron', 'u-trap', 'symmetric', 'narrow', 'factor', 'adaptive']) {
+    const l = json(`www/lessons/${name}.json`);
+    assert.ok(l.steps.some((s) => s.predict), `${name}: a predict-then-reveal step`);
+  }
+  const choice = { kind: 'choice', question: 'q', options: ['a', 'b'], answer: 1, explain: 'it does b' };
+  assert.deepEqual(predictionVerdict(choice, 1, null), { right: true, text: 'Right: you chose "b"; it does b.' });
+  assert.equal(predictionVerdict(choice, 0, null).right, false);
+  const run = { path: [0, 0, 1, 0, 2, 0], events: [{ kind: 'trap', step: 1, point: [1, 0] }] };
+  const trap = { kind: 'point', question: 'q', answer: 'trap', within: 0.5 };
+  const near = predictionVerdict(trap, [1.3, 0], run);
+  assert.equal(near.right, true);
+  assert.match(near.text, /^Your mark is 0\.3 m from where the robot got stuck \(1\.0, 0\.0\): well predicted\.$/);
+  assert.equal(predictionVerdict(trap, [3, 0], run).right, false);
+  assert.match(predictionVerdict({ ...trap, answer: 'end' }, [2, 0.2], run).text, /0\.2 m from where the robot ended \(2\.0, 0\.0\)/);
+  assert.equal(predictionVerdict(trap, [0, 0], { path: [0, 0], events: [] }).right, false);
 });

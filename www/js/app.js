@@ -401,6 +401,17 @@ async function main() {
     presets: () => registry.presets,
     setMark: (mark) => { model.mark = mark; render(); },
     seek: (i) => seek(i),
+    // Predict, then reveal (ours, issue 20): the run hidden while the learner predicts, a
+    // click on the map taken as the prediction, and the revealed run played from its start.
+    hidePlan: (on) => {
+      if (ui.hidePlan === on) return;
+      ui.hidePlan = on;
+      document.body.dataset.hidePlan = String(on);
+      render(); updateOutcome();
+      if (!on) { if (resultOk()) updateReadout(); scheduleCharts(); }
+    },
+    wantPoint: (fn) => { ui.predictPoint = fn; },
+    play: () => { resetRobot(); $('play').click(); },
     showError,
   });
   await lessons.start();

@@ -42,7 +42,7 @@ export function installHook(app) {
     }),
     // Ours (issue 19): the indices of the current path's points the map draws (a long path is
     // decimated to what the canvas shows, exact at every event), or null when it draws them all.
-    // Ours (issue 20): the last playback video recorded with Record video, `{type, size,
+    // Ours (issue 20): the last playback video recorded with Record, `{type, size,
     // seconds}`, or null.
     lastRecording: () => lastRecording(),
     // Ours (issue 20): RRT's tree as drawn, `{shown, total}` edges (growth order), or null.

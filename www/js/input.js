@@ -145,6 +145,8 @@ export function setupInput(appApi) {
     if (ev.button !== 0) return;
     c.focus({ preventScroll: true });
     const p = eventWorld(ev);
+    // A lesson waiting for a predicted point takes this click (ours, issue 20).
+    if (ui.predictPoint) { const take = ui.predictPoint; ui.predictPoint = null; take(p); return; }
     const hit = hitTest(p, ev.pointerType);
     if (ui.tool === 'add' && !hit) { addObstacleAt(p); return; }
     if (ui.tool === 'delete') { if (hit && hit.kind === 'obstacle') deleteObstacle(hit.index); return; }

@@ -9,7 +9,12 @@
 //             | {kind: 'drag', target: 'start'|'goal'|'obstacle', index?, to: [x, y], within}
 //             | {kind: 'param', param, value} | {kind: 'play', past_step},
 //          expect?: {reached?, strict?, inside_bounds?, ratio_below?, ratio_above?,
-//                    steps_below?, steps_above?} }
+//                    steps_below?, steps_above?},
+//          predict?: {kind: 'choice', question, options: [..], answer: k, explain?}
+//                  | {kind: 'point', question, answer: 'trap'|'end', within} }
+// A step with `predict` hides the run (path, events, outcome, metrics, charts) until the
+// learner has predicted; then the run is revealed, played from its start, and the lesson box
+// says how close the prediction was (ours, issue 20).
 
 const SEEN_KEY = 'apf-lessons-seen';
 
@@ -46,6 +51,30 @@ export function evidence(r) {
   const traps = (r.events ?? []).filter((e) => e.kind === 'trap').length;
   if (traps) parts.push(`${traps} trap${traps === 1 ? '' : 's'}`);
   return `On screen now: ${parts.join(', ')}.`;
+}
+
+// How close a prediction was, in words: `answer` is the option index (choice) or the clicked
+// world point (point); `r` the revealed run.
+export function predictionVerdict(p, answer, r) {
+  if (p.kind === 'choice') {
+    const right = answer === p.answer;
+    const said = `you chose "${p.options[answer]}"`;
+    const truth = p.explain ?? `the run: ${p.options[p.answer]}`;
+    return { right, text: `${right ? 'Right' : 'Not quite'}: ${said}; ${truth}.` };
+  }
+  const n = r ? r.path.length >> 1 : 0;
+  let target = null;
+  if (r && p.answer === 'trap') {
+    const t = (r.events ?? []).find((e) => e.kind === 'trap');
+    if (t) target = t.point;
+  } else if (r && n) {
+    target = [r.path[2 * (n - 1)], r.path[2 * (n - 1) + 1]];
+  }
+  const where = p.answer === 'trap' ? 'got stuck' : 'ended';
+  if (!target) return { right: false, text: `The run has no such point (the robot never ${where === 'got stuck' ? 'got stuck' : 'moved'}): watch where it goes.` };
+  const d = Math.hypot(answer[0] - target[0], answer[1] - target[1]);
+  const right = d <= p.within;
+  return { right, text: `Your mark is ${d.toFixed(1)} m from where the robot ${where} (${target[0].toFixed(1)}, ${target[1].toFixed(1)})${right ? ': well predicted.' : ': watch where it really goes.'}` };
 }
 
 // Which expectations the result fails, in words (empty: all hold).
@@ -106,6 +135,8 @@ export function setupLessons(api) {
   async function enter(name, index) {
     const lesson = lessons.get(name);
     const steps = lesson.steps;
+    // A step that asks for a prediction never shows its run first.
+    api.hidePlan(!!steps[index].predict);
     let first = 0;
     for (let j = index; j >= 0; j--) if (steps[j].setup && steps[j].setup.scenario) { first = j; break; }
     applying = true;
@@ -121,7 +152,7 @@ export function setupLessons(api) {
     } finally {
       applying = false;
     }
-    current = { name, index };
+    current = { name, index, predicted: null };
     box.hidden = false;
     document.body.dataset.lesson = name;
     history.replaceState(null, '', `#lesson=${encodeURIComponent(name)}`);
@@ -156,6 +187,52 @@ export function setupLessons(api) {
     const d = s.do;
     api.setMark(d && d.kind === 'drag' ? { at: d.to, r: d.within } : null);
     bringTarget(d);
+    renderPrediction(s);
+  }
+
+  // The prediction a step asks for before its run is shown.
+  function renderPrediction(s) {
+    const p = s.predict;
+    const panel = $('lesson-predict');
+    const options = $('lesson-options');
+    options.replaceChildren();
+    panel.hidden = !p;
+    api.hidePlan(!!p && !current.predicted);
+    api.wantPoint(null);
+    if (!p) return;
+    $('lesson-question').textContent = `Predict: ${p.question}`;
+    $('lesson-verdict').textContent = current.predicted ? current.predicted.text : '';
+    panel.dataset.predicted = String(!!current.predicted);
+    if (current.predicted) return;
+    if (p.kind === 'choice') {
+      p.options.forEach((o, k) => {
+        const b = document.createElement('button');
+        b.type = 'button';
+        b.className = 'predict-option';
+        b.textContent = o;
+        b.addEventListener('click', () => reveal(k));
+        options.append(b);
+      });
+    } else {
+      const hint = document.createElement('span');
+      hint.className = 'muted';
+      hint.textContent = 'Click (or tap) the map where you think; the run is shown after.';
+      options.append(hint);
+      api.wantPoint((at) => reveal(at));
+    }
+  }
+
+  // The learner's prediction: reveal the run, play it from its start, say how close it was.
+  async function reveal(answer) {
+    const s = step();
+    if (!s || !s.predict || current.predicted) return;
+    api.wantPoint(null);
+    await api.settled();
+    current.predicted = predictionVerdict(s.predict, answer, api.state().result);
+    api.hidePlan(false);
+    renderPrediction(s);
+    api.play();
+    update();
   }
 
   // The control a step's action asks for: highlighted, its section opened, and scrolled into
@@ -207,13 +284,16 @@ export function setupLessons(api) {
     $('lesson-evidence').textContent = evidence(st.result);
     const did = actionDone(s.do, st, api.presets());
     const failed = expectationsFailed(s.expect, st.result);
-    const done = did && failed.length === 0 && !!st.result;
+    const predicted = !s.predict || !!current.predicted;
+    const done = predicted && did && failed.length === 0 && !!st.result;
+    if (!predicted) $('lesson-evidence').textContent = 'On screen now: the run is hidden until you predict.';
     const last = current.index === lessons.get(current.name).steps.length - 1;
     const status = $('lesson-status');
     status.dataset.done = String(done);
     box.dataset.done = String(done);
     box.dataset.step = String(current.index);
     if (done) status.textContent = `✓ ${s.success || 'Done.'}${last ? ' That was the last step of this lesson.' : ' Press Next.'}`;
+    else if (!predicted) status.textContent = 'Waiting for you: make your prediction above; then the run is shown.';
     else if (!did) status.textContent = `Waiting for you: ${s.task || 'follow the text.'}`;
     else status.textContent = `Not yet: ${failed.join('; ')}.`;
     const next = $('lesson-next');
@@ -229,6 +309,8 @@ export function setupLessons(api) {
   function exit() {
     current = null;
     box.hidden = true;
+    api.hidePlan(false);
+    api.wantPoint(null);
     bringTarget(null);
     delete document.body.dataset.lesson;
     api.setMark(null);
@@ -274,7 +356,7 @@ export function setupLessons(api) {
       if (!seen && order.length) $('lesson-offer').hidden = false;
     },
     update,
-    active: () => (current ? { ...current, done: box.dataset.done === 'true' } : null),
+    active: () => (current ? { name: current.name, index: current.index, done: box.dataset.done === 'true', predicted: current.predicted } : null),
     list: () => order.map((n) => ({ name: n, title: lessons.get(n).title, steps: lessons.get(n).steps })),
     open: (name, index = 0) => enter(name, index),
   };

@@ -24,6 +24,8 @@ export const model = {
 
 export const ui = {
   rrtGrow: 1, // ours (issue 20): the fraction of RRT's tree drawn, in the order it grew
+  hidePlan: false, // ours (issue 20): a lesson's prediction is pending, so the run is hidden
+  predictPoint: null, // ours (issue 20): a lesson takes the next map click as a prediction
   layers: { heat: true, contours: false, arrows: false, influence: true, cspace: false, path: true, events: true, rrt: false, shortest: true, legend: true },
   sharedScale: null, // {min, max}: the heat-map scale kept across fields, or null (each field its own)
   heatField: 'auto',

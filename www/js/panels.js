@@ -34,6 +34,15 @@ function caveats(r) {
 
 export function updateOutcome() {
   const el = $('outcome');
+  if (ui.hidePlan) {
+    // A lesson asks for a prediction first (ours, issue 20): the outcome waits for it.
+    el.textContent = 'Outcome: hidden until you make your prediction in the lesson box.';
+    el.className = 'outcome';
+    el.dataset.outcome = 'hidden';
+    el.dataset.strict = '';
+    el.dataset.ratio = '';
+    return;
+  }
   if (!resultOk() && planFailed()) {
     // A refused or failed plan says so, and why, for the toggles on screen (never "Planning…").
     const same = (a, b) => Object.keys(a).every((k) => !!a[k] === !!b[k]);

@@ -53,7 +53,8 @@ export function syncScrub() {
   s.value = String(Math.min(robot.index, last));
   const times = resultOk() ? results.result.times : null;
   const t = times && times.length > robot.index ? times[robot.index] : null;
-  $('scrub-value').textContent = t === null ? `step ${robot.index} of ${last}` : `t = ${t.toFixed(2)} s, step ${robot.index} of ${last}`;
+  $('scrub-value').textContent = t === null ? `${robot.index}/${last}` : `t ${t.toFixed(2)} s (${robot.index}/${last})`;
+  s.setAttribute('aria-valuetext', t === null ? `step ${robot.index} of ${last}` : `t = ${t.toFixed(2)} s, step ${robot.index} of ${last}`);
 }
 
 export function setupPlayback(frame) {

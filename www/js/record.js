@@ -35,7 +35,7 @@ export function setupRecording({ showError }) {
   }
   button.addEventListener('click', () => {
     if (recorder) { stop(); return; }
-    if (!resultOk()) { showError('Record video: there is no plan on screen yet; wait for it, then record.', button); return; }
+    if (!resultOk()) { showError('Record: there is no plan on screen yet; wait for it, then record.', button); return; }
     const type = mimeType();
     const stream = $('scene').captureStream(30);
     const chunks = [];
@@ -47,7 +47,7 @@ export function setupRecording({ showError }) {
       last = { type: blob.type, size: blob.size, seconds: (performance.now() - started) / 1000 };
       recorder = null;
       for (const t of stream.getTracks()) t.stop();
-      button.textContent = 'Record video';
+      button.textContent = 'Record';
       button.setAttribute('aria-pressed', 'false');
       document.body.dataset.recording = 'false';
       download('apf-playback.webm', blob);

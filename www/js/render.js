@@ -72,10 +72,13 @@ export function paint() {
     arrows: ok ? results.arrows : null,
     rrt: (ui.layers.rrt || ui.compareOn) && rrt ? results.rrt : null,
     rrtGrow: ui.rrtGrow,
-    ghosts,
-    layers: { ...ui.layers, rrt: ui.layers.rrt || ui.compareOn },
+    ghosts: ui.hidePlan ? [] : ghosts,
+    // While a lesson waits for a prediction the run is hidden (ours, issue 20).
+    layers: ui.hidePlan
+      ? { ...ui.layers, path: false, events: false, rrt: false, shortest: false }
+      : { ...ui.layers, rrt: ui.layers.rrt || ui.compareOn },
     selected: model.selected,
-    robot: showRobot ? robot : null,
+    robot: showRobot && !ui.hidePlan ? robot : null,
     activeTrap: robot.index > 0 ? trap : null,
     bins: ok ? results.bins : null,
     mark: model.mark,
@@ -87,7 +90,7 @@ export function paint() {
   canvasState.lastHeatOk = heat;
   scheduleKey();
   document.body.dataset.drawnVersion = String(model.version);
-  document.body.dataset.pathShown = String(ok);
+  document.body.dataset.pathShown = String(ok && !ui.hidePlan);
   renderLog.push({ version: model.version, path: ok ? results.resultVersion : null, heat: heat ? results.heatVersion : null,
     rrt: rrt ? results.rrtVersion : null });
   if (renderLog.length > 2000) renderLog.shift();
