@@ -45,7 +45,7 @@ export async function startSession() {
     const page = await ctx.newPage();
     const errors = [];
     page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
-    page.on('pageerror', (e) => errors.push(String(e)));
+    page.on('pageerror', (e) => errors.push(process.env.APF_STACKS ? `${e}\n${e.stack}` : String(e)));
     await page.goto(url);
     try {
       await page.waitForSelector('body[data-ready="true"]', { state: 'attached', timeout: 20000 });

@@ -13,7 +13,7 @@
 // (worker.js), so no plan, however long, freezes the page; this thread only takes input and
 // paints. `changed()` below is the one path every edit takes.
 import init, { World, validateScenario, randomScenario, planners, toggleInfo, sweepScene } from '../pkg/apf.js';
-import { $, showError, clearError, errorText } from './dom.js';
+import { $, showError, clearError, errorText, fmt } from './dom.js';
 import { model, ui, registry, GHOSTS, LIVE_YARDSTICK, fieldKind, heatKind, gridSize, fullToggles, sceneMoves } from './model.js';
 import { results, resultOk, targetAt, accept, recordTiming } from './results.js';
 import * as pipeline from './pipeline.js';
@@ -149,9 +149,9 @@ function onWorkerMessage(m) {
     const latency = performance.now() - (busy && busy.seq === m.seq ? busy.inputAt : performance.now());
     recordTiming({ plan: m.ms.plan, field: results.timingsField ?? 0, draw: drawMs, latency, dragging: !!dragState(),
       load: m.ms.load, worker: m.ms.worker, paint: m.ms.paint, bitmap: m.ms.bitmap });
-    $('plan-time').textContent = `plan ${m.ms.plan.toFixed(1)} ms`;
-    $('field-time').textContent = `field ${(results.timingsField ?? 0).toFixed(1)} ms`;
-    $('draw-time').textContent = `draw ${drawMs.toFixed(1)} ms · input to picture ${latency.toFixed(1)} ms`;
+    $('plan-time').textContent = `plan ${fmt(m.ms.plan, 1)} ms`;
+    $('field-time').textContent = `field ${fmt(results.timingsField ?? 0, 1)} ms`;
+    $('draw-time').textContent = `draw ${fmt(drawMs, 1)} ms · input to picture ${fmt(latency, 1)} ms`;
     updateOutcome();
     updateStory();
     updateMetrics();

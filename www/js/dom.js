@@ -46,4 +46,5 @@ export function tryEdit(what, fn, onTry = () => {}, near = null) {
 }
 
 export const fmt = (v, d = 2) => (v === null || v === undefined || !Number.isFinite(v) ? '—' : v.toFixed(d));
-export const pt = (p) => `(${p[0].toFixed(1)}, ${p[1].toFixed(1)})`;
+// (A point not known yet, say during a result's hand-over, reads as dashes, never a crash.)
+export const pt = (p) => `(${fmt(p?.[0], 1)}, ${fmt(p?.[1], 1)})`;

@@ -28,7 +28,7 @@ function caveats(r) {
   const out = [];
   if (!m.inside_bounds) out.push(`it left the map (${m.points_outside} points outside)`);
   if (!m.segments_clear) out.push('a step cuts through an obstacle between two path points');
-  if (m.length_ratio !== null && m.length_ratio > 2) out.push(`it is ${m.length_ratio.toFixed(1)}x the shortest possible path`);
+  if (Number.isFinite(m.length_ratio) && m.length_ratio > 2) out.push(`it is ${m.length_ratio.toFixed(1)}x the shortest possible path`);
   return out;
 }
 
@@ -71,10 +71,10 @@ export function updateOutcome() {
   const warn = reached ? caveats(r) : [];
   const verdict = reached ? (warn.length ? 'success with caveats' : 'success') : 'failed';
   const ratio = r.metrics.length_ratio;
-  const yard = reached && ratio !== null ? `; ${ratio.toFixed(2)}x the shortest possible length` : '';
+  const yard = reached && Number.isFinite(ratio) ? `; ${ratio.toFixed(2)}x the shortest possible length` : '';
   // Ours, moving scenes: the arrival against the space-time yardstick.
   const m = r.metrics;
-  const time = reached && m.time_ratio != null
+  const time = reached && [m.time_ratio, m.arrival_time, m.earliest_arrival].every(Number.isFinite)
     ? `; arrived at ${m.arrival_time.toFixed(1)} s, ${m.time_ratio.toFixed(2)}x the earliest possible (${m.earliest_arrival.toFixed(1)} s)` : '';
   el.textContent = `Outcome (${r.planner}): ${verdict}, ${OUTCOME_WORDS[r.outcome] ?? r.outcome} after ${r.metrics.steps} steps${yard}${time}${warn.length ? ` (but ${warn.join('; ')})` : ''}`;
   el.className = `outcome ${reached ? (warn.length ? 'warn' : 'good') : 'bad'}`;
