@@ -387,3 +387,24 @@ test('on a phone the map fills the width, a swipe on empty map scrolls the page,
   await page.screenshot({ path: `${artifacts}/layout-phone.png`, fullPage: false });
   await context.close();
 });
+
+test('a lesson claim runs the sweep that tests it, and a bar of the chart opens its scene', async () => {
+  const { page, errors } = await session.openPage({ url: `${session.base}#lesson=u-trap&step=2` });
+  await page.waitForFunction(() => window.playground.lesson()?.index === 1);
+  assert.equal(await page.locator('#lesson-claim').isVisible(), true, 'the step names a claim to test');
+  assert.equal(await page.locator('#lesson-sweep').textContent(), 'Test it over 100 scenes');
+  await page.locator('#lesson-sweep').click();
+  await page.waitForFunction(() => document.body.dataset.sweep === 'done', null, { timeout: 120000 });
+  assert.equal(await page.locator('#sweep-fields').inputValue(), '100');
+  const rows = await page.locator('#sweep-table tbody tr').count();
+  assert.ok(rows >= 4, `one row per planner (${rows})`);
+  // A click on the chart's first bar opens that planner's first failure (or first scene).
+  const box = await page.locator('#sweep-chart').boundingBox();
+  const bar = await page.evaluate(() => { const c = document.getElementById('sweep-chart'); const r = c.getBoundingClientRect(); const b = c.bars[0]; return { x: r.left + ((b.x0 + b.x1) / 2) * (r.width / c.width), planner: b.row.planner }; });
+  await page.mouse.click(bar.x, box.y + box.height / 2);
+  await page.waitForFunction(() => !!document.body.dataset.opened);
+  const opened = JSON.parse(await page.evaluate(() => document.body.dataset.opened));
+  assert.equal(opened.planner, bar.planner, 'the bar\'s planner');
+  assert.match((await state(page)).scene.name, /^Robustness sweep: random field \d+/);
+  assert.deepEqual(errors, [], 'no page errors');
+});

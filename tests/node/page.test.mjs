@@ -116,6 +116,12 @@ test('every lesson file is listed, well formed and refers to scenes, toggles and
         if (p.kind === 'choice') assert.ok(Array.isArray(p.options) && p.options.length >= 2 && Number.isInteger(p.answer) && p.answer >= 0 && p.answer < p.options.length, `${where}: choice prediction`);
         if (p.kind === 'point') assert.ok(['trap', 'end'].includes(p.answer) && p.within > 0, `${where}: point prediction`);
       }
+      if (s.sweep) {
+        const w = s.sweep;
+        assert.ok(w.claim && ['random', 'density'].includes(w.kind), `${where}: a sweep link names its claim and kind`);
+        assert.ok(Number.isInteger(w.fields) && w.fields >= 1 && w.fields <= 10000 && Number.isInteger(w.seed) && w.seed >= 0, `${where}: sweep fields and seed`);
+        if (w.kind === 'density') assert.ok(Array.isArray(w.densities) && w.densities.every((d) => d > 0 && d <= 1), `${where}: sweep densities`);
+      }
       if (s.do) {
         assert.ok(s.task, `${where}: an action comes with a task in words`);
         const d = s.do;

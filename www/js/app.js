@@ -26,7 +26,7 @@ import { setupInput, applyDrag, dragState, dragMoving } from './input.js';
 import { robot, resetRobot, seek, setupPlayback, syncScrub } from './playback.js';
 import { setImprovements, buildOurToggles, buildParams, syncParamInputs, setupControls } from './controls.js';
 import { installHook } from './hook.js';
-import { setupRobustness } from './robustness.js';
+import { setupRobustness, runSweepWith } from './robustness.js';
 import { humanize } from './util.js';
 import { makeCharts } from './charts.js';
 import { setupLessons } from './lessons.js';
@@ -411,6 +411,7 @@ async function main() {
       if (!on) { if (resultOk()) updateReadout(); scheduleCharts(); }
     },
     wantPoint: (fn) => { ui.predictPoint = fn; },
+    runSweep: (sw) => runSweepWith(sw),
     play: () => { resetRobot(); $('play').click(); },
     showError,
   });

@@ -11,7 +11,8 @@
 //          expect?: {reached?, strict?, inside_bounds?, ratio_below?, ratio_above?,
 //                    steps_below?, steps_above?},
 //          predict?: {kind: 'choice', question, options: [..], answer: k, explain?}
-//                  | {kind: 'point', question, answer: 'trap'|'end', within} }
+//                  | {kind: 'point', question, answer: 'trap'|'end', within},
+//          sweep?: {claim, kind: 'random'|'density', fields, seed, densities?} }
 // A step with `predict` hides the run (path, events, outcome, metrics, charts) until the
 // learner has predicted; then the run is revealed, played from its start, and the lesson box
 // says how close the prediction was (ours, issue 20).
@@ -188,6 +189,12 @@ export function setupLessons(api) {
     api.setMark(d && d.kind === 'drag' ? { at: d.to, r: d.within } : null);
     bringTarget(d);
     renderPrediction(s);
+    // A claim worth testing beyond this one scene: one click runs the Robustness sweep.
+    $('lesson-claim').hidden = !s.sweep;
+    if (s.sweep) {
+      $('lesson-claim-text').textContent = s.sweep.claim;
+      $('lesson-sweep').textContent = `Test it over ${s.sweep.fields} scenes`;
+    }
   }
 
   // The prediction a step asks for before its run is shown.
@@ -265,6 +272,7 @@ export function setupLessons(api) {
     }
   }
 
+  $('lesson-sweep').addEventListener('click', () => { const s = step(); if (s && s.sweep) api.runSweep(s.sweep); });
   $('lesson-show').addEventListener('click', () => {
     const el = targetOf(step()?.do);
     if (!el) return;

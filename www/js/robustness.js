@@ -13,6 +13,7 @@ const fmt = (v, d = 3) => (v === null || v === undefined || !Number.isFinite(v) 
 // axis, the length ratio's median and p90 among the successes.
 function drawChart(canvas, rows) {
   const ctx = canvas.getContext('2d');
+  canvas.bars = []; // where each row's bar is, for a click (ours, issue 20)
   const W = canvas.width; const H = canvas.height;
   ctx.clearRect(0, 0, W, H);
   ctx.fillStyle = '#fff'; ctx.fillRect(0, 0, W, H);
@@ -48,6 +49,7 @@ function drawChart(canvas, rows) {
       ctx.fillStyle = COLORS[p] ?? '#888';
       ctx.globalAlpha = 0.75;
       ctx.fillRect(x, yRate(r.success_rate), bw - 2, yRate(0) - yRate(r.success_rate));
+      canvas.bars.push({ x0: x, x1: x + bw - 2, row: r });
       ctx.globalAlpha = 1;
       // 95 % interval
       ctx.strokeStyle = '#24292f';
@@ -131,6 +133,17 @@ function readInputs() {
   return { kind, fields, seed, densities };
 }
 
+// Ours (issue 20): fill the panel's inputs (a lesson's claim "tested over 100 scenes") and run.
+export function runSweepWith({ kind = 'random', fields = 100, seed = 0, densities = null } = {}) {
+  $('sweep-kind').value = kind;
+  $('sweep-fields').value = String(fields);
+  $('sweep-seed').value = String(seed);
+  if (densities) $('sweep-densities').value = densities.join(',');
+  for (let p = $('sweep-run').parentElement; p; p = p.parentElement) if (p.tagName === 'DETAILS') p.open = true;
+  $('sweep-run').click();
+  $('sweep-chart').scrollIntoView({ block: 'center' });
+}
+
 export function setupRobustness({ module, showError, openScene }) {
   let worker = null;
   let rows = [];
@@ -188,6 +201,14 @@ export function setupRobustness({ module, showError, openScene }) {
     };
     worker.onerror = (e) => { showError(`Robustness: the sweep worker failed (${e.message || 'unknown error'})`); finish('failed', 'failed'); };
     worker.postMessage({ type: 'init', module: module() });
+  });
+  // A click on a bar opens that row's scene, as its See it button does (ours, issue 20).
+  $('sweep-chart').addEventListener('click', (ev) => {
+    const c = $('sweep-chart');
+    const rect = c.getBoundingClientRect();
+    const x = (ev.clientX - rect.left) * (c.width / rect.width);
+    const bar = (c.bars || []).find((b) => x >= b.x0 - 1 && x <= b.x1 + 1);
+    if (bar && open) open(bar.row, bar.row.failed && bar.row.failed.length ? bar.row.failed[0] : 0);
   });
   $('sweep-cancel').addEventListener('click', () => finish(`cancelled after ${$('sweep-status').textContent}`, 'cancelled'));
   $('sweep-csv').addEventListener('click', () => {
