@@ -408,3 +408,38 @@ test('a lesson claim runs the sweep that tests it, and a bar of the chart opens 
   assert.match((await state(page)).scene.name, /^Robustness sweep: random field \d+/);
   assert.deepEqual(errors, [], 'no page errors');
 });
+
+test('a lesson prints as a handout: every step a captioned snapshot of its run', async () => {
+  const { page, errors } = await session.openPage({ url: `${session.base}#lesson=u-trap` });
+  await page.waitForFunction(() => window.playground.lesson()?.index === 0);
+  const lesson = (await page.evaluate(() => window.playground.lessons())).find((l) => l.name === 'u-trap');
+  // The print dialog itself is the browser's: record that it was asked for, and what it showed.
+  await page.evaluate(() => {
+    window.print = () => {
+      window.__printed = {
+        steps: document.querySelectorAll('#handout .handout-step').length,
+        images: [...document.querySelectorAll('#handout img')].map((i) => i.src.slice(0, 22)),
+        captions: [...document.querySelectorAll('#handout figcaption')].map((c) => c.textContent),
+        hidden: document.getElementById('handout').hidden,
+      };
+    };
+  });
+  await page.locator('#lesson-print').click();
+  await page.waitForFunction(() => document.body.dataset.printing === 'done', null, { timeout: 60000 });
+  const printed = await page.evaluate(() => window.__printed);
+  assert.equal(printed.steps, lesson.steps.length, 'one snapshot per step');
+  assert.ok(printed.images.every((s) => s === 'data:image/png;base64,'), 'each a picture of the map');
+  lesson.steps.forEach((s, k) => assert.ok(printed.captions[k].includes(s.text), `step ${k + 1}'s caption holds its text`));
+  assert.match(printed.captions[0], /Predict first: where will the robot get stuck/);
+  assert.match(printed.captions[1], /On screen now: reached the goal/, 'the step shown after its action');
+  assert.equal(printed.hidden, false, 'the handout is what is printed');
+  // On paper only the handout shows.
+  await page.evaluate(() => { document.body.dataset.printing = 'ready'; document.getElementById('handout').hidden = false; });
+  await page.emulateMedia({ media: 'print' });
+  assert.equal(await page.locator('#scene').isVisible(), false, 'the page itself is not printed');
+  assert.equal(await page.locator('#handout').isVisible(), true);
+  await page.screenshot({ path: `${artifacts}/handout-print.png`, fullPage: true });
+  await page.emulateMedia({ media: 'screen' });
+  assert.equal((await page.evaluate(() => window.playground.lesson())).index, 0, 'back on the step the learner was on');
+  assert.deepEqual(errors, [], 'no page errors');
+});

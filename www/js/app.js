@@ -20,7 +20,7 @@ import * as pipeline from './pipeline.js';
 import { recordHistory, undo as undoStep, redo as redoStep } from './history.js';
 import { persistSoon, loadSaved, readShareLink, clearShareLink, applySettings } from './persist.js';
 import { setupRecording } from './record.js';
-import { paint, resizeCanvas, deferred, setupRender, canvasState } from './render.js';
+import { paint, resizeCanvas, deferred, setupRender, canvasState, exportCanvas } from './render.js';
 import { updateOutcome, updateStory, updateMetrics, updateReadout, updateCharts, updateSelection, setCharts } from './panels.js';
 import { setupInput, applyDrag, dragState, dragMoving } from './input.js';
 import { robot, resetRobot, seek, setupPlayback, syncScrub } from './playback.js';
@@ -412,6 +412,7 @@ async function main() {
     },
     wantPoint: (fn) => { ui.predictPoint = fn; },
     runSweep: (sw) => runSweepWith(sw),
+    snapshot: () => exportCanvas().toDataURL('image/png'),
     play: () => { resetRobot(); $('play').click(); },
     showError,
   });

@@ -272,6 +272,49 @@ export function setupLessons(api) {
     }
   }
 
+  // Ours (issue 20): the lesson as a handout to print: each step entered in turn, its action
+  // done and its run shown, the map (with its key) captured with the step's words as caption;
+  // then the browser's print dialog, then back to the step the learner was on.
+  async function handout() {
+    if (!current) return;
+    const { name, index } = current;
+    const l = lessons.get(name);
+    const section = $('handout');
+    section.replaceChildren();
+    const h = document.createElement('h1');
+    h.textContent = l.title || name;
+    section.append(h);
+    if (l.summary) { const p = document.createElement('p'); p.textContent = l.summary; section.append(p); }
+    document.body.dataset.printing = 'building';
+    for (let k = 0; k < l.steps.length; k++) {
+      await enter(name, k);
+      const s = l.steps[k];
+      current.predicted = s.predict ? { right: true, text: '' } : null;
+      api.hidePlan(false);
+      if (s.do) { apply(s.do); await api.settled(); }
+      const fig = document.createElement('figure');
+      fig.className = 'handout-step';
+      const img = document.createElement('img');
+      img.src = api.snapshot();
+      img.alt = `Step ${k + 1}: ${s.text}`;
+      const cap = document.createElement('figcaption');
+      const parts = [`Step ${k + 1} of ${l.steps.length}. ${s.text}`];
+      if (s.predict) parts.push(`Predict first: ${s.predict.question}`);
+      if (s.task) parts.push(`Do: ${s.task}`);
+      if (s.look) parts.push(`Look for: ${s.look}`);
+      parts.push(evidence(api.state().result));
+      for (const t of parts) { const p = document.createElement('p'); p.textContent = t; cap.append(p); }
+      fig.append(img, cap);
+      section.append(fig);
+    }
+    await enter(name, index);
+    document.body.dataset.printing = 'ready';
+    section.hidden = false;
+    window.print();
+    section.hidden = true;
+    document.body.dataset.printing = 'done';
+  }
+  $('lesson-print').addEventListener('click', () => { handout(); });
   $('lesson-sweep').addEventListener('click', () => { const s = step(); if (s && s.sweep) api.runSweep(s.sweep); });
   $('lesson-show').addEventListener('click', () => {
     const el = targetOf(step()?.do);
