@@ -79,7 +79,7 @@ function buildJob() {
     const [nx, ny] = gridSize(ARROW_CELLS);
     wants.arrows = { nx, ny, kind, tx, ty };
   }
-  if (ui.compareOn) wants.compare = GHOSTS.map(([name]) => name);
+  if (ui.compareOn || ui.split) wants.compare = GHOSTS.map(([name]) => name);
   wants.shortest = (ui.layers.shortest || ui.compareOn) && model.scene.obstacles.length <= LIVE_YARDSTICK;
   if ((ui.layers.rrt || ui.compareOn) && !dragState()) wants.rrtSeed = Number($('rrt-seed').value);
   // The readout's forces at the robot (the start before playback).

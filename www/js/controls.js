@@ -134,6 +134,9 @@ export function setupControls(app) {
     growing = requestAnimationFrame(step);
   });
   showGrow();
+  // Ours (issue 20): the split view (its maps need the comparison's plans).
+  $('split-view').checked = !!ui.split;
+  $('split-view').addEventListener('change', () => { ui.split = $('split-view').checked; app.changed(); });
   // One colour scale for every field: the scale on screen now is kept until unticked.
   $('heat-shared').checked = !!ui.sharedScale;
   $('heat-shared').addEventListener('change', () => {

@@ -3,10 +3,10 @@
 // Promise that resolves when its new plan is on screen. Owns nothing; `app` supplies the
 // actions and the waiting.
 import { $, showError, errorText } from './dom.js';
-import { model, registry, heatKind, edit } from './model.js';
+import { model, ui, registry, heatKind, edit } from './model.js';
 import { results, resultOk, heatOk } from './results.js';
 import { robot } from './playback.js';
-import { canvasState, renderLog, keyInfo } from './render.js';
+import { canvasState, renderLog, keyInfo, splitState } from './render.js';
 import { lastRecording } from './record.js';
 import { historySize } from './history.js';
 import { stats } from './pipeline.js';
@@ -45,6 +45,9 @@ export function installHook(app) {
     // Ours (issue 20): the last playback video recorded with Record, `{type, size,
     // seconds}`, or null.
     lastRecording: () => lastRecording(),
+    // Ours (issue 20): the split view's maps `{maps: [{planner, outcome, ratio, steps, traps,
+    // index, version}], diff}` (index: the step each map shows), or null when it is off.
+    split: () => (ui.split ? { maps: splitState.maps.map((m) => ({ ...m })), diff: splitState.diff } : null),
     // Ours (issue 20): RRT's tree as drawn, `{shown, total}` edges (growth order), or null.
     rrtGrowth: () => {
       const lf = canvasState.lastFrame;

@@ -30,6 +30,7 @@ export const ui = {
   sharedScale: null, // {min, max}: the heat-map scale kept across fields, or null (each field its own)
   heatField: 'auto',
   compareOn: false,
+  split: false, // ours (issue 20): one map per planner, side by side
   tool: 'move',
 };
 

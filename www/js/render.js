@@ -87,6 +87,7 @@ export function paint() {
   };
   draw($('scene').getContext('2d'), canvasState.view, frame);
   canvasState.lastFrame = frame;
+  paintSplit(frame, ok);
   canvasState.lastHeatOk = heat;
   scheduleKey();
   document.body.dataset.drawnVersion = String(model.version);
@@ -95,6 +96,61 @@ export function paint() {
     rrt: rrt ? results.rrtVersion : null });
   if (renderLog.length > 2000) renderLog.shift();
   return performance.now() - t0;
+}
+
+// Ours (issue 20): the split view, one small map per planner of the comparison, the same
+// scene and the same playback step (each path's own point there), and a line of differences.
+export const splitState = { maps: [], diff: '' };
+function paintSplit(frame, ok) {
+  const box = $('split');
+  box.hidden = !ui.split;
+  if (!ui.split) { splitState.maps = []; return; }
+  const holder = $('split-maps');
+  if (holder.children.length !== GHOSTS.length) {
+    holder.replaceChildren();
+    for (const [name] of GHOSTS) {
+      const fig = document.createElement('figure');
+      const c = document.createElement('canvas');
+      c.dataset.planner = name;
+      c.setAttribute('role', 'img');
+      const cap = document.createElement('figcaption');
+      fig.append(c, cap);
+      holder.append(fig);
+    }
+  }
+  const dpr = window.devicePixelRatio || 1;
+  const maps = [];
+  const parts = [];
+  [...holder.children].forEach((fig, k) => {
+    const [name, color] = GHOSTS[k];
+    const c = fig.querySelector('canvas');
+    const rect = c.getBoundingClientRect();
+    const w = Math.max(1, Math.round(rect.width * dpr));
+    const h = Math.max(1, Math.round(rect.height * dpr));
+    if (c.width !== w || c.height !== h) { c.width = w; c.height = h; }
+    const view = makeView(c, model.scene.bounds, dpr);
+    const r = ok && !ui.hidePlan ? results.compare[name] ?? null : null;
+    const n = r ? pointCount(r.path) : 0;
+    const index = r ? Math.min(robot.index, n - 1) : 0;
+    draw(c.getContext('2d'), view, {
+      ...frame, result: r, ghosts: [], rrt: null, heat: null, contours: null, arrows: null, bins: null,
+      layers: { ...frame.layers, heat: false, contours: false, arrows: false, rrt: false, influence: false, legend: false },
+      robot: r && frame.robot ? { ...robot, index } : null, robotForces: null, activeTrap: null, selected: null, mark: null,
+    });
+    const m = r ? r.metrics : null;
+    const traps = r ? (r.events ?? []).filter((e) => e.kind === 'trap').length : 0;
+    const ratio = m && Number.isFinite(m.length_ratio) ? `${m.length_ratio.toFixed(2)}x the shortest` : null;
+    const words = !r ? (results.skipped?.[name] ? 'not run' : 'pending')
+      : [r.outcome === 'reached' ? 'reached' : r.outcome.replace(/_/g, ' '), ratio, `${m.steps} steps`, traps ? `${traps} trap${traps === 1 ? '' : 's'}` : null].filter(Boolean).join(', ');
+    fig.querySelector('figcaption').textContent = `${name}: ${words}`;
+    fig.querySelector('figcaption').style.borderColor = color;
+    c.setAttribute('aria-label', `Split view, ${name}: ${words}`);
+    maps.push({ planner: name, outcome: r ? r.outcome : null, ratio: m ? m.length_ratio ?? null : null, steps: m ? m.steps : null, traps, index, version: r ? results.resultVersion : null });
+    parts.push(`${name} ${words}`);
+  });
+  splitState.maps = maps;
+  splitState.diff = ui.hidePlan ? '' : parts.join('; ');
+  $('split-diff').textContent = splitState.diff;
 }
 
 // Ours (the vehicle): where the obstacles are at the robot's moment (moving scenes), the
