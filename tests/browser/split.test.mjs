@@ -42,3 +42,28 @@ test('split view: every planner on its own map, one playback, one edit for all',
     await page.context().close();
   }
 });
+
+test('on a phone: a tapped prediction, the configuration space, the Moment slider and the handout button', async () => {
+  const ctx = await session.browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+  const { page, errors } = await session.openPage({ context: ctx, url: `${session.base}#lesson=u-trap` });
+  await page.waitForFunction(() => window.playground.lesson()?.index === 0);
+  await settle(page);
+  assert.equal(await page.locator('#outcome').getAttribute('data-outcome'), 'hidden', 'the run waits for the prediction');
+  const r = (await page.evaluate(() => window.playground.getState())).result;
+  const trap = r.events.find((e) => e.kind === 'trap').point;
+  await page.locator('#scene').scrollIntoViewIfNeeded();
+  const at = await page.evaluate((c) => window.playground.worldToClient(c), trap);
+  await page.touchscreen.tap(at[0], at[1]);
+  await page.waitForFunction(() => document.getElementById('lesson-predict').dataset.predicted === 'true');
+  assert.match(await page.locator('#lesson-verdict').textContent(), /well predicted/);
+  assert.equal(await page.locator('#lesson-print').isVisible(), true, 'the handout button is reachable');
+  await page.locator('#lesson-exit').click();
+  await page.locator('#l-cspace').check();
+  await page.waitForFunction(() => window.playground.key().some((k) => /configuration space/.test(k)));
+  const n = (await page.evaluate(() => window.playground.getState())).result.path.length;
+  await page.locator('#scrub').fill(String(Math.floor(n / 2)));
+  await page.waitForFunction((k) => window.playground.playback().index === k, Math.floor(n / 2));
+  await page.screenshot({ path: `${artifacts}/phone-teaching.png` });
+  assert.deepEqual(errors, [], 'no page errors');
+  await ctx.close();
+});
