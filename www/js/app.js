@@ -144,7 +144,7 @@ function onWorkerMessage(m) {
     if (results.staleShown || resultOk()) render();
   } else if (kind === 'result') {
     clearTimeout(staleTimer);
-    robot.index = Math.min(robot.index, pointCount(m.result.path) - 1);
+    robot.index = Math.max(0, Math.min(robot.index, pointCount(m.result.path) - 1));
     const drawMs = render();
     const latency = performance.now() - (busy && busy.seq === m.seq ? busy.inputAt : performance.now());
     recordTiming({ plan: m.ms.plan, field: results.timingsField ?? 0, draw: drawMs, latency, dragging: !!dragState(),

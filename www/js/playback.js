@@ -47,14 +47,16 @@ function tick(now) {
 // Ours (issue 20): the Moment slider follows the robot (path index; in a moving scene the
 // time there too) and drags it to any moment.
 export function syncScrub() {
-  const last = lastIndex();
+  const last = Math.max(0, lastIndex());
   const s = $('scrub');
   s.max = String(last);
-  s.value = String(Math.min(robot.index, last));
+  const idx = Math.max(0, Math.min(robot.index, last));
+  s.value = String(idx);
   const times = resultOk() ? results.result.times : null;
-  const t = times && times.length > robot.index ? times[robot.index] : null;
-  $('scrub-value').textContent = t === null ? `${robot.index}/${last}` : `t ${t.toFixed(2)} s (${robot.index}/${last})`;
-  s.setAttribute('aria-valuetext', t === null ? `step ${robot.index} of ${last}` : `t = ${t.toFixed(2)} s, step ${robot.index} of ${last}`);
+  // (A result being handed over may hold no times yet, or an empty path: then no time.)
+  const t = times && idx < times.length && Number.isFinite(times[idx]) ? times[idx] : null;
+  $('scrub-value').textContent = t === null ? `${idx}/${last}` : `t ${t.toFixed(2)} s (${idx}/${last})`;
+  s.setAttribute('aria-valuetext', t === null ? `step ${idx} of ${last}` : `t = ${t.toFixed(2)} s, step ${idx} of ${last}`);
 }
 
 export function setupPlayback(frame) {
