@@ -30,7 +30,8 @@ export function seek(i) {
 
 function tick(now) {
   if (!robot.playing) return;
-  const dt = Math.min(0.1, (now - robot.last) / 1000);
+  // (A frame's timestamp may precede the moment Play was pressed: never a negative step.)
+  const dt = Math.max(0, Math.min(0.1, (now - robot.last) / 1000));
   robot.last = now;
   robot.acc = (robot.acc ?? 0) + dt * Number($('speed').value);
   const advance = Math.floor(robot.acc);
@@ -38,7 +39,7 @@ function tick(now) {
   // An edit during playback: wait for the new path, then play it from its start.
   if (!resultOk()) { requestAnimationFrame(tick); return; }
   const last = lastIndex();
-  robot.index = Math.min(last, robot.index + advance);
+  robot.index = Math.max(0, Math.min(last, robot.index + advance));
   if (advance > 0) onFrame();
   if (robot.index >= last) { pause(); return; }
   requestAnimationFrame(tick);
