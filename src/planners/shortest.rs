@@ -91,22 +91,10 @@ pub fn shortest_in(
 ) -> Option<ShortestPath> {
     // Discs that touch (or nearly) leave no gap a point could use: solve among discs grown by
     // a hair (1e-7 of the scene size), so a contact point is closed and every tangent keeps a
-    // strictly positive clearance from the true discs.
-    let hair = HAIR * bounds.size().max_element().max(1.0);
-    let grown = discs
-        .iter()
-        .map(|o| Obstacle {
-            center: o.center,
-            radius: o.radius + hair,
-        })
-        .filter(|o| (start - o.center).length() > o.radius && (goal - o.center).length() > o.radius)
-        .collect::<Vec<_>>();
-    let discs = if grown.len() == discs.len() {
-        &grown[..]
-    } else {
-        // Start or goal within a hair of a disc: solve on the true discs.
-        discs
-    };
+    // strictly positive clearance from the true discs (start or goal within a hair of a disc:
+    // the true discs).
+    let grown = grown_discs(start, goal, bounds, discs);
+    let discs = grown.as_deref().unwrap_or(discs);
     timed(|| Lazy::new(start, goal, bounds, discs).solve())
 }
 
@@ -120,6 +108,19 @@ pub fn shortest_in_eager(
     bounds: &Bounds,
     discs: &[Obstacle],
 ) -> Option<ShortestPath> {
+    let grown = grown_discs(start, goal, bounds, discs);
+    let discs = grown.as_deref().unwrap_or(discs);
+    timed(|| Graph::build(start, goal, bounds, discs).solve())
+}
+
+/// The discs grown by a hair (see [`shortest_in`]), or `None` when start or goal lies within
+/// a hair of one (then the true discs are searched).
+fn grown_discs(
+    start: DVec2,
+    goal: DVec2,
+    bounds: &Bounds,
+    discs: &[Obstacle],
+) -> Option<Vec<Obstacle>> {
     let hair = HAIR * bounds.size().max_element().max(1.0);
     let grown = discs
         .iter()
@@ -129,12 +130,7 @@ pub fn shortest_in_eager(
         })
         .filter(|o| (start - o.center).length() > o.radius && (goal - o.center).length() > o.radius)
         .collect::<Vec<_>>();
-    let discs = if grown.len() == discs.len() {
-        &grown[..]
-    } else {
-        discs
-    };
-    timed(|| Graph::build(start, goal, bounds, discs).solve())
+    (grown.len() == discs.len()).then_some(grown)
 }
 
 fn timed(f: impl FnOnce() -> Option<ShortestPath>) -> Option<ShortestPath> {
@@ -409,36 +405,7 @@ impl<'a> Graph<'a> {
             return None;
         }
         // Read the chain back from the goal.
-        let mut chain = Vec::new();
-        let mut at = 1;
-        while let Some((p, e)) = prev[at] {
-            chain.push((p, at, e));
-            at = p;
-        }
-        chain.reverse();
-        let mut vertices = vec![self.points[0]];
-        let mut path = vec![self.points[0]];
-        for (_, to, edge) in chain {
-            if let Edge::Arc { disc, from, sweep } = edge {
-                let d = self.discs[disc];
-                if d.radius > 0.0 && sweep != 0.0 {
-                    push_arc(&mut path, d.center, d.radius, from, sweep, &self.bounds);
-                }
-            }
-            let p = self.points[to];
-            if path.last() != Some(&p) {
-                path.push(p);
-            }
-            if vertices.last() != Some(&p) {
-                vertices.push(p);
-            }
-        }
-        Some(ShortestPath {
-            length: dist[1],
-            vertices,
-            path,
-            time_ms: 0.0,
-        })
+        read_back(&self.points, &prev, dist[1], self.discs, &self.bounds)
     }
 }
 
@@ -714,36 +681,7 @@ impl<'a> Lazy<'a> {
         if !dist[1].is_finite() {
             return None;
         }
-        let mut chain = Vec::new();
-        let mut at = 1;
-        while let Some((p, e)) = prev[at] {
-            chain.push((p, at, e));
-            at = p;
-        }
-        chain.reverse();
-        let mut vertices = vec![self.points[0]];
-        let mut path = vec![self.points[0]];
-        for (_, to, edge) in chain {
-            if let Edge::Arc { disc, from, sweep } = edge {
-                let d = self.discs[disc];
-                if d.radius > 0.0 && sweep != 0.0 {
-                    push_arc(&mut path, d.center, d.radius, from, sweep, &self.bounds);
-                }
-            }
-            let p = self.points[to];
-            if path.last() != Some(&p) {
-                path.push(p);
-            }
-            if vertices.last() != Some(&p) {
-                vertices.push(p);
-            }
-        }
-        Some(ShortestPath {
-            length: dist[1],
-            vertices,
-            path,
-            time_ms: 0.0,
-        })
+        read_back(&self.points, &prev, dist[1], self.discs, &self.bounds)
     }
 }
 
@@ -792,6 +730,47 @@ fn blocked_intervals(discs: &[Obstacle], bounds: &Bounds, tol: f64, i: usize) ->
         out.push((wrap_0_tau(dir - half), 2.0 * half));
     }
     out
+}
+
+/// The path from node 0 (start) to node 1 (goal) read back from `prev`: its turning points
+/// and the drawable polyline (arcs as circumscribed polygons), of exact length `length`.
+fn read_back(
+    points: &[DVec2],
+    prev: &[Option<(usize, Edge)>],
+    length: f64,
+    discs: &[Obstacle],
+    bounds: &Bounds,
+) -> Option<ShortestPath> {
+    let mut chain = Vec::new();
+    let mut at = 1;
+    while let Some((p, e)) = prev[at] {
+        chain.push((p, at, e));
+        at = p;
+    }
+    chain.reverse();
+    let mut vertices = vec![points[0]];
+    let mut path = vec![points[0]];
+    for (_, to, edge) in chain {
+        if let Edge::Arc { disc, from, sweep } = edge {
+            let d = discs[disc];
+            if d.radius > 0.0 && sweep != 0.0 {
+                push_arc(&mut path, d.center, d.radius, from, sweep, bounds);
+            }
+        }
+        let p = points[to];
+        if path.last() != Some(&p) {
+            path.push(p);
+        }
+        if vertices.last() != Some(&p) {
+            vertices.push(p);
+        }
+    }
+    Some(ShortestPath {
+        length,
+        vertices,
+        path,
+        time_ms: 0.0,
+    })
 }
 
 /// Discs by grid cell, for the O(n^2) segment tests: a segment visits only the cells it

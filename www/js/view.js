@@ -198,23 +198,21 @@ export function draw(ctx, view, s) {
   // centre may not go.
   if (layers.cspace) {
     const g = cspaceGrowth(scene.obstacles, scene.start, scene.goal, params, s.improvements);
+    // Every obstacle grown by `grow` (m), as one path.
+    const grown = (grow) => {
+      ctx.beginPath();
+      for (const o of scene.obstacles) {
+        const [cx, cy] = view.toPx(o.center);
+        const rr = (o.radius + grow) * view.scale;
+        ctx.moveTo(cx + rr, cy);
+        ctx.arc(cx, cy, rr, 0, 2 * Math.PI);
+      }
+    };
     ctx.save();
-    ctx.beginPath();
-    for (const o of scene.obstacles) {
-      const [cx, cy] = view.toPx(o.center);
-      const rr = (o.radius + g.footprint + g.margin) * view.scale;
-      ctx.moveTo(cx + rr, cy);
-      ctx.arc(cx, cy, rr, 0, 2 * Math.PI);
-    }
+    grown(g.footprint + g.margin);
     ctx.fillStyle = 'rgba(230,120,20,0.28)';
     ctx.fill();
-    ctx.beginPath();
-    for (const o of scene.obstacles) {
-      const [cx, cy] = view.toPx(o.center);
-      const rr = (o.radius + g.footprint) * view.scale;
-      ctx.moveTo(cx + rr, cy);
-      ctx.arc(cx, cy, rr, 0, 2 * Math.PI);
-    }
+    grown(g.footprint);
     ctx.fillStyle = 'rgba(200,90,10,0.45)';
     ctx.fill();
     ctx.strokeStyle = 'rgba(160,70,0,0.9)';
