@@ -242,6 +242,17 @@ pub struct Context {
     earliest: OnceCell<Option<f64>>,
 }
 
+/// Ours (issue 19): a computed shortest path with the scene it was computed for
+/// ([`Context::take_shortest`]).
+#[derive(Debug, Clone)]
+pub struct ShortestBasis {
+    start: DVec2,
+    goal: DVec2,
+    bounds: Bounds,
+    discs: Vec<Obstacle>,
+    path: ShortestPath,
+}
+
 impl Context {
     /// Validate and index `scenario`.
     pub fn new(scenario: &Scenario) -> Result<Self, Error> {
@@ -295,6 +306,58 @@ impl Context {
         self.yardstick = OnceCell::new();
         self.guidance = OnceCell::new();
         self.earliest = OnceCell::new();
+    }
+
+    /// Ours (issue 19): take the computed shortest path, with what it was computed for, so
+    /// the next scene can keep it ([`Context::inherit_shortest`]); `None` when none was
+    /// computed or the goal was unreachable.
+    pub fn take_shortest(&mut self) -> Option<ShortestBasis> {
+        let path = self.yardstick.take()??;
+        Some(ShortestBasis {
+            start: self.start,
+            goal: self.goal,
+            bounds: self.bounds,
+            discs: self.obstacles.all().to_vec(),
+            path,
+        })
+    }
+
+    /// Ours (issue 19): keep `before`'s shortest path when it provably is this scene's too:
+    /// the same start, goal and bounds, and discs that differ from `before`'s only by discs
+    /// beyond the path's reach ([`ShortestPath::beyond_reach`]), at the same places of the
+    /// list or one inserted or removed. Returns whether it was kept (a drag of a disc far
+    /// from the start-goal corridor, or a parameter edit, then skips the exact search).
+    pub fn inherit_shortest(&mut self, before: ShortestBasis) -> bool {
+        if before.start != self.start || before.goal != self.goal || before.bounds != self.bounds {
+            return false;
+        }
+        let now = self.obstacles.all();
+        let old = &before.discs[..];
+        let far = |o: &Obstacle| {
+            before
+                .path
+                .beyond_reach(self.start, self.goal, &self.bounds, o)
+        };
+        let kept = match now.len() as isize - old.len() as isize {
+            0 => now
+                .iter()
+                .zip(old)
+                .all(|(a, b)| a == b || (far(a) && far(b))),
+            d @ (1 | -1) => {
+                let (long, short) = if d == 1 { (now, old) } else { (old, now) };
+                let i = long
+                    .iter()
+                    .zip(short)
+                    .position(|(a, b)| a != b)
+                    .unwrap_or(short.len());
+                far(&long[i]) && long[i + 1..] == short[i..]
+            }
+            _ => false,
+        };
+        if kept {
+            let _ = self.yardstick.set(Some(before.path));
+        }
+        kept
     }
 
     fn too_many_for_shortest(&self) -> Result<(), Error> {

@@ -60,6 +60,26 @@ pub struct ShortestPath {
     pub time_ms: f64,
 }
 
+impl ShortestPath {
+    /// Ours (issue 19): whether `disc` lies wholly outside the ellipse of the points `p` with
+    /// `|p - start| + |p - goal| <= length` (with a margin over the search's hair). No path
+    /// as short as this one can touch such a disc, so adding, removing or moving it (from and
+    /// to such places) leaves this the shortest path: the live yardstick skips its search.
+    #[must_use]
+    pub fn beyond_reach(
+        &self,
+        start: DVec2,
+        goal: DVec2,
+        bounds: &Bounds,
+        disc: &Obstacle,
+    ) -> bool {
+        let margin = 4.0 * HAIR * bounds.size().max_element().max(1.0) + 1e-9 * self.length;
+        (disc.center - start).length() + (disc.center - goal).length()
+            - 2.0 * (disc.radius + margin)
+            > self.length + margin
+    }
+}
+
 /// Validate `scenario` and find its shortest path; `Ok(None)` when the goal is unreachable.
 ///
 /// ```

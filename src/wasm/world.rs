@@ -63,8 +63,11 @@ impl World {
             || next.params.robot_radius != self.scenario.params.robot_radius;
         self.scenario = next;
         let s = &self.scenario;
-        // Any edit can change the shortest path, so the caches go; the obstacle index is
-        // rebuilt only when the obstacles or rho0 changed (a start or goal drag reuses it).
+        // The caches go, except the shortest path when the edit provably leaves it (a disc
+        // moved far from the start-goal corridor, a parameter of the field: issue 19); the
+        // obstacle index is rebuilt only when the obstacles or rho0 changed (a start or goal
+        // drag reuses it).
+        let shortest = self.ctx.take_shortest();
         if reindex {
             let obstacles = crate::planners::planning_obstacles(s);
             self.ctx = Context::from_parts(s.start, s.goal, s.bounds_rect(), obstacles, s.params);
@@ -75,6 +78,9 @@ impl World {
         self.ctx.velocities.clone_from(&s.velocities);
         self.ctx.trajectories.clone_from(&s.trajectories);
         self.ctx.start_heading = s.start_heading;
+        if let Some(b) = shortest {
+            self.ctx.inherit_shortest(b);
+        }
         self.last = None;
         Ok(())
     }
