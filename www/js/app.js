@@ -3,7 +3,8 @@
 //
 //   model.js     the scene model (the validating wasm World) and the view settings
 //   results.js   what the worker computed for the scene on screen, by version
-//   pipeline.js  the worker client: jobs, latest wins, cancel by restart
+//   pipeline.js  the worker client: two workers (plan, field), latest wins, cancel by restart
+//   sync.js      the edit log: workers get the edits since their scene, not the scene
 //   history.js   undo / redo          persist.js  local storage and share links
 //   render.js    painting the map     panels.js   outcome, story, metrics, readout, charts
 //   input.js     pointer, touch, keys playback.js the robot along the path
@@ -15,8 +16,9 @@
 import init, { World, validateScenario, randomScenario, planners, toggleInfo, sweepScene } from '../pkg/apf.js';
 import { $, showError, clearError, errorText, fmt } from './dom.js';
 import { model, ui, registry, GHOSTS, LIVE_YARDSTICK, fieldKind, heatKind, gridSize, fullToggles, sceneMoves } from './model.js';
-import { results, resultOk, targetAt, accept, recordTiming } from './results.js';
+import { results, resultOk, heatOk, targetAt, accept, recordTiming } from './results.js';
 import * as pipeline from './pipeline.js';
+import { track } from './sync.js';
 import { recordHistory, undo as undoStep, redo as redoStep } from './history.js';
 import { persistSoon, loadSaved, readShareLink, clearShareLink, applySettings } from './persist.js';
 import { setupRecording } from './record.js';
@@ -86,13 +88,15 @@ function buildJob() {
   const q = resultOk() && idx > 0 ? pointAt(results.result.path, Math.min(idx, pointCount(results.result.path) - 1)) : model.scene.start;
   const t = playingTarget ?? model.scene.goal;
   wants.force = { x: q[0], y: q[1], kind: fieldKind(), tx: t[0], ty: t[1], index: resultOk() ? idx : 0 };
-  return { type: 'job', seq: pipeline.nextSeq(), version: model.version, sceneText: model.world.scenarioJson(),
+  return { type: 'job', seq: pipeline.nextSeq(), version: model.version,
     toggles: { ...model.improvements }, wants, inputAt: model.inputAt || performance.now() };
 }
 
 // Ask for everything the screen needs; the newest request replaces a waiting one.
 function request() {
-  pipeline.submit(buildJob());
+  const job = buildJob();
+  picture = { seq: job.seq, result: null, field: false, wantField: !!job.wants.field, inputAt: job.inputAt, recorded: -1 };
+  pipeline.submit(job);
   updateBusy();
 }
 
@@ -132,45 +136,93 @@ function cancelPlanning() {
 
 // ---- what comes back ---------------------------------------------------------------------------
 
+// The picture of the newest job: it is complete (and its input-to-picture time recorded) once
+// its plan and, when one was asked for, its field are both on screen.
+let picture = { seq: -1, result: null, field: false, wantField: false, inputAt: 0, recorded: -1 };
+// A plan that arrived before its field: held (with its outcome line) until the field comes,
+// at most FIELD_WAIT_MS, so the map never flashes without a heat map.
+let heldResult = null;
+let heldTimer = 0;
+const FIELD_WAIT_MS = 60;
+
 function onWorkerMessage(m) {
   if (m.type === 'done') {
-    if (dragState() && dragState().pending) applyDrag(); // the moves that waited for this answer
+    // The moves that waited for both workers' answers.
+    if (dragState() && dragState().pending && pipeline.accepting()) applyDrag();
     updateBusy();
     return;
   }
-  const busy = pipeline.busyJob();
   const kind = accept(m);
   if (kind === 'field') {
-    if (results.staleShown || resultOk()) render();
+    if (m.seq === picture.seq) picture.field = true;
+    if (heldResult && heldResult.version === m.version) showResult(releaseHeld());
+    else if (results.staleShown || resultOk()) pictureDrawn(render());
+  } else if (kind === 'arrows') {
+    if (resultOk()) render();
   } else if (kind === 'result') {
     clearTimeout(staleTimer);
-    robot.index = Math.max(0, Math.min(robot.index, pointCount(m.result.path) - 1));
-    const drawMs = render();
-    const latency = performance.now() - (busy && busy.seq === m.seq ? busy.inputAt : performance.now());
-    recordTiming({ plan: m.ms.plan, field: results.timingsField ?? 0, draw: drawMs, latency, dragging: !!dragState(),
-      load: m.ms.load, worker: m.ms.worker, paint: m.ms.paint, bitmap: m.ms.bitmap });
-    $('plan-time').textContent = `plan ${fmt(m.ms.plan, 1)} ms`;
-    $('field-time').textContent = `field ${fmt(results.timingsField ?? 0, 1)} ms`;
-    $('draw-time').textContent = `draw ${fmt(drawMs, 1)} ms · input to picture ${fmt(latency, 1)} ms`;
-    updateOutcome();
-    updateStory();
-    updateMetrics();
-    updateReadout();
-    scheduleCharts();
-    if (lessons) lessons.update();
+    if (m.seq === picture.seq) picture.result = m;
+    // The field of the same edit is still being painted by the other worker: wait for it.
+    if (picture.wantField && m.seq === picture.seq && !picture.field && !heatOk()) {
+      releaseHeld();
+      heldResult = m;
+      heldTimer = setTimeout(() => { if (heldResult) showResult(releaseHeld()); }, FIELD_WAIT_MS);
+    } else {
+      showResult(m);
+    }
   } else if (kind === 'rrt') {
     if (m.rrt.error) showError(`RRT: ${humanize(m.rrt.error)}. Try another RRT seed or a larger rrt_max_samples.`);
     render();
     updateMetrics();
+  } else if (kind === 'error' && m.lane === 'field') {
+    showError(`Heat map: ${humanize(m.message)}. Switch the heat map off or undo the last edit (Ctrl+Z).`);
+    if (m.seq === picture.seq) picture.field = true;
+    if (heldResult) showResult(releaseHeld());
   } else if (kind === 'error') {
     // Said on the outcome line (panels.js) and in the message line.
     showError(`Planning failed: ${humanize(m.message)}. Pick another planner, undo the last edit (Ctrl+Z) or press Replan.`);
     clearTimeout(staleTimer);
+    releaseHeld();
     $('readout').textContent = 'No path for the scene on screen (see the outcome above).';
     render();
     updateOutcome();
   }
   updateBusy();
+}
+
+function releaseHeld() {
+  clearTimeout(heldTimer);
+  const m = heldResult;
+  heldResult = null;
+  return m;
+}
+
+// A plan for the scene on screen: draw it and say what it did.
+function showResult(m) {
+  if (!m || m.version !== model.version || !resultOk()) return;
+  robot.index = Math.max(0, Math.min(robot.index, pointCount(results.result.path) - 1));
+  pictureDrawn(render());
+  $('plan-time').textContent = `plan ${fmt(m.ms.plan, 1)} ms`;
+  $('field-time').textContent = `field ${fmt(results.timingsField ?? 0, 1)} ms`;
+  updateOutcome();
+  updateStory();
+  updateMetrics();
+  updateReadout();
+  scheduleCharts();
+  if (lessons) lessons.update();
+}
+
+// After a repaint: if it completed the newest job's picture, record input to picture.
+function pictureDrawn(drawMs) {
+  const p = picture;
+  if (p.recorded === p.seq || !p.result || (p.wantField && !p.field) || !resultOk() || p.result.version !== model.version) return;
+  p.recorded = p.seq;
+  const m = p.result;
+  const latency = performance.now() - p.inputAt;
+  const split = results.fieldSplit || { paint: 0, bitmap: 0 };
+  recordTiming({ plan: m.ms.plan, field: p.wantField ? results.timingsField ?? 0 : 0, draw: drawMs, latency, dragging: !!dragState(),
+    load: m.ms.load, worker: m.ms.worker, paint: p.wantField ? split.paint : 0, bitmap: p.wantField ? split.bitmap : 0 });
+  $('draw-time').textContent = `draw ${fmt(drawMs, 1)} ms · input to picture ${fmt(latency, 1)} ms`;
 }
 
 // ---- the one path of every edit ------------------------------------------------------------------
@@ -232,7 +284,7 @@ function loadScene(scene, { keepSelection = false } = {}) {
   const problems = validateScenario(typeof scene === 'string' ? scene : JSON.parse(JSON.stringify(scene)));
   if (problems.length) throw new Error(problems.join('; '));
   if (model.world) model.world.loadScenario(scene);
-  else model.world = new World(scene);
+  else model.world = track(new World(scene));
   if (!keepSelection) model.selected = null;
   resetRobot();
   clearError();

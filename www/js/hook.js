@@ -10,6 +10,7 @@ import { canvasState, renderLog, keyInfo, splitState } from './render.js';
 import { lastRecording } from './record.js';
 import { historySize } from './history.js';
 import { stats } from './pipeline.js';
+import { syncStats } from './sync.js';
 import { chartsObject } from './panels.js';
 import { setImprovements } from './controls.js';
 import { humanize } from './util.js';
@@ -100,8 +101,10 @@ export function installHook(app) {
     cancel: () => app.cancel(),
     // Per result: {plan, field, draw, latency (input to repainted picture), dragging} in ms.
     timings: () => results.timings.slice(),
-    // The worker pipeline: restarts (superseded or cancelled jobs) and dropped stale messages.
-    pipeline: () => ({ restarts: stats().restarts, dropped: results.dropped, version: model.version,
+    // The worker pipeline: restarts (superseded or cancelled jobs) and dropped stale messages;
+    // ours (issue 19): `fieldRestarts` of the field worker, `sync` = {edits, loads, id}: how
+    // many scene messages to the workers were edits and how many the whole scene.
+    pipeline: () => ({ restarts: stats().restarts, fieldRestarts: stats().fieldRestarts, sync: syncStats(), dropped: results.dropped, version: model.version,
       resultVersion: results.resultVersion, heatVersion: results.heatVersion, heat: results.heatInfo ?? null }),
     // Undo / redo one edit (as Ctrl+Z / Ctrl+Shift+Z do); resolve once replanned, to false
     // when there was nothing to undo / redo.

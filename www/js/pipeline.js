@@ -1,97 +1,125 @@
-// The worker client: owns the planning worker and the job queue to it. At most one job is in
-// flight and the newest waiting job replaces older ones (latest wins); a superseded job still
-// running after SUPERSEDE_MS is abandoned by restarting the worker; Cancel does the same at
-// once. Every message from the worker goes to the handler given to `startPipeline`; the
-// message protocol is documented at the top of worker.js.
+// The worker client: owns the two workers and the job queue to each (issue 19, part 4). The
+// plan lane plans (plan, compare, yardstick, forces, RRT); the field lane paints the heat map,
+// the contours and the arrows; on two cores an edit's field and plan are computed at the same
+// time. In each lane at most one job is in flight and the newest waiting job replaces older
+// ones (latest wins); a superseded job still running after SUPERSEDE_MS is abandoned by
+// restarting that lane's worker; Cancel does the same to the plan lane at once. Each lane's
+// worker holds the scene and receives the edits since the scene it holds (sync.js), or the
+// scene text after a restart or a load. Every message from a worker goes to the handler given
+// to `startPipeline`, with `lane` set; the protocol is documented at the top of worker.js.
 import { showError, errorText } from './dom.js';
+import { sceneFor } from './sync.js';
 
 const SUPERSEDE_MS = 250; // a job running this long is abandoned (worker restarted) once a newer one waits
 
-const pipe = { module: null, worker: null, starting: null, busy: null, pending: null, seq: 0, restarts: 0, timer: 0, waiters: [] };
+const lane = (role) => ({ role, worker: null, starting: null, busy: null, pending: null, have: -1, restarts: 0, timer: 0, sent: null });
+const lanes = { plan: lane('plan'), field: lane('field') };
+const pipe = { module: null, seq: 0, waiters: [] };
 let handler = () => {};
 let onSettle = () => {};
 
 // `module`: the compiled WebAssembly.Module every worker instantiates; `onMessage(m)` takes
-// the worker's messages; `onStarted()` runs whenever a worker came up (also after Cancel) and
+// the workers' messages; `onStarted()` runs whenever a worker came up (also after Cancel) and
 // after each job is done and the next one sent (the app updates its busy state there).
 export function startPipeline(module, onMessage, onStarted) {
   pipe.module = module;
   handler = onMessage;
   onSettle = onStarted;
-  return spawnWorker();
+  return Promise.all([spawnWorker(lanes.plan), spawnWorker(lanes.field)]);
 }
 
 export const wasmModule = () => pipe.module;
 export const nextSeq = () => { pipe.seq += 1; return pipe.seq; };
-export const busyJob = () => pipe.busy;
-export const idle = () => !pipe.busy && !pipe.pending && !pipe.starting;
-export const accepting = () => !pipe.busy && !pipe.starting;
-export const stats = () => ({ restarts: pipe.restarts });
+// The plan lane's running job (the page's Cancel and latency follow the plan).
+export const busyJob = () => lanes.plan.busy;
+const laneIdle = (l) => !l.busy && !l.pending && !l.starting;
+export const idle = () => laneIdle(lanes.plan) && laneIdle(lanes.field);
+// Both lanes free: a drag's next move is applied now (else when both have answered).
+export const accepting = () => !lanes.plan.busy && !lanes.plan.starting && !lanes.field.busy && !lanes.field.starting;
+export const stats = () => ({ restarts: lanes.plan.restarts, fieldRestarts: lanes.field.restarts });
 
-function spawnWorker() {
+function spawnWorker(l) {
   const w = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
-  pipe.worker = w;
-  pipe.starting = new Promise((resolve, reject) => {
+  l.worker = w;
+  l.have = -1;
+  l.starting = new Promise((resolve, reject) => {
     w.onmessage = (ev) => {
       const m = ev.data;
-      if (m.type === 'ready') { w.onmessage = (e) => onWorkerMessage(e.data); resolve(); }
+      if (m.type === 'ready') { w.onmessage = (e) => onWorkerMessage(l, e.data); resolve(); }
       else if (m.type === 'fatal') reject(new Error(m.message));
     };
     w.onerror = (e) => reject(new Error(e.message || 'the planning worker did not start'));
   }).then(() => {
-    pipe.starting = null;
-    w.onerror = (e) => showError(`The planning worker failed: ${e.message || 'unknown error'}; reload the page.`);
-    pump();
+    l.starting = null;
+    w.onerror = (e) => showError(`The ${l.role === 'field' ? 'field' : 'planning'} worker failed: ${e.message || 'unknown error'}; reload the page.`);
+    pump(l);
     // A restart with nothing to send (Cancel) settles here: tell whoever waits.
     onSettle();
   });
-  w.postMessage({ type: 'init', module: pipe.module });
-  return pipe.starting;
+  w.postMessage({ type: 'init', module: pipe.module, role: l.role });
+  return l.starting;
 }
 
-// Stop the running job at once (terminate the worker) and start a fresh worker.
-function restartWorker() {
-  if (pipe.worker) pipe.worker.terminate();
-  pipe.busy = null;
-  pipe.restarts += 1;
-  spawnWorker().catch((e) => showError(`The planning worker could not restart: ${errorText(e)}; reload the page (your scene is saved).`));
+// Stop the lane's running job at once (terminate its worker) and start a fresh worker.
+function restartWorker(l) {
+  if (l.worker) l.worker.terminate();
+  l.busy = null;
+  l.restarts += 1;
+  spawnWorker(l).catch((e) => showError(`The planning worker could not restart: ${errorText(e)}; reload the page (your scene is saved).`));
 }
 
-function onWorkerMessage(m) {
-  if (m.type === 'done') {
-    if (pipe.busy && pipe.busy.seq === m.seq) pipe.busy = null;
-  }
-  handler(m);
-  if (m.type === 'done') { pump(); onSettle(); }
-}
-
-// Queue `job` (it replaces a waiting one) and send it when the worker is free.
-export function submit(job) {
-  pipe.pending = job;
-  pump();
-}
-
-export function pump() {
-  clearTimeout(pipe.timer);
-  if (!pipe.pending || pipe.starting) return;
-  if (pipe.busy) {
-    const age = performance.now() - pipe.busy.sentAt;
-    // A superseded job that is still running after SUPERSEDE_MS is abandoned rather than
-    // waited for: its result would be dropped anyway.
-    if (age >= SUPERSEDE_MS && pipe.busy.version !== pipe.pending.version) { restartWorker(); return; }
-    pipe.timer = setTimeout(pump, Math.max(5, SUPERSEDE_MS - age + 1));
+function onWorkerMessage(l, m) {
+  m.lane = l.role;
+  if (m.type === 'resync') {
+    // The edits did not apply in the worker (it says why): send the whole scene instead.
+    l.have = -1;
+    if (!l.pending && l.sent) l.pending = l.sent;
     return;
   }
-  const job = pipe.pending;
-  pipe.pending = null;
-  pipe.busy = { seq: job.seq, version: job.version, sentAt: performance.now(), inputAt: job.inputAt };
-  pipe.worker.postMessage(job);
+  if (m.type === 'done') {
+    if (l.busy && l.busy.seq === m.seq) l.busy = null;
+  }
+  handler(m);
+  if (m.type === 'done') { pump(l); onSettle(); }
 }
 
-// Drop the waiting job and abandon the running one (Cancel).
+// Queue `job` (it replaces a waiting one in each lane) and send it when the lane is free: the
+// heat map and the arrows to the field lane, everything else to the plan lane.
+export function submit(job) {
+  const { field, arrows, ...rest } = job.wants;
+  lanes.plan.pending = { ...job, wants: { ...rest, field: null, arrows: null } };
+  lanes.field.pending = field || arrows ? { type: 'job', seq: job.seq, version: job.version, inputAt: job.inputAt, wants: { field, arrows } } : null;
+  pump(lanes.plan);
+  pump(lanes.field);
+}
+
+export function pump(l = null) {
+  if (!l) { pump(lanes.plan); pump(lanes.field); return; }
+  clearTimeout(l.timer);
+  if (!l.pending || l.starting) return;
+  if (l.busy) {
+    const age = performance.now() - l.busy.sentAt;
+    // A superseded job that is still running after SUPERSEDE_MS is abandoned rather than
+    // waited for: its result would be dropped anyway.
+    if (age >= SUPERSEDE_MS && l.busy.version !== l.pending.version) { restartWorker(l); return; }
+    l.timer = setTimeout(() => pump(l), Math.max(5, SUPERSEDE_MS - age + 1));
+    return;
+  }
+  const job = l.pending;
+  l.pending = null;
+  // The scene as of now (every edit since this job was queued queued a newer job, so the
+  // scene on the page is this job's scene).
+  job.scene = sceneFor(l.have);
+  l.have = job.scene.id;
+  l.sent = { ...job, scene: undefined };
+  l.busy = { seq: job.seq, version: job.version, sentAt: performance.now(), inputAt: job.inputAt };
+  l.worker.postMessage(job);
+}
+
+// Drop the waiting plan and abandon the running one (Cancel); the field lane goes on.
 export function cancelAll() {
-  pipe.pending = null;
-  restartWorker();
+  lanes.plan.pending = null;
+  restartWorker(lanes.plan);
 }
 
 // Promises waiting for the page to settle; `release()` resolves them (the app calls it when

@@ -5,7 +5,7 @@
 import { $ } from './dom.js';
 import { colorRamp } from '../pkg/apf.js';
 import { model, ui, GHOSTS, fieldKind, sceneMoves } from './model.js';
-import { results, resultOk, heatOk, rrtOk, forceOk, targetAt } from './results.js';
+import { results, resultOk, heatOk, arrowsOk, rrtOk, forceOk, targetAt } from './results.js';
 import { robot } from './playback.js';
 import { makeView, draw, pointAt, pointCount } from './view.js';
 import { drawKey, keyHeight, keyLabels } from './key.js';
@@ -69,7 +69,7 @@ export function paint() {
     improvements: model.improvements,
     heat: heat ? results.heat : null,
     contours: heat ? results.contours : null,
-    arrows: ok ? results.arrows : null,
+    arrows: ok && arrowsOk() ? results.arrows : null,
     rrt: (ui.layers.rrt || ui.compareOn) && rrt ? results.rrt : null,
     rrtGrow: ui.rrtGrow,
     ghosts: ui.hidePlan ? [] : ghosts,

@@ -12,7 +12,7 @@ export const results = {
   compare: {}, skipped: {}, shortest: null, shortestResult: null,
   rrt: null, rrtVersion: -1,
   heat: null, heatVersion: -1, heatInfo: null, contours: null, legend: { min: 0, max: 1 },
-  arrows: null, profile: null, bins: null,
+  arrows: null, arrowsVersion: -1, profile: null, bins: null,
   force: null, forceIndex: -1, forceVersion: -1,
   timings: [], timingsField: 0, dropped: 0,
   // Status of the scene on screen: the version whose plan failed or was cancelled, and
@@ -24,6 +24,7 @@ export const results = {
 export const planFailed = () => results.errorVersion === model.version;
 export const resultOk = () => !!results.result && results.resultVersion === model.version;
 export const heatOk = () => !!results.heat && results.heatVersion === model.version;
+export const arrowsOk = () => !!results.arrows && results.arrowsVersion === model.version;
 export const rrtOk = () => !!results.rrt && results.rrtVersion === model.version;
 export const forceOk = (index) => !!results.force && results.forceVersion === model.version && results.forceIndex === index;
 
@@ -42,12 +43,12 @@ export function targetAt(idx) {
 }
 
 // Take one worker message for the current scene; returns what it was ('field', 'result',
-// 'rrt', 'error') or null when it belonged to another version (and was dropped).
+// 'arrows', 'rrt', 'error') or null when it belonged to another version (and was dropped).
 export function accept(m) {
   const current = m.version === model.version;
   if (!current) {
     if (m.type === 'field') m.bitmap.close();
-    if (m.type === 'field' || m.type === 'result' || m.type === 'rrt') results.dropped += 1;
+    if (m.type === 'field' || m.type === 'result' || m.type === 'rrt' || m.type === 'arrows') results.dropped += 1;
     return null;
   }
   if (m.type === 'field') {
@@ -58,6 +59,10 @@ export function accept(m) {
     results.contours = m.contours;
     results.legend = { min: m.min, max: m.max };
     results.timingsField = m.ms;
+    results.fieldSplit = { paint: m.paint, bitmap: m.bitmapMs };
+  } else if (m.type === 'arrows') {
+    results.arrows = m.arrows;
+    results.arrowsVersion = m.version;
   } else if (m.type === 'result') {
     results.result = m.result;
     results.resultVersion = m.version;
@@ -65,7 +70,6 @@ export function accept(m) {
     results.skipped = m.skipped || {};
     results.shortest = m.shortest;
     results.shortestResult = m.shortestResult;
-    results.arrows = m.arrows;
     results.profile = m.profile;
     results.bins = stepBins(m.result.steps);
     results.force = m.force;
@@ -76,6 +80,9 @@ export function accept(m) {
     results.rrt = m.rrt.error ? null : { result: m.rrt.result, path: m.rrt.result.path, tree: m.rrt.tree };
     results.rrtError = m.rrt.error || null;
     results.rrtVersion = m.version;
+  } else if (m.type === 'error' && m.lane === 'field') {
+    results.fieldError = m.message;
+    results.fieldErrorVersion = m.version;
   } else if (m.type === 'error') {
     results.errorVersion = m.version;
     results.errorMessage = m.message;

@@ -1,21 +1,28 @@
-// The planning worker: owns a wasm World, plans, paints the heat map from Rust into an
-// OffscreenCanvas and runs RRT, so the page's main thread only takes input and paints.
+// A planning worker: owns a wasm World, plans, paints the heat map from Rust into an
+// OffscreenCanvas and runs RRT, so the page's main thread only takes input and paints. The
+// page runs two of them (issue 19, part 4): the plan worker (plan, compare, yardstick, forces,
+// RRT) and the field worker (heat map, contours, arrows), so on two cores the field and the
+// plan of an edit are computed at the same time.
 //
 // Protocol (every message is a plain object with a `type`):
-//   main -> worker  {type: 'init', module}            the compiled WebAssembly.Module
-//                   {type: 'job', seq, version, sceneText, toggles, wants}
+//   main -> worker  {type: 'init', module, role}      the compiled WebAssembly.Module; role
+//                                                      'plan' or 'field'
+//                   {type: 'job', seq, version, scene, toggles, wants}
+//                     scene: {id, text} (the whole scene) or {id, edits: [{op, args}]} (the
+//                     World edits since the scene this worker holds: sync.js)
 //                   {type: 'sweep', kind, fields, seed, densities}   (sweep workers only)
 //   worker -> main  {type: 'ready'} | {type: 'fatal', message}
-//                   {type: 'field', seq, version, key, bitmap, min, max, contours, ms}
+//                   {type: 'field', seq, version, key, bitmap, min, max, contours, arrows, ms}
 //                   {type: 'result', seq, version, result, compare, shortest, shortestResult,
-//                    arrows, force, profile: {stride, u, f}, ms}
+//                    force, profile: {stride, u, f}, ms}
 //                   {type: 'rrt', seq, version, rrt}
-//                   {type: 'error', seq, version, message}
+//                   {type: 'error', seq, version, message, lane}
+//                   {type: 'resync', seq}   the edits did not apply: send the scene text
 //                   {type: 'done', seq}
 //                   {type: 'progress', done, total} / {type: 'summary', summary}
-// A job is one complete description of what the page shows; the worker caches the plan per
-// scene text and toggles so a playback frame (same scene, new field target) only repaints the
-// field. Cancelling is the page's business: it terminates this worker and starts a new one.
+// A job is one complete description of what the page shows of one lane; the plan worker
+// caches the plan per scene and toggles so a playback frame (same scene, new field target)
+// plans nothing. Cancelling is the page's business: it terminates a worker and starts a new one.
 import init, { World, Sweep, decimatePath } from '../pkg/apf.js';
 import { targetsFor } from './util.js';
 
@@ -24,7 +31,9 @@ const DISPLAY_MIN = 6000; // a path of more points gets decimated display indice
 const DISPLAY_PIXELS = 2000; // tolerance: the scene's larger side over this (half a pixel at 1000 px)
 
 let world = null;
-let sceneText = null;
+let role = 'plan';
+let sceneId = -1; // the sync.js log entry this worker's scene is as of (-1: none)
+let meta = null; // { goal, bounds } of the scene
 let planKey = null;
 let cached = null; // { result, compare, shortest, shortestResult, planMs }
 let heat = null; // { canvas, ctx }
@@ -33,10 +42,29 @@ let lastSplit = { paint: 0, bitmap: 0 }; // ms of the last field: Rust paint, bi
 const post = (msg, transfer = []) => self.postMessage(msg, transfer);
 const message = (e) => (e instanceof Error ? e.message : String(e));
 
-function ensureWorld(text) {
-  if (text === sceneText && world) return;
-  if (world) world.loadScenario(text); else world = new World(text);
-  sceneText = text;
+class Resync extends Error {}
+
+// Bring this worker's World to the page's scene: the whole text, or the page's edits replayed
+// through the same validating World methods (so the scene is the same to the bit).
+function syncScene(scene) {
+  if (scene.id === sceneId && world) return;
+  if (typeof scene.text === 'string') {
+    if (world) world.loadScenario(scene.text); else world = new World(scene.text);
+    const s = JSON.parse(scene.text);
+    meta = { goal: s.goal, bounds: s.bounds };
+  } else {
+    if (!world || !meta) throw new Resync('no scene to apply the edits to');
+    try {
+      for (const e of scene.edits) {
+        world[e.op](...e.args);
+        if (e.op === 'setGoal') meta.goal = [e.args[0], e.args[1]];
+      }
+    } catch (e) {
+      sceneId = -1;
+      throw new Resync(message(e));
+    }
+  }
+  sceneId = scene.id;
   planKey = null;
 }
 
@@ -55,7 +83,7 @@ function paintField(job, f) {
   const ms = performance.now() - t0;
   lastSplit = { paint: t1 - t0, bitmap: performance.now() - t1 };
   post({ type: 'field', seq: job.seq, version: job.version, key: f.key, bitmap, min: scale.min, max: scale.max,
-    contours, nx: f.nx, ny: f.ny, ms }, contours ? [bitmap, contours.buffer] : [bitmap]);
+    contours, nx: f.nx, ny: f.ny, ms, paint: lastSplit.paint, bitmapMs: lastSplit.bitmap }, contours ? [bitmap, contours.buffer] : [bitmap]);
 }
 
 function plan(job) {
@@ -93,7 +121,7 @@ function profileOf(result, toggles) {
   const n = result.path.length >> 1;
   const stride = Math.max(1, Math.ceil(n / PROFILE_POINTS));
   const m = Math.ceil(n / stride);
-  const goal = JSON.parse(sceneText).goal;
+  const goal = meta.goal;
   const all = targetsFor(result.events, n, goal);
   const pts = new Float64Array(2 * m);
   const tgs = new Float64Array(2 * m);
@@ -112,60 +140,70 @@ function profileOf(result, toggles) {
 function runJob(job) {
   const t0 = performance.now();
   try {
-    ensureWorld(job.sceneText);
+    syncScene(job.scene);
     const tLoad = performance.now() - t0;
-    const w = job.wants;
-    // The field first: it is cheap, so the heat map follows an edit even while a long plan
-    // (a huge iteration budget) is still running below.
-    if (w.field) paintField(job, w.field);
-    const p = plan(job);
-    let arrows = null;
-    if (w.arrows) {
-      const a = w.arrows;
-      const f = world.sampleField(a.nx, a.ny, a.kind, a.tx, a.ty);
-      arrows = { nx: a.nx, ny: a.ny, force: f.force };
-      f.free();
-    }
-    const force = w.force ? world.forceAt(w.force.x, w.force.y, w.force.kind, w.force.tx, w.force.ty) : null;
-    // Paths cross by transfer (no copy on the main thread, which matters for a million-step
-    // path); the worker keeps its own copy in the cache for playback frames.
-    const transfer = [];
-    const give = (r) => {
-      if (!r) return r;
-      const out = { ...r, path: r.path.slice(), steps: r.steps.slice(), times: r.times ? r.times.slice() : new Float64Array(0) };
-      transfer.push(out.path.buffer, out.steps.buffer, out.times.buffer);
-      // What the canvas can show of a long path: the points within half a pixel of the drawn
-      // polyline, exact at every event's step (issue 19).
-      if ((r.path.length >> 1) > DISPLAY_MIN) {
-        const b = JSON.parse(sceneText).bounds;
-        const tolerance = Math.max(b[2] - b[0], b[3] - b[1]) / DISPLAY_PIXELS;
-        const keep = Uint32Array.from((r.events || []).map((e) => e.step).filter((k) => Number.isInteger(k) && k >= 0));
-        out.display = decimatePath(r.path, keep, tolerance);
-        transfer.push(out.display.buffer);
-      }
-      return out;
-    };
-    const compare = {};
-    for (const [name, r] of Object.entries(p.compare)) compare[name] = give(r);
-    post({ type: 'result', seq: job.seq, version: job.version, result: give(p.result), compare, skipped: p.skipped,
-      shortest: p.shortest, shortestResult: give(p.shortestResult), arrows, force, forceIndex: w.force ? w.force.index : -1,
-      profile: p.profile,
-      ms: { plan: p.planMs, load: tLoad, paint: w.field ? lastSplit.paint : 0, bitmap: w.field ? lastSplit.bitmap : 0,
-        worker: performance.now() - t0 } }, transfer);
-    if (w.rrtSeed !== null && w.rrtSeed !== undefined) {
-      let rrt = null;
-      try {
-        const out = world.planRrt(w.rrtSeed, true);
-        rrt = { result: out.result, tree: out.tree };
-      } catch (e) {
-        rrt = { error: message(e) };
-      }
-      post({ type: 'rrt', seq: job.seq, version: job.version, rrt });
-    }
+    if (role === 'field') fieldJob(job);
+    else planJob(job, t0, tLoad);
   } catch (e) {
-    post({ type: 'error', seq: job.seq, version: job.version, message: message(e) });
+    if (e instanceof Resync) post({ type: 'resync', seq: job.seq, message: e.message });
+    else post({ type: 'error', seq: job.seq, version: job.version, message: message(e), lane: role });
   }
   post({ type: 'done', seq: job.seq });
+}
+
+// The field worker's part: the heat map (and contours), then the force arrows.
+function fieldJob(job) {
+  const w = job.wants;
+  if (w.field) paintField(job, w.field);
+  if (w.arrows) {
+    const a = w.arrows;
+    const f = world.sampleField(a.nx, a.ny, a.kind, a.tx, a.ty);
+    const force = f.force;
+    f.free();
+    post({ type: 'arrows', seq: job.seq, version: job.version, arrows: { nx: a.nx, ny: a.ny, force } }, [force.buffer]);
+  }
+}
+
+// The plan worker's part: the plan, the comparison, the yardstick, the forces at the robot,
+// then RRT.
+function planJob(job, t0, tLoad) {
+  const w = job.wants;
+  const p = plan(job);
+  const force = w.force ? world.forceAt(w.force.x, w.force.y, w.force.kind, w.force.tx, w.force.ty) : null;
+  // Paths cross by transfer (no copy on the main thread, which matters for a million-step
+  // path); the worker keeps its own copy in the cache for playback frames.
+  const transfer = [];
+  const give = (r) => {
+    if (!r) return r;
+    const out = { ...r, path: r.path.slice(), steps: r.steps.slice(), times: r.times ? r.times.slice() : new Float64Array(0) };
+    transfer.push(out.path.buffer, out.steps.buffer, out.times.buffer);
+    // What the canvas can show of a long path: the points within half a pixel of the drawn
+    // polyline, exact at every event's step (issue 19).
+    if ((r.path.length >> 1) > DISPLAY_MIN) {
+      const b = meta.bounds;
+      const tolerance = Math.max(b[2] - b[0], b[3] - b[1]) / DISPLAY_PIXELS;
+      const keep = Uint32Array.from((r.events || []).map((e) => e.step).filter((k) => Number.isInteger(k) && k >= 0));
+      out.display = decimatePath(r.path, keep, tolerance);
+      transfer.push(out.display.buffer);
+    }
+    return out;
+  };
+  const compare = {};
+  for (const [name, r] of Object.entries(p.compare)) compare[name] = give(r);
+  post({ type: 'result', seq: job.seq, version: job.version, result: give(p.result), compare, skipped: p.skipped,
+    shortest: p.shortest, shortestResult: give(p.shortestResult), force, forceIndex: w.force ? w.force.index : -1,
+    profile: p.profile,
+    ms: { plan: p.planMs, load: tLoad, worker: performance.now() - t0 } }, transfer);
+  if (w.rrtSeed !== null && w.rrtSeed !== undefined) {
+    let rrt = null;
+    try {
+      const out = world.planRrt(w.rrtSeed, true);
+      rrt = { result: out.result, tree: out.tree };
+    } catch (e) {
+      rrt = { error: message(e) };
+    }
+    post({ type: 'rrt', seq: job.seq, version: job.version, rrt });
+  }
 }
 
 // A seed sweep (the Robustness panel): trial by trial, reporting progress; the page cancels
@@ -195,6 +233,7 @@ self.onmessage = async (ev) => {
   if (m.type === 'init') {
     try {
       await init({ module_or_path: m.module });
+      role = m.role === 'field' ? 'field' : 'plan';
       post({ type: 'ready' });
     } catch (e) {
       post({ type: 'fatal', message: `the planning worker could not start WebAssembly: ${message(e)}` });
