@@ -196,3 +196,32 @@ fn moving_a_disc_onto_the_shortest_path_is_never_kept() {
         straight
     );
 }
+
+/// A scene written as JSON and read back is the same scene to the bit (serde_json's
+/// `float_roundtrip`): a worker that gets the scene text plans as one that got the edits.
+#[test]
+fn a_scene_written_and_read_back_is_the_same_to_the_bit() {
+    let mut rng = ChaCha8Rng::seed_from_u64(5);
+    for _ in 0..20 {
+        let mut s = cloud(&mut rng, 60);
+        s.params.k_rep = rng.gen_range(50.0..150.0);
+        let back = Scenario::parse(&s.to_json()).expect("the written scene parses");
+        for (a, b) in s.obstacles.iter().zip(&back.obstacles) {
+            assert_eq!(
+                a.center.to_array().map(f64::to_bits),
+                b.center.to_array().map(f64::to_bits),
+                "a centre read back changed"
+            );
+            assert_eq!(
+                a.radius.to_bits(),
+                b.radius.to_bits(),
+                "a radius read back changed"
+            );
+        }
+        assert_eq!(
+            s.params.k_rep.to_bits(),
+            back.params.k_rep.to_bits(),
+            "a parameter read back changed"
+        );
+    }
+}
