@@ -9,7 +9,7 @@ export PATH := $(CURDIR)/node_modules/.bin:$(HOME)/.cargo/bin:$(PATH)
 PORT ?= 8080
 
 .PHONY: serve build wasm-web wasm-node stage tools tools-browser test lint test-native \
-        test-wasm test-node test-browser golden bench bench-wasm bench-yardstick results scaling fuzz clean
+        test-wasm test-node test-browser golden bench bench-wasm bench-faithful bench-frames bench-yardstick results scaling fuzz clean
 
 tools:
 	@scripts/ensure-tools.sh build
@@ -90,6 +90,15 @@ bench-wasm: wasm-node
 	node examples/node/bench.mjs target/bench_native.json
 
 # The exact shortest path (lazy A*) in wasm under Node against native, 100-1000 discs.
+# The paper's planners against the version before the vehicle work (criterion baseline).
+bench-faithful:
+	scripts/bench-faithful.sh
+
+# The page's frame budget (issue 19): five runs of the browser benchmark, medians written to
+# artifacts/browser/frame-budget.json (about 3 minutes; run on a quiet machine).
+bench-frames: tools-browser build
+	APF_FRAME_RUNS=5 node --test --test-concurrency=1 --test-name-pattern="frame budget" tests/browser/worker.test.mjs
+
 bench-yardstick: wasm-node
 	cargo run --release --example yardstick_scenes > target/yardstick-native.json
 	node examples/node/yardstick.mjs target/yardstick-native.json

@@ -251,6 +251,24 @@ impl ObstacleSet {
             .fold(f64::INFINITY, f64::min)
     }
 
+    /// Whether `q` lies on or inside an obstacle's disc: `nearest_distance_capped(q) <= 0`,
+    /// decided the same way for every `q`, but without a square root unless `q` is within a
+    /// relative 1e-12 of a circle (the per-step collision judge of every run).
+    #[must_use]
+    pub fn touches(&self, q: DVec2) -> bool {
+        self.candidates(q).any(|o| {
+            let s = (q - o.center).length_squared();
+            let r2 = o.radius * o.radius;
+            if s < r2 * (1.0 - 1e-12) {
+                true
+            } else if s > r2 * (1.0 + 1e-12) {
+                false
+            } else {
+                distance_point_circle(q, o) <= 0.0
+            }
+        })
+    }
+
     /// Exact smallest surface distance from `q` to any obstacle (`inf` with no obstacles).
     #[must_use]
     pub fn nearest_distance(&self, q: DVec2) -> f64 {

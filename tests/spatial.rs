@@ -94,3 +94,39 @@ fn plans_through_the_index_are_identical_to_linear_plans() {
         assert_eq!(a.tree, b.tree, "{n} obstacles: RRT tree");
     }
 }
+
+/// The collision judge without square roots decides as the surface distance does, also for
+/// points on and a hair off a circle (ours, issue 19: the faithful planner's per-step cost).
+#[test]
+fn touches_decides_as_the_nearest_distance_does() {
+    use rand::{Rng, SeedableRng};
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+    for n in [5, 60, 300] {
+        let discs: Vec<Obstacle> = (0..n)
+            .map(|k| {
+                Obstacle::new(
+                    rng.gen::<f64>() * 20.0,
+                    rng.gen::<f64>() * 20.0,
+                    if k % 7 == 0 { 0.0 } else { rng.gen::<f64>() },
+                )
+            })
+            .collect();
+        let set = ObstacleSet::new(&discs, 1.5);
+        for k in 0..20_000 {
+            let q = if k % 2 == 0 {
+                glam::DVec2::new(rng.gen::<f64>() * 20.0, rng.gen::<f64>() * 20.0)
+            } else {
+                // On a circle, or within a few ulps of it.
+                let o = discs[rng.gen_range(0..n)];
+                let a = rng.gen::<f64>() * std::f64::consts::TAU;
+                let r = o.radius * (1.0 + (rng.gen_range(-4..=4) as f64) * f64::EPSILON);
+                o.center + glam::DVec2::new(a.cos(), a.sin()) * r
+            };
+            assert_eq!(
+                set.touches(q),
+                set.nearest_distance_capped(q) <= 0.0,
+                "touches({q}) among {n} discs"
+            );
+        }
+    }
+}

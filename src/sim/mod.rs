@@ -54,7 +54,7 @@ impl Surroundings for Static<'_> {
     fn advance(&mut self, _delta: f64) {}
     #[inline]
     fn collides(&self, q: DVec2) -> bool {
-        self.0.nearest_distance_capped(q) <= 0.0
+        self.0.touches(q)
     }
 }
 

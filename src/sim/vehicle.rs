@@ -163,7 +163,7 @@ impl Surroundings for Vehicle<'_> {
     }
 
     fn collides(&self, q: DVec2) -> bool {
-        self.truth.nearest_distance_capped(q) <= 0.0
+        self.truth.touches(q)
     }
 }
 

@@ -4,7 +4,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { writeFileSync, readFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
+import os, { tmpdir } from 'node:os';
 import { startSession, selectScenario, settle, settledState, artifacts, apf } from './harness.mjs';
 
 let session;
@@ -249,7 +249,8 @@ test('the Robustness panel gives the numbers of apf robustness for the same seed
   await page.context().close();
 });
 
-test('frame budget: S5 drag and obstacle clouds (figures for the README)', async () => {
+// One run of the frame-budget benchmark on a fresh page: medians over the drags' frames.
+async function frameBudgetRun() {
   const { page, errors } = await session.openPage();
   await selectScenario(page, 's5_complex.json');
   const st = await settledState(page);
@@ -259,8 +260,7 @@ test('frame budget: S5 drag and obstacle clouds (figures for the README)', async
   await settle(page);
   const all = (await page.evaluate(() => window.playground.timings())).slice(n0);
   const t = all.filter((x) => x.dragging);
-  const med = (v) => { const s = [...v].sort((a, b) => a - b); return s[s.length >> 1]; };
-  const pick = (list, k) => +med(list.map((x) => x[k])).toFixed(2);
+  const pick = (list, k) => +median(list.map((x) => x[k])).toFixed(2);
   const report = { s5_drag: { frames: t.length, latency_ms: pick(t, 'latency'), plan_ms: pick(t, 'plan'), field_ms: pick(t, 'field'),
     draw_ms: pick(t, 'draw'), worker_ms: pick(t, 'worker') }, clouds: {} };
   assert.ok(t.length >= 20, `expected replans during the drag, got ${t.length}`);
@@ -287,10 +287,45 @@ test('frame budget: S5 drag and obstacle clouds (figures for the README)', async
     const tt = (await page.evaluate(() => window.playground.timings())).slice(s0).filter((x) => x.dragging);
     report.clouds[n] = { frames: tt.length, latency_ms: pick(tt, 'latency'), plan_ms: pick(tt, 'plan'), field_ms: pick(tt, 'field'), draw_ms: pick(tt, 'draw') };
   }
-  writeFileSync(`${artifacts}/frame-budget.json`, JSON.stringify(report, null, 2));
-  console.log(`frame budget: ${JSON.stringify(report)}`);
-  // Figures, not a timed assertion (the 10^6-budget test above asserts the long-task count the
-  // issue names); a loaded machine shows up here as long tasks, not as a failure.
+  // A 30-move mouse drag of an obstacle in S3 while traditional APF plans 10^6 steps: how
+  // long the page takes to take the 30 moves (each followed by a frame).
+  await selectScenario(page, 's3_u_trap.json');
+  await page.getByRole('button', { name: 'Traditional' }).click();
+  await setParam(page, 'max_iterations', 1000000);
+  await settle(page);
+  const s3 = await settledState(page);
+  await page.evaluate(() => { window.__longTasks.length = 0; });
+  const t0 = Date.now();
+  await dragMoves(page, s3.scene.obstacles[0].center, 30);
+  report.s3_budget_drag = { moves: 30, deliver_ms: Date.now() - t0, long_tasks: await page.evaluate(() => window.__longTasks.splice(0)) };
+  await settle(page);
   assert.deepEqual(errors, []);
   await page.context().close();
+  return report;
+}
+
+const median = (v) => { const s = [...v].sort((a, b) => a - b); return s[s.length >> 1]; };
+
+// The median over runs of every number in the runs' reports (same shape); lists are joined.
+function medianReport(runs) {
+  const merge = (vals) => {
+    if (Array.isArray(vals[0])) return vals.flat();
+    if (typeof vals[0] === 'number') return +median(vals).toFixed(2);
+    const out = {};
+    for (const k of Object.keys(vals[0])) out[k] = merge(vals.map((v) => v[k]));
+    return out;
+  };
+  return merge(runs);
+}
+
+// Figures, not a timed assertion. `make test` runs it once; `make bench-frames` runs it five
+// times (APF_FRAME_RUNS=5), the protocol of issue 19, and writes the medians over the runs.
+test('frame budget: S5 drag and obstacle clouds (figures for the README)', async () => {
+  const n = Math.max(1, Number(process.env.APF_FRAME_RUNS ?? 1));
+  const runs = [];
+  for (let k = 0; k < n; k++) runs.push(await frameBudgetRun());
+  const report = { runs: n, machine: `${os.cpus().length} cores, ${os.cpus()[0]?.model ?? 'unknown CPU'}, headless Chromium --disable-gpu`,
+    median: medianReport(runs), each: runs };
+  writeFileSync(`${artifacts}/frame-budget.json`, JSON.stringify(report, null, 2));
+  console.log(`frame budget (median of ${n}): ${JSON.stringify(report.median)}`);
 });
