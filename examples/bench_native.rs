@@ -1,7 +1,7 @@
 //! Native `plan()` timings per scenario, as JSON for `examples/node/bench.mjs` to compare with
 //! the wasm build: `make bench-wasm`.
 //!
-//! For each scenario and planner (traditional, improved) the median of 41 timed runs after 5
+//! For each scenario and planner (traditional, improved) the median of 101 timed runs after 200
 //! warm-up runs, in microseconds.
 
 use std::path::Path;
@@ -10,10 +10,10 @@ use std::time::Instant;
 use apf::{plan, Improvements, Scenario};
 
 fn median_us(mut f: impl FnMut()) -> f64 {
-    for _ in 0..5 {
+    for _ in 0..200 {
         f();
     }
-    let mut t: Vec<f64> = (0..41)
+    let mut t: Vec<f64> = (0..101)
         .map(|_| {
             let c = Instant::now();
             f();

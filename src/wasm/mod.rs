@@ -19,6 +19,7 @@
 
 mod convert;
 mod field;
+mod flat;
 mod packed;
 mod sweep;
 mod world;
@@ -30,6 +31,7 @@ use crate::heatmap;
 use crate::planners::PLANNERS;
 use convert::{scenario_from_js, to_js, whole_seed};
 pub use field::{FieldImage, FieldSample};
+pub use flat::flat_layout;
 pub use sweep::SweepRun;
 pub use world::{World, LIVE_YARDSTICK_MAX_OBSTACLES};
 

@@ -327,6 +327,23 @@ impl World {
         packed(r)
     }
 
+    /// Ours (issue 19): `planPacked()` as one `Float64Array` in the layout of `flatLayout()`
+    /// (`www/js/flat.js` reads it back into the object of `planPacked()`): one copy instead
+    /// of a result object built key by key through the boundary.
+    #[wasm_bindgen(js_name = planFlat)]
+    pub fn plan_flat(&mut self) -> Result<Float64Array, JsError> {
+        let r = self.run_plan().map_err(js_err)?;
+        Ok(super::flat::flat_result(r))
+    }
+
+    /// Ours (issue 19): `planWithPacked(name, seed)` in the layout of `planFlat()`.
+    #[wasm_bindgen(js_name = planWithFlat)]
+    pub fn plan_with_flat(&self, name: &str, seed: Option<f64>) -> Result<Float64Array, JsError> {
+        Ok(super::flat::flat_result(
+            &self.run_named(name, seed)?.result,
+        ))
+    }
+
     /// `planWith(name, seed)` in the packed shape of `planPacked()`.
     #[wasm_bindgen(js_name = planWithPacked)]
     pub fn plan_with_packed(&self, name: &str, seed: Option<f64>) -> Result<JsValue, JsError> {

@@ -48,3 +48,47 @@ test('a long path is drawn through display indices that keep every event', async
   console.log(`display: ${d.length} of ${n} points drawn`);
   assert.deepEqual(errors, [], 'no page errors');
 });
+
+test('while a drag moves, a long path crosses as its decimation and the full path follows on release', async () => {
+  const { page, errors } = await session.openPage();
+  await selectScenario(page, 's5_complex.json');
+  await page.evaluate(() => window.playground.setPlanner('traditional'));
+  await page.evaluate(async () => {
+    await window.playground.setParam('max_iterations', 40000);
+    await window.playground.setParam('step_fixed', 0.002);
+    await window.playground.setParam('step_min', 0.002);
+    await window.playground.setParam('step_max', 0.002);
+  });
+  await settle(page);
+  const s0 = await page.evaluate(() => window.playground.getState());
+  assert.ok(s0.result.path.length > 6000, 'a long path to start with');
+  // A slow drag of an obstacle far from the path's start: sample the results that arrive.
+  const o = s0.scene.obstacles[6].center;
+  const a = await page.evaluate((p) => window.playground.worldToClient(p), o);
+  await page.mouse.move(a[0], a[1]);
+  await page.mouse.down();
+  const seen = [];
+  for (let i = 1; i <= 25; i++) {
+    await page.mouse.move(a[0] + 2 * i, a[1] + i);
+    await page.waitForTimeout(30);
+    const r = await page.evaluate(() => {
+      const st = window.playground.getState();
+      return st.result ? { points: st.result.path.length, decimated: st.result.decimated ?? null, steps: st.result.metrics.steps, events: st.result.events.map((e) => e.step) } : null;
+    });
+    if (r) seen.push(r);
+  }
+  await page.mouse.up();
+  const slim = seen.filter((r) => r.decimated);
+  assert.ok(slim.length >= 1, `results during the drag came decimated (${seen.length} results seen, ${slim.length} decimated)`);
+  for (const r of slim) {
+    assert.ok(r.points <= 6000 && r.points === r.decimated.length, `a decimated result has the drawn points only (${r.points})`);
+    assert.equal(r.decimated[0], 0);
+    assert.equal(r.decimated[r.decimated.length - 1], r.steps, 'the last drawn point is the full path\'s last');
+    for (const k of r.events) assert.ok(r.decimated.includes(k), `event step ${k} is one of the drawn points`);
+  }
+  await settle(page);
+  const s1 = await page.evaluate(() => window.playground.getState());
+  assert.equal(s1.result.decimated, undefined, 'after release the full path is there');
+  assert.equal(s1.result.path.length, s1.result.metrics.steps + 1, 'every point of the full path');
+  assert.deepEqual(errors, [], 'no page errors');
+});

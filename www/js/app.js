@@ -65,7 +65,9 @@ function buildJob() {
   const idx = robot.index;
   const playingTarget = idx > 0 ? targetAt(idx).target : null;
   const [tx, ty] = playingTarget ?? [undefined, undefined];
-  const wants = { field: null, arrows: null, compare: [], shortest: false, rrtSeed: null, force: null };
+  // While a drag moves (and the robot is at the start) a long path comes decimated: the full
+  // one follows when the pointer rests (worker.js, issue 19).
+  const wants = { field: null, arrows: null, compare: [], shortest: false, rrtSeed: null, force: null, full: !dragMoving() || idx > 0 };
   if (ui.layers.heat || ui.layers.contours) {
     const [nx, ny] = heatSize();
     const [cx, cy] = gridSize(CONTOUR_CELLS);

@@ -24,6 +24,9 @@ function unpack(r) {
   for (let i = 0; i < pointCount(r.path); i++) path.push(pointAt(r.path, i));
   const out = { ...r, path, steps: Array.from(r.steps) };
   delete out.display;
+  // While a drag moves, a long path is its display decimation (ours, issue 19): `decimated`
+  // gives each point's index in the full path.
+  if (r.decimated) out.decimated = Array.from(r.decimated);
   // As in the CLI's JSON: `times` only for a scene whose obstacles move.
   if (r.times && r.times.length) out.times = Array.from(r.times); else delete out.times;
   return out;
@@ -56,7 +59,11 @@ export function installHook(app) {
       const total = Math.floor(lf.rrt.tree.length / 4);
       return { shown: (lf.rrtGrow ?? 1) >= 1 ? total : Math.floor(total * Math.max(0, lf.rrtGrow)), total };
     },
-    displayPath: () => (resultOk() && results.result.display ? Array.from(results.result.display) : null),
+    displayPath: () => {
+      if (!resultOk()) return null;
+      const d = results.result.display || results.result.decimated;
+      return d ? Array.from(d) : null;
+    },
     // Load a scenario object; throws (and shows the message) when it is invalid; the Promise
     // resolves to true once the new plan is on screen.
     loadScenario: (obj) => {

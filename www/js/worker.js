@@ -23,14 +23,16 @@
 // A job is one complete description of what the page shows of one lane; the plan worker
 // caches the plan per scene and toggles so a playback frame (same scene, new field target)
 // plans nothing. Cancelling is the page's business: it terminates a worker and starts a new one.
-import init, { World, Sweep, decimatePath } from '../pkg/apf.js';
+import init, { World, Sweep, decimatePath, flatLayout } from '../pkg/apf.js';
 import { targetsFor } from './util.js';
+import { makeReader } from './flat.js';
 
 const PROFILE_POINTS = 2000; // chart points along a path (every k-th point of a longer one)
 const DISPLAY_MIN = 6000; // a path of more points gets decimated display indices
 const DISPLAY_PIXELS = 2000; // tolerance: the scene's larger side over this (half a pixel at 1000 px)
 
 let world = null;
+let read = null; // flat.js's reader of planFlat() results (issue 19: one array per plan)
 let role = 'plan';
 let sceneId = -1; // the sync.js log entry this worker's scene is as of (-1: none)
 let meta = null; // { goal, bounds } of the scene
@@ -91,20 +93,20 @@ function plan(job) {
   if (key === planKey && cached) return cached;
   const t0 = performance.now();
   world.setToggles(job.toggles);
-  const result = world.planPacked();
+  const result = read(world.planFlat());
   const compare = {};
   // A planner that cannot run this scene (ours with moving obstacles, say) is left out of
   // the comparison with its reason instead of failing the whole job.
   const skipped = {};
   for (const name of job.wants.compare) {
-    try { compare[name] = world.planWithPacked(name); } catch (e) { skipped[name] = message(e); }
+    try { compare[name] = read(world.planWithFlat(name)); } catch (e) { skipped[name] = message(e); }
   }
   let shortest = null;
   let shortestResult = null;
   if (job.wants.shortest) {
     try {
       shortest = world.shortestPath();
-      shortestResult = world.planWithPacked('shortest');
+      shortestResult = read(world.planWithFlat('shortest'));
     } catch (e) {
       shortest = null; // a scene beyond the exact search's size: no yardstick drawn
       skipped.shortest = message(e);
@@ -173,19 +175,38 @@ function planJob(job, t0, tLoad) {
   // Paths cross by transfer (no copy on the main thread, which matters for a million-step
   // path); the worker keeps its own copy in the cache for playback frames.
   const transfer = [];
+  // While a drag moves (`wants.full` false) a path of more than DISPLAY_MIN points crosses as
+  // its display decimation only: the points drawn, with the step arriving at each and its
+  // time, and `decimated`, the index of each in the full path (issue 19, part 1). The full
+  // path follows once the pointer rests, for playback, CSV and the hook.
   const give = (r) => {
     if (!r) return r;
-    const out = { ...r, path: r.path.slice(), steps: r.steps.slice(), times: r.times ? r.times.slice() : new Float64Array(0) };
-    transfer.push(out.path.buffer, out.steps.buffer, out.times.buffer);
-    // What the canvas can show of a long path: the points within half a pixel of the drawn
-    // polyline, exact at every event's step (issue 19).
-    if ((r.path.length >> 1) > DISPLAY_MIN) {
+    const n = r.path.length >> 1;
+    const times = r.times || new Float64Array(0);
+    let out;
+    if (n > DISPLAY_MIN) {
       const b = meta.bounds;
       const tolerance = Math.max(b[2] - b[0], b[3] - b[1]) / DISPLAY_PIXELS;
       const keep = Uint32Array.from((r.events || []).map((e) => e.step).filter((k) => Number.isInteger(k) && k >= 0));
-      out.display = decimatePath(r.path, keep, tolerance);
-      transfer.push(out.display.buffer);
+      const display = decimatePath(r.path, keep, tolerance);
+      if (w.full === false) {
+        const m = display.length;
+        const path = new Float64Array(2 * m); const steps = new Float64Array(Math.max(0, m - 1)); const t = new Float64Array(times.length ? m : 0);
+        for (let q = 0; q < m; q++) {
+          const i = display[q];
+          path[2 * q] = r.path[2 * i]; path[2 * q + 1] = r.path[2 * i + 1];
+          if (q > 0) steps[q - 1] = r.steps[i - 1];
+          if (t.length) t[q] = times[i];
+        }
+        out = { ...r, path, steps, times: t, decimated: display };
+      } else {
+        out = { ...r, path: r.path.slice(), steps: r.steps.slice(), times: times.slice(), display };
+      }
+      transfer.push(display.buffer);
+    } else {
+      out = { ...r, path: r.path.slice(), steps: r.steps.slice(), times: times.slice() };
     }
+    transfer.push(out.path.buffer, out.steps.buffer, out.times.buffer);
     return out;
   };
   const compare = {};
@@ -234,6 +255,7 @@ self.onmessage = async (ev) => {
     try {
       await init({ module_or_path: m.module });
       role = m.role === 'field' ? 'field' : 'plan';
+      read = makeReader(flatLayout());
       post({ type: 'ready' });
     } catch (e) {
       post({ type: 'fatal', message: `the planning worker could not start WebAssembly: ${message(e)}` });
