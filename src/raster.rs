@@ -34,12 +34,35 @@ use crate::spatial::ObstacleSet;
 /// Entries of the colour lookup table (finer than 8-bit colour steps).
 const LUT: usize = 2048;
 
-/// `ln(1 + x)` for `x >= 0` to about 1e-7 (absolute), about twice as fast as `f64::ln_1p`
-/// (which has no instruction on wasm32 either): the exponent from the bits and four terms of
-/// the `atanh` series for the mantissa, centred on 1 without a branch so the series argument
-/// stays below 0.172. Plenty for choosing one of [`LUT`] colours; infinities stay infinite.
+/// Mantissa bits that index [`ln_table`].
+const LN_BITS: u32 = 11;
+
+/// `ln m` at `m = 1 + j / 2048` and the chord's slope to the next entry, for [`fast_ln_1p`].
+fn ln_table() -> &'static [[f64; 3]; 1 << LN_BITS] {
+    static TABLE: std::sync::OnceLock<Box<[[f64; 3]; 1 << LN_BITS]>> = std::sync::OnceLock::new();
+    TABLE.get_or_init(|| {
+        let n = (1 << LN_BITS) as f64;
+        let mut t = Box::new([[0.0; 3]; 1 << LN_BITS]);
+        for (j, e) in t.iter_mut().enumerate() {
+            let (a, b) = (1.0 + j as f64 / n, 1.0 + (j + 1) as f64 / n);
+            *e = [a, a.ln(), (b.ln() - a.ln()) * n];
+        }
+        t
+    })
+}
+
+/// `ln(1 + x)` for `x >= 0` to about 1e-7 (absolute), several times faster than
+/// `f64::ln_1p` (which has no instruction on wasm32 either): the exponent from the bits and
+/// the mantissa's logarithm by linear interpolation in a 2048-entry table (no division, no
+/// series; issue 19: colouring was most of a drag frame's heat map). Plenty for choosing one
+/// of [`LUT`] colours; infinities stay infinite.
 #[inline]
 fn fast_ln_1p(x: f64) -> f64 {
+    fast_ln_1p_with(ln_table(), x)
+}
+
+#[inline]
+fn fast_ln_1p_with(table: &[[f64; 3]; 1 << LN_BITS], x: f64) -> f64 {
     let y = 1.0 + x;
     if !y.is_finite() {
         return y;
@@ -47,13 +70,8 @@ fn fast_ln_1p(x: f64) -> f64 {
     let bits = y.to_bits();
     let e = ((bits >> 52) & 0x7ff) as f64 - 1023.0;
     let m = f64::from_bits((bits & 0x000f_ffff_ffff_ffff) | 0x3ff0_0000_0000_0000);
-    let big = m > std::f64::consts::SQRT_2;
-    let m = if big { m * 0.5 } else { m };
-    let e = e + if big { 1.0 } else { 0.0 };
-    let s = (m - 1.0) / (m + 1.0);
-    let s2 = s * s;
-    let series = 2.0 * s * (1.0 + s2 * (1.0 / 3.0 + s2 * (0.2 + s2 * (1.0 / 7.0))));
-    e * std::f64::consts::LN_2 + series
+    let [m0, ln0, slope] = table[((bits >> (52 - LN_BITS)) & ((1 << LN_BITS) - 1)) as usize];
+    e * std::f64::consts::LN_2 + ln0 + (m - m0) * slope
 }
 
 /// Reusable buffers for sampling and painting the field.
@@ -374,6 +392,7 @@ impl Raster {
         let top = (scale.max - scale.min).ln_1p();
         let to_index = (LUT - 1) as f64 / top;
         let min = scale.min;
+        let table = ln_table();
         self.rgba.clear();
         self.rgba.resize(self.potential.len() * 4, 255);
         for (px, &v) in self.rgba.chunks_exact_mut(4).zip(&self.potential) {
@@ -382,7 +401,7 @@ impl Raster {
             // `+ 0.5` then truncation rounds (f64::round is a library call on baseline x86-64
             // and on wasm32); the float-to-int cast saturates, so +inf lands on the top colour.
             let idx = if x > 0.0 {
-                ((fast_ln_1p(x) * to_index + 0.5) as usize).min(LUT - 1)
+                ((fast_ln_1p_with(table, x) * to_index + 0.5) as usize).min(LUT - 1)
             } else {
                 0
             };

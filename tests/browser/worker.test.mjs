@@ -72,14 +72,17 @@ test('a 60-move drag with max_iterations = 10^6 causes no long task and never sh
       assert.ok(r[k] === null || r[k] === r.version, `a ${k} of version ${r[k]} was drawn with scene version ${r.version}`);
     }
   }
-  console.log(`10^6 budget drag: ${dragMs} ms for 60 moves, long tasks ${JSON.stringify(longTasks)}, worker restarts ${after.restarts - before.restarts}, dropped ${after.dropped - before.dropped}`);
+  console.log(`10^6 budget drag: ${dragMs} ms for 60 moves, long tasks ${JSON.stringify(longTasks)}, worker restarts ${after.restarts - before.restarts}, plans deferred ${after.deferred - before.deferred}, dropped ${after.dropped - before.dropped}`);
   // On the main thread a single plan of this budget takes over a second; in the worker the page
   // stays at frame rate. The count of tasks over 50 ms is reported above (0 in most runs; up
   // to three of 52-75 ms, garbage collections after 24 MB paths arrived, in some); none may
   // come near a freeze.
   assert.ok(longTasks.length <= 4 && longTasks.every((d) => d < 200),
     `the page never freezes: main-thread tasks over 50 ms were ${JSON.stringify(longTasks)} (a plan on the main thread takes > 1000 ms)`);
-  assert.ok(after.restarts > before.restarts, 'superseded long plans were abandoned (worker restarted)');
+  // A plan of this budget is not started while the drag moves (it would be superseded by the
+  // next move); the one running when the drag began is stopped.
+  assert.ok(after.deferred > before.deferred, `slow plans were not started during the drag (${after.deferred - before.deferred} deferred)`);
+  assert.ok(after.restarts >= before.restarts);
   assert.equal(mid.shown, 'false', 'no path drawn while the plan for the moved obstacle is pending');
   assert.equal(mid.outcome, 'pending');
   assert.equal(mid.result, null, 'getState() has no result for a scene that is still being planned');
@@ -291,13 +294,20 @@ async function frameBudgetRun() {
   // long the page takes to take the 30 moves (each followed by a frame).
   await selectScenario(page, 's3_u_trap.json');
   await page.getByRole('button', { name: 'Traditional' }).click();
+  await settle(page);
+  // The same 30 moves at the default budget first: what the drive and the frames cost alone.
+  const s3a = await settledState(page);
+  const tb = Date.now();
+  await dragMoves(page, s3a.scene.obstacles[0].center, 30);
+  const baseline = Date.now() - tb;
+  await page.evaluate(() => window.playground.undo());
   await setParam(page, 'max_iterations', 1000000);
   await settle(page);
   const s3 = await settledState(page);
   await page.evaluate(() => { window.__longTasks.length = 0; });
   const t0 = Date.now();
   await dragMoves(page, s3.scene.obstacles[0].center, 30);
-  report.s3_budget_drag = { moves: 30, deliver_ms: Date.now() - t0, long_tasks: await page.evaluate(() => window.__longTasks.splice(0)) };
+  report.s3_budget_drag = { moves: 30, deliver_ms: Date.now() - t0, default_budget_ms: baseline, long_tasks: await page.evaluate(() => window.__longTasks.splice(0)) };
   await settle(page);
   assert.deepEqual(errors, []);
   await page.context().close();

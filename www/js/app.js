@@ -98,7 +98,7 @@ function buildJob() {
 function request() {
   const job = buildJob();
   picture = { seq: job.seq, result: null, field: false, wantField: !!job.wants.field, inputAt: job.inputAt, recorded: -1 };
-  pipeline.submit(job);
+  pipeline.submit(job, { moving: dragMoving() });
   updateBusy();
 }
 
@@ -163,7 +163,7 @@ function onWorkerMessage(m) {
     if (resultOk()) render();
   } else if (kind === 'result') {
     clearTimeout(staleTimer);
-    if (m.seq === picture.seq) picture.result = m;
+    if (m.seq === picture.seq) { picture.result = m; picture.back = performance.now(); picture.sent = pipeline.sentAt(m.seq); }
     // The field of the same edit is still being painted by the other worker: wait for it.
     if (picture.wantField && m.seq === picture.seq && !picture.field && !heatOk()) {
       releaseHeld();
@@ -223,7 +223,9 @@ function pictureDrawn(drawMs) {
   const latency = performance.now() - p.inputAt;
   const split = results.fieldSplit || { paint: 0, bitmap: 0 };
   recordTiming({ plan: m.ms.plan, field: p.wantField ? results.timingsField ?? 0 : 0, draw: drawMs, latency, dragging: !!dragState(),
-    load: m.ms.load, worker: m.ms.worker, paint: p.wantField ? split.paint : 0, bitmap: p.wantField ? split.bitmap : 0 });
+    load: m.ms.load, worker: m.ms.worker, paint: p.wantField ? split.paint : 0, bitmap: p.wantField ? split.bitmap : 0,
+    // Ours (issue 19): input to the plan's job posted, and to its result back on this thread.
+    sent: p.sent === null || p.sent === undefined ? null : p.sent - p.inputAt, back: p.back ? p.back - p.inputAt : null });
   $('draw-time').textContent = `draw ${fmt(drawMs, 1)} ms · input to picture ${fmt(latency, 1)} ms`;
 }
 

@@ -109,9 +109,10 @@ export function installHook(app) {
     // Per result: {plan, field, draw, latency (input to repainted picture), dragging} in ms.
     timings: () => results.timings.slice(),
     // The worker pipeline: restarts (superseded or cancelled jobs) and dropped stale messages;
-    // ours (issue 19): `fieldRestarts` of the field worker, `sync` = {edits, loads, id}: how
-    // many scene messages to the workers were edits and how many the whole scene.
-    pipeline: () => ({ restarts: stats().restarts, fieldRestarts: stats().fieldRestarts, sync: syncStats(), dropped: results.dropped, version: model.version,
+    // ours (issue 19): `fieldRestarts` of the field worker, `deferred`: plans not started while
+    // a drag moved (the last plan was slow), `sync` = {edits, loads, id}: how many scene
+    // messages to the workers were edits and how many the whole scene.
+    pipeline: () => ({ restarts: stats().restarts, fieldRestarts: stats().fieldRestarts, deferred: stats().deferred, sync: syncStats(), dropped: results.dropped, version: model.version,
       resultVersion: results.resultVersion, heatVersion: results.heatVersion, heat: results.heatInfo ?? null }),
     // Undo / redo one edit (as Ctrl+Z / Ctrl+Shift+Z do); resolve once replanned, to false
     // when there was nothing to undo / redo.

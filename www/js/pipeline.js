@@ -11,10 +11,11 @@ import { showError, errorText } from './dom.js';
 import { sceneFor } from './sync.js';
 
 const SUPERSEDE_MS = 250; // a job running this long is abandoned (worker restarted) once a newer one waits
+const SLOW_PLAN_MS = 120; // a plan this slow is not started while a drag moves (it would be superseded)
 
-const lane = (role) => ({ role, worker: null, starting: null, busy: null, pending: null, have: -1, restarts: 0, timer: 0, sent: null });
+const lane = (role) => ({ role, worker: null, starting: null, busy: null, pending: null, have: -1, restarts: 0, timer: 0, sent: null, lastMs: 0, deferred: 0 });
 const lanes = { plan: lane('plan'), field: lane('field') };
-const pipe = { module: null, seq: 0, waiters: [] };
+const pipe = { module: null, seq: 0, waiters: [], sent: { seq: -1, at: 0 } };
 let handler = () => {};
 let onSettle = () => {};
 
@@ -29,6 +30,8 @@ export function startPipeline(module, onMessage, onStarted) {
 }
 
 export const wasmModule = () => pipe.module;
+// When the plan lane sent job `seq` (performance.now()), or null.
+export const sentAt = (seq) => (pipe.sent.seq === seq ? pipe.sent.at : null);
 export const nextSeq = () => { pipe.seq += 1; return pipe.seq; };
 // The plan lane's running job (the page's Cancel and latency follow the plan).
 export const busyJob = () => lanes.plan.busy;
@@ -36,7 +39,7 @@ const laneIdle = (l) => !l.busy && !l.pending && !l.starting;
 export const idle = () => laneIdle(lanes.plan) && laneIdle(lanes.field);
 // Both lanes free: a drag's next move is applied now (else when both have answered).
 export const accepting = () => !lanes.plan.busy && !lanes.plan.starting && !lanes.field.busy && !lanes.field.starting;
-export const stats = () => ({ restarts: lanes.plan.restarts, fieldRestarts: lanes.field.restarts });
+export const stats = () => ({ restarts: lanes.plan.restarts, fieldRestarts: lanes.field.restarts, deferred: lanes.plan.deferred });
 
 function spawnWorker(l) {
   const w = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
@@ -77,7 +80,7 @@ function onWorkerMessage(l, m) {
     return;
   }
   if (m.type === 'done') {
-    if (l.busy && l.busy.seq === m.seq) l.busy = null;
+    if (l.busy && l.busy.seq === m.seq) { l.lastMs = performance.now() - l.busy.sentAt; l.busy = null; }
   }
   handler(m);
   if (m.type === 'done') { pump(l); onSettle(); }
@@ -85,9 +88,20 @@ function onWorkerMessage(l, m) {
 
 // Queue `job` (it replaces a waiting one in each lane) and send it when the lane is free: the
 // heat map and the arrows to the field lane, everything else to the plan lane.
-export function submit(job) {
+//
+// `moving`: a drag is moving. Then a plan is not started when the last one took SLOW_PLAN_MS
+// or longer (a huge iteration budget): it would be superseded by the next move before it
+// ends, and would only take the core the page's frames need; the plan follows when the
+// pointer rests (ours, issue 19: skip work whose result is superseded).
+export function submit(job, { moving = false } = {}) {
   const { field, arrows, ...rest } = job.wants;
-  lanes.plan.pending = { ...job, wants: { ...rest, field: null, arrows: null } };
+  const skipPlan = moving && lanes.plan.lastMs >= SLOW_PLAN_MS;
+  if (skipPlan) {
+    lanes.plan.deferred += 1;
+    // A slow plan of an older scene still running is of no use either: stop it now.
+    if (lanes.plan.busy && lanes.plan.busy.version !== job.version) restartWorker(lanes.plan);
+  }
+  lanes.plan.pending = skipPlan ? null : { ...job, wants: { ...rest, field: null, arrows: null } };
   lanes.field.pending = field || arrows ? { type: 'job', seq: job.seq, version: job.version, inputAt: job.inputAt, wants: { field, arrows } } : null;
   pump(lanes.plan);
   pump(lanes.field);
@@ -101,7 +115,7 @@ export function pump(l = null) {
     const age = performance.now() - l.busy.sentAt;
     // A superseded job that is still running after SUPERSEDE_MS is abandoned rather than
     // waited for: its result would be dropped anyway.
-    if (age >= SUPERSEDE_MS && l.busy.version !== l.pending.version) { restartWorker(l); return; }
+    if (age >= SUPERSEDE_MS && l.busy.version !== l.pending.version) { l.lastMs = Math.max(l.lastMs, age); restartWorker(l); return; }
     l.timer = setTimeout(() => pump(l), Math.max(5, SUPERSEDE_MS - age + 1));
     return;
   }
@@ -113,6 +127,7 @@ export function pump(l = null) {
   l.have = job.scene.id;
   l.sent = { ...job, scene: undefined };
   l.busy = { seq: job.seq, version: job.version, sentAt: performance.now(), inputAt: job.inputAt };
+  if (l.role === 'plan') pipe.sent = { seq: job.seq, at: l.busy.sentAt };
   l.worker.postMessage(job);
 }
 
