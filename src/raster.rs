@@ -37,7 +37,7 @@ const LUT: usize = 2048;
 /// Mantissa bits that index [`ln_table`].
 const LN_BITS: u32 = 11;
 
-/// `ln m` at `m = 1 + j / 2048` and the chord's slope to the next entry, for [`fast_ln_1p`].
+/// `ln m` at `m = 1 + j / 2048` and the chord's slope to the next entry, for [`fast_ln_1p_with`].
 fn ln_table() -> &'static [[f64; 3]; 1 << LN_BITS] {
     static TABLE: std::sync::OnceLock<Box<[[f64; 3]; 1 << LN_BITS]>> = std::sync::OnceLock::new();
     TABLE.get_or_init(|| {
@@ -51,16 +51,17 @@ fn ln_table() -> &'static [[f64; 3]; 1 << LN_BITS] {
     })
 }
 
+/// [`fast_ln_1p_with`] on the shared table (the unit test's entry point).
+#[cfg(test)]
+fn fast_ln_1p(x: f64) -> f64 {
+    fast_ln_1p_with(ln_table(), x)
+}
+
 /// `ln(1 + x)` for `x >= 0` to about 1e-7 (absolute), several times faster than
 /// `f64::ln_1p` (which has no instruction on wasm32 either): the exponent from the bits and
 /// the mantissa's logarithm by linear interpolation in a 2048-entry table (no division, no
 /// series; issue 19: colouring was most of a drag frame's heat map). Plenty for choosing one
 /// of [`LUT`] colours; infinities stay infinite.
-#[inline]
-fn fast_ln_1p(x: f64) -> f64 {
-    fast_ln_1p_with(ln_table(), x)
-}
-
 #[inline]
 fn fast_ln_1p_with(table: &[[f64; 3]; 1 << LN_BITS], x: f64) -> f64 {
     let y = 1.0 + x;
