@@ -77,14 +77,10 @@ impl Metrics {
     ) -> Self {
         let points_outside = path.iter().filter(|&&q| !bounds.contains(q)).count();
         let segments_clear = segments_clear(path, obstacles);
-        // One pass over the turns for both (the same sums, in the same order, as the two
-        // functions below).
-        let (smooth, curvature) = turns(path).fold((0.0, 0.0f64), |(total, best), (turn, len)| {
-            (total + turn, best.max(turn / len))
-        });
+        let (length, smooth, curvature) = lengths_and_turns(path);
         Self {
             success,
-            length: path_length(path),
+            length,
             smoothness: smooth,
             min_clearance: min_clearance(path, obstacles),
             steps: path.len().saturating_sub(1),
@@ -156,6 +152,36 @@ pub fn path_length(path: &[DVec2]) -> f64 {
     path.windows(2).map(|w| (w[1] - w[0]).length()).sum()
 }
 
+/// The path length, the smoothness and the largest curvature in one pass, each segment's
+/// length computed once (issue 19: the faithful plan's cost): the same sums in the same order
+/// as [`path_length`], [`smoothness`] and [`max_curvature`], so the same bits.
+fn lengths_and_turns(path: &[DVec2]) -> (f64, f64, f64) {
+    if path.len() < 2 {
+        return (path_length(path), 0.0, 0.0);
+    }
+    // The first length starts the sum: `+-0.0 + x` is `x` for every length `x`, whatever
+    // zero `Sum` starts from.
+    let mut length: Option<f64> = None;
+    let (mut smooth, mut best) = (0.0, 0.0f64);
+    let mut prev: Option<f64> = None;
+    for w in path.windows(2) {
+        let d = w[1] - w[0];
+        let len = d.length();
+        length = Some(length.map_or(len, |t| t + len));
+        if d == DVec2::ZERO {
+            continue;
+        }
+        let heading = d.y.atan2(d.x);
+        if let Some(p) = prev {
+            let turn = wrap_angle(heading - p).abs();
+            smooth += turn;
+            best = best.max(turn / len);
+        }
+        prev = Some(heading);
+    }
+    (length.unwrap_or(0.0), smooth, best)
+}
+
 /// Sum of absolute heading changes between consecutive non-degenerate segments, each wrapped
 /// to `[-pi, pi]`. Zero-length segments carry no heading and are skipped.
 #[must_use]
@@ -212,4 +238,48 @@ pub fn min_clearance(path: &[DVec2], obstacles: &ObstacleSet) -> Option<f64> {
             .map(|&q| obstacles.nearest_distance(q))
             .fold(f64::INFINITY, f64::min),
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The one-pass metrics are the three functions' to the bit, on paths with repeated
+    /// points (zero-length segments), straight runs and sharp turns, and on one point.
+    #[test]
+    fn one_pass_equals_the_three_functions() {
+        let mut x = 0.123_f64;
+        let mut next = move || {
+            x = (x * 9301.0 + 0.49297).fract();
+            x
+        };
+        for n in [0, 1, 2, 3, 10, 200] {
+            for _ in 0..20 {
+                let mut path = Vec::new();
+                let mut q = DVec2::new(next() * 10.0, next() * 10.0);
+                for _ in 0..n {
+                    path.push(q);
+                    if next() > 0.2 {
+                        q += DVec2::new(next() - 0.5, next() - 0.5);
+                    }
+                }
+                let (l, s, c) = lengths_and_turns(&path);
+                assert_eq!(
+                    l.to_bits(),
+                    path_length(&path).to_bits(),
+                    "length of {n} points"
+                );
+                assert_eq!(
+                    s.to_bits(),
+                    smoothness(&path).to_bits(),
+                    "smoothness of {n} points"
+                );
+                assert_eq!(
+                    c.to_bits(),
+                    max_curvature(&path).to_bits(),
+                    "curvature of {n} points"
+                );
+            }
+        }
+    }
 }

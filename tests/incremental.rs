@@ -1,6 +1,6 @@
 //! Ours (issue 19): what an edit lets the page keep. The exact shortest path (the yardstick)
-//! is kept across an edit only when it provably stays the shortest path
-//! (`Context::inherit_shortest`); kept or searched again, it equals a fresh search.
+//! and the guidance path are kept across an edit only when they provably stay the shortest
+//! paths (`Context::inherit_shortest`); kept or searched again, they equal a fresh search.
 
 #[cfg(target_family = "wasm")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
@@ -81,17 +81,43 @@ fn to_polyline(p: DVec2, line: &[DVec2]) -> f64 {
 #[test]
 fn a_kept_shortest_path_equals_a_fresh_search_after_any_edit() {
     let mut rng = ChaCha8Rng::seed_from_u64(19);
-    let (mut kept, mut total, mut ties) = (0, 0, 0);
+    let (mut kept, mut total, mut ties, mut guidance_kept) = (0, 0, 0, 0);
     for round in 0..6 {
         let mut s = cloud(&mut rng, [40, 150, 300][round % 3]);
         let mut ctx = Context::new(&s).expect("a valid cloud");
         let _ = ctx.shortest().expect("a scene the exact search handles");
+        let _ = ctx.guidance().expect("a scene the exact search handles");
         for _ in 0..40 {
             edit(&mut rng, &mut s);
+            let guidance_time = ctx
+                .guidance()
+                .expect("searchable")
+                .map(|g| g.time_ms.to_bits());
             let before = ctx.take_shortest();
             ctx = Context::new(&s).expect("the edited cloud stays valid");
             let inherited = before.is_some_and(|b| ctx.inherit_shortest(b));
             let fresh = Context::new(&s).expect("valid");
+            // The guidance path (robust's `waypoints`): kept or searched, a fresh search's.
+            let (got, want) = (
+                ctx.guidance().expect("searchable"),
+                fresh.guidance().expect("searchable"),
+            );
+            match (got, want) {
+                (Some(g), Some(w)) => {
+                    assert!(
+                        (g.length - w.length).abs() <= 1e-12 * w.length,
+                        "round {round}: guidance length {} vs a fresh search's {}",
+                        g.length,
+                        w.length
+                    );
+                    guidance_kept += usize::from(Some(g.time_ms.to_bits()) == guidance_time);
+                }
+                (g, w) => assert_eq!(
+                    g.is_some(),
+                    w.is_some(),
+                    "round {round}: guidance reachable exactly when a fresh search says so"
+                ),
+            }
             let want = fresh.shortest().expect("searchable");
             let got = ctx.shortest().expect("searchable");
             // Equal in exact arithmetic (the proof of `beyond_reach`); in floating point two
@@ -137,7 +163,11 @@ fn a_kept_shortest_path_equals_a_fresh_search_after_any_edit() {
     }
     // Most of a cloud lies outside the thin ellipse round a near-straight shortest path:
     // most edits keep it (the share is what the page saves during a drag).
-    eprintln!("kept {kept} of {total}, ties {ties}");
+    eprintln!("kept {kept} of {total}, ties {ties}, guidance kept {guidance_kept}");
+    assert!(
+        guidance_kept * 4 >= total,
+        "the guidance path is kept in many edits too ({guidance_kept} of {total})"
+    );
     assert!(
         kept * 3 >= total,
         "expected at least a third of the edits to keep the shortest path, kept {kept} of {total}"

@@ -242,7 +242,8 @@ pub struct Context {
     earliest: OnceCell<Option<f64>>,
 }
 
-/// Ours (issue 19): a computed shortest path with the scene it was computed for
+/// Ours (issue 19): the computed shortest paths of a scene (the yardstick and the guidance
+/// path, each when computed and reachable) with what they were computed for
 /// ([`Context::take_shortest`]).
 #[derive(Debug, Clone)]
 pub struct ShortestBasis {
@@ -250,7 +251,31 @@ pub struct ShortestBasis {
     goal: DVec2,
     bounds: Bounds,
     discs: Vec<Obstacle>,
-    path: ShortestPath,
+    yardstick: Option<ShortestPath>,
+    /// The guidance path with its margin (the discs it was searched among are `discs`
+    /// inflated by it).
+    guidance: Option<(ShortestPath, f64)>,
+}
+
+/// Whether the discs `now` differ from `old` only by discs `far` says no path as short as
+/// the kept one can touch (at the same places of the lists, or one inserted or removed).
+fn differ_only_far(now: &[Obstacle], old: &[Obstacle], far: impl Fn(&Obstacle) -> bool) -> bool {
+    match now.len() as isize - old.len() as isize {
+        0 => now
+            .iter()
+            .zip(old)
+            .all(|(a, b)| a == b || (far(a) && far(b))),
+        d @ (1 | -1) => {
+            let (long, short) = if d == 1 { (now, old) } else { (old, now) };
+            let i = long
+                .iter()
+                .zip(short)
+                .position(|(a, b)| a != b)
+                .unwrap_or(short.len());
+            far(&long[i]) && long[i + 1..] == short[i..]
+        }
+        _ => false,
+    }
 }
 
 impl Context {
@@ -308,54 +333,58 @@ impl Context {
         self.earliest = OnceCell::new();
     }
 
-    /// Ours (issue 19): take the computed shortest path, with what it was computed for, so
-    /// the next scene can keep it ([`Context::inherit_shortest`]); `None` when none was
-    /// computed or the goal was unreachable.
+    /// Ours (issue 19): take the computed shortest paths (the yardstick and the guidance
+    /// path), with what they were computed for, so the next scene can keep them
+    /// ([`Context::inherit_shortest`]); `None` when neither was computed and reachable.
     pub fn take_shortest(&mut self) -> Option<ShortestBasis> {
-        let path = self.yardstick.take()??;
+        let yardstick = self.yardstick.take().flatten();
+        let guidance = self.guidance.take().flatten().map(|g| {
+            let m = robust::effective_margin(self.start, self.goal, &self.obstacles, &self.params);
+            (g, m)
+        });
+        if yardstick.is_none() && guidance.is_none() {
+            return None;
+        }
         Some(ShortestBasis {
             start: self.start,
             goal: self.goal,
             bounds: self.bounds,
             discs: self.obstacles.all().to_vec(),
-            path,
+            yardstick,
+            guidance,
         })
     }
 
-    /// Ours (issue 19): keep `before`'s shortest path when it provably is this scene's too:
-    /// the same start, goal and bounds, and discs that differ from `before`'s only by discs
-    /// beyond the path's reach ([`ShortestPath::beyond_reach`]), at the same places of the
-    /// list or one inserted or removed. Returns whether it was kept (a drag of a disc far
-    /// from the start-goal corridor, or a parameter edit, then skips the exact search).
+    /// Ours (issue 19): keep `before`'s shortest paths when they provably are this scene's
+    /// too: the same start, goal and bounds, and discs that differ from `before`'s only by
+    /// discs beyond the path's reach ([`ShortestPath::beyond_reach`]), at the same places of
+    /// the list or one inserted or removed; the guidance path also needs the same effective
+    /// margin (its discs are inflated by it). Returns whether the yardstick was kept (a drag
+    /// of a disc far from the start-goal corridor, or a parameter edit, then skips the exact
+    /// search).
     pub fn inherit_shortest(&mut self, before: ShortestBasis) -> bool {
         if before.start != self.start || before.goal != self.goal || before.bounds != self.bounds {
             return false;
         }
+        let (s, g, b) = (self.start, self.goal, self.bounds);
         let now = self.obstacles.all();
-        let old = &before.discs[..];
-        let far = |o: &Obstacle| {
-            before
-                .path
-                .beyond_reach(self.start, self.goal, &self.bounds, o)
-        };
-        let kept = match now.len() as isize - old.len() as isize {
-            0 => now
-                .iter()
-                .zip(old)
-                .all(|(a, b)| a == b || (far(a) && far(b))),
-            d @ (1 | -1) => {
-                let (long, short) = if d == 1 { (now, old) } else { (old, now) };
-                let i = long
-                    .iter()
-                    .zip(short)
-                    .position(|(a, b)| a != b)
-                    .unwrap_or(short.len());
-                far(&long[i]) && long[i + 1..] == short[i..]
+        let mut kept = false;
+        if let Some(path) = before.yardstick {
+            if differ_only_far(now, &before.discs, |o| path.beyond_reach(s, g, &b, o)) {
+                let _ = self.yardstick.set(Some(path));
+                kept = true;
             }
-            _ => false,
-        };
-        if kept {
-            let _ = self.yardstick.set(Some(before.path));
+        }
+        if let Some((path, m)) = before.guidance {
+            let m_now = robust::effective_margin(s, g, &self.obstacles, &self.params);
+            let grown = |o: &Obstacle| Obstacle {
+                center: o.center,
+                radius: o.radius + m,
+            };
+            let far = |o: &Obstacle| path.beyond_reach(s, g, &b, &grown(o));
+            if m_now.to_bits() == m.to_bits() && differ_only_far(now, &before.discs, far) {
+                let _ = self.guidance.set(Some(path));
+            }
         }
         kept
     }

@@ -84,6 +84,7 @@ function buildJob() {
     wants.arrows = { nx, ny, kind, tx, ty };
   }
   if (ui.compareOn || ui.split) wants.compare = GHOSTS.map(([name]) => name);
+  wants.compareFull = ui.split; // the split view plays every planner's path step by step
   wants.shortest = (ui.layers.shortest || ui.compareOn) && model.scene.obstacles.length <= LIVE_YARDSTICK;
   if ((ui.layers.rrt || ui.compareOn) && !dragState()) wants.rrtSeed = Number($('rrt-seed').value);
   // The readout's forces at the robot (the start before playback).

@@ -179,7 +179,9 @@ function planJob(job, t0, tLoad) {
   // its display decimation only: the points drawn, with the step arriving at each and its
   // time, and `decimated`, the index of each in the full path (issue 19, part 1). The full
   // path follows once the pointer rests, for playback, CSV and the hook.
-  const give = (r) => {
+  // The compare planners' long paths are only drawn as ghosts: decimated unless the split
+  // view plays them step by step (`wants.compareFull`).
+  const give = (r, full = w.full !== false) => {
     if (!r) return r;
     const n = r.path.length >> 1;
     const times = r.times || new Float64Array(0);
@@ -189,7 +191,7 @@ function planJob(job, t0, tLoad) {
       const tolerance = Math.max(b[2] - b[0], b[3] - b[1]) / DISPLAY_PIXELS;
       const keep = Uint32Array.from((r.events || []).map((e) => e.step).filter((k) => Number.isInteger(k) && k >= 0));
       const display = decimatePath(r.path, keep, tolerance);
-      if (w.full === false) {
+      if (!full) {
         const m = display.length;
         const path = new Float64Array(2 * m); const steps = new Float64Array(Math.max(0, m - 1)); const t = new Float64Array(times.length ? m : 0);
         for (let q = 0; q < m; q++) {
@@ -210,7 +212,7 @@ function planJob(job, t0, tLoad) {
     return out;
   };
   const compare = {};
-  for (const [name, r] of Object.entries(p.compare)) compare[name] = give(r);
+  for (const [name, r] of Object.entries(p.compare)) compare[name] = give(r, w.full !== false && w.compareFull === true);
   post({ type: 'result', seq: job.seq, version: job.version, result: give(p.result), compare, skipped: p.skipped,
     shortest: p.shortest, shortestResult: give(p.shortestResult), force, forceIndex: w.force ? w.force.index : -1,
     profile: p.profile,
