@@ -178,6 +178,14 @@ fn a_kept_shortest_path_equals_a_fresh_search_after_any_edit() {
     );
 }
 
+/// The shortest length of a scene the search handles and whose goal is reachable.
+fn length(ctx: &Context) -> f64 {
+    ctx.shortest()
+        .expect("searchable")
+        .expect("reachable")
+        .length
+}
+
 #[test]
 fn moving_a_disc_onto_the_shortest_path_is_never_kept() {
     let s = Scenario::from_json(
@@ -185,11 +193,7 @@ fn moving_a_disc_onto_the_shortest_path_is_never_kept() {
     )
     .expect("valid");
     let mut ctx = Context::new(&s).expect("valid");
-    let straight = ctx
-        .shortest()
-        .expect("searchable")
-        .expect("reachable")
-        .length;
+    let straight = length(&ctx);
     assert!(
         (straight - 18.0).abs() < 1e-9,
         "nothing in the way: 18 m, got {straight}"
@@ -202,11 +206,7 @@ fn moving_a_disc_onto_the_shortest_path_is_never_kept() {
         !next.inherit_shortest(before),
         "a disc moved onto the path changes the shortest path"
     );
-    let around = next
-        .shortest()
-        .expect("searchable")
-        .expect("reachable")
-        .length;
+    let around = length(&next);
     assert!(
         around > 18.0,
         "the path goes round the disc now ({around} m)"
@@ -218,13 +218,7 @@ fn moving_a_disc_onto_the_shortest_path_is_never_kept() {
         !back.inherit_shortest(before),
         "removing the disc the path wraps round shortens it"
     );
-    assert_eq!(
-        back.shortest()
-            .expect("searchable")
-            .expect("reachable")
-            .length,
-        straight
-    );
+    assert_eq!(length(&back), straight);
 }
 
 /// A scene written as JSON and read back is the same scene to the bit (serde_json's

@@ -339,58 +339,17 @@ impl<'a> Graph<'a> {
                 continue;
             }
             nodes.sort_by(|x, y| x.0.total_cmp(&y.0));
-            let d = self.discs[i];
-            if d.radius == 0.0 {
-                // A point obstacle: all its nodes are one place.
-                for w in nodes.windows(2) {
-                    let (a, b) = (w[0].1, w[1].1);
-                    let arc = Edge::Arc {
-                        disc: i,
-                        from: 0.0,
-                        sweep: 0.0,
-                    };
-                    self.adj[a].push((b, 0.0, arc));
-                    self.adj[b].push((a, 0.0, arc));
-                }
-                self.on_disc[i] = nodes;
-                continue;
-            }
-            let blocked = blocked_intervals(self.discs, &self.bounds, self.tol, i);
-            if blocked.iter().any(|&(_, w)| w >= TAU) {
-                self.on_disc[i] = nodes;
-                continue;
-            }
-            let m = nodes.len();
-            for k in 0..m {
-                let (a0, na) = nodes[k];
-                let (mut a1, nb) = nodes[(k + 1) % m];
-                if k + 1 == m {
-                    a1 += TAU;
-                }
-                let sweep = a1 - a0;
-                if sweep < 0.0 || !arc_free(a0, sweep, &blocked) {
-                    continue;
-                }
-                let len = d.radius * sweep;
-                self.adj[na].push((
-                    nb,
-                    len,
-                    Edge::Arc {
-                        disc: i,
-                        from: a0,
-                        sweep,
-                    },
-                ));
-                self.adj[nb].push((
-                    na,
-                    len,
-                    Edge::Arc {
-                        disc: i,
-                        from: a1,
-                        sweep: -sweep,
-                    },
-                ));
-            }
+            let adj = &mut self.adj;
+            disc_arcs(
+                i,
+                self.discs,
+                &self.bounds,
+                self.tol,
+                &nodes,
+                |a, b, len, e| {
+                    adj[a].push((b, len, e));
+                },
+            );
             self.on_disc[i] = nodes;
         }
     }
@@ -577,57 +536,18 @@ impl<'a> Lazy<'a> {
             .collect();
         // The eager graph sorts by angle, stably over its insertion order.
         nodes.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
-        if nodes.len() < 2 {
-            return;
-        }
-        if d.radius == 0.0 {
-            for w in nodes.windows(2) {
-                let (a, b) = (w[0].2, w[1].2);
-                let arc = Edge::Arc {
-                    disc: i,
-                    from: 0.0,
-                    sweep: 0.0,
-                };
-                self.arcs[a].push((b, 0.0, arc));
-                self.arcs[b].push((a, 0.0, arc));
-            }
-            return;
-        }
-        let blocked = blocked_intervals(self.discs, &self.bounds, self.tol, i);
-        if blocked.iter().any(|&(_, w)| w >= TAU) {
-            return;
-        }
-        let m = nodes.len();
-        for k in 0..m {
-            let (a0, _, na) = nodes[k];
-            let (mut a1, _, nb) = nodes[(k + 1) % m];
-            if k + 1 == m {
-                a1 += TAU;
-            }
-            let sweep = a1 - a0;
-            if sweep < 0.0 || !arc_free(a0, sweep, &blocked) {
-                continue;
-            }
-            let len = d.radius * sweep;
-            self.arcs[na].push((
-                nb,
-                len,
-                Edge::Arc {
-                    disc: i,
-                    from: a0,
-                    sweep,
-                },
-            ));
-            self.arcs[nb].push((
-                na,
-                len,
-                Edge::Arc {
-                    disc: i,
-                    from: a1,
-                    sweep: -sweep,
-                },
-            ));
-        }
+        let nodes: Vec<(f64, usize)> = nodes.into_iter().map(|(a, _, id)| (a, id)).collect();
+        let arcs = &mut self.arcs;
+        disc_arcs(
+            i,
+            self.discs,
+            &self.bounds,
+            self.tol,
+            &nodes,
+            |a, b, len, e| {
+                arcs[a].push((b, len, e));
+            },
+        );
     }
 
     /// The edges out of `u`, made as needed: `(next, length, edge)`.
@@ -702,6 +622,75 @@ impl<'a> Lazy<'a> {
             return None;
         }
         read_back(&self.points, &prev, dist[1], self.discs, &self.bounds)
+    }
+}
+
+/// The arcs of disc `i` between angularly consecutive nodes `(angle, node)` (sorted by
+/// angle) where the arc is free, each way, as `push(from, to, length, edge)`; a point
+/// obstacle joins its nodes at no length. The whole-graph and the lazy search both build their
+/// arcs here, in the same order (the lazy search equals the eager one to the bit).
+fn disc_arcs(
+    i: usize,
+    discs: &[Obstacle],
+    bounds: &Bounds,
+    tol: f64,
+    nodes: &[(f64, usize)],
+    mut push: impl FnMut(usize, usize, f64, Edge),
+) {
+    if nodes.len() < 2 {
+        return;
+    }
+    let d = discs[i];
+    if d.radius == 0.0 {
+        // A point obstacle: all its nodes are one place.
+        for w in nodes.windows(2) {
+            let (a, b) = (w[0].1, w[1].1);
+            let arc = Edge::Arc {
+                disc: i,
+                from: 0.0,
+                sweep: 0.0,
+            };
+            push(a, b, 0.0, arc);
+            push(b, a, 0.0, arc);
+        }
+        return;
+    }
+    let blocked = blocked_intervals(discs, bounds, tol, i);
+    if blocked.iter().any(|&(_, w)| w >= TAU) {
+        return;
+    }
+    let m = nodes.len();
+    for k in 0..m {
+        let (a0, na) = nodes[k];
+        let (mut a1, nb) = nodes[(k + 1) % m];
+        if k + 1 == m {
+            a1 += TAU;
+        }
+        let sweep = a1 - a0;
+        if sweep < 0.0 || !arc_free(a0, sweep, &blocked) {
+            continue;
+        }
+        let len = d.radius * sweep;
+        push(
+            na,
+            nb,
+            len,
+            Edge::Arc {
+                disc: i,
+                from: a0,
+                sweep,
+            },
+        );
+        push(
+            nb,
+            na,
+            len,
+            Edge::Arc {
+                disc: i,
+                from: a1,
+                sweep: -sweep,
+            },
+        );
     }
 }
 

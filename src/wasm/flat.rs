@@ -108,8 +108,8 @@ fn metric_values(m: &Metrics) -> [f64; 17] {
 
 fn event_values(e: &Event) -> [f64; EVENT] {
     let b = |v: bool| f64::from(u8::from(v));
-    let mut out = [0.0; EVENT];
-    let (kind, step, point, rest): (f64, usize, glam::DVec2, Vec<f64>) = match *e {
+    // Kind, step, point, then up to six entries of the kind's own (zeros after them).
+    let (kind, step, point, rest): (f64, usize, glam::DVec2, [f64; 6]) = match *e {
         Event::Trap {
             step,
             point,
@@ -121,7 +121,7 @@ fn event_values(e: &Event) -> [f64; EVENT] {
             0.0,
             step,
             point,
-            vec![
+            [
                 subgoal.x,
                 subgoal.y,
                 index(&SIDES, &side),
@@ -134,30 +134,48 @@ fn event_values(e: &Event) -> [f64; EVENT] {
             step,
             point,
             reason,
-        } => (1.0, step, point, vec![index(&RELEASES, &reason)]),
+        } => (
+            1.0,
+            step,
+            point,
+            [index(&RELEASES, &reason), 0.0, 0.0, 0.0, 0.0, 0.0],
+        ),
         Event::FollowStart {
             step,
             point,
             side,
             goal_distance,
-        } => (2.0, step, point, vec![index(&HANDS, &side), goal_distance]),
+        } => (
+            2.0,
+            step,
+            point,
+            [index(&HANDS, &side), goal_distance, 0.0, 0.0, 0.0, 0.0],
+        ),
         Event::FollowEnd {
             step,
             point,
             reason,
-        } => (3.0, step, point, vec![index(&FOLLOW_ENDS, &reason)]),
+        } => (
+            3.0,
+            step,
+            point,
+            [index(&FOLLOW_ENDS, &reason), 0.0, 0.0, 0.0, 0.0, 0.0],
+        ),
         Event::Replan {
             step,
             point,
             remembered,
             length,
-        } => (4.0, step, point, vec![remembered as f64, length]),
+        } => (
+            4.0,
+            step,
+            point,
+            [remembered as f64, length, 0.0, 0.0, 0.0, 0.0],
+        ),
     };
-    out[0] = kind;
-    out[1] = step as f64;
-    out[2] = point.x;
-    out[3] = point.y;
-    out[4..4 + rest.len()].copy_from_slice(&rest);
+    let mut out = [0.0; EVENT];
+    out[..4].copy_from_slice(&[kind, step as f64, point.x, point.y]);
+    out[4..].copy_from_slice(&rest);
     out
 }
 

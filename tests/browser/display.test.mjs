@@ -8,13 +8,9 @@ let session;
 before(async () => { session = await startSession(); });
 after(async () => { await session?.close(); });
 
-test('a long path is drawn through display indices that keep every event', async () => {
-  const { page, errors } = await session.openPage();
-  await selectScenario(page, 's5_complex.json');
-  await page.evaluate(() => window.playground.setPlanner('traditional'));
-  await settle(page);
-  assert.equal(await page.evaluate(() => window.playground.displayPath()), null, 'a short path is drawn whole');
-  // A long budget: guided's careful steps, or traditional oscillating, give a long path.
+// S5 with traditional APF in steps of 2 mm over a 40 000-step budget: a path of about 20 000
+// points (traditional oscillating gives a long one).
+async function longPath(page) {
   await page.evaluate(async () => {
     await window.playground.setParam('max_iterations', 40000);
     await window.playground.setParam('step_fixed', 0.002);
@@ -22,6 +18,15 @@ test('a long path is drawn through display indices that keep every event', async
     await window.playground.setParam('step_max', 0.002);
   });
   await settle(page);
+}
+
+test('a long path is drawn through display indices that keep every event', async () => {
+  const { page, errors } = await session.openPage();
+  await selectScenario(page, 's5_complex.json');
+  await page.evaluate(() => window.playground.setPlanner('traditional'));
+  await settle(page);
+  assert.equal(await page.evaluate(() => window.playground.displayPath()), null, 'a short path is drawn whole');
+  await longPath(page);
   const s = await page.evaluate(() => window.playground.getState());
   const n = s.result.path.length;
   assert.ok(n > 6000, `a long path (${n} points)`);
@@ -53,13 +58,7 @@ test('while a drag moves, a long path crosses as its decimation and the full pat
   const { page, errors } = await session.openPage();
   await selectScenario(page, 's5_complex.json');
   await page.evaluate(() => window.playground.setPlanner('traditional'));
-  await page.evaluate(async () => {
-    await window.playground.setParam('max_iterations', 40000);
-    await window.playground.setParam('step_fixed', 0.002);
-    await window.playground.setParam('step_min', 0.002);
-    await window.playground.setParam('step_max', 0.002);
-  });
-  await settle(page);
+  await longPath(page);
   const s0 = await page.evaluate(() => window.playground.getState());
   assert.ok(s0.result.path.length > 6000, 'a long path to start with');
   // A slow drag of an obstacle far from the path's start: sample the results that arrive.
