@@ -88,6 +88,15 @@ test('a 60-move drag with max_iterations = 10^6 causes no long task and never sh
   assert.equal(mid.result, null, 'getState() has no result for a scene that is still being planned');
   const final = await settledState(page);
   assert.ok(final.result, 'the last scene of the drag gets its plan');
+  // While the pointer still moves, the outcome line says the plan waits (nothing runs).
+  const b = await page.evaluate((p) => window.playground.worldToClient(p), final.scene.obstacles[0].center);
+  await page.mouse.move(b[0], b[1]);
+  await page.mouse.down();
+  for (let i = 1; i <= 8; i++) { await page.mouse.move(b[0] + 3 * i, b[1]); await page.waitForTimeout(25); }
+  const waiting = await page.locator('#outcome').textContent();
+  await page.mouse.up();
+  await settle(page);
+  assert.match(waiting, /^Planning waits while you drag: the last plan took \d+\.\d s/, `the pending line during the drag: ${waiting}`);
   assert.deepEqual(errors, []);
   await page.context().close();
 });

@@ -100,6 +100,14 @@ function request() {
   const job = buildJob();
   picture = { seq: job.seq, result: null, field: false, wantField: !!job.wants.field, inputAt: job.inputAt, recorded: -1 };
   pipeline.submit(job, { moving: dragMoving() });
+  // A plan that waits for the pointer to rest (too slow for a drag) leaves nothing to wait
+  // for: the scene is drawn as it now is at once, and the pending line says the plan waits.
+  if (pipeline.planDeferred() && !resultOk()) {
+    clearTimeout(staleTimer);
+    results.staleShown = true;
+    render();
+  }
+  if (!resultOk() && results.staleShown) updateOutcome();
   updateBusy();
 }
 

@@ -6,6 +6,7 @@ import { EXPLAIN } from './params.js';
 import { model, ui, registry, GHOSTS, LIVE_YARDSTICK, fieldKind } from './model.js';
 import { results, resultOk, rrtOk, targetAt, forceOk, planFailed } from './results.js';
 import { humanize } from './util.js';
+import { planDeferred } from './pipeline.js';
 import { robot } from './playback.js';
 import { pointAt, pointCount } from './view.js';
 
@@ -57,9 +58,12 @@ export function updateOutcome() {
   }
   if (!resultOk()) {
     const cancelled = results.cancelled === model.version;
+    const deferred = planDeferred();
     el.textContent = cancelled
       ? 'Planning cancelled: no path is shown for this scene. Press Replan, or edit the scene, to plan again.'
-      : 'Planning… (the path for the scene on screen is being computed; Cancel stops it)';
+      : deferred
+        ? `Planning waits while you drag: the last plan took ${fmt(deferred.lastMs / 1000, 1)} s, longer than a move; it starts when the pointer rests.`
+        : 'Planning… (the path for the scene on screen is being computed; Cancel stops it)';
     el.className = 'outcome pending';
     el.dataset.outcome = cancelled ? 'cancelled' : 'pending';
     el.dataset.strict = '';

@@ -39,6 +39,8 @@ const laneIdle = (l) => !l.busy && !l.pending && !l.starting;
 export const idle = () => laneIdle(lanes.plan) && laneIdle(lanes.field);
 // Both lanes free: a drag's next move is applied now (else when both have answered).
 export const accepting = () => !lanes.plan.busy && !lanes.plan.starting && !lanes.field.busy && !lanes.field.starting;
+// The newest plan was not started (a slow plan while a drag moves): `{lastMs}`, or null.
+export const planDeferred = () => (lanes.plan.deferredNow && !lanes.plan.pending && !lanes.plan.busy ? { lastMs: lanes.plan.lastMs } : null);
 export const stats = () => ({ restarts: lanes.plan.restarts, fieldRestarts: lanes.field.restarts, deferred: lanes.plan.deferred });
 
 function spawnWorker(l) {
@@ -96,6 +98,7 @@ function onWorkerMessage(l, m) {
 export function submit(job, { moving = false } = {}) {
   const { field, arrows, ...rest } = job.wants;
   const skipPlan = moving && lanes.plan.lastMs >= SLOW_PLAN_MS;
+  lanes.plan.deferredNow = skipPlan;
   if (skipPlan) {
     lanes.plan.deferred += 1;
     // A slow plan of an older scene still running is of no use either: stop it now.
