@@ -55,6 +55,31 @@ impl Obstacle {
     }
 }
 
+/// `a.min(b)` for a `b` that is not NaN (the result is `a` when `b` is NaN, as with `f64::min`;
+/// `a` must not be NaN). The same value as `f64::min` for such arguments, but a compare and
+/// a select in WebAssembly, where `f64::min` is a call to `fmin` (its NaN rule has no
+/// instruction there): the hot folds of the planners' loop use it.
+#[must_use]
+#[inline]
+pub fn min_num(a: f64, b: f64) -> f64 {
+    if b < a {
+        b
+    } else {
+        a
+    }
+}
+
+/// `a.max(b)` under the terms of [`min_num`].
+#[must_use]
+#[inline]
+pub fn max_num(a: f64, b: f64) -> f64 {
+    if b > a {
+        b
+    } else {
+        a
+    }
+}
+
 /// Surface distance from `q` to the obstacle: `|q - c| - r`, negative inside the disc.
 #[must_use]
 #[inline]

@@ -10,7 +10,7 @@
 use glam::DVec2;
 use serde::Serialize;
 
-use crate::geometry::Bounds;
+use crate::geometry::{max_num, Bounds};
 use crate::spatial::ObstacleSet;
 
 /// The metrics block of a plan result.
@@ -175,7 +175,7 @@ fn lengths_and_turns(path: &[DVec2]) -> (f64, f64, f64) {
         if let Some(p) = prev {
             let turn = wrap_angle(heading - p).abs();
             smooth += turn;
-            best = best.max(turn / len);
+            best = max_num(best, turn / len);
         }
         prev = Some(heading);
     }

@@ -13,7 +13,7 @@
 use glam::DVec2;
 use rstar::{PointDistance, RTree, RTreeObject, AABB};
 
-use crate::geometry::{distance_point_circle, Obstacle};
+use crate::geometry::{distance_point_circle, min_num, Obstacle};
 
 /// An obstacle in the R*-tree: its disc's bounding box, distance = to the surface.
 #[derive(Debug, Clone, Copy)]
@@ -248,7 +248,7 @@ impl ObstacleSet {
     pub fn nearest_distance_capped(&self, q: DVec2) -> f64 {
         self.candidates(q)
             .map(|o| distance_point_circle(q, o))
-            .fold(f64::INFINITY, f64::min)
+            .fold(f64::INFINITY, min_num)
     }
 
     /// Whether `q` lies on or inside an obstacle's disc: `nearest_distance_capped(q) <= 0`,
@@ -287,7 +287,7 @@ impl ObstacleSet {
         self.obstacles
             .iter()
             .map(|o| distance_point_circle(q, o))
-            .fold(f64::INFINITY, f64::min)
+            .fold(f64::INFINITY, min_num)
     }
 
     /// True when the segment `a`-`b` touches no obstacle disc. Exact: with the grid, a segment

@@ -199,3 +199,18 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    /// The hot folds' `min_num` / `max_num` give `f64::min` / `f64::max` for any first
+    /// argument that is not NaN and any second one (NaN, infinities and signed zeros included;
+    /// zeros of either sign compare equal, which is all the planners ask of them).
+    #[test]
+    fn min_num_and_max_num_are_f64_min_and_max(
+        a in prop_oneof![any::<f64>().prop_filter("not NaN", |a| !a.is_nan()), Just(f64::INFINITY), Just(f64::NEG_INFINITY), Just(0.0), Just(-0.0)],
+        b in prop_oneof![any::<f64>(), Just(f64::NAN), Just(f64::INFINITY), Just(0.0), Just(-0.0)],
+    ) {
+        use apf::geometry::{max_num, min_num};
+        prop_assert_eq!(min_num(a, b), a.min(b), "min_num({}, {})", a, b);
+        prop_assert_eq!(max_num(a, b), a.max(b), "max_num({}, {})", a, b);
+    }
+}

@@ -16,7 +16,7 @@
 use glam::DVec2;
 
 use crate::field::{force_breakdown, FieldKind};
-use crate::geometry::{segment_circle_entry, Bounds};
+use crate::geometry::{max_num, min_num, segment_circle_entry, Bounds};
 use crate::params::{Improvements, Params};
 pub use crate::sim::result::{
     Event, FollowEndReason, Hand, Outcome, PlanResult, ReleaseReason, Side,
@@ -230,8 +230,9 @@ impl Policy for Algorithm1<'_> {
 
         // (4) Step size: Eq. (11) or the fixed step.
         let delta = if self.improvements.adaptive {
-            let rho_min = obstacles.nearest_distance_capped(q).max(0.0);
-            params.step_min + (params.step_max - params.step_min) * (rho_min / params.rho0).min(1.0)
+            let rho_min = max_num(obstacles.nearest_distance_capped(q), 0.0);
+            params.step_min
+                + (params.step_max - params.step_min) * min_num(rho_min / params.rho0, 1.0)
         } else {
             params.step_fixed
         };
@@ -270,7 +271,7 @@ fn free_length(from: DVec2, dir: DVec2, len: f64, bounds: &Bounds, obstacles: &O
     let mut free = len;
     obstacles.for_each_near_segment(from, to, |o| {
         if let Some(s) = segment_circle_entry(from, to, o) {
-            free = free.min(s);
+            free = min_num(free, s);
         }
     });
     // Distance to the bounds along the ray (from is inside or on them while planning).
@@ -279,9 +280,9 @@ fn free_length(from: DVec2, dir: DVec2, len: f64, bounds: &Bounds, obstacles: &O
         (from.y, dir.y, bounds.min.y, bounds.max.y),
     ] {
         if d > 0.0 {
-            free = free.min(((hi - p) / d).max(0.0));
+            free = min_num(free, max_num((hi - p) / d, 0.0));
         } else if d < 0.0 {
-            free = free.min(((lo - p) / d).max(0.0));
+            free = min_num(free, max_num((lo - p) / d, 0.0));
         }
     }
     free

@@ -53,3 +53,11 @@ test('a flat result of another layout version is refused with a clear message', 
   f[0] = 99;
   assert.throws(() => read(f), /a flat result of layout 99; this page reads layout 1/);
 });
+
+test('a module whose layout lists other metrics or toggles is refused with a clear message', () => {
+  const layout = flatLayout();
+  const more = { ...layout, metrics: [...layout.metrics, ['new_metric', 'number']] };
+  assert.throws(() => makeReader(more), /the wasm module lists the metrics .*new_metric.*; www\/js\/flat\.js reads/);
+  const swapped = { ...layout, toggles: [...layout.toggles].reverse() };
+  assert.throws(() => makeReader(swapped), /the wasm module lists the toggles/);
+});

@@ -4,12 +4,54 @@
 // `planPacked()` (the same keys in the same order, the same numbers; path, steps and times as
 // Float64Array views of the one array). Owns nothing. Used by the planning worker and by
 // `make bench-wasm`; tests/node/flat.test.mjs checks it against `planPacked()`.
+//
+// The metrics and toggles are built as object literals (a fixed shape, a tenth of the time of
+// adding keys one by one, which cost 0.6 µs a plan); `makeReader` checks that the module's
+// layout lists the same names in the same order, so a module with a new metric is refused
+// with a clear message until this file reads it too.
+const METRICS = [['success', 'bool'], ['length', 'number'], ['smoothness', 'number'], ['min_clearance', 'null'],
+  ['steps', 'number'], ['time_ms', 'number'], ['inside_bounds', 'bool'], ['points_outside', 'number'],
+  ['segments_clear', 'bool'], ['goal_gap', 'number'], ['strict_success', 'bool'], ['shortest_length', 'null'],
+  ['length_ratio', 'null'], ['max_curvature', 'number'], ['arrival_time', 'optional'], ['earliest_arrival', 'optional'],
+  ['time_ratio', 'optional']];
+const TOGGLES = ['field', 'subgoal', 'adaptive', 'bounded', 'sliding', 'walls', 'damping', 'inflate', 'sensing', 'tangent', 'follow', 'waypoints'];
+const IMPROVEMENT_KEYS = ['field', 'subgoal', 'adaptive', 'bounded', 'walls', 'sliding', 'damping', 'inflate', 'sensing', 'tangent', 'follow', 'waypoints'];
+
+const nul = (v) => (Number.isNaN(v) ? null : v); // NaN stands for null
+const bit = (bits, i) => ((bits >>> i) & 1) === 1;
+
+// The metrics at offset `o` (the order of METRICS; an absent optional metric is NaN).
+function metricsAt(f, o) {
+  const m = {
+    success: f[o] !== 0, length: f[o + 1], smoothness: f[o + 2], min_clearance: nul(f[o + 3]), steps: f[o + 4],
+    time_ms: f[o + 5], inside_bounds: f[o + 6] !== 0, points_outside: f[o + 7], segments_clear: f[o + 8] !== 0,
+    goal_gap: f[o + 9], strict_success: f[o + 10] !== 0, shortest_length: nul(f[o + 11]), length_ratio: nul(f[o + 12]),
+    max_curvature: f[o + 13],
+  };
+  if (!Number.isNaN(f[o + 14])) m.arrival_time = f[o + 14];
+  if (!Number.isNaN(f[o + 15])) m.earliest_arrival = f[o + 15];
+  if (!Number.isNaN(f[o + 16])) m.time_ratio = f[o + 16];
+  return m;
+}
+
+// The toggles in the key order of a result's `improvements` (IMPROVEMENT_KEYS; bits in TOGGLES order).
+const improvementsOf = (b) => ({
+  field: bit(b, 0), subgoal: bit(b, 1), adaptive: bit(b, 2), bounded: bit(b, 3), walls: bit(b, 5), sliding: bit(b, 4),
+  damping: bit(b, 6), inflate: bit(b, 7), sensing: bit(b, 8), tangent: bit(b, 9), follow: bit(b, 10), waypoints: bit(b, 11),
+});
+
+const same = (a, b) => JSON.stringify(a) === JSON.stringify(b);
+
 export function makeReader(layout) {
   const H = layout.head;
   const E = layout.event;
   const M = layout.metrics.length;
-  const bitOf = new Map(layout.toggles.map((t, i) => [t, i]));
-  const keys = layout.improvementKeys.map((k) => [k, bitOf.get(k)]);
+  for (const [what, mine, theirs] of [['metrics', METRICS, layout.metrics], ['toggles', TOGGLES, layout.toggles],
+    ['improvement keys', IMPROVEMENT_KEYS, layout.improvementKeys]]) {
+    if (!same(mine, theirs)) {
+      throw new Error(`the wasm module lists the ${what} ${JSON.stringify(theirs)}; www/js/flat.js reads ${JSON.stringify(mine)} (update flat.js with the module)`);
+    }
+  }
   const point = (f, i) => [f[i], f[i + 1]];
   const event = (f, o) => {
     const kind = layout.events[f[o]];
@@ -33,19 +75,10 @@ export function makeReader(layout) {
   return function read(f) {
     if (f[0] !== layout.version) throw new Error(`a flat result of layout ${f[0]}; this page reads layout ${layout.version} (rebuild with make build)`);
     const bits = f[2];
-    const improvements = {};
-    for (const [k, b] of keys) improvements[k] = ((bits >>> b) & 1) === 1;
-    const planner = f[1] >= 0 ? layout.planners[f[1]] : layout.toggles.filter((t, i) => ((bits >>> i) & 1) === 1).join('+');
+    const improvements = improvementsOf(bits);
+    const planner = f[1] >= 0 ? layout.planners[f[1]] : TOGGLES.filter((t, i) => bit(bits, i)).join('+');
     const n = f[4]; const ns = f[5]; const nt = f[6]; const ne = f[7];
-    const metrics = {};
-    for (let k = 0; k < M; k++) {
-      const [name, how] = layout.metrics[k];
-      const v = f[H + k];
-      if (how === 'bool') metrics[name] = v !== 0;
-      else if (how === 'null') metrics[name] = Number.isNaN(v) ? null : v;
-      else if (how === 'optional') { if (!Number.isNaN(v)) metrics[name] = v; }
-      else metrics[name] = v;
-    }
+    const metrics = metricsAt(f, H);
     const events = new Array(ne);
     let o = H + M;
     for (let k = 0; k < ne; k++, o += E) events[k] = event(f, o);
