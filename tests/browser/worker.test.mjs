@@ -25,15 +25,22 @@ async function observeLongTasks(page) {
   });
 }
 
-async function dragMoves(page, from, moves, frames = 1) {
+// Press at `from`, make `moves` mouse moves (each followed by `frames` animation frames) and
+// release; resolves to the milliseconds the moves took. Chromium acknowledges a move once the
+// page has handled it, at its next frame, so `frames = 0` drives the moves as fast as the page
+// takes them (a mouse sending a move every frame). `hover: true` moves without pressing.
+async function dragMoves(page, from, moves, frames = 1, { hover = false } = {}) {
   const a = await page.evaluate((p) => window.playground.worldToClient(p), from);
   await page.mouse.move(a[0], a[1]);
-  await page.mouse.down();
+  if (!hover) await page.mouse.down();
+  const t0 = Date.now();
   for (let i = 1; i <= moves; i++) {
     await page.mouse.move(a[0] + 60 * Math.sin(i / 7), a[1] + 40 * Math.sin(i / 11));
     for (let f = 0; f < frames; f++) await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r())));
   }
-  await page.mouse.up();
+  const ms = Date.now() - t0;
+  if (!hover) await page.mouse.up();
+  return ms;
 }
 
 test('the hook appears only once the first plan is on screen', async () => {
@@ -300,23 +307,33 @@ async function frameBudgetRun() {
     report.clouds[n] = { frames: tt.length, latency_ms: pick(tt, 'latency'), plan_ms: pick(tt, 'plan'), field_ms: pick(tt, 'field'), draw_ms: pick(tt, 'draw') };
   }
   // A 30-move mouse drag of an obstacle in S3 while traditional APF plans 10^6 steps: how
-  // long the page takes to take the 30 moves (each followed by a frame).
+  // long the page takes to take the 30 moves, driven two ways: each move followed by a frame
+  // (`deliver_ms`, the protocol of the issue's 6.6 s), and move after move as the page takes
+  // them (`deliver_direct_ms`: Chromium acknowledges a move at the page's next frame, as a
+  // mouse that moves every frame). Each beside its floor, the same loop hovering over the
+  // idle page, and the same drag at the default budget.
   await selectScenario(page, 's3_u_trap.json');
   await page.getByRole('button', { name: 'Traditional' }).click();
   await settle(page);
-  // The same 30 moves at the default budget first: what the drive and the frames cost alone.
-  const s3a = await settledState(page);
-  const tb = Date.now();
-  await dragMoves(page, s3a.scene.obstacles[0].center, 30);
-  const baseline = Date.now() - tb;
-  await page.evaluate(() => window.playground.undo());
+  const s3 = await settledState(page);
+  const at = s3.scene.obstacles[0].center;
+  const beside = [at[0] + 4, at[1] + 4];
+  const drag = async (frames) => { const ms = await dragMoves(page, at, 30, frames); await settle(page); await page.evaluate(() => window.playground.undo()); await settle(page); return ms; };
+  const r = { moves: 30, hover_ms: await dragMoves(page, beside, 30, 1, { hover: true }), hover_direct_ms: await dragMoves(page, beside, 30, 0, { hover: true }) };
+  r.default_budget_ms = await drag(1);
+  r.default_budget_direct_ms = await drag(0);
   await setParam(page, 'max_iterations', 1000000);
   await settle(page);
-  const s3 = await settledState(page);
+  // (The 10^6-point path stays on the page: no getState() copy of it before the drags.)
+  const p0 = await page.evaluate(() => window.playground.pipeline());
   await page.evaluate(() => { window.__longTasks.length = 0; });
-  const t0 = Date.now();
-  await dragMoves(page, s3.scene.obstacles[0].center, 30);
-  report.s3_budget_drag = { moves: 30, deliver_ms: Date.now() - t0, default_budget_ms: baseline, long_tasks: await page.evaluate(() => window.__longTasks.splice(0)) };
+  r.deliver_ms = await drag(1);
+  r.deliver_direct_ms = await drag(0);
+  r.long_tasks = await page.evaluate(() => window.__longTasks.splice(0));
+  const p1 = await page.evaluate(() => window.playground.pipeline());
+  r.plans_deferred = p1.deferred - p0.deferred;
+  r.worker_restarts = p1.restarts - p0.restarts;
+  report.s3_budget_drag = r;
   await settle(page);
   assert.deepEqual(errors, []);
   await page.context().close();
