@@ -91,3 +91,31 @@ test('while a drag moves, a long path crosses as its decimation and the full pat
   assert.equal(s1.result.path.length, s1.result.metrics.steps + 1, 'every point of the full path');
   assert.deepEqual(errors, [], 'no page errors');
 });
+
+// A run stuck in a trap retraces a few segments thousands of times; the map strokes each
+// distinct segment once (the same pixels: a stroke covers the union of its segments).
+test('a run stuck in a trap strokes its distinct segments only', async () => {
+  const { page, errors } = await session.openPage();
+  await selectScenario(page, 's3_u_trap.json');
+  await page.evaluate(() => window.playground.setPlanner('traditional'));
+  await settle(page);
+  const r = await page.evaluate(() => {
+    const st = window.playground.getState();
+    const rect = document.getElementById('scene').getBoundingClientRect();
+    const q = 16 * (window.devicePixelRatio || 1);
+    const key = (p) => { const [x, y] = window.playground.worldToClient(p); return `${Math.round((x - rect.left) * q)},${Math.round((y - rect.top) * q)}`; };
+    const keys = st.result.path.map(key);
+    const distinct = new Set();
+    for (let i = 1; i < keys.length; i++) distinct.add([keys[i - 1], keys[i]].sort().join(' '));
+    return { segments: st.result.path.length - 1, distinct: distinct.size, drawn: window.playground.renders().at(-1).segments };
+  });
+  assert.ok(r.segments >= 2000 && r.distinct < r.segments / 10, `traditional APF oscillates in S3's trap: ${r.distinct} distinct of ${r.segments} segments`);
+  assert.equal(r.drawn, r.distinct, `strokes each distinct segment once (${r.drawn} stroked, ${r.distinct} distinct)`);
+  // A path that never retraces itself is stroked whole.
+  await page.evaluate(() => window.playground.setPlanner('improved'));
+  await settle(page);
+  const imp = await page.evaluate(() => ({ n: window.playground.getState().result.path.length, drawn: window.playground.renders().at(-1).segments }));
+  assert.equal(imp.drawn, imp.n - 1, `improved APF's path: ${imp.drawn} of ${imp.n - 1} segments stroked`);
+  assert.deepEqual(errors, []);
+  await page.context().close();
+});

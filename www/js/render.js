@@ -85,7 +85,7 @@ export function paint() {
     // The force parts at the robot, drawn to scale as arrows during playback.
     robotForces: showRobot && forceOk(robot.index) ? { ...results.force, kind: fieldKind() } : null,
   };
-  draw($('scene').getContext('2d'), canvasState.view, frame);
+  const drawn = draw($('scene').getContext('2d'), canvasState.view, frame);
   canvasState.lastFrame = frame;
   paintSplit(frame, ok);
   canvasState.lastHeatOk = heat;
@@ -93,7 +93,7 @@ export function paint() {
   document.body.dataset.drawnVersion = String(model.version);
   document.body.dataset.pathShown = String(ok && !ui.hidePlan);
   renderLog.push({ version: model.version, path: ok ? results.resultVersion : null, heat: heat ? results.heatVersion : null,
-    rrt: rrt ? results.rrtVersion : null });
+    rrt: rrt ? results.rrtVersion : null, segments: drawn.segments });
   if (renderLog.length > 2000) renderLog.shift();
   return performance.now() - t0;
 }

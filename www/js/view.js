@@ -2,6 +2,9 @@
 // the planning worker (paths, events, the heat-map bitmap painted by Rust, force grids).
 // Paths are flat Float64Arrays [x0, y0, x1, y1, ...] (the packed results of the wasm API).
 import { cspaceGrowth } from './util.js';
+import { uniqueSegments } from './segments.js';
+
+let segXY = new Float64Array(0); // the path's segments in canvas px, reused from frame to frame
 
 // Point i of a flat path.
 export const pointAt = (flat, i) => [flat[2 * i], flat[2 * i + 1]];
@@ -141,6 +144,8 @@ const FORCE_PX = 70; // the longest force arrow at the robot, in CSS px
 export function draw(ctx, view, s) {
   const { scene, params, layers } = s;
   const { dpr } = view;
+  // What was drawn: `segments`, the path segments stroked (distinct ones only).
+  const info = { segments: 0 };
   ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
   ctx.clearRect(0, 0, ctx.canvas.width / dpr, ctx.canvas.height / dpr);
   ctx.fillStyle = '#eef1f4';
@@ -314,15 +319,22 @@ export function draw(ctx, view, s) {
       const b = adaptive ? bins.bin(res.steps[j - 1]) : 0;
       bands[b].push(i, j);
     }
+    // Each band strokes its distinct segments only (segments.js: a run stuck in a trap
+    // retraces a few segments thousands of times; the same pixels, a fraction of the work).
     bands.forEach((segs, b) => {
       if (!segs.length) return;
       ctx.strokeStyle = adaptive ? binColor(b, nb) : '#d62828';
-      ctx.beginPath();
-      for (let q = 0; q < segs.length; q += 2) {
-        const [ax, ay] = view.toPx(pointAt(res.path, segs[q]));
-        const [bx, by] = view.toPx(pointAt(res.path, segs[q + 1]));
-        ctx.moveTo(ax, ay); ctx.lineTo(bx, by);
+      const n = segs.length / 2;
+      if (segXY.length < 4 * n) segXY = new Float64Array(4 * n);
+      for (let q = 0; q < n; q++) {
+        const [ax, ay] = view.toPx(pointAt(res.path, segs[2 * q]));
+        const [bx, by] = view.toPx(pointAt(res.path, segs[2 * q + 1]));
+        segXY[4 * q] = ax; segXY[4 * q + 1] = ay; segXY[4 * q + 2] = bx; segXY[4 * q + 3] = by;
       }
+      const m = uniqueSegments(segXY, n, 16 * dpr);
+      info.segments += m;
+      ctx.beginPath();
+      for (let q = 0; q < m; q++) { ctx.moveTo(segXY[4 * q], segXY[4 * q + 1]); ctx.lineTo(segXY[4 * q + 2], segXY[4 * q + 3]); }
       ctx.stroke();
     });
     ctx.restore();
@@ -478,6 +490,7 @@ export function draw(ctx, view, s) {
       for (const [, v, color] of parts) arrow(ctx, x, y, (v[0] / top) * FORCE_PX, -(v[1] / top) * FORCE_PX, color, 2.5);
     }
   }
+  return info;
 }
 
 // Colour of step-size bin b of n: orange (short steps, near obstacles) to deep blue (long).
