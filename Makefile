@@ -97,7 +97,8 @@ bench-faithful:
 # The page's frame budget (issue 19): five runs of the browser benchmark, medians written to
 # artifacts/browser/frame-budget.json (about 3 minutes; run on a quiet machine).
 bench-frames: tools-browser build
-	APF_FRAME_RUNS=5 node --test --test-concurrency=1 --test-name-pattern="frame budget" tests/browser/worker.test.mjs
+	cargo run --release --example bench_native > target/bench_native.json
+	APF_FRAME_RUNS=5 APF_NATIVE=target/bench_native.json node --test --test-concurrency=1 --test-name-pattern="frame budget" tests/browser/worker.test.mjs
 
 bench-yardstick: wasm-node
 	cargo run --release --example yardstick_scenes > target/yardstick-native.json

@@ -354,14 +354,69 @@ function medianReport(runs) {
   return merge(runs);
 }
 
+// Every plan of the paper's scenarios in the page's own wasm build (Chromium, main thread)
+// against native (`examples/bench_native.rs`, whose JSON APF_NATIVE names): planFlat() read back
+// by www/js/flat.js, the protocol of examples/node/bench.mjs (a warm-up of at least 200 runs
+// and 250 ms a cell, the median of the rounds) but for the samples, batches of calls, since
+// the page's clock is coarse, and a round of warm-up then five measured rounds (the figures
+// of a browser page move more).
+async function wasmVsNative(nativeFile) {
+  const native = JSON.parse(readFileSync(nativeFile, 'utf8'));
+  const { page, errors } = await session.openPage();
+  const out = await page.evaluate(async (native) => {
+    const { default: init, World, flatLayout } = await import('/pkg/apf.js');
+    await init();
+    const { makeReader } = await import('/js/flat.js');
+    const read = makeReader(flatLayout());
+    // The page's clock ticks in 100 µs (no cross-origin isolation), so a sample is the mean of
+    // a batch of calls lasting at least 5 ms, and the figure the median of 101 batches.
+    const medianUs = (f, warmMs) => {
+      const until = performance.now() + warmMs;
+      for (let i = 0; i < 200 || performance.now() < until; i++) f();
+      let k = 1;
+      for (;;) { const c = performance.now(); for (let j = 0; j < k; j++) f(); if (performance.now() - c >= 5) break; k *= 2; }
+      const t = [];
+      for (let b = 0; b < 101; b++) { const c = performance.now(); for (let j = 0; j < k; j++) f(); t.push((performance.now() - c) * 1e3 / k); }
+      t.sort((a, b) => a - b);
+      return t[t.length >> 1];
+    };
+    const cells = [];
+    for (const name of Object.keys(native)) {
+      const text = await (await fetch(`/scenarios/${name}.json`)).text();
+      for (const [label, on] of [['traditional', false], ['improved', true]]) {
+        const world = new World(text);
+        world.setImprovements(on, on, on);
+        cells.push({ name, label, f: () => read(world.planFlat()), us: [] });
+      }
+    }
+    // A round over every cell to warm up (250 ms each, not kept; it also lets the browser
+    // finish tearing down the pages before), then five measured rounds.
+    for (const c of cells) medianUs(c.f, 250);
+    for (let r = 0; r < 5; r++) for (const c of cells) c.us.push(medianUs(c.f, 0));
+    const res = {};
+    for (const c of cells) {
+      const inPage = [...c.us].sort((a, b) => a - b)[2];
+      const n = native[c.name][c.label];
+      (res[c.name] ??= {})[c.label] = { native_us: +n.toFixed(2), page_us: +inPage.toFixed(2), ratio: +(inPage / n).toFixed(2) };
+    }
+    return res;
+  }, native);
+  assert.deepEqual(errors, []);
+  await page.context().close();
+  const ratios = Object.values(out).flatMap((r) => Object.values(r).map((c) => c.ratio));
+  return { protocol: 'planFlat() + read in the page (main thread) vs native plan(); after a warm-up round, median of 5 rounds of the median of 101 batches of at least 5 ms', max_ratio: Math.max(...ratios), plans: out };
+}
+
 // Figures, not a timed assertion. `make test` runs it once; `make bench-frames` runs it five
-// times (APF_FRAME_RUNS=5), the protocol of issue 19, and writes the medians over the runs.
+// times (APF_FRAME_RUNS=5), the protocol of issue 19, and writes the medians over the runs,
+// with every plan in the page's wasm against native when APF_NATIVE names bench_native's JSON.
 test('frame budget: S5 drag and obstacle clouds (figures for the README)', async () => {
   const n = Math.max(1, Number(process.env.APF_FRAME_RUNS ?? 1));
   const runs = [];
   for (let k = 0; k < n; k++) runs.push(await frameBudgetRun());
   const report = { runs: n, machine: `${os.cpus().length} cores, ${os.cpus()[0]?.model ?? 'unknown CPU'}, headless Chromium --disable-gpu`,
     median: medianReport(runs), each: runs };
+  if (process.env.APF_NATIVE) report.wasm_vs_native = await wasmVsNative(process.env.APF_NATIVE);
   writeFileSync(`${artifacts}/frame-budget.json`, JSON.stringify(report, null, 2));
   console.log(`frame budget (median of ${n}): ${JSON.stringify(report.median)}`);
 });
