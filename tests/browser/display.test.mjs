@@ -116,6 +116,12 @@ test('a run stuck in a trap strokes its distinct segments only', async () => {
   await settle(page);
   const imp = await page.evaluate(() => ({ n: window.playground.getState().result.path.length, drawn: window.playground.renders().at(-1).segments }));
   assert.equal(imp.drawn, imp.n - 1, `improved APF's path: ${imp.drawn} of ${imp.n - 1} segments stroked`);
+  // The dashed Compare ghost of the traditional run skips its repeats too.
+  await page.getByLabel(/Compare traditional/).check();
+  await settle(page);
+  const ghosts = await page.evaluate(() => window.playground.renders().at(-1).ghostSegments);
+  assert.ok(ghosts > r.distinct && ghosts < r.segments / 3,
+    `the ghosts stroke ${ghosts} segments (the traditional ghost alone has ${r.segments}, ${r.distinct} of them distinct)`);
   assert.deepEqual(errors, []);
   await page.context().close();
 });

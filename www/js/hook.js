@@ -102,8 +102,9 @@ export function installHook(app) {
     yardstick: () => settled().then(() => (resultOk() ? results.result.metrics.shortest_length ?? null : null)),
     // Resolves when no job is pending and the current scene's plan is drawn.
     settled,
-    // The last repaints: {version, path, heat, rrt, segments}, each the version of what was
-    // drawn; `segments` (ours, issue 19): the path segments stroked, distinct ones only.
+    // The last repaints: {version, path, heat, rrt, segments, ghostSegments}, each the version
+    // of what was drawn; `segments` / `ghostSegments` (ours, issue 19): the segments stroked of
+    // the path / of the Compare ghosts and the yardstick, distinct ones only.
     renders: () => renderLog.slice(),
     // Stop a long plan now (as the Cancel button does).
     cancel: () => app.cancel(),

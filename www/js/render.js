@@ -93,7 +93,7 @@ export function paint() {
   document.body.dataset.drawnVersion = String(model.version);
   document.body.dataset.pathShown = String(ok && !ui.hidePlan);
   renderLog.push({ version: model.version, path: ok ? results.resultVersion : null, heat: heat ? results.heatVersion : null,
-    rrt: rrt ? results.rrtVersion : null, segments: drawn.segments });
+    rrt: rrt ? results.rrtVersion : null, segments: drawn.segments, ghostSegments: drawn.ghostSegments });
   if (renderLog.length > 2000) renderLog.shift();
   return performance.now() - t0;
 }

@@ -44,23 +44,39 @@ function stepColor(t) {
   return `rgb(${c[0]},${c[1]},${c[2]})`;
 }
 
+// A path as one dashed or solid line. Its distinct segments only (segments.js): where a run
+// retraces itself (a ghost of traditional APF stuck in a trap) the repeats are skipped and the
+// line goes on from the next new segment; a path that never retraces is one unbroken line as
+// before. Returns the segments stroked.
 function polyline(ctx, view, path, style, width, dash = []) {
   const n = pointCount(path);
-  if (n < 2) return;
+  if (n < 2) return 0;
+  const k = Math.max(1, Math.ceil(n / 6000)); // see the main path below
+  const idx = [];
+  for (let i = 0; i < n; i += k) idx.push(i);
+  idx.push(n - 1);
+  const segs = idx.length - 1;
+  if (segXY.length < 4 * segs) segXY = new Float64Array(4 * segs);
+  let [px, py] = view.toPx(pointAt(path, 0));
+  for (let q = 0; q < segs; q++) {
+    const [x, y] = view.toPx(pointAt(path, idx[q + 1]));
+    segXY[4 * q] = px; segXY[4 * q + 1] = py; segXY[4 * q + 2] = x; segXY[4 * q + 3] = y;
+    px = x; py = y;
+  }
+  const m = uniqueSegments(segXY, segs, 16 * view.dpr);
   ctx.save();
   ctx.strokeStyle = style;
   ctx.lineWidth = width;
   ctx.setLineDash(dash);
   ctx.beginPath();
-  const k = Math.max(1, Math.ceil(n / 6000)); // see the main path below
-  for (let i = 0; i < n; i += k) {
-    const [x, y] = view.toPx(pointAt(path, i));
-    if (i === 0) ctx.moveTo(x, y); else ctx.lineTo(x, y);
+  for (let q = 0; q < m; q++) {
+    const o = 4 * q;
+    if (q === 0 || segXY[o] !== segXY[o - 2] || segXY[o + 1] !== segXY[o - 1]) ctx.moveTo(segXY[o], segXY[o + 1]);
+    ctx.lineTo(segXY[o + 2], segXY[o + 3]);
   }
-  const [ex, ey] = view.toPx(pointAt(path, n - 1));
-  ctx.lineTo(ex, ey);
   ctx.stroke();
   ctx.restore();
+  return m;
 }
 
 // Markers closer than this (px) are thinned when a run has many traps.
@@ -144,8 +160,8 @@ const FORCE_PX = 70; // the longest force arrow at the robot, in CSS px
 export function draw(ctx, view, s) {
   const { scene, params, layers } = s;
   const { dpr } = view;
-  // What was drawn: `segments`, the path segments stroked (distinct ones only).
-  const info = { segments: 0 };
+  // What was drawn: the path's and the ghosts' segments stroked (distinct ones only).
+  const info = { segments: 0, ghostSegments: 0 };
   ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
   ctx.clearRect(0, 0, ctx.canvas.width / dpr, ctx.canvas.height / dpr);
   ctx.fillStyle = '#eef1f4';
@@ -341,7 +357,7 @@ export function draw(ctx, view, s) {
   }
 
   // Compare ghosts and the yardstick over the current path (dashed, so both stay visible).
-  for (const g of s.ghosts) polyline(ctx, view, g.path, g.color, g.width ?? 2.5, g.dash ?? [7, 5]);
+  for (const g of s.ghosts) info.ghostSegments += polyline(ctx, view, g.path, g.color, g.width ?? 2.5, g.dash ?? [7, 5]);
 
   if (layers.events && res) {
     // During playback a trap appears when the robot gets there and stays highlighted until
