@@ -31,6 +31,7 @@ const LAYERS: &[&str] = &[
     "sim::vehicle",
     "vehicle",
     // The planners and their one registry.
+    "planners::disc_grid",
     "planners::shortest",
     "planners::spacetime",
     "planners::rrt",
