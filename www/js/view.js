@@ -11,6 +11,18 @@ export const pointAt = (flat, i) => [flat[2 * i], flat[2 * i + 1]];
 // Number of points of a flat path.
 export const pointCount = (flat) => flat.length >> 1;
 
+// The segments `pairs` ([i0, j0, i1, j1, ...], point indices of `path`) in canvas px, the
+// distinct ones first in segXY (segments.js, ends compared at 1/16 device px); returns their count.
+function distinctSegments(view, path, pairs) {
+  const n = pairs.length >> 1;
+  if (segXY.length < 4 * n) segXY = new Float64Array(4 * n);
+  for (let q = 0; q < n; q++) {
+    const [ax, ay] = view.toPx(pointAt(path, pairs[2 * q]));
+    const [bx, by] = view.toPx(pointAt(path, pairs[2 * q + 1]));
+    segXY[4 * q] = ax; segXY[4 * q + 1] = ay; segXY[4 * q + 2] = bx; segXY[4 * q + 3] = by;
+  }
+  return uniqueSegments(segXY, n, 16 * view.dpr);
+}
 
 // CSS px around the bounds (less on a narrow screen, where the map should fill the width).
 const margin = (w) => (w < 500 ? 4 : 14);
@@ -52,18 +64,11 @@ function polyline(ctx, view, path, style, width, dash = []) {
   const n = pointCount(path);
   if (n < 2) return 0;
   const k = Math.max(1, Math.ceil(n / 6000)); // see the main path below
-  const idx = [];
-  for (let i = 0; i < n; i += k) idx.push(i);
-  idx.push(n - 1);
-  const segs = idx.length - 1;
-  if (segXY.length < 4 * segs) segXY = new Float64Array(4 * segs);
-  let [px, py] = view.toPx(pointAt(path, 0));
-  for (let q = 0; q < segs; q++) {
-    const [x, y] = view.toPx(pointAt(path, idx[q + 1]));
-    segXY[4 * q] = px; segXY[4 * q + 1] = py; segXY[4 * q + 2] = x; segXY[4 * q + 3] = y;
-    px = x; py = y;
-  }
-  const m = uniqueSegments(segXY, segs, 16 * view.dpr);
+  const pairs = [];
+  let last = 0;
+  for (let i = k; i < n; i += k) { pairs.push(last, i); last = i; }
+  pairs.push(last, n - 1);
+  const m = distinctSegments(view, path, pairs);
   ctx.save();
   ctx.strokeStyle = style;
   ctx.lineWidth = width;
@@ -340,14 +345,7 @@ export function draw(ctx, view, s) {
     bands.forEach((segs, b) => {
       if (!segs.length) return;
       ctx.strokeStyle = adaptive ? binColor(b, nb) : '#d62828';
-      const n = segs.length / 2;
-      if (segXY.length < 4 * n) segXY = new Float64Array(4 * n);
-      for (let q = 0; q < n; q++) {
-        const [ax, ay] = view.toPx(pointAt(res.path, segs[2 * q]));
-        const [bx, by] = view.toPx(pointAt(res.path, segs[2 * q + 1]));
-        segXY[4 * q] = ax; segXY[4 * q + 1] = ay; segXY[4 * q + 2] = bx; segXY[4 * q + 3] = by;
-      }
-      const m = uniqueSegments(segXY, n, 16 * dpr);
+      const m = distinctSegments(view, res.path, segs);
       info.segments += m;
       ctx.beginPath();
       for (let q = 0; q < m; q++) { ctx.moveTo(segXY[4 * q], segXY[4 * q + 1]); ctx.lineTo(segXY[4 * q + 2], segXY[4 * q + 3]); }

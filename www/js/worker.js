@@ -183,30 +183,28 @@ function planJob(job, t0, tLoad) {
   // view plays them step by step (`wants.compareFull`).
   const give = (r, full = w.full !== false) => {
     if (!r) return r;
-    const n = r.path.length >> 1;
     const times = r.times || new Float64Array(0);
-    let out;
-    if (n > DISPLAY_MIN) {
+    let display = null;
+    if ((r.path.length >> 1) > DISPLAY_MIN) {
       const b = meta.bounds;
       const tolerance = Math.max(b[2] - b[0], b[3] - b[1]) / DISPLAY_PIXELS;
       const keep = Uint32Array.from((r.events || []).map((e) => e.step).filter((k) => Number.isInteger(k) && k >= 0));
-      const display = decimatePath(r.path, keep, tolerance);
-      if (!full) {
-        const m = display.length;
-        const path = new Float64Array(2 * m); const steps = new Float64Array(Math.max(0, m - 1)); const t = new Float64Array(times.length ? m : 0);
-        for (let q = 0; q < m; q++) {
-          const i = display[q];
-          path[2 * q] = r.path[2 * i]; path[2 * q + 1] = r.path[2 * i + 1];
-          if (q > 0) steps[q - 1] = r.steps[i - 1];
-          if (t.length) t[q] = times[i];
-        }
-        out = { ...r, path, steps, times: t, decimated: display };
-      } else {
-        out = { ...r, path: r.path.slice(), steps: r.steps.slice(), times: times.slice(), display };
-      }
+      display = decimatePath(r.path, keep, tolerance);
       transfer.push(display.buffer);
+    }
+    let out;
+    if (display && !full) {
+      const m = display.length;
+      const path = new Float64Array(2 * m); const steps = new Float64Array(Math.max(0, m - 1)); const t = new Float64Array(times.length ? m : 0);
+      for (let q = 0; q < m; q++) {
+        const i = display[q];
+        path[2 * q] = r.path[2 * i]; path[2 * q + 1] = r.path[2 * i + 1];
+        if (q > 0) steps[q - 1] = r.steps[i - 1];
+        if (t.length) t[q] = times[i];
+      }
+      out = { ...r, path, steps, times: t, decimated: display };
     } else {
-      out = { ...r, path: r.path.slice(), steps: r.steps.slice(), times: times.slice() };
+      out = { ...r, path: r.path.slice(), steps: r.steps.slice(), times: times.slice(), ...(display ? { display } : {}) };
     }
     transfer.push(out.path.buffer, out.steps.buffer, out.times.buffer);
     return out;
