@@ -32,6 +32,29 @@ struct Cli {
     command: Command,
 }
 
+/// `--planner`'s help, from the registry ([`crate::planners::PLANNERS`]).
+fn planner_help() -> String {
+    let names: Vec<&str> = crate::planners::PLANNERS.iter().map(|p| p.name).collect();
+    format!("Planner to run: {}", names.join(", "))
+}
+
+/// `--improvements`' help, from the toggle registry ([`crate::params::TOGGLE_INFO`]).
+fn toggles_help() -> String {
+    let of = |ours: bool| {
+        crate::params::TOGGLE_INFO
+            .iter()
+            .filter(|t| t.ours == ours)
+            .map(|t| t.name)
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    format!(
+        "APF toggles to switch on, overriding --planner's preset: any of {} (the paper's), {} (ours), a preset (all, robust, guided), or none",
+        of(false),
+        of(true)
+    )
+}
+
 fn parse_planner(text: &str) -> Result<Planner, String> {
     Planner::from_name(text).map_err(|e| e.to_string())
 }
@@ -76,13 +99,9 @@ enum Command {
     Plan {
         /// Scenario JSON file (the format of scenarios/*.json).
         file: PathBuf,
-        /// Planner to run: traditional, improved, rrt, shortest, robust or guided.
-        #[arg(long, default_value = "improved", value_parser = parse_planner)]
+        #[arg(long, default_value = "improved", value_parser = parse_planner, help = planner_help())]
         planner: Planner,
-        /// APF toggles to switch on, overriding --planner's preset: any of field, subgoal,
-        /// adaptive (the paper's), bounded, walls, damping, inflate, sensing, tangent, follow,
-        /// waypoints (ours), a preset (all, robust, guided), or none.
-        #[arg(long)]
+        #[arg(long, help = toggles_help())]
         improvements: Option<String>,
         /// Override a parameter, e.g. --param k_rep=100 (repeatable; applied after the file's).
         #[arg(long = "param", value_name = "NAME=VALUE")]
@@ -604,6 +623,9 @@ pub fn result_text(r: &PlanResult) -> String {
     );
     if let Some(last) = r.path.last() {
         out += &format!("end         ({:.3}, {:.3})\n", last.x, last.y);
+    }
+    if let Some(kept) = m.margin_kept {
+        out += &format!("margin      {kept:.3} m kept from the discs\n");
     }
     out += &format!(
         "yardstick   {}\nbounds      {}\nsegments    {}\n",

@@ -70,8 +70,13 @@ pub enum Error {
     #[error("step_min ({step_min}) must not exceed step_max ({step_max})")]
     StepRange { step_min: f64, step_max: f64 },
     /// A parameter name that does not exist.
-    #[error("unknown parameter `{0}`; known: k_att, k_rep, rho0, n, step_min, step_max, step_fixed, max_iterations, goal_tolerance, trap_window, trap_threshold, subgoal_distance, max_escape_steps, rrt_step, rrt_goal_bias, rrt_max_samples, safety_margin, sensing_radius, factor_distance, robot_radius, min_turn_radius, sensor_range, lidar_beams, lidar_noise, lidar_seed, robot_speed")]
-    UnknownParam(String),
+    #[error("unknown parameter `{name}`; known: {known}")]
+    UnknownParam {
+        /// The name asked for.
+        name: String,
+        /// Every parameter's name (`params::PARAM_NAMES`).
+        known: String,
+    },
     /// An obstacle index that does not exist.
     #[error("obstacle index {index} is out of range (the scene has {len} obstacles)")]
     IndexOutOfRange { index: usize, len: usize },

@@ -61,6 +61,11 @@ pub struct Metrics {
     /// yardstick's grid).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub time_ratio: Option<f64>,
+    /// Ours, runs with the `inflate` ingredient only: the safety margin (m) the run kept
+    /// from the discs: `safety_margin`, narrowed at a start or goal close to a disc, and for
+    /// `waypoints` to what the tightest passage of the way allows; absent from JSON otherwise.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub margin_kept: Option<f64>,
 }
 
 impl Metrics {
@@ -96,6 +101,7 @@ impl Metrics {
             arrival_time: None,
             earliest_arrival: None,
             time_ratio: None,
+            margin_kept: None,
         }
     }
 
@@ -149,7 +155,10 @@ pub fn segment_distance(a: DVec2, b: DVec2, c: DVec2) -> f64 {
 /// Sum of the segment lengths.
 #[must_use]
 pub fn path_length(path: &[DVec2]) -> f64 {
-    path.windows(2).map(|w| (w[1] - w[0]).length()).sum()
+    // From +0.0, not `Sum`'s -0.0: a path of one point is 0 m long, never "-0.0"; for any
+    // longer path the same bits (`0.0 + x == x` for every length).
+    path.windows(2)
+        .fold(0.0, |total, w| total + (w[1] - w[0]).length())
 }
 
 /// The path length, the smoothness and the largest curvature in one pass, each segment's

@@ -211,7 +211,7 @@ fn to_count(name: &str, value: f64, max: usize) -> Result<usize, Error> {
 }
 
 impl Params {
-    /// The value of parameter `name`, or [`Error::UnknownParam`].
+    /// The value of parameter `name`, or [`Error::UnknownParam`] (listing [`PARAM_NAMES`]).
     pub fn get(&self, name: &str) -> Result<f64, Error> {
         Ok(match name {
             "k_att" => self.k_att,
@@ -240,7 +240,7 @@ impl Params {
             "lidar_noise" => self.lidar_noise,
             "lidar_seed" => self.lidar_seed as f64,
             "robot_speed" => self.robot_speed,
-            other => return Err(Error::UnknownParam(other.to_string())),
+            other => return Err(Error::unknown_param(other)),
         })
     }
 
@@ -284,7 +284,7 @@ impl Params {
                 next.lidar_seed = to_whole(name, value, 0, u32::MAX as usize)? as u64;
             }
             "robot_speed" => next.robot_speed = value,
-            other => return Err(Error::UnknownParam(other.to_string())),
+            other => return Err(Error::unknown_param(other)),
         }
         next.validate()?;
         *self = next;
@@ -743,5 +743,16 @@ impl Improvements {
             .copied()
             .collect::<Vec<_>>()
             .join("+")
+    }
+}
+
+impl Error {
+    /// [`Error::UnknownParam`] for `name`, with the names of [`PARAM_NAMES`].
+    #[must_use]
+    pub fn unknown_param(name: &str) -> Self {
+        Error::UnknownParam {
+            name: name.to_string(),
+            known: PARAM_NAMES.join(", "),
+        }
     }
 }

@@ -592,3 +592,42 @@ fn the_field_follows_moving_discs_to_the_time_asked() {
     assert_eq!(at(&mut w, 0.0), start, "back at t = 0, the field as edited");
     assert!(message(w.set_field_time(-1.0).unwrap_err()).contains("finite number >= 0"));
 }
+
+/// The page's RRT layer (`planRrt`) judges a path among moving discs where the discs are at
+/// every instant, exactly as `planWith('rrt', seed)` and `apf plan --planner rrt` do (it
+/// used to judge at t = 0 only and call a colliding S7 path a strict success).
+#[test]
+fn plan_rrt_is_judged_over_time_among_moving_discs() {
+    for (name, text) in [
+        ("s7_crossing", include_str!("../scenarios/s7_crossing.json")),
+        ("s8_oncoming", include_str!("../scenarios/s8_oncoming.json")),
+    ] {
+        let w = World::new(JsValue::from_str(text)).unwrap();
+        for seed in [0.0, 1.0, 2.0] {
+            let layer = json(&w.plan_rrt(seed, None).unwrap())["result"].clone();
+            let with = json(&w.plan_with("rrt", Some(seed)).unwrap());
+            for key in [
+                "strict_success",
+                "min_clearance",
+                "segments_clear",
+                "length",
+            ] {
+                assert_eq!(
+                    layer["metrics"][key], with["metrics"][key],
+                    "{name} seed {seed}: planRrt's {key} must equal planWith('rrt')'s"
+                );
+            }
+            assert_eq!(layer["times"], with["times"], "{name}: the path's times");
+        }
+    }
+    let w = World::new(JsValue::from_str(include_str!(
+        "../scenarios/s7_crossing.json"
+    )))
+    .unwrap();
+    let m = json(&w.plan_rrt(0.0, None).unwrap())["result"]["metrics"].clone();
+    assert_eq!(
+        m["strict_success"], false,
+        "S7 seed 0: the RRT path is crossed by a moving disc (the CLI reports -0.046 m): {m}"
+    );
+    assert!(m["min_clearance"].as_f64().unwrap() < 0.0, "{m}");
+}

@@ -239,7 +239,8 @@ pub struct Context {
     /// Ours: the start heading (radians) for `min_turn_radius`; `None`: toward the goal.
     pub start_heading: Option<f64>,
     yardstick: OnceCell<Option<ShortestPath>>,
-    guidance: OnceCell<Option<ShortestPath>>,
+    /// The guidance path with the margin it keeps ([`guidance_path`]).
+    guidance: OnceCell<Option<(ShortestPath, f64)>>,
     earliest: OnceCell<Option<f64>>,
 }
 
@@ -339,10 +340,15 @@ impl Context {
     /// ([`Context::inherit_shortest`]); `None` when neither was computed and reachable.
     pub fn take_shortest(&mut self) -> Option<ShortestBasis> {
         let yardstick = self.yardstick.take().flatten();
-        let guidance = self.guidance.take().flatten().map(|g| {
-            let m = robust::effective_margin(self.start, self.goal, &self.obstacles, &self.params);
-            (g, m)
-        });
+        // A guidance path whose margin was narrowed to a passage is not kept: another
+        // scene may allow a wider one.
+        let nominal =
+            robust::effective_margin(self.start, self.goal, &self.obstacles, &self.params);
+        let guidance = self
+            .guidance
+            .take()
+            .flatten()
+            .filter(|(_, m)| m.to_bits() == nominal.to_bits());
         if yardstick.is_none() && guidance.is_none() {
             return None;
         }
@@ -384,7 +390,7 @@ impl Context {
             };
             let far = |o: &Obstacle| path.beyond_reach(s, g, &b, &grown(o));
             if m_now.to_bits() == m.to_bits() && differ_only_far(now, &before.discs, far) {
-                let _ = self.guidance.set(Some(path));
+                let _ = self.guidance.set(Some((path, m)));
             }
         }
         kept
@@ -415,7 +421,14 @@ impl Context {
     /// ([`YARDSTICK_MAX_OBSTACLES`]) and the goal is reachable.
     #[must_use]
     pub fn yardstick(&self) -> Option<f64> {
-        if self.obstacles.all().len() > YARDSTICK_MAX_OBSTACLES {
+        self.yardstick_up_to(YARDSTICK_MAX_OBSTACLES)
+    }
+
+    /// [`Context::yardstick`] for scenes of at most `max` obstacles (and never beyond
+    /// [`YARDSTICK_MAX_OBSTACLES`]).
+    #[must_use]
+    pub fn yardstick_up_to(&self, max: usize) -> Option<f64> {
+        if self.obstacles.all().len() > max.min(YARDSTICK_MAX_OBSTACLES) {
             return None;
         }
         self.shortest().ok().flatten().map(|p| p.length)
@@ -433,28 +446,51 @@ impl Context {
         })
     }
 
-    /// The guidance path of `waypoints`: the shortest path among the discs inflated by the
-    /// effective safety margin.
+    /// The guidance path of `waypoints` ([`guidance_path`]), computed once; `None` when no
+    /// way reaches the goal.
     pub fn guidance(&self) -> Result<Option<&ShortestPath>, Error> {
+        Ok(self.guidance_kept()?.map(|(p, _)| p))
+    }
+
+    /// [`Context::guidance`] with the safety margin the path keeps.
+    pub fn guidance_kept(&self) -> Result<Option<&(ShortestPath, f64)>, Error> {
         self.too_many_for_shortest()?;
         Ok(self
             .guidance
             .get_or_init(|| {
-                let m =
-                    robust::effective_margin(self.start, self.goal, &self.obstacles, &self.params);
-                let discs = crate::world::inflate(self.obstacles.all(), m);
-                shortest::shortest_in(self.start, self.goal, &self.bounds, &discs)
+                guidance_path(
+                    self.start,
+                    self.goal,
+                    &self.bounds,
+                    &self.obstacles,
+                    &self.params,
+                )
             })
             .as_ref())
     }
 
     /// Run `planner`; `toggles` overrides its preset (APF planners only), `seed` drives RRT.
-    /// Every result carries the yardstick when the scene is small enough.
+    /// Every result carries the yardstick when the scene is small enough
+    /// ([`YARDSTICK_MAX_OBSTACLES`]).
     pub fn run(
         &self,
         planner: Planner,
         toggles: Option<Improvements>,
         seed: u64,
+    ) -> Result<Run, Error> {
+        self.run_within(planner, toggles, seed, YARDSTICK_MAX_OBSTACLES)
+    }
+
+    /// [`Context::run`] with the yardstick computed only for scenes of at most
+    /// `yardstick_max` obstacles (the page's live plans keep a drag within a frame). Every
+    /// caller that runs a registry planner goes through here, so each result is judged the
+    /// same way (over time among moving discs, the yardsticks).
+    pub fn run_within(
+        &self,
+        planner: Planner,
+        toggles: Option<Improvements>,
+        seed: u64,
+        yardstick_max: usize,
     ) -> Result<Run, Error> {
         let info = planner.info();
         if toggles.is_some() && !info.toggles {
@@ -478,16 +514,25 @@ impl Context {
                     tree: r.tree,
                 }
             }
-            Planner::Shortest => Run {
-                result: shortest::plan_shortest(
+            Planner::Shortest => {
+                let clock = web_time::Instant::now();
+                let sp = self.shortest()?;
+                let mut result = shortest::plan_shortest(
                     self.start,
                     self.goal,
                     &self.bounds,
                     &self.obstacles,
-                    self.shortest()?,
-                ),
-                tree: Vec::new(),
-            },
+                    sp,
+                );
+                if sp.is_none() {
+                    // The search that proved the goal unreachable.
+                    result.metrics.time_ms = clock.elapsed().as_secs_f64() * 1e3;
+                }
+                Run {
+                    result,
+                    tree: Vec::new(),
+                }
+            }
             Planner::Spacetime => Run {
                 result: spacetime::plan_spacetime(&self.drive()),
                 tree: Vec::new(),
@@ -500,7 +545,9 @@ impl Context {
         if matches!(planner, Planner::Rrt | Planner::Shortest) {
             replay_over_time(&mut run.result, &self.drive());
         }
-        run.result.metrics.set_yardstick(self.yardstick());
+        run.result
+            .metrics
+            .set_yardstick(self.yardstick_up_to(yardstick_max));
         if self.drive().motion().moving() {
             let arrival = (run.result.outcome == Outcome::Reached)
                 .then(|| run.result.times.last().copied())
@@ -536,24 +583,82 @@ impl Context {
     }
 
     /// Our extended loop with `toggles` and `params` (the context's, or narrowed by a sensor).
+    /// With `waypoints` the guidance search counts in `time_ms`, and the margin is the one the
+    /// guidance path keeps ([`guidance_path`]).
     fn run_extended(&self, toggles: Improvements, params: &Params) -> Result<PlanResult, Error> {
+        let clock = web_time::Instant::now();
+        let mut kept = *params;
         let guidance = if toggles.waypoints {
-            match self.guidance()? {
-                Some(p) => Some(p.path.as_slice()),
-                None => return Ok(self.unreachable(toggles)),
+            match self.guidance_kept()? {
+                Some((p, m)) => {
+                    kept.safety_margin = *m;
+                    Some(p.path.as_slice())
+                }
+                None => return Ok(self.unreachable(toggles, clock)),
             }
         } else {
             None
         };
-        Ok(robust::plan_extended(
+        let mut result = robust::plan_extended(
             self.start,
             self.goal,
             &self.bounds,
             &self.obstacles,
-            params,
+            &kept,
             toggles,
             guidance,
-        ))
+        );
+        let retry = self.retry_margin(&result, toggles, &self.obstacles, &kept);
+        if let Some(m) = retry {
+            kept.safety_margin = m;
+            result = robust::plan_extended(
+                self.start,
+                self.goal,
+                &self.bounds,
+                &self.obstacles,
+                &kept,
+                toggles,
+                guidance,
+            );
+        }
+        if toggles.waypoints || retry.is_some() {
+            result.metrics.time_ms = clock.elapsed().as_secs_f64() * 1e3;
+        }
+        if toggles.inflate {
+            result.metrics.margin_kept = Some(robust::effective_margin(
+                self.start,
+                self.goal,
+                &self.obstacles,
+                &kept,
+            ));
+        }
+        Ok(result)
+    }
+
+    /// Ours: the narrowed margin to run a failed `inflate` run again with, when the discs
+    /// grown by its margin close every way that the discs themselves leave open (a
+    /// [`guidance_path`] narrower than the run's); `None` otherwise (the run reached, the
+    /// planner senses its discs by LiDAR, the scene is beyond the exact search, or the margin
+    /// closed nothing). `guided` is narrowed before it runs; `robust`, which needs no global
+    /// path, only after a run that did not reach.
+    fn retry_margin(
+        &self,
+        result: &PlanResult,
+        toggles: Improvements,
+        among: &ObstacleSet,
+        params: &Params,
+    ) -> Option<f64> {
+        if !toggles.inflate
+            || toggles.waypoints
+            || result.outcome == Outcome::Reached
+            || params.lidar_beams > 0
+            || among.all().len() > SHORTEST_MAX_OBSTACLES
+        {
+            return None;
+        }
+        let nominal = robust::effective_margin(self.start, self.goal, among, params);
+        let (_, m) = guidance_path(self.start, self.goal, &self.bounds, among, params)?;
+        (m < nominal).then_some(m)
     }
 
     /// The scene as the vehicle drives it.
@@ -577,6 +682,7 @@ impl Context {
     /// LiDAR the discs are perceived ([`perception`]) and, among moving ones, tracked
     /// ([`tracking`]).
     fn run_extended_vehicle(&self, toggles: Improvements) -> Result<PlanResult, Error> {
+        let clock = web_time::Instant::now();
         let p = &self.params;
         let motion = self.drive().motion();
         let mut narrowed = *p;
@@ -602,37 +708,109 @@ impl Context {
             if still.all().len() > SHORTEST_MAX_OBSTACLES {
                 self.too_many_for_shortest()?;
             }
-            let m = robust::effective_margin(self.start, self.goal, &still, p);
-            let discs = crate::world::inflate(still.all(), m);
-            match shortest::shortest_in(self.start, self.goal, &self.bounds, &discs) {
-                Some(path) => Some(path.path),
-                None => return Ok(self.unreachable(toggles)),
+            match guidance_path(self.start, self.goal, &self.bounds, &still, p) {
+                Some((path, m)) => {
+                    narrowed.safety_margin = m;
+                    Some(path.path)
+                }
+                None => return Ok(self.unreachable(toggles, clock)),
             }
         } else {
             None
         };
-        Ok(dynamic::plan_time_aware(
+        let mut result = dynamic::plan_time_aware(
             &self.drive(),
             &known,
             &narrowed,
             toggles,
             guidance.as_deref(),
-        ))
+        );
+        if let Some(m) = self.retry_margin(&result, toggles, &still, &narrowed) {
+            narrowed.safety_margin = m;
+            result = dynamic::plan_time_aware(
+                &self.drive(),
+                &known,
+                &narrowed,
+                toggles,
+                guidance.as_deref(),
+            );
+            result.metrics.time_ms = clock.elapsed().as_secs_f64() * 1e3;
+        }
+        if toggles.waypoints {
+            result.metrics.time_ms = clock.elapsed().as_secs_f64() * 1e3;
+        }
+        if toggles.inflate {
+            let m = robust::effective_margin(self.start, self.goal, &still, &narrowed);
+            result.metrics.margin_kept = Some(m);
+        }
+        Ok(result)
     }
 
-    fn unreachable(&self, toggles: Improvements) -> PlanResult {
+    /// The result of a run whose goal no path reaches, `time_ms` measured from `clock` (the
+    /// search that proved it).
+    fn unreachable(&self, toggles: Improvements, clock: web_time::Instant) -> PlanResult {
         let path = vec![self.start];
+        let time_ms = clock.elapsed().as_secs_f64() * 1e3;
         PlanResult {
             planner: toggles.label(),
             improvements: toggles,
             outcome: Outcome::Unreachable,
-            metrics: Metrics::of_path(&path, &self.obstacles, &self.bounds, self.goal, false, 0.0),
+            metrics: Metrics::of_path(
+                &path,
+                &self.obstacles,
+                &self.bounds,
+                self.goal,
+                false,
+                time_ms,
+            ),
             path,
             steps: Vec::new(),
             events: Vec::new(),
             times: Vec::new(),
         }
     }
+}
+
+/// Bisection steps of [`guidance_path`]'s narrowed margin (to 1/128 of the effective one).
+const MARGIN_BISECTIONS: usize = 7;
+
+/// Ours: the guidance path of `waypoints` among `obstacles` and the safety margin it keeps.
+/// The effective margin ([`robust::effective_margin`]) when the discs grown by it leave a way
+/// from start to goal; otherwise, when the discs themselves leave one (a doorway narrower
+/// than the vehicle plus twice the margin), half the largest margin that still does (found by
+/// bisection), so the passage is taken with equal room on both sides. `None` only when no way
+/// reaches the goal at all.
+#[must_use]
+pub fn guidance_path(
+    start: DVec2,
+    goal: DVec2,
+    bounds: &Bounds,
+    obstacles: &ObstacleSet,
+    params: &Params,
+) -> Option<(ShortestPath, f64)> {
+    let among = |margin: f64| {
+        let discs = crate::world::inflate(obstacles.all(), margin);
+        shortest::shortest_in(start, goal, bounds, &discs)
+    };
+    let m = robust::effective_margin(start, goal, obstacles, params);
+    if let Some(path) = among(m) {
+        return Some((path, m));
+    }
+    if m <= 0.0 {
+        return None;
+    }
+    let (mut open, mut closed) = (0.0, m);
+    among(0.0)?;
+    for _ in 0..MARGIN_BISECTIONS {
+        let mid = 0.5 * (open + closed);
+        if among(mid).is_some() {
+            open = mid;
+        } else {
+            closed = mid;
+        }
+    }
+    let kept = 0.5 * open;
+    among(kept).map(|path| (path, kept))
 }
 
 /// Validate `scenario` and run `planner` on it (see [`Context::run`]).

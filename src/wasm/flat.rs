@@ -33,7 +33,7 @@ pub const EVENT: usize = 10;
 
 /// How a metric is read back: `bool`, `number`, `null` (a number or `null`) or `optional`
 /// (a number, or no key at all).
-const METRICS: [(&str, &str); 17] = [
+const METRICS: [(&str, &str); 18] = [
     ("success", "bool"),
     ("length", "number"),
     ("smoothness", "number"),
@@ -51,6 +51,7 @@ const METRICS: [(&str, &str); 17] = [
     ("arrival_time", "optional"),
     ("earliest_arrival", "optional"),
     ("time_ratio", "optional"),
+    ("margin_kept", "optional"),
 ];
 
 const OUTCOMES: [Outcome; 5] = [
@@ -82,7 +83,7 @@ fn index<T: PartialEq>(all: &[T], x: &T) -> f64 {
     all.iter().position(|a| a == x).map_or(-1.0, |i| i as f64)
 }
 
-fn metric_values(m: &Metrics) -> [f64; 17] {
+fn metric_values(m: &Metrics) -> [f64; 18] {
     let opt = |v: Option<f64>| v.unwrap_or(f64::NAN);
     let b = |v: bool| f64::from(u8::from(v));
     [
@@ -103,6 +104,7 @@ fn metric_values(m: &Metrics) -> [f64; 17] {
         opt(m.arrival_time),
         opt(m.earliest_arrival),
         opt(m.time_ratio),
+        opt(m.margin_kept),
     ]
 }
 

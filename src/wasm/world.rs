@@ -14,7 +14,6 @@ use crate::error::Error;
 use crate::field::force_breakdown;
 use crate::geometry::Obstacle;
 use crate::params::{limits, Improvements, Params};
-use crate::planners::rrt::rrt_in;
 use crate::planners::{Context, Planner};
 use crate::raster::Raster;
 use crate::scenario::Scenario;
@@ -109,28 +108,17 @@ impl World {
         Ok(())
     }
 
+    /// The plan of this world's toggles, through the one dispatcher of every planner (the
+    /// yardstick live up to [`LIVE_YARDSTICK_MAX_OBSTACLES`]; in a moving scene the arrival
+    /// against the space-time yardstick).
     fn run_plan(&mut self) -> Result<&PlanResult, Error> {
-        let mut result = self.ctx.run_toggles(self.improvements)?;
-        result.metrics.set_yardstick(self.live_yardstick());
-        if self.scenario.moving() {
-            // Ours: the arrival against the space-time yardstick (a few ms for a page scene).
-            let arrival = (result.outcome == crate::sim::Outcome::Reached)
-                .then(|| result.times.last().copied())
-                .flatten();
-            result
-                .metrics
-                .set_time_yardstick(arrival, self.ctx.earliest_arrival());
-        }
-        Ok(self.last.insert(result))
-    }
-
-    /// The yardstick for plans made while editing: only for scenes small enough that the exact
-    /// search fits in a frame ([`LIVE_YARDSTICK_MAX_OBSTACLES`]); `yardstick()` asks for any.
-    fn live_yardstick(&self) -> Option<f64> {
-        if self.scenario.obstacles.len() > LIVE_YARDSTICK_MAX_OBSTACLES {
-            return None;
-        }
-        self.ctx.yardstick()
+        let run = self.ctx.run_within(
+            Planner::Improved,
+            Some(self.improvements),
+            0,
+            LIVE_YARDSTICK_MAX_OBSTACLES,
+        )?;
+        Ok(self.last.insert(run.result))
     }
 }
 
@@ -440,16 +428,12 @@ impl World {
     #[wasm_bindgen(js_name = planRrt)]
     pub fn plan_rrt(&self, seed: f64, packed_result: Option<bool>) -> Result<JsValue, JsError> {
         let seed = whole_seed(seed)?;
-        let s = &self.scenario;
-        let mut run = rrt_in(
-            s.start,
-            s.goal,
-            &s.bounds_rect(),
-            &self.ctx.obstacles,
-            &s.params,
-            seed,
-        );
-        run.result.metrics.set_yardstick(self.live_yardstick());
+        // Through the registry like `planWith('rrt', seed)`: among moving discs the path is
+        // judged where the discs are at every instant, not at t = 0 only.
+        let run = self
+            .ctx
+            .run_within(Planner::Rrt, None, seed, LIVE_YARDSTICK_MAX_OBSTACLES)
+            .map_err(js_err)?;
         let out = js_sys::Object::new();
         let result = if packed_result.unwrap_or(false) {
             packed(&run.result)?

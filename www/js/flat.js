@@ -13,7 +13,7 @@ const METRICS = [['success', 'bool'], ['length', 'number'], ['smoothness', 'numb
   ['steps', 'number'], ['time_ms', 'number'], ['inside_bounds', 'bool'], ['points_outside', 'number'],
   ['segments_clear', 'bool'], ['goal_gap', 'number'], ['strict_success', 'bool'], ['shortest_length', 'null'],
   ['length_ratio', 'null'], ['max_curvature', 'number'], ['arrival_time', 'optional'], ['earliest_arrival', 'optional'],
-  ['time_ratio', 'optional']];
+  ['time_ratio', 'optional'], ['margin_kept', 'optional']];
 const TOGGLES = ['field', 'subgoal', 'adaptive', 'bounded', 'sliding', 'walls', 'damping', 'inflate', 'sensing', 'tangent', 'follow', 'waypoints'];
 const IMPROVEMENT_KEYS = ['field', 'subgoal', 'adaptive', 'bounded', 'walls', 'sliding', 'damping', 'inflate', 'sensing', 'tangent', 'follow', 'waypoints'];
 
@@ -31,6 +31,7 @@ function metricsAt(f, o) {
   if (!Number.isNaN(f[o + 14])) m.arrival_time = f[o + 14];
   if (!Number.isNaN(f[o + 15])) m.earliest_arrival = f[o + 15];
   if (!Number.isNaN(f[o + 16])) m.time_ratio = f[o + 16];
+  if (!Number.isNaN(f[o + 17])) m.margin_kept = f[o + 17];
   return m;
 }
 
