@@ -53,7 +53,7 @@ test('the hook appears only once the first plan is on screen', async () => {
   await page.context().close();
 });
 
-test('a 60-move drag with max_iterations = 10^6 causes no long task and never shows a stale path', async () => {
+test('a 60-move drag with max_iterations = 10^6 plans nothing on the main thread, follows every move and never shows a stale path', async () => {
   const { page, errors } = await session.openPage();
   await selectScenario(page, 's3_u_trap.json');
   await page.getByRole('button', { name: 'Traditional' }).click();
@@ -63,14 +63,33 @@ test('a 60-move drag with max_iterations = 10^6 causes no long task and never sh
   assert.equal(st.params.max_iterations, 1000000);
   assert.equal(st.result.outcome, 'max_iterations', 'traditional APF stays in the U-trap');
   await observeLongTasks(page);
+  // Count every plan made on the main thread: the page's own module instance of the wasm
+  // bindings (the same URL, so the same module) with its planning methods wrapped.
+  await page.evaluate(async () => {
+    const { World } = await import('/pkg/apf.js');
+    window.__mainPlans = 0;
+    for (const m of ['plan', 'planPacked', 'planFlat', 'planWith', 'planWithPacked', 'planWithFlat', 'planRrt', 'pathArray', 'stepsArray']) {
+      const f = World.prototype[m];
+      World.prototype[m] = function (...args) { window.__mainPlans += 1; return f.apply(this, args); };
+    }
+  });
   const before = await page.evaluate(() => window.playground.pipeline());
+  const from = st.scene.obstacles[0].center;
   const t0 = Date.now();
-  await dragMoves(page, st.scene.obstacles[0].center, 60);
+  await dragMoves(page, from, 60);
   const dragMs = Date.now() - t0;
+  // Where the last of the 60 moves put the pointer, in world coordinates.
+  const lastMove = await page.evaluate(([p, dx, dy]) => {
+    const a = window.playground.worldToClient(p);
+    const b = window.playground.worldToClient([p[0] + 1, p[1] + 1]);
+    return [p[0] + dx / (b[0] - a[0]), p[1] + dy / (b[1] - a[1])];
+  }, [from, 60 * Math.sin(60 / 7), 40 * Math.sin(60 / 11)]);
   // Right after the drag the new plan is still running: the page says so and shows no path.
   const mid = await page.evaluate(() => ({ shown: document.body.dataset.pathShown, outcome: document.getElementById('outcome').dataset.outcome,
     result: window.playground.getState().result }));
   const longTasks = await page.evaluate(() => window.__longTasks);
+  const mainPlans = await page.evaluate(() => window.__mainPlans);
+  const moved = (await page.evaluate(() => window.playground.getState())).scene.obstacles[0].center;
   const after = await page.evaluate(() => window.playground.pipeline());
   await settle(page);
   const renders = await page.evaluate(() => window.playground.renders());
@@ -80,12 +99,16 @@ test('a 60-move drag with max_iterations = 10^6 causes no long task and never sh
     }
   }
   console.log(`10^6 budget drag: ${dragMs} ms for 60 moves, long tasks ${JSON.stringify(longTasks)}, worker restarts ${after.restarts - before.restarts}, plans deferred ${after.deferred - before.deferred}, dropped ${after.dropped - before.dropped}`);
-  // On the main thread a single plan of this budget takes over a second; in the worker the page
-  // stays at frame rate. The count of tasks over 50 ms is reported above (0 in most runs; up
-  // to three of 52-75 ms, garbage collections after 24 MB paths arrived, in some); none may
-  // come near a freeze.
-  assert.ok(longTasks.length <= 4 && longTasks.every((d) => d < 200),
-    `the page never freezes: main-thread tasks over 50 ms were ${JSON.stringify(longTasks)} (a plan on the main thread takes > 1000 ms)`);
+  // What keeps the page fluid, asserted as behaviour (the milliseconds and the long tasks are
+  // figures of `make bench-frames`, printed above, never asserted: a busy machine must not
+  // fail the suite). A single plan of this budget takes over a second: none runs on the main
+  // thread, and the drag is never held up waiting for one: the disc is where the last move
+  // put the pointer while its plan is still pending.
+  assert.equal(mainPlans, 0, 'no plan is made on the main thread (every plan runs in the worker)');
+  for (let k = 0; k < 2; k++) {
+    assert.ok(Math.abs(moved[k] - lastMove[k]) < 0.1,
+      `the disc follows every move of the drag, its plan pending: at ${moved}, the last move pointed at ${lastMove}`);
+  }
   // A plan of this budget is not started while the drag moves (it would be superseded by the
   // next move); the one running when the drag began is stopped.
   assert.ok(after.deferred > before.deferred, `slow plans were not started during the drag (${after.deferred - before.deferred} deferred)`);
@@ -189,11 +212,14 @@ test('the heat map is painted at full resolution and matches the native field sa
     await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r())));
   }
   const coarse = await page.evaluate(() => window.playground.pipeline().heat);
-  await page.waitForTimeout(100);
+  // Refined once the pointer rests (about 100 ms on an idle machine; the wait is generous so a
+  // busy machine does not fail the suite), the button still held.
+  await page.waitForFunction(() => ((h) => !!h && Math.max(h.nx, h.ny) > 256)(window.playground.pipeline().heat),
+    null, { timeout: 20000 }).catch(() => {});
   const fine = await page.evaluate(() => window.playground.pipeline().heat);
   await page.mouse.up();
   assert.ok(Math.max(coarse.nx, coarse.ny) <= 256, `coarse while moving: ${coarse.nx}x${coarse.ny}`);
-  assert.ok(Math.max(fine.nx, fine.ny) > 256, `refined within 100 ms of the last move: ${fine.nx}x${fine.ny}`);
+  assert.ok(Math.max(fine.nx, fine.ny) > 256, `refined once the pointer rests, still held: ${fine.nx}x${fine.ny}`);
   assert.deepEqual(errors, []);
   await page.context().close();
 });

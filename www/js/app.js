@@ -481,10 +481,40 @@ async function main() {
     play: () => { resetRobot(); $('play').click(); },
     showError,
   });
-  await lessons.start();
+  await lessons.start({ offer: !(shared && shared.scene) });
+  // Links are the classroom's tool: one pasted into this open tab takes effect here too.
+  window.addEventListener('hashchange', () => {
+    followLink().catch((e) => showError(`The link could not be opened: ${humanize(errorText(e))}.`));
+  });
   await settled();
   installHook(appApi);
   document.body.dataset.ready = 'true';
+}
+
+// A `#lesson=` or `#state=` address that changed in an open tab (a pasted link): the lesson
+// step, or the shared scene with its toggles (any lesson left, no lesson offer over it) at
+// the moment the link was made.
+async function followLink() {
+  if (location.hash.startsWith('#lesson=')) { await lessons.openHash(); return; }
+  if (!location.hash.startsWith('#state=')) return;
+  const { shared, problem } = readShareLink();
+  clearShareLink();
+  if (problem) { showError(problem); return; }
+  lessons.exit();
+  $('lesson-offer').hidden = true;
+  applySettings({ improvements: shared.improvements });
+  setImprovements(model.improvements);
+  try {
+    loadScene(shared.scene);
+  } catch (e) {
+    showError(`The share link's scene is not valid (${humanize(errorText(e))}); the scene on screen is unchanged.`);
+    return;
+  }
+  markCustom();
+  $('scenario').value = 'custom';
+  persistSoon();
+  await settled();
+  if (Number.isInteger(shared.at) && shared.at > 0) seek(shared.at);
 }
 
 main();

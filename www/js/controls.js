@@ -68,7 +68,9 @@ export function buildParams(app) {
       let v = Number(value);
       if (p.unlimitedAt !== undefined && (String(value).trim() === '' || v >= p.unlimitedAt)) v = Infinity;
       if (edit(`Parameter ${p.name}`, () => model.world.setParam(p.name, v), row)) app.changed({ undoKey: `param:${p.name}` });
-      else syncParamInputs();
+      // A refused value does not stay in its box: the box and the slider show the value the
+      // plan keeps (the message says what was refused and why).
+      else syncParamInputs({ force: true });
     };
     if (p.unlimitedAt !== undefined) num.placeholder = 'unlimited';
     range.addEventListener('input', () => apply(range.value));
@@ -76,14 +78,16 @@ export function buildParams(app) {
   }
 }
 
-export function syncParamInputs() {
+// Show the kept parameters in their boxes and sliders; the one being typed into is left alone
+// unless `force` (after an undo, or a refused value).
+export function syncParamInputs({ force = false } = {}) {
   for (const p of PARAMS) {
     const v = model.params[p.name];
     const num = $(`p-${p.name}`);
     const range = $(`p-${p.name}-range`);
     const finite = Number.isFinite(v);
-    if (document.activeElement !== num) num.value = finite ? String(+v.toPrecision(6)) : '';
-    if (document.activeElement !== range) range.value = String(finite ? v : (p.unlimitedAt ?? p.max));
+    if (force || document.activeElement !== num) num.value = finite ? String(+v.toPrecision(6)) : '';
+    if (force || document.activeElement !== range) range.value = String(finite ? v : (p.unlimitedAt ?? p.max));
   }
 }
 
@@ -156,9 +160,21 @@ export function setupControls(app) {
       ev.preventDefault();
       return;
     }
-    if (typing || !(ev.ctrlKey || ev.metaKey)) return;
+    if (!(ev.ctrlKey || ev.metaKey)) return;
     const k = ev.key.toLowerCase();
-    if (k === 'z' && !ev.shiftKey) { if (app.undo()) ev.preventDefault(); } else if ((k === 'z' && ev.shiftKey) || k === 'y') { if (app.redo()) ev.preventDefault(); }
+    const isUndo = k === 'z' && !ev.shiftKey;
+    const isRedo = (k === 'z' && ev.shiftKey) || k === 'y';
+    if (!isUndo && !isRedo) return;
+    // In a number box Ctrl+Z is the page's undo too, never the browser's text undo (which
+    // showed an old value the plan did not use, and on leaving the box made it a new edit
+    // that lost Redo): what was typed and not yet applied is dropped, and every box shows
+    // the values of the state undone to.
+    const numberBox = t && t.tagName === 'INPUT' && t.type === 'number';
+    if (typing && !numberBox) return;
+    if (numberBox) ev.preventDefault();
+    const done = isUndo ? app.undo() : app.redo();
+    if (done) ev.preventDefault();
+    if (numberBox) { syncParamInputs({ force: true }); app.updateSelection({ force: true }); }
   });
   $('heat-field').value = ui.heatField;
   $('heat-field').addEventListener('change', () => { ui.heatField = $('heat-field').value; app.changed(); });
@@ -188,7 +204,7 @@ export function setupControls(app) {
     const sel = model.selected;
     if (!sel || sel.kind !== 'obstacle') return;
     if (edit(`Obstacle ${sel.index + 1} radius`, () => model.world.resizeObstacle(sel.index, Number($('sel-radius').value)), $('sel-radius').closest('.toolbar'))) app.changed();
-    else app.updateSelection();
+    else app.updateSelection({ force: true });
   });
   // Typed coordinates for the selection (a way to place start, goal and obstacles without a
   // drag, WCAG 2.5.7).
@@ -201,7 +217,7 @@ export function setupControls(app) {
       const ok = sel.kind === 'start' ? edit('Start', () => model.world.setStart(x, y), near)
         : sel.kind === 'goal' ? edit('Goal', () => model.world.setGoal(x, y), near)
           : edit(`Obstacle ${sel.index + 1}`, () => model.world.moveObstacle(sel.index, x, y), near);
-      if (ok) app.changed(); else app.updateSelection();
+      if (ok) app.changed(); else app.updateSelection({ force: true });
     });
   }
   for (const id of ['sel-vx', 'sel-vy']) {
@@ -210,7 +226,7 @@ export function setupControls(app) {
       if (!sel || sel.kind !== 'obstacle') return;
       const vx = Number($('sel-vx').value || 0); const vy = Number($('sel-vy').value || 0);
       if (edit(`Obstacle ${sel.index + 1} velocity`, () => model.world.setVelocity(sel.index, vx, vy), $('sel-vx').closest('.toolbar'))) app.changed();
-      else app.updateSelection();
+      else app.updateSelection({ force: true });
     });
   }
   $('reset-params').addEventListener('click', () => {
@@ -258,7 +274,17 @@ function setupFiles(app) {
     box.hidden = false;
     box.value = url;
     box.select();
-    try { await navigator.clipboard.writeText(url); } catch { /* clipboard may be unavailable */ }
+    // Say what happened: copied, or where to copy it from (the clipboard may be refused).
+    const status = $('share-status');
+    status.hidden = false;
+    try {
+      await navigator.clipboard.writeText(url);
+      status.textContent = 'Link copied to the clipboard: paste it into a message or a tab.';
+      status.dataset.copied = 'true';
+    } catch {
+      status.textContent = 'The browser did not let the page copy: the link is selected in the box above, copy it with Ctrl+C (Cmd+C).';
+      status.dataset.copied = 'false';
+    }
   });
   $('save-png').addEventListener('click', () => {
     exportCanvas().toBlob((blob) => blob && download('apf-scene.png', blob), 'image/png');

@@ -154,6 +154,8 @@ export function setupLessons(api) {
       applying = false;
     }
     current = { name, index, predicted: null };
+    // The Lessons menu names the lesson that runs (also when a link opened it).
+    select.value = name;
     box.hidden = false;
     document.body.dataset.lesson = name;
     history.replaceState(null, '', `#lesson=${encodeURIComponent(name)}`);
@@ -357,6 +359,23 @@ export function setupLessons(api) {
     return i >= 0 && i + 1 < order.length ? order[i + 1] : null;
   }
 
+  // Open the lesson step of a `#lesson=NAME&step=K&at=I` address (at load, and when such a
+  // link is pasted into the open tab); true when the address named a lesson.
+  async function openHash() {
+    const m = /^#lesson=([^&]+)(?:&step=(\d+))?(?:&at=(\d+))?/.exec(location.hash);
+    if (!m) return false;
+    const name = decodeURIComponent(m[1]);
+    if (!lessons.has(name)) {
+      api.showError(`There is no lesson called "${name}"; the lessons are: ${order.join(', ')}. Pick one under Lessons.`);
+      return false;
+    }
+    const k = Math.min(Number(m[2] ?? 1) - 1, lessons.get(name).steps.length - 1);
+    await enter(name, Math.max(0, k));
+    // The moment of the run the link was made at (ours, issue 20).
+    if (m[3]) { await api.settled(); api.seek(Number(m[3])); }
+    return true;
+  }
+
   function exit() {
     current = null;
     box.hidden = true;
@@ -388,24 +407,16 @@ export function setupLessons(api) {
 
   return {
     // Load the lesson list; then open `#lesson=NAME` or offer the first lesson on a first visit.
-    async start() {
+    // `offer: false` (a shared scene was opened) never puts the lesson offer over it.
+    async start({ offer = true } = {}) {
       await loadIndex();
-      const m = /^#lesson=([^&]+)(?:&step=(\d+))?(?:&at=(\d+))?/.exec(location.hash);
-      if (m) {
-        const name = decodeURIComponent(m[1]);
-        if (lessons.has(name)) {
-          const k = Math.min(Number(m[2] ?? 1) - 1, lessons.get(name).steps.length - 1);
-          await enter(name, Math.max(0, k));
-          // The moment of the run the link was made at (ours, issue 20).
-          if (m[3]) { await api.settled(); api.seek(Number(m[3])); }
-          return;
-        }
-        api.showError(`There is no lesson called "${name}"; the lessons are: ${order.join(', ')}. Pick one under Lessons.`);
-      }
+      if (await openHash()) return;
       let seen = false;
       try { seen = localStorage.getItem(SEEN_KEY) === '1'; } catch { seen = true; }
-      if (!seen && order.length) $('lesson-offer').hidden = false;
+      if (offer && !seen && order.length) $('lesson-offer').hidden = false;
     },
+    openHash,
+    exit: () => { if (current) exit(); },
     update,
     active: () => (current ? { name: current.name, index: current.index, done: box.dataset.done === 'true', predicted: current.predicted } : null),
     list: () => order.map((n) => ({ name: n, title: lessons.get(n).title, steps: lessons.get(n).steps })),

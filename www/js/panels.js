@@ -311,8 +311,10 @@ export function updateCharts() {
     stride: { u: p ? p.stride : 1, f: p ? p.stride : 1, step: stride, dist: stride } });
 }
 
-export function updateSelection() {
+// The selection's boxes; the one being typed into is left alone unless `force`.
+export function updateSelection({ force = false } = {}) {
   const sel = model.selected;
+  const keep = (el) => !force && document.activeElement === el;
   const input = $('sel-radius');
   // Where the selection is, typed or read (start, goal or an obstacle).
   const at = !sel ? null : sel.kind === 'start' ? model.scene.start : sel.kind === 'goal' ? model.scene.goal
@@ -320,17 +322,17 @@ export function updateSelection() {
   for (const [id, k] of [['sel-x', 0], ['sel-y', 1]]) {
     $(id).disabled = !at;
     if (!at) $(id).value = '';
-    else if (document.activeElement !== $(id)) $(id).value = String(+at[k].toPrecision(6));
+    else if (!keep($(id))) $(id).value = String(+at[k].toPrecision(6));
   }
   if (sel && sel.kind === 'obstacle' && sel.index < model.scene.obstacles.length) {
     const o = model.scene.obstacles[sel.index];
     $('selection').textContent = `obstacle ${sel.index + 1} at ${pt(o.center)}`;
     input.disabled = false;
-    if (document.activeElement !== input) input.value = o.radius.toFixed(2);
+    if (!keep(input)) input.value = o.radius.toFixed(2);
     const vel = o.velocity ?? [0, 0];
     for (const [id, k] of [['sel-vx', 0], ['sel-vy', 1]]) {
       $(id).disabled = false;
-      if (document.activeElement !== $(id)) $(id).value = String(+vel[k].toPrecision(6));
+      if (!keep($(id))) $(id).value = String(+vel[k].toPrecision(6));
     }
   } else {
     for (const id of ['sel-vx', 'sel-vy']) { $(id).disabled = true; $(id).value = ''; }

@@ -35,6 +35,10 @@ export function persistSoon() {
 // The last edit survives an immediate reload or closing the tab: a save still waiting is
 // written at once when the page is hidden or unloaded.
 function flush() {
+  // A value typed into a box and not yet applied (no Enter, no Tab) is applied first: leaving
+  // the box fires its change, which edits the scene and asks for a save.
+  const a = document.activeElement;
+  if (a && a.tagName === 'INPUT' && (a.type === 'number' || a.type === 'text')) a.blur();
   if (saveTimer && model.world) { clearTimeout(saveTimer); save(); }
 }
 addEventListener('pagehide', flush);
