@@ -599,27 +599,22 @@ impl Context {
         } else {
             None
         };
-        let mut result = robust::plan_extended(
-            self.start,
-            self.goal,
-            &self.bounds,
-            &self.obstacles,
-            &kept,
-            toggles,
-            guidance,
-        );
-        let retry = self.retry_margin(&result, toggles, &self.obstacles, &kept);
-        if let Some(m) = retry {
-            kept.safety_margin = m;
-            result = robust::plan_extended(
+        let plan = |params: &Params| {
+            robust::plan_extended(
                 self.start,
                 self.goal,
                 &self.bounds,
                 &self.obstacles,
-                &kept,
+                params,
                 toggles,
                 guidance,
-            );
+            )
+        };
+        let mut result = plan(&kept);
+        let retry = self.retry_margin(&result, toggles, &self.obstacles, &kept);
+        if let Some(m) = retry {
+            kept.safety_margin = m;
+            result = plan(&kept);
         }
         if toggles.waypoints || retry.is_some() {
             result.metrics.time_ms = clock.elapsed().as_secs_f64() * 1e3;
@@ -718,25 +713,16 @@ impl Context {
         } else {
             None
         };
-        let mut result = dynamic::plan_time_aware(
-            &self.drive(),
-            &known,
-            &narrowed,
-            toggles,
-            guidance.as_deref(),
-        );
-        if let Some(m) = self.retry_margin(&result, toggles, &still, &narrowed) {
+        let plan = |params: &Params| {
+            dynamic::plan_time_aware(&self.drive(), &known, params, toggles, guidance.as_deref())
+        };
+        let mut result = plan(&narrowed);
+        let retry = self.retry_margin(&result, toggles, &still, &narrowed);
+        if let Some(m) = retry {
             narrowed.safety_margin = m;
-            result = dynamic::plan_time_aware(
-                &self.drive(),
-                &known,
-                &narrowed,
-                toggles,
-                guidance.as_deref(),
-            );
-            result.metrics.time_ms = clock.elapsed().as_secs_f64() * 1e3;
+            result = plan(&narrowed);
         }
-        if toggles.waypoints {
+        if toggles.waypoints || retry.is_some() {
             result.metrics.time_ms = clock.elapsed().as_secs_f64() * 1e3;
         }
         if toggles.inflate {
