@@ -418,6 +418,8 @@ test('a lesson prints as a handout: every step a captioned snapshot of its run',
     window.print = () => {
       window.__printed = {
         steps: document.querySelectorAll('#handout .handout-step').length,
+        questions: document.querySelectorAll('#handout .handout-question').length,
+        choices: [...document.querySelectorAll('#handout .handout-choices')].map((ol) => ol.children.length),
         images: [...document.querySelectorAll('#handout img')].map((i) => i.src.slice(0, 22)),
         captions: [...document.querySelectorAll('#handout figcaption')].map((c) => c.textContent),
         hidden: document.getElementById('handout').hidden,
@@ -427,11 +429,30 @@ test('a lesson prints as a handout: every step a captioned snapshot of its run',
   await page.locator('#lesson-print').click();
   await page.waitForFunction(() => document.body.dataset.printing === 'done', null, { timeout: 60000 });
   const printed = await page.evaluate(() => window.__printed);
-  assert.equal(printed.steps, lesson.steps.length, 'one snapshot per step');
+  const asks = lesson.steps.filter((s) => s.predict).length;
+  assert.ok(asks >= 1, 'the U-trap lesson asks for a prediction');
+  assert.equal(printed.questions, asks, 'one question page per prediction');
+  assert.equal(printed.steps, lesson.steps.length + asks, 'one snapshot per step, and the scene before each prediction');
   assert.ok(printed.images.every((s) => s === 'data:image/png;base64,'), 'each a picture of the map');
-  lesson.steps.forEach((s, k) => assert.ok(printed.captions[k].includes(s.text), `step ${k + 1}'s caption holds its text`));
-  assert.match(printed.captions[0], /Predict first: where will the robot get stuck/);
-  assert.match(printed.captions[1], /On screen now: reached the goal/, 'the step shown after its action');
+  // Walk the figures: a prediction's question (scene, question, room to answer, nothing of the
+  // run) comes before the picture of the run that answers it.
+  let f = 0;
+  lesson.steps.forEach((s, k) => {
+    if (s.predict) {
+      const q = printed.captions[f++];
+      assert.ok(q.includes(s.text) && q.includes(`Predict: ${s.predict.question}`), `step ${k + 1}'s question: ${q}`);
+      assert.match(q, /Why\? _+/, 'room to answer');
+      if (s.look) assert.ok(!q.includes(s.look), `the question gives nothing away: ${q}`);
+      assert.doesNotMatch(q, /On screen now/, 'no outcome under the question');
+      const a = printed.captions[f++];
+      assert.match(a, new RegExp(`^Step ${k + 1}, the answer: the run\\.`), a);
+    } else {
+      assert.ok(printed.captions[f++].includes(s.text), `step ${k + 1}'s caption holds its text`);
+    }
+  });
+  assert.match(printed.captions[0], /Predict: where will the robot get stuck/);
+  assert.match(printed.captions[0], /x = _+ m, y = _+ m/, 'a point prediction has room for the spot');
+  assert.match(printed.captions[asks > 0 ? 2 : 1], /On screen now: reached the goal/, 'the step shown after its action');
   assert.equal(printed.hidden, false, 'the handout is what is printed');
   // On paper only the handout shows.
   await page.evaluate(() => { document.body.dataset.printing = 'ready'; document.getElementById('handout').hidden = false; });

@@ -465,6 +465,7 @@ async function main() {
     settled,
     presets: () => registry.presets,
     setMark: (mark) => { model.mark = mark; render(); },
+    setPrediction: (prediction) => { model.prediction = prediction; render(); },
     seek: (i) => seek(i),
     // Predict, then reveal (ours, issue 20): the run hidden while the learner predicts, a
     // click on the map taken as the prediction, and the revealed run played from its start.

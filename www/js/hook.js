@@ -16,6 +16,7 @@ import { setImprovements } from './controls.js';
 import { humanize } from './util.js';
 import { pointAt, pointCount } from './view.js';
 import { keyLabels } from './key.js';
+import { tally } from './lessons.js';
 
 // The packed result (flat Float64Array path) in the CLI's JSON shape: path as [x, y] pairs.
 function unpack(r) {
@@ -126,6 +127,10 @@ export function installHook(app) {
     // The lesson on screen ({name, index, done}) or null, and the lessons with their steps.
     lesson: () => (app.lessons() ? app.lessons().active() : null),
     lessons: () => (app.lessons() ? app.lessons().list() : []),
+    // Ours: the revealed point prediction as drawn on the map ({mark, target, label}) or null,
+    // and this session's prediction tally {right, total}.
+    predictionMark: () => (canvasState.lastFrame ? canvasState.lastFrame.prediction ?? null : null),
+    tally: () => tally(),
     // Ours (the vehicle): the obstacles as drawn now ({center, radius, velocity?}; a moving
     // scene shows them at the robot's moment) and that moment's time in seconds.
     drawnObstacles: () => (canvasState.lastFrame ? { t: canvasState.lastFrame.vehicle.t, obstacles: canvasState.lastFrame.scene.obstacles } : null),

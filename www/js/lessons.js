@@ -72,10 +72,30 @@ export function predictionVerdict(p, answer, r) {
     target = [r.path[2 * (n - 1)], r.path[2 * (n - 1) + 1]];
   }
   const where = p.answer === 'trap' ? 'got stuck' : 'ended';
-  if (!target) return { right: false, text: `The run has no such point (the robot never ${where === 'got stuck' ? 'got stuck' : 'moved'}): watch where it goes.` };
+  if (!target) return { right: false, text: `The run has no such point (the robot never ${where === 'got stuck' ? 'got stuck' : 'moved'}): watch where it goes.`, target: null };
   const d = Math.hypot(answer[0] - target[0], answer[1] - target[1]);
   const right = d <= p.within;
-  return { right, text: `Your mark is ${d.toFixed(1)} m from where the robot ${where} (${target[0].toFixed(1)}, ${target[1].toFixed(1)})${right ? ': well predicted.' : ': watch where it really goes.'}` };
+  return { right, text: `Your mark is ${d.toFixed(1)} m from where the robot ${where} (${target[0].toFixed(1)}, ${target[1].toFixed(1)})${right ? ': well predicted.' : ': watch where it really goes.'}`, target };
+}
+
+// The predictions of this browser session (ours): the first prediction of each lesson step,
+// right or not, kept in sessionStorage; `tally()` = {right, total}.
+const TALLY_KEY = 'apf-predictions';
+function readTally() {
+  try { return JSON.parse(sessionStorage.getItem(TALLY_KEY) ?? '{}') ?? {}; } catch { return {}; }
+}
+function recordPrediction(key, right) {
+  const t = readTally();
+  if (key in t) return;
+  t[key] = !!right;
+  try { sessionStorage.setItem(TALLY_KEY, JSON.stringify(t)); } catch { /* storage blocked */ }
+}
+export function tally() {
+  const v = Object.values(readTally());
+  return { right: v.filter(Boolean).length, total: v.length };
+}
+export function tallyText({ right, total }) {
+  return total ? `Your predictions this session: ${right} of ${total} right.` : '';
 }
 
 // Which expectations the result fails, in words (empty: all hold).
@@ -154,6 +174,7 @@ export function setupLessons(api) {
       applying = false;
     }
     current = { name, index, predicted: null };
+    api.setPrediction(null);
     // The Lessons menu names the lesson that runs (also when a link opened it).
     select.value = name;
     box.hidden = false;
@@ -185,7 +206,6 @@ export function setupLessons(api) {
     $('lesson-progress').textContent = `Step ${current.index + 1} of ${l.steps.length}`;
     $('lesson-text').textContent = s.text || '';
     $('lesson-task').textContent = s.task ? `Do: ${s.task}` : 'Do: read, look, then press Next.';
-    $('lesson-look').textContent = s.look ? `Look for: ${s.look}` : '';
     $('lesson-back').disabled = current.index === 0;
     const d = s.do;
     api.setMark(d && d.kind === 'drag' ? { at: d.to, r: d.within } : null);
@@ -208,6 +228,10 @@ export function setupLessons(api) {
     panel.hidden = !p;
     api.hidePlan(!!p && !current.predicted);
     api.wantPoint(null);
+    // "Look for" says what the run shows: never before the learner has predicted it.
+    const waiting = !!p && !current.predicted;
+    $('lesson-look').textContent = !s.look ? '' : waiting ? 'Look for: shown once you have made your prediction.' : `Look for: ${s.look}`;
+    $('lesson-tally').textContent = tallyText(tally());
     if (!p) return;
     $('lesson-question').textContent = `Predict: ${p.question}`;
     $('lesson-verdict').textContent = current.predicted ? current.predicted.text : '';
@@ -225,8 +249,40 @@ export function setupLessons(api) {
     } else {
       const hint = document.createElement('span');
       hint.className = 'muted';
-      hint.textContent = 'Click (or tap) the map where you think; the run is shown after.';
-      options.append(hint);
+      hint.textContent = 'Click (or tap) the map where you think, or type the spot: the run is shown after.';
+      // The keyboard way: typed x and y (m) and Enter or "Place my mark".
+      const form = document.createElement('form');
+      form.className = 'predict-at row';
+      const box = (axis, value) => {
+        const label = document.createElement('label');
+        label.textContent = `${axis} (m) `;
+        const input = document.createElement('input');
+        input.type = 'number';
+        input.step = '0.1';
+        input.id = `lesson-predict-${axis}`;
+        input.value = String(value);
+        label.append(input);
+        return label;
+      };
+      const sc = api.state().scene;
+      const mid = [(sc.bounds[0] + sc.bounds[2]) / 2, (sc.bounds[1] + sc.bounds[3]) / 2];
+      const place = document.createElement('button');
+      place.type = 'submit';
+      place.id = 'lesson-predict-place';
+      place.textContent = 'Place my mark';
+      form.append(box('x', +mid[0].toFixed(1)), box('y', +mid[1].toFixed(1)), place);
+      form.addEventListener('submit', (ev) => {
+        ev.preventDefault();
+        const x = Number($('lesson-predict-x').value);
+        const y = Number($('lesson-predict-y').value);
+        const [x0, y0, x1, y1] = sc.bounds;
+        if (!Number.isFinite(x) || !Number.isFinite(y) || x < x0 || x > x1 || y < y0 || y > y1) {
+          $('lesson-verdict').textContent = `Type a spot on the map: x from ${x0} to ${x1}, y from ${y0} to ${y1} (m).`;
+          return;
+        }
+        reveal([x, y]);
+      });
+      options.append(hint, form);
       api.wantPoint((at) => reveal(at));
     }
   }
@@ -238,6 +294,12 @@ export function setupLessons(api) {
     api.wantPoint(null);
     await api.settled();
     current.predicted = predictionVerdict(s.predict, answer, api.state().result);
+    recordPrediction(`${current.name}:${current.index}`, current.predicted.right);
+    // A point prediction stays on the map beside where the robot really went.
+    if (s.predict.kind === 'point') {
+      api.setPrediction({ mark: answer, target: current.predicted.target ?? null,
+        label: s.predict.answer === 'trap' ? 'where it got stuck' : 'where it ended' });
+    }
     api.hidePlan(false);
     renderPrediction(s);
     api.play();
@@ -291,6 +353,30 @@ export function setupLessons(api) {
     for (let k = 0; k < l.steps.length; k++) {
       await enter(name, k);
       const s = l.steps[k];
+      const para = (parent, text, cls) => { const p = document.createElement('p'); p.textContent = text; if (cls) p.className = cls; parent.append(p); return p; };
+      if (s.predict) {
+        // The question first, over the scene without its run, with the choices and room to
+        // answer; the run that answers it comes after.
+        const q = document.createElement('figure');
+        q.className = 'handout-step handout-question';
+        const img = document.createElement('img');
+        img.src = api.snapshot();
+        img.alt = `Step ${k + 1}, before the run: ${s.text}`;
+        const cap = document.createElement('figcaption');
+        para(cap, `Step ${k + 1} of ${l.steps.length}. ${s.text}`);
+        para(cap, `Predict: ${s.predict.question}`, 'handout-ask');
+        if (s.predict.kind === 'choice') {
+          const ol = document.createElement('ol');
+          ol.className = 'handout-choices';
+          for (const o of s.predict.options) { const li = document.createElement('li'); li.textContent = `\u2610 ${o}`; ol.append(li); }
+          cap.append(ol);
+        } else {
+          para(cap, 'Mark the spot on the picture, or write it down: x = ______ m, y = ______ m');
+        }
+        para(cap, 'Why? ________________________________________________', 'handout-room');
+        q.append(img, cap);
+        section.append(q);
+      }
       current.predicted = s.predict ? { right: true, text: '' } : null;
       api.hidePlan(false);
       if (s.do) { apply(s.do); await api.settled(); }
@@ -300,12 +386,12 @@ export function setupLessons(api) {
       img.src = api.snapshot();
       img.alt = `Step ${k + 1}: ${s.text}`;
       const cap = document.createElement('figcaption');
-      const parts = [`Step ${k + 1} of ${l.steps.length}. ${s.text}`];
-      if (s.predict) parts.push(`Predict first: ${s.predict.question}`);
+      const parts = s.predict ? [`Step ${k + 1}, the answer: the run.`] : [`Step ${k + 1} of ${l.steps.length}. ${s.text}`];
+      if (s.predict && s.predict.kind === 'choice') parts.push(`Answer: ${s.predict.options[s.predict.answer]}${s.predict.explain ? ` (${s.predict.explain})` : ''}.`);
       if (s.task) parts.push(`Do: ${s.task}`);
       if (s.look) parts.push(`Look for: ${s.look}`);
       parts.push(evidence(api.state().result));
-      for (const t of parts) { const p = document.createElement('p'); p.textContent = t; cap.append(p); }
+      for (const t of parts) para(cap, t);
       fig.append(img, cap);
       section.append(fig);
     }
@@ -384,6 +470,7 @@ export function setupLessons(api) {
     bringTarget(null);
     delete document.body.dataset.lesson;
     api.setMark(null);
+    api.setPrediction(null);
     if (location.hash.startsWith('#lesson=')) history.replaceState(null, '', location.pathname + location.search);
   }
 

@@ -20,6 +20,7 @@ export const model = {
   scenarioNames: {},
   inputAt: 0,
   mark: null, // a lesson's target spot {at, r}
+  prediction: null, // ours: a revealed point prediction {mark: [x, y], target: [x, y] | null, label}
 };
 
 export const ui = {

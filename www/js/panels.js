@@ -42,6 +42,8 @@ export function updateOutcome() {
     el.dataset.outcome = 'hidden';
     el.dataset.strict = '';
     el.dataset.ratio = '';
+    // The map's description keeps the secret too: the scene, not the run.
+    describeScene('The run is hidden until you make your prediction in the lesson box.');
     return;
   }
   if (!resultOk() && planFailed()) {

@@ -82,6 +82,7 @@ export function paint() {
     activeTrap: robot.index > 0 ? trap : null,
     bins: ok ? results.bins : null,
     mark: model.mark,
+    prediction: ui.hidePlan ? null : model.prediction,
     // The force parts at the robot, drawn to scale as arrows during playback.
     robotForces: showRobot && forceOk(robot.index) ? { ...results.force, kind: fieldKind() } : null,
   };
@@ -135,7 +136,7 @@ function paintSplit(frame, ok) {
     draw(c.getContext('2d'), view, {
       ...frame, result: r, ghosts: [], rrt: null, heat: null, contours: null, arrows: null, bins: null,
       layers: { ...frame.layers, heat: false, contours: false, arrows: false, rrt: false, influence: false, legend: false },
-      robot: r && frame.robot ? { ...robot, index } : null, robotForces: null, activeTrap: null, selected: null, mark: null,
+      robot: r && frame.robot ? { ...robot, index } : null, robotForces: null, activeTrap: null, selected: null, mark: null, prediction: null,
     });
     const m = r ? r.metrics : null;
     const traps = r ? (r.events ?? []).filter((e) => e.kind === 'trap').length : 0;

@@ -485,6 +485,7 @@ export function draw(ctx, view, s) {
     ctx.strokeStyle = '#ffd60a'; ctx.lineDashOffset = 5; ctx.beginPath(); ctx.arc(mx, my, mr, 0, 2 * Math.PI); ctx.stroke();
     ctx.restore();
   }
+  if (s.prediction) drawPrediction(ctx, view, s.prediction);
   for (const [kind, p] of [['start', scene.start], ['goal', scene.goal]]) {
     if (s.selected && s.selected.kind === kind) {
       const [x, y] = view.toPx(p);
@@ -510,4 +511,30 @@ export function draw(ctx, view, s) {
 // Colour of step-size bin b of n: orange (short steps, near obstacles) to deep blue (long).
 export function binColor(b, n) {
   return stepColor(n <= 1 ? 1 : b / (n - 1));
+}
+
+// Ours: a revealed point prediction: the learner's mark (a cross) beside where the robot really
+// got stuck or ended (a ring), joined by a dotted line, each labelled in words.
+function drawPrediction(ctx, view, { mark, target, label }) {
+  const [mx, my] = view.toPx(mark);
+  ctx.save();
+  if (target) {
+    const [tx, ty] = view.toPx(target);
+    ctx.strokeStyle = '#111'; ctx.lineWidth = 1.5; ctx.setLineDash([2, 3]);
+    ctx.beginPath(); ctx.moveTo(mx, my); ctx.lineTo(tx, ty); ctx.stroke();
+    ctx.setLineDash([]);
+    ctx.lineWidth = 3; ctx.strokeStyle = '#7a2e98';
+    ctx.beginPath(); ctx.arc(tx, ty, 10, 0, 2 * Math.PI); ctx.stroke();
+    labelAt(ctx, label, tx + 13, ty + 4);
+  }
+  ctx.lineWidth = 3; ctx.strokeStyle = '#0b57d0';
+  ctx.beginPath(); ctx.moveTo(mx - 8, my - 8); ctx.lineTo(mx + 8, my + 8); ctx.moveTo(mx + 8, my - 8); ctx.lineTo(mx - 8, my + 8); ctx.stroke();
+  labelAt(ctx, 'your mark', mx + 11, my - 8);
+  ctx.restore();
+}
+
+function labelAt(ctx, text, x, y) {
+  ctx.font = '12px system-ui, sans-serif';
+  ctx.lineWidth = 3; ctx.strokeStyle = '#ffffff'; ctx.strokeText(text, x, y);
+  ctx.fillStyle = '#111'; ctx.fillText(text, x, y);
 }
