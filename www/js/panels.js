@@ -4,7 +4,7 @@
 import { $, fmt, pt } from './dom.js';
 import { EXPLAIN } from './params.js';
 import { model, ui, registry, GHOSTS, LIVE_YARDSTICK, fieldKind } from './model.js';
-import { results, resultOk, rrtOk, targetAt, forceOk, planFailed } from './results.js';
+import { results, resultOk, rrtOk, targetAt, forceAtIndex, planFailed } from './results.js';
 import { humanize } from './util.js';
 import { planDeferred } from './pipeline.js';
 import { robot } from './playback.js';
@@ -262,9 +262,9 @@ export function updateReadout() {
   const q = pointAt(r.path, idx);
   const { target } = targetAt(idx);
   const kind = fieldKind();
-  // The forces come from the worker for one robot position; until the answer for this one
-  // arrives only the position is shown (never the forces at another point).
-  const f = forceOk(idx) ? results.force : null;
+  // The forces at this robot position (the worker's, or one wasm call here during playback);
+  // never the forces at another point.
+  const f = forceAtIndex(idx);
   if (!f) {
     $('readout').textContent = `robot ${pt(q)} at step ${idx} of ${n - 1}, target ${pt(target)}\n(forces being computed…)`;
     return;

@@ -5,7 +5,7 @@
 import { $ } from './dom.js';
 import { colorRamp } from '../pkg/apf.js';
 import { model, ui, GHOSTS, fieldKind, sceneMoves } from './model.js';
-import { results, resultOk, heatOk, arrowsOk, rrtOk, forceOk, targetAt } from './results.js';
+import { results, resultOk, heatOk, arrowsOk, rrtOk, forceAtIndex, targetAt } from './results.js';
 import { robot } from './playback.js';
 import { makeView, draw, pointAt, pointCount } from './view.js';
 import { drawKey, keyHeight, keyLabels } from './key.js';
@@ -84,7 +84,7 @@ export function paint() {
     mark: model.mark,
     prediction: ui.hidePlan ? null : model.prediction,
     // The force parts at the robot, drawn to scale as arrows during playback.
-    robotForces: showRobot && forceOk(robot.index) ? { ...results.force, kind: fieldKind() } : null,
+    robotForces: showRobot && !ui.hidePlan && forceAtIndex(robot.index) ? { ...forceAtIndex(robot.index), kind: fieldKind() } : null,
   };
   const drawn = draw($('scene').getContext('2d'), canvasState.view, frame);
   canvasState.lastFrame = frame;

@@ -3,9 +3,9 @@
 // Owned here, written only by `accept()` (worker messages) and the status setters; everything
 // carries the scene version it was computed for, and a reader asks `resultOk()` / `heatOk()`
 // / `rrtOk()` before drawing it, so nothing of another scene is ever shown.
-import { model } from './model.js';
+import { model, fieldKind } from './model.js';
 import { stepBins } from './util.js';
-import { pointCount } from './view.js';
+import { pointCount, pointAt } from './view.js';
 
 export const results = {
   result: null, resultVersion: -1,
@@ -30,6 +30,30 @@ export const forceOk = (index) => !!results.force && results.forceVersion === mo
 
 // The target the robot is heading for at path index `idx`: the active sub-goal or the goal,
 // and the index of the trap event that placed it.
+// The forces at the robot at path index `idx`, for the arrows and the readout: the worker's
+// answer when it is for this index; otherwise (during playback the robot moves on every
+// frame, faster than a worker round trip) one `forceAt` of the page's own World, the same
+// wasm call the worker makes (one force, microseconds), kept for the index it was asked for.
+const localForce = { version: -1, index: -1, kind: '', force: null };
+export function forceAtIndex(idx) {
+  if (forceOk(idx)) return results.force;
+  if (!resultOk() || !model.world) return null;
+  const kind = fieldKind();
+  const L = localForce;
+  if (L.version === model.version && L.index === idx && L.kind === kind) return L.force;
+  const r = results.result;
+  if (idx < 0 || idx >= pointCount(r.path)) return null;
+  const q = pointAt(r.path, idx);
+  const { target } = targetAt(idx);
+  try {
+    L.force = model.world.forceAt(q[0], q[1], kind, target[0], target[1]);
+  } catch {
+    L.force = null;
+  }
+  Object.assign(L, { version: model.version, index: idx, kind });
+  return L.force;
+}
+
 export function targetAt(idx) {
   let target = model.scene.goal;
   let trap = null;
