@@ -111,13 +111,20 @@ test('a 1000-disc drag sends a few numbers per move and plans as a full upload',
     return window.playground.loadScenario({ name: 'cloud 1000', bounds: [0, 0, 30, 30], start: [1, 1], goal: [28, 28], obstacles });
   });
   const st = await settledState(page);
-  const s0 = await page.evaluate(() => window.playground.pipeline().sync);
+  const p0 = await page.evaluate(() => window.playground.pipeline());
+  const s0 = p0.sync;
   const o = st.scene.obstacles[10].center;
   await drag(page, o, [o[0] + 0.9, o[1] + 0.4], 20);
   await settle(page);
-  const s1 = await page.evaluate(() => window.playground.pipeline().sync);
+  const p1 = await page.evaluate(() => window.playground.pipeline());
+  const s1 = p1.sync;
   assert.ok(s1.edits - s0.edits >= 5, `the drag went as edits (${s1.edits - s0.edits})`);
-  assert.equal(s1.loads - s0.loads, 0, 'no scene text crossed during the drag');
+  // The scene text crosses only to a worker that starts afresh: one restarted because its
+  // plan was superseded (on a busy machine plans take longer, so some are). Every other
+  // message of the drag is edits.
+  const restarts = (p1.restarts - p0.restarts) + (p1.fieldRestarts - p0.fieldRestarts);
+  assert.ok(s1.loads - s0.loads <= restarts,
+    `no scene text crossed during the drag except to restarted workers: ${s1.loads - s0.loads} loads, ${restarts} restarts`);
   assertSame(await freshPlan(page), 'after a drag among 1000 discs');
   assert.deepEqual(errors, []);
   await page.context().close();

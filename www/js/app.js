@@ -24,7 +24,7 @@ import { persistSoon, loadSaved, readShareLink, clearShareLink, applySettings } 
 import { setupRecording } from './record.js';
 import { paint, resizeCanvas, deferred, setupRender, canvasState, exportCanvas } from './render.js';
 import { updateOutcome, updateStory, updateMetrics, updateReadout, updateCharts, updateSelection, setCharts } from './panels.js';
-import { setupInput, applyDrag, dragState, dragMoving } from './input.js';
+import { setupInput, applyDrag, dragState, dragMoving, setZoom } from './input.js';
 import { robot, resetRobot, seek, setupPlayback, syncScrub } from './playback.js';
 import { setImprovements, buildOurToggles, buildParams, syncParamInputs, setupControls } from './controls.js';
 import { installHook } from './hook.js';
@@ -296,8 +296,11 @@ function loadScene(scene, { keepSelection = false } = {}) {
   // Validate first so a broken scene leaves the current one in place.
   const problems = validateScenario(typeof scene === 'string' ? scene : JSON.parse(JSON.stringify(scene)));
   if (problems.length) throw new Error(problems.join('; '));
+  const bounds = model.scene ? JSON.stringify(model.scene.bounds) : null;
   if (model.world) model.world.loadScenario(scene);
   else model.world = track(new World(scene));
+  // Another map opens fitted to the window; the same map keeps its zoom.
+  if (JSON.stringify(model.world.scenario().bounds) !== bounds && ui.zoom) setZoom(null);
   if (!keepSelection) model.selected = null;
   resetRobot();
   clearError();
@@ -446,7 +449,9 @@ async function main() {
   persistSoon();
   if (linkProblem) showError(linkProblem);
   await settled();
-  // A share link made during playback reopens the run at that moment (ours, issue 20).
+  // A share link made during playback reopens the run at that moment (ours, issue 20), and
+  // a zoomed map at its zoom.
+  if (shared) applySharedZoom(shared.view);
   if (shared && Number.isInteger(shared.at) && shared.at > 0) seek(shared.at);
   setCharts(makeCharts($('charts'), { onHover: (i) => seek(i) }));
   updateCharts();
@@ -513,9 +518,16 @@ async function followLink() {
   }
   markCustom();
   $('scenario').value = 'custom';
+  applySharedZoom(shared.view);
   persistSoon();
   await settled();
   if (Number.isInteger(shared.at) && shared.at > 0) seek(shared.at);
+}
+
+// A share link's zoom `{k, c}`, when it is one (else the map stays fitted).
+function applySharedZoom(v) {
+  const ok = v && Number.isFinite(v.k) && v.k > 1 && Array.isArray(v.c) && v.c.length === 2 && v.c.every(Number.isFinite);
+  setZoom(ok ? { k: Math.min(40, v.k), c: [v.c[0], v.c[1]] } : null);
 }
 
 main();

@@ -10,9 +10,10 @@ import { results, resultOk } from './results.js';
 import { updateExplain, toggleChanges } from './panels.js';
 import { shareUrl, download, persistSoon } from './persist.js';
 import { robot } from './playback.js';
-import { exportCanvas } from './render.js';
+import { exportCanvas, canvasState } from './render.js';
+import { setZoom } from './input.js';
 import { humanize } from './util.js';
-import { pointCount } from './view.js';
+import { pointCount, zoomAbout } from './view.js';
 
 // Put every toggle on (the paper's three and ours) in the model, the World and the boxes.
 export function setImprovements(imp) {
@@ -149,6 +150,11 @@ export function setupControls(app) {
     persistSoon();
   });
   $('shortcuts-open').addEventListener('click', () => $('shortcuts').showModal());
+  // Ours: zoom the map about its centre, or fit it again.
+  const zoomBy = (f) => { const v = canvasState.view; if (v) setZoom(zoomAbout(v, v.size[0] / 2, v.size[1] / 2, f)); };
+  $('zoom-in').addEventListener('click', () => zoomBy(1.5));
+  $('zoom-out').addEventListener('click', () => zoomBy(1 / 1.5));
+  $('zoom-reset').addEventListener('click', () => setZoom(null));
   $('undo').addEventListener('click', () => app.undo());
   $('redo').addEventListener('click', () => app.redo());
   document.addEventListener('keydown', (ev) => {

@@ -17,6 +17,7 @@ import { humanize } from './util.js';
 import { pointAt, pointCount } from './view.js';
 import { keyLabels } from './key.js';
 import { tally } from './lessons.js';
+import { setZoom } from './input.js';
 
 // The packed result (flat Float64Array path) in the CLI's JSON shape: path as [x, y] pairs.
 function unpack(r) {
@@ -131,6 +132,10 @@ export function installHook(app) {
     // and this session's prediction tally {right, total}.
     predictionMark: () => (canvasState.lastFrame ? canvasState.lastFrame.prediction ?? null : null),
     tally: () => tally(),
+    // Ours: the map's zoom {k, c: [x, y]} (k times the fitted scale, c the world point at the
+    // centre) or null when the whole map is fitted; setZoom(z) sets it (null fits again).
+    zoom: () => (ui.zoom ? { k: ui.zoom.k, c: [...ui.zoom.c] } : null),
+    setZoom: (z) => setZoom(z && Number.isFinite(z.k) && z.k > 1 && Array.isArray(z.c) ? { k: Math.min(40, z.k), c: [Number(z.c[0]), Number(z.c[1])] } : null),
     // Ours (the vehicle): the obstacles as drawn now ({center, radius, velocity?}; a moving
     // scene shows them at the robot's moment) and that moment's time in seconds.
     drawnObstacles: () => (canvasState.lastFrame ? { t: canvasState.lastFrame.vehicle.t, obstacles: canvasState.lastFrame.scene.obstacles } : null),

@@ -5,6 +5,7 @@
 import { $ } from './dom.js';
 import { model, ui, edit } from './model.js';
 import { canvasState } from './render.js';
+import { zoomAbout, panBy } from './view.js';
 import { robot, seek } from './playback.js';
 import { accepting } from './pipeline.js';
 import { results, resultOk } from './results.js';
@@ -125,9 +126,13 @@ export function setupInput(appApi) {
   // fingers resize the selected obstacle (pinch).
   const touches = new Map();
   let pinch = null;
+  // Ours: a drag on empty map with the mouse pans a zoomed map; two fingers without a selected
+  // obstacle zoom about their midpoint and pan with it.
+  let pan = null;
+  let twoFinger = null;
   c.addEventListener('touchstart', (ev) => {
     const t = ev.touches[0];
-    const claim = ev.touches.length > 1 ? !!(model.selected && model.selected.kind === 'obstacle') : !!hitTest(eventWorld(t), 'touch');
+    const claim = ev.touches.length > 1 ? true : !!hitTest(eventWorld(t), 'touch');
     if (claim && ev.cancelable) ev.preventDefault();
   }, { passive: false });
   c.addEventListener('pointerdown', (ev) => {
@@ -138,6 +143,13 @@ export function setupInput(appApi) {
         const [a, b] = [...touches.values()];
         drag = null;
         pinch = { d0: Math.max(1, Math.hypot(a[0] - b[0], a[1] - b[1])), r0: model.scene.obstacles[sel.index].radius, index: sel.index };
+        c.setPointerCapture(ev.pointerId);
+        return;
+      }
+      if (touches.size === 2) {
+        const [a, b] = [...touches.values()];
+        drag = null;
+        twoFinger = { d: Math.max(1, Math.hypot(a[0] - b[0], a[1] - b[1])), mid: [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2] };
         c.setPointerCapture(ev.pointerId);
         return;
       }
@@ -156,6 +168,10 @@ export function setupInput(appApi) {
     if (!hit) {
       const i = pathHit(p, ev.pointerType);
       if (i >= 0) { seek(i); app.updateSelection(); app.render(); return; }
+    }
+    if (!hit && ev.pointerType === 'mouse' && ui.tool === 'move' && ui.zoom) {
+      pan = { x: ev.clientX, y: ev.clientY };
+      c.setPointerCapture(ev.pointerId);
     }
     if (hit) {
       const lf = canvasState.lastFrame;
@@ -178,6 +194,24 @@ export function setupInput(appApi) {
       if (resize(pinch.index, Math.round(r * 100) / 100, `pinch:${pinch.index}`)) pinch.moved = true;
       return;
     }
+    if (twoFinger && touches.size >= 2) {
+      const [a, b] = [...touches.values()];
+      const d = Math.max(1, Math.hypot(a[0] - b[0], a[1] - b[1]));
+      const mid = [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2];
+      const rect = c.getBoundingClientRect();
+      const view = canvasState.view;
+      let z = zoomAbout(view, mid[0] - rect.left, mid[1] - rect.top, d / twoFinger.d);
+      if (z) z = panBy(view, z, mid[0] - twoFinger.mid[0], mid[1] - twoFinger.mid[1]);
+      twoFinger = { d, mid };
+      setZoom(z);
+      return;
+    }
+    if (pan) {
+      ui.zoom = panBy(canvasState.view, ui.zoom, ev.clientX - pan.x, ev.clientY - pan.y);
+      pan = { x: ev.clientX, y: ev.clientY };
+      app.render();
+      return;
+    }
     if (!drag) {
       c.style.cursor = hitTest(eventWorld(ev)) ? 'grab' : 'crosshair';
       return;
@@ -191,6 +225,8 @@ export function setupInput(appApi) {
   const end = (ev) => {
     touches.delete(ev.pointerId);
     if (pinch) { if (touches.size < 2) pinch = null; return; }
+    if (twoFinger) { if (touches.size < 2) twoFinger = null; return; }
+    if (pan) { pan = null; if (c.hasPointerCapture(ev.pointerId)) c.releasePointerCapture(ev.pointerId); return; }
     if (!drag) return;
     if (drag.pending) applyDrag();
     drag = null;
@@ -207,7 +243,13 @@ export function setupInput(appApi) {
   });
   c.addEventListener('wheel', (ev) => {
     const hit = hitTest(eventWorld(ev));
-    if (!hit || hit.kind !== 'obstacle') return;
+    if (!hit || hit.kind !== 'obstacle') {
+      // Ours: the wheel over the map (not over an obstacle) zooms about the pointer.
+      ev.preventDefault();
+      const rect = c.getBoundingClientRect();
+      setZoom(zoomAbout(canvasState.view, ev.clientX - rect.left, ev.clientY - rect.top, Math.exp(-ev.deltaY * 0.002)));
+      return;
+    }
     ev.preventDefault();
     const o = model.scene.obstacles[hit.index];
     model.selected = hit;
@@ -231,6 +273,15 @@ function onKey(ev) {
     select({ kind: 'obstacle', index: ev.key === ']' ? (cur + 1) % n : (cur - 1 + n) % n });
     return;
   }
+  // Ours: + and - zoom about the map's centre (unless they resize the selected obstacle); 0
+  // fits the whole map again.
+  const obstacleSelected = sel && sel.kind === 'obstacle';
+  if (!ev.ctrlKey && !ev.metaKey && !ev.altKey && (ev.key === '0' || (!obstacleSelected && ['+', '=', '-'].includes(ev.key)))) {
+    const v = canvasState.view;
+    setZoom(ev.key === '0' ? null : zoomAbout(v, v.size[0] / 2, v.size[1] / 2, ev.key === '-' ? 1 / 1.5 : 1.5));
+    ev.preventDefault();
+    return;
+  }
   if (!sel) return;
   const d = ev.shiftKey ? 1 : 0.1;
   const moves = { ArrowLeft: [-d, 0], ArrowRight: [d, 0], ArrowUp: [0, d], ArrowDown: [0, -d] };
@@ -246,4 +297,14 @@ function onKey(ev) {
     deleteObstacle(sel.index);
     ev.preventDefault();
   }
+}
+
+// Ours: set the map's zoom (null: fitted) and repaint; the buttons by the map follow.
+export function setZoom(z) {
+  ui.zoom = z;
+  const level = $('zoom-level');
+  if (level) level.textContent = z ? `${z.k.toFixed(1)}x` : '';
+  const reset = $('zoom-reset');
+  if (reset) reset.disabled = !z;
+  app.render();
 }

@@ -69,6 +69,7 @@ export function shareUrl({ at = 0, lesson = null } = {}) {
   const s = snapshot();
   const state = { scene: s.scene, improvements: s.improvements };
   if (moment) state.at = moment;
+  if (ui.zoom) state.view = { k: ui.zoom.k, c: ui.zoom.c };
   return `${base}#state=${b64urlEncode(JSON.stringify(state))}`;
 }
 

@@ -37,7 +37,7 @@ export function resizeCanvas() {
   const w = Math.max(1, Math.round(rect.width * dpr));
   const h = Math.max(1, Math.round(rect.height * dpr));
   if (c.width !== w || c.height !== h) { c.width = w; c.height = h; }
-  canvasState.view = makeView(c, model.scene.bounds, dpr);
+  canvasState.view = makeView(c, model.scene.bounds, dpr, ui.zoom);
   return canvasState.view;
 }
 

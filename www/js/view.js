@@ -29,23 +29,50 @@ const margin = (w) => (w < 500 ? 4 : 14);
 
 // The world <-> canvas transform for `bounds` ([xmin, ymin, xmax, ymax]) on a canvas whose
 // backing store is `dpr` times its CSS size. y points up in the world and down on the canvas.
-export function makeView(canvas, bounds, dpr) {
+// `zoom` (ours): null for the whole map fitted to the canvas, or {k, c}: k times that scale
+// (1 to MAX_ZOOM) with the world point c at the canvas centre.
+export const MAX_ZOOM = 40;
+export function makeView(canvas, bounds, dpr, zoom = null) {
   const [x0, y0, x1, y1] = bounds;
   const w = canvas.width / dpr;
   const h = canvas.height / dpr;
   const MARGIN = margin(w);
   // Never zero or negative, even on a canvas not laid out yet.
-  const scale = Math.max(1e-3, Math.min((w - 2 * MARGIN) / (x1 - x0), (h - 2 * MARGIN) / (y1 - y0)));
-  const ox = (w - scale * (x1 - x0)) / 2;
-  const oy = (h - scale * (y1 - y0)) / 2;
+  const fit = Math.max(1e-3, Math.min((w - 2 * MARGIN) / (x1 - x0), (h - 2 * MARGIN) / (y1 - y0)));
+  const k = zoom ? Math.min(MAX_ZOOM, Math.max(1, zoom.k)) : 1;
+  const scale = fit * k;
+  const c = zoom && zoom.c ? zoom.c : [(x0 + x1) / 2, (y0 + y1) / 2];
+  const ox = w / 2 - (c[0] - x0) * scale;
+  const oy = h / 2 - (y1 - c[1]) * scale;
   return {
-    scale, dpr, bounds,
+    scale, dpr, bounds, fit, k, size: [w, h],
     // world -> CSS px inside the canvas
     toPx: ([x, y]) => [ox + (x - x0) * scale, oy + (y1 - y) * scale],
     // CSS px inside the canvas -> world
     toWorld: (px, py) => [x0 + (px - ox) / scale, y1 - (py - oy) / scale],
     rect: { x: ox, y: oy, w: (x1 - x0) * scale, h: (y1 - y0) * scale },
   };
+}
+
+// Ours: the zoom that scales the view by `factor` about the canvas point (px, py) (the world
+// point under it stays put), its centre kept on the map; null when it comes back to 1.
+export function zoomAbout(view, px, py, factor) {
+  const [x0, y0, x1, y1] = view.bounds;
+  const k = Math.min(MAX_ZOOM, Math.max(1, view.k * factor));
+  if (k <= 1.0001) return null;
+  const p = view.toWorld(px, py);
+  const s = view.fit * k;
+  const [w, h] = view.size;
+  const c = [p[0] - (px - w / 2) / s, p[1] + (py - h / 2) / s];
+  return { k, c: [Math.min(x1, Math.max(x0, c[0])), Math.min(y1, Math.max(y0, c[1]))] };
+}
+
+// Ours: the zoom moved by (dx, dy) CSS px (a pan), its centre kept on the map.
+export function panBy(view, zoom, dx, dy) {
+  if (!zoom) return null;
+  const [x0, y0, x1, y1] = view.bounds;
+  const c = [zoom.c[0] - dx / view.scale, zoom.c[1] + dy / view.scale];
+  return { k: zoom.k, c: [Math.min(x1, Math.max(x0, c[0])), Math.min(y1, Math.max(y0, c[1]))] };
 }
 
 function stepColor(t) {
