@@ -118,12 +118,20 @@ test('a 60-move drag with max_iterations = 10^6 plans nothing on the main thread
   assert.equal(mid.result, null, 'getState() has no result for a scene that is still being planned');
   const final = await settledState(page);
   assert.ok(final.result, 'the last scene of the drag gets its plan');
-  // While the pointer still moves, the outcome line says the plan waits (nothing runs).
+  // While the pointer still moves, the outcome line says the plan waits (nothing runs). The
+  // pointer counts as resting 60 ms after its last move, and on a busy machine the driver's
+  // moves can be further apart than that: the moves are sent from inside the page, one right
+  // after another as a fast mouse sends them, and the line is read while the drag moves.
   const b = await page.evaluate((p) => window.playground.worldToClient(p), final.scene.obstacles[0].center);
   await page.mouse.move(b[0], b[1]);
   await page.mouse.down();
-  for (let i = 1; i <= 8; i++) { await page.mouse.move(b[0] + 3 * i, b[1]); await page.waitForTimeout(25); }
-  const waiting = await page.locator('#outcome').textContent();
+  const waiting = await page.evaluate(([x, y]) => {
+    const c = document.getElementById('scene');
+    for (let i = 1; i <= 8; i++) {
+      c.dispatchEvent(new PointerEvent('pointermove', { clientX: x + 3 * i, clientY: y, pointerId: 1, pointerType: 'mouse', buttons: 1, bubbles: true, cancelable: true }));
+    }
+    return document.getElementById('outcome').textContent;
+  }, b);
   await page.mouse.up();
   await settle(page);
   assert.match(waiting, /^Planning waits while you drag: the last plan took \d+\.\d s/, `the pending line during the drag: ${waiting}`);
@@ -146,7 +154,9 @@ test('Cancel stops a long plan at once and Replan starts it again', async () => 
   assert.equal(await page.locator('#outcome').getAttribute('data-outcome'), 'cancelled');
   assert.match(await page.locator('#outcome').textContent(), /Planning cancelled/);
   assert.equal(await page.evaluate(() => document.body.dataset.pathShown), 'false');
-  assert.equal((await page.evaluate(() => window.playground.pipeline())).restarts, restarts + 1);
+  // Cancel restarts the plan worker (at least once: on a busy machine a superseded job may
+  // have restarted it too).
+  assert.ok((await page.evaluate(() => window.playground.pipeline())).restarts >= restarts + 1, 'Cancel stopped the worker');
   // The page answers right away: a smaller budget plans normally.
   await setParam(page, 'max_iterations', 3000);
   const s = await settledState(page);
