@@ -60,6 +60,8 @@ export function paint() {
   const heat = heatOk();
   const showRobot = ok && (robot.index > 0 || robot.playing);
   const vehicle = vehicleView(ok, showRobot);
+  // The forces at the robot (worker's or computed here; one lookup per frame).
+  const forcesShown = showRobot && !ui.hidePlan ? forceAtIndex(robot.index) : null;
   const frame = {
     scene: vehicle.scene,
     vehicle,
@@ -84,7 +86,7 @@ export function paint() {
     mark: model.mark,
     prediction: ui.hidePlan ? null : model.prediction,
     // The force parts at the robot, drawn to scale as arrows during playback.
-    robotForces: showRobot && !ui.hidePlan && forceAtIndex(robot.index) ? { ...forceAtIndex(robot.index), kind: fieldKind() } : null,
+    robotForces: forcesShown ? { ...forcesShown, kind: fieldKind() } : null,
   };
   const drawn = draw($('scene').getContext('2d'), canvasState.view, frame);
   canvasState.lastFrame = frame;
