@@ -246,15 +246,17 @@ test('the Robustness panel gives the numbers of apf robustness for the same seed
     if (densities) await page.getByLabel(/Densities/).fill(densities);
     await page.getByRole('button', { name: 'Run sweep' }).click();
     await page.waitForFunction(() => document.body.dataset.sweep === 'done', null, { timeout: 120000 });
-    return page.evaluate(() => [...document.querySelectorAll('#sweep-table tbody tr')].map((tr) => ({
-      planner: tr.dataset.planner, density: tr.dataset.density, cells: [...tr.children].map((td) => td.textContent) })));
+    return page.evaluate(() => [...document.querySelectorAll('#sweep-table tbody tr[data-planner]')].map((tr) => ({
+      planner: tr.dataset.planner, density: tr.dataset.density,
+      cells: Object.fromEntries([...tr.children].map((td) => [td.dataset.col, td.firstChild ? td.firstChild.textContent : ''])),
+      ci: tr.querySelector('[data-col="ci"]')?.textContent })));
   };
   const random = await run('random');
   const names = { traditional: 'Traditional APF', improved: 'Improved APF', rrt: 'RRT' };
   for (const [planner, label] of Object.entries(names)) {
     const row = random.find((r) => r.planner === planner);
     const want = table('robustness_random').find((r) => r.planner === label);
-    assert.equal(Number(row.cells[5]), want.reached, `random fields, ${planner}: reached ${row.cells[5]} vs CLI ${want.reached}`);
+    assert.equal(Number(row.cells.paper), want.reached, `random fields, ${planner}: reached ${row.cells.paper} vs CLI ${want.reached}`);
   }
   // Down from the sweep to one run (ours, issue 20): a row's button opens its first failure
   // with its planner, the same scene the trial planned, and it fails there as it did.
@@ -270,7 +272,7 @@ test('the Robustness panel gives the numbers of apf robustness for the same seed
   writeFileSync(scenePath, JSON.stringify(opened.scene));
   const cliRun = JSON.parse(apf(['plan', scenePath, '--planner', 'traditional', '--format', 'json'], { ok: [0, 1] }));
   assert.equal(opened.result.metrics.strict_success, cliRun.metrics.strict_success, 'the page plans the opened scene as the CLI does');
-  if (/^failure/.test(label)) assert.equal(opened.result.metrics.strict_success, false, `the row's failure fails on screen too (${label})`);
+  if (/^fail/.test(label)) assert.equal(opened.result.metrics.strict_success, false, `the row's failure fails on screen too (${label})`);
   const dens = await run('density', '0.02,0.04');
   await page.locator('#sweep-chart').screenshot({ path: `${artifacts}/sweep-chart.png` });
   const rows = table('robustness_density');
@@ -278,12 +280,12 @@ test('the Robustness panel gives the numbers of apf robustness for the same seed
   dens.forEach((r, k) => {
     const want = rows[k];
     assert.equal(Number(r.density), want.density);
-    assert.equal(r.cells[1], want.planner);
-    assert.equal(r.cells[2], `${want.reachable}/${want.fields}`, `${r.planner} at ${r.density}: reachable`);
-    assert.match(r.cells[3], new RegExp(`^${want.successes} \\(`), `${r.planner} at ${r.density}: strict successes`);
-    assert.equal(r.cells[4], `${want.ci95}%`);
-    const med = want.ratio_median === null ? '—' : want.ratio_median.toFixed(3);
-    assert.equal(r.cells[6], med, `${r.planner} at ${r.density}: ratio median`);
+    assert.equal(r.cells.planner, want.planner);
+    assert.equal(r.cells.solvable, `${want.reachable}/${want.fields}`, `${r.planner} at ${r.density}: reachable`);
+    assert.match(r.cells.strict, new RegExp(`^${want.successes} \\(`), `${r.planner} at ${r.density}: strict successes`);
+    assert.equal(r.ci, `${want.ci95}%`);
+    const med = want.ratio_median === null ? '—' : want.ratio_median.toFixed(2);
+    assert.equal(r.cells.ratio, med, `${r.planner} at ${r.density}: ratio median`);
   });
   // Export, cancel and bad input.
   const [download] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Export CSV' }).click()]);

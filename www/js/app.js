@@ -33,6 +33,7 @@ import { humanize } from './util.js';
 import { makeCharts } from './charts.js';
 import { setupLessons } from './lessons.js';
 import { pointAt, pointCount } from './view.js';
+import { PARAMS } from './params.js';
 
 const HEAT_MAX = 512;      // heat-map pixels along the longer side (device pixels, at most)
 const HEAT_DRAG = 256;     // while a drag is moving; refined once the pointer rests
@@ -292,13 +293,37 @@ function onRobotMoved() {
 
 // ---- loading scenes -------------------------------------------------------------------------------
 
-function loadScene(scene, { keepSelection = false } = {}) {
+// The vehicle settings (ours) a user has set: those that differ from the defaults.
+const VEHICLE = PARAMS.filter((p) => p.group === 'The vehicle (ours)').map((p) => p.name);
+function userVehicle() {
+  if (!model.params) return {};
+  const d = World.defaultParams();
+  return Object.fromEntries(VEHICLE.filter((k) => k in model.params && model.params[k] !== d[k]).map((k) => [k, model.params[k]]));
+}
+
+// `keepVehicle` (a scene the user picks from the Scene panel): the vehicle settings the user
+// set stay, except those the new scene sets itself; the Scene panel says which.
+function loadScene(scene, { keepSelection = false, keepVehicle = false } = {}) {
   // Validate first so a broken scene leaves the current one in place.
   const problems = validateScenario(typeof scene === 'string' ? scene : JSON.parse(JSON.stringify(scene)));
   if (problems.length) throw new Error(problems.join('; '));
   const bounds = model.scene ? JSON.stringify(model.scene.bounds) : null;
+  const vehicle = keepVehicle ? userVehicle() : {};
   if (model.world) model.world.loadScenario(scene);
   else model.world = track(new World(scene));
+  const own = (typeof scene === 'string' ? JSON.parse(scene) : scene).params ?? {};
+  const kept = []; const theirs = [];
+  for (const [k, v] of Object.entries(vehicle)) {
+    if (k in own) { theirs.push(`${k} ${own[k]}`); continue; }
+    try { model.world.setParam(k, v); kept.push(`${k} ${v}`); } catch { /* a value this scene refuses: the scene's stays */ }
+  }
+  const note = $('scene-note');
+  if (note) {
+    note.textContent = kept.length || theirs.length
+      ? `${kept.length ? `Kept your vehicle settings: ${kept.join(', ')}.` : ''}${theirs.length ? ` This scene sets its own: ${theirs.map((t) => t.split(' ')[0]).join(', ')}.` : ''}`.trim()
+      : '';
+    note.hidden = !note.textContent;
+  }
   // Another map opens fitted to the window; the same map keeps its zoom.
   if (JSON.stringify(model.world.scenario().bounds) !== bounds && ui.zoom) setZoom(null);
   if (!keepSelection) model.selected = null;
@@ -307,21 +332,22 @@ function loadScene(scene, { keepSelection = false } = {}) {
   changed();
 }
 
-async function loadNamed(key) {
+async function loadNamed(key, { keepVehicle = false } = {}) {
+  const opts = { keepVehicle };
   if (key === 'random') {
     const seed = Number($('seed').value);
-    loadScene(randomScenario(seed));
+    loadScene(randomScenario(seed), opts);
   } else if (key === 'barn') {
     // Ours: a world of the BARN benchmark (scenarios/barn, staged next to the page).
     const n = Number($('barn-world').value);
     if (!(Number.isInteger(n) && n >= 0 && n <= 299)) throw new Error(`BARN worlds are numbered 0 to 299, got ${$('barn-world').value}`);
     const res = await fetch(`scenarios/barn/world_${n}.json`);
     if (!res.ok) throw new Error(`cannot load scenarios/barn/world_${n}.json: HTTP ${res.status} (run \`make serve\`, which copies the worlds next to the page)`);
-    loadScene(await res.text());
+    loadScene(await res.text(), opts);
   } else {
     const res = await fetch(`scenarios/${key}`);
     if (!res.ok) throw new Error(`cannot load scenarios/${key}: HTTP ${res.status}`);
-    loadScene(await res.text());
+    loadScene(await res.text(), opts);
   }
   model.scenarioKey = key;
   $('scenario').value = key;

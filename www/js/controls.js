@@ -191,14 +191,21 @@ export function setupControls(app) {
   $('scenario').addEventListener('change', () => {
     // "Custom scene" names what is loaded; choosing it keeps the scene on screen.
     if ($('scenario').value === 'custom') { document.body.dataset.scenario = 'custom'; return; }
-    app.loadNamed($('scenario').value).catch((e) => showError(`Scenario: ${humanize(errorText(e))}. Pick another scenario or reload the page.`));
+    app.loadNamed($('scenario').value, { keepVehicle: true }).catch((e) => showError(`Scenario: ${humanize(errorText(e))}. Pick another scenario or reload the page.`));
   });
-  $('seed').addEventListener('change', () => {
-    if ($('scenario').value === 'random') app.loadNamed('random').catch((e) => showError(`Random field: ${humanize(errorText(e))}. Try another seed.`));
-  });
-  $('barn-world').addEventListener('change', () => {
-    app.loadNamed('barn').catch((e) => showError(`BARN world: ${humanize(errorText(e))}. Pick a number from 0 to 299.`));
-  });
+  // A number box loads its scene on a change and on Enter, so typing the number already
+  // shown loads it again (a fresh copy of an edited world, or this world from another scene).
+  const loadFrom = (id, key, fail) => {
+    const go = () => app.loadNamed(key, { keepVehicle: true }).catch((e) => showError(fail(e), $(id).parentElement));
+    let committed = $(id).value;
+    $(id).addEventListener('change', () => { committed = $(id).value; go(); });
+    $(id).addEventListener('keydown', (ev) => {
+      // Enter on a new number: its change event loads it; on the number already there: here.
+      if (ev.key === 'Enter' && $(id).value === committed) { ev.preventDefault(); go(); }
+    });
+  };
+  loadFrom('seed', 'random', (e) => `Random field: ${humanize(errorText(e))}. Try another seed.`);
+  loadFrom('barn-world', 'barn', (e) => `BARN world: ${humanize(errorText(e))}. Pick a number from 0 to 299.`);
 
   for (const [id, tool] of [['tool-move', 'move'], ['tool-add', 'add'], ['tool-delete', 'delete']]) {
     $(id).addEventListener('click', () => {

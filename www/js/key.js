@@ -1,6 +1,6 @@
 // The key under the map (and in Save PNG): every symbol the frame shows, in words, with the
 // step-size bins of the run and the heat-map scale with ticks. Owns no state.
-import { dot, square, arrow, binColor, forceParts } from './view.js';
+import { RINGS_EACH, dot, square, arrow, binColor, forceParts } from './view.js';
 import { heatTicks, cspaceGrowth } from './util.js';
 
 // ---- the key (legend) -------------------------------------------------------------------------
@@ -21,9 +21,12 @@ function keyItems(info) {
   items.push([sw((c, x, y) => { square(c, [x + 11, y], '#b42318', 6); c.strokeStyle = '#b42318'; c.setLineDash([2, 3]); c.beginPath(); c.arc(x + 11, y, 9, 0, 7); c.stroke(); }),
     'goal (square), dashed: goal tolerance (drag it, or key g)']);
   items.push([sw((c, x, y) => { c.fillStyle = '#3d4450'; c.beginPath(); c.arc(x + 11, y, 6, 0, 7); c.fill(); }), 'obstacle (drag; wheel, +/- or pinch resize)']);
-  if (L.influence && f.scene.obstacles.length <= 300) {
+  if (L.influence && f.scene.obstacles.length > 0 && f.scene.obstacles.length <= RINGS_EACH) {
     items.push([sw((c, x, y) => { c.strokeStyle = 'rgba(30,30,30,0.6)'; c.setLineDash([4, 4]); c.beginPath(); c.arc(x + 11, y, 7, 0, 7); c.stroke(); }),
       'influence radius rho0 around an obstacle']);
+  } else if (L.influence && f.scene.obstacles.length > RINGS_EACH) {
+    items.push([sw((c, x, y) => { c.fillStyle = 'rgba(30,30,30,0.08)'; c.strokeStyle = 'rgba(30,30,30,0.6)'; c.beginPath(); c.arc(x + 7, y, 6, 0, 7); c.arc(x + 15, y, 6, 0, 7); c.fill(); c.beginPath(); c.arc(x + 7, y, 6, 0.95, 5.33); c.stroke(); c.beginPath(); c.arc(x + 15, y, 6, -2.19, 2.19); c.stroke(); }),
+      'shaded, outlined: within rho0 of some obstacle (where repulsion acts)']);
   }
   if (L.cspace) {
     const g = cspaceGrowth(f.scene.obstacles, f.scene.start, f.scene.goal, f.params, f.improvements);

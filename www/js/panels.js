@@ -184,13 +184,34 @@ function metricRow(label, r) {
   const cells = [[label], [outcome, flags.length ? `${OUTCOME_WORDS[r.outcome] ?? r.outcome}, but ${flags.join('; ')}` : OUTCOME_WORDS[r.outcome]], [ok ? fmt(m.length) : '—', 'length (m)'], [ok ? fmt(m.length_ratio) : '—', 'length ratio to the shortest path'],
     [ok ? fmt(m.smoothness) : '—', 'smoothness: total turning (rad)'], [ok ? fmt(m.min_clearance) : '—', 'minimum safety (m)'], [String(m.steps), 'steps'],
     [fmt(m.time_ms, m.time_ms < 10 ? 2 : 0), 'planning time (ms)']];
-  for (const [v, title] of cells) {
+  const cols = ['planner', 'outcome', 'length', 'ratio', 'turn', 'safe', 'steps', 'ms'];
+  cells.forEach(([v, title], k) => {
     const td = document.createElement('td');
     td.textContent = v;
+    td.dataset.col = cols[k];
     if (title) td.title = title;
     tr.append(td);
-  }
+  });
+  tr.dataset.reached = String(ok);
+  tr.dataset.planner = r.planner;
   return tr;
+}
+
+// The best value of each column among the rows that reached the goal (the yardstick aside,
+// which is shortest by construction): shortest length and ratio, least turning, most safety.
+// Ties are all best; a column with fewer than two candidates marks none.
+const BEST = [['length', -1], ['ratio', -1], ['turn', -1], ['safe', 1]];
+function markBest(body) {
+  const rows = [...body.querySelectorAll('tr[data-reached="true"]')].filter((tr) => tr.dataset.planner !== 'shortest');
+  if (rows.length < 2) return;
+  for (const [col, sign] of BEST) {
+    const cells = rows.map((tr) => tr.querySelector(`td[data-col="${col}"]`)).filter((td) => td && Number.isFinite(Number(td.textContent)));
+    if (cells.length < 2) continue;
+    const top = Math.max(...cells.map((td) => sign * Number(td.textContent)));
+    for (const td of cells) {
+      if (sign * Number(td.textContent) === top) { td.classList.add('best'); td.title = `${td.title}; best in this column`; }
+    }
+  }
 }
 
 // A compare row for a planner that did not run, with the reason across the other columns.
@@ -228,6 +249,7 @@ export function updateMetrics() {
   } else if (ui.compareOn && results.rrtError) {
     body.append(reasonRow('RRT', `not run: ${humanize(results.rrtError)}`));
   }
+  markBest(body);
 }
 
 // Ours (issue 20, part 4): what the planner was doing at path index `idx`, in words, from

@@ -73,32 +73,93 @@ function drawChart(canvas, rows) {
   });
 }
 
+// The best value of each column within its group (density): the highest strict rate and
+// paper's success, the lowest median ratio. Ties are all best; a column of one row has none.
+function bestOf(rows) {
+  const best = new Set();
+  const groups = new Map();
+  for (const r of rows) {
+    const g = r.random ? 'random' : String(r.density);
+    if (!groups.has(g)) groups.set(g, []);
+    groups.get(g).push(r);
+  }
+  for (const list of groups.values()) {
+    if (list.length < 2) continue;
+    for (const [col, get, hi] of [['strict', (r) => r.success_rate, true], ['paper', (r) => r.paper_successes, true],
+      ['ratio', (r) => r.ratio_median, false]]) {
+      const vals = list.map(get).filter((v) => v !== null && v !== undefined && Number.isFinite(v));
+      if (!vals.length) continue;
+      const top = hi ? Math.max(...vals) : Math.min(...vals);
+      for (const r of list) if (get(r) === top) best.add(`${r.planner}|${r.random ? 'random' : r.density}|${col}`);
+    }
+  }
+  return best;
+}
+
 function fillTable(rows, open) {
   const body = $('sweep-table').querySelector('tbody');
   body.replaceChildren();
+  const best = bestOf(rows);
+  let group = null;
   for (const r of rows) {
+    // A density sweep's groups are headed by a row of their own (no density column: the
+    // table fits its panel).
+    const g = r.random ? null : r.density;
+    if (g !== null && g !== group) {
+      const head = document.createElement('tr');
+      head.className = 'group';
+      const th = document.createElement('th');
+      th.scope = 'colgroup';
+      th.colSpan = 6;
+      th.textContent = `${g} discs per m²`;
+      head.append(th);
+      body.append(head);
+    }
+    group = g;
     const tr = document.createElement('tr');
     tr.dataset.planner = r.planner;
     tr.dataset.density = r.random ? 'random' : String(r.density);
-    for (const v of [r.random ? '—' : String(r.density), r.label,
-      `${r.reachable}/${r.fields}`, `${r.successes} (${r.success_rate.toFixed(1)}%)`,
-      `${r.ci_low.toFixed(1)}-${r.ci_high.toFixed(1)}%`, `${r.paper_successes}`, fmt(r.ratio_median), fmt(r.ratio_p90)]) {
+    const key = `${r.planner}|${r.random ? 'random' : r.density}`;
+    const cells = [
+      ['planner', r.label],
+      ['solvable', `${r.reachable}/${r.fields}`, `${r.reachable} of ${r.fields} scenes have a collision-free way to the goal`],
+      ['strict', `${r.successes} (${r.success_rate.toFixed(1)}%)`, `strict successes of the solvable scenes; 95 % interval ${r.ci_low.toFixed(1)}-${r.ci_high.toFixed(1)}%`,
+        `${r.ci_low.toFixed(1)}-${r.ci_high.toFixed(1)}%`],
+      ['paper', `${r.paper_successes}`, 'reached the goal (the paper\'s success), whatever the path crossed'],
+      ['ratio', fmt(r.ratio_median, 2), `length over the shortest: median ${fmt(r.ratio_median)}, 90th percentile ${fmt(r.ratio_p90)}`, `p90 ${fmt(r.ratio_p90, 2)}`, 'p90'],
+    ];
+    for (const [col, v, title, sub, subCol = 'ci'] of cells) {
       const td = document.createElement('td');
+      td.dataset.col = col;
       td.textContent = v;
+      if (title) td.title = title;
+      if (sub) {
+        const s = document.createElement('span');
+        s.className = 'sub';
+        s.dataset.col = subCol;
+        s.textContent = sub;
+        td.append(s);
+      }
+      if (best.has(`${key}|${col}`)) {
+        td.classList.add('best');
+        td.title = `${td.title ? `${td.title}; ` : ''}best in this column`;
+      }
       tr.append(td);
     }
     // Ours (issue 20): down from the hundred to the one: the row's first failure (or, when it
     // never failed, its first scene) in the map with this planner.
     const td = document.createElement('td');
+    td.dataset.col = 'see';
     if (open) {
       const b = document.createElement('button');
       b.type = 'button';
       b.className = 'see-it';
       const i = r.failed && r.failed.length ? r.failed[0] : 0;
-      b.textContent = r.failed && r.failed.length ? `failure: scene ${i + 1}` : `scene ${i + 1}`;
+      b.textContent = r.failed && r.failed.length ? `fail ${i + 1}` : `#${i + 1}`;
       b.title = r.failed && r.failed.length
         ? `Open scene ${i + 1}, where ${r.label} did not succeed (${r.failed.length} such scene${r.failed.length === 1 ? '' : 's'} in this row)`
         : `${r.label} succeeded in every reachable scene: open scene ${i + 1}`;
+      b.setAttribute('aria-label', `See it: ${b.title}`);
       b.addEventListener('click', () => open(r, i));
       td.append(b);
     }

@@ -189,6 +189,36 @@ const FORCE_PX = 70; // the longest force arrow at the robot, in CSS px
 // { scene, params, result, improvements, heat: ImageBitmap|null, contours: Float64Array|null,
 //   arrows: {nx, ny, force}|null, rrt: {path, tree}|null, ghosts: [{path, color, label}],
 //   layers: {...}, selected: {kind, index}|null, robot: {index}|null, activeTrap: index|null }
+// Obstacles up to this count get a dashed influence ring each; above it, their union.
+export const RINGS_EACH = 60;
+let unionLayer = null;
+// The union of the influence discs: a light fill (one nonzero fill, so overlaps do not
+// darken) and its outer outline, drawn on a layer of the canvas's size: every ring stroked,
+// then the inside of every disc cleared, leaves only the union's boundary. `rings(ctx, grow)`
+// adds every disc grown by `grow` metres to the current path.
+function influenceUnion(ctx, view, rings) {
+  const { width: w, height: h } = ctx.canvas;
+  if (!unionLayer || unionLayer.width !== w || unionLayer.height !== h) {
+    unionLayer = typeof OffscreenCanvas === 'function' ? new OffscreenCanvas(w, h) : Object.assign(document.createElement('canvas'), { width: w, height: h });
+  }
+  const u = unionLayer.getContext('2d');
+  u.setTransform(1, 0, 0, 1, 0, 0);
+  u.clearRect(0, 0, w, h);
+  u.setTransform(ctx.getTransform());
+  u.strokeStyle = 'rgba(30,30,30,0.55)';
+  u.lineWidth = 1.2;
+  u.beginPath(); rings(u, 0); u.stroke();
+  u.globalCompositeOperation = 'destination-out';
+  u.beginPath(); rings(u, -1 / view.scale); u.fill();
+  u.globalCompositeOperation = 'source-over';
+  ctx.fillStyle = 'rgba(30,30,30,0.05)';
+  ctx.beginPath(); rings(ctx, 0); ctx.fill();
+  ctx.save();
+  ctx.setTransform(1, 0, 0, 1, 0, 0);
+  ctx.drawImage(unionLayer, 0, 0);
+  ctx.restore();
+}
+
 export function draw(ctx, view, s) {
   const { scene, params, layers } = s;
   const { dpr } = view;
@@ -226,24 +256,29 @@ export function draw(ctx, view, s) {
     ctx.restore();
   }
 
-  // Obstacles and their influence discs (radius r + rho0, measured from the surface), each
-  // kind batched into one path: a cloud of a thousand discs is two fills and one stroke.
-  // Influence rings of hundreds of obstacles are clutter (and cost a frame): drawn up to 300,
-  // dashed up to 60 (dashes are slow to rasterise).
+  // Obstacles and their influence discs (radius r + rho0, measured from the surface). Up to
+  // RINGS_EACH obstacles each ring is dashed; above, the rings would fog the map where they
+  // overlap (a BARN world, a cloud), so the region they cover is drawn once: one light fill
+  // of their union and its outline (ours, issue 30).
   const n = scene.obstacles.length;
-  if (layers.influence && n <= 300) {
-    ctx.save();
-    if (n <= 60) ctx.setLineDash([4, 4]);
-    ctx.strokeStyle = 'rgba(30,30,30,0.35)';
-    ctx.lineWidth = 1;
-    ctx.beginPath();
-    for (const o of scene.obstacles) {
+  if (layers.influence && n > 0) {
+    const ring = (path, o, grow) => {
       const [cx, cy] = view.toPx(o.center);
-      const rr = (o.radius + params.rho0) * view.scale;
-      ctx.moveTo(cx + rr, cy);
-      ctx.arc(cx, cy, rr, 0, 2 * Math.PI);
+      const rr = Math.max(0, (o.radius + grow) * view.scale);
+      path.moveTo(cx + rr, cy);
+      path.arc(cx, cy, rr, 0, 2 * Math.PI);
+    };
+    ctx.save();
+    if (n <= RINGS_EACH) {
+      ctx.setLineDash([4, 4]);
+      ctx.strokeStyle = 'rgba(30,30,30,0.35)';
+      ctx.lineWidth = 1;
+      ctx.beginPath();
+      for (const o of scene.obstacles) ring(ctx, o, params.rho0);
+      ctx.stroke();
+    } else {
+      influenceUnion(ctx, view, (c, grow) => { for (const o of scene.obstacles) ring(c, o, params.rho0 + grow); });
     }
-    ctx.stroke();
     ctx.restore();
   }
   // Ours (issue 20): the configuration space, each obstacle grown by the vehicle's radius

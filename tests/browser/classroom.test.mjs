@@ -1,0 +1,137 @@
+// The page as a class uses it (issue 30, items 3, 6, 7, 8 and 9, "show why" and the wording),
+// by real input in headless Chromium at 1280 x 800 and on a 390 x 844 touch screen.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { startSession, selectScenario, settle, settledState, artifacts } from './harness.mjs';
+
+let session;
+before(async () => { session = await startSession(); });
+after(async () => { await session?.close(); });
+
+async function sweep(page, kind, fields, densities) {
+  await page.getByLabel('Scenes', { exact: true }).selectOption(kind);
+  await page.getByLabel('Scenes (per density)').fill(String(fields));
+  if (densities) await page.getByLabel(/Densities/).fill(densities);
+  await page.getByRole('button', { name: 'Run sweep' }).click();
+  await page.waitForFunction(() => document.body.dataset.sweep === 'done', null, { timeout: 120000 });
+}
+
+test('the sweep table fits its panel: every See it button in reach, by keyboard too, on desktop and phone', async () => {
+  for (const [width, height] of [[1280, 800], [390, 844]]) {
+    const { page, errors, context } = await session.openPage({ width, height });
+    await page.locator('#lesson-offer-no').click();
+    for (const [kind, densities] of [['random', null], ['density', '0.02,0.04']]) {
+      await sweep(page, kind, 3, densities);
+      const panel = await page.evaluate(() => { const r = document.querySelector('.panel').getBoundingClientRect(); return { left: r.left, right: r.right }; });
+      const buttons = page.locator('#sweep-table button.see-it');
+      const n = await buttons.count();
+      assert.ok(n >= 4, `one See it button per row (${n})`);
+      for (let k = 0; k < n; k++) {
+        await buttons.nth(k).focus();
+        const box = await buttons.nth(k).evaluate((b) => { const r = b.getBoundingClientRect(); return { left: r.left, right: r.right }; });
+        assert.ok(box.left >= panel.left - 0.5 && box.right <= Math.min(panel.right, width) + 0.5,
+          `${width} px, ${kind}: See it ${k + 1} at ${box.left.toFixed(0)}-${box.right.toFixed(0)} px lies inside the panel ${panel.left.toFixed(0)}-${panel.right.toFixed(0)} px`);
+        const shifted = await page.evaluate(() => document.querySelector('.panel').scrollLeft);
+        assert.equal(shifted, 0, `${width} px: focusing See it ${k + 1} does not shift the panel`);
+      }
+      const fit = await page.evaluate(() => { const b = document.querySelector('.table-fit'); return { scroll: b.scrollWidth, client: b.clientWidth }; });
+      assert.ok(fit.scroll <= fit.client + 1, `${width} px, ${kind}: the table fits without scrolling (${fit.scroll} px in ${fit.client} px)`);
+      const wide = await page.evaluate(() => document.documentElement.scrollWidth);
+      assert.ok(wide <= width, `${width} px, ${kind} sweep: the page stays ${width} px wide (scrollWidth ${wide})`);
+      // The best value of a column is marked, with its meaning.
+      const best = await page.locator('#sweep-table td.best').count();
+      assert.ok(best >= 1, `${kind}: the best strict rate of each group is marked (${best} cells)`);
+      assert.match(await page.locator('#sweep-table td.best').first().getAttribute('title'), /best in this column/);
+    }
+    await page.locator('#sweep-table').screenshot({ path: `${artifacts}/sweep-table-${width}.png` });
+    assert.deepEqual(errors, [], 'no page errors');
+    await context.close();
+  }
+});
+
+test('the BARN number already shown loads again on Enter; a scene from the menu keeps the vehicle settings', async () => {
+  const { page, errors } = await session.openPage();
+  await page.locator('#lesson-offer-no').click();
+  await page.locator('#barn-world').fill('12');
+  await page.locator('#barn-world').press('Enter');
+  await page.waitForFunction(() => window.playground.getState().scene.name === 'BARN world 12');
+  const n = (await settledState(page)).scene.obstacles.length;
+  // Edit the world, then type the same number again and press Enter: a fresh copy.
+  await page.locator('#scene').focus();
+  await page.keyboard.press(']');
+  await page.keyboard.press('Delete');
+  await page.waitForFunction((k) => window.playground.getState().scene.obstacles.length === k - 1, n);
+  await page.locator('#barn-world').fill('12');
+  await page.locator('#barn-world').press('Enter');
+  await page.waitForFunction((k) => window.playground.getState().scene.obstacles.length === k, n);
+  assert.equal((await settledState(page)).scene.name, 'BARN world 12', 'Enter on the number shown reloads its world');
+  // From another scene, the same number on Enter loads the world too.
+  await selectScenario(page, 's1_open.json');
+  await page.locator('#barn-world').press('Enter');
+  await page.waitForFunction(() => window.playground.getState().scene.name === 'BARN world 12');
+  // Vehicle settings survive a load from the Scene panel; the panel says which were kept.
+  await selectScenario(page, 's5_complex.json');
+  await page.evaluate(() => { window.playground.setParam('sensor_range', 6); window.playground.setParam('lidar_beams', 90); window.playground.setParam('robot_radius', 0.2); });
+  await settle(page);
+  await selectScenario(page, 's3_u_trap.json');
+  let p = (await settledState(page)).params;
+  assert.equal(p.lidar_beams, 90, 'LiDAR beams kept across a scenario load');
+  assert.equal(p.sensor_range, 6, 'sensor range kept');
+  assert.equal(p.robot_radius, 0.2, 'vehicle radius kept');
+  assert.match(await page.locator('#scene-note').textContent(), /Kept your vehicle settings: .*lidar_beams 90/);
+  // A world that sets its own vehicle radius keeps it, and says so.
+  await page.locator('#barn-world').fill('3');
+  await page.locator('#barn-world').press('Enter');
+  await page.waitForFunction(() => window.playground.getState().scene.name === 'BARN world 3');
+  p = (await settledState(page)).params;
+  assert.equal(p.robot_radius, 0.27, 'the BARN world\'s own 0.27 m Jackal');
+  assert.equal(p.lidar_beams, 90, 'the LiDAR the user set');
+  assert.match(await page.locator('#scene-note').textContent(), /This scene sets its own: robot_radius/);
+  assert.deepEqual(errors, [], 'no page errors');
+  await page.context().close();
+});
+
+test('many influence rings are drawn as one region: no ring lines fog the inside of it', async () => {
+  const { page, errors } = await session.openPage();
+  await page.locator('#lesson-offer-no').click();
+  await page.locator('#barn-world').fill('0');
+  await page.locator('#barn-world').press('Enter');
+  await page.waitForFunction(() => window.playground.getState().scene.name === 'BARN world 0');
+  for (const id of ['l-heat', 'l-path', 'l-events', 'l-shortest']) await page.locator(`#${id}`).uncheck();
+  await settle(page);
+  await page.waitForFunction(() => window.playground.key().some((k) => /within rho0 of some obstacle/.test(k)));
+  await page.locator('#scene').screenshot({ path: `${artifacts}/barn-influence-union.png` });
+  const inside = await page.evaluate(() => {
+    const st = window.playground.getState();
+    const rho0 = st.params.rho0;
+    const obs = st.scene.obstacles;
+    const c = document.getElementById('scene');
+    const ctx = c.getContext('2d');
+    const rect = c.getBoundingClientRect();
+    const dpr = c.width / rect.width;
+    const [x0, y0, x1, y1] = st.scene.bounds;
+    const ppm = window.playground.worldToClient([x0 + 1, y0])[0] - window.playground.worldToClient([x0, y0])[0];
+    const px = 3 / ppm;
+    const shades = [];
+    for (let k = 0; k < 20000 && shades.length < 400; k++) {
+      const q = [x0 + Math.random() * (x1 - x0), y0 + Math.random() * (y1 - y0)];
+      // At least 3 px inside the union of the influence discs, 3 px clear of every obstacle.
+      let deepest = Infinity; let clear = Infinity;
+      for (const o of obs) {
+        const d = Math.hypot(q[0] - o.center[0], q[1] - o.center[1]);
+        deepest = Math.min(deepest, d - o.radius - rho0);
+        clear = Math.min(clear, d - o.radius);
+      }
+      if (deepest > -px || clear < px) continue;
+      if ([st.scene.start, st.scene.goal].some((m) => Math.hypot(q[0] - m[0], q[1] - m[1]) < 1.5)) continue;
+      const [cx, cy] = window.playground.worldToClient(q);
+      shades.push(ctx.getImageData(Math.round((cx - rect.left) * dpr), Math.round((cy - rect.top) * dpr), 1, 1).data[0]);
+    }
+    return { n: shades.length, dark: shades.filter((v) => v < 225).length, min: Math.min(...shades), max: Math.max(...shades) };
+  });
+  assert.ok(inside.n >= 100, `sampled points inside the influence region: ${JSON.stringify(inside)}`);
+  assert.ok(inside.dark <= inside.n * 0.01, `no ring line crosses the inside of the influence region (${inside.dark} of ${inside.n} sampled pixels are line-dark; ${JSON.stringify(inside)})`);
+  assert.ok(inside.max < 250, `the region is shaded, not blank (${JSON.stringify(inside)})`);
+  assert.deepEqual(errors, [], 'no page errors');
+  await page.context().close();
+});
