@@ -135,3 +135,40 @@ test('many influence rings are drawn as one region: no ring lines fog the inside
   assert.deepEqual(errors, [], 'no page errors');
   await page.context().close();
 });
+
+test('a lesson\'s sweep runs in place; a scene opened from it is named, and the lesson waits for the way back', async () => {
+  const { page, errors } = await session.openPage({ url: `${session.base}#lesson=u-trap&step=2` });
+  await page.waitForFunction(() => window.playground.lesson()?.index === 1);
+  await settle(page);
+  const before = await page.evaluate(() => ({ y: window.scrollY, lesson: document.getElementById('lesson').getBoundingClientRect().top }));
+  await page.locator('#lesson-sweep').click();
+  await page.waitForFunction(() => document.body.dataset.sweep === 'done', null, { timeout: 120000 });
+  const after = await page.evaluate(() => ({ y: window.scrollY, lesson: document.getElementById('lesson').getBoundingClientRect().top }));
+  assert.equal(after.y, before.y, `the window does not jump (scrollY ${before.y} -> ${after.y})`);
+  assert.equal(after.lesson, before.lesson, 'the lesson box stays where it was');
+  const chart = await page.locator('#sweep-chart').boundingBox();
+  assert.ok(chart.y >= 0 && chart.y + chart.height <= 800, `the sweep's chart is in view (${chart.y.toFixed(0)}-${(chart.y + chart.height).toFixed(0)} px)`);
+  // A See it button opens one of the sweep's scenes: the lesson names it and waits.
+  await page.locator('#sweep-table button.see-it').first().scrollIntoViewIfNeeded();
+  const atClick = await page.evaluate(() => window.scrollY);
+  await page.locator('#sweep-table button.see-it').first().click();
+  await page.waitForFunction(() => window.playground.lesson()?.detour);
+  await settle(page);
+  const name = (await settledState(page)).scene.name;
+  assert.match(name, /^Robustness sweep: random field \d+/);
+  assert.equal(await page.locator('#lesson-detour').isVisible(), true, 'the lesson says what the map shows');
+  assert.ok((await page.locator('#lesson-detour-text').textContent()).includes(name), 'naming the scene on the map');
+  assert.match(await page.locator('#lesson-status').textContent(), /^Paused: the map shows Robustness sweep/);
+  assert.equal(await page.locator('#lesson-next').isDisabled(), true, 'Next waits for the lesson\'s own scene');
+  assert.match(await page.locator('#scenario option:checked').textContent(), /^Custom scene: Robustness sweep: random field/, 'the Scenario menu names the scene');
+  const map = await page.locator('#scene').boundingBox();
+  assert.ok(map.y >= -1 && map.y + map.height <= 801, `the opened scene's map is in view (${map.y.toFixed(0)}-${(map.y + map.height).toFixed(0)} px)`);
+  assert.ok(Math.abs((await page.evaluate(() => window.scrollY)) - atClick) <= map.height, 'the page moved at most to bring the map in');
+  await page.locator('#lesson-detour-back').click();
+  await page.waitForFunction(() => window.playground.lesson() && !window.playground.lesson().detour);
+  await settle(page);
+  assert.match((await settledState(page)).scene.name, /U-shaped trap/, 'back on the lesson\'s own scene');
+  assert.equal(await page.locator('#lesson-detour').isVisible(), false);
+  assert.deepEqual(errors, [], 'no page errors');
+  await page.context().close();
+});

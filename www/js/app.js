@@ -360,7 +360,11 @@ function markCustom() {
   model.scenarioKey = 'custom';
   $('scenario').value = 'custom';
   document.body.dataset.scenario = 'custom';
+  // The menu names the scene on screen (a sweep's scene, an import, a link).
+  const opt = [...$('scenario').options].find((o) => o.value === 'custom');
+  if (opt) opt.textContent = model.scene && model.scene.name ? `Custom scene: ${model.scene.name}` : CUSTOM_LABEL;
 }
+const CUSTOM_LABEL = 'Custom scene (a share link, an import or your saved edits)';
 
 // Ours (issue 20): a Robustness row's scene in the map with its planner: the sweep's own
 // scene (seed + index, its density), so the run on screen is the trial behind the row.
@@ -377,7 +381,10 @@ function openSweepScene({ seed, index, density, planner }) {
   else if (planner === 'shortest') { ui.layers.shortest = true; $('l-shortest').checked = true; }
   document.body.dataset.opened = JSON.stringify({ seed, index, density, planner });
   changed();
-  $('scene').scrollIntoView({ block: 'center' });
+  // A lesson on screen says that the map now shows a scene of its sweep, not its own.
+  if (lessons && lessons.active()) lessons.detour(`${model.scene.name}, with ${planner}`);
+  // The map comes into view only if it is not (no jump when it already is).
+  $('scene').scrollIntoView({ block: 'nearest' });
 }
 
 async function buildScenarioSelect() {
@@ -396,7 +403,7 @@ async function buildScenarioSelect() {
   }
   sel.append(new Option('Random field (seeded)', 'random'));
   sel.append(new Option('BARN world (numbered; ours)', 'barn'));
-  sel.append(new Option('Custom scene (a share link, an import or your saved edits)', 'custom'));
+  sel.append(new Option(CUSTOM_LABEL, 'custom'));
 }
 
 // ---- start ---------------------------------------------------------------------------------------

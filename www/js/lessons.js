@@ -173,7 +173,9 @@ export function setupLessons(api) {
     } finally {
       applying = false;
     }
-    current = { name, index, predicted: null };
+    current = { name, index, predicted: null, detour: null };
+    $('lesson-detour').hidden = true;
+    delete box.dataset.detour;
     api.setPrediction(null);
     // The Lessons menu names the lesson that runs (also when a link opened it).
     select.value = name;
@@ -415,11 +417,32 @@ export function setupLessons(api) {
     input?.focus({ preventScroll: true });
   });
 
+  // The map shows a scene of the step's sweep (a bar or a See it button): the lesson says so
+  // and waits; its words are about its own scene, which one click brings back.
+  function detour(label) {
+    if (!current) return;
+    current.detour = label;
+    $('lesson-detour-text').textContent = `On the map now: ${label}, a scene of the sweep, not this step's scene. The step's words and its check wait for you to come back.`;
+    $('lesson-detour').hidden = false;
+    box.dataset.detour = 'true';
+    update();
+  }
+  $('lesson-detour-back').addEventListener('click', () => { if (current) enter(current.name, current.index); });
+
   // Re-check the current step against the page's state (called after every settled plan).
   function update() {
     if (!current || applying) return;
     const s = step();
     const st = api.state();
+    if (current.detour) {
+      const status = $('lesson-status');
+      status.dataset.done = 'false';
+      box.dataset.done = 'false';
+      status.textContent = `Paused: the map shows ${current.detour}. Press "Back to the lesson's scene" to go on with step ${current.index + 1}.`;
+      $('lesson-evidence').textContent = evidence(st.result);
+      $('lesson-next').disabled = true;
+      return;
+    }
     $('lesson-evidence').textContent = evidence(st.result);
     const did = actionDone(s.do, st, api.presets());
     const failed = expectationsFailed(s.expect, st.result);
@@ -503,9 +526,10 @@ export function setupLessons(api) {
       if (offer && !seen && order.length) $('lesson-offer').hidden = false;
     },
     openHash,
+    detour,
     exit: () => { if (current) exit(); },
     update,
-    active: () => (current ? { name: current.name, index: current.index, done: box.dataset.done === 'true', predicted: current.predicted } : null),
+    active: () => (current ? { name: current.name, index: current.index, done: box.dataset.done === 'true', predicted: current.predicted, detour: current.detour } : null),
     list: () => order.map((n) => ({ name: n, title: lessons.get(n).title, steps: lessons.get(n).steps })),
     open: (name, index = 0) => enter(name, index),
   };

@@ -202,7 +202,17 @@ export function runSweepWith({ kind = 'random', fields = 100, seed = 0, densitie
   if (densities) $('sweep-densities').value = densities.join(',');
   for (let p = $('sweep-run').parentElement; p; p = p.parentElement) if (p.tagName === 'DETAILS') p.open = true;
   $('sweep-run').click();
-  $('sweep-chart').scrollIntoView({ block: 'center' });
+  // Into view inside the side panel when it scrolls by itself (desktop: the page and the
+  // lesson box stay where they are); the page scrolls only on a phone, where the panel does not.
+  const chart = $('sweep-chart');
+  const panel = chart.closest('.panel');
+  if (panel && getComputedStyle(panel).overflowY !== 'visible' && panel.scrollHeight > panel.clientHeight) {
+    const r = chart.getBoundingClientRect();
+    const pr = panel.getBoundingClientRect();
+    panel.scrollTop += r.top - pr.top - 12;
+  } else {
+    chart.scrollIntoView({ block: 'nearest' });
+  }
 }
 
 export function setupRobustness({ module, showError, openScene }) {
