@@ -172,3 +172,55 @@ test('a lesson\'s sweep runs in place; a scene opened from it is named, and the 
   assert.deepEqual(errors, [], 'no page errors');
   await page.context().close();
 });
+
+test('on a phone the lesson is one screen: map, question, outcome and Next in view together; Show me keeps Next', async () => {
+  const ctx = await session.browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+  const { page, errors } = await session.openPage({ context: ctx, url: `${session.base}#lesson=u-trap` });
+  await page.waitForFunction(() => window.playground.lesson()?.index === 0);
+  const lessons = await page.evaluate(() => window.playground.lessons());
+  const inView = (r) => r && r.height > 0 && r.top >= -1 && r.bottom <= 845;
+  const rects = () => page.evaluate(() => Object.fromEntries(['lesson', 'lesson-question', 'lesson-next', 'scene', 'outcome'].map((id) => {
+    const r = document.getElementById(id).getBoundingClientRect();
+    return [id, { top: r.top, bottom: r.bottom, height: r.height }];
+  })));
+  let checked = 0;
+  for (const l of lessons) {
+    for (let k = 0; k < l.steps.length; k++) {
+      if (!l.steps[k].predict) continue;
+      await page.evaluate(([name, i]) => { location.hash = `#lesson=${name}&step=${i + 1}`; }, [l.name, k]);
+      await page.waitForFunction(([name, i]) => { const a = window.playground.lesson(); return a && a.name === name && a.index === i; }, [l.name, k]);
+      await settle(page);
+      const r = await rects();
+      const where = `${l.name} step ${k + 1}`;
+      for (const id of ['lesson-question', 'lesson-next', 'scene', 'outcome']) {
+        assert.ok(inView(r[id]), `${where}: #${id} in view (${r[id].top.toFixed(0)}-${r[id].bottom.toFixed(0)} px of 844)`);
+      }
+      assert.ok(r.scene.bottom <= r.lesson.top + 1 && r.outcome.bottom <= r.lesson.top + 1,
+        `${where}: the map and the outcome are above the lesson sheet (map ends ${r.scene.bottom.toFixed(0)}, outcome ${r.outcome.bottom.toFixed(0)}, sheet starts ${r.lesson.top.toFixed(0)})`);
+      checked += 1;
+    }
+  }
+  assert.ok(checked >= 6, `every prediction step checked (${checked})`);
+  // Show me brings the control a step asks for into view, above the sheet, with Next still on screen.
+  await page.evaluate(() => { location.hash = '#lesson=u-trap&step=3'; });
+  await page.waitForFunction(() => window.playground.lesson()?.index === 2);
+  await settle(page);
+  assert.equal(await page.locator('#lesson-show').isVisible(), true, 'U-trap step 3 asks for a control');
+  {
+    await page.locator('#lesson-show').tap();
+    await page.waitForTimeout(300);
+    const target = await page.evaluate(() => { const el = document.querySelector('.lesson-target'); const r = el.getBoundingClientRect(); return { top: r.top, bottom: r.bottom, height: r.height }; });
+    const r = await rects();
+    assert.ok(inView(target) && target.bottom <= r.lesson.top + 1, `Show me: the control is in view above the sheet (${target.top.toFixed(0)}-${target.bottom.toFixed(0)}, sheet at ${r.lesson.top.toFixed(0)})`);
+    assert.ok(inView(r['lesson-next']), 'and Next is still on screen');
+  }
+  // Fold leaves only the sheet's last line and buttons.
+  const open = (await rects()).lesson.height;
+  await page.locator('#lesson-fold').tap();
+  const folded = (await rects()).lesson.height;
+  assert.ok(folded < open * 0.7, `Fold makes the sheet smaller (${open.toFixed(0)} -> ${folded.toFixed(0)} px)`);
+  assert.ok(inView((await rects())['lesson-next']), 'Next stays in the folded sheet');
+  await page.screenshot({ path: `${artifacts}/phone-lesson-sheet.png` });
+  assert.deepEqual(errors, [], 'no page errors');
+  await ctx.close();
+});

@@ -121,8 +121,11 @@ export function expectationsFailed(e, r) {
 // api: {loadNamed(key), setPreset(name), setToggles(obj), setParams(obj), moveTo(target, index,
 //       [x, y]), state() -> {scene, improvements, params, result}, settled(), presets(),
 //       setMark(mark|null), showError(text)}
+const NARROW = window.matchMedia('(max-width: 900px)');
+
 export function setupLessons(api) {
   const $ = (id) => document.getElementById(id);
+  let printing = false;
   const box = $('lesson');
   const select = $('lesson-select');
   const lessons = new Map();
@@ -185,6 +188,8 @@ export function setupLessons(api) {
     try { localStorage.setItem(SEEN_KEY, '1'); } catch { /* storage blocked */ }
     $('lesson-offer').hidden = true;
     render();
+    // On a phone the lesson is a sheet at the screen's foot: the map goes to the top above it.
+    if (NARROW.matches && !printing) $('scene').scrollIntoView({ block: 'start' });
     await api.settled();
     update();
   }
@@ -352,6 +357,7 @@ export function setupLessons(api) {
     section.append(h);
     if (l.summary) { const p = document.createElement('p'); p.textContent = l.summary; section.append(p); }
     document.body.dataset.printing = 'building';
+    printing = true;
     for (let k = 0; k < l.steps.length; k++) {
       await enter(name, k);
       const s = l.steps[k];
@@ -397,6 +403,7 @@ export function setupLessons(api) {
       fig.append(img, cap);
       section.append(fig);
     }
+    printing = false;
     await enter(name, index);
     document.body.dataset.printing = 'ready';
     section.hidden = false;
@@ -405,6 +412,12 @@ export function setupLessons(api) {
     document.body.dataset.printing = 'done';
   }
   $('lesson-print').addEventListener('click', () => { handout(); });
+  $('lesson-fold').addEventListener('click', () => {
+    const folded = box.dataset.folded !== 'true';
+    box.dataset.folded = String(folded);
+    $('lesson-fold').textContent = folded ? 'Unfold' : 'Fold';
+    $('lesson-fold').setAttribute('aria-expanded', String(!folded));
+  });
   $('lesson-sweep').addEventListener('click', () => { const s = step(); if (s && s.sweep) api.runSweep(s.sweep); });
   $('lesson-show').addEventListener('click', () => {
     const el = targetOf(step()?.do);
@@ -412,7 +425,11 @@ export function setupLessons(api) {
     // Inside the side panel first (the lesson box stays); the page only if still off screen.
     bringTarget(step()?.do);
     const r = el.getBoundingClientRect();
-    if (r.top < 0 || r.bottom > window.innerHeight) el.scrollIntoView({ block: 'center' });
+    // What of the window is free: above the lesson sheet on a phone, all of it elsewhere.
+    const free = NARROW.matches && getComputedStyle(box).position === 'fixed' ? box.getBoundingClientRect().top : window.innerHeight;
+    // Just enough to bring it in, so the map above it stays as much as it can.
+    if (r.bottom > free) window.scrollBy({ top: Math.min(r.top - 8, r.bottom - free + 12), behavior: 'instant' });
+    else if (r.top < 0) window.scrollBy({ top: r.top - 12, behavior: 'instant' });
     const input = el.matches('input, button, canvas') ? el : el.querySelector('input, button');
     input?.focus({ preventScroll: true });
   });
