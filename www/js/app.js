@@ -15,7 +15,7 @@
 // paints. `changed()` below is the one path every edit takes.
 import init, { World, validateScenario, randomScenario, planners, toggleInfo, sweepScene } from '../pkg/apf.js';
 import { $, showError, clearError, errorText, fmt } from './dom.js';
-import { model, ui, registry, GHOSTS, LIVE_YARDSTICK, fieldKind, heatKind, gridSize, fullToggles, sceneMoves } from './model.js';
+import { model, ui, registry, GHOSTS, LIVE_YARDSTICK, fieldKind, heatKind, gridSize, fullToggles, sceneMoves, kindOf } from './model.js';
 import { results, resultOk, heatOk, targetAt, accept, recordTiming } from './results.js';
 import * as pipeline from './pipeline.js';
 import { track } from './sync.js';
@@ -24,7 +24,7 @@ import { persistSoon, loadSaved, readShareLink, clearShareLink, applySettings } 
 import { setupRecording } from './record.js';
 import { paint, resizeCanvas, deferred, setupRender, canvasState, exportCanvas } from './render.js';
 import { updateOutcome, updateStory, updateMetrics, updateReadout, updateCharts, updateSelection, setCharts } from './panels.js';
-import { setupInput, applyDrag, dragState, dragMoving, setZoom } from './input.js';
+import { setupInput, attachInput, applyDrag, dragState, dragMoving, setZoom } from './input.js';
 import { robot, resetRobot, seek, setupPlayback, syncScrub } from './playback.js';
 import { setImprovements, buildOurToggles, buildParams, syncParamInputs, setupControls } from './controls.js';
 import { installHook } from './hook.js';
@@ -38,6 +38,7 @@ import { PARAMS } from './params.js';
 const HEAT_MAX = 512;      // heat-map pixels along the longer side (device pixels, at most)
 const HEAT_DRAG = 256;     // while a drag is moving; refined once the pointer rests
 const ARROW_CELLS = 22;    // force arrows along the longer side
+const SPLIT_HEAT = 256;    // ours: each split map's heat map along the longer side
 const CONTOUR_CELLS = 160; // contours are lines: they need far fewer cells than the picture
 const CONTOUR_LEVELS = 12;
 const STALE_PAINT_MS = 80; // no result this long after an edit: paint the scene without the old path
@@ -83,6 +84,14 @@ function buildJob() {
   if (ui.layers.arrows) {
     const [nx, ny] = gridSize(ARROW_CELLS);
     wants.arrows = { nx, ny, kind, tx, ty };
+  }
+  // Ours (issue 30): the split view's heat maps, the field each of its planners plans on.
+  if (ui.split && ui.layers.heat) {
+    const kinds = [...new Set(GHOSTS.map(([name]) => kindOf(registry.presets[name])))];
+    const [nx, ny] = gridSize(dragMoving() ? 96 : SPLIT_HEAT);
+    const times = resultOk() && sceneMoves() ? results.result.times : null;
+    const ft = times && times.length && idx > 0 ? times[Math.min(idx, times.length - 1)] : 0;
+    wants.splitFields = { kinds, nx, ny, t: ft, key: `${nx}x${ny}|${kinds.join(',')}|${ft}` };
   }
   if (ui.compareOn || ui.split) wants.compare = GHOSTS.map(([name]) => name);
   wants.compareFull = ui.split; // the split view plays every planner's path step by step
@@ -169,7 +178,7 @@ function onWorkerMessage(m) {
     if (m.seq === picture.seq) picture.field = true;
     if (heldResult && heldResult.version === m.version) showResult(releaseHeld());
     else if (results.staleShown || resultOk()) pictureDrawn(render());
-  } else if (kind === 'arrows') {
+  } else if (kind === 'arrows' || kind === 'splitFields') {
     if (resultOk()) render();
   } else if (kind === 'result') {
     clearTimeout(staleTimer);
@@ -444,7 +453,7 @@ async function main() {
   if (saved) applySettings(saved);
   if (shared) applySettings({ improvements: shared.improvements });
   setImprovements(model.improvements);
-  setupRender({ isDragging: () => !!dragState() });
+  setupRender({ isDragging: () => !!dragState(), attach: attachInput });
   setupControls(appApi);
   setupInput(appApi);
   setupPlayback(onRobotMoved);

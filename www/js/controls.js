@@ -140,8 +140,14 @@ export function setupControls(app) {
   });
   showGrow();
   // Ours (issue 20): the split view (its maps need the comparison's plans).
+  // The switch on the map and the box in the Compare panel are one setting.
+  const setSplit = (on) => { ui.split = on; $('split-view').checked = on; app.changed({ keepPlayback: true, record: false }); };
   $('split-view').checked = !!ui.split;
-  $('split-view').addEventListener('change', () => { ui.split = $('split-view').checked; app.changed(); });
+  $('split-view').addEventListener('change', () => setSplit($('split-view').checked));
+  $('view-split').addEventListener('click', () => setSplit(true));
+  $('view-overlay').addEventListener('click', () => setSplit(false));
+  $('split-sync').value = ui.splitSync;
+  $('split-sync').addEventListener('change', () => { ui.splitSync = $('split-sync').value === 'time' ? 'time' : 'step'; app.render(); });
   // One colour scale for every field: the scale on screen now is kept until unticked.
   $('heat-shared').checked = !!ui.sharedScale;
   $('heat-shared').addEventListener('change', () => {

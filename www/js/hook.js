@@ -53,7 +53,7 @@ export function installHook(app) {
     lastRecording: () => lastRecording(),
     // Ours (issue 20): the split view's maps `{maps: [{planner, outcome, ratio, steps, traps,
     // index, version}], diff}` (index: the step each map shows), or null when it is off.
-    split: () => (ui.split ? { maps: splitState.maps.map((m) => ({ ...m })), diff: splitState.diff } : null),
+    split: () => (ui.split ? { maps: splitState.maps.map((m) => ({ ...m })), diff: splitState.diff, sync: ui.splitSync } : null),
     // Ours (issue 20): RRT's tree as drawn, `{shown, total}` edges (growth order), or null.
     rrtGrowth: () => {
       const lf = canvasState.lastFrame;
@@ -79,9 +79,12 @@ export function installHook(app) {
       return settled().then(() => true);
     },
     // Client (CSS pixel) coordinates of a world point, for tests that drag like a user.
-    worldToClient: ([x, y]) => {
-      const rect = $('scene').getBoundingClientRect();
-      const [px, py] = canvasState.view.toPx([x, y]);
+    // `planner` (ours, issue 30): on that planner's split map instead of the map.
+    worldToClient: ([x, y], planner = null) => {
+      const c = planner ? document.querySelector(`#split-maps canvas[data-planner="${planner}"]`) : $('scene');
+      if (!c) throw new Error(`no split map for planner "${planner}" (is the split view on?)`);
+      const rect = c.getBoundingClientRect();
+      const [px, py] = (planner ? c.apfView : canvasState.view).toPx([x, y]);
       return [rect.left + px, rect.top + py];
     },
     setImprovements: (imp) => { setImprovements({ ...model.improvements, ...imp }); app.changed(); return settled(); },

@@ -21,14 +21,17 @@ export const dragState = () => drag;
 // The heat map is coarse while a drag is moving (refined REFINE_MS after the last move).
 export const dragMoving = () => !!drag && performance.now() - drag.movedAt < REFINE_MS;
 
-function eventWorld(ev) {
-  const rect = $('scene').getBoundingClientRect();
-  return canvasState.view.toWorld(ev.clientX - rect.left, ev.clientY - rect.top);
+// The view of a map surface: the map's, or a split map's own (ours, issue 30).
+const viewOf = (c) => (c && c.apfView) || canvasState.view;
+
+function eventWorld(ev, c = $('scene')) {
+  const rect = c.getBoundingClientRect();
+  return viewOf(c).toWorld(ev.clientX - rect.left, ev.clientY - rect.top);
 }
 
-export function hitTest([x, y], pointerType = 'mouse') {
+export function hitTest([x, y], pointerType = 'mouse', view = canvasState.view) {
   // 9 CSS px around a target for a mouse, 22 for a finger (a 44 px wide target, WCAG 2.5.5).
-  const tol = (pointerType === 'mouse' || pointerType === 'pen' ? 9 : 22) / canvasState.view.scale;
+  const tol = (pointerType === 'mouse' || pointerType === 'pen' ? 9 : 22) / view.scale;
   // Start and goal: the nearer of the two within reach.
   const dStart = Math.hypot(model.scene.start[0] - x, model.scene.start[1] - y);
   const dGoal = Math.hypot(model.scene.goal[0] - x, model.scene.goal[1] - y);
@@ -55,10 +58,10 @@ export function hitTest([x, y], pointerType = 'mouse') {
 
 // Ours (issue 20, part 4): the point of the path on screen nearest `[x, y]` within the same
 // reach as hitTest (9 CSS px for a mouse, 22 for a finger), or -1.
-export function pathHit([x, y], pointerType = 'mouse') {
+export function pathHit([x, y], pointerType = 'mouse', view = canvasState.view) {
   const lf = canvasState.lastFrame;
   if (!resultOk() || !lf || !lf.layers.path) return -1;
-  const reach = (pointerType === 'mouse' || pointerType === 'pen' ? 9 : 22) / canvasState.view.scale;
+  const reach = (pointerType === 'mouse' || pointerType === 'pen' ? 9 : 22) / view.scale;
   const path = results.result.path;
   let best = -1;
   let gap = reach;
@@ -120,7 +123,12 @@ function resize(index, r, undoKey = null) {
 
 export function setupInput(appApi) {
   app = appApi;
-  const c = $('scene');
+  attachInput($('scene'));
+}
+
+// Every way of editing the map on surface `c`: the map itself, or one of the split maps
+// (ours, issue 30: they share the scene, so an edit on any of them is an edit of all).
+export function attachInput(c) {
   // Touch: a finger on empty map scrolls the page (touch-action: pan-x pan-y); on a start, goal
   // or obstacle it drags it (the touchstart is claimed so the page does not scroll). Two
   // fingers resize the selected obstacle (pinch).
@@ -132,7 +140,7 @@ export function setupInput(appApi) {
   let twoFinger = null;
   c.addEventListener('touchstart', (ev) => {
     const t = ev.touches[0];
-    const claim = ev.touches.length > 1 ? true : !!hitTest(eventWorld(t), 'touch');
+    const claim = ev.touches.length > 1 ? true : !!hitTest(eventWorld(t, c), 'touch', viewOf(c));
     if (claim && ev.cancelable) ev.preventDefault();
   }, { passive: false });
   c.addEventListener('pointerdown', (ev) => {
@@ -156,17 +164,17 @@ export function setupInput(appApi) {
     }
     if (ev.button !== 0) return;
     c.focus({ preventScroll: true });
-    const p = eventWorld(ev);
+    const p = eventWorld(ev, c);
     // A lesson waiting for a predicted point takes this click (ours, issue 20).
     if (ui.predictPoint) { const take = ui.predictPoint; ui.predictPoint = null; take(p); return; }
-    const hit = hitTest(p, ev.pointerType);
+    const hit = hitTest(p, ev.pointerType, viewOf(c));
     if (ui.tool === 'add' && !hit) { addObstacleAt(p); return; }
     if (ui.tool === 'delete') { if (hit && hit.kind === 'obstacle') deleteObstacle(hit.index); return; }
     model.selected = hit;
     // A click on the path (away from the start, goal and obstacles) inspects that moment: the
     // robot goes there and the readout tells the forces, the step and the decision.
     if (!hit) {
-      const i = pathHit(p, ev.pointerType);
+      const i = pathHit(p, ev.pointerType, viewOf(c));
       if (i >= 0) { seek(i); app.updateSelection(); app.render(); return; }
     }
     if (!hit && ev.pointerType === 'mouse' && ui.tool === 'move' && ui.zoom) {
@@ -199,7 +207,7 @@ export function setupInput(appApi) {
       const d = Math.max(1, Math.hypot(a[0] - b[0], a[1] - b[1]));
       const mid = [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2];
       const rect = c.getBoundingClientRect();
-      const view = canvasState.view;
+      const view = viewOf(c);
       let z = zoomAbout(view, mid[0] - rect.left, mid[1] - rect.top, d / twoFinger.d);
       if (z) z = panBy(view, z, mid[0] - twoFinger.mid[0], mid[1] - twoFinger.mid[1]);
       twoFinger = { d, mid };
@@ -207,19 +215,19 @@ export function setupInput(appApi) {
       return;
     }
     if (pan) {
-      ui.zoom = panBy(canvasState.view, ui.zoom, ev.clientX - pan.x, ev.clientY - pan.y);
+      ui.zoom = panBy(viewOf(c), ui.zoom, ev.clientX - pan.x, ev.clientY - pan.y);
       pan = { x: ev.clientX, y: ev.clientY };
       app.render();
       return;
     }
     if (!drag) {
-      c.style.cursor = hitTest(eventWorld(ev)) ? 'grab' : 'crosshair';
+      c.style.cursor = hitTest(eventWorld(ev, c), 'mouse', viewOf(c)) ? 'grab' : 'crosshair';
       return;
     }
     // The first move since the last applied one stamps the input time; while the worker is
     // busy the moves coalesce (latest wins) and are applied when it answers.
     if (!drag.pending) drag.pendingAt = performance.now();
-    drag.pending = eventWorld(ev);
+    drag.pending = eventWorld(ev, c);
     if (accepting()) applyDrag(); else queueFrame();
   });
   const end = (ev) => {
@@ -238,16 +246,16 @@ export function setupInput(appApi) {
   c.addEventListener('pointerup', end);
   c.addEventListener('pointercancel', end);
   c.addEventListener('dblclick', (ev) => {
-    const p = eventWorld(ev);
-    if (!hitTest(p)) addObstacleAt(p);
+    const p = eventWorld(ev, c);
+    if (!hitTest(p, 'mouse', viewOf(c))) addObstacleAt(p);
   });
   c.addEventListener('wheel', (ev) => {
-    const hit = hitTest(eventWorld(ev));
+    const hit = hitTest(eventWorld(ev, c), 'mouse', viewOf(c));
     if (!hit || hit.kind !== 'obstacle') {
       // Ours: the wheel over the map (not over an obstacle) zooms about the pointer.
       ev.preventDefault();
       const rect = c.getBoundingClientRect();
-      setZoom(zoomAbout(canvasState.view, ev.clientX - rect.left, ev.clientY - rect.top, Math.exp(-ev.deltaY * 0.002)));
+      setZoom(zoomAbout(viewOf(c), ev.clientX - rect.left, ev.clientY - rect.top, Math.exp(-ev.deltaY * 0.002)));
       return;
     }
     ev.preventDefault();

@@ -32,7 +32,8 @@ export const ui = {
   sharedScale: null, // {min, max}: the heat-map scale kept across fields, or null (each field its own)
   heatField: 'auto',
   compareOn: false,
-  split: false, // ours (issue 20): one map per planner, side by side
+  split: false, // ours (issue 20): one map per planner, side by side, in the map's place
+  splitSync: 'step', // ours (issue 30): the split maps show the same step, or the same time
   tool: 'move',
 };
 
@@ -57,9 +58,11 @@ export const stampInput = () => { model.inputAt = performance.now(); };
 export const edit = (what, fn, near = null) => tryEdit(what, fn, stampInput, near);
 
 export function fieldKind() {
-  if (model.improvements.bounded) return 'bounded';
-  return model.improvements.field ? 'improved' : 'traditional';
+  return kindOf(model.improvements);
 }
+
+// The field kind a set of toggles plans on (the heat map of that planner).
+export const kindOf = (t) => (t && t.bounded ? 'bounded' : t && t.field ? 'improved' : 'traditional');
 
 export function heatKind() {
   return ui.heatField === 'auto' ? fieldKind() : ui.heatField;

@@ -96,7 +96,7 @@ function onWorkerMessage(l, m) {
 // ends, and would only take the core the page's frames need; the plan follows when the
 // pointer rests (ours, issue 19: skip work whose result is superseded).
 export function submit(job, { moving = false } = {}) {
-  const { field, arrows, ...rest } = job.wants;
+  const { field, arrows, splitFields, ...rest } = job.wants;
   const skipPlan = moving && lanes.plan.lastMs >= SLOW_PLAN_MS;
   lanes.plan.deferredNow = skipPlan;
   if (skipPlan) {
@@ -104,8 +104,8 @@ export function submit(job, { moving = false } = {}) {
     // A slow plan of an older scene still running is of no use either: stop it now.
     if (lanes.plan.busy && lanes.plan.busy.version !== job.version) restartWorker(lanes.plan);
   }
-  lanes.plan.pending = skipPlan ? null : { ...job, wants: { ...rest, field: null, arrows: null } };
-  lanes.field.pending = field || arrows ? { type: 'job', seq: job.seq, version: job.version, inputAt: job.inputAt, wants: { field, arrows } } : null;
+  lanes.plan.pending = skipPlan ? null : { ...job, wants: { ...rest, field: null, arrows: null, splitFields: null } };
+  lanes.field.pending = field || arrows || splitFields ? { type: 'job', seq: job.seq, version: job.version, inputAt: job.inputAt, wants: { field, arrows, splitFields } } : null;
   pump(lanes.plan);
   pump(lanes.field);
 }

@@ -4,8 +4,8 @@
 // frame; `exportCanvas()` is the picture of Save PNG.
 import { $ } from './dom.js';
 import { colorRamp } from '../pkg/apf.js';
-import { model, ui, GHOSTS, fieldKind, sceneMoves } from './model.js';
-import { results, resultOk, heatOk, arrowsOk, rrtOk, forceAtIndex, targetAt } from './results.js';
+import { model, ui, GHOSTS, registry, fieldKind, sceneMoves, kindOf } from './model.js';
+import { results, resultOk, heatOk, arrowsOk, rrtOk, forceAtIndex, targetAt, splitHeatOf } from './results.js';
 import { robot } from './playback.js';
 import { makeView, draw, pointAt, pointCount } from './view.js';
 import { drawKey, keyHeight, keyLabels } from './key.js';
@@ -16,8 +16,10 @@ export const canvasState = { view: null, lastFrame: null, lastHeatOk: false, las
 export const renderLog = [];
 let dragging = () => false;
 
-export function setupRender({ isDragging }) {
+// `attach(canvas)`: makes a split map take the same pointer, wheel and key input as the map.
+export function setupRender({ isDragging, attach = () => {} }) {
   dragging = isDragging;
+  attachSurface = attach;
 }
 
 const NARROW = window.matchMedia('(max-width: 900px)');
@@ -101,12 +103,42 @@ export function paint() {
   return performance.now() - t0;
 }
 
-// Ours (issue 20): the split view, one small map per planner of the comparison, the same
-// scene and the same playback step (each path's own point there), and a line of differences.
+// Ours (issues 20 and 30): the split view, in the map's place: one map per planner of the
+// comparison with the heat map of the field it plans on, the same scene and one playback
+// (each path at the same step, or at the same moment of time), and a line of differences.
 export const splitState = { maps: [], diff: '' };
+let attachSurface = () => {};
+// The time at each point of a path (s): its own clock in a moving scene, else the distance
+// driven at the vehicle's speed. Cached per path array.
+const CLOCKS = new WeakMap();
+function clockOf(r) {
+  if (r.times && r.times.length === pointCount(r.path)) return r.times;
+  let t = CLOCKS.get(r.path);
+  if (t) return t;
+  const n = pointCount(r.path);
+  const speed = model.params.robot_speed > 0 ? model.params.robot_speed : 1;
+  t = new Float64Array(n);
+  for (let i = 1; i < n; i++) t[i] = t[i - 1] + Math.hypot(r.path[2 * i] - r.path[2 * i - 2], r.path[2 * i + 1] - r.path[2 * i - 1]) / speed;
+  CLOCKS.set(r.path, t);
+  return t;
+}
+// The last point of `r` at or before time `t`.
+function indexAtTime(r, t) {
+  const c = clockOf(r);
+  let lo = 0; let hi = c.length - 1;
+  if (t >= c[hi]) return hi;
+  while (lo < hi) { const mid = (lo + hi + 1) >> 1; if (c[mid] <= t) lo = mid; else hi = mid - 1; }
+  return lo;
+}
+
 function paintSplit(frame, ok) {
   const box = $('split');
   box.hidden = !ui.split;
+  $('scene').closest('.canvas-wrap').dataset.split = String(!!ui.split);
+  $('split-diff').hidden = !ui.split;
+  $('view-split')?.setAttribute('aria-pressed', String(!!ui.split));
+  $('view-overlay')?.setAttribute('aria-pressed', String(!ui.split));
+  if ($('split-sync')) { $('split-sync').hidden = !ui.split; $('split-sync').value = ui.splitSync; }
   if (!ui.split) { splitState.maps = []; return; }
   const holder = $('split-maps');
   if (holder.children.length !== GHOSTS.length) {
@@ -115,15 +147,19 @@ function paintSplit(frame, ok) {
       const fig = document.createElement('figure');
       const c = document.createElement('canvas');
       c.dataset.planner = name;
-      c.setAttribute('role', 'img');
+      c.tabIndex = 0;
       const cap = document.createElement('figcaption');
       fig.append(c, cap);
       holder.append(fig);
+      attachSurface(c);
     }
   }
   const dpr = window.devicePixelRatio || 1;
   const maps = [];
   const parts = [];
+  // The main run's moment: its step, or its time (same time: every run at that moment).
+  const main = ok ? results.result : null;
+  const t = main && ui.splitSync === 'time' ? clockOf(main)[Math.min(robot.index, pointCount(main.path) - 1)] : null;
   [...holder.children].forEach((fig, k) => {
     const [name, color] = GHOSTS[k];
     const c = fig.querySelector('canvas');
@@ -131,27 +167,44 @@ function paintSplit(frame, ok) {
     const w = Math.max(1, Math.round(rect.width * dpr));
     const h = Math.max(1, Math.round(rect.height * dpr));
     if (c.width !== w || c.height !== h) { c.width = w; c.height = h; }
-    const view = makeView(c, model.scene.bounds, dpr);
+    const view = makeView(c, model.scene.bounds, dpr, ui.zoom);
+    c.apfView = view;
     const r = ok && !ui.hidePlan ? results.compare[name] ?? null : null;
     const n = r ? pointCount(r.path) : 0;
-    const index = r ? Math.min(robot.index, n - 1) : 0;
+    const index = !r ? 0 : t !== null ? indexAtTime(r, t) : Math.min(robot.index, n - 1);
+    const kind = kindOf(registry.presets[name]);
+    const heat = ui.layers.heat ? splitHeatOf(kind) : null;
+    // A moving scene by step: each map's obstacles at its own run's moment (by time they are
+    // all at the main run's moment, which is the frame's).
+    let scene = frame.scene;
+    if (frame.vehicle.moving && r && t === null && index > 0) {
+      const flat = model.world.obstaclesAt(clockOf(r)[index]);
+      scene = { ...model.scene, obstacles: model.scene.obstacles.map((o, i) => ({ ...o, center: [flat[3 * i], flat[3 * i + 1]] })) };
+    }
     draw(c.getContext('2d'), view, {
-      ...frame, result: r, ghosts: [], rrt: null, heat: null, contours: null, arrows: null, bins: null,
-      layers: { ...frame.layers, heat: false, contours: false, arrows: false, rrt: false, influence: false, legend: false },
-      robot: r && frame.robot ? { ...robot, index } : null, robotForces: null, activeTrap: null, selected: null, mark: null, prediction: null,
+      ...frame, scene, result: r, ghosts: [], rrt: null, heat: heat ? heat.bitmap : null, contours: null, arrows: null, bins: null,
+      layers: { ...frame.layers, contours: false, arrows: false, rrt: false, legend: false },
+      robot: r && frame.robot ? { ...robot, index } : null, robotForces: null, activeTrap: null, mark: null, prediction: null,
     });
     const m = r ? r.metrics : null;
     const traps = r ? (r.events ?? []).filter((e) => e.kind === 'trap').length : 0;
     const ratio = m && Number.isFinite(m.length_ratio) ? `${m.length_ratio.toFixed(2)}x the shortest` : null;
-    const words = !r ? (results.skipped?.[name] ? 'not run' : 'pending')
+    const words = !r ? (ui.hidePlan ? 'hidden until you predict' : results.skipped?.[name] ? 'not run' : 'pending')
       : [r.outcome === 'reached' ? 'reached' : r.outcome.replace(/_/g, ' '), ratio, `${m.steps} steps`, traps ? `${traps} trap${traps === 1 ? '' : 's'}` : null].filter(Boolean).join(', ');
-    fig.querySelector('figcaption').textContent = `${name}: ${words}`;
+    const field = { traditional: 'Eq. 3', improved: 'Eq. 5', bounded: 'bounded, ours' }[kind];
+    // The caption under a small map: short (the line under the maps has the long words).
+    const short = !r ? words : [r.outcome === 'reached' ? 'reached' : r.outcome.replace(/_/g, ' '),
+      m && Number.isFinite(m.length_ratio) ? `${m.length_ratio.toFixed(2)}x` : null, `${m.steps} steps`].filter(Boolean).join(', ');
+    fig.querySelector('figcaption').textContent = `${name}: ${short}`;
+    fig.title = `${name}, on the ${kind} field (${field}): ${words}`;
     fig.querySelector('figcaption').style.borderColor = color;
-    c.setAttribute('aria-label', `Split view, ${name}: ${words}`);
-    maps.push({ planner: name, outcome: r ? r.outcome : null, ratio: m ? m.length_ratio ?? null : null, steps: m ? m.steps : null, traps, index, version: r ? results.resultVersion : null });
+    c.setAttribute('aria-label', `Split view, ${name}, on the ${kind} field (${field}): ${words}. Drag, keys and zoom work as on the single map.`);
+    maps.push({ planner: name, outcome: r ? r.outcome : null, ratio: m ? m.length_ratio ?? null : null, steps: m ? m.steps : null, traps, index,
+      version: r ? results.resultVersion : null, kind, heat: !!heat, time: r ? clockOf(r)[index] : null });
     parts.push(`${name} ${words}`);
   });
   splitState.maps = maps;
+  splitState.sync = ui.splitSync;
   splitState.diff = ui.hidePlan ? '' : parts.join('; ');
   $('split-diff').textContent = splitState.diff;
 }

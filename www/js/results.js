@@ -24,6 +24,8 @@ export const results = {
 export const planFailed = () => results.errorVersion === model.version;
 export const resultOk = () => !!results.result && results.resultVersion === model.version;
 export const heatOk = () => !!results.heat && results.heatVersion === model.version;
+// The split view's heat map of field `kind` for the scene on screen, or null.
+export const splitHeatOf = (kind) => (results.splitHeat && results.splitHeat.version === model.version ? results.splitHeat.maps[kind] ?? null : null);
 export const arrowsOk = () => !!results.arrows && results.arrowsVersion === model.version;
 export const rrtOk = () => !!results.rrt && results.rrtVersion === model.version;
 export const forceOk = (index) => !!results.force && results.forceVersion === model.version && results.forceIndex === index;
@@ -72,6 +74,7 @@ export function accept(m) {
   const current = m.version === model.version;
   if (!current) {
     if (m.type === 'field') m.bitmap.close();
+    if (m.type === 'splitFields') for (const f of Object.values(m.maps)) f.bitmap.close();
     if (m.type === 'field' || m.type === 'result' || m.type === 'rrt' || m.type === 'arrows') results.dropped += 1;
     return null;
   }
@@ -84,6 +87,10 @@ export function accept(m) {
     results.legend = { min: m.min, max: m.max };
     results.timingsField = m.ms;
     results.fieldSplit = { paint: m.paint, bitmap: m.bitmapMs };
+  } else if (m.type === 'splitFields') {
+    // Ours (issue 30): the split view's heat maps, one per field kind.
+    for (const f of Object.values(results.splitHeat?.maps ?? {})) f.bitmap.close?.();
+    results.splitHeat = { version: m.version, key: m.key, maps: m.maps };
   } else if (m.type === 'arrows') {
     results.arrows = m.arrows;
     results.arrowsVersion = m.version;

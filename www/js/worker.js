@@ -13,6 +13,7 @@
 //                   {type: 'sweep', kind, fields, seed, densities}   (sweep workers only)
 //   worker -> main  {type: 'ready'} | {type: 'fatal', message}
 //                   {type: 'field', seq, version, key, bitmap, min, max, contours, arrows, ms}
+//                   {type: 'splitFields', seq, version, key, maps: {kind: {bitmap, min, max}}}
 //                   {type: 'result', seq, version, result, compare, shortest, shortestResult,
 //                    force, profile: {stride, u, f}, ms}
 //                   {type: 'rrt', seq, version, rrt}
@@ -153,10 +154,33 @@ function runJob(job) {
   post({ type: 'done', seq: job.seq });
 }
 
+// Ours (issue 30): the split view's heat maps, one per field kind its planners use (toward
+// the goal, each on its own colour scale), at a smaller size than the main map's.
+const splitCanvases = new Map();
+function paintSplitFields(job, sf) {
+  const maps = {};
+  const transfer = [];
+  world.setFieldTime(sf.t ?? 0);
+  for (const kind of sf.kinds) {
+    let c = splitCanvases.get(kind);
+    if (!c || c.canvas.width !== sf.nx || c.canvas.height !== sf.ny) {
+      const canvas = new OffscreenCanvas(sf.nx, sf.ny);
+      c = { canvas, ctx: canvas.getContext('2d') };
+      splitCanvases.set(kind, c);
+    }
+    const scale = world.paintField(c.ctx, sf.nx, sf.ny, kind, undefined, undefined, undefined, undefined);
+    const bitmap = c.canvas.transferToImageBitmap();
+    maps[kind] = { bitmap, min: scale.min, max: scale.max };
+    transfer.push(bitmap);
+  }
+  post({ type: 'splitFields', seq: job.seq, version: job.version, key: sf.key, maps }, transfer);
+}
+
 // The field worker's part: the heat map (and contours), then the force arrows.
 function fieldJob(job) {
   const w = job.wants;
   if (w.field) paintField(job, w.field);
+  if (w.splitFields) paintSplitFields(job, w.splitFields);
   if (w.arrows) {
     const a = w.arrows;
     const f = world.sampleField(a.nx, a.ny, a.kind, a.tx, a.ty);

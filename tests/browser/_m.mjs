@@ -1,0 +1,14 @@
+import { startSession, settle, selectScenario } from './harness.mjs';
+const s = await startSession();
+const { page, errors } = await s.openPage();
+await page.locator('#lesson-offer-no').click();
+await selectScenario(page, 's3_u_trap.json');
+await page.locator('#view-split').click();
+await settle(page);
+const goal = (await page.evaluate(() => window.playground.getState())).scene.goal;
+const a = await page.evaluate((g) => window.playground.worldToClient(g, 'traditional'), goal);
+console.log(goal, a, await page.evaluate(([x, y]) => { const e = document.elementFromPoint(x, y); return `${e.tagName}#${e.id}.${e.className}[${e.dataset.planner}]`; }, a));
+await page.mouse.move(a[0], a[1]); await page.mouse.down(); await page.mouse.move(a[0] + 30, a[1] + 30); await page.mouse.up();
+await settle(page);
+console.log((await page.evaluate(() => window.playground.getState())).scene.goal, errors);
+await s.close();
