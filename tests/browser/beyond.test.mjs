@@ -40,6 +40,8 @@ test('a success that is more than twice the shortest is shown as a success with 
   assert.equal(await outcome.getAttribute('data-outcome'), 'reached');
   assert.equal(await outcome.getAttribute('class'), 'outcome warn', 'not plain green');
   assert.match(await outcome.textContent(), /success with caveats.*x the shortest possible path/);
+  const text = await outcome.textContent();
+  assert.equal(text.match(/x the shortest/g).length, 1, `the ratio is said once: ${text}`);
   await page.context().close();
 });
 

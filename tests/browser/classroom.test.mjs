@@ -224,3 +224,86 @@ test('on a phone the lesson is one screen: map, question, outcome and Next in vi
   assert.deepEqual(errors, [], 'no page errors');
   await ctx.close();
 });
+
+test('show why: the lesson and its handout quote the planner\'s decisions; the metrics table marks the best', async () => {
+  const { page, errors } = await session.openPage({ url: `${session.base}#lesson=u-trap` });
+  await page.waitForFunction(() => window.playground.lesson()?.index === 0);
+  await settle(page);
+  assert.equal(await page.locator('#lesson-why').isVisible(), false, 'nothing is quoted before the prediction');
+  await page.locator('#lesson-predict-place').click();
+  await page.waitForFunction(() => !document.getElementById('lesson-why').hidden);
+  const why = await page.locator('#lesson-why').textContent();
+  const st = await settledState(page);
+  const first = st.result.events.find((e) => ['trap', 'release', 'follow_start', 'follow_end', 'replan'].includes(e.kind));
+  assert.match(why, /^In the planner's words \(the readout's decision line\): “/, why);
+  if (first) assert.ok(why.includes(`at step ${first.step}`), `the first decision (step ${first.step}) is quoted: ${why}`);
+  // The handout's answer captions quote them too.
+  await page.evaluate(() => { window.print = () => { window.__handout = document.getElementById('handout').textContent; }; });
+  await page.locator('#lesson-print').click();
+  await page.waitForFunction(() => typeof window.__handout === 'string', null, { timeout: 60000 });
+  assert.match(await page.evaluate(() => window.__handout), /In the planner's words/, 'the handout explains with the planner\'s decisions');
+  // The best of each column is bold in the metrics table (Compare on).
+  await page.locator('#lesson-exit').click();
+  await page.locator('#compare').check();
+  await settle(page);
+  await page.waitForFunction(() => document.querySelectorAll('#metrics td.best').length > 0);
+  const best = await page.evaluate(() => [...document.querySelectorAll('#metrics td.best')].map((td) => [td.dataset.col, td.closest('tr').dataset.planner, Number(td.textContent)]));
+  const rows = await page.evaluate(() => [...document.querySelectorAll('#metrics tbody tr[data-reached="true"]')].filter((tr) => tr.dataset.planner !== 'shortest')
+    .map((tr) => Object.fromEntries([...tr.children].map((td) => [td.dataset.col, Number(td.textContent)]))));
+  for (const [col, , v] of best) {
+    const vals = rows.map((r) => r[col]).filter(Number.isFinite);
+    const want = col === 'safe' ? Math.max(...vals) : Math.min(...vals);
+    assert.equal(v, want, `the bold ${col} is the best of the column (${vals})`);
+  }
+  assert.ok(best.some(([col]) => col === 'length'), 'the shortest length is marked');
+  assert.deepEqual(errors, [], 'no page errors');
+  await page.context().close();
+});
+
+test('the words are right: a typo is not read as 0, the preset note follows the boxes, RRT says it keeps no clearance, the lessons name what is on screen', async () => {
+  const { page, errors } = await session.openPage();
+  await page.locator('#lesson-offer-no').click();
+  await selectScenario(page, 's5_complex.json');
+  const before = (await settledState(page)).params.k_rep;
+  await page.locator('#p-k_rep').click();
+  await page.locator('#p-k_rep').press('Control+A');
+  await page.keyboard.type('abc');
+  await page.keyboard.press('Tab');
+  await page.waitForFunction(() => !document.getElementById('message').hidden);
+  const msg = await page.locator('#message').textContent();
+  assert.match(msg, /Parameter k_rep: .*(not a number|empty)/, `a typo is named as such: ${msg}`);
+  assert.doesNotMatch(msg, /k_rep = 0/, 'never "k_rep = 0"');
+  assert.equal((await settledState(page)).params.k_rep, before, 'the kept value stays');
+  // The preset note follows a ticked or unticked ingredient.
+  await page.locator('#preset-improved').click();
+  assert.match(await page.locator('#preset-note').textContent(), /^Improved: /);
+  await page.locator('#t-adaptive').uncheck();
+  assert.match(await page.locator('#preset-note').textContent(), /^Adaptive step size \(Eq\. 11\) off: a mix of your own/, await page.locator('#preset-note').textContent());
+  await page.locator('#t-adaptive').check();
+  assert.match(await page.locator('#preset-note').textContent(), /on: that is the Improved preset/);
+  // RRT's row says it keeps no clearance when it passes close.
+  await page.locator('#compare').check();
+  await settle(page);
+  await page.waitForFunction(() => document.querySelector('#metrics tr[data-planner="rrt"]'));
+  const rrt = await page.evaluate(() => { const tr = document.querySelector('#metrics tr[data-planner="rrt"]'); return { out: tr.children[1].textContent, title: tr.children[1].title, safe: Number(tr.querySelector('[data-col="safe"]').textContent) }; });
+  if (rrt.safe < 0.1) assert.match(rrt.title, /RRT keeps no clearance: its path passes \d\.\d\d m from an obstacle/, JSON.stringify(rrt));
+  // The shortest-path layer and the key say dots, as drawn.
+  assert.match(await page.locator('label:has(#l-shortest)').textContent(), /black dots/);
+  // Lessons name the toggles as the page labels them, and lesson 6 shows short steps.
+  const labels = await page.evaluate(() => [...document.querySelectorAll('label.check')].map((l) => l.textContent.trim()));
+  const lessons = await page.evaluate(() => window.playground.lessons());
+  for (const l of lessons) {
+    for (const [k, s] of l.steps.entries()) {
+      for (const m of (s.task ?? '').matchAll(/switch on "([^"]+)"/gi)) {
+        assert.ok(labels.some((t) => t.includes(m[1])), `${l.name} step ${k + 1} names "${m[1]}", a toggle on the page`);
+      }
+    }
+  }
+  await page.evaluate(() => { location.hash = '#lesson=adaptive&step=3'; });
+  await page.waitForFunction(() => window.playground.lesson()?.name === 'adaptive' && window.playground.lesson().index === 2);
+  const st = await settledState(page);
+  const shortest = Math.min(...st.result.steps);
+  assert.ok(shortest < 0.35 && Math.max(...st.result.steps) > 0.45, `lesson 6's last step shows short and long steps (${shortest.toFixed(3)} to ${Math.max(...st.result.steps).toFixed(3)} m)`);
+  assert.deepEqual(errors, [], 'no page errors');
+  await page.context().close();
+});

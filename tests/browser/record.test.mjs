@@ -31,6 +31,24 @@ test('Record video records the playback from its start as a WebM video', async (
   assert.deepEqual(errors, [], 'no page errors');
 });
 
+test('the video is captioned with the planner\'s decision at each moment (ours, issue 30)', async () => {
+  const { page, errors } = await session.openPage();
+  await page.locator('#lesson-offer-no').click();
+  await selectScenario(page, 's3_u_trap.json');
+  await page.evaluate(() => window.playground.setPlanner('improved'));
+  await settle(page);
+  await page.fill('#speed', '300');
+  await page.locator('#speed').dispatchEvent('input');
+  await page.locator('#record').click();
+  await page.waitForFunction(() => window.playground.lastRecording() !== null, null, { timeout: 60000 });
+  const rec = await page.evaluate(() => window.playground.lastRecording());
+  const trap = (await page.evaluate(() => window.playground.getState())).result.events.find((e) => e.kind === 'trap');
+  assert.ok(rec.captions.some((c) => c.startsWith('field+subgoal') || c.includes(' · step ')), `captions name the planner and the step: ${rec.captions.slice(0, 3)}`);
+  assert.ok(rec.captions.some((c) => c.includes(`trap detected at step ${trap.step}: head for the sub-goal`)), `a caption quotes the trap's decision (step ${trap.step}): ${rec.captions.join(' / ')}`);
+  assert.ok(rec.captions.some((c) => /follow the field toward the goal/.test(c)), 'and the moments before it');
+  assert.deepEqual(errors, [], 'no page errors');
+});
+
 test('a share link made during playback reopens the run at that moment', async () => {
   const { page, errors } = await session.openPage();
   await selectScenario(page, 's3_u_trap.json');

@@ -23,7 +23,7 @@ import { recordHistory, undo as undoStep, redo as redoStep } from './history.js'
 import { persistSoon, loadSaved, readShareLink, clearShareLink, applySettings } from './persist.js';
 import { setupRecording } from './record.js';
 import { paint, resizeCanvas, deferred, setupRender, canvasState, exportCanvas } from './render.js';
-import { updateOutcome, updateStory, updateMetrics, updateReadout, updateCharts, updateSelection, setCharts } from './panels.js';
+import { updateOutcome, updateStory, updateMetrics, updateReadout, updateCharts, updateSelection, setCharts, quoteDecisions } from './panels.js';
 import { setupInput, attachInput, applyDrag, dragState, dragMoving, setZoom } from './input.js';
 import { robot, resetRobot, seek, setupPlayback, syncScrub } from './playback.js';
 import { setImprovements, buildOurToggles, buildParams, syncParamInputs, setupControls } from './controls.js';
@@ -526,6 +526,8 @@ async function main() {
     wantPoint: (fn) => { ui.predictPoint = fn; },
     runSweep: (sw) => runSweepWith(sw),
     snapshot: () => exportCanvas().toDataURL('image/png'),
+    // Ours (issue 30): the run's decisions quoted, for the lesson box and the handout.
+    why: () => (resultOk() && !ui.hidePlan ? quoteDecisions(results.result) : ''),
     play: () => { resetRobot(); $('play').click(); },
     showError,
   });

@@ -2,12 +2,12 @@
 // tools, the selected obstacle's radius and velocity, import/export, share, PNG and CSV.
 // Owns no state of its own: each control edits the model (through the World) and calls
 // `app.changed()`; `app` (given to setupControls) supplies the app's actions.
-import { $, showError, errorText } from './dom.js';
+import { $, showError, errorText, numberIn } from './dom.js';
 import { World } from '../pkg/apf.js';
 import { PARAMS } from './params.js';
 import { model, ui, registry, fullToggles, stampInput, edit } from './model.js';
 import { results, resultOk } from './results.js';
-import { updateExplain, toggleChanges } from './panels.js';
+import { updateExplain, toggleChanges, activePreset } from './panels.js';
 import { shareUrl, download, persistSoon } from './persist.js';
 import { robot } from './playback.js';
 import { exportCanvas, canvasState } from './render.js';
@@ -65,17 +65,21 @@ export function buildParams(app) {
     box.append(row);
     const range = row.querySelector('input[type=range]');
     const num = row.querySelector('input[type=number]');
-    const apply = (value) => {
-      let v = Number(value);
-      if (p.unlimitedAt !== undefined && (String(value).trim() === '' || v >= p.unlimitedAt)) v = Infinity;
-      if (edit(`Parameter ${p.name}`, () => model.world.setParam(p.name, v), row)) app.changed({ undoKey: `param:${p.name}` });
+    const apply = (value, box = null) => {
+      const read = () => {
+        // A typed value: a typo is refused with its reason (never read as 0); a slider's is a number.
+        let v = box ? numberIn(box, p.unlimitedAt !== undefined ? Infinity : undefined) : Number(value);
+        if (p.unlimitedAt !== undefined && v >= p.unlimitedAt) v = Infinity;
+        return v;
+      };
+      if (edit(`Parameter ${p.name}`, () => model.world.setParam(p.name, read()), row)) app.changed({ undoKey: `param:${p.name}` });
       // A refused value does not stay in its box: the box and the slider show the value the
       // plan keeps (the message says what was refused and why).
       else syncParamInputs({ force: true });
     };
     if (p.unlimitedAt !== undefined) num.placeholder = 'unlimited';
     range.addEventListener('input', () => apply(range.value));
-    num.addEventListener('change', () => apply(num.value));
+    num.addEventListener('change', () => apply(num.value, num));
   }
 }
 
@@ -97,6 +101,9 @@ export function setupControls(app) {
     const box = $(`t-${t.name}`);
     box.addEventListener('change', () => {
       setImprovements({ ...model.improvements, [t.name]: box.checked });
+      // The note under the presets says what is on now, never what a preset did before.
+      const now = activePreset();
+      $('preset-note').textContent = `${t.label} ${box.checked ? 'on' : 'off'}: ${now ? `that is the ${$(`preset-${now}`).textContent} preset` : 'a mix of your own (no preset)'}.`;
       app.changed();
     });
   }
@@ -222,7 +229,7 @@ export function setupControls(app) {
   $('sel-radius').addEventListener('change', () => {
     const sel = model.selected;
     if (!sel || sel.kind !== 'obstacle') return;
-    if (edit(`Obstacle ${sel.index + 1} radius`, () => model.world.resizeObstacle(sel.index, Number($('sel-radius').value)), $('sel-radius').closest('.toolbar'))) app.changed();
+    if (edit(`Obstacle ${sel.index + 1} radius`, () => model.world.resizeObstacle(sel.index, numberIn($('sel-radius'))), $('sel-radius').closest('.toolbar'))) app.changed();
     else app.updateSelection({ force: true });
   });
   // Typed coordinates for the selection (a way to place start, goal and obstacles without a
@@ -231,11 +238,11 @@ export function setupControls(app) {
     $(id).addEventListener('change', () => {
       const sel = model.selected;
       if (!sel) return;
-      const x = Number($('sel-x').value); const y = Number($('sel-y').value);
       const near = $('sel-x').closest('.toolbar');
-      const ok = sel.kind === 'start' ? edit('Start', () => model.world.setStart(x, y), near)
-        : sel.kind === 'goal' ? edit('Goal', () => model.world.setGoal(x, y), near)
-          : edit(`Obstacle ${sel.index + 1}`, () => model.world.moveObstacle(sel.index, x, y), near);
+      const xy = () => [numberIn($('sel-x')), numberIn($('sel-y'))];
+      const ok = sel.kind === 'start' ? edit('Start', () => model.world.setStart(...xy()), near)
+        : sel.kind === 'goal' ? edit('Goal', () => model.world.setGoal(...xy()), near)
+          : edit(`Obstacle ${sel.index + 1}`, () => model.world.moveObstacle(sel.index, ...xy()), near);
       if (ok) app.changed(); else app.updateSelection({ force: true });
     });
   }
@@ -243,8 +250,8 @@ export function setupControls(app) {
     $(id).addEventListener('change', () => {
       const sel = model.selected;
       if (!sel || sel.kind !== 'obstacle') return;
-      const vx = Number($('sel-vx').value || 0); const vy = Number($('sel-vy').value || 0);
-      if (edit(`Obstacle ${sel.index + 1} velocity`, () => model.world.setVelocity(sel.index, vx, vy), $('sel-vx').closest('.toolbar'))) app.changed();
+      // An empty velocity box is 0 (standing still); letters are refused.
+      if (edit(`Obstacle ${sel.index + 1} velocity`, () => model.world.setVelocity(sel.index, numberIn($('sel-vx'), 0), numberIn($('sel-vy'), 0)), $('sel-vx').closest('.toolbar'))) app.changed();
       else app.updateSelection({ force: true });
     });
   }

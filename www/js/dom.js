@@ -45,6 +45,21 @@ export function tryEdit(what, fn, onTry = () => {}, near = null) {
   }
 }
 
+// The number typed in a number box; throws with a plain message when the box holds none (an
+// empty box, or letters, which the browser reports as an empty value), so a typo is never
+// read as 0. `empty`: the value an empty box stands for (undefined: an empty box is refused).
+export function numberIn(input, empty = undefined) {
+  if (input.validity && input.validity.badInput) throw new Error('what you typed is not a number; type digits, e.g. 2.5');
+  const raw = String(input.value).trim();
+  if (raw === '') {
+    if (empty !== undefined) return empty;
+    throw new Error('the box is empty; type a number');
+  }
+  const v = Number(raw);
+  if (Number.isNaN(v)) throw new Error(`"${raw}" is not a number`);
+  return v;
+}
+
 export const fmt = (v, d = 2) => (v === null || v === undefined || !Number.isFinite(v) ? '—' : v.toFixed(d));
 // (A point not known yet, say during a result's hand-over, reads as dashes, never a crash.)
 export const pt = (p) => `(${fmt(p?.[0], 1)}, ${fmt(p?.[1], 1)})`;

@@ -399,6 +399,7 @@ export function setupLessons(api) {
       if (s.task) parts.push(`Do: ${s.task}`);
       if (s.look) parts.push(`Look for: ${s.look}`);
       parts.push(evidence(api.state().result));
+      if (api.why) { const why = api.why(); if (why) parts.push(why); }
       for (const t of parts) para(cap, t);
       fig.append(img, cap);
       section.append(fig);
@@ -452,6 +453,7 @@ export function setupLessons(api) {
     const s = step();
     const st = api.state();
     if (current.detour) {
+      $('lesson-why').hidden = true;
       const status = $('lesson-status');
       status.dataset.done = 'false';
       box.dataset.done = 'false';
@@ -466,6 +468,10 @@ export function setupLessons(api) {
     const predicted = !s.predict || !!current.predicted;
     const done = predicted && did && failed.length === 0 && !!st.result;
     if (!predicted) $('lesson-evidence').textContent = 'On screen now: the run is hidden until you predict.';
+    // Why, not only that: the planner's own decisions in this run, once it is shown.
+    const why = predicted && api.why ? api.why() : '';
+    $('lesson-why').textContent = why;
+    $('lesson-why').hidden = !why;
     const last = current.index === lessons.get(current.name).steps.length - 1;
     const status = $('lesson-status');
     status.dataset.done = String(done);

@@ -22,6 +22,8 @@ const OUTCOME_WORDS = {
   unreachable: 'did not reach the goal: no collision-free path exists (the start or the goal is enclosed)',
 };
 
+const RRT_CLOSE = 0.1; // m: an RRT path closer than this to an obstacle gets a caveat
+
 // What a plain "success" would hide: leaving the map, cutting a disc between two points, or
 // a path more than twice the shortest possible one.
 function caveats(r) {
@@ -30,6 +32,10 @@ function caveats(r) {
   if (!m.inside_bounds) out.push(`it left the map (${m.points_outside} points outside)`);
   if (!m.segments_clear) out.push('a step cuts through an obstacle between two path points');
   if (Number.isFinite(m.length_ratio) && m.length_ratio > 2) out.push(`it is ${m.length_ratio.toFixed(1)}x the shortest possible path`);
+  // RRT checks its edges for collision only: it keeps no clearance, and says so.
+  if (r.planner === 'rrt' && Number.isFinite(m.min_clearance) && m.min_clearance < RRT_CLOSE) {
+    out.push(`RRT keeps no clearance: its path passes ${m.min_clearance.toFixed(2)} m from an obstacle (it only checks that its edges miss the discs)`);
+  }
   return out;
 }
 
@@ -77,7 +83,8 @@ export function updateOutcome() {
   const warn = reached ? caveats(r) : [];
   const verdict = reached ? (warn.length ? 'success with caveats' : 'success') : 'failed';
   const ratio = r.metrics.length_ratio;
-  const yard = reached && Number.isFinite(ratio) ? `; ${ratio.toFixed(2)}x the shortest possible length` : '';
+  // The ratio is said once: in the caveat when it is one (over 2x), else here.
+  const yard = reached && Number.isFinite(ratio) && ratio <= 2 ? `; ${ratio.toFixed(2)}x the shortest possible length` : '';
   // Ours, moving scenes: the arrival against the space-time yardstick.
   const m = r.metrics;
   const time = reached && [m.time_ratio, m.arrival_time, m.earliest_arrival].every(Number.isFinite)
@@ -275,6 +282,30 @@ export function decisionAt(events, idx) {
     default:
       return `${words(last.kind)} at step ${last.step}`;
   }
+}
+
+// Ours (issue 30): the planner's decisions in this run, in the readout's words: one line per
+// decision event (trap, release, boundary following, replan), the first `limit` of them.
+const DECISIONS = new Set(['trap', 'release', 'follow_start', 'follow_end', 'replan']);
+export function decisionsOf(events, limit = 3) {
+  const out = [];
+  const seen = new Set();
+  for (const e of events || []) {
+    if (!DECISIONS.has(e.kind) || seen.has(e.step)) continue;
+    seen.add(e.step);
+    out.push(decisionAt(events, e.step));
+    if (out.length >= limit) break;
+  }
+  if (!out.length) out.push(decisionAt(events, 0));
+  return out;
+}
+
+// The decisions quoted as one sentence: “...”; “...” (and how many more).
+export function quoteDecisions(r, limit = 3) {
+  if (!r) return '';
+  const lines = decisionsOf(r.events, limit);
+  const more = (r.events || []).filter((e) => DECISIONS.has(e.kind)).length - lines.length;
+  return `In the planner's words (the readout's decision line): ${lines.map((l) => `“${l}”`).join('; ')}${more > 0 ? `; and ${more} more` : ''}.`;
 }
 
 export function updateReadout() {

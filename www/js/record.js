@@ -3,8 +3,9 @@
 // downloaded when the playback ends (or the button is pressed again).
 import { $ } from './dom.js';
 import { robot } from './playback.js';
-import { resultOk, lastIndex } from './results.js';
+import { results, resultOk, lastIndex } from './results.js';
 import { download } from './persist.js';
+import { decisionAt } from './panels.js';
 
 let recorder = null;
 let last = null; // {type, size, seconds} of the last recording
@@ -37,14 +38,36 @@ export function setupRecording({ showError }) {
     if (recorder) { stop(); return; }
     if (!resultOk()) { showError('Record: there is no plan on screen yet; wait for it, then record.', button); return; }
     const type = mimeType();
-    const stream = $('scene').captureStream(30);
+    // Ours (issue 30): the video carries a caption under the map, the readout's decision line
+    // at each moment ("step 41: trap detected ...: head for the sub-goal ..."), so a slide
+    // shows why the robot turns, not only that it does. Each frame is the map copied onto a
+    // taller canvas with the caption drawn under it.
+    const scene = $('scene');
+    const dpr = window.devicePixelRatio || 1;
+    const capH = Math.round(34 * dpr);
+    const out = document.createElement('canvas');
+    out.width = scene.width; out.height = scene.height + capH;
+    const octx = out.getContext('2d');
+    const captions = [];
+    const planner = results.result.planner;
+    const frame = () => {
+      octx.fillStyle = '#ffffff'; octx.fillRect(0, 0, out.width, out.height);
+      octx.drawImage(scene, 0, 0);
+      const r = results.result;
+      const line = r ? `${planner} · step ${robot.index}: ${decisionAt(r.events, robot.index)}` : '';
+      if (captions[captions.length - 1] !== line) captions.push(line);
+      octx.fillStyle = '#1d232b'; octx.font = `${Math.round(14 * dpr)}px system-ui, sans-serif`; octx.textBaseline = 'middle';
+      octx.fillText(line, 8 * dpr, scene.height + capH / 2, out.width - 16 * dpr);
+    };
+    frame();
+    const stream = out.captureStream(30);
     const chunks = [];
     const started = performance.now();
     recorder = type ? new MediaRecorder(stream, { mimeType: type }) : new MediaRecorder(stream);
     recorder.ondataavailable = (e) => { if (e.data && e.data.size) chunks.push(e.data); };
     recorder.onstop = () => {
       const blob = new Blob(chunks, { type: recorder.mimeType || 'video/webm' });
-      last = { type: blob.type, size: blob.size, seconds: (performance.now() - started) / 1000 };
+      last = { type: blob.type, size: blob.size, seconds: (performance.now() - started) / 1000, captions: captions.slice(0, 200) };
       recorder = null;
       for (const t of stream.getTracks()) t.stop();
       button.textContent = 'Record';
@@ -61,6 +84,7 @@ export function setupRecording({ showError }) {
     $('play').click();
     const watch = () => {
       if (!recorder) return;
+      frame();
       if (!robot.playing && robot.index >= lastIndex()) { setTimeout(stop, 300); return; }
       requestAnimationFrame(watch);
     };
