@@ -191,32 +191,122 @@ const FORCE_PX = 70; // the longest force arrow at the robot, in CSS px
 //   layers: {...}, selected: {kind, index}|null, robot: {index}|null, activeTrap: index|null }
 // Obstacles up to this count get a dashed influence ring each; above it, their union.
 export const RINGS_EACH = 60;
-let unionLayer = null;
-// The union of the influence discs: a light fill (one nonzero fill, so overlaps do not
-// darken) and its outer outline, drawn on a layer of the canvas's size: every ring stroked,
-// then the inside of every disc cleared, leaves only the union's boundary. `rings(ctx, grow)`
-// adds every disc grown by `grow` metres to the current path.
-function influenceUnion(ctx, view, rings) {
-  const { width: w, height: h } = ctx.canvas;
-  if (!unionLayer || unionLayer.width !== w || unionLayer.height !== h) {
-    unionLayer = typeof OffscreenCanvas === 'function' ? new OffscreenCanvas(w, h) : Object.assign(document.createElement('canvas'), { width: w, height: h });
+// The outline of the union of discs `[x, y, r]` (world units): for each disc, the arcs of its
+// circle that no other disc covers, as `[x, y, r, a0, a1]` (radians, counter-clockwise, world
+// frame). Neighbours come from a uniform grid of the largest diameter, so a cloud of a
+// thousand overlapping discs costs a few milliseconds, not a frame of compositing.
+export function unionArcs(discs) {
+  const out = [];
+  const n = discs.length;
+  if (!n) return out;
+  const X = new Float64Array(n); const Y = new Float64Array(n); const R = new Float64Array(n);
+  let big = 0;
+  for (let k = 0; k < n; k++) { X[k] = discs[k][0]; Y[k] = discs[k][1]; R[k] = discs[k][2]; if (R[k] > big) big = R[k]; }
+  const cell = Math.max(1e-9, 2 * big);
+  // Cells as sorted runs of disc indices (counting sort on the cell key).
+  let minI = Infinity; let minJ = Infinity; let maxI = -Infinity; let maxJ = -Infinity;
+  const ci = new Int32Array(n); const cj = new Int32Array(n);
+  for (let k = 0; k < n; k++) {
+    ci[k] = Math.floor(X[k] / cell); cj[k] = Math.floor(Y[k] / cell);
+    if (ci[k] < minI) minI = ci[k]; if (ci[k] > maxI) maxI = ci[k];
+    if (cj[k] < minJ) minJ = cj[k]; if (cj[k] > maxJ) maxJ = cj[k];
   }
-  const u = unionLayer.getContext('2d');
-  u.setTransform(1, 0, 0, 1, 0, 0);
-  u.clearRect(0, 0, w, h);
-  u.setTransform(ctx.getTransform());
-  u.strokeStyle = 'rgba(30,30,30,0.55)';
-  u.lineWidth = 1.2;
-  u.beginPath(); rings(u, 0); u.stroke();
-  u.globalCompositeOperation = 'destination-out';
-  u.beginPath(); rings(u, -1 / view.scale); u.fill();
-  u.globalCompositeOperation = 'source-over';
+  const w = maxI - minI + 1; const h = maxJ - minJ + 1;
+  const start = new Int32Array(w * h + 1);
+  for (let k = 0; k < n; k++) start[(ci[k] - minI) * h + (cj[k] - minJ) + 1] += 1;
+  for (let c = 0; c < w * h; c++) start[c + 1] += start[c];
+  const fill = start.slice(0, w * h);
+  const order = new Int32Array(n);
+  for (let k = 0; k < n; k++) order[fill[(ci[k] - minI) * h + (cj[k] - minJ)]++] = k;
+  const TAU = 2 * Math.PI;
+  let lo = new Float64Array(64); let hi = new Float64Array(64);
+  const idx = [];
+  for (let k = 0; k < n; k++) {
+    const x = X[k]; const y = Y[k]; const r = R[k];
+    if (!(r > 0)) continue;
+    let m = 0;
+    let hidden = false;
+    for (let a = Math.max(0, ci[k] - minI - 1); a <= Math.min(w - 1, ci[k] - minI + 1) && !hidden; a++) {
+      for (let b = Math.max(0, cj[k] - minJ - 1); b <= Math.min(h - 1, cj[k] - minJ + 1) && !hidden; b++) {
+        const c = a * h + b;
+        for (let q = start[c]; q < start[c + 1]; q++) {
+          const o = order[q];
+          if (o === k) continue;
+          const dx = X[o] - x; const dy = Y[o] - y; const r2 = R[o];
+          const dist = Math.sqrt(dx * dx + dy * dy);
+          if (dist >= r + r2) continue;
+          // Inside the other disc (a tie keeps the lower index's circle): no outline.
+          if (dist + r < r2 || (dist + r === r2 && o < k)) { hidden = true; break; }
+          if (dist + r2 <= r) continue; // the other lies inside this one
+          const mid = Math.atan2(dy, dx);
+          const half = Math.acos(Math.max(-1, Math.min(1, (r * r + dist * dist - r2 * r2) / (2 * r * dist))));
+          if (m === lo.length) { const l2 = new Float64Array(2 * m); l2.set(lo); lo = l2; const h2 = new Float64Array(2 * m); h2.set(hi); hi = h2; }
+          lo[m] = mid - half; hi[m] = mid + half; m += 1;
+        }
+      }
+    }
+    if (hidden) continue;
+    if (!m) { out.push([x, y, r, 0, TAU]); continue; }
+    // The covered intervals on [0, 2 pi), one wrapping past 2 pi split in two; the gaps
+    // between them are the arcs of the outline.
+    let m2 = m;
+    for (let q = 0; q < m; q++) {
+      let t = lo[q] % TAU; if (t < 0) t += TAU;
+      const len = Math.min(TAU, hi[q] - lo[q]);
+      lo[q] = t; hi[q] = t + len;
+      if (hi[q] > TAU) {
+        if (m2 === lo.length) { const l2 = new Float64Array(2 * m2); l2.set(lo); lo = l2; const h2 = new Float64Array(2 * m2); h2.set(hi); hi = h2; }
+        lo[m2] = 0; hi[m2] = hi[q] - TAU; m2 += 1;
+        hi[q] = TAU;
+      }
+    }
+    idx.length = m2;
+    for (let q = 0; q < m2; q++) idx[q] = q;
+    idx.sort((p, q) => lo[p] - lo[q]);
+    let end = 0;
+    for (let q = 0; q < m2 && end < TAU; q++) {
+      const s0 = lo[idx[q]];
+      if (s0 > end) out.push([x, y, r, end, s0]);
+      if (hi[idx[q]] > end) end = hi[idx[q]];
+    }
+    if (end < TAU) out.push([x, y, r, end, TAU]);
+  }
+  return out;
+}
+
+const UNION_CACHE = new WeakMap(); // obstacles array -> {grow, arcs}
+// Above this many obstacles the region is shaded without its outline (the outline's arcs cost
+// more than a frame to find in a thousand-disc cloud).
+const OUTLINE_MAX = 300;
+// The union of the influence discs: a light fill (one nonzero fill, so overlaps do not
+// darken) and, up to OUTLINE_MAX obstacles, the outline of the union, from `unionArcs`
+// (cached per obstacle list).
+function influenceUnion(ctx, view, obstacles, grow) {
+  let hit = obstacles.length > OUTLINE_MAX ? { grow, arcs: [] } : UNION_CACHE.get(obstacles);
+  if (!hit || hit.grow !== grow) {
+    hit = { grow, arcs: unionArcs(obstacles.map((o) => [o.center[0], o.center[1], o.radius + grow])) };
+    UNION_CACHE.set(obstacles, hit);
+  }
   ctx.fillStyle = 'rgba(30,30,30,0.05)';
-  ctx.beginPath(); rings(ctx, 0); ctx.fill();
-  ctx.save();
-  ctx.setTransform(1, 0, 0, 1, 0, 0);
-  ctx.drawImage(unionLayer, 0, 0);
-  ctx.restore();
+  ctx.beginPath();
+  for (const o of obstacles) {
+    const [cx, cy] = view.toPx(o.center);
+    const rr = Math.max(0, (o.radius + grow) * view.scale);
+    ctx.moveTo(cx + rr, cy);
+    ctx.arc(cx, cy, rr, 0, 2 * Math.PI);
+  }
+  ctx.fill();
+  ctx.strokeStyle = 'rgba(30,30,30,0.55)';
+  ctx.lineWidth = 1.2;
+  ctx.beginPath();
+  for (const [x, y, r, a0, a1] of hit.arcs) {
+    const [cx, cy] = view.toPx([x, y]);
+    const rr = r * view.scale;
+    // The world's y points up, the canvas's down: world angles are negated on screen.
+    ctx.moveTo(cx + rr * Math.cos(-a0), cy + rr * Math.sin(-a0));
+    ctx.arc(cx, cy, rr, -a0, -a1, true);
+  }
+  ctx.stroke();
 }
 
 export function draw(ctx, view, s) {
@@ -277,7 +367,7 @@ export function draw(ctx, view, s) {
       for (const o of scene.obstacles) ring(ctx, o, params.rho0);
       ctx.stroke();
     } else {
-      influenceUnion(ctx, view, (c, grow) => { for (const o of scene.obstacles) ring(c, o, params.rho0 + grow); });
+      influenceUnion(ctx, view, scene.obstacles, params.rho0);
     }
     ctx.restore();
   }
