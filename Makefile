@@ -25,13 +25,20 @@ wasm-web: tools
 wasm-node: tools
 	wasm-pack build --release --target nodejs --out-dir pkg-node --out-name apf
 
-# Copy the scenario files next to the page, with an index the page reads.
+# Public benchmark data (BARN, Moving AI, ...) lives outside the project; point BENCHMARKS at it.
+BENCHMARKS ?= $(if $(APF_BENCHMARKS),$(APF_BENCHMARKS),../shared/benchmarks)
+BARN ?= $(BENCHMARKS)/barn/scenarios
+
+# Copy the scenario files next to the page, with an index the page reads (and the BARN worlds
+# when they are here).
 stage:
 	@mkdir -p www/scenarios
 	@rm -f www/scenarios/*.json
 	@cp scenarios/*.json www/scenarios/
 	@cd scenarios && printf '%s\n' *.json | sed 's/.*/"&"/' | paste -sd, | sed 's/^/[/; s/$$/]/' > ../www/scenarios/index.json
-	@rm -rf www/scenarios/barn && mkdir -p www/scenarios/barn && cp scenarios/barn/*.json www/scenarios/barn/
+	@rm -rf www/scenarios/barn
+	@if [ -f "$(BARN)/index.json" ]; then mkdir -p www/scenarios/barn && cp "$(BARN)"/*.json www/scenarios/barn/; \
+	else echo "note: no BARN worlds at $(BARN) (set BARN=DIR or BENCHMARKS=DIR): the page's BARN world box says how to get them"; fi
 
 build: wasm-web stage
 

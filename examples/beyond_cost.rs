@@ -42,7 +42,7 @@ fn main() {
         println!("  {n:>5} discs: {:.2} ms / {e}", median(lazy));
     }
     #[cfg(not(target_family = "wasm"))]
-    if let Ok(worlds) = apf::experiments::barn::load(std::path::Path::new("scenarios/barn"), None) {
+    if let Ok(worlds) = apf::experiments::barn::load(&apf::experiments::barn::default_dir(), None) {
         let (mut lazy, mut eager, mut count) = (Vec::new(), Vec::new(), Vec::new());
         for w in worlds.iter().filter(|w| w.entry.world % 6 == 0) {
             let s = &w.scenario;

@@ -83,7 +83,8 @@ fn static_part(planners: &[apf::planners::Planner]) {
     use apf::planners::{Context, Planner};
     use apf::random_field::{random_scenario, FieldSpec};
 
-    let worlds = load(std::path::Path::new("scenarios/barn"), None).expect("scenarios/barn");
+    let dir = apf::experiments::barn::default_dir();
+    let worlds = load(&dir, None).unwrap_or_else(|e| panic!("{e}"));
     println!("beams | noise (m) | random fields: traditional / robust / guided (of 100) | BARN test: traditional / robust / guided (of 50), robust's failures");
     for (beams, noise) in [(360, 0.0), (360, 0.005), (360, 0.01), (180, 0.02)] {
         let set = |p: &mut apf::params::Params| {

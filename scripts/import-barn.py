@@ -5,7 +5,8 @@
 
 PATH is a checkout of the BARN challenge repository (Daffan/the-barn-challenge, MIT licence,
 Copyright (c) 2022 Zifan Xu). For each world_N.world of jackal_helper/worlds/BARN it runs
-`apf import --convention barn` and writes OUT_DIR/world_N.json (default scenarios/barn) with
+`apf import --convention barn` and writes OUT_DIR/world_N.json (OUT_DIR is required: the worlds are
+the challenge's data, kept outside this repository; point `apf barn --dir` at it) with
 one obstacle per line. OUT_DIR/index.json lists the worlds with the challenge's reference
 path length (path_files/path_N.npy, read as the challenge's run.py does) and whether the
 world is in the test set (index divisible by 6). OUT_DIR/dwa.json keeps the challenge's
@@ -66,8 +67,10 @@ def compact(scene):
 
 
 def main():
+    if len(sys.argv) < 3:
+        sys.exit('usage: scripts/import-barn.py CHALLENGE_CHECKOUT OUT_DIR  (OUT_DIR outside this repository, e.g. ../barn-worlds)')
     repo = sys.argv[1]
-    out = sys.argv[2] if len(sys.argv) > 2 else 'scenarios/barn'
+    out = sys.argv[2]
     apf = os.environ.get('APF', 'target/release/apf')
     worlds = os.path.join(repo, 'jackal_helper', 'worlds', 'BARN')
     os.makedirs(out, exist_ok=True)

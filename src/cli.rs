@@ -143,9 +143,10 @@ enum Command {
     /// planner on the test set (50 worlds), the training set (250) and all 300, beside the
     /// challenge's published DWA runs.
     Barn {
-        /// Folder of the BARN scenarios (with index.json and dwa.json).
-        #[arg(long, default_value = "scenarios/barn")]
-        dir: PathBuf,
+        /// Folder of the BARN scenarios (with index.json and dwa.json); default
+        /// $APF_BENCHMARKS/barn/scenarios, else ../shared/benchmarks/barn/scenarios.
+        #[arg(long)]
+        dir: Option<PathBuf>,
         /// Only the first N worlds of the index (a quick look).
         #[arg(long)]
         worlds: Option<usize>,
@@ -183,6 +184,21 @@ enum Command {
         /// Write the scenario to this file instead of stdout.
         #[arg(long, value_name = "FILE")]
         out: Option<PathBuf>,
+        /// A folder of Gazebo models for `<include>`s (`model://NAME` is DIR/NAME/model.sdf),
+        /// like GAZEBO_MODEL_PATH (repeatable, searched in order).
+        #[arg(long = "models", value_name = "DIR")]
+        models: Vec<PathBuf>,
+        /// The height slice MIN..MAX (m): shapes entirely below MIN (ground slabs) or above
+        /// MAX (lintels) are dropped (default 0.05..1.5, what a ground robot meets).
+        #[arg(long, value_name = "MIN..MAX", allow_hyphen_values = true)]
+        height: Option<String>,
+        /// Leave out a model, by name or full name `outer::inner` (repeatable).
+        #[arg(long = "skip", value_name = "NAME")]
+        skip: Vec<String>,
+        /// Also draw the imported world to this SVG file (start and goal optional: without
+        /// them only the picture is written, to choose them from).
+        #[arg(long, value_name = "FILE")]
+        svg: Option<PathBuf>,
     },
     /// Validate scenario files and report every problem found.
     Check {
@@ -538,8 +554,15 @@ fn run_experiment(command: Command) -> Result<(), String> {
         } => {
             let list = load_dir(&scenarios)?;
             let focus = load_named(&focus)?;
-            let outputs =
-                report::all(&list, &focus, &report::Settings::default(), run_opts(jobs)?)?;
+            let settings = report::Settings::default();
+            if settings.barn_dir.is_none() {
+                eprintln!(
+                    "note: the BARN worlds are not at {} (set APF_BENCHMARKS): the barn block of {} is left as it is",
+                    crate::experiments::barn::default_dir().display(),
+                    results_md.display()
+                );
+            }
+            let outputs = report::all(&list, &focus, &settings, run_opts(jobs)?)?;
             if check {
                 report::check(&outputs, &results_md)?;
                 println!("{} is up to date", results_md.display());
@@ -559,6 +582,7 @@ fn run_experiment(command: Command) -> Result<(), String> {
             if !(robot_speed.is_finite() && robot_speed > 0.0) {
                 return Err(format!("--robot-speed must be > 0 m/s, got {robot_speed}"));
             }
+            let dir = dir.unwrap_or_else(crate::experiments::barn::default_dir);
             let list = crate::experiments::barn::load(&dir, worlds)?;
             let (table, _) =
                 crate::experiments::barn::run(&list, &dir, robot_speed, run_opts(common.jobs)?)?;
@@ -825,16 +849,53 @@ fn point_arg(what: &str, v: Option<Vec<f64>>) -> Result<Option<glam::DVec2>, Str
     }
 }
 
-fn run_import(
-    file: &Path,
-    convention: &str,
+/// The options of `apf import` beyond the file.
+struct ImportArgs {
+    convention: String,
     start: Option<Vec<f64>>,
     goal: Option<Vec<f64>>,
     bounds: Option<Vec<f64>>,
     name: Option<String>,
-    out: Option<&Path>,
-) -> Result<(), String> {
-    use crate::import::{import_sdf, Convention, ImportOptions};
+    out: Option<PathBuf>,
+    models: Vec<PathBuf>,
+    height: Option<String>,
+    skip: Vec<String>,
+    svg: Option<PathBuf>,
+}
+
+fn height_arg(text: Option<&str>) -> Result<Option<(f64, f64)>, String> {
+    let Some(t) = text else { return Ok(None) };
+    let bad = || format!("--height expects MIN..MAX in metres (e.g. 0.05..1.5), got `{t}`");
+    let (a, b) = t.split_once("..").ok_or_else(bad)?;
+    let (a, b): (f64, f64) = (
+        a.trim().parse().map_err(|_| bad())?,
+        b.trim().parse().map_err(|_| bad())?,
+    );
+    if !(a.is_finite() && b.is_finite() && a < b) {
+        return Err(format!(
+            "--height: MIN must be below MAX, both finite, got {a}..{b}"
+        ));
+    }
+    Ok(Some((a, b)))
+}
+
+fn run_import(file: &Path, args: ImportArgs) -> Result<(), String> {
+    use crate::import::{
+        import_geometry, import_sdf_in, Convention, ImportOptions, DEFAULT_HEIGHT,
+    };
+    let ImportArgs {
+        convention,
+        start,
+        goal,
+        bounds,
+        name,
+        out,
+        models,
+        height,
+        skip,
+        svg,
+    } = args;
+    let out = out.as_deref();
     let convention = match convention.trim() {
         "none" => Convention::None,
         "barn" => Convention::Barn,
@@ -849,18 +910,68 @@ fn run_import(
             ))
         }
     };
+    for d in &models {
+        if !d.is_dir() {
+            return Err(format!("--models {}: not a folder", d.display()));
+        }
+    }
+    let height = height_arg(height.as_deref())?;
     let opts = ImportOptions {
         convention,
         start: point_arg("start", start)?,
         goal: point_arg("goal", goal)?,
         bounds,
         name,
+        models,
+        height,
+        skip,
     };
     let text = std::fs::read_to_string(file)
         .map_err(|e| format!("{}: cannot read: {e}", file.display()))?;
-    let imported = import_sdf(&text, &opts).map_err(|e| format!("{}: {e}", file.display()))?;
+    let slice = height.unwrap_or(DEFAULT_HEIGHT);
+    let problem_given =
+        opts.convention != Convention::None || (opts.start.is_some() && opts.goal.is_some());
+    if !problem_given {
+        if let Some(svg) = &svg {
+            // The world alone, to choose a start and a goal from.
+            let g = import_geometry(&text, &opts, file.parent())
+                .map_err(|e| format!("{}: {e}", file.display()))?;
+            for w in &g.warnings {
+                eprintln!("{}: warning: {w}", file.display());
+            }
+            eprintln!("{}: {}", file.display(), g.summary.line(slice));
+            let bounds = opts
+                .bounds
+                .unwrap_or_else(|| crate::import::extent(&g.obstacles, &[]));
+            let picture =
+                crate::experiments::figures::world_svg(&g.name, bounds, &g.obstacles, None, None)?;
+            std::fs::write(svg, picture)
+                .map_err(|e| format!("{}: cannot write: {e}", svg.display()))?;
+            eprintln!(
+                "{}: wrote {} (no --start/--goal given: no scenario written)",
+                file.display(),
+                svg.display()
+            );
+            return Ok(());
+        }
+    }
+    let imported = import_sdf_in(&text, &opts, file.parent())
+        .map_err(|e| format!("{}: {e}", file.display()))?;
     for w in &imported.warnings {
         eprintln!("{}: warning: {w}", file.display());
+    }
+    eprintln!("{}: {}", file.display(), imported.summary.line(slice));
+    if let Some(svg) = &svg {
+        let s = &imported.scenario;
+        let picture = crate::experiments::figures::world_svg(
+            &s.name,
+            s.bounds,
+            &s.obstacles,
+            Some(s.start),
+            Some(s.goal),
+        )?;
+        std::fs::write(svg, picture)
+            .map_err(|e| format!("{}: cannot write: {e}", svg.display()))?;
     }
     let json = imported.scenario.to_json();
     match out {
@@ -932,14 +1043,24 @@ pub fn main() -> ExitCode {
             bounds,
             name,
             out,
+            models,
+            height,
+            skip,
+            svg,
         } => match run_import(
             &file,
-            &convention,
-            start,
-            goal,
-            bounds,
-            name,
-            out.as_deref(),
+            ImportArgs {
+                convention,
+                start,
+                goal,
+                bounds,
+                name,
+                out,
+                models,
+                height,
+                skip,
+                svg,
+            },
         ) {
             Ok(()) => ExitCode::SUCCESS,
             Err(msg) => {

@@ -2,7 +2,6 @@
 //! and the loops it ends (every BARN world, the clutter seeds that used to circle).
 #![cfg(not(target_family = "wasm"))]
 
-use std::path::Path;
 
 use apf::experiments::barn::{self, Verdict};
 use apf::geometry::{Bounds, Obstacle};
@@ -119,12 +118,27 @@ fn the_cell_size_is_half_the_largest_step_unless_the_grid_would_be_huge() {
     );
 }
 
+/// The BARN worlds (public benchmark data, not part of the project: `../shared/benchmarks`, or
+/// `APF_BENCHMARKS`), or None with a line saying that the test did not run and why.
+fn barn_data() -> Option<std::path::PathBuf> {
+    let dir = barn::default_dir();
+    if barn::present(&dir) {
+        Some(dir)
+    } else {
+        eprintln!(
+            "SKIPPED: the BARN worlds are not at {} (set APF_BENCHMARKS to the benchmarks folder)",
+            dir.display()
+        );
+        None
+    }
+}
+
 /// The target: `robust` and `guided` reach every one of the 300 BARN worlds, strictly
 /// (inside the bounds, the 0.27 m disc never touching a cylinder, within 100 s at 0.5 m/s).
 #[test]
 fn robust_and_guided_reach_every_barn_world_strictly() {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/barn");
-    let worlds = barn::load(&dir, None).expect("the shipped worlds load");
+    let Some(dir) = barn_data() else { return };
+    let worlds = barn::load(&dir, None).expect("the BARN worlds load");
     assert_eq!(worlds.len(), 300);
     for planner in [Planner::Robust, Planner::Guided] {
         let failed: Vec<usize> = worlds
@@ -147,7 +161,7 @@ fn robust_and_guided_reach_every_barn_world_strictly() {
 /// every few steps; now the recurring minimum makes the vehicle plan over its memory.
 #[test]
 fn a_recurring_minimum_in_barn_world_24_plans_over_the_memory() {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/barn");
+    let Some(dir) = barn_data() else { return };
     let worlds = barn::load(&dir, None).unwrap();
     let w = worlds.iter().find(|w| w.entry.world == 24).unwrap();
     let ctx = Context::new(&w.scenario).unwrap();

@@ -1,6 +1,9 @@
 //! Ours: the BARN benchmark (Perille et al. 2020; the BARN challenge at ICRA 2022-2024,
-//! repository Daffan/the-barn-challenge, MIT licence), 300 worlds shipped in `scenarios/barn`
-//! (imported with `apf import --convention barn`, `scripts/import-barn.py`).
+//! repository Daffan/the-barn-challenge, MIT licence): 300 worlds imported with
+//! `apf import --convention barn` (`scripts/import-barn.py`). They are the challenge's data, not
+//! ours, so the project does not carry them: they are read from a folder of scenarios
+//! ([`default_dir`]: `$APF_BENCHMARKS/barn/scenarios`, else `../shared/benchmarks/barn/scenarios`
+//! beside the checkout), or from any folder a user names with `apf barn --dir`.
 //!
 //! Each planner runs once per world with the world's parameters (the BARN convention of
 //! [`crate::import::barn_params`]); RRT with seed = the world's index. Classified as the
@@ -38,7 +41,31 @@ pub const PLANNERS: [Planner; 5] = [
     Planner::Guided,
 ];
 
-/// One entry of `scenarios/barn/index.json`.
+/// Where the BARN worlds are looked for when no folder is named: `$APF_BENCHMARKS/barn/scenarios`
+/// when `APF_BENCHMARKS` is set; else `../shared/benchmarks/barn/scenarios` from the working
+/// directory, then from the crate's own folder; else that relative path (so the error of
+/// [`load`] names where they were expected).
+pub fn default_dir() -> std::path::PathBuf {
+    if let Some(root) = std::env::var_os("APF_BENCHMARKS") {
+        return std::path::PathBuf::from(root).join("barn/scenarios");
+    }
+    let rel = std::path::PathBuf::from("../shared/benchmarks/barn/scenarios");
+    let beside = Path::new(env!("CARGO_MANIFEST_DIR")).join(&rel);
+    if rel.join("index.json").is_file() {
+        rel
+    } else if beside.join("index.json").is_file() {
+        beside
+    } else {
+        rel
+    }
+}
+
+/// Whether `dir` holds the BARN worlds (its `index.json`).
+pub fn present(dir: &Path) -> bool {
+    dir.join("index.json").is_file()
+}
+
+/// One entry of the BARN folder's `index.json`.
 #[derive(Debug, Clone, Deserialize)]
 pub struct WorldEntry {
     /// The world's index (0-299).
@@ -81,8 +108,15 @@ pub struct World {
 
 /// Load `dir/index.json` and every world it lists (at most `limit` when given).
 pub fn load(dir: &Path, limit: Option<usize>) -> Result<Vec<World>, String> {
-    let text = std::fs::read_to_string(dir.join("index.json"))
-        .map_err(|e| format!("{}: cannot read index.json: {e}", dir.display()))?;
+    let text = std::fs::read_to_string(dir.join("index.json")).map_err(|e| {
+        format!(
+            "{}: cannot read index.json ({e}). The BARN worlds are the BARN challenge's data, not \
+             part of this project: point --dir at a folder of them (../shared/benchmarks/barn/scenarios \
+             in this workspace, or set APF_BENCHMARKS), or import them from a checkout of \
+             Daffan/the-barn-challenge with scripts/import-barn.py",
+            dir.display()
+        )
+    })?;
     let index: Index =
         serde_json::from_str(&text).map_err(|e| format!("{}/index.json: {e}", dir.display()))?;
     index

@@ -49,7 +49,9 @@ impl Default for Settings {
             clutter_fields: 100,
             densities: density::DENSITIES.to_vec(),
             vehicle_fields: 100,
-            barn_dir: Some("scenarios/barn".into()),
+            // The BARN block needs the challenge's worlds (not part of the project): left as
+            // it is in RESULTS.md when they are not here.
+            barn_dir: Some(super::barn::default_dir()).filter(|d| super::barn::present(d)),
         }
     }
 }

@@ -3,7 +3,7 @@
 // reduced motion.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { startSession, selectScenario, settle, settledState, artifacts } from './harness.mjs';
+import { startSession, selectScenario, settle, settledState, artifacts, noBarn } from './harness.mjs';
 
 let session;
 before(async () => { session = await startSession(); });
@@ -231,7 +231,7 @@ test('a lesson brings the control it asks for into view, highlighted, with the l
   }
 });
 
-test('hundreds of trap markers are thinned so the map stays readable, and the key says so', async () => {
+test('hundreds of trap markers are thinned so the map stays readable, and the key says so', { skip: noBarn }, async () => {
   const { page } = await session.openPage();
   await page.locator('#lesson-offer-no').click();
   await page.fill('#barn-world', '0');

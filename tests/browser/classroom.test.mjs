@@ -2,7 +2,7 @@
 // by real input in headless Chromium at 1280 x 800 and on a 390 x 844 touch screen.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { startSession, selectScenario, settle, settledState, artifacts } from './harness.mjs';
+import { startSession, selectScenario, settle, settledState, artifacts, noBarn } from './harness.mjs';
 
 let session;
 before(async () => { session = await startSession(); });
@@ -49,7 +49,7 @@ test('the sweep table fits its panel: every See it button in reach, by keyboard 
   }
 });
 
-test('the BARN number already shown loads again on Enter; a scene from the menu keeps the vehicle settings', async () => {
+test('the BARN number already shown loads again on Enter; a scene from the menu keeps the vehicle settings', { skip: noBarn }, async () => {
   const { page, errors } = await session.openPage();
   await page.locator('#lesson-offer-no').click();
   await page.locator('#barn-world').fill('12');
@@ -91,7 +91,7 @@ test('the BARN number already shown loads again on Enter; a scene from the menu 
   await page.context().close();
 });
 
-test('many influence rings are drawn as one region: no ring lines fog the inside of it', async () => {
+test('many influence rings are drawn as one region: no ring lines fog the inside of it', { skip: noBarn }, async () => {
   const { page, errors } = await session.openPage();
   await page.locator('#lesson-offer-no').click();
   await page.locator('#barn-world').fill('0');

@@ -1,13 +1,19 @@
 // Shared set-up for the browser suite: serve www/ on a free loopback port with http-server and
 // drive Debian's Chromium through playwright-core (no browser download).
 import { spawn, spawnSync } from 'node:child_process';
-import { mkdirSync } from 'node:fs';
+import { mkdirSync, existsSync } from 'node:fs';
 import { createServer } from 'node:net';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
 
 export const root = fileURLToPath(new URL('../..', import.meta.url));
 export const artifacts = `${root}/artifacts/browser`;
+// The BARN worlds are public data outside the project (`../shared/benchmarks`, or
+// APF_BENCHMARKS); `make stage` copies them next to the page when they are there. A test that
+// needs them is skipped with this reason when they are not.
+export const barnDir = `${process.env.APF_BENCHMARKS ?? `${root}/../shared/benchmarks`}/barn/scenarios`;
+export const noBarn = existsSync(`${root}/www/scenarios/barn/index.json`) ? false
+  : `the BARN worlds are not staged (none at ${barnDir}; set APF_BENCHMARKS and run make stage)`;
 
 const FLAGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
   '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic', ...(process.env.EXTRA_FLAGS ? process.env.EXTRA_FLAGS.split(' ') : [])];

@@ -4,7 +4,7 @@
 // the paper's scenarios, the moving ones and BARN worlds (every event kind included).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { readFileSync, readdirSync } from 'node:fs';
+import { readFileSync, readdirSync, existsSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { fileURLToPath } from 'node:url';
 import { makeReader } from '../../www/js/flat.js';
@@ -22,7 +22,10 @@ function canonical(r) {
 
 test('a flat result reads back as the packed result, for every planner and event kind', () => {
   const files = readdirSync(`${root}/scenarios`).filter((f) => f.endsWith('.json')).map((f) => `${root}/scenarios/${f}`);
-  for (let k = 0; k < 300; k += 23) files.push(`${root}/scenarios/barn/world_${k}.json`);
+  // BARN worlds: public data outside the project (../shared/benchmarks or APF_BENCHMARKS).
+  const barn = `${process.env.APF_BENCHMARKS ?? `${root}/../shared/benchmarks`}/barn/scenarios`;
+  if (existsSync(`${barn}/index.json`)) for (let k = 0; k < 300; k += 23) files.push(`${barn}/world_${k}.json`);
+  else console.log(`# SKIPPED the BARN worlds: none at ${barn} (set APF_BENCHMARKS)`);
   const kinds = new Set();
   let compared = 0;
   for (const file of files) {

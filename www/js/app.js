@@ -347,11 +347,12 @@ async function loadNamed(key, { keepVehicle = false } = {}) {
     const seed = Number($('seed').value);
     loadScene(randomScenario(seed), opts);
   } else if (key === 'barn') {
-    // Ours: a world of the BARN benchmark (scenarios/barn, staged next to the page).
+    // Ours: a world of the BARN benchmark (public data, staged next to the page by `make serve`
+    // from ../shared/benchmarks or BENCHMARKS=DIR; not part of the project).
     const n = Number($('barn-world').value);
     if (!(Number.isInteger(n) && n >= 0 && n <= 299)) throw new Error(`BARN worlds are numbered 0 to 299, got ${$('barn-world').value}`);
     const res = await fetch(`scenarios/barn/world_${n}.json`);
-    if (!res.ok) throw new Error(`cannot load scenarios/barn/world_${n}.json: HTTP ${res.status} (run \`make serve\`, which copies the worlds next to the page)`);
+    if (!res.ok) throw new Error(`cannot load scenarios/barn/world_${n}.json: HTTP ${res.status}. The BARN worlds are the BARN challenge's data, not part of this project: \`make serve BENCHMARKS=DIR\` stages them from DIR/barn/scenarios (../shared/benchmarks by default), or import them from a checkout of Daffan/the-barn-challenge with scripts/import-barn.py`);
     loadScene(await res.text(), opts);
   } else {
     const res = await fetch(`scenarios/${key}`);
