@@ -511,10 +511,18 @@ fn import_prints_a_valid_scenario_and_refuses_bad_worlds() {
     }
 }
 
-/// Ours (issue 16): the shipped BARN worlds all load and `apf barn` reports every planner.
+/// Ours (issue 16): the BARN worlds (public data in `../shared/benchmarks`, not in the project)
+/// all load and `apf barn` reports every planner.
 #[test]
-fn the_barn_worlds_ship_complete_and_apf_barn_reports_them() {
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/barn");
+fn the_barn_worlds_are_complete_and_apf_barn_reports_them() {
+    let dir = apf::experiments::barn::default_dir();
+    if !apf::experiments::barn::present(&dir) {
+        eprintln!(
+            "SKIPPED: the BARN worlds are not at {} (set APF_BENCHMARKS)",
+            dir.display()
+        );
+        return;
+    }
     let index: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("index.json")).unwrap()).unwrap();
     let worlds = index["worlds"].as_array().unwrap();
@@ -628,4 +636,120 @@ fn apf_looping_reports_every_planner_and_refuses_bad_counts() {
     let bad = apf(&["looping", "--discs", "1000"]);
     assert_eq!(bad.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("--discs must be"));
+}
+
+/// Ours (issue 34, part 5): `apf import` says what it made of a file, refuses one whose models
+/// yield nothing (exit 2, with why), draws the world before a start and a goal are chosen, and
+/// checks its new options.
+#[test]
+fn apf_import_summarises_refuses_an_empty_result_and_draws_the_world() {
+    let empty = tmp_file(
+        "inc-only.world",
+        "<sdf version='1.6'><world name='w'><include><uri>model://sun</uri></include><model name='arena'><include><uri>model://turtlebot3_square</uri></include></model></world></sdf>",
+    );
+    let out = apf(&["import", &empty, "--start=0,0", "--goal=1,1"]);
+    assert_eq!(
+        out.status.code(),
+        Some(2),
+        "an import that yields nothing fails"
+    );
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("no obstacle imported") && err.contains("model://turtlebot3_square"),
+        "{err}"
+    );
+    let world = tmp_file(
+        "two.world",
+        "<sdf version='1.6'><world name='w'><model name='a'><static>1</static><pose>3 1 0.5 0 0 0</pose><link name='l'><collision name='c'><geometry><box><size>2 0.5 1</size></box></geometry></collision></link></model><model name='slab'><static>1</static><link name='l'><collision name='c'><pose>0 0 -0.05 0 0 0</pose><geometry><box><size>30 30 0.1</size></box></geometry></collision></link></model></world></sdf>",
+    );
+    let svg = std::env::temp_dir().join(format!("apf-import-{}.svg", std::process::id()));
+    let out = apf(&["import", &world, "--svg", svg.to_str().unwrap()]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("imported 2 models") && err.contains("dropped 1 below"),
+        "the summary line: {err}"
+    );
+    assert!(
+        out.stdout.is_empty(),
+        "no start and goal: no scenario on stdout"
+    );
+    let picture = std::fs::read_to_string(&svg).unwrap();
+    assert!(
+        picture.starts_with("<svg") && picture.contains("polygon"),
+        "an SVG of the world"
+    );
+    std::fs::remove_file(&svg).ok();
+    // With a start and a goal the scenario follows on stdout; the slab is not an obstacle.
+    let out = apf(&["import", &world, "--start=0,0", "--goal=6,0"]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let s: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(
+        s["obstacles"].as_array().unwrap().len(),
+        4,
+        "the 2 x 0.5 box as ceil(2 / 0.5) discs; no slab"
+    );
+    for (args, want) in [
+        (
+            vec![
+                "import",
+                &world,
+                "--start=0,0",
+                "--goal=6,0",
+                "--height",
+                "2..1",
+            ],
+            "--height: MIN must be below MAX",
+        ),
+        (
+            vec![
+                "import",
+                &world,
+                "--start=0,0",
+                "--goal=6,0",
+                "--height",
+                "low",
+            ],
+            "--height expects MIN..MAX",
+        ),
+        (
+            vec![
+                "import",
+                &world,
+                "--start=0,0",
+                "--goal=6,0",
+                "--models",
+                "/no/such/dir",
+            ],
+            "--models /no/such/dir: not a folder",
+        ),
+        (
+            vec![
+                "import",
+                &world,
+                "--start=0,0",
+                "--goal=6,0",
+                "--skip",
+                "a",
+                "--skip",
+                "slab",
+            ],
+            "no obstacle imported",
+        ),
+    ] {
+        let out = apf(&args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(want), "{args:?}: expected `{want}` in {err}");
+    }
 }

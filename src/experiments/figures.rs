@@ -40,6 +40,54 @@ fn circle_points(cx: f64, cy: f64, r: f64) -> Vec<(f64, f64)> {
         .collect()
 }
 
+/// Ours: an imported world's obstacles (and the start and goal when known), to choose a start
+/// and a goal from (`apf import --svg`).
+pub fn world_svg(
+    name: &str,
+    bounds: [f64; 4],
+    obstacles: &[crate::geometry::Obstacle],
+    start: Option<glam::DVec2>,
+    goal: Option<glam::DVec2>,
+) -> Result<String, String> {
+    let mut buf = String::new();
+    {
+        let [x0, y0, x1, y1] = bounds;
+        let side = 620.0;
+        let h = ((side * (y1 - y0) / (x1 - x0)).clamp(300.0, 900.0) + 60.0) as u32;
+        let root = SVGBackend::with_string(&mut buf, (side as u32, h)).into_drawing_area();
+        let draw = || -> Result<(), Box<dyn std::error::Error + '_>> {
+            root.fill(&WHITE)?;
+            let mut chart = ChartBuilder::on(&root)
+                .caption(name, ("sans-serif", 18))
+                .margin(12)
+                .x_label_area_size(30)
+                .y_label_area_size(36)
+                .build_cartesian_2d(x0..x1, y0..y1)?;
+            chart
+                .configure_mesh()
+                .x_desc("x (m)")
+                .y_desc("y (m)")
+                .draw()?;
+            for o in obstacles {
+                chart.draw_series(std::iter::once(Polygon::new(
+                    circle_points(o.center.x, o.center.y, o.radius.max(0.02)),
+                    RGBColor(60, 68, 80).filled(),
+                )))?;
+            }
+            if let Some(s) = start {
+                chart.draw_series([Circle::new((s.x, s.y), 5, RGBColor(6, 118, 71).filled())])?;
+            }
+            if let Some(g) = goal {
+                chart.draw_series([Circle::new((g.x, g.y), 5, RGBColor(180, 35, 24).filled())])?;
+            }
+            Ok(())
+        };
+        let result = draw().map_err(|e| e.to_string());
+        finish(&root, result)?;
+    }
+    Ok(buf)
+}
+
 /// The comparison figure of one scenario.
 pub fn paths_svg(sp: &ScenarioPaths) -> Result<String, String> {
     let mut buf = String::new();
