@@ -165,40 +165,8 @@ enum Command {
     Import {
         /// The .world (SDF) file.
         file: PathBuf,
-        /// A benchmark's task convention: `barn` (start (-2.25, 3), goal (-2.25, 13), success
-        /// within 1 m, the Jackal's 0.27 m footprint, bounds [-4.5, 0, 0, 14]) or `none`.
-        #[arg(long, default_value = "none")]
-        convention: String,
-        /// Start, e.g. --start=-2.25,3 (overrides the convention's).
-        #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
-        start: Option<Vec<f64>>,
-        /// Goal, e.g. --goal=-2.25,13 (overrides the convention's).
-        #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
-        goal: Option<Vec<f64>>,
-        /// Bounds xmin,ymin,xmax,ymax (default: the convention's, or the discs' extent + 1 m).
-        #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
-        bounds: Option<Vec<f64>>,
-        /// Scenario name (default: the world's).
-        #[arg(long)]
-        name: Option<String>,
-        /// Write the scenario to this file instead of stdout.
-        #[arg(long, value_name = "FILE")]
-        out: Option<PathBuf>,
-        /// A folder of Gazebo models for `<include>`s (`model://NAME` is DIR/NAME/model.sdf),
-        /// like GAZEBO_MODEL_PATH (repeatable, searched in order).
-        #[arg(long = "models", value_name = "DIR")]
-        models: Vec<PathBuf>,
-        /// The height slice MIN..MAX (m): shapes entirely below MIN (ground slabs) or above
-        /// MAX (lintels) are dropped (default 0.05..1.5, what a ground robot meets).
-        #[arg(long, value_name = "MIN..MAX", allow_hyphen_values = true)]
-        height: Option<String>,
-        /// Leave out a model, by name or full name `outer::inner` (repeatable).
-        #[arg(long = "skip", value_name = "NAME")]
-        skip: Vec<String>,
-        /// Also draw the imported world to this SVG file (start and goal optional: without
-        /// them only the picture is written, to choose them from).
-        #[arg(long, value_name = "FILE")]
-        svg: Option<PathBuf>,
+        #[command(flatten)]
+        args: ImportArgs,
     },
     /// Validate scenario files and report every problem found.
     Check {
@@ -850,16 +818,41 @@ fn point_arg(what: &str, v: Option<Vec<f64>>) -> Result<Option<glam::DVec2>, Str
 }
 
 /// The options of `apf import` beyond the file.
+#[derive(Debug, clap::Args)]
 struct ImportArgs {
+    /// A benchmark's task convention: `barn` (start (-2.25, 3), goal (-2.25, 13), success
+    /// within 1 m, the Jackal's 0.27 m footprint, bounds [-4.5, 0, 0, 14]) or `none`.
+    #[arg(long, default_value = "none")]
     convention: String,
+    /// Start, e.g. --start=-2.25,3 (overrides the convention's).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
     start: Option<Vec<f64>>,
+    /// Goal, e.g. --goal=-2.25,13 (overrides the convention's).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
     goal: Option<Vec<f64>>,
+    /// Bounds xmin,ymin,xmax,ymax (default: the convention's, or the discs' extent + 1 m).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
     bounds: Option<Vec<f64>>,
+    /// Scenario name (default: the world's).
+    #[arg(long)]
     name: Option<String>,
+    /// Write the scenario to this file instead of stdout.
+    #[arg(long, value_name = "FILE")]
     out: Option<PathBuf>,
+    /// A folder of Gazebo models for `<include>`s (`model://NAME` is DIR/NAME/model.sdf),
+    /// like GAZEBO_MODEL_PATH (repeatable, searched in order).
+    #[arg(long = "models", value_name = "DIR")]
     models: Vec<PathBuf>,
+    /// The height slice MIN..MAX (m): shapes entirely below MIN (ground slabs) or above
+    /// MAX (lintels) are dropped (default 0.05..1.5, what a ground robot meets).
+    #[arg(long, value_name = "MIN..MAX", allow_hyphen_values = true)]
     height: Option<String>,
+    /// Leave out a model, by name or full name `outer::inner` (repeatable).
+    #[arg(long = "skip", value_name = "NAME")]
     skip: Vec<String>,
+    /// Also draw the imported world to this SVG file (start and goal optional: without
+    /// them only the picture is written, to choose them from).
+    #[arg(long, value_name = "FILE")]
     svg: Option<PathBuf>,
 }
 
@@ -1035,33 +1028,7 @@ pub fn main() -> ExitCode {
                 ExitCode::from(2)
             }
         },
-        Command::Import {
-            file,
-            convention,
-            start,
-            goal,
-            bounds,
-            name,
-            out,
-            models,
-            height,
-            skip,
-            svg,
-        } => match run_import(
-            &file,
-            ImportArgs {
-                convention,
-                start,
-                goal,
-                bounds,
-                name,
-                out,
-                models,
-                height,
-                skip,
-                svg,
-            },
-        ) {
+        Command::Import { file, args } => match run_import(&file, args) {
             Ok(()) => ExitCode::SUCCESS,
             Err(msg) => {
                 eprintln!("error: {msg}");

@@ -699,57 +699,39 @@ fn apf_import_summarises_refuses_an_empty_result_and_draws_the_world() {
         4,
         "the 2 x 0.5 box as ceil(2 / 0.5) discs; no slab"
     );
-    for (args, want) in [
-        (
-            vec![
-                "import",
-                &world,
-                "--start=0,0",
-                "--goal=6,0",
-                "--height",
-                "2..1",
-            ],
-            "--height: MIN must be below MAX",
-        ),
-        (
-            vec![
-                "import",
-                &world,
-                "--start=0,0",
-                "--goal=6,0",
-                "--height",
-                "low",
-            ],
-            "--height expects MIN..MAX",
-        ),
-        (
-            vec![
-                "import",
-                &world,
-                "--start=0,0",
-                "--goal=6,0",
-                "--models",
-                "/no/such/dir",
-            ],
-            "--models /no/such/dir: not a folder",
-        ),
-        (
-            vec![
-                "import",
-                &world,
-                "--start=0,0",
-                "--goal=6,0",
-                "--skip",
-                "a",
-                "--skip",
-                "slab",
-            ],
-            "no obstacle imported",
-        ),
-    ] {
-        let out = apf(&args);
-        assert_eq!(out.status.code(), Some(2), "{args:?}");
+    let refused = |args: &[&str], want: &str| {
+        let out = apf(args);
         let err = String::from_utf8_lossy(&out.stderr);
-        assert!(err.contains(want), "{args:?}: expected `{want}` in {err}");
-    }
+        assert!(
+            out.status.code() == Some(2) && err.contains(want),
+            "{args:?}: expected exit 2 and `{want}` in {err}"
+        );
+    };
+    let p = ["import", world.as_str(), "--start=0,0", "--goal=6,0"];
+    refused(
+        &[&p[..], &["--height", "2..1"]].concat(),
+        "--height: MIN must be below MAX",
+    );
+    refused(
+        &[&p[..], &["--height", "low"]].concat(),
+        "--height expects MIN..MAX",
+    );
+    refused(
+        &[&p[..], &["--models", "/no/such/dir"]].concat(),
+        "--models /no/such/dir: not a folder",
+    );
+    refused(
+        &[&p[..], &["--skip", "a", "--skip", "slab"]].concat(),
+        "no obstacle imported",
+    );
+    // --convention barn says when a world does not look like BARN.
+    let out = apf(&[
+        "import",
+        &world,
+        "--convention",
+        "barn",
+        "--bounds=-10,-10,10,15",
+    ]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("does not look like a BARN world"), "{err}");
 }

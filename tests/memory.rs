@@ -2,7 +2,6 @@
 //! and the loops it ends (every BARN world, the clutter seeds that used to circle).
 #![cfg(not(target_family = "wasm"))]
 
-
 use apf::experiments::barn::{self, Verdict};
 use apf::geometry::{Bounds, Obstacle};
 use apf::planners::memory::{cell_size, Grid};

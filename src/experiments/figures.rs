@@ -49,12 +49,39 @@ pub fn world_svg(
     start: Option<glam::DVec2>,
     goal: Option<glam::DVec2>,
 ) -> Result<String, String> {
+    scene_svg(name, bounds, obstacles, None, &[], [start, goal])
+}
+
+/// The comparison figure of one scenario.
+pub fn paths_svg(sp: &ScenarioPaths) -> Result<String, String> {
+    let s = &sp.scenario;
+    scene_svg(
+        &s.name,
+        s.bounds,
+        &s.obstacles,
+        Some(s.params.rho0),
+        &sp.paths,
+        [Some(s.start), Some(s.goal)],
+    )
+}
+
+/// A scene: its obstacles (with their influence rings when `rho0` is given), `paths` as
+/// `(label, points, reached)` with a legend, and the start and the goal when known.
+fn scene_svg(
+    name: &str,
+    bounds: [f64; 4],
+    obstacles: &[crate::geometry::Obstacle],
+    rho0: Option<f64>,
+    paths: &[(&str, Vec<glam::DVec2>, bool)],
+    [start, goal]: [Option<glam::DVec2>; 2],
+) -> Result<String, String> {
     let mut buf = String::new();
     {
         let [x0, y0, x1, y1] = bounds;
         let side = 620.0;
+        let w = side as u32;
         let h = ((side * (y1 - y0) / (x1 - x0)).clamp(300.0, 900.0) + 60.0) as u32;
-        let root = SVGBackend::with_string(&mut buf, (side as u32, h)).into_drawing_area();
+        let root = SVGBackend::with_string(&mut buf, (w, h)).into_drawing_area();
         let draw = || -> Result<(), Box<dyn std::error::Error + '_>> {
             root.fill(&WHITE)?;
             let mut chart = ChartBuilder::on(&root)
@@ -67,62 +94,21 @@ pub fn world_svg(
                 .configure_mesh()
                 .x_desc("x (m)")
                 .y_desc("y (m)")
-                .draw()?;
-            for o in obstacles {
-                chart.draw_series(std::iter::once(Polygon::new(
-                    circle_points(o.center.x, o.center.y, o.radius.max(0.02)),
-                    RGBColor(60, 68, 80).filled(),
-                )))?;
-            }
-            if let Some(s) = start {
-                chart.draw_series([Circle::new((s.x, s.y), 5, RGBColor(6, 118, 71).filled())])?;
-            }
-            if let Some(g) = goal {
-                chart.draw_series([Circle::new((g.x, g.y), 5, RGBColor(180, 35, 24).filled())])?;
-            }
-            Ok(())
-        };
-        let result = draw().map_err(|e| e.to_string());
-        finish(&root, result)?;
-    }
-    Ok(buf)
-}
-
-/// The comparison figure of one scenario.
-pub fn paths_svg(sp: &ScenarioPaths) -> Result<String, String> {
-    let mut buf = String::new();
-    {
-        let [x0, y0, x1, y1] = sp.scenario.bounds;
-        let side = 620.0;
-        let w = side as u32;
-        let h = ((side * (y1 - y0) / (x1 - x0)).clamp(300.0, 900.0) + 60.0) as u32;
-        let root = SVGBackend::with_string(&mut buf, (w, h)).into_drawing_area();
-        let draw = || -> Result<(), Box<dyn std::error::Error + '_>> {
-            root.fill(&WHITE)?;
-            let mut chart = ChartBuilder::on(&root)
-                .caption(&sp.scenario.name, ("sans-serif", 18))
-                .margin(12)
-                .x_label_area_size(30)
-                .y_label_area_size(36)
-                .build_cartesian_2d(x0..x1, y0..y1)?;
-            chart
-                .configure_mesh()
-                .x_desc("x (m)")
-                .y_desc("y (m)")
                 .light_line_style(WHITE)
                 .draw()?;
-            let rho0 = sp.scenario.params.rho0;
-            for o in &sp.scenario.obstacles {
-                chart.draw_series(std::iter::once(PathElement::new(
-                    circle_points(o.center.x, o.center.y, o.radius + rho0),
-                    RGBColor(160, 160, 160).stroke_width(1),
-                )))?;
+            for o in obstacles {
+                if let Some(rho0) = rho0 {
+                    chart.draw_series(std::iter::once(PathElement::new(
+                        circle_points(o.center.x, o.center.y, o.radius + rho0),
+                        RGBColor(160, 160, 160).stroke_width(1),
+                    )))?;
+                }
                 chart.draw_series(std::iter::once(Polygon::new(
                     circle_points(o.center.x, o.center.y, o.radius.max(0.05)),
                     RGBColor(60, 68, 80).filled(),
                 )))?;
             }
-            for (i, (label, path, ok)) in sp.paths.iter().enumerate() {
+            for (i, (label, path, ok)) in paths.iter().enumerate() {
                 let color = PALETTE[i % PALETTE.len()];
                 let name = format!("{label} ({})", if *ok { "reached" } else { "failed" });
                 chart
@@ -135,17 +121,19 @@ pub fn paths_svg(sp: &ScenarioPaths) -> Result<String, String> {
                         PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(3))
                     });
             }
-            let (s, g) = (sp.scenario.start, sp.scenario.goal);
-            chart.draw_series([
-                Circle::new((s.x, s.y), 5, RGBColor(6, 118, 71).filled()),
-                Circle::new((g.x, g.y), 5, RGBColor(180, 35, 24).filled()),
-            ])?;
-            chart
-                .configure_series_labels()
-                .position(SeriesLabelPosition::UpperLeft)
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK)
-                .draw()?;
+            let marks: Vec<_> = [(start, RGBColor(6, 118, 71)), (goal, RGBColor(180, 35, 24))]
+                .into_iter()
+                .filter_map(|(p, c)| p.map(|p| Circle::new((p.x, p.y), 5, c.filled())))
+                .collect();
+            chart.draw_series(marks)?;
+            if !paths.is_empty() {
+                chart
+                    .configure_series_labels()
+                    .position(SeriesLabelPosition::UpperLeft)
+                    .background_style(WHITE.mix(0.85))
+                    .border_style(BLACK)
+                    .draw()?;
+            }
             Ok(())
         };
         let result = draw().map_err(|e| e.to_string());
