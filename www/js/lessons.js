@@ -121,7 +121,9 @@ export function expectationsFailed(e, r) {
 // api: {loadNamed(key), setPreset(name), setToggles(obj), setParams(obj), moveTo(target, index,
 //       [x, y]), state() -> {scene, improvements, params, result}, settled(), presets(),
 //       setMark(mark|null), showError(text)}
-const NARROW = window.matchMedia('(max-width: 900px)');
+// A phone-sized window (the lesson is a sheet at its foot); false outside a browser (the
+// lesson checks run under Node too).
+const narrow = () => typeof window !== 'undefined' && window.matchMedia('(max-width: 900px)').matches;
 
 export function setupLessons(api) {
   const $ = (id) => document.getElementById(id);
@@ -189,7 +191,7 @@ export function setupLessons(api) {
     $('lesson-offer').hidden = true;
     render();
     // On a phone the lesson is a sheet at the screen's foot: the map goes to the top above it.
-    if (NARROW.matches && !printing) $('scene').scrollIntoView({ block: 'start' });
+    if (narrow() && !printing) $('scene').scrollIntoView({ block: 'start' });
     await api.settled();
     update();
   }
@@ -427,7 +429,7 @@ export function setupLessons(api) {
     bringTarget(step()?.do);
     const r = el.getBoundingClientRect();
     // What of the window is free: above the lesson sheet on a phone, all of it elsewhere.
-    const free = NARROW.matches && getComputedStyle(box).position === 'fixed' ? box.getBoundingClientRect().top : window.innerHeight;
+    const free = narrow() && getComputedStyle(box).position === 'fixed' ? box.getBoundingClientRect().top : window.innerHeight;
     // Just enough to bring it in, so the map above it stays as much as it can.
     if (r.bottom > free) window.scrollBy({ top: Math.min(r.top - 8, r.bottom - free + 12), behavior: 'instant' });
     else if (r.top < 0) window.scrollBy({ top: r.top - 12, behavior: 'instant' });
