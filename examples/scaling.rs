@@ -35,10 +35,7 @@ mod native {
         while obs.len() < n {
             let c = DVec2::new(rng.gen::<f64>() * side, rng.gen::<f64>() * side);
             if (c - start).length() > 1.0 && (c - goal).length() > 1.0 {
-                obs.push(Obstacle {
-                    center: c,
-                    radius: 0.0,
-                });
+                obs.push(Obstacle::disc(c, 0.0));
             }
         }
         (obs, start, goal, Bounds::from_array([0.0, 0.0, side, side]))

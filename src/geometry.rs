@@ -1,14 +1,23 @@
-//! Circle obstacles and the geometric queries the planners need.
+//! Obstacles and the geometric queries the planners need.
 //!
-//! - [`Obstacle`]: a disc `{center, radius}`; radius 0 is a point obstacle.
-//! - [`distance_point_circle`]: surface distance rho(q, obs) = |q - c| - r (negative inside).
-//! - [`gradient_point_circle`]: grad rho = (q - c) / |q - c|.
-//! - [`segment_intersects_circle`]: does a segment touch a disc (RRT edges, "blocked" sides).
-//! - [`segment_circle_entry`]: how far along a segment it first touches a disc.
+//! - [`Obstacle`]: a disc `{center, radius}` (radius 0 is a point obstacle), or ours (issue 34)
+//!   a box, wall or polygon ([`crate::shape`]) anchored at `center` and grown by `radius`
+//!   (0 in the file; the vehicle's footprint and safety margins add to it).
+//! - [`distance_point_circle`]: surface distance rho(q, obs), for a disc |q - c| - r (negative
+//!   inside), for a shape the signed distance to its outline minus `radius`.
+//! - [`gradient_point_circle`]: grad rho, for a disc (q - c) / |q - c|.
+//! - [`segment_intersects_circle`]: does a segment touch an obstacle (RRT edges, "blocked" sides).
+//! - [`segment_circle_entry`]: how far along a segment it first touches an obstacle.
 //! - [`Bounds`]: the axis-aligned scene rectangle.
+//!
+//! The names say "circle" because discs came first; every function takes every shape, and a
+//! disc keeps exactly the arithmetic it always had (the paper's results stay bit for bit).
+
+use std::sync::Arc;
 
 use glam::DVec2;
-use serde::{Deserialize, Serialize};
+
+use crate::shape::Shape;
 
 /// Serde for a point as the JSON pair `[x, y]`, with a clear message for any other length.
 pub mod point {
@@ -33,25 +42,119 @@ pub mod point {
     }
 }
 
-/// A circular obstacle.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+/// Serde for an optional point `[x, y]`.
+pub mod opt_point {
+    use glam::DVec2;
+    use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+    /// Write `[x, y]` (only called for `Some`).
+    pub fn serialize<S: Serializer>(p: &Option<DVec2>, s: S) -> Result<S::Ok, S::Error> {
+        p.map(|p| [p.x, p.y]).serialize(s)
+    }
+
+    /// Read `[x, y]`.
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Option<DVec2>, D::Error> {
+        #[derive(Deserialize)]
+        struct P(#[serde(with = "super::point")] DVec2);
+        Ok(Some(P::deserialize(d)?.0))
+    }
+}
+
+/// An obstacle: a disc, or a shape grown by `radius`.
+#[derive(Debug, Clone, PartialEq)]
 pub struct Obstacle {
-    /// Centre in metres, JSON `[x, y]`.
-    #[serde(with = "point")]
+    /// A disc's centre; a shape's anchor (a box's centre, a wall's midpoint, a polygon's first
+    /// vertex), which motion moves. Metres, JSON `[x, y]`.
     pub center: DVec2,
-    /// Radius in metres, `>= 0`.
+    /// A disc's radius; how far a shape is grown (0 as the file gives it). Metres, `>= 0`.
     pub radius: f64,
+    /// `None` for a disc; else the shape, relative to `center`.
+    pub shape: Option<Arc<Shape>>,
 }
 
 impl Obstacle {
     /// A disc at `(x, y)` with radius `r`.
     #[must_use]
     pub fn new(x: f64, y: f64, r: f64) -> Self {
+        Self::disc(DVec2::new(x, y), r)
+    }
+
+    /// A disc at `c` with radius `r`.
+    #[must_use]
+    pub const fn disc(c: DVec2, r: f64) -> Self {
         Self {
-            center: DVec2::new(x, y),
+            center: c,
             radius: r,
+            shape: None,
         }
+    }
+
+    /// A shape anchored at `c`, not grown.
+    #[must_use]
+    pub fn shaped(c: DVec2, shape: Shape) -> Self {
+        Self {
+            center: c,
+            radius: 0.0,
+            shape: Some(Arc::new(shape)),
+        }
+    }
+
+    /// The same obstacle with its anchor at `c` (moved by translation).
+    #[must_use]
+    pub fn at(&self, c: DVec2) -> Self {
+        Self {
+            center: c,
+            radius: self.radius,
+            shape: self.shape.clone(),
+        }
+    }
+
+    /// The same obstacle grown by `r` more.
+    #[must_use]
+    pub fn grown(&self, r: f64) -> Self {
+        Self {
+            center: self.center,
+            radius: self.radius + r,
+            shape: self.shape.clone(),
+        }
+    }
+
+    /// Whether this is a disc.
+    #[must_use]
+    #[inline]
+    pub fn is_disc(&self) -> bool {
+        self.shape.is_none()
+    }
+
+    /// The axis-aligned box `(lo, hi)` that holds the grown obstacle.
+    #[must_use]
+    pub fn bbox(&self) -> (DVec2, DVec2) {
+        let r = DVec2::splat(self.radius);
+        match &self.shape {
+            None => (self.center - r, self.center + r),
+            Some(s) => {
+                let (lo, hi) = s.bbox();
+                (self.center + lo - r, self.center + hi + r)
+            }
+        }
+    }
+
+    /// The radius of a disc about `center` that holds the grown obstacle.
+    #[must_use]
+    pub fn bounding_radius(&self) -> f64 {
+        match &self.shape {
+            None => self.radius,
+            Some(s) => s.reach() + self.radius,
+        }
+    }
+
+    /// The point of the obstacle's surface nearest to `q` (for a disc, toward `q` from the
+    /// centre; the centre itself gives the point on the +x side).
+    #[must_use]
+    pub fn nearest_point(&self, q: DVec2) -> DVec2 {
+        let g = gradient_point_circle(q, self);
+        let g = if g == DVec2::ZERO { DVec2::X } else { g };
+        q - g * distance_point_circle(q, self)
     }
 }
 
@@ -80,19 +183,27 @@ pub fn max_num(a: f64, b: f64) -> f64 {
     }
 }
 
-/// Surface distance from `q` to the obstacle: `|q - c| - r`, negative inside the disc.
+/// Surface distance from `q` to the obstacle: `|q - c| - r` for a disc, negative inside;
+/// for a shape, its signed distance minus `radius`.
 #[must_use]
 #[inline]
 pub fn distance_point_circle(q: DVec2, obs: &Obstacle) -> f64 {
-    (q - obs.center).length() - obs.radius
+    match &obs.shape {
+        None => (q - obs.center).length() - obs.radius,
+        Some(s) => s.distance(q - obs.center).0 - obs.radius,
+    }
 }
 
-/// Unit gradient of the surface distance, `(q - c)/|q - c|`.
+/// Unit gradient of the surface distance, `(q - c)/|q - c|` for a disc.
 ///
-/// Returns the zero vector at the centre itself, where the direction is undefined.
+/// Returns the zero vector where the direction is undefined (a disc's centre, a shape's
+/// outline).
 #[must_use]
 #[inline]
 pub fn gradient_point_circle(q: DVec2, obs: &Obstacle) -> DVec2 {
+    if let Some(s) = &obs.shape {
+        return s.gradient(q - obs.center);
+    }
     let d = q - obs.center;
     let len = d.length();
     if len > 0.0 {
@@ -115,18 +226,43 @@ fn closest_t(a: DVec2, b: DVec2, c: DVec2) -> f64 {
     }
 }
 
-/// True when the closed segment `a`-`b` touches or crosses the obstacle's disc.
+/// True when the closed segment `a`-`b` touches or crosses the obstacle.
 #[must_use]
 pub fn segment_intersects_circle(a: DVec2, b: DVec2, obs: &Obstacle) -> bool {
+    if let Some(s) = &obs.shape {
+        return s.segment_distance(a - obs.center, b - obs.center) <= obs.radius;
+    }
     let t = closest_t(a, b, obs.center);
     let p = a + (b - a) * t;
     (p - obs.center).length() <= obs.radius
 }
 
-/// Distance from `a` along the segment `a`-`b` to where it first touches the disc, or `None`
-/// when it never does. Returns `Some(0.0)` when `a` is already inside.
+/// True when the segment `a`-`b` goes deeper than `tol` into the obstacle (touching, and
+/// grazing within `tol`, are allowed): for a disc, it passes closer than `radius - tol` to the
+/// centre.
+#[must_use]
+pub fn segment_enters(a: DVec2, b: DVec2, obs: &Obstacle, tol: f64) -> bool {
+    match &obs.shape {
+        None => closest_distance(a, b, obs.center) < obs.radius - tol,
+        Some(s) => s.segment_enters(a - obs.center, b - obs.center, obs.radius, tol),
+    }
+}
+
+/// Distance from `c` to the segment `a`-`b`.
+#[must_use]
+#[inline]
+pub fn closest_distance(a: DVec2, b: DVec2, c: DVec2) -> f64 {
+    let t = closest_t(a, b, c);
+    (a + (b - a) * t - c).length()
+}
+
+/// Distance from `a` along the segment `a`-`b` to where it first touches the obstacle, or
+/// `None` when it never does. Returns `Some(0.0)` when `a` is already inside.
 #[must_use]
 pub fn segment_circle_entry(a: DVec2, b: DVec2, obs: &Obstacle) -> Option<f64> {
+    if let Some(s) = &obs.shape {
+        return s.entry(a - obs.center, b - obs.center, obs.radius);
+    }
     let ab = b - a;
     let len = ab.length();
     let f = a - obs.center;

@@ -823,10 +823,7 @@ impl Walk<'_> {
                         "model {model}: a <{tag}> radius must be > 0, got {r}"
                     )));
                 }
-                self.out.push(Obstacle {
-                    center: c,
-                    radius: r,
-                });
+                self.out.push(Obstacle::disc(c, r));
                 self.summary.discs += 1;
             }
             Footprint::Rect(c, l, w, yaw) => {
@@ -1033,9 +1030,6 @@ fn box_discs(c: DVec2, yaw: f64, sx: f64, sy: f64) -> Vec<Obstacle> {
     let r = 0.5 * cell.hypot(short);
     let dir = DVec2::from_angle(yaw).rotate(axis);
     (0..k)
-        .map(|i| Obstacle {
-            center: c + dir * (-0.5 * long + (i as f64 + 0.5) * cell),
-            radius: r,
-        })
+        .map(|i| Obstacle::disc(c + dir * (-0.5 * long + (i as f64 + 0.5) * cell), r))
         .collect()
 }

@@ -38,6 +38,7 @@ pub mod planners;
 pub mod random_field;
 pub mod raster;
 pub mod scenario;
+pub mod shape;
 pub mod sim;
 pub mod spatial;
 pub mod sweep;

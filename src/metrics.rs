@@ -134,7 +134,7 @@ pub const TOUCH_TOLERANCE: f64 = 1e-7;
 pub fn segments_clear(path: &[DVec2], obstacles: &ObstacleSet) -> bool {
     path.windows(2).all(|w| {
         !obstacles.any_near_segment(w[0], w[1], |o| {
-            segment_distance(w[0], w[1], o.center) < o.radius - TOUCH_TOLERANCE
+            crate::geometry::segment_enters(w[0], w[1], o, TOUCH_TOLERANCE)
         })
     })
 }
@@ -142,14 +142,7 @@ pub fn segments_clear(path: &[DVec2], obstacles: &ObstacleSet) -> bool {
 /// Distance from `c` to the segment `a`-`b`.
 #[must_use]
 pub fn segment_distance(a: DVec2, b: DVec2, c: DVec2) -> f64 {
-    let ab = b - a;
-    let len2 = ab.length_squared();
-    let t = if len2 == 0.0 {
-        0.0
-    } else {
-        ((c - a).dot(ab) / len2).clamp(0.0, 1.0)
-    };
-    (a + ab * t - c).length()
+    crate::geometry::closest_distance(a, b, c)
 }
 
 /// Sum of the segment lengths.

@@ -15,6 +15,8 @@ pub mod limits {
     pub const MAX_COORD: f64 = 1e7;
     /// Most obstacles a scene may hold.
     pub const MAX_OBSTACLES: usize = 200_000;
+    /// Most vertices of all shaped obstacles together (a 512 x 512 map's walls fit).
+    pub const MAX_VERTICES: usize = 2_000_000;
     /// Largest `max_iterations`.
     pub const MAX_ITERATIONS: usize = 1_000_000;
     /// Largest `rrt_max_samples`.

@@ -178,10 +178,7 @@ fn draw_discs(
                 .iter()
                 .all(|&p| (p - c).length() - r >= clearance)
             {
-                obstacles.push(Obstacle {
-                    center: c,
-                    radius: r,
-                });
+                obstacles.push(Obstacle::disc(c, r));
                 break;
             }
         }

@@ -26,7 +26,7 @@ use glam::DVec2;
 
 use crate::error::Error;
 use crate::field::{attractive_force, attractive_potential, factor_and_gradient, FieldKind};
-use crate::geometry::{Bounds, Obstacle};
+use crate::geometry::{distance_point_circle, gradient_point_circle, Bounds, Obstacle};
 use crate::heatmap::{self, FieldGrid, Scale};
 use crate::params::{limits, Params};
 use crate::spatial::ObstacleSet;
@@ -189,7 +189,7 @@ impl Raster {
                 if memo.obstacles[k] != *o {
                     boxes.extend(self.disc_box(&memo.obstacles[k], rho0));
                     boxes.extend(self.disc_box(o, rho0));
-                    memo.obstacles[k] = *o;
+                    memo.obstacles[k] = o.clone();
                 }
             }
             // Each dirty box is summed again from every obstacle reaching into it, in index
@@ -280,16 +280,10 @@ impl Raster {
         let bounds = self.bounds?;
         let size = bounds.size();
         let (dx, dy) = (size.x / self.nx as f64, size.y / self.ny as f64);
-        let reach = o.radius + rho0;
-        let c = o.center;
-        let (j0, j1) = cell_range(
-            bounds.max.y - (c.y + reach),
-            bounds.max.y - (c.y - reach),
-            0.0,
-            dy,
-            self.ny,
-        )?;
-        let (i0, i1) = cell_range(c.x - reach, c.x + reach, bounds.min.x, dx, self.nx)?;
+        let (lo, hi) = o.bbox();
+        let (lo, hi) = (lo - DVec2::splat(rho0), hi + DVec2::splat(rho0));
+        let (j0, j1) = cell_range(bounds.max.y - hi.y, bounds.max.y - lo.y, 0.0, dy, self.ny)?;
+        let (i0, i1) = cell_range(lo.x, hi.x, bounds.min.x, dx, self.nx)?;
         Some((i0, i1, j0, j1))
     }
 
@@ -307,6 +301,29 @@ impl Raster {
         let size = bounds.size();
         let (dx, dy) = (size.x / nx as f64, size.y / ny as f64);
         let inv_rho0 = 1.0 / rho0;
+        if !o.is_disc() {
+            // A shape: every cell of its grown box, by the general distance and gradient.
+            let Some((i0, i1, j0, j1)) = self.disc_box(o, rho0) else {
+                return;
+            };
+            for j in j0.max(clip.2)..=j1.min(clip.3) {
+                let row = j * nx;
+                for i in i0.max(clip.0)..=i1.min(clip.1) {
+                    let q = DVec2::new(self.xs[i], self.ys[j]);
+                    let rho = distance_point_circle(q, o);
+                    if rho > 0.0 && rho <= rho0 {
+                        let inv_rho = 1.0 / rho;
+                        let t = inv_rho - inv_rho0;
+                        self.sum_t2[row + i] += t * t;
+                        if with_force {
+                            self.sum_grad[row + i] +=
+                                gradient_point_circle(q, o) * (t * inv_rho * inv_rho);
+                        }
+                    }
+                }
+            }
+            return;
+        }
         let reach = o.radius + rho0;
         let c = o.center;
         let Some((j0, j1)) = cell_range(

@@ -10,6 +10,7 @@ use serde::{Deserialize, Serialize, Serializer};
 use crate::error::{Error, Pt};
 use crate::geometry::{distance_point_circle, Bounds, Obstacle};
 use crate::params::{limits, Params, PARAM_NAMES};
+use crate::shape::{Shape, Spec};
 
 /// What a planner is expected to do on a scenario.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -48,7 +49,7 @@ impl Expect {
 /// velocities sit beside the discs in [`Scenario::velocities`], so the planners' disc type
 /// stays two numbers and a point.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(from = "ScenarioFile", into = "ScenarioFile")]
+#[serde(try_from = "ScenarioFile", into = "ScenarioFile")]
 pub struct Scenario {
     /// Short title.
     pub name: String,
@@ -144,24 +145,169 @@ struct TrajectoryFile {
     looped: bool,
 }
 
-/// An obstacle as written in the file: a disc, moving when it has a velocity or a trajectory.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+/// An obstacle as written in the file: a disc (`center`, `radius`) or ours (issue 34) a `box`,
+/// a `polygon` (with optional `holes`) or a `wall`; moving when it has a velocity or a
+/// trajectory.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct ObstacleFile {
-    #[serde(with = "crate::geometry::point")]
-    center: DVec2,
-    radius: f64,
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        with = "crate::geometry::opt_point"
+    )]
+    center: Option<DVec2>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    radius: Option<f64>,
+    #[serde(default, rename = "box", skip_serializing_if = "Option::is_none")]
+    rect: Option<BoxFile>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    polygon: Option<Vec<[f64; 2]>>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    holes: Option<Vec<Vec<[f64; 2]>>>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    wall: Option<WallFile>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     velocity: Option<[f64; 2]>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     trajectory: Option<TrajectoryFile>,
 }
 
-impl From<ScenarioFile> for Scenario {
-    fn from(f: ScenarioFile) -> Self {
+/// `{"center": [x, y], "size": [w, h], "yaw": a}`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct BoxFile {
+    #[serde(with = "crate::geometry::point")]
+    center: DVec2,
+    #[serde(with = "crate::geometry::point")]
+    size: DVec2,
+    #[serde(default, skip_serializing_if = "is_zero")]
+    yaw: f64,
+}
+
+fn is_zero(v: &f64) -> bool {
+    *v == 0.0
+}
+
+/// `{"from": [x, y], "to": [x, y], "thickness": t}`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct WallFile {
+    #[serde(with = "crate::geometry::point")]
+    from: DVec2,
+    #[serde(with = "crate::geometry::point")]
+    to: DVec2,
+    thickness: f64,
+}
+
+impl ObstacleFile {
+    /// The obstacle this entry describes, or why it describes none (`i`: its index).
+    fn obstacle(&self, i: usize) -> Result<Obstacle, String> {
+        let kinds = [
+            self.center.is_some() || self.radius.is_some(),
+            self.rect.is_some(),
+            self.polygon.is_some(),
+            self.wall.is_some(),
+        ];
+        let n = kinds.iter().filter(|k| **k).count();
+        if n != 1 {
+            return Err(format!(
+                "obstacles[{i}]: give exactly one of a disc (\"center\" and \"radius\"), \"box\", \"polygon\" or \"wall\"; {}",
+                if n == 0 { "it has none".to_string() } else { "it mixes them".to_string() }
+            ));
+        }
+        if self.holes.is_some() && self.polygon.is_none() {
+            return Err(format!("obstacles[{i}]: \"holes\" belong to a \"polygon\""));
+        }
+        if kinds[0] {
+            return match (self.center, self.radius) {
+                (Some(c), Some(r)) => Ok(Obstacle::disc(c, r)),
+                (None, _) => Err(format!("obstacles[{i}]: a disc needs \"center\" [x, y]")),
+                (_, None) => Err(format!("obstacles[{i}]: a disc needs \"radius\"")),
+            };
+        }
+        if let Some(b) = &self.rect {
+            return Ok(Obstacle::shaped(
+                b.center,
+                Shape::new(Spec::Box {
+                    size: b.size,
+                    yaw: b.yaw,
+                }),
+            ));
+        }
+        if let Some(w) = &self.wall {
+            let mid = (w.from + w.to) / 2.0;
+            return Ok(Obstacle::shaped(
+                mid,
+                Shape::new(Spec::Wall {
+                    half: w.to - mid,
+                    thickness: w.thickness,
+                }),
+            ));
+        }
+        let outer = self.polygon.as_deref().unwrap_or_default();
+        let anchor = outer.first().map_or(DVec2::ZERO, |p| DVec2::from(*p));
+        let ring =
+            |r: &[[f64; 2]]| -> Vec<DVec2> { r.iter().map(|p| DVec2::from(*p) - anchor).collect() };
+        let mut rings = vec![ring(outer)];
+        rings.extend(self.holes.iter().flatten().map(|h| ring(h)));
+        Ok(Obstacle::shaped(
+            anchor,
+            Shape::new(Spec::Polygon { rings }),
+        ))
+    }
+
+    /// The file entry of `o` (without motion).
+    fn of(o: &Obstacle) -> Self {
+        let Some(shape) = &o.shape else {
+            return Self {
+                center: Some(o.center),
+                radius: Some(o.radius),
+                ..Self::default()
+            };
+        };
+        let c = o.center;
+        match &shape.spec {
+            Spec::Box { size, yaw } => Self {
+                rect: Some(BoxFile {
+                    center: c,
+                    size: *size,
+                    yaw: *yaw,
+                }),
+                ..Self::default()
+            },
+            Spec::Wall { half, thickness } => Self {
+                wall: Some(WallFile {
+                    from: c - *half,
+                    to: c + *half,
+                    thickness: *thickness,
+                }),
+                ..Self::default()
+            },
+            Spec::Polygon { rings } => {
+                let abs = |r: &Vec<DVec2>| r.iter().map(|p| (*p + c).to_array()).collect();
+                Self {
+                    polygon: rings.first().map(abs),
+                    holes: (rings.len() > 1).then(|| rings[1..].iter().map(abs).collect()),
+                    ..Self::default()
+                }
+            }
+        }
+    }
+}
+
+impl TryFrom<ScenarioFile> for Scenario {
+    type Error = String;
+    fn try_from(f: ScenarioFile) -> Result<Self, String> {
+        let obstacles = f
+            .obstacles
+            .iter()
+            .enumerate()
+            .map(|(i, o)| o.obstacle(i))
+            .collect::<Result<Vec<_>, _>>()?;
         let moving = f.obstacles.iter().any(|o| o.velocity.is_some());
         let keyframed = f.obstacles.iter().any(|o| o.trajectory.is_some());
-        Self {
+        Ok(Self {
             trajectories: if keyframed {
                 f.obstacles
                     .iter()
@@ -192,18 +338,11 @@ impl From<ScenarioFile> for Scenario {
             } else {
                 Vec::new()
             },
-            obstacles: f
-                .obstacles
-                .iter()
-                .map(|o| Obstacle {
-                    center: o.center,
-                    radius: o.radius,
-                })
-                .collect(),
+            obstacles,
             start_heading: f.start_heading,
             params: f.params,
             expect: f.expect,
-        }
+        })
     }
 }
 
@@ -215,8 +354,6 @@ impl From<Scenario> for ScenarioFile {
                 .iter()
                 .enumerate()
                 .map(|(i, o)| ObstacleFile {
-                    center: o.center,
-                    radius: o.radius,
                     velocity: s
                         .velocities
                         .get(i)
@@ -231,6 +368,7 @@ impl From<Scenario> for ScenarioFile {
                             keyframes: t.keyframes.iter().map(|(t, p)| [*t, p.x, p.y]).collect(),
                             looped: t.looped,
                         }),
+                    ..ObstacleFile::of(o)
                 })
                 .collect(),
             name: s.name,
@@ -384,7 +522,32 @@ impl Scenario {
             finite_check(&mut errors, format!("{what}[0]"), p.x);
             finite_check(&mut errors, format!("{what}[1]"), p.y);
         }
+        let mut vertices = 0usize;
         for (i, o) in self.obstacles.iter().enumerate() {
+            if let Some(shape) = &o.shape {
+                finite_check(&mut errors, format!("obstacles[{i}] anchor x"), o.center.x);
+                finite_check(&mut errors, format!("obstacles[{i}] anchor y"), o.center.y);
+                vertices += shape.edges().len();
+                let (lo, hi) = o.bbox();
+                for (k, v) in [lo.x, lo.y, hi.x, hi.y].into_iter().enumerate() {
+                    if v.is_finite() && v.abs() > limits::MAX_COORD {
+                        errors.push(Error::TooLarge {
+                            field: format!(
+                                "obstacles[{i}] ({}) extent {}",
+                                kind_name(o),
+                                ["xmin", "ymin", "xmax", "ymax"][k]
+                            ),
+                            value: v,
+                            limit: limits::MAX_COORD,
+                        });
+                        break;
+                    }
+                }
+                for p in shape.problems() {
+                    errors.push(Error::Invalid(format!("obstacles[{i}].{p}")));
+                }
+                continue;
+            }
             finite_check(&mut errors, format!("obstacles[{i}].center[0]"), o.center.x);
             finite_check(&mut errors, format!("obstacles[{i}].center[1]"), o.center.y);
             finite_check(&mut errors, format!("obstacles[{i}].radius"), o.radius);
@@ -394,6 +557,13 @@ impl Scenario {
                     radius: o.radius,
                 });
             }
+        }
+        if vertices > limits::MAX_VERTICES {
+            errors.push(Error::Limit {
+                what: "shape vertices (all boxes, walls and polygons together)",
+                count: vertices,
+                limit: limits::MAX_VERTICES,
+            });
         }
         if !self.velocities.is_empty() && self.velocities.len() != self.obstacles.len() {
             errors.push(Error::Invalid(format!(
@@ -461,6 +631,24 @@ impl Scenario {
                 });
             }
             for (i, o) in self.obstacles.iter().enumerate() {
+                if !o.is_disc() {
+                    let d = distance_point_circle(p, o);
+                    if d <= 0.0 {
+                        errors.push(Error::Invalid(format!(
+                            "{what} {} lies inside obstacles[{i}] (a {})",
+                            Pt(p.x, p.y),
+                            kind_name(o)
+                        )));
+                    } else if d <= self.params.robot_radius {
+                        errors.push(Error::Invalid(format!(
+                            "the vehicle (robot_radius {} m) at the {what} {} would overlap obstacles[{i}] (a {}): its surface is only {d} m away",
+                            self.params.robot_radius,
+                            Pt(p.x, p.y),
+                            kind_name(o)
+                        )));
+                    }
+                    continue;
+                }
                 if what == "goal" && p == o.center {
                     errors.push(Error::GoalAtObstacleCentre {
                         point: Pt(p.x, p.y),
@@ -510,6 +698,26 @@ impl Scenario {
     }
 }
 
+/// What a trajectory moves: a disc's or box's center, a wall's midpoint, a polygon's first vertex.
+fn anchor_name(o: &Obstacle) -> &'static str {
+    match kind_name(o) {
+        "wall" => "midpoint (between from and to)",
+        "polygon" => "first vertex",
+        _ => "center",
+    }
+}
+
+/// "disc", "box", "wall" or "polygon".
+#[must_use]
+pub fn kind_name(o: &Obstacle) -> &'static str {
+    match o.shape.as_deref().map(|s| &s.spec) {
+        None => "disc",
+        Some(Spec::Box { .. }) => "box",
+        Some(Spec::Wall { .. }) => "wall",
+        Some(Spec::Polygon { .. }) => "polygon",
+    }
+}
+
 /// The problems of obstacle `i`'s trajectory `t` (specific messages, one per problem).
 fn trajectory_problems(errors: &mut Vec<Error>, i: usize, t: &Trajectory, s: &Scenario) {
     let field = format!("obstacles[{i}].trajectory");
@@ -548,8 +756,8 @@ fn trajectory_problems(errors: &mut Vec<Error>, i: usize, t: &Trajectory, s: &Sc
     if let Some(o) = s.obstacles.get(i) {
         if (p0 - o.center).length() > 1e-9 * (1.0 + o.center.length()) {
             errors.push(Error::Invalid(format!(
-                "{field}.keyframes[0]: the first keyframe ({}, {}) must be the obstacle's center ({}, {})",
-                p0.x, p0.y, o.center.x, o.center.y
+                "{field}.keyframes[0]: the first keyframe ({}, {}) must be the obstacle's {} ({}, {})",
+                p0.x, p0.y, anchor_name(o), o.center.x, o.center.y
             )));
         }
     }

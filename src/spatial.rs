@@ -15,28 +15,22 @@ use rstar::{PointDistance, RTree, RTreeObject, AABB};
 
 use crate::geometry::{distance_point_circle, min_num, Obstacle};
 
-/// An obstacle in the R*-tree: its disc's bounding box, distance = to the surface.
-#[derive(Debug, Clone, Copy)]
-struct Disc {
-    c: [f64; 2],
-    r: f64,
-}
+/// An obstacle in the R*-tree: its bounding box, distance = to the surface.
+#[derive(Debug, Clone)]
+struct Item(Obstacle);
 
-impl RTreeObject for Disc {
+impl RTreeObject for Item {
     type Envelope = AABB<[f64; 2]>;
     fn envelope(&self) -> Self::Envelope {
-        AABB::from_corners(
-            [self.c[0] - self.r, self.c[1] - self.r],
-            [self.c[0] + self.r, self.c[1] + self.r],
-        )
+        let (lo, hi) = self.0.bbox();
+        AABB::from_corners([lo.x, lo.y], [hi.x, hi.y])
     }
 }
 
-impl PointDistance for Disc {
-    /// Squared distance from `p` to the disc (0 inside), a lower bound the tree can prune on.
+impl PointDistance for Item {
+    /// Squared distance from `p` to the obstacle (0 inside).
     fn distance_2(&self, p: &[f64; 2]) -> f64 {
-        let d = ((p[0] - self.c[0]).powi(2) + (p[1] - self.c[1]).powi(2)).sqrt() - self.r;
-        let d = d.max(0.0);
+        let d = distance_point_circle(DVec2::new(p[0], p[1]), &self.0).max(0.0);
         d * d
     }
 }
@@ -67,9 +61,9 @@ impl Grid {
         let mut lo = DVec2::splat(f64::INFINITY);
         let mut hi = DVec2::splat(f64::NEG_INFINITY);
         for o in obstacles {
-            let ext = o.radius + reach;
-            lo = lo.min(o.center - DVec2::splat(ext));
-            hi = hi.max(o.center + DVec2::splat(ext));
+            let (a, b) = o.bbox();
+            lo = lo.min(a - DVec2::splat(reach));
+            hi = hi.max(b + DVec2::splat(reach));
         }
         let span = hi - lo;
         // A cell about the size of the influence radius, coarsened if the extent is huge.
@@ -84,9 +78,9 @@ impl Grid {
             return None;
         }
         let cell_range = |o: &Obstacle| {
-            let ext = o.radius + reach;
-            let a = ((o.center - DVec2::splat(ext) - lo) / cell).floor();
-            let b = ((o.center + DVec2::splat(ext) - lo) / cell).floor();
+            let (a, b) = o.bbox();
+            let a = ((a - DVec2::splat(reach) - lo) / cell).floor();
+            let b = ((b + DVec2::splat(reach) - lo) / cell).floor();
             let clamp = |v: f64, n: usize| (v.max(0.0) as usize).min(n - 1);
             (
                 clamp(a.x, nx),
@@ -156,7 +150,7 @@ pub struct ObstacleSet {
     obstacles: Vec<Obstacle>,
     reach: f64,
     grid: Option<Grid>,
-    tree: Option<RTree<Disc>>,
+    tree: Option<RTree<Item>>,
 }
 
 /// Candidate obstacles for one query point, in ascending index order.
@@ -194,17 +188,9 @@ impl ObstacleSet {
         } else {
             None
         };
-        let tree = grid.as_ref().map(|_| {
-            RTree::bulk_load(
-                obstacles
-                    .iter()
-                    .map(|o| Disc {
-                        c: [o.center.x, o.center.y],
-                        r: o.radius,
-                    })
-                    .collect(),
-            )
-        });
+        let tree = grid
+            .as_ref()
+            .map(|_| RTree::bulk_load(obstacles.iter().cloned().map(Item).collect()));
         Self {
             obstacles: obstacles.to_vec(),
             reach,
@@ -257,6 +243,9 @@ impl ObstacleSet {
     #[must_use]
     pub fn touches(&self, q: DVec2) -> bool {
         self.candidates(q).any(|o| {
+            if !o.is_disc() {
+                return distance_point_circle(q, o) <= 0.0;
+            }
             let s = (q - o.center).length_squared();
             let r2 = o.radius * o.radius;
             if s < r2 * (1.0 - 1e-12) {
@@ -280,9 +269,7 @@ impl ObstacleSet {
             // Outside every influence disc: the tree finds the nearest surface exactly.
             return tree
                 .nearest_neighbor(&[q.x, q.y])
-                .map_or(f64::INFINITY, |d| {
-                    distance_point_circle(q, &Obstacle::new(d.c[0], d.c[1], d.r))
-                });
+                .map_or(f64::INFINITY, |d| distance_point_circle(q, &d.0));
         }
         self.obstacles
             .iter()

@@ -24,13 +24,7 @@ use crate::spatial::ObstacleSet;
 /// them is planning a disc of radius `r` among the originals.
 #[must_use]
 pub fn inflate(obstacles: &[Obstacle], r: f64) -> Vec<Obstacle> {
-    obstacles
-        .iter()
-        .map(|o| Obstacle {
-            center: o.center,
-            radius: o.radius + r,
-        })
-        .collect()
+    obstacles.iter().map(|o| o.grown(r)).collect()
 }
 
 /// Where a disc that starts at `o.center` with velocity `v` is at time `t`: a straight line,
@@ -136,7 +130,7 @@ impl<'a> Motion<'a> {
             .iter()
             .enumerate()
             .filter(|(i, _)| self.moves(*i))
-            .map(|(i, o)| (i, *o))
+            .map(|(i, o)| (i, o.clone()))
             .collect()
     }
 
@@ -162,10 +156,7 @@ impl<'a> Motion<'a> {
         discs
             .iter()
             .enumerate()
-            .map(|(i, o)| Obstacle {
-                center: self.state(i, o, bounds, t).0,
-                radius: o.radius,
-            })
+            .map(|(i, o)| o.at(self.state(i, o, bounds, t).0))
             .collect()
     }
 
@@ -202,10 +193,7 @@ pub fn obstacles_at(
     obstacles
         .iter()
         .zip(velocities)
-        .map(|(o, v)| Obstacle {
-            center: position_at(o, *v, bounds, t),
-            radius: o.radius,
-        })
+        .map(|(o, v)| o.at(position_at(o, *v, bounds, t)))
         .collect()
 }
 
@@ -252,7 +240,7 @@ pub fn in_range(q: DVec2, discs: &[Obstacle], range: f64) -> Vec<Obstacle> {
     discs
         .iter()
         .filter(|o| distance_point_circle(q, o) <= range)
-        .copied()
+        .cloned()
         .collect()
 }
 

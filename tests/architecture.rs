@@ -11,6 +11,7 @@ use std::path::Path;
 const LAYERS: &[&str] = &[
     // Plain data and numbers.
     "error",
+    "shape",
     "geometry",
     "display",
     "params",

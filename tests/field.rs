@@ -16,10 +16,7 @@ use apf::{Obstacle, Params};
 use common::{assert_close, assert_vec_close, scenario};
 use glam::DVec2;
 
-const OBS: Obstacle = Obstacle {
-    center: DVec2::ZERO,
-    radius: 1.0,
-};
+const OBS: Obstacle = Obstacle::disc(DVec2::ZERO, 1.0);
 
 #[test]
 fn attractive_force_and_potential_match_eq_1_and_2() {

@@ -21,10 +21,8 @@ fn cloud(rng: &mut ChaCha8Rng, n: usize) -> Scenario {
     while s.obstacles.len() < n {
         let c = DVec2::new(rng.gen::<f64>() * 30.0, rng.gen::<f64>() * 30.0);
         if (c - s.start).length() > 1.5 && (c - s.goal).length() > 1.5 {
-            s.obstacles.push(Obstacle {
-                center: c,
-                radius: rng.gen_range(0.05..0.6),
-            });
+            s.obstacles
+                .push(Obstacle::disc(c, rng.gen_range(0.05..0.6)));
         }
     }
     s
@@ -47,10 +45,10 @@ fn edit(rng: &mut ChaCha8Rng, s: &mut Scenario) {
                     DVec2::new(rng.gen_range(-1.5..1.5), rng.gen_range(-1.5..1.5));
             }
             5 => next.obstacles[rng.gen_range(0..n)].radius = rng.gen_range(0.0..1.0),
-            6 => next.obstacles.push(Obstacle {
-                center: DVec2::new(rng.gen::<f64>() * 30.0, rng.gen::<f64>() * 30.0),
-                radius: 0.3,
-            }),
+            6 => next.obstacles.push(Obstacle::disc(
+                DVec2::new(rng.gen::<f64>() * 30.0, rng.gen::<f64>() * 30.0),
+                0.3,
+            )),
             7 => {
                 next.obstacles.remove(rng.gen_range(0..n));
             }

@@ -19,10 +19,7 @@ fn bounds(w: f64, h: f64) -> Bounds {
 }
 
 fn disc(x: f64, y: f64, r: f64) -> Obstacle {
-    Obstacle {
-        center: DVec2::new(x, y),
-        radius: r,
-    }
+    Obstacle::disc(DVec2::new(x, y), r)
 }
 
 fn length(path: &[DVec2]) -> f64 {

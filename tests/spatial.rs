@@ -28,10 +28,7 @@ fn cloud(n: usize, size: f64, seed: u64) -> Vec<Obstacle> {
             rng.gen::<f64>() * 0.3
         };
         if (c - s).length() - r > 0.8 && (c - g).length() - r > 0.8 {
-            out.push(Obstacle {
-                center: c,
-                radius: r,
-            });
+            out.push(Obstacle::disc(c, r));
         }
     }
     out
@@ -117,7 +114,7 @@ fn touches_decides_as_the_nearest_distance_does() {
                 glam::DVec2::new(rng.gen::<f64>() * 20.0, rng.gen::<f64>() * 20.0)
             } else {
                 // On a circle, or within a few ulps of it.
-                let o = discs[rng.gen_range(0..n)];
+                let o = &discs[rng.gen_range(0..n)];
                 let a = rng.gen::<f64>() * std::f64::consts::TAU;
                 let r = o.radius * (1.0 + (rng.gen_range(-4..=4) as f64) * f64::EPSILON);
                 o.center + glam::DVec2::new(a.cos(), a.sin()) * r

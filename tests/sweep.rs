@@ -109,7 +109,7 @@ fn random_fields_and_their_sweep_are_the_same_on_every_target() {
     ] {
         let s = random_scenario(&FieldSpec::default(), seed);
         assert_eq!(s.obstacles.len(), count, "seed {seed}: obstacle count");
-        let o = s.obstacles[0];
+        let o = s.obstacles[0].clone();
         assert_eq!(
             (o.center.x, o.center.y, o.radius),
             (x, y, r),

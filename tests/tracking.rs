@@ -58,12 +58,7 @@ fn the_geometric_circle_fit_recovers_a_circle_from_a_short_arc() {
 #[test]
 fn a_moving_disc_is_tracked_with_its_velocity() {
     let v = DVec2::new(-0.8, 0.6);
-    let disc = |t: f64| {
-        vec![Obstacle {
-            center: DVec2::new(3.0, -1.0) + v * t,
-            radius: 0.5,
-        }]
-    };
+    let disc = |t: f64| vec![Obstacle::disc(DVec2::new(3.0, -1.0) + v * t, 0.5)];
     for (noise, pos, vel) in [(0.0, 1e-3, 1e-2), (0.01, 0.05, 0.2)] {
         let p = lidar(noise);
         let (tracker, all) = follow(&p, 20, |_| DVec2::ZERO, disc);
@@ -98,12 +93,14 @@ fn a_moving_disc_is_tracked_with_its_velocity() {
 #[test]
 fn a_still_disc_joins_the_map_and_a_new_track_trusts_no_velocity() {
     let p = lidar(0.005);
-    let disc = Obstacle {
-        center: DVec2::new(2.0, 0.5),
-        radius: 0.4,
-    };
+    let disc = Obstacle::disc(DVec2::new(2.0, 0.5), 0.4);
     let steps = (SETTLE / 0.1).ceil() as u64 + 3;
-    let (tracker, all) = follow(&p, steps, |t| DVec2::new(0.2 * t, 0.0), |_| vec![disc]);
+    let (tracker, all) = follow(
+        &p,
+        steps,
+        |t| DVec2::new(0.2 * t, 0.0),
+        |_| vec![disc.clone()],
+    );
     let first = nearest(&all[0], disc.center).expect("seen at once");
     assert!(!first.known, "one scan gives no velocity");
     assert_eq!(first.velocity, DVec2::ZERO);
@@ -112,7 +109,7 @@ fn a_still_disc_joins_the_map_and_a_new_track_trusts_no_velocity() {
         1,
         "the still disc settled into the map"
     );
-    let d = tracker.still()[0];
+    let d = tracker.still()[0].clone();
     assert!(
         (d.center - disc.center).length() + disc.radius <= d.radius + 1e-9,
         "the map's disc {d:?} holds the true one {disc:?}"
@@ -139,12 +136,7 @@ fn a_turn_is_followed_within_a_few_scans() {
         &p,
         20,
         |_| DVec2::ZERO,
-        |t| {
-            vec![Obstacle {
-                center: at(t),
-                radius: 0.5,
-            }]
-        },
+        |t| vec![Obstacle::disc(at(t), 0.5)],
     );
     for (k, seen) in all.iter().enumerate().skip(13) {
         let s = nearest(seen, at(k as f64 * 0.1)).expect("tracked through the turn");
@@ -161,14 +153,8 @@ fn two_overlapping_discs_get_two_tracks() {
     let p = lidar(0.0);
     let discs = |t: f64| {
         vec![
-            Obstacle {
-                center: DVec2::new(3.0, -0.35 + 0.5 * t),
-                radius: 0.5,
-            },
-            Obstacle {
-                center: DVec2::new(3.2, 0.35 - 0.5 * t),
-                radius: 0.5,
-            },
+            Obstacle::disc(DVec2::new(3.0, -0.35 + 0.5 * t), 0.5),
+            Obstacle::disc(DVec2::new(3.2, 0.35 - 0.5 * t), 0.5),
         ]
     };
     let (_, all) = follow(&p, 4, |_| DVec2::ZERO, discs);

@@ -265,10 +265,7 @@ fn a_static_global_plan_is_judged_against_the_moving_scene() {
 #[test]
 fn discs_bounce_off_the_bounds_and_replay_in_closed_form() {
     let b = Bounds::from_array([0.0, 0.0, 10.0, 10.0]);
-    let o = Obstacle {
-        center: DVec2::new(5.0, 5.0),
-        radius: 1.0,
-    };
+    let o = Obstacle::disc(DVec2::new(5.0, 5.0), 1.0);
     let v = DVec2::new(1.0, 0.5);
     assert_eq!(position_at(&o, v, &b, 0.0), o.center);
     for k in 0..200 {
@@ -337,7 +334,7 @@ fn lidar_replays_exactly_and_its_noise_follows_the_seed() {
     assert_ne!(a.path, c.path, "another seed, other noise");
     // A scan sees only within range, hits lie on (noisy) disc surfaces, and replays per step.
     let p = s.params;
-    let o = s.obstacles[0];
+    let o = s.obstacles[0].clone();
     let q = o.center + DVec2::new(0.0, o.radius + 1.0);
     let discs = inflate(&s.obstacles, 0.0);
     let hits = lidar_scan(q, &discs, &p, 3);
@@ -485,7 +482,7 @@ const BOUNCER: &str = r#"{"bounds": [0, 0, 12, 10], "start": [1, 1], "goal": [1,
 fn moving_discs_bounce_where_the_scene_says_whatever_the_vehicle() {
     let s = scene(BOUNCER);
     let b = s.bounds_rect();
-    let o = s.obstacles[0];
+    let o = s.obstacles[0].clone();
     let v = s.velocities[0];
     // The disc's centre turns at x = 12 - 0.3 = 11.7 (t = 1.7 s) and is back at 11.4 at 2 s.
     let at = |t: f64| position_at(&o, v, &b, t);

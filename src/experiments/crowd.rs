@@ -68,10 +68,7 @@ pub fn crowd_scenario(n: usize, seed: u64) -> Scenario {
                 continue;
             }
             placed.push((p, g));
-            obstacles.push(Obstacle {
-                center: p,
-                radius: HUMAN_RADIUS,
-            });
+            obstacles.push(Obstacle::disc(p, HUMAN_RADIUS));
             trajectories.push(Some(Trajectory {
                 keyframes: vec![(0.0, p), ((g - p).length() / HUMAN_SPEED, g)],
                 looped: false,

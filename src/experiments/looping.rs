@@ -60,10 +60,7 @@ pub fn looping_scenario(n: usize, seed: u64) -> Scenario {
             keyframes.push((t, next));
             at = next;
         }
-        obstacles.push(Obstacle {
-            center: first,
-            radius: RADIUS,
-        });
+        obstacles.push(Obstacle::disc(first, RADIUS));
         trajectories.push(Some(Trajectory {
             keyframes,
             looped: true,

@@ -384,10 +384,7 @@ impl Context {
         }
         if let Some((path, m)) = before.guidance {
             let m_now = robust::effective_margin(s, g, &self.obstacles, &self.params);
-            let grown = |o: &Obstacle| Obstacle {
-                center: o.center,
-                radius: o.radius + m,
-            };
+            let grown = |o: &Obstacle| o.grown(m);
             let far = |o: &Obstacle| path.beyond_reach(s, g, &b, &grown(o));
             if m_now.to_bits() == m.to_bits() && differ_only_far(now, &before.discs, far) {
                 let _ = self.guidance.set(Some((path, m)));
@@ -689,7 +686,7 @@ impl Context {
             .iter()
             .enumerate()
             .filter(|(i, _)| !motion.moves(*i))
-            .map(|(_, o)| *o)
+            .map(|(_, o)| o.clone())
             .collect();
         let still = ObstacleSet::new(&crate::world::inflate(&still, p.robot_radius), p.rho0);
         // With a LiDAR the planner's world starts empty and grows from the scans

@@ -302,10 +302,7 @@ fn fitted(q: DVec2, hits: &[DVec2], params: &Params, tracking: bool) -> Option<O
     } else {
         hits.iter().map(|h| (*h - c).length()).fold(r, f64::max)
     };
-    plausible.then_some(Obstacle {
-        center: c,
-        radius: cover,
-    })
+    plausible.then_some(Obstacle::disc(c, cover))
 }
 
 /// The conservative disc of one or two hits (or the ends of a short segment): centre half a
@@ -321,7 +318,7 @@ fn conservative(q: DVec2, hits: &[DVec2], spacing: f64) -> Obstacle {
         .iter()
         .map(|h| (*h - center).length())
         .fold(half * std::f64::consts::SQRT_2, f64::max);
-    Obstacle { center, radius }
+    Obstacle::disc(center, radius)
 }
 
 /// The circle (centre, radius) near `(c0, r0)` that fits `hits` best in the geometric sense

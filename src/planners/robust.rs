@@ -113,11 +113,8 @@ impl World<'_> {
     fn first_hit(&self, a: DVec2, b: DVec2, known: &[usize]) -> Option<(f64, usize)> {
         let mut best: Option<(f64, usize)> = None;
         for &i in known {
-            let o = self.discs[i];
-            let shrunk = Obstacle {
-                center: o.center,
-                radius: (o.radius - SURFACE_TOL).max(0.0),
-            };
+            let o = &self.discs[i];
+            let shrunk = o.grown((o.radius - SURFACE_TOL).max(0.0) - o.radius);
             // A point obstacle can only be touched, never entered.
             if o.radius == 0.0 {
                 continue;
@@ -206,7 +203,7 @@ impl World<'_> {
     /// on the left)`, with the tangent lengths. On or inside the surface: the two directions
     /// along it.
     fn tangent_dirs(&self, q: DVec2, i: usize) -> [(DVec2, f64); 2] {
-        let o = self.discs[i];
+        let o = &self.discs[i];
         let v = o.center - q;
         let d = v.length();
         if d == 0.0 {
@@ -324,7 +321,7 @@ impl World<'_> {
         }
         for a in 0..known.len() {
             for b in a + 1..known.len() {
-                let (p, r) = (self.discs[known[a]], self.discs[known[b]]);
+                let (p, r) = (&self.discs[known[a]], &self.discs[known[b]]);
                 if (p.center - r.center).length() < p.radius + r.radius {
                     let (ra, rb) = (root(&mut label, a), root(&mut label, b));
                     label[ra.max(rb)] = ra.min(rb);
@@ -632,10 +629,7 @@ impl<'a> Extended<'a> {
         for o in new {
             let room = distance_point_circle(q, o).min(distance_point_circle(self.goal, o));
             let m = self.margin.min(0.9 * room).max(0.0);
-            self.w.discs.push(Obstacle {
-                center: o.center,
-                radius: o.radius + m,
-            });
+            self.w.discs.push(o.grown(m));
         }
         self.w.field = ObstacleSet::new(&self.w.discs, self.params.rho0);
         if self.imp.sensing {
@@ -662,7 +656,7 @@ impl<'a> Extended<'a> {
             }
             self.remembered[i] = true;
             self.remembered_count += 1;
-            let o = self.w.discs[i];
+            let o = self.w.discs[i].clone();
             if let Some(g) = &mut self.grid {
                 g.add(&o);
             }
@@ -1022,7 +1016,7 @@ impl Policy for Extended<'_> {
                 // (the vehicle's own distance, and the nearest point of the followed disc).
                 let mut here = (q - goal).length();
                 if let Some(i) = *disc {
-                    let o = self.w.discs[i];
+                    let o = &self.w.discs[i];
                     here = here.min(((goal - o.center).length() - o.radius).max(0.0));
                 }
                 *d_followed = d_followed.min(here);

@@ -38,7 +38,7 @@ use glam::DVec2;
 
 use super::disc_grid::DiscGrid;
 use crate::error::Error;
-use crate::geometry::{Bounds, Obstacle};
+use crate::geometry::{distance_point_circle, Bounds, Obstacle};
 use crate::metrics::{segment_distance, Metrics};
 use crate::params::Improvements;
 use crate::scenario::Scenario;
@@ -145,11 +145,8 @@ fn grown_discs(
     let hair = HAIR * bounds.size().max_element().max(1.0);
     let grown = discs
         .iter()
-        .map(|o| Obstacle {
-            center: o.center,
-            radius: o.radius + hair,
-        })
-        .filter(|o| (start - o.center).length() > o.radius && (goal - o.center).length() > o.radius)
+        .map(|o| o.grown(hair))
+        .filter(|o| distance_point_circle(start, o) > 0.0 && distance_point_circle(goal, o) > 0.0)
         .collect::<Vec<_>>();
     (grown.len() == discs.len()).then_some(grown)
 }
@@ -269,7 +266,7 @@ impl<'a> Graph<'a> {
         // Bitangents between every pair of discs.
         for i in 0..discs.len() {
             for j in i + 1..discs.len() {
-                let (a, b) = (discs[i], discs[j]);
+                let (a, b) = (&discs[i], &discs[j]);
                 let both_points = a.radius == 0.0 || b.radius == 0.0;
                 let mut pairs = tangents(a.center, a.radius, b.center, b.radius, false);
                 if !both_points {
@@ -473,7 +470,7 @@ impl<'a> Lazy<'a> {
     /// The nodes of the pair `(i, j)`, `i < j`, as the eager loop makes them (once: when the
     /// first of the two discs opens).
     fn pair(&mut self, i: usize, j: usize) {
-        let (a, b) = (self.discs[i], self.discs[j]);
+        let (a, b) = (&self.discs[i], &self.discs[j]);
         let outer = tangent_pair(a.center, a.radius, b.center, b.radius, false);
         let inner = if a.radius == 0.0 || b.radius == 0.0 {
             None
@@ -499,7 +496,7 @@ impl<'a> Lazy<'a> {
     fn expand_start(&mut self) {
         let start = self.points[0];
         for i in 0..self.discs.len() {
-            let d = self.discs[i];
+            let d = &self.discs[i];
             let mut rank = 0;
             for (_, q) in tangents(start, 0.0, d.center, d.radius, false) {
                 if self.point_free(q) {
@@ -516,7 +513,7 @@ impl<'a> Lazy<'a> {
     fn open_disc(&mut self, i: usize) {
         self.open[i] = true;
         let goal = self.goal;
-        let d = self.discs[i];
+        let d = &self.discs[i];
         for (k, (_, q)) in tangents(goal, 0.0, d.center, d.radius, false)
             .into_iter()
             .enumerate()
@@ -641,7 +638,7 @@ fn disc_arcs(
     if nodes.len() < 2 {
         return;
     }
-    let d = discs[i];
+    let d = &discs[i];
     if d.radius == 0.0 {
         // A point obstacle: all its nodes are one place.
         for w in nodes.windows(2) {
@@ -698,7 +695,7 @@ fn disc_arcs(
 /// Angular intervals `(start, width)` of disc `i`'s boundary that lie inside another disc
 /// or outside the bounds (width >= 2 pi: all of it).
 fn blocked_intervals(discs: &[Obstacle], bounds: &Bounds, tol: f64, i: usize) -> Vec<(f64, f64)> {
-    let d = discs[i];
+    let d = &discs[i];
     let (c, r) = (d.center, d.radius);
     let mut out = Vec::new();
     for (j, o) in discs.iter().enumerate() {
@@ -762,7 +759,7 @@ fn read_back(
     let mut path = vec![points[0]];
     for (_, to, edge) in chain {
         if let Edge::Arc { disc, from, sweep } = edge {
-            let d = discs[disc];
+            let d = &discs[disc];
             if d.radius > 0.0 && sweep != 0.0 {
                 push_arc(&mut path, d.center, d.radius, from, sweep, bounds);
             }

@@ -143,10 +143,7 @@ pub fn plan_spacetime(d: &Drive<'_>) -> PlanResult {
         .iter()
         .enumerate()
         .filter(|(i, _)| !motion.moves(*i))
-        .map(|(_, o)| Obstacle {
-            center: o.center,
-            radius: o.radius + p.robot_radius,
-        })
+        .map(|(_, o)| o.grown(p.robot_radius))
         .collect();
     let speeds: Vec<f64> = moving.iter().map(|(i, _)| motion.top_speed(*i)).collect();
     let check = Clearance {

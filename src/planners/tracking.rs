@@ -383,10 +383,7 @@ impl Tracker {
                 self.tracks.push(Track::new(d, t));
             }
         }
-        let settle = |k: &Track| Obstacle {
-            center: k.center,
-            radius: k.reach.max(k.radius) + k.wander + noise,
-        };
+        let settle = |k: &Track| Obstacle::disc(k.center, k.reach.max(k.radius) + k.wander + noise);
         // (Not while the vehicle is at its edge: the extended loop keeps out of discs, it
         // does not leave one it is in; until then the track's hard check keeps it clear.)
         let (settled, kept): (Vec<Track>, Vec<Track>) =

@@ -113,13 +113,7 @@ impl Surroundings for Vehicle<'_> {
         let p = self.params;
         if p.lidar_beams > 0 {
             let hits = lidar_scan(q, self.truth.all(), p, self.step);
-            let points: Vec<Obstacle> = hits
-                .into_iter()
-                .map(|c| Obstacle {
-                    center: c,
-                    radius: 0.0,
-                })
-                .collect();
+            let points: Vec<Obstacle> = hits.into_iter().map(|c| Obstacle::disc(c, 0.0)).collect();
             return self.view.insert(ObstacleSet::new(&points, p.rho0));
         }
         if p.sensor_range.is_finite() {

@@ -1,0 +1,604 @@
+//! Ours (issue 34): obstacles that are not discs: boxes, walls and polygons (with holes).
+//!
+//! The paper's equations need only rho(q), the distance from q to the nearest obstacle
+//! surface, and its gradient (Eqs. 3-8). Every shape here answers those, in coordinates
+//! relative to the obstacle's anchor (its `center`), as a region grown by a radius: an
+//! obstacle is "this region plus every point within `radius` of it", so a disc is a point
+//! grown by its radius and inflating any obstacle by the vehicle's radius only adds to
+//! `radius` (rounded corners, exactly).
+//!
+//! - [`Spec`]: the shape as the scenario file states it (box, wall, polygon).
+//! - [`Shape`]: its rings of vertices, bounding box and edge index; [`Shape::distance`] (signed,
+//!   negative inside) with the nearest boundary point, [`Shape::segment_distance`],
+//!   [`Shape::entry`] (where a segment first reaches the grown region), [`Shape::problems`].
+
+use glam::DVec2;
+
+/// A shape as the file states it, relative to its anchor.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Spec {
+    /// A rectangle `size = [w, h]` centred on the anchor, turned by `yaw` radians.
+    Box {
+        /// Width and height.
+        size: DVec2,
+        /// Counter-clockwise turn (radians).
+        yaw: f64,
+    },
+    /// A rectangle along the segment from `anchor - half` to `anchor + half`, `thickness` across.
+    Wall {
+        /// Half the segment, `to - anchor`.
+        half: DVec2,
+        /// Full thickness.
+        thickness: f64,
+    },
+    /// A simple polygon (`rings[0]`, either orientation) minus the holes `rings[1..]`; the
+    /// anchor is the first vertex, so `rings[0][0]` is the origin.
+    Polygon {
+        /// Outer ring then holes, relative to the anchor.
+        rings: Vec<Vec<DVec2>>,
+    },
+}
+
+/// Bucketed edges for shapes with many vertices (a map's walls).
+#[derive(Debug, Clone, PartialEq)]
+struct EdgeGrid {
+    origin: DVec2,
+    cell: f64,
+    nx: usize,
+    ny: usize,
+    /// `starts[k]..starts[k+1]` indexes `items` for cell `k`.
+    starts: Vec<u32>,
+    items: Vec<u32>,
+}
+
+/// Shapes with more edges than this get an [`EdgeGrid`].
+const GRID_EDGES: usize = 32;
+
+/// A non-disc obstacle's geometry, relative to its anchor.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Shape {
+    /// What the file said.
+    pub spec: Spec,
+    /// Every edge `(a, b)` of every ring.
+    edges: Vec<(DVec2, DVec2)>,
+    /// Bounding box of the vertices.
+    lo: DVec2,
+    hi: DVec2,
+    grid: Option<EdgeGrid>,
+}
+
+/// Distance from `p` to the segment `a`-`b` and the nearest point on it.
+#[inline]
+fn point_segment(p: DVec2, a: DVec2, b: DVec2) -> (f64, DVec2) {
+    let ab = b - a;
+    let len2 = ab.length_squared();
+    let t = if len2 > 0.0 {
+        ((p - a).dot(ab) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let n = a + ab * t;
+    ((p - n).length(), n)
+}
+
+fn cross(a: DVec2, b: DVec2) -> f64 {
+    a.x * b.y - a.y * b.x
+}
+
+/// Where segment `p`-`p + d` crosses segment `a`-`b`: the parameter along `p`-`p + d` in
+/// `[0, 1]`, or `None` (parallel segments count as not crossing; their touching is caught
+/// by the endpoint distances).
+fn segment_cross(p: DVec2, d: DVec2, a: DVec2, b: DVec2) -> Option<f64> {
+    let e = b - a;
+    let den = cross(d, e);
+    if den == 0.0 {
+        return None;
+    }
+    let w = a - p;
+    let s = cross(w, e) / den;
+    let u = cross(w, d) / den;
+    ((0.0..=1.0).contains(&s) && (0.0..=1.0).contains(&u)).then_some(s)
+}
+
+/// Distance between two closed segments (0 when they cross).
+fn segment_segment(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> f64 {
+    if segment_cross(a, b - a, c, d).is_some() {
+        return 0.0;
+    }
+    point_segment(a, c, d)
+        .0
+        .min(point_segment(b, c, d).0)
+        .min(point_segment(c, a, b).0)
+        .min(point_segment(d, a, b).0)
+}
+
+/// The first parameter `s` in `[0, len]` along `p + s dir` (unit `dir`) at which the ray
+/// is within `r` of the segment `a`-`b` (a capsule), or `None`. `p` itself is assumed outside.
+fn capsule_entry(p: DVec2, dir: DVec2, len: f64, a: DVec2, b: DVec2, r: f64) -> Option<f64> {
+    let mut best: Option<f64> = None;
+    let mut keep = |s: f64| {
+        if (0.0..=len).contains(&s) && best.map_or(true, |b| s < b) {
+            best = Some(s);
+        }
+    };
+    for c in [a, b] {
+        let f = p - c;
+        let bq = f.dot(dir);
+        let disc = bq * bq - (f.length_squared() - r * r);
+        if disc >= 0.0 {
+            keep(-bq - disc.sqrt());
+        }
+    }
+    let e = b - a;
+    let elen = e.length();
+    if elen > 0.0 && r > 0.0 {
+        let n = DVec2::new(-e.y, e.x) / elen;
+        let dn = dir.dot(n);
+        if dn != 0.0 {
+            for side in [r, -r] {
+                let s = (side - (p - a).dot(n)) / dn;
+                let t = (p + dir * s - a).dot(e) / (elen * elen);
+                if (0.0..=1.0).contains(&t) {
+                    keep(s);
+                }
+            }
+        }
+    }
+    best
+}
+
+/// The four corners of a `w` x `h` rectangle centred on the origin, turned by `yaw`.
+fn rectangle(w: f64, h: f64, yaw: f64) -> Vec<DVec2> {
+    let (s, c) = yaw.sin_cos();
+    let (u, v) = (DVec2::new(c, s) * (w / 2.0), DVec2::new(-s, c) * (h / 2.0));
+    vec![-u - v, u - v, u + v, -u + v]
+}
+
+impl Shape {
+    /// The geometry of `spec`. Never panics; a degenerate spec gives a degenerate shape, which
+    /// [`Shape::problems`] reports.
+    #[must_use]
+    pub fn new(spec: Spec) -> Self {
+        let rings: Vec<Vec<DVec2>> = match &spec {
+            Spec::Box { size, yaw } => vec![rectangle(size.x, size.y, *yaw)],
+            Spec::Wall { half, thickness } => {
+                let len = half.length();
+                let yaw = half.y.atan2(half.x);
+                vec![rectangle(2.0 * len, *thickness, yaw)]
+            }
+            Spec::Polygon { rings } => rings.clone(),
+        };
+        let mut edges = Vec::new();
+        for ring in &rings {
+            for (k, a) in ring.iter().enumerate() {
+                edges.push((*a, ring[(k + 1) % ring.len()]));
+            }
+        }
+        let (mut lo, mut hi) = (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY));
+        for v in rings.iter().flatten() {
+            lo = lo.min(*v);
+            hi = hi.max(*v);
+        }
+        if edges.is_empty() {
+            (lo, hi) = (DVec2::ZERO, DVec2::ZERO);
+        }
+        let grid = EdgeGrid::build(&edges, lo, hi);
+        Self {
+            spec,
+            edges,
+            lo,
+            hi,
+            grid,
+        }
+    }
+
+    /// The rings (outer first), relative to the anchor.
+    #[must_use]
+    pub fn rings(&self) -> Vec<Vec<DVec2>> {
+        match &self.spec {
+            Spec::Polygon { rings } => rings.clone(),
+            _ => vec![self.edges.iter().map(|e| e.0).collect()],
+        }
+    }
+
+    /// Every edge of every ring.
+    #[must_use]
+    pub fn edges(&self) -> &[(DVec2, DVec2)] {
+        &self.edges
+    }
+
+    /// The vertices' bounding box `(lo, hi)`, relative to the anchor.
+    #[must_use]
+    pub fn bbox(&self) -> (DVec2, DVec2) {
+        (self.lo, self.hi)
+    }
+
+    /// The largest distance from the anchor to a vertex.
+    #[must_use]
+    pub fn reach(&self) -> f64 {
+        self.edges.iter().map(|e| e.0.length()).fold(0.0, f64::max)
+    }
+
+    /// Whether `p` lies inside (even-odd over every ring: holes are outside).
+    #[must_use]
+    pub fn contains(&self, p: DVec2) -> bool {
+        if !(p.x >= self.lo.x && p.x <= self.hi.x && p.y >= self.lo.y && p.y <= self.hi.y) {
+            return false;
+        }
+        let mut inside = false;
+        for (a, b) in &self.edges {
+            if (a.y > p.y) != (b.y > p.y) {
+                let x = a.x + (p.y - a.y) / (b.y - a.y) * (b.x - a.x);
+                if p.x < x {
+                    inside = !inside;
+                }
+            }
+        }
+        inside
+    }
+
+    /// Signed distance from `p` to the boundary (negative inside) and the nearest boundary point.
+    #[must_use]
+    pub fn distance(&self, p: DVec2) -> (f64, DVec2) {
+        let best = std::cell::Cell::new((f64::INFINITY, p));
+        let mut visit = |k: usize| {
+            let (a, b) = self.edges[k];
+            let (d, n) = point_segment(p, a, b);
+            if d < best.get().0 {
+                best.set((d, n));
+            }
+        };
+        let inside_box =
+            p.x >= self.lo.x && p.x <= self.hi.x && p.y >= self.lo.y && p.y <= self.hi.y;
+        match &self.grid {
+            Some(g) if inside_box => g.nearest(p, || best.get().0, &mut visit),
+            _ => (0..self.edges.len()).for_each(visit),
+        }
+        let best = best.get();
+        if self.contains(p) {
+            (-best.0, best.1)
+        } else {
+            best
+        }
+    }
+
+    /// The unit direction in which the signed distance grows fastest at `p` (zero where it is
+    /// undefined: on the boundary).
+    #[must_use]
+    pub fn gradient(&self, p: DVec2) -> DVec2 {
+        let (d, n) = self.distance(p);
+        let v = if d < 0.0 { n - p } else { p - n };
+        let len = v.length();
+        if len > 0.0 {
+            v / len
+        } else {
+            DVec2::ZERO
+        }
+    }
+
+    /// Distance between the closed segment `a`-`b` and the region (0 when they meet).
+    #[must_use]
+    pub fn segment_distance(&self, a: DVec2, b: DVec2) -> f64 {
+        if self.contains(a) || self.contains(b) {
+            return 0.0;
+        }
+        let mut best = f64::INFINITY;
+        for (c, d) in &self.edges {
+            best = best.min(segment_segment(a, b, *c, *d));
+            if best == 0.0 {
+                break;
+            }
+        }
+        best
+    }
+
+    /// Whether the segment `a`-`b` goes deeper than `tol` into the region grown by `r`.
+    #[must_use]
+    pub fn segment_enters(&self, a: DVec2, b: DVec2, r: f64, tol: f64) -> bool {
+        if r > tol {
+            return self.segment_distance(a, b) < r - tol;
+        }
+        // Thin or no growth: cut the segment where it crosses the outline and test the middle
+        // of every piece (a piece lies wholly inside or outside the outline).
+        let d = b - a;
+        let mut cuts = vec![0.0, 1.0];
+        for (c, e) in &self.edges {
+            if let Some(t) = segment_cross(a, d, *c, *e) {
+                cuts.push(t);
+            }
+        }
+        cuts.sort_by(f64::total_cmp);
+        cuts.windows(2)
+            .filter(|w| w[1] > w[0])
+            .any(|w| self.distance(a + d * ((w[0] + w[1]) / 2.0)).0 - r < -tol)
+    }
+
+    /// How far from `a` along the segment `a`-`b` it first comes within `r` of the region, or
+    /// `None`; `Some(0.0)` when `a` already is.
+    #[must_use]
+    pub fn entry(&self, a: DVec2, b: DVec2, r: f64) -> Option<f64> {
+        if self.distance(a).0 <= r {
+            return Some(0.0);
+        }
+        let ab = b - a;
+        let len = ab.length();
+        if len == 0.0 {
+            return None;
+        }
+        let dir = ab / len;
+        let mut best: Option<f64> = None;
+        for (c, d) in &self.edges {
+            let s = if r > 0.0 {
+                capsule_entry(a, dir, len, *c, *d, r)
+            } else {
+                segment_cross(a, ab, *c, *d).map(|u| u * len)
+            };
+            if let Some(s) = s {
+                if best.map_or(true, |b| s < b) {
+                    best = Some(s);
+                }
+            }
+        }
+        best
+    }
+
+    /// The enclosed area (the outer ring's minus the holes').
+    #[must_use]
+    pub fn area(&self) -> f64 {
+        self.rings()
+            .iter()
+            .enumerate()
+            .map(|(k, ring)| {
+                let a = ring_area(ring).abs();
+                if k == 0 {
+                    a
+                } else {
+                    -a
+                }
+            })
+            .sum()
+    }
+
+    /// What is wrong with this shape, one message each (empty when it is usable).
+    #[must_use]
+    pub fn problems(&self) -> Vec<String> {
+        let mut out = Vec::new();
+        match &self.spec {
+            Spec::Box { size, yaw } => {
+                for (k, v) in [size.x, size.y].into_iter().enumerate() {
+                    if !v.is_finite() || v <= 0.0 {
+                        out.push(format!(
+                            "box.size[{k}] must be a positive finite number, got {v}"
+                        ));
+                    }
+                }
+                if !yaw.is_finite() {
+                    out.push(format!("box.yaw must be a finite number, got {yaw}"));
+                }
+            }
+            Spec::Wall { half, thickness } => {
+                if !thickness.is_finite() || *thickness <= 0.0 {
+                    out.push(format!(
+                        "wall.thickness must be a positive finite number, got {thickness}"
+                    ));
+                }
+                if !half.is_finite() {
+                    out.push("wall.from and wall.to must be finite points".into());
+                } else if *half == DVec2::ZERO {
+                    out.push(
+                        "wall.from and wall.to are the same point: a wall needs a length".into(),
+                    );
+                }
+            }
+            Spec::Polygon { rings } => {
+                for (k, ring) in rings.iter().enumerate() {
+                    let what = if k == 0 {
+                        "polygon".to_string()
+                    } else {
+                        format!("holes[{}]", k - 1)
+                    };
+                    if ring.len() < 3 {
+                        out.push(format!(
+                            "{what} needs at least 3 vertices, got {}",
+                            ring.len()
+                        ));
+                        continue;
+                    }
+                    if let Some((j, v)) = ring.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+                        out.push(format!(
+                            "{what}[{j}] must be finite, got [{}, {}]",
+                            v.x, v.y
+                        ));
+                        continue;
+                    }
+                    if ring_area(ring) == 0.0 {
+                        out.push(format!(
+                            "{what} is degenerate: its vertices enclose no area"
+                        ));
+                        continue;
+                    }
+                    if let Some((i, j)) = self_crossing(ring) {
+                        out.push(format!(
+                            "{what} is not simple: its edges {i} and {j} cross (edge k joins vertices k and k+1)"
+                        ));
+                    }
+                }
+                if out.is_empty() {
+                    for (k, ring) in rings.iter().enumerate().skip(1) {
+                        let outer = Shape::new(Spec::Polygon {
+                            rings: vec![rings[0].clone()],
+                        });
+                        if ring
+                            .iter()
+                            .any(|v| !outer.contains(*v) || outer.distance(*v).0 == 0.0)
+                        {
+                            out.push(format!(
+                                "holes[{}] must lie strictly inside the polygon",
+                                k - 1
+                            ));
+                        }
+                    }
+                }
+            }
+        }
+        out
+    }
+}
+
+/// Twice the signed area over two (the shoelace formula): positive counter-clockwise.
+#[must_use]
+pub fn ring_area(ring: &[DVec2]) -> f64 {
+    let n = ring.len();
+    (0..n)
+        .map(|k| cross(ring[k], ring[(k + 1) % n]))
+        .sum::<f64>()
+        / 2.0
+}
+
+/// Two non-adjacent edges of `ring` that touch or cross, or adjacent ones that fold back;
+/// `None` when the ring is simple. Edges are bucketed on a grid, so a map's long rings are
+/// checked in about linear time.
+fn self_crossing(ring: &[DVec2]) -> Option<(usize, usize)> {
+    let n = ring.len();
+    let edge = |k: usize| (ring[k], ring[(k + 1) % n]);
+    let adjacent = |i: usize, j: usize| (i + 1) % n == j || (j + 1) % n == i;
+    let edges: Vec<(DVec2, DVec2)> = (0..n).map(edge).collect();
+    let (mut lo, mut hi) = (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY));
+    for v in ring {
+        lo = lo.min(*v);
+        hi = hi.max(*v);
+    }
+    let check = |i: usize, j: usize| -> bool {
+        let ((a, b), (c, d)) = (edges[i], edges[j]);
+        if adjacent(i, j) {
+            // Adjacent edges share one vertex; they fold back when the far end of one lies
+            // on the other.
+            let (shared, p, q) = if (i + 1) % n == j {
+                (b, a, d)
+            } else {
+                (a, b, c)
+            };
+            let (u, v) = (p - shared, q - shared);
+            cross(u, v) == 0.0 && u.dot(v) > 0.0
+        } else {
+            segment_segment(a, b, c, d) == 0.0
+        }
+    };
+    let Some(grid) = EdgeGrid::build(&edges, lo, hi) else {
+        for i in 0..n {
+            for j in i + 1..n {
+                if check(i, j) {
+                    return Some((i, j));
+                }
+            }
+        }
+        return None;
+    };
+    for k in 0..grid.nx * grid.ny {
+        let items = &grid.items[grid.starts[k] as usize..grid.starts[k + 1] as usize];
+        for (x, &i) in items.iter().enumerate() {
+            for &j in &items[x + 1..] {
+                if check(i as usize, j as usize) {
+                    let (i, j) = (i.min(j) as usize, i.max(j) as usize);
+                    return Some((i, j));
+                }
+            }
+        }
+    }
+    None
+}
+
+impl EdgeGrid {
+    /// A grid of about one cell per edge over the box `lo..hi`, or `None` for few edges.
+    fn build(edges: &[(DVec2, DVec2)], lo: DVec2, hi: DVec2) -> Option<Self> {
+        if edges.len() <= GRID_EDGES || !lo.is_finite() || !hi.is_finite() {
+            return None;
+        }
+        let span = (hi - lo).max(DVec2::splat(1e-12));
+        let cell = ((span.x * span.y) / edges.len() as f64)
+            .sqrt()
+            .max(span.max_element() / 2048.0);
+        let nx = ((span.x / cell) as usize + 1).min(2048);
+        let ny = ((span.y / cell) as usize + 1).min(2048);
+        let grid = Self {
+            origin: lo,
+            cell,
+            nx,
+            ny,
+            starts: Vec::new(),
+            items: Vec::new(),
+        };
+        let mut counts = vec![0u32; nx * ny + 1];
+        for (a, b) in edges {
+            let (x0, x1, y0, y1) = grid.range(a.min(*b), a.max(*b));
+            for y in y0..=y1 {
+                for x in x0..=x1 {
+                    counts[y * nx + x + 1] += 1;
+                }
+            }
+        }
+        for k in 1..counts.len() {
+            counts[k] += counts[k - 1];
+        }
+        let starts = counts.clone();
+        let mut fill = counts;
+        let mut items = vec![0u32; starts[nx * ny] as usize];
+        for (i, (a, b)) in edges.iter().enumerate() {
+            let (x0, x1, y0, y1) = grid.range(a.min(*b), a.max(*b));
+            for y in y0..=y1 {
+                for x in x0..=x1 {
+                    let k = y * nx + x;
+                    items[fill[k] as usize] = i as u32;
+                    fill[k] += 1;
+                }
+            }
+        }
+        Some(Self {
+            starts,
+            items,
+            ..grid
+        })
+    }
+
+    /// The cells `(x0, x1, y0, y1)` that the box `l..h` covers, clamped to the grid.
+    fn range(&self, l: DVec2, h: DVec2) -> (usize, usize, usize, usize) {
+        let c = |v: f64, n: usize| ((v / self.cell).floor().max(0.0) as usize).min(n - 1);
+        let (l, h) = (l - self.origin, h - self.origin);
+        (
+            c(l.x, self.nx),
+            c(h.x, self.nx),
+            c(l.y, self.ny),
+            c(h.y, self.ny),
+        )
+    }
+
+    fn cell_items(&self, x: usize, y: usize) -> &[u32] {
+        let k = y * self.nx + x;
+        &self.items[self.starts[k] as usize..self.starts[k + 1] as usize]
+    }
+
+    /// Visit the edges in square rings of cells around `p`'s cell until none closer than the
+    /// best found so far can remain (`best` reads it); `p` must lie in the grid's box.
+    fn nearest(&self, p: DVec2, best: impl Fn() -> f64, visit: &mut impl FnMut(usize)) {
+        let (cx, _, cy, _) = self.range(p, p);
+        let reach = self.nx.max(self.ny);
+        for k in 0..=reach {
+            let (x0, x1) = (cx.saturating_sub(k), (cx + k).min(self.nx - 1));
+            let (y0, y1) = (cy.saturating_sub(k), (cy + k).min(self.ny - 1));
+            for y in y0..=y1 {
+                let row = y == cy.wrapping_sub(k) || y == cy + k;
+                for x in x0..=x1 {
+                    if row || x == cx.wrapping_sub(k) || x == cx + k {
+                        self.cell_items(x, y)
+                            .iter()
+                            .for_each(|&i| visit(i as usize));
+                    }
+                }
+            }
+            // Every point within k cells of p's cell has been seen.
+            if best() <= k as f64 * self.cell {
+                return;
+            }
+        }
+    }
+}
