@@ -184,7 +184,9 @@ pub fn max_num(a: f64, b: f64) -> f64 {
 }
 
 /// Surface distance from `q` to the obstacle: `|q - c| - r` for a disc, negative inside;
-/// for a shape, its signed distance minus `radius`.
+/// for a shape, its signed distance minus `radius`. The sign is exact for every obstacle, and
+/// so is the value outside; inside a grown non-convex shape the depth is a bound (the true
+/// depth can be larger in a notch), which no planner relies on.
 #[must_use]
 #[inline]
 pub fn distance_point_circle(q: DVec2, obs: &Obstacle) -> f64 {

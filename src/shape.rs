@@ -411,13 +411,14 @@ impl Shape {
                         ));
                         continue;
                     }
-                    if ring_area(ring) == 0.0 {
+                    let flat = ring
+                        .iter()
+                        .all(|v| cross(ring[1] - ring[0], *v - ring[0]) == 0.0);
+                    if flat || ring_area(ring) == 0.0 && self_crossing(ring).is_none() {
                         out.push(format!(
                             "{what} is degenerate: its vertices enclose no area"
                         ));
-                        continue;
-                    }
-                    if let Some((i, j)) = self_crossing(ring) {
+                    } else if let Some((i, j)) = self_crossing(ring) {
                         out.push(format!(
                             "{what} is not simple: its edges {i} and {j} cross (edge k joins vertices k and k+1)"
                         ));

@@ -33,6 +33,7 @@ const LAYERS: &[&str] = &[
     "vehicle",
     // The planners and their one registry.
     "planners::disc_grid",
+    "planners::corners",
     "planners::shortest",
     "planners::spacetime",
     "planners::rrt",

@@ -16,6 +16,7 @@
 //! Adding a planner: one module here and one entry in [`PLANNERS`] and [`Context::run`].
 
 pub mod apf;
+mod corners;
 mod disc_grid;
 pub mod dynamic;
 pub mod memory;

@@ -36,6 +36,7 @@ use std::f64::consts::{PI, TAU};
 
 use glam::DVec2;
 
+use super::corners::{self, Walls};
 use super::disc_grid::DiscGrid;
 use crate::error::Error;
 use crate::geometry::{distance_point_circle, Bounds, Obstacle};
@@ -76,7 +77,7 @@ impl ShortestPath {
     ) -> bool {
         let margin = 4.0 * HAIR * bounds.size().max_element().max(1.0) + 1e-9 * self.length;
         (disc.center - start).length() + (disc.center - goal).length()
-            - 2.0 * (disc.radius + margin)
+            - 2.0 * (disc.bounding_radius() + margin)
             > self.length + margin
     }
 }
@@ -115,8 +116,9 @@ pub fn shortest_in(
     // strictly positive clearance from the true discs (start or goal within a hair of a disc:
     // the true discs).
     let grown = grown_discs(start, goal, bounds, discs);
-    let discs = grown.as_deref().unwrap_or(discs);
-    timed(|| Lazy::new(start, goal, bounds, discs).solve())
+    let all = grown.as_deref().unwrap_or(discs);
+    let (circles, walls) = corners::split(all, tolerance(bounds));
+    timed(|| Lazy::new(start, goal, bounds, &circles, &walls).solve())
 }
 
 /// The same as [`shortest_in`] with the whole tangent graph built first (every bitangent of
@@ -130,8 +132,9 @@ pub fn shortest_in_eager(
     discs: &[Obstacle],
 ) -> Option<ShortestPath> {
     let grown = grown_discs(start, goal, bounds, discs);
-    let discs = grown.as_deref().unwrap_or(discs);
-    timed(|| Graph::build(start, goal, bounds, discs).solve())
+    let all = grown.as_deref().unwrap_or(discs);
+    let (circles, walls) = corners::split(all, tolerance(bounds));
+    timed(|| Graph::build(start, goal, bounds, &circles, &walls).solve())
 }
 
 /// The discs grown by a hair (see [`shortest_in`]), or `None` when start or goal lies within
@@ -162,6 +165,11 @@ fn timed(f: impl FnOnce() -> Option<ShortestPath>) -> Option<ShortestPath> {
 
 /// Relative growth of the discs for the search (see [`shortest_in`]).
 const HAIR: f64 = 1e-7;
+
+/// How deep a node, segment or arc may touch an obstacle: 1e-9 of the scene size.
+fn tolerance(bounds: &Bounds) -> f64 {
+    1e-9 * bounds.size().max_element().max(1.0)
+}
 
 /// A solved shortest path (`None`: unreachable) as a planner result: `reached` with the
 /// polyline, or `unreachable` with the start alone; `time_ms` is the search's.
@@ -214,6 +222,7 @@ enum Edge {
 
 struct Graph<'a> {
     discs: &'a [Obstacle],
+    walls: &'a Walls,
     bounds: Bounds,
     points: Vec<DVec2>,
     adj: Vec<Vec<(usize, f64, Edge)>>,
@@ -239,10 +248,17 @@ fn rotate(v: DVec2, angle: f64) -> DVec2 {
 }
 
 impl<'a> Graph<'a> {
-    fn build(start: DVec2, goal: DVec2, bounds: &Bounds, discs: &'a [Obstacle]) -> Self {
+    fn build(
+        start: DVec2,
+        goal: DVec2,
+        bounds: &Bounds,
+        discs: &'a [Obstacle],
+        walls: &'a Walls,
+    ) -> Self {
         let scale = bounds.size().max_element().max(1.0);
         let mut g = Self {
             discs,
+            walls,
             bounds: *bounds,
             points: vec![start, goal],
             adj: vec![Vec::new(), Vec::new()],
@@ -311,7 +327,7 @@ impl<'a> Graph<'a> {
         }
         !self.near.any_on_segment(self.discs, p, p, |o| {
             (p - o.center).length() < o.radius - self.tol
-        })
+        }) && self.walls.point_free(p)
     }
 
     /// Add the segment `a`-`b` between nodes `na`, `nb` when it enters no disc (its ends are
@@ -321,7 +337,7 @@ impl<'a> Graph<'a> {
         let blocked = self.near.any_on_segment(self.discs, a, b, |o| {
             segment_distance(a, b, o.center) < o.radius - tol
         });
-        if !blocked {
+        if !blocked && self.walls.segment_free(a, b) {
             let len = (b - a).length();
             self.adj[na].push((nb, len, Edge::Segment));
             self.adj[nb].push((na, len, Edge::Segment));
@@ -341,6 +357,7 @@ impl<'a> Graph<'a> {
             disc_arcs(
                 i,
                 self.discs,
+                self.walls,
                 &self.bounds,
                 self.tol,
                 &nodes,
@@ -394,6 +411,7 @@ impl<'a> Graph<'a> {
 /// length found is the same; the work is that of the discs the search reaches.
 struct Lazy<'a> {
     discs: &'a [Obstacle],
+    walls: &'a Walls,
     bounds: Bounds,
     near: DiscGrid,
     tol: f64,
@@ -415,10 +433,17 @@ struct Lazy<'a> {
 }
 
 impl<'a> Lazy<'a> {
-    fn new(start: DVec2, goal: DVec2, bounds: &Bounds, discs: &'a [Obstacle]) -> Self {
+    fn new(
+        start: DVec2,
+        goal: DVec2,
+        bounds: &Bounds,
+        discs: &'a [Obstacle],
+        walls: &'a Walls,
+    ) -> Self {
         let scale = bounds.size().max_element().max(1.0);
         Self {
             discs,
+            walls,
             bounds: *bounds,
             near: DiscGrid::new(discs),
             tol: 1e-9 * scale,
@@ -444,14 +469,14 @@ impl<'a> Lazy<'a> {
         }
         !self.near.any_at(self.discs, p, |o| {
             (p - o.center).length() < o.radius - self.tol
-        })
+        }) && self.walls.point_free(p)
     }
 
     fn segment_free(&self, a: DVec2, b: DVec2) -> bool {
         let tol = self.tol;
         !self.near.any_on_segment(self.discs, a, b, |o| {
             segment_distance(a, b, o.center) < o.radius - tol
-        })
+        }) && self.walls.segment_free(a, b)
     }
 
     /// A node at `p` on disc `i` with rank `rank` there (the eager insertion order).
@@ -539,6 +564,7 @@ impl<'a> Lazy<'a> {
         disc_arcs(
             i,
             self.discs,
+            self.walls,
             &self.bounds,
             self.tol,
             &nodes,
@@ -630,6 +656,7 @@ impl<'a> Lazy<'a> {
 fn disc_arcs(
     i: usize,
     discs: &[Obstacle],
+    walls: &Walls,
     bounds: &Bounds,
     tol: f64,
     nodes: &[(f64, usize)],
@@ -665,7 +692,10 @@ fn disc_arcs(
             a1 += TAU;
         }
         let sweep = a1 - a0;
-        if sweep < 0.0 || !arc_free(a0, sweep, &blocked) {
+        if sweep < 0.0
+            || !arc_free(a0, sweep, &blocked)
+            || !walls.arc_free(d.center, d.radius, a0, sweep)
+        {
             continue;
         }
         let len = d.radius * sweep;
