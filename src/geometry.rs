@@ -250,6 +250,16 @@ pub fn segment_enters(a: DVec2, b: DVec2, obs: &Obstacle, tol: f64) -> bool {
     }
 }
 
+/// Surface distance from the segment `a`-`b` to the obstacle (at most 0 when they meet; a
+/// disc's is negative inside by how near the centre it passes).
+#[must_use]
+pub fn closest_obstacle_distance(a: DVec2, b: DVec2, obs: &Obstacle) -> f64 {
+    match &obs.shape {
+        None => closest_distance(a, b, obs.center) - obs.radius,
+        Some(s) => s.segment_distance(a - obs.center, b - obs.center) - obs.radius,
+    }
+}
+
 /// Distance from `c` to the segment `a`-`b`.
 #[must_use]
 #[inline]

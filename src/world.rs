@@ -32,11 +32,12 @@ pub fn inflate(obstacles: &[Obstacle], r: f64) -> Vec<Obstacle> {
 /// does not fit between the sides, or starts beyond them, it moves on unreflected.
 #[must_use]
 pub fn position_at(o: &Obstacle, v: DVec2, bounds: &Bounds, t: f64) -> DVec2 {
-    let axis = |c: f64, v: f64, min: f64, max: f64| -> f64 {
+    let (below, above) = extents(o);
+    let axis = |c: f64, v: f64, min: f64, max: f64, k: usize| -> f64 {
         if v == 0.0 || t == 0.0 {
             return c;
         }
-        let (lo, hi) = (min + o.radius, max - o.radius);
+        let (lo, hi) = (min + below[k], max - above[k]);
         let span = hi - lo;
         if span.is_nan() || span <= 0.0 || c < lo || c > hi {
             return c + v * t;
@@ -45,8 +46,8 @@ pub fn position_at(o: &Obstacle, v: DVec2, bounds: &Bounds, t: f64) -> DVec2 {
         lo + if u <= span { u } else { 2.0 * span - u }
     };
     DVec2::new(
-        axis(o.center.x, v.x, bounds.min.x, bounds.max.x),
-        axis(o.center.y, v.y, bounds.min.y, bounds.max.y),
+        axis(o.center.x, v.x, bounds.min.x, bounds.max.x, 0),
+        axis(o.center.y, v.y, bounds.min.y, bounds.max.y, 1),
     )
 }
 
@@ -54,11 +55,12 @@ pub fn position_at(o: &Obstacle, v: DVec2, bounds: &Bounds, t: f64) -> DVec2 {
 /// bounces so far): what a tracking sensor would estimate.
 #[must_use]
 pub fn velocity_at(o: &Obstacle, v: DVec2, bounds: &Bounds, t: f64) -> DVec2 {
-    let axis = |c: f64, v: f64, min: f64, max: f64| -> f64 {
+    let (below, above) = extents(o);
+    let axis = |c: f64, v: f64, min: f64, max: f64, k: usize| -> f64 {
         if v == 0.0 {
             return 0.0;
         }
-        let (lo, hi) = (min + o.radius, max - o.radius);
+        let (lo, hi) = (min + below[k], max - above[k]);
         let span = hi - lo;
         if span.is_nan() || span <= 0.0 || c < lo || c > hi {
             return v;
@@ -71,9 +73,20 @@ pub fn velocity_at(o: &Obstacle, v: DVec2, bounds: &Bounds, t: f64) -> DVec2 {
         }
     };
     DVec2::new(
-        axis(o.center.x, v.x, bounds.min.x, bounds.max.x),
-        axis(o.center.y, v.y, bounds.min.y, bounds.max.y),
+        axis(o.center.x, v.x, bounds.min.x, bounds.max.x, 0),
+        axis(o.center.y, v.y, bounds.min.y, bounds.max.y, 1),
     )
+}
+
+/// How far the obstacle reaches below and above its anchor on each axis (`[x, y]`): a disc's
+/// radius both ways; a shape's grown bounding box (it bounces when that box meets a side).
+fn extents(o: &Obstacle) -> ([f64; 2], [f64; 2]) {
+    if o.is_disc() {
+        return ([o.radius; 2], [o.radius; 2]);
+    }
+    let (lo, hi) = o.bbox();
+    let (b, a) = (o.center - lo, hi - o.center);
+    ([b.x, b.y], [a.x, a.y])
 }
 
 /// How the discs move: one velocity per disc (or none), and one keyframed trajectory per disc
@@ -267,7 +280,14 @@ pub fn lidar_scan(q: DVec2, discs: &[Obstacle], params: &Params, step: u64) -> V
         let dir = DVec2::new(libm::cos(a), libm::sin(a));
         let mut best = f64::INFINITY;
         for o in &near {
-            if let Some(s) = ray_circle(q, dir, o) {
+            let hit = if o.is_disc() {
+                ray_circle(q, dir, o)
+            } else {
+                // A segment as long as the range, or past the whole shape when it is longer.
+                let far = (o.center - q).length() + o.bounding_radius() + 1.0;
+                crate::geometry::segment_circle_entry(q, q + dir * range.min(far), o)
+            };
+            if let Some(s) = hit {
                 best = best.min(s);
             }
         }

@@ -194,7 +194,10 @@ fn segment_tests_and_entry_match_a_dense_walk() {
             let enters = segment_enters(a, b, &o, 1e-9);
             // The walk's spacing is under 4e-3 m: away from that margin the answer is known.
             if deepest < -1e-2 {
-                assert!(enters, "{list}: {a}-{b} goes {deepest} deep, enters said no");
+                assert!(
+                    enters,
+                    "{list}: {a}-{b} goes {deepest} deep, enters said no"
+                );
             }
             let len = (b - a).length();
             let entry = segment_circle_entry(a, b, &o);
@@ -218,7 +221,10 @@ fn segment_tests_and_entry_match_a_dense_walk() {
                         );
                     }
                     if deepest > 1e-2 {
-                        assert!(!enters, "{list}: {a}-{b} stays {deepest} away, enters said yes");
+                        assert!(
+                            !enters,
+                            "{list}: {a}-{b} stays {deepest} away, enters said yes"
+                        );
                     }
                 }
             }
@@ -312,11 +318,13 @@ fn the_shortest_path_among_polygons_is_the_visibility_graphs() {
             })
             .collect();
         let obs = obstacles(json!(list));
-        let (start, goal) = (DVec2::new(-9.0, rng.gen_range(-9.0..9.0)), DVec2::new(9.0, 8.5));
-        if obs
-            .iter()
-            .any(|o| distance_point_circle(start, o) <= 0.01 || distance_point_circle(goal, o) <= 0.01)
-        {
+        let (start, goal) = (
+            DVec2::new(-9.0, rng.gen_range(-9.0..9.0)),
+            DVec2::new(9.0, 8.5),
+        );
+        if obs.iter().any(|o| {
+            distance_point_circle(start, o) <= 0.01 || distance_point_circle(goal, o) <= 0.01
+        }) {
             continue;
         }
         let edges: Vec<Vec<(DVec2, DVec2)>> = obs.iter().map(edges_of).collect();
@@ -387,10 +395,9 @@ fn grown_shapes_are_searched_the_same_lazily_and_eagerly_and_kept_clear() {
             0.6,
         ));
         let (start, goal) = (DVec2::new(-9.5, -9.5), DVec2::new(9.5, 9.5));
-        if obs
-            .iter()
-            .any(|o| distance_point_circle(start, o) <= 0.01 || distance_point_circle(goal, o) <= 0.01)
-        {
+        if obs.iter().any(|o| {
+            distance_point_circle(start, o) <= 0.01 || distance_point_circle(goal, o) <= 0.01
+        }) {
             continue;
         }
         let got = shortest_in(start, goal, &bounds, &obs);
@@ -444,7 +451,10 @@ fn every_shape_round_trips_through_the_file_format() {
     }
     let out: serde_json::Value = serde_json::from_str(&s.to_json()).unwrap();
     assert_eq!(out["obstacles"][1]["box"]["yaw"], json!(0.3));
-    assert!(out["obstacles"][2]["box"].get("yaw").is_none(), "yaw 0 is left out");
+    assert!(
+        out["obstacles"][2]["box"].get("yaw").is_none(),
+        "yaw 0 is left out"
+    );
     assert_eq!(out["obstacles"][3]["wall"]["to"], json!([8.0, 10.0]));
     assert_eq!(out["obstacles"][5]["velocity"], json!([0.5, 0.0]));
 }
@@ -454,17 +464,44 @@ fn bad_shapes_get_an_error_that_names_the_obstacle() {
     let cases = [
         (json!({"box": {"center": [5, 5], "size": [0, 1]}}), "size"),
         (json!({"box": {"center": [5, 5], "size": [-1, 1]}}), "size"),
-        (json!({"wall": {"from": [2, 2], "to": [6, 2], "thickness": 0}}), "thickness"),
-        (json!({"wall": {"from": [2, 2], "to": [2, 2], "thickness": 0.1}}), "wall"),
+        (
+            json!({"wall": {"from": [2, 2], "to": [6, 2], "thickness": 0}}),
+            "thickness",
+        ),
+        (
+            json!({"wall": {"from": [2, 2], "to": [2, 2], "thickness": 0.1}}),
+            "wall",
+        ),
         (json!({"polygon": [[1, 1], [3, 1]]}), "3"),
         (json!({"polygon": [[1, 1], [3, 1], [5, 1]]}), "area"),
-        (json!({"polygon": [[10, 10], [14, 14], [14, 10], [10, 14]]}), "cross"),
-        (json!({"polygon": [[10, 10], [14, 10], [14, 14]], "holes": [[[0, 0], [1, 0], [1, 1]]]}), "hole"),
-        (json!({"box": {"center": [5, 5], "size": [1, 1]}, "radius": 1}), "exactly one"),
-        (json!({"center": [5, 5], "radius": 1, "polygon": [[1, 1], [3, 1], [2, 3]]}), "exactly one"),
-        (json!({"box": {"center": [1e12, 5], "size": [1, 1]}}), "obstacles[0]"),
-        (json!({"box": {"center": [1.5, 1.5], "size": [2, 2]}}), "start"),
-        (json!({"wall": {"from": [0, 19], "to": [20, 19], "thickness": 0.5}}), "goal"),
+        (
+            json!({"polygon": [[10, 10], [14, 14], [14, 10], [10, 14]]}),
+            "cross",
+        ),
+        (
+            json!({"polygon": [[10, 10], [14, 10], [14, 14]], "holes": [[[0, 0], [1, 0], [1, 1]]]}),
+            "hole",
+        ),
+        (
+            json!({"box": {"center": [5, 5], "size": [1, 1]}, "radius": 1}),
+            "exactly one",
+        ),
+        (
+            json!({"center": [5, 5], "radius": 1, "polygon": [[1, 1], [3, 1], [2, 3]]}),
+            "exactly one",
+        ),
+        (
+            json!({"box": {"center": [1e12, 5], "size": [1, 1]}}),
+            "obstacles[0]",
+        ),
+        (
+            json!({"box": {"center": [1.5, 1.5], "size": [2, 2]}}),
+            "start",
+        ),
+        (
+            json!({"wall": {"from": [0, 19], "to": [20, 19], "thickness": 0.5}}),
+            "goal",
+        ),
     ];
     for (obstacle, word) in cases {
         let text = json!({"bounds": [0, 0, 20, 20], "start": [1, 1], "goal": [19, 19],
@@ -487,6 +524,137 @@ fn bad_shapes_get_an_error_that_names_the_obstacle() {
     )
     .unwrap();
     s.obstacles[0] = s.obstacles[0].at(DVec2::new(f64::NAN, 5.0));
-    let err = s.validate().expect_err("a NaN anchor is refused").to_string();
+    let err = s
+        .validate()
+        .expect_err("a NaN anchor is refused")
+        .to_string();
     assert!(err.contains("obstacles[0]"), "{err}");
+}
+
+fn scene(obstacles: serde_json::Value, start: [f64; 2], goal: [f64; 2]) -> Scenario {
+    Scenario::from_json(
+        &json!({"bounds": [0, 0, 20, 20], "start": start, "goal": goal, "obstacles": obstacles})
+            .to_string(),
+    )
+    .expect("the test scene loads")
+}
+
+#[test]
+fn the_shortest_way_round_a_box_is_its_corners() {
+    use apf::planners::{run, Planner};
+    // From (0.5, 5) to (9.5, 5) past a 2 x 2 box at (5, 5): over the corners (4, 6) and (6, 6).
+    let s = Scenario::from_json(
+        &json!({"bounds": [0, 0, 10, 10], "start": [0.5, 5], "goal": [9.5, 5],
+            "obstacles": [{"box": {"center": [5, 5], "size": [2, 2]}}]})
+        .to_string(),
+    )
+    .unwrap();
+    let want = 2.0 * (3.5f64 * 3.5 + 1.0).sqrt() + 2.0;
+    let r = run(&s, Planner::Shortest, None, 0).unwrap().result;
+    let len = r.metrics.length;
+    assert!(
+        (len - want).abs() < 1e-4,
+        "shortest round the box: {len} m, expected {want} m"
+    );
+    assert!(
+        r.metrics.strict_success,
+        "the yardstick's own path is clear"
+    );
+}
+
+#[test]
+fn every_planner_is_honest_in_a_room_with_a_doorway() {
+    use apf::planners::{run, Planner};
+    let s = scene(
+        json!([
+            {"wall": {"from": [0, 10], "to": [8, 10], "thickness": 0.2}},
+            {"wall": {"from": [10, 10], "to": [20, 10], "thickness": 0.2}},
+            {"box": {"center": [5, 5], "size": [2, 1], "yaw": 0.5}},
+            {"polygon": [[12, 13], [15, 13], [15, 16], [14, 14]]},
+            {"center": [15, 5], "radius": 1}
+        ]),
+        [2.0, 2.0],
+        [18.0, 18.0],
+    );
+    let shortest = run(&s, Planner::Shortest, None, 0).unwrap().result;
+    let yard = shortest.metrics.length;
+    // Through the doorway (8..10 on y = 10): longer than the straight line, well under a detour.
+    assert!(
+        yard > 22.7 && yard < 23.5,
+        "the doorway route is {yard} m, expected 22.7-23.5 m"
+    );
+    for planner in [
+        Planner::Traditional,
+        Planner::Improved,
+        Planner::Rrt,
+        Planner::Robust,
+        Planner::Guided,
+        Planner::Shortest,
+        Planner::Spacetime,
+    ] {
+        let r = run(&s, planner, None, 0).unwrap().result;
+        let m = &r.metrics;
+        // Whatever a planner claims, the flags are measured against the real shapes: a path
+        // that crosses a wall is never a strict success.
+        let crosses = r.path.windows(2).any(|w| {
+            s.obstacles
+                .iter()
+                .any(|o| segment_enters(w[0], w[1], o, 1e-6))
+        });
+        assert!(
+            !(m.strict_success && crosses),
+            "{planner:?} reports a strict success through a wall"
+        );
+        if matches!(
+            planner,
+            Planner::Rrt
+                | Planner::Robust
+                | Planner::Guided
+                | Planner::Shortest
+                | Planner::Spacetime
+        ) {
+            assert!(
+                m.strict_success,
+                "{planner:?} should pass the doorway: {:?}",
+                r.outcome
+            );
+            let ratio = m.length_ratio.expect("a ratio against the yardstick");
+            assert!(
+                ratio >= 1.0 - 1e-6,
+                "{planner:?} shorter than the yardstick: {ratio}"
+            );
+        }
+    }
+}
+
+#[test]
+fn a_lidar_sees_a_wall_and_a_moving_box_bounces_at_its_edge() {
+    let s = scene(
+        json!([{"wall": {"from": [12, 0], "to": [12, 20], "thickness": 0.2}}]),
+        [1.0, 1.0],
+        [19.0, 19.0],
+    );
+    let mut p = s.params.clone();
+    p.lidar_beams = 4;
+    p.sensing_radius = 8.0;
+    let hits = apf::world::lidar_scan(DVec2::new(6.0, 10.0), &s.obstacles, &p, 0);
+    // Beam 0 looks along +x: it meets the wall's face at x = 11.9.
+    assert!(
+        hits.iter()
+            .any(|h| (h.x - 11.9).abs() < 1e-9 && (h.y - 10.0).abs() < 1e-9),
+        "expected a hit at (11.9, 10), got {hits:?}"
+    );
+    let o = obstacles(json!([{"box": {"center": [5, 5], "size": [2, 1]}}])).remove(0);
+    let b = apf::geometry::Bounds {
+        min: DVec2::ZERO,
+        max: DVec2::new(10.0, 10.0),
+    };
+    // Moving +x at 1 m/s, its right edge (x + 1) meets x = 10 at t = 4 and it comes back.
+    let at = |t: f64| apf::world::position_at(&o, DVec2::new(1.0, 0.0), &b, t);
+    assert!((at(4.0).x - 9.0).abs() < 1e-9, "at t = 4: {}", at(4.0));
+    assert!(
+        (at(6.0).x - 7.0).abs() < 1e-9,
+        "at t = 6 it is back at 7: {}",
+        at(6.0)
+    );
 }

@@ -96,9 +96,9 @@ impl Walls {
     /// `p` is not deeper than the tolerance inside any shape.
     pub(crate) fn point_free(&self, p: DVec2) -> bool {
         self.is_empty()
-            || !self.grid.any_at(&self.shapes, p, |o| {
-                distance_point_circle(p, o) < -self.tol
-            })
+            || !self
+                .grid
+                .any_at(&self.shapes, p, |o| distance_point_circle(p, o) < -self.tol)
     }
 
     /// The segment `a`-`b` enters no shape deeper than the tolerance.
@@ -162,7 +162,11 @@ fn crossings(c: DVec2, r: f64, o: &Obstacle) -> Vec<f64> {
             continue;
         }
         let n = d.perp() / len;
-        let offsets: &[f64] = if grow > 0.0 { &[0.0, 1.0, -1.0] } else { &[0.0] };
+        let offsets: &[f64] = if grow > 0.0 {
+            &[0.0, 1.0, -1.0]
+        } else {
+            &[0.0]
+        };
         for &s in offsets {
             let (p, q) = (a + n * (s * grow), b + n * (s * grow));
             for t in circle_segment(c, r, p, q) {
@@ -253,7 +257,11 @@ mod tests {
         );
         let mut out = Vec::new();
         corner_discs(&framed, &mut out);
-        assert_eq!(out.len(), 4, "only the outer corners face the free side: {out:?}");
+        assert_eq!(
+            out.len(),
+            4,
+            "only the outer corners face the free side: {out:?}"
+        );
     }
 
     #[test]
@@ -264,7 +272,13 @@ mod tests {
         let c = DVec2::new(6.0, 6.0);
         assert!(walls.arc_free(c, 0.5, 0.0, std::f64::consts::FRAC_PI_2));
         assert!(walls.arc_free(c, 0.5, std::f64::consts::FRAC_PI_2, -0.3));
-        assert!(!walls.arc_free(c, 0.5, 0.0, -0.3), "below 0 the arc is inside");
-        assert!(!walls.arc_free(c, 0.5, 1.0, 1.0), "past pi/2 the arc is inside");
+        assert!(
+            !walls.arc_free(c, 0.5, 0.0, -0.3),
+            "below 0 the arc is inside"
+        );
+        assert!(
+            !walls.arc_free(c, 0.5, 1.0, 1.0),
+            "past pi/2 the arc is inside"
+        );
     }
 }

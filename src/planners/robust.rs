@@ -26,7 +26,10 @@
 use glam::DVec2;
 
 use crate::field::FieldKind;
-use crate::geometry::{distance_point_circle, segment_circle_entry, Bounds, Obstacle};
+use crate::geometry::{
+    distance_point_circle, gradient_point_circle, segment_circle_entry, segment_enters, Bounds,
+    Obstacle,
+};
 use crate::params::{Improvements, Params};
 use crate::planners::apf::{place_subgoal, unit_direction};
 use crate::planners::memory::{cell_size, Grid};
@@ -114,12 +117,19 @@ impl World<'_> {
         let mut best: Option<(f64, usize)> = None;
         for &i in known {
             let o = &self.discs[i];
-            let shrunk = o.grown((o.radius - SURFACE_TOL).max(0.0) - o.radius);
-            // A point obstacle can only be touched, never entered.
-            if o.radius == 0.0 {
-                continue;
-            }
-            if let Some(s) = segment_circle_entry(a, b, &shrunk) {
+            let hit = if o.is_disc() {
+                // A point obstacle can only be touched, never entered.
+                if o.radius == 0.0 {
+                    continue;
+                }
+                let shrunk = o.grown((o.radius - SURFACE_TOL).max(0.0) - o.radius);
+                segment_circle_entry(a, b, &shrunk)
+            } else {
+                // A shape (ours, issue 34): touching is allowed, entering is a hit.
+                segment_enters(a, b, o, SURFACE_TOL)
+                    .then(|| segment_circle_entry(a, b, o).unwrap_or(0.0))
+            };
+            if let Some(s) = hit {
                 if best.map_or(true, |(t, _)| s < t) {
                     best = Some((s, i));
                 }
@@ -204,6 +214,9 @@ impl World<'_> {
     /// along it.
     fn tangent_dirs(&self, q: DVec2, i: usize) -> [(DVec2, f64); 2] {
         let o = &self.discs[i];
+        if !o.is_disc() {
+            return shape_tangents(q, o);
+        }
         let v = o.center - q;
         let d = v.length();
         if d == 0.0 {
@@ -273,7 +286,8 @@ impl World<'_> {
         // pocket tests is the best one, so most candidates are never tested.
         let mut cands: Vec<(f64, usize, usize, DVec2, f64)> = Vec::with_capacity(2 * known.len());
         for (bi, &i) in known.iter().enumerate() {
-            if self.discs[i].radius == 0.0 || only.is_some_and(|b| blob[bi] != b) {
+            let point = self.discs[i].is_disc() && self.discs[i].radius == 0.0;
+            if point || only.is_some_and(|b| blob[bi] != b) {
                 continue;
             }
             for (k, (dir, len)) in self.tangent_dirs(q, i).into_iter().enumerate() {
@@ -322,7 +336,7 @@ impl World<'_> {
         for a in 0..known.len() {
             for b in a + 1..known.len() {
                 let (p, r) = (&self.discs[known[a]], &self.discs[known[b]]);
-                if (p.center - r.center).length() < p.radius + r.radius {
+                if overlapping(p, r) {
                     let (ra, rb) = (root(&mut label, a), root(&mut label, b));
                     label[ra.max(rb)] = ra.min(rb);
                 }
@@ -370,6 +384,14 @@ impl World<'_> {
         for _ in 0..8 {
             let dir = if let Some(n) = wall {
                 along_wall(n, hand)
+            } else if let Some(i) = disc.filter(|&i| !self.discs[i].is_disc()) {
+                // Along a shape's outline (ours, issue 34): the level set's direction, turned
+                // away from the outline until the step is free (a concave corner ahead).
+                let (dir, free) = self.along_shape(q, i, hand, delta, known);
+                if free {
+                    return Some((dir, disc, wall));
+                }
+                dir
             } else if let Some(i) = disc {
                 let [right, left] = self.tangent_dirs(q, i);
                 match hand {
@@ -416,6 +438,37 @@ impl World<'_> {
         None
     }
 
+    /// The direction along shape `i`'s outline at `q` keeping it on `hand` (the level set of its
+    /// distance), turned outward by up to 90 degrees until a step of `delta` is free of it;
+    /// whether that step is free of every known obstacle.
+    fn along_shape(
+        &self,
+        q: DVec2,
+        i: usize,
+        hand: Hand,
+        delta: f64,
+        known: &[usize],
+    ) -> (DVec2, bool) {
+        let o = &self.discs[i];
+        let mut g = gradient_point_circle(q, o);
+        if g == DVec2::ZERO {
+            g = (q - o.nearest_point(q)).normalize_or(DVec2::X);
+        }
+        let along = match hand {
+            Hand::Right => DVec2::new(g.y, -g.x),
+            Hand::Left => DVec2::new(-g.y, g.x),
+        };
+        for k in 0..=8 {
+            let a = f64::from(k) * std::f64::consts::FRAC_PI_2 / 8.0;
+            let dir = along * a.cos() + g * a.sin();
+            let b = q + dir * delta;
+            if !segment_enters(q, b, o, SURFACE_TOL) {
+                return (dir, self.first_hit(q, b, known).is_none());
+            }
+        }
+        (g, false)
+    }
+
     /// How close to the goal a free ray from `q` gets (TangentBug's `d_reach`).
     fn d_reach(&self, q: DVec2, known: &[usize]) -> f64 {
         let to = self.goal - q;
@@ -432,6 +485,83 @@ impl World<'_> {
         }
         dist - free
     }
+}
+
+/// Whether two obstacles overlap (a blob): for discs, centres closer than the radii's sum.
+fn overlapping(p: &Obstacle, r: &Obstacle) -> bool {
+    if p.is_disc() && r.is_disc() {
+        return (p.center - r.center).length() < p.radius + r.radius;
+    }
+    let ((plo, phi), (rlo, rhi)) = (p.bbox(), r.bbox());
+    if plo.x > rhi.x || plo.y > rhi.y || rlo.x > phi.x || rlo.y > phi.y {
+        return false;
+    }
+    let (shape, other) = if p.is_disc() { (r, p) } else { (p, r) };
+    let Some(s) = shape.shape.as_deref() else {
+        return false;
+    };
+    match &other.shape {
+        None => distance_point_circle(other.center, shape) < other.radius,
+        Some(t) => {
+            t.edges().iter().any(|(a, b)| {
+                let (a, b) = (
+                    other.center + *a - shape.center,
+                    other.center + *b - shape.center,
+                );
+                s.segment_distance(a, b) < shape.radius + other.radius
+            }) || t
+                .edges()
+                .first()
+                .is_some_and(|e| s.contains(other.center + e.0 - shape.center))
+        }
+    }
+}
+
+/// The two tangent directions from `q` to a shape grown by its radius `(shape on the right,
+/// shape on the left)` with the distances to the tangent points: the extreme directions of
+/// its corners (each widened by the radius) seen from `q`. When the shape surrounds `q` by
+/// half a turn or more (a pocket, a room around it) or `q` is on it, the two directions
+/// along its outline.
+fn shape_tangents(q: DVec2, o: &Obstacle) -> [(DVec2, f64); 2] {
+    let along = || {
+        let g = gradient_point_circle(q, o);
+        let g = if g == DVec2::ZERO { DVec2::X } else { g };
+        [(DVec2::new(g.y, -g.x), 0.0), (DVec2::new(-g.y, g.x), 0.0)]
+    };
+    let Some(s) = &o.shape else {
+        return along();
+    };
+    if distance_point_circle(q, o) <= 0.0 {
+        return along();
+    }
+    let u = (o.nearest_point(q) - q).normalize_or(DVec2::X);
+    let perp = DVec2::new(-u.y, u.x);
+    // (angle from u, distance to the tangent point) of the most counter-clockwise and the
+    // most clockwise corner.
+    let (mut ccw, mut cw) = ((f64::NEG_INFINITY, 0.0), (f64::INFINITY, 0.0));
+    for (a, _) in s.edges() {
+        let v = o.center + *a - q;
+        let d = v.length();
+        if d <= o.radius {
+            return along();
+        }
+        let angle = v.dot(perp).atan2(v.dot(u));
+        let widen = (o.radius / d).asin();
+        let len = (d * d - o.radius * o.radius).sqrt();
+        if angle + widen > ccw.0 {
+            ccw = (angle + widen, len);
+        }
+        if angle - widen < cw.0 {
+            cw = (angle - widen, len);
+        }
+    }
+    if ccw.0 - cw.0 >= std::f64::consts::PI
+        || ccw.0.abs().max(cw.0.abs()) >= 0.95 * std::f64::consts::PI
+    {
+        return along();
+    }
+    let turn = |a: f64| u * a.cos() + perp * a.sin();
+    [(turn(ccw.0), ccw.1), (turn(cw.0), cw.1)]
 }
 
 /// Outward normals of the bounds' sides within `reach` of `q` (or beyond them).
@@ -1017,7 +1147,7 @@ impl Policy for Extended<'_> {
                 let mut here = (q - goal).length();
                 if let Some(i) = *disc {
                     let o = &self.w.discs[i];
-                    here = here.min(((goal - o.center).length() - o.radius).max(0.0));
+                    here = here.min(distance_point_circle(goal, o).max(0.0));
                 }
                 *d_followed = d_followed.min(here);
                 // Leave rule (TangentBug): a free ray gets closer than the boundary did.

@@ -247,6 +247,17 @@ pub fn judge_over_time(m: &mut Metrics, path: &[DVec2], times: &[f64], d: &Drive
             let now = at(t0 + (t1 - t0) * s);
             let (p0, p1) = (a.lerp(b, s0), a.lerp(b, s));
             for (o0, o1) in prev.iter().zip(&now) {
+                if !o1.is_disc() {
+                    // A shape moves by translation: the vehicle's motion relative to it, as a
+                    // segment against the shape where it is at the piece's end.
+                    let a = p0 + (o1.center - o0.center);
+                    clearance =
+                        clearance.min(crate::geometry::closest_obstacle_distance(a, p1, o1));
+                    if crate::geometry::segment_enters(a, p1, o1, TOUCH_TOLERANCE) {
+                        clear = false;
+                    }
+                    continue;
+                }
                 // Relative motion of the vehicle against the disc, straight within the piece.
                 let r0 = p0 - o0.center;
                 let w = (p1 - p0) - (o1.center - o0.center);
