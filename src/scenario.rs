@@ -242,7 +242,8 @@ impl ObstacleFile {
                 Shape::new(Spec::Wall {
                     half: w.to - mid,
                     thickness: w.thickness,
-                }),
+                })
+                .with_source(mid, vec![vec![w.from, w.to]]),
             ));
         }
         let outer = self.polygon.as_deref().unwrap_or_default();
@@ -251,9 +252,12 @@ impl ObstacleFile {
             |r: &[[f64; 2]]| -> Vec<DVec2> { r.iter().map(|p| DVec2::from(*p) - anchor).collect() };
         let mut rings = vec![ring(outer)];
         rings.extend(self.holes.iter().flatten().map(|h| ring(h)));
+        let abs = |r: &[[f64; 2]]| -> Vec<DVec2> { r.iter().map(|p| DVec2::from(*p)).collect() };
+        let mut written = vec![abs(outer)];
+        written.extend(self.holes.iter().flatten().map(|h| abs(h)));
         Ok(Obstacle::shaped(
             anchor,
-            Shape::new(Spec::Polygon { rings }),
+            Shape::new(Spec::Polygon { rings }).with_source(anchor, written),
         ))
     }
 
@@ -267,6 +271,8 @@ impl ObstacleFile {
             };
         };
         let c = o.center;
+        // Unmoved: the file's own numbers (anchor-relative ones would round differently).
+        let source = shape.source().filter(|(at, _)| *at == c).map(|s| &s.1);
         match &shape.spec {
             Spec::Box { size, yaw } => Self {
                 rect: Some(BoxFile {
@@ -276,19 +282,34 @@ impl ObstacleFile {
                 }),
                 ..Self::default()
             },
-            Spec::Wall { half, thickness } => Self {
-                wall: Some(WallFile {
-                    from: c - *half,
-                    to: c + *half,
-                    thickness: *thickness,
-                }),
-                ..Self::default()
-            },
-            Spec::Polygon { rings } => {
-                let abs = |r: &Vec<DVec2>| r.iter().map(|p| (*p + c).to_array()).collect();
+            Spec::Wall { half, thickness } => {
+                let (from, to) = match source.and_then(|s| s.first()) {
+                    Some(ends) if ends.len() == 2 => (ends[0], ends[1]),
+                    _ => (c - *half, c + *half),
+                };
                 Self {
-                    polygon: rings.first().map(abs),
-                    holes: (rings.len() > 1).then(|| rings[1..].iter().map(abs).collect()),
+                    wall: Some(WallFile {
+                        from,
+                        to,
+                        thickness: *thickness,
+                    }),
+                    ..Self::default()
+                }
+            }
+            Spec::Polygon { rings } => {
+                let written: Vec<Vec<[f64; 2]>> = match source {
+                    Some(s) => s
+                        .iter()
+                        .map(|r| r.iter().map(|p| p.to_array()).collect())
+                        .collect(),
+                    None => rings
+                        .iter()
+                        .map(|r| r.iter().map(|p| (*p + c).to_array()).collect())
+                        .collect(),
+                };
+                Self {
+                    polygon: written.first().cloned(),
+                    holes: (written.len() > 1).then(|| written[1..].to_vec()),
                     ..Self::default()
                 }
             }

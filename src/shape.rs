@@ -65,6 +65,9 @@ pub struct Shape {
     lo: DVec2,
     hi: DVec2,
     grid: Option<EdgeGrid>,
+    /// The anchor and the points as the file wrote them (a wall's ends, a polygon's rings in
+    /// scene coordinates), so an unmoved shape is written back digit for digit.
+    source: Option<(DVec2, Vec<Vec<DVec2>>)>,
 }
 
 /// Distance from `p` to the segment `a`-`b` and the nearest point on it.
@@ -189,7 +192,21 @@ impl Shape {
             lo,
             hi,
             grid,
+            source: None,
         }
+    }
+
+    /// The same shape remembering the file's own numbers for `anchor` (see `source`).
+    #[must_use]
+    pub fn with_source(mut self, anchor: DVec2, points: Vec<Vec<DVec2>>) -> Self {
+        self.source = Some((anchor, points));
+        self
+    }
+
+    /// The anchor and points the file gave, if any.
+    #[must_use]
+    pub fn source(&self) -> Option<&(DVec2, Vec<Vec<DVec2>>)> {
+        self.source.as_ref()
     }
 
     /// The rings (outer first), relative to the anchor.

@@ -634,7 +634,7 @@ fn a_lidar_sees_a_wall_and_a_moving_box_bounces_at_its_edge() {
         [1.0, 1.0],
         [19.0, 19.0],
     );
-    let mut p = s.params.clone();
+    let mut p = s.params;
     p.lidar_beams = 4;
     p.sensing_radius = 8.0;
     let hits = apf::world::lidar_scan(DVec2::new(6.0, 10.0), &s.obstacles, &p, 0);
@@ -656,5 +656,19 @@ fn a_lidar_sees_a_wall_and_a_moving_box_bounces_at_its_edge() {
         (at(6.0).x - 7.0).abs() < 1e-9,
         "at t = 6 it is back at 7: {}",
         at(6.0)
+    );
+}
+
+#[test]
+fn a_shape_is_written_back_digit_for_digit() {
+    let obstacles = json!([
+        {"polygon": [[0.1, 0.7], [3.3, 0.2], [2.9, 4.1]]},
+        {"wall": {"from": [0.3, 10.7], "to": [5.1, 12.3], "thickness": 0.15}}
+    ]);
+    let s = scene(obstacles.clone(), [10.0, 1.0], [19.0, 19.0]);
+    let out: serde_json::Value = serde_json::from_str(&s.to_json()).unwrap();
+    assert_eq!(
+        out["obstacles"], obstacles,
+        "an unmoved shape keeps the file's numbers"
     );
 }

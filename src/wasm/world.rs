@@ -179,6 +179,17 @@ impl World {
     #[wasm_bindgen(js_name = resizeObstacle)]
     pub fn resize_obstacle(&mut self, index: usize, radius: f64) -> Result<(), JsError> {
         self.check_index(index).map_err(js_err)?;
+        let o = &self.scenario.obstacles[index];
+        if !o.is_disc() {
+            // Ours (issue 34): a shape's growth is not part of the file, so a resize would be
+            // lost on export; its size is edited in the file for now.
+            return Err(js_err(Error::Invalid(format!(
+                "obstacle {} is a {}: the page resizes discs only (edit a shape's size in the \
+                 scenario file: Export, edit, Import)",
+                index + 1,
+                crate::scenario::kind_name(o)
+            ))));
+        }
         self.apply(|s| s.obstacles[index].radius = radius)
     }
 
@@ -194,7 +205,7 @@ impl World {
                     limit: limits::MAX_OBSTACLES,
                 });
             }
-            s.obstacles.push(Obstacle { center: c, radius });
+            s.obstacles.push(Obstacle::disc(c, radius));
             if !s.velocities.is_empty() {
                 s.velocities.push(DVec2::ZERO);
             }

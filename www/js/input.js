@@ -2,6 +2,7 @@
 // its offset, the move waiting to be applied). Every edit goes through the model World
 // (`edit`) and then `app.changed()`; `app` (given to setupInput) also repaints and updates
 // the selection box.
+import { gap, anchorOf, rings } from './shapes.js';
 import { $ } from './dom.js';
 import { model, ui, edit } from './model.js';
 import { canvasState } from './render.js';
@@ -47,8 +48,8 @@ export function hitTest([x, y], pointerType = 'mouse', view = canvasState.view) 
   let bestGap = Infinity;
   for (let i = 0; i < drawn.length; i++) {
     const o = drawn[i];
-    const gap = Math.hypot(o.center[0] - x, o.center[1] - y) - o.radius;
-    if (gap <= tol && gap < bestGap) { best = i; bestGap = gap; }
+    const g = gap(o, x, y);
+    if (g <= tol && g < bestGap) { best = i; bestGap = g; }
   }
   // Start and goal (small point handles) come first, the nearer of the two.
   if (handle) return handle;
@@ -183,10 +184,10 @@ export function attachInput(c) {
     }
     if (hit) {
       const lf = canvasState.lastFrame;
-      const drawnAt = hit.kind === 'obstacle' && lf ? lf.scene.obstacles[hit.index].center : null;
-      const at = hit.kind === 'obstacle' ? (drawnAt ?? model.scene.obstacles[hit.index].center) : model.scene[hit.kind];
+      const drawnAt = hit.kind === 'obstacle' && lf ? anchorOf(lf.scene.obstacles[hit.index]) : null;
+      const at = hit.kind === 'obstacle' ? (drawnAt ?? anchorOf(model.scene.obstacles[hit.index])) : model.scene[hit.kind];
       // A moving obstacle is dragged where it is drawn; the scene keeps its position at t = 0.
-      const base = hit.kind === 'obstacle' ? model.scene.obstacles[hit.index].center : at;
+      const base = hit.kind === 'obstacle' ? anchorOf(model.scene.obstacles[hit.index]) : at;
       drag = { ...hit, offset: [p[0] - at[0] + (at[0] - base[0]), p[1] - at[1] + (at[1] - base[1])], pending: null, movedAt: 0 };
       c.setPointerCapture(ev.pointerId);
       ev.preventDefault();
@@ -251,7 +252,8 @@ export function attachInput(c) {
   });
   c.addEventListener('wheel', (ev) => {
     const hit = hitTest(eventWorld(ev, c), 'mouse', viewOf(c));
-    if (!hit || hit.kind !== 'obstacle') {
+    // A box, wall or polygon is not resized by the wheel (its size is in the file): zoom.
+    if (!hit || hit.kind !== 'obstacle' || rings(model.scene.obstacles[hit.index])) {
       // Ours: the wheel over the map (not over an obstacle) zooms about the pointer.
       ev.preventDefault();
       const rect = c.getBoundingClientRect();
@@ -294,7 +296,7 @@ function onKey(ev) {
   const d = ev.shiftKey ? 1 : 0.1;
   const moves = { ArrowLeft: [-d, 0], ArrowRight: [d, 0], ArrowUp: [0, d], ArrowDown: [0, -d] };
   if (moves[ev.key]) {
-    const at = sel.kind === 'obstacle' ? model.scene.obstacles[sel.index].center : model.scene[sel.kind];
+    const at = sel.kind === 'obstacle' ? anchorOf(model.scene.obstacles[sel.index]) : model.scene[sel.kind];
     if (moveSelected(sel.kind, sel.index, [at[0] + moves[ev.key][0], at[1] + moves[ev.key][1]])) app.changed();
     ev.preventDefault();
   } else if (sel.kind === 'obstacle' && (ev.key === '+' || ev.key === '=' || ev.key === '-')) {

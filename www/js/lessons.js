@@ -16,6 +16,7 @@
 // A step with `predict` hides the run (path, events, outcome, metrics, charts) until the
 // learner has predicted; then the run is revealed, played from its start, and the lesson box
 // says how close the prediction was (ours, issue 20).
+import { anchorOf } from './shapes.js';
 
 const SEEN_KEY = 'apf-lessons-seen';
 
@@ -34,7 +35,7 @@ export function actionDone(d, st, presets) {
     return !!st.result && (st.playback ?? 0) >= Math.min(d.past_step, last);
   }
   if (d.kind === 'drag') {
-    const p = d.target === 'obstacle' ? st.scene.obstacles[d.index]?.center : st.scene[d.target];
+    const p = d.target === 'obstacle' ? (st.scene.obstacles[d.index] && anchorOf(st.scene.obstacles[d.index])) : st.scene[d.target];
     return !!p && Math.hypot(p[0] - d.to[0], p[1] - d.to[1]) <= d.within;
   }
   return false;

@@ -1,6 +1,7 @@
 // The text panels beside the map, each a view of the model and the results: the outcome
 // line, "What happened", the explanation of the toggles, the metrics table, the readout at
 // the robot, the charts along the path and the selection box. Owns only the charts object.
+import { anchorOf, kindOf } from './shapes.js';
 import { $, fmt, pt } from './dom.js';
 import { EXPLAIN } from './params.js';
 import { model, ui, registry, GHOSTS, LIVE_YARDSTICK, fieldKind } from './model.js';
@@ -373,7 +374,7 @@ export function updateSelection({ force = false } = {}) {
   const input = $('sel-radius');
   // Where the selection is, typed or read (start, goal or an obstacle).
   const at = !sel ? null : sel.kind === 'start' ? model.scene.start : sel.kind === 'goal' ? model.scene.goal
-    : sel.index < model.scene.obstacles.length ? model.scene.obstacles[sel.index].center : null;
+    : sel.index < model.scene.obstacles.length ? anchorOf(model.scene.obstacles[sel.index]) : null;
   for (const [id, k] of [['sel-x', 0], ['sel-y', 1]]) {
     $(id).disabled = !at;
     if (!at) $(id).value = '';
@@ -381,9 +382,13 @@ export function updateSelection({ force = false } = {}) {
   }
   if (sel && sel.kind === 'obstacle' && sel.index < model.scene.obstacles.length) {
     const o = model.scene.obstacles[sel.index];
-    $('selection').textContent = `obstacle ${sel.index + 1} at ${pt(o.center)}`;
-    input.disabled = false;
-    if (!keep(input)) input.value = o.radius.toFixed(2);
+    const kind = kindOf(o);
+    $('selection').textContent = kind === 'disc' ? `obstacle ${sel.index + 1} at ${pt(o.center)}`
+      : `obstacle ${sel.index + 1}, a ${kind}, at ${pt(anchorOf(o))} (its size is set in the scenario file)`;
+    // Ours (issue 34): the radius box edits discs; a shape's size is in its file.
+    input.disabled = kind !== 'disc';
+    if (kind !== 'disc') input.value = '';
+    else if (!keep(input)) input.value = o.radius.toFixed(2);
     const vel = o.velocity ?? [0, 0];
     for (const [id, k] of [['sel-vx', 0], ['sel-vy', 1]]) {
       $(id).disabled = false;

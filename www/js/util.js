@@ -1,5 +1,6 @@
 // Small pure helpers of the page (no DOM): legend scales, step-size bins, chart ticks, the
 // per-point targets of a run, and error messages for humans. Tested in tests/node/util.test.mjs.
+import { gap } from './shapes.js';
 
 // About `count` round linear ticks covering [lo, hi] (steps of 1, 2 or 5 times a power of 10,
 // the one giving the tick count nearest to `count`).
@@ -158,8 +159,7 @@ export function cspaceGrowth(obstacles, start, goal, params, improvements) {
   if (improvements && improvements.inflate) {
     let room = Infinity;
     for (const o of obstacles) {
-      const r = o.radius + footprint;
-      for (const p of [start, goal]) room = Math.min(room, Math.hypot(p[0] - o.center[0], p[1] - o.center[1]) - r);
+      for (const p of [start, goal]) room = Math.min(room, gap(o, p[0], p[1]) - footprint);
     }
     margin = Math.max(0, Math.min(params.safety_margin || 0, 0.9 * room));
   }

@@ -2,6 +2,7 @@
 // the planning worker (paths, events, the heat-map bitmap painted by Rust, force grids).
 // Paths are flat Float64Arrays [x0, y0, x1, y1, ...] (the packed results of the wasm API).
 import { cspaceGrowth } from './util.js';
+import { rings, fillGrown, traceOutline, anchorOf } from './shapes.js';
 import { uniqueSegments } from './segments.js';
 
 let segXY = new Float64Array(0); // the path's segments in canvas px, reused from frame to frame
@@ -284,18 +285,10 @@ const OUTLINE_MAX = 300;
 function influenceUnion(ctx, view, obstacles, grow) {
   let hit = obstacles.length > OUTLINE_MAX ? { grow, arcs: [] } : UNION_CACHE.get(obstacles);
   if (!hit || hit.grow !== grow) {
-    hit = { grow, arcs: unionArcs(obstacles.map((o) => [o.center[0], o.center[1], o.radius + grow])) };
+    hit = { grow, arcs: unionArcs(obstacles.filter((o) => !rings(o)).map((o) => [o.center[0], o.center[1], o.radius + grow])) };
     UNION_CACHE.set(obstacles, hit);
   }
-  ctx.fillStyle = 'rgba(30,30,30,0.05)';
-  ctx.beginPath();
-  for (const o of obstacles) {
-    const [cx, cy] = view.toPx(o.center);
-    const rr = Math.max(0, (o.radius + grow) * view.scale);
-    ctx.moveTo(cx + rr, cy);
-    ctx.arc(cx, cy, rr, 0, 2 * Math.PI);
-  }
-  ctx.fill();
+  fillGrown(ctx, view, obstacles, grow, 'rgba(30,30,30,0.05)');
   ctx.strokeStyle = 'rgba(30,30,30,0.55)';
   ctx.lineWidth = 1.2;
   ctx.beginPath();
@@ -352,20 +345,17 @@ export function draw(ctx, view, s) {
   // of their union and its outline (ours, issue 30).
   const n = scene.obstacles.length;
   if (layers.influence && n > 0) {
-    const ring = (path, o, grow) => {
-      const [cx, cy] = view.toPx(o.center);
-      const rr = Math.max(0, (o.radius + grow) * view.scale);
-      path.moveTo(cx + rr, cy);
-      path.arc(cx, cy, rr, 0, 2 * Math.PI);
-    };
     ctx.save();
     if (n <= RINGS_EACH) {
       ctx.setLineDash([4, 4]);
       ctx.strokeStyle = 'rgba(30,30,30,0.35)';
       ctx.lineWidth = 1;
       ctx.beginPath();
-      for (const o of scene.obstacles) ring(ctx, o, params.rho0);
+      for (const o of scene.obstacles) if (!rings(o)) traceOutline(ctx, view, o, params.rho0);
       ctx.stroke();
+      // A shape's influence region (its outline swept by rho0) is shaded, not outlined.
+      const shapes = scene.obstacles.filter((o) => rings(o));
+      if (shapes.length) fillGrown(ctx, view, shapes, params.rho0, 'rgba(30,30,30,0.05)');
     } else {
       influenceUnion(ctx, view, scene.obstacles, params.rho0);
     }
@@ -376,44 +366,24 @@ export function draw(ctx, view, s) {
   // centre may not go.
   if (layers.cspace) {
     const g = cspaceGrowth(scene.obstacles, scene.start, scene.goal, params, s.improvements);
-    // Every obstacle grown by `grow` (m), as one path.
-    const grown = (grow) => {
-      ctx.beginPath();
-      for (const o of scene.obstacles) {
-        const [cx, cy] = view.toPx(o.center);
-        const rr = (o.radius + grow) * view.scale;
-        ctx.moveTo(cx + rr, cy);
-        ctx.arc(cx, cy, rr, 0, 2 * Math.PI);
-      }
-    };
     ctx.save();
-    grown(g.footprint + g.margin);
-    ctx.fillStyle = 'rgba(230,120,20,0.28)';
-    ctx.fill();
-    grown(g.footprint);
-    ctx.fillStyle = 'rgba(200,90,10,0.45)';
-    ctx.fill();
+    fillGrown(ctx, view, scene.obstacles, g.footprint + g.margin, 'rgba(230,120,20,0.28)');
+    fillGrown(ctx, view, scene.obstacles, g.footprint, 'rgba(200,90,10,0.45)');
+    // The discs' solid rim (a shape's grown outline is its shaded edge).
+    ctx.beginPath();
+    for (const o of scene.obstacles) if (!rings(o)) traceOutline(ctx, view, o, g.footprint);
     ctx.strokeStyle = 'rgba(160,70,0,0.9)';
     ctx.lineWidth = 1.5;
     ctx.stroke();
     ctx.restore();
   }
-  ctx.fillStyle = '#3d4450';
-  ctx.beginPath();
-  for (const o of scene.obstacles) {
-    const [cx, cy] = view.toPx(o.center);
-    const rr = Math.max(2, o.radius * view.scale);
-    ctx.moveTo(cx + rr, cy);
-    ctx.arc(cx, cy, rr, 0, 2 * Math.PI);
-  }
-  ctx.fill();
+  fillGrown(ctx, view, scene.obstacles, 0, '#3d4450', 2);
   if (s.selected && s.selected.kind === 'obstacle' && s.selected.index < n) {
     const o = scene.obstacles[s.selected.index];
-    const [cx, cy] = view.toPx(o.center);
     ctx.strokeStyle = '#ffb000';
     ctx.lineWidth = 3;
     ctx.beginPath();
-    ctx.arc(cx, cy, Math.max(2, o.radius * view.scale), 0, 2 * Math.PI);
+    traceOutline(ctx, view, o, 0, 2);
     ctx.stroke();
   }
 
@@ -577,7 +547,7 @@ export function draw(ctx, view, s) {
         continue;
       }
       if (!o.velocity || !(o.velocity[0] || o.velocity[1])) continue;
-      const [cx, cy] = view.toPx(o.center);
+      const [cx, cy] = view.toPx(anchorOf(o));
       arrow(ctx, cx, cy, o.velocity[0] * view.scale, -o.velocity[1] * view.scale, '#7a3cc8', 2);
     }
     const [vx, vy] = view.toPx(v.at);

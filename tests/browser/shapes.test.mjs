@@ -1,0 +1,85 @@
+// Ours (issue 34): boxes, walls and polygons on the page: drawn where they are, picked and
+// dragged like discs, planned around by every planner with the same yardstick as the CLI.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { startSession, settle, drag, artifacts } from './harness.mjs';
+
+let session;
+before(async () => { session = await startSession(); });
+after(async () => { await session?.close(); });
+
+const ROOM = {
+  name: 'room with a doorway',
+  bounds: [0, 0, 20, 20],
+  start: [2, 2],
+  goal: [18, 18],
+  obstacles: [
+    { wall: { from: [0, 10], to: [8, 10], thickness: 0.2 } },
+    { wall: { from: [10, 10], to: [20, 10], thickness: 0.2 } },
+    { box: { center: [5, 5], size: [2, 1], yaw: 0.5 } },
+    { polygon: [[12, 13], [15, 13], [15, 16], [14, 14]] },
+    { center: [15, 5], radius: 1 },
+  ],
+};
+
+// The canvas pixel (RGBA) at world point `w`.
+async function pixelAt(page, w) {
+  return page.evaluate((w) => {
+    const [cx, cy] = window.playground.worldToClient(w);
+    const canvas = document.getElementById('scene');
+    const r = canvas.getBoundingClientRect();
+    const k = canvas.width / r.width;
+    return Array.from(canvas.getContext('2d').getImageData(Math.round((cx - r.left) * k), Math.round((cy - r.top) * k), 1, 1).data);
+  }, w);
+}
+
+const dark = (px) => px[0] < 90 && px[1] < 90 && px[2] < 100;
+
+test('walls, a box and a polygon are drawn where they are and planned around', async () => {
+  const { page, errors } = await session.openPage();
+  await page.evaluate((s) => window.playground.loadScenario(s), ROOM);
+  await settle(page);
+  await page.evaluate(() => { window.scrollTo(0, 0); });
+  // Heat map off, so the obstacles' fill is what is read.
+  await page.locator('#l-heat').uncheck();
+  await settle(page);
+  for (const w of [[4, 10], [15, 10], [5, 5], [14.5, 13.5], [15, 5]]) {
+    assert.ok(dark(await pixelAt(page, w)), `an obstacle is drawn at ${w}`);
+  }
+  for (const w of [[9, 10], [5, 7.5], [13, 15]]) {
+    assert.ok(!dark(await pixelAt(page, w)), `nothing is drawn at ${w} (the doorway, the free room, the polygon's notch)`);
+  }
+  const yard = await page.evaluate(() => window.playground.yardstick());
+  assert.ok(yard > 22.7 && yard < 23.5, `the shortest way goes through the doorway: ${yard} m`);
+  const s = await page.evaluate(() => window.playground.getState());
+  assert.ok(s.scene.obstacles[2].box, 'the box stays a box in the scene');
+  await page.locator('#scene').screenshot({ path: `${artifacts}/shapes-room.png` });
+  assert.deepEqual(errors, [], 'no page errors');
+});
+
+test('a box is selected and dragged by its body; the wheel over it zooms instead of resizing', async () => {
+  const { page, errors } = await session.openPage();
+  await page.evaluate((s) => window.playground.loadScenario(s), ROOM);
+  await settle(page);
+  await page.evaluate(() => { window.scrollTo(0, 0); });
+  // Grab the box near a corner of its body (not its anchor) and move it 2 m right.
+  await drag(page, [5.5, 5.2], [7.5, 5.2]);
+  await settle(page);
+  const s = await page.evaluate(() => window.playground.getState());
+  const c = s.scene.obstacles[2].box.center;
+  assert.ok(Math.abs(c[0] - 7) < 0.15 && Math.abs(c[1] - 5) < 0.15, `the box moved with the pointer to about (7, 5): ${c}`);
+  assert.equal(s.scene.obstacles[2].box.yaw, 0.5, 'its turn is kept');
+  const text = await page.locator('#selection').textContent();
+  assert.match(text, /a box/, `the selection names the kind: ${text}`);
+  assert.equal(await page.locator('#sel-radius').isDisabled(), true, 'the radius box is off for a shape');
+  // The wheel over the wall: the map zooms; no error.
+  const w = await page.evaluate(() => window.playground.worldToClient([4, 10]));
+  await page.mouse.move(w[0], w[1]);
+  await page.mouse.wheel(0, -200);
+  await settle(page);
+  const zoom = await page.evaluate(() => window.playground.zoom());
+  assert.ok(zoom && zoom.k > 1, `the wheel over a wall zooms the map: ${JSON.stringify(zoom)}`);
+  const again = await page.evaluate(() => window.playground.getState());
+  assert.deepEqual(again.scene.obstacles[0], ROOM.obstacles[0], 'the wall is unchanged');
+  assert.deepEqual(errors, [], 'no page errors');
+});
