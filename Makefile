@@ -35,7 +35,8 @@ stage:
 	@mkdir -p www/scenarios
 	@rm -f www/scenarios/*.json
 	@cp scenarios/*.json www/scenarios/
-	@cd scenarios && printf '%s\n' *.json | sed 's/.*/"&"/' | paste -sd, | sed 's/^/[/; s/$$/]/' > ../www/scenarios/index.json
+	@rm -rf www/scenarios/worlds && mkdir -p www/scenarios/worlds && cp scenarios/worlds/*.json www/scenarios/worlds/
+	@cd scenarios && { printf '%s\n' *.json; printf 'worlds/%s\n' $$(cd worlds && ls *.json); } | sed 's/.*/"&"/' | paste -sd, | sed 's/^/[/; s/$$/]/' > ../www/scenarios/index.json
 	@rm -rf www/scenarios/barn
 	@if [ -f "$(BARN)/index.json" ]; then mkdir -p www/scenarios/barn && cp "$(BARN)"/*.json www/scenarios/barn/; \
 	else echo "note: no BARN worlds at $(BARN) (set BARN=DIR or BENCHMARKS=DIR): the page's BARN world box says how to get them"; fi

@@ -672,3 +672,51 @@ fn a_shape_is_written_back_digit_for_digit() {
         "an unmoved shape keeps the file's numbers"
     );
 }
+
+#[cfg(not(target_family = "wasm"))]
+#[test]
+fn the_worlds_of_walls_meet_their_expectations_and_robust_and_the_yardstick_solve_them() {
+    use apf::planners::{run, Planner};
+    use apf::scenario::Expectation;
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/worlds");
+    let mut count = 0;
+    for entry in std::fs::read_dir(dir).expect("scenarios/worlds exists") {
+        let path = entry.unwrap().path();
+        if !path.extension().is_some_and(|e| e == "json") {
+            continue;
+        }
+        let name = path.display().to_string();
+        let s = Scenario::from_json(&std::fs::read_to_string(&path).unwrap())
+            .unwrap_or_else(|e| panic!("{name} must load: {e}"));
+        assert!(
+            s.obstacles.iter().any(|o| !o.is_disc()),
+            "{name}: a world of walls has shapes"
+        );
+        let checks = [
+            (Planner::Traditional, s.expect.traditional),
+            (Planner::Improved, s.expect.improved),
+            (Planner::Rrt, s.expect.rrt),
+            (Planner::Shortest, Some(Expectation::Reach)),
+            (Planner::Robust, Some(Expectation::Reach)),
+        ];
+        for (planner, want) in checks {
+            let Some(want) = want else { continue };
+            let r = run(&s, planner, None, 0).unwrap().result;
+            let reached = r.outcome == apf::Outcome::Reached;
+            assert_eq!(
+                reached,
+                want == Expectation::Reach,
+                "{name}: {planner:?} expected to {want:?}, got {:?}",
+                r.outcome
+            );
+            if reached {
+                assert!(
+                    r.metrics.strict_success,
+                    "{name}: {planner:?} reached but not strictly (through a wall?)"
+                );
+            }
+        }
+        count += 1;
+    }
+    assert!(count >= 5, "expected the five worlds of walls, found {count}");
+}
