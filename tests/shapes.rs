@@ -718,5 +718,8 @@ fn the_worlds_of_walls_meet_their_expectations_and_robust_and_the_yardstick_solv
         }
         count += 1;
     }
-    assert!(count >= 5, "expected the five worlds of walls, found {count}");
+    assert!(
+        count >= 5,
+        "expected the five worlds of walls, found {count}"
+    );
 }
