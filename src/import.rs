@@ -13,10 +13,9 @@
 //! the height slice ([`DEFAULT_HEIGHT`]: what a ground robot meets): a shape entirely below it
 //! (a ground slab) or above it (a door lintel) is dropped and counted. What is left becomes its
 //! footprint on the ground: a standing `<cylinder>` or a `<sphere>` a disc of its radius; a
-//! `<box>`, a lying or tilted cylinder, and an STL or OBJ mesh (read from its file) the
-//! rectangle that covers the shape's projection, as a row of overlapping discs: the rectangle
-//! is cut into `ceil(L / W)` equal cells along its long side and each cell's circumscribed
-//! disc is kept, so the discs are a (conservative) superset of the footprint. Planes (the
+//! standing `<box>` the same box (ours, issue 34: exact), a lying cylinder the box of its
+//! footprint, a tilted box and an STL or OBJ mesh (read from its file) the convex polygon of
+//! its projection. Planes (the
 //! ground) are skipped; `<include>`s are resolved wherever they are (also inside a `<model>`)
 //! from [`ImportOptions::models`] (`model://NAME` is `DIR/NAME/model.sdf`, or the file its
 //! `model.config` names); COLLADA meshes, heightmaps and includes that cannot be found are
@@ -33,6 +32,7 @@ use crate::error::Error;
 use crate::geometry::Obstacle;
 use crate::params::Params;
 use crate::scenario::Scenario;
+use crate::shape::{ring_area, Shape, Spec};
 
 /// A benchmark's task convention.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -82,7 +82,7 @@ pub struct Summary {
     pub includes: usize,
     /// Shapes imported as one disc (standing cylinders, spheres).
     pub discs: usize,
-    /// Shapes imported as a covering row of discs (boxes, tilted cylinders, meshes).
+    /// Shapes imported as boxes or convex polygons (boxes, lying or tilted shapes, meshes).
     pub rows: usize,
     /// Shapes dropped below / above the height slice.
     pub below: usize,
@@ -93,12 +93,12 @@ pub struct Summary {
 }
 
 impl Summary {
-    /// One line for a person: "models 12 (2 included), shapes: 8 discs, 26 boxes/rows; dropped
+    /// One line for a person: "models 12 (2 included), shapes: 8 discs, 26 boxes/polygons; dropped
     /// 1 below and 3 above the 0.05..1.5 m slice; 2 skipped (see the warnings)".
     #[must_use]
     pub fn line(&self, height: (f64, f64)) -> String {
         format!(
-            "imported {} model{} ({} included): {} shape{} as discs, {} as rows of discs; dropped {} below and {} above the {}..{} m height slice; {} skipped (see the warnings)",
+            "imported {} model{} ({} included): {} shape{} as discs, {} as boxes or polygons; dropped {} below and {} above the {}..{} m height slice; {} skipped (see the warnings)",
             self.models,
             if self.models == 1 { "" } else { "s" },
             self.includes,
@@ -121,7 +121,7 @@ pub struct Imported {
     pub scenario: Scenario,
     /// Cylinders and spheres imported as discs.
     pub discs: usize,
-    /// Boxes imported as rows of discs.
+    /// Boxes, tilted shapes and meshes imported as boxes or convex polygons.
     pub boxes: usize,
     /// Everything that could not be expressed, for a person to read (each said once).
     pub warnings: Vec<String>,
@@ -317,7 +317,7 @@ pub fn import_sdf_in(
     let scenario = Scenario {
         name: opts.name.clone().unwrap_or(geometry.name),
         description: format!(
-            "Imported from an SDF world: {discs} cylinders/spheres as discs, {boxes} boxes, tilted shapes and meshes as rows of discs."
+            "Imported from an SDF world: {discs} cylinders/spheres as discs, {boxes} boxes, tilted shapes and meshes as boxes or convex polygons."
         ),
         bounds,
         start,
@@ -445,8 +445,9 @@ pub fn extent(obstacles: &[Obstacle], points: &[DVec2]) -> [f64; 4] {
         hi = hi.max(*p);
     }
     for o in obstacles {
-        lo = lo.min(o.center - DVec2::splat(o.radius));
-        hi = hi.max(o.center + DVec2::splat(o.radius));
+        let (a, b) = o.bbox();
+        lo = lo.min(a);
+        hi = hi.max(b);
     }
     if !lo.is_finite() {
         return [-1.0, -1.0, 1.0, 1.0];
@@ -500,6 +501,8 @@ enum Footprint {
     Disc(DVec2, f64),
     /// A rectangle: centre, length along `yaw`, width across.
     Rect(DVec2, f64, f64, f64),
+    /// A convex polygon (counter-clockwise, at least three corners).
+    Hull(Vec<DVec2>),
 }
 
 impl Walk<'_> {
@@ -827,7 +830,24 @@ impl Walk<'_> {
                 self.summary.discs += 1;
             }
             Footprint::Rect(c, l, w, yaw) => {
-                self.out.extend(box_discs(c, yaw, l, w));
+                self.out.push(Obstacle::shaped(
+                    c,
+                    Shape::new(Spec::Box {
+                        size: DVec2::new(l, w),
+                        yaw,
+                    }),
+                ));
+                self.summary.rows += 1;
+            }
+            Footprint::Hull(ring) => {
+                let anchor = ring[0];
+                self.out.push(Obstacle::shaped(
+                    anchor,
+                    Shape::new(Spec::Polygon {
+                        rings: vec![ring.iter().map(|p| *p - anchor).collect()],
+                    })
+                    .with_source(anchor, vec![ring]),
+                ));
                 self.summary.rows += 1;
             }
         }
@@ -843,12 +863,16 @@ fn z_range(points: &[DVec3]) -> (f64, f64) {
         })
 }
 
-/// The smallest rectangle (over the directions of the convex hull's edges) that covers the
-/// points' projection on the ground.
+/// The points' projection on the ground: its convex hull as a polygon (exact for a tilted
+/// box or a mesh's convex footprint), or for a hull of fewer than three corners (a flat line)
+/// the smallest rectangle that covers it.
 fn covering_rect(points: &[DVec3]) -> Footprint {
     let hull = convex_hull(points.iter().map(|p| p.truncate()).collect());
     if hull.len() == 1 {
         return Footprint::Disc(hull[0], 1e-3);
+    }
+    if hull.len() >= 3 && ring_area(&hull) > 1e-12 {
+        return Footprint::Hull(hull);
     }
     let mut best: Option<(f64, DVec2, f64, f64, f64)> = None;
     for i in 0..hull.len() {
@@ -1015,21 +1039,4 @@ fn read_mesh(path: &Path) -> Result<Vec<DVec3>, String> {
         }
         _ => Err("only STL and OBJ meshes are read (COLLADA and others are not); its footprint is unknown".into()),
     }
-}
-
-/// A rectangle of length `long` along `yaw` and width `short` across, centred at `c`, as the
-/// circumscribed discs of `ceil(L / W)` equal cells along its long side: a superset of it.
-fn box_discs(c: DVec2, yaw: f64, sx: f64, sy: f64) -> Vec<Obstacle> {
-    let (long, short, axis) = if sx >= sy {
-        (sx, sy, DVec2::X)
-    } else {
-        (sy, sx, DVec2::Y)
-    };
-    let k = (long / short).ceil().max(1.0) as usize;
-    let cell = long / k as f64;
-    let r = 0.5 * cell.hypot(short);
-    let dir = DVec2::from_angle(yaw).rotate(axis);
-    (0..k)
-        .map(|i| Obstacle::disc(c + dir * (-0.5 * long + (i as f64 + 0.5) * cell), r))
-        .collect()
 }

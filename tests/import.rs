@@ -74,26 +74,32 @@ fn poses_compose_and_a_state_block_takes_precedence() {
 }
 
 #[test]
-fn a_box_becomes_discs_that_cover_it() {
+fn a_box_is_imported_as_the_same_box() {
     let b = "<model name='wall'><static>1</static><pose frame=>4 2 0 0 0 0.3</pose><link name='l'><collision name='c'><geometry><box><size>3 0.5 1</size></box></geometry></collision></link></model>";
     let w = import_sdf(&world(b), &opts()).unwrap();
     assert_eq!(w.boxes, 1);
-    let discs = &w.scenario.obstacles;
-    assert_eq!(discs.len(), 6, "ceil(3 / 0.5) cells along the long side");
-    // Every point of the box (sampled) lies in some disc: a conservative superset.
+    let obs = &w.scenario.obstacles;
+    assert_eq!(obs.len(), 1, "one box, not a row of discs");
+    let o = &obs[0];
+    assert!(!o.is_disc(), "a box shape");
+    // Exact: its corners are on the surface, points 1 cm outside its sides are outside.
     let (c, yaw) = (DVec2::new(4.0, 2.0), 0.3f64);
     let (u, v) = (
         DVec2::from_angle(yaw),
         DVec2::from_angle(yaw + std::f64::consts::FRAC_PI_2),
     );
-    for i in 0..=60 {
-        for j in 0..=10 {
-            let p = c + u * (-1.5 + 3.0 * i as f64 / 60.0) + v * (-0.25 + 0.5 * j as f64 / 10.0);
-            assert!(
-                discs.iter().any(|d| distance_point_circle(p, d) <= 1e-9),
-                "box point {p} is in no disc"
-            );
-        }
+    for (a, b) in [(1.5, 0.25), (-1.5, 0.25), (1.5, -0.25), (-1.5, -0.25)] {
+        let p = c + u * a + v * b;
+        assert!(
+            distance_point_circle(p, o).abs() < 1e-9,
+            "corner {p} on the surface"
+        );
+    }
+    for p in [c + v * 0.26, c - v * 0.26, c + u * 1.51] {
+        assert!(
+            (distance_point_circle(p, o) - 0.01).abs() < 1e-9,
+            "{p} is 1 cm outside the box"
+        );
     }
 }
 
@@ -180,7 +186,7 @@ fn a_lying_cylinder_keeps_its_footprint_a_slab_and_a_lintel_are_dropped() {
     let w = import_sdf(&world(&format!("{lying}{slab}{lintel}")), &opts()).unwrap();
     assert_eq!(w.summary.below, 1, "the ground slab is below the slice");
     assert_eq!(w.summary.above, 1, "the lintel is above it");
-    assert_eq!(w.summary.rows, 1, "the lying cylinder is a row of discs");
+    assert_eq!(w.summary.rows, 1, "the lying cylinder is a box");
     let d = &w.scenario.obstacles;
     for i in 0..=20 {
         for j in 0..=20 {
@@ -191,6 +197,11 @@ fn a_lying_cylinder_keeps_its_footprint_a_slab_and_a_lintel_are_dropped() {
             );
         }
     }
+    // Exact: 5 cm beyond the square is free.
+    assert!(
+        !covered(d, DVec2::new(0.55, -1.5)),
+        "the footprint is not enlarged"
+    );
     // A standing cylinder stays one exact disc.
     let w = import_sdf(&world(&cylinder("a", 3.0, 1.0, 0.5)), &opts()).unwrap();
     assert_eq!(w.summary.discs, 1);
