@@ -160,8 +160,31 @@ enum Command {
         #[command(flatten)]
         common: ExperimentArgs,
     },
-    /// Ours: a Gazebo/SDF world file (e.g. a BARN world) as a scenario on stdout; what could
-    /// not be expressed is listed on stderr.
+    /// Ours: the cases of a Moving AI scenario file (.scen) on its map: each planner's success
+    /// and length beside the file's optimal 8-connected length (exit 1 if `shortest` is ever
+    /// longer than it)
+    Movingai {
+        /// The Moving AI .map file.
+        map: PathBuf,
+        /// Its .scen file.
+        scen: PathBuf,
+        /// How many cases, from the first.
+        #[arg(long, default_value_t = 20)]
+        first: usize,
+        /// Planners to run, comma-separated (shortest always runs: it is the comparison).
+        #[arg(
+            long,
+            value_delimiter = ',',
+            default_value = "traditional,improved,rrt,robust,guided,shortest"
+        )]
+        planners: Vec<String>,
+        /// Output: a text table or JSON rows.
+        #[arg(long, default_value = "text")]
+        format: String,
+    },
+    /// Ours: a Gazebo/SDF world file (e.g. a BARN world), a Moving AI `.map` or a ROS map
+    /// (`.yaml` + PGM/PNG) as a scenario on stdout; what could not be expressed is listed on
+    /// stderr.
     Import {
         /// The .world (SDF) file.
         file: PathBuf,
@@ -565,7 +588,8 @@ fn run_experiment(command: Command) -> Result<(), String> {
         Command::Plan { .. }
         | Command::Check { .. }
         | Command::Field { .. }
-        | Command::Import { .. } => Ok(()),
+        | Command::Import { .. }
+        | Command::Movingai { .. } => Ok(()),
     }
 }
 
@@ -854,6 +878,10 @@ struct ImportArgs {
     /// them only the picture is written, to choose them from).
     #[arg(long, value_name = "FILE")]
     svg: Option<PathBuf>,
+    /// A ROS map's unknown cells (between free_thresh and occupied_thresh): `blocked` (the
+    /// safe choice) or `free`.
+    #[arg(long, default_value = "blocked")]
+    unknown: String,
 }
 
 fn height_arg(text: Option<&str>) -> Result<Option<(f64, f64)>, String> {
@@ -887,8 +915,14 @@ fn run_import(file: &Path, args: ImportArgs) -> Result<(), String> {
         height,
         skip,
         svg,
+        unknown,
     } = args;
     let out = out.as_deref();
+    let unknown = match unknown.trim() {
+        "blocked" => crate::maps::Unknown::Blocked,
+        "free" => crate::maps::Unknown::Free,
+        other => return Err(format!("unknown --unknown `{other}`; use blocked or free")),
+    };
     let convention = match convention.trim() {
         "none" => Convention::None,
         "barn" => Convention::Barn,
@@ -919,6 +953,15 @@ fn run_import(file: &Path, args: ImportArgs) -> Result<(), String> {
         height,
         skip,
     };
+    if let Some(grid) = crate::maps::read_file(file, unknown) {
+        return import_map(
+            file,
+            &grid.map_err(|e| e.to_string())?,
+            &opts,
+            svg.as_deref(),
+            out,
+        );
+    }
     let text = std::fs::read_to_string(file)
         .map_err(|e| format!("{}: cannot read: {e}", file.display()))?;
     let slice = height.unwrap_or(DEFAULT_HEIGHT);
@@ -975,6 +1018,177 @@ fn run_import(file: &Path, args: ImportArgs) -> Result<(), String> {
     Ok(())
 }
 
+/// `apf import` of a grid map (Moving AI `.map`, ROS `.yaml`): its polygons as a scenario.
+fn import_map(
+    file: &Path,
+    grid: &crate::maps::Grid,
+    opts: &crate::import::ImportOptions,
+    svg: Option<&Path>,
+    out: Option<&Path>,
+) -> Result<(), String> {
+    let name = opts.name.clone().unwrap_or_else(|| {
+        file.file_stem()
+            .unwrap_or_default()
+            .to_string_lossy()
+            .to_string()
+    });
+    let blocked = grid.blocked.iter().filter(|b| **b).count();
+    let (start, goal) = match (opts.start, opts.goal) {
+        (Some(a), Some(b)) => (a, b),
+        _ if svg.is_some() => {
+            let obstacles = grid.obstacles();
+            let bounds = opts.bounds.unwrap_or_else(|| grid.bounds());
+            let picture =
+                crate::experiments::figures::world_svg(&name, bounds, &obstacles, None, None)?;
+            let svg = svg.expect("checked");
+            std::fs::write(svg, picture)
+                .map_err(|e| format!("{}: cannot write: {e}", svg.display()))?;
+            eprintln!(
+                "{}: a {} x {} map, {blocked} blocked cells as {} polygons; wrote {} (no --start/--goal given: no scenario written)",
+                file.display(),
+                grid.width,
+                grid.height,
+                obstacles.len(),
+                svg.display()
+            );
+            return Ok(());
+        }
+        _ => {
+            return Err(format!(
+                "{}: a map needs --start=X,Y and --goal=X,Y (scene coordinates: a Moving AI cell (x, y) is [x, x+1] x [y, y+1], its centre x+0.5, y+0.5); add --svg FILE to see it first",
+                file.display()
+            ))
+        }
+    };
+    let s = crate::maps::scenario(grid, &name, start, goal, opts.bounds)
+        .map_err(|e| format!("{}: {e}", file.display()))?;
+    eprintln!(
+        "{}: a {} x {} map, {blocked} blocked cells as {} polygons",
+        file.display(),
+        grid.width,
+        grid.height,
+        s.obstacles.len()
+    );
+    if let Some(svg) = svg {
+        let picture = crate::experiments::figures::world_svg(
+            &s.name,
+            s.bounds,
+            &s.obstacles,
+            Some(s.start),
+            Some(s.goal),
+        )?;
+        std::fs::write(svg, picture)
+            .map_err(|e| format!("{}: cannot write: {e}", svg.display()))?;
+    }
+    let json = s.to_json();
+    match out {
+        Some(p) => std::fs::write(p, json + "\n")
+            .map_err(|e| format!("{}: cannot write: {e}", p.display()))?,
+        None => println!("{json}"),
+    }
+    Ok(())
+}
+
+/// `apf movingai`: the output and whether `shortest` was never longer than the optimum.
+fn run_movingai(
+    map: &Path,
+    scen: &Path,
+    first: usize,
+    planners: &[String],
+    format: &str,
+) -> Result<(String, bool), String> {
+    use crate::maps::{read_movingai, read_scen, scenario};
+    if format != "text" && format != "json" {
+        return Err(format!("--format must be text or json, got `{format}`"));
+    }
+    if first == 0 || first > 100_000 {
+        return Err(format!("--first must be between 1 and 100000, got {first}"));
+    }
+    let mut chosen: Vec<Planner> = Vec::new();
+    for p in planners {
+        let p = parse_planner(p.trim())?;
+        if p != Planner::Shortest && !chosen.contains(&p) {
+            chosen.push(p);
+        }
+    }
+    let read = |p: &Path| {
+        std::fs::read_to_string(p).map_err(|e| format!("{}: cannot read: {e}", p.display()))
+    };
+    let grid = read_movingai(&read(map)?, &map.display().to_string()).map_err(|e| e.to_string())?;
+    let cases = read_scen(&read(scen)?, &scen.display().to_string()).map_err(|e| e.to_string())?;
+    let name = map
+        .file_stem()
+        .unwrap_or_default()
+        .to_string_lossy()
+        .to_string();
+    let mut rows = Vec::new();
+    let mut ok = true;
+    let mut lines = vec![format!(
+        "{:>5} {:>10} {:>10} {:>6}  {}",
+        "case",
+        "optimal",
+        "shortest",
+        "ratio",
+        chosen
+            .iter()
+            .map(|p| format!("{:>14}", p.name()))
+            .collect::<Vec<_>>()
+            .join(" ")
+    )];
+    for (k, c) in cases.iter().take(first).enumerate() {
+        if c.start == c.goal {
+            continue;
+        }
+        let s = scenario(&grid, &format!("{name} case {k}"), c.start, c.goal, None)
+            .map_err(|e| format!("{}: case {k}: {e}", scen.display()))?;
+        let ctx = crate::planners::Context::new(&s).map_err(|e| e.to_string())?;
+        let short = ctx.shortest().map_err(|e| e.to_string())?.map(|p| p.length);
+        // The file rounds its lengths to about six digits (1.41421 for the square root of 2).
+        let longer = short.map_or(true, |l| l > c.optimal * (1.0 + 1e-5) + 1e-5);
+        ok &= !longer;
+        let mut cells = Vec::new();
+        let mut json = Vec::new();
+        for p in &chosen {
+            let r = ctx.run(*p, None, 0).map_err(|e| e.to_string())?.result;
+            let m = &r.metrics;
+            cells.push(if m.strict_success {
+                format!("{:>14}", format!("{:.3}", m.length))
+            } else {
+                format!("{:>14}", r.outcome.as_str())
+            });
+            json.push(
+                serde_json::json!({"planner": p.name(), "outcome": r.outcome.as_str(),
+                "strict_success": m.strict_success, "length": m.length}),
+            );
+        }
+        lines.push(format!(
+            "{k:>5} {:>10.5} {:>10} {:>6}  {}{}",
+            c.optimal,
+            short.map_or("-".into(), |l| format!("{l:.5}")),
+            short.map_or("-".into(), |l| format!("{:.3}", l / c.optimal)),
+            cells.join(" "),
+            if longer { "  LONGER THAN OPTIMAL" } else { "" }
+        ));
+        rows.push(
+            serde_json::json!({"case": k, "start": [c.start.x, c.start.y],
+            "goal": [c.goal.x, c.goal.y], "optimal_8_connected": c.optimal,
+            "shortest": short, "planners": json}),
+        );
+    }
+    let text = if format == "json" {
+        serde_json::to_string_pretty(&serde_json::json!({"map": name, "cases": rows,
+            "shortest_never_longer": ok}))
+        .map_err(|e| e.to_string())?
+    } else {
+        lines.push(format!(
+            "shortest is {} longer than the 8-connected optimum, within the file's rounding (lengths in cells; a planner's length only when it succeeds strictly, and it stops within goal_tolerance of the goal)",
+            if ok { "never" } else { "SOMETIMES" }
+        ));
+        lines.join("\n")
+    };
+    Ok((text, ok))
+}
+
 /// Entry point of the binary.
 pub fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
@@ -1018,6 +1232,26 @@ pub fn main() -> ExitCode {
                     PlanFormat::Text => print!("{}", result_text(&result)),
                 }
                 if result.metrics.success {
+                    ExitCode::SUCCESS
+                } else {
+                    ExitCode::from(1)
+                }
+            }
+            Err(msg) => {
+                eprintln!("error: {msg}");
+                ExitCode::from(2)
+            }
+        },
+        Command::Movingai {
+            map,
+            scen,
+            first,
+            planners,
+            format,
+        } => match run_movingai(&map, &scen, first, &planners, &format) {
+            Ok((text, ok)) => {
+                println!("{text}");
+                if ok {
                     ExitCode::SUCCESS
                 } else {
                     ExitCode::from(1)

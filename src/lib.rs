@@ -32,6 +32,7 @@ pub mod field;
 pub mod geometry;
 pub mod heatmap;
 pub mod import;
+pub mod maps;
 pub mod metrics;
 pub mod params;
 pub mod planners;

@@ -446,12 +446,18 @@ impl Shape {
                         let outer = Shape::new(Spec::Polygon {
                             rings: vec![rings[0].clone()],
                         });
-                        if ring
+                        // Inside; a vertex may touch the outline (a grid map's hole meets
+                        // its region's outline at a corner), an edge may not cross it.
+                        let outside = ring
                             .iter()
-                            .any(|v| !outer.contains(*v) || outer.distance(*v).0 == 0.0)
-                        {
+                            .any(|v| !outer.contains(*v) && outer.distance(*v).0 != 0.0);
+                        let crosses = (0..ring.len()).any(|i| {
+                            let (a, b) = (ring[i], ring[(i + 1) % ring.len()]);
+                            outer.edges.iter().any(|(c, d)| proper_cross(a, b, *c, *d))
+                        });
+                        if outside || crosses {
                             out.push(format!(
-                                "holes[{}] must lie strictly inside the polygon",
+                                "holes[{}] must lie inside the polygon (its vertices may touch the outline, its edges may not cross it)",
                                 k - 1
                             ));
                         }
@@ -461,6 +467,13 @@ impl Shape {
         }
         out
     }
+}
+
+/// Whether the segments `a`-`b` and `c`-`d` cross at a point inside both (not at an end).
+fn proper_cross(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> bool {
+    let (d1, d2) = (cross(b - a, c - a), cross(b - a, d - a));
+    let (d3, d4) = (cross(d - c, a - c), cross(d - c, b - c));
+    d1 * d2 < 0.0 && d3 * d4 < 0.0
 }
 
 /// Twice the signed area over two (the shoelace formula): positive counter-clockwise.

@@ -13,6 +13,7 @@ const LAYERS: &[&str] = &[
     "error",
     "shape",
     "geometry",
+    "maps",
     "display",
     "params",
     "spatial",

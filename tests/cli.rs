@@ -696,8 +696,8 @@ fn apf_import_summarises_refuses_an_empty_result_and_draws_the_world() {
     let s: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(
         s["obstacles"].as_array().unwrap().len(),
-        4,
-        "the 2 x 0.5 box as ceil(2 / 0.5) discs; no slab"
+        1,
+        "the 2 x 0.5 box as one box; no slab"
     );
     let refused = |args: &[&str], want: &str| {
         let out = apf(args);
@@ -734,4 +734,67 @@ fn apf_import_summarises_refuses_an_empty_result_and_draws_the_world() {
     ]);
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("does not look like a BARN world"), "{err}");
+}
+
+#[test]
+fn apf_import_reads_a_moving_ai_map_and_apf_movingai_compares_with_its_optimum() {
+    // A 4 x 3 map with a wall of two cells; row 0 is y 0.
+    let map = tmp_file(
+        "grid.map",
+        "type octile\nheight 3\nwidth 4\nmap\n.@..\n.@..\n....\n",
+    );
+    let scen = tmp_file(
+        "grid.map.scen",
+        "version 1\n0\tgrid.map\t4\t3\t0\t0\t3\t0\t5.82843\n",
+    );
+    let out = apf(&["import", &map, "--start=0.5,0.5", "--goal=3.5,0.5"]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let s: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(s["bounds"], serde_json::json!([0.0, 0.0, 4.0, 3.0]));
+    assert_eq!(
+        s["obstacles"][0]["polygon"].as_array().map(Vec::len),
+        Some(4),
+        "the two cells are one rectangle: {}",
+        s["obstacles"]
+    );
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("2 blocked cells as 1 polygons"), "{err}");
+    // No start: a clear message and exit 2.
+    let out = apf(&["import", &map]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--start"));
+    // Over the wall's top corners (1, 2) and (2, 2): |(0.5, 1.5)| + 1 + |(1.5, 1.5)| = 4.702.
+    let out = apf(&[
+        "movingai",
+        &map,
+        &scen,
+        "--planners",
+        "shortest",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let r: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let len = r["cases"][0]["shortest"].as_f64().unwrap();
+    let want = (0.5f64 * 0.5 + 1.5 * 1.5).sqrt() + 1.0 + (1.5f64 * 1.5 + 1.5 * 1.5).sqrt();
+    assert!((len - want).abs() < 1e-6, "shortest {len}, expected {want}");
+    assert_eq!(r["shortest_never_longer"], serde_json::json!(true));
+    // A claimed optimum shorter than possible: exit 1, said in the table.
+    let scen = tmp_file(
+        "low.scen",
+        "version 1\n0\tgrid.map\t4\t3\t0\t0\t3\t0\t4.0\n",
+    );
+    let out = apf(&["movingai", &map, &scen, "--planners", "shortest"]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("LONGER THAN OPTIMAL"));
 }

@@ -118,7 +118,49 @@ pub fn shortest_in(
     let grown = grown_discs(start, goal, bounds, discs);
     let all = grown.as_deref().unwrap_or(discs);
     let (circles, walls) = corners::split(all, tolerance(bounds));
-    timed(|| Lazy::new(start, goal, bounds, &circles, &walls).solve())
+    let out = timed(|| Lazy::new(start, goal, bounds, &circles, &walls).solve());
+    snap_to_corners(out, discs, bounds)
+}
+
+/// Ours (issue 34): among polygons that are not grown (a grid map, an any-angle problem), the
+/// search's turning points lie a hair off the true corners (on the corner discs of the grown
+/// polygons): put them on the corners and measure the polyline, so the length is the exact
+/// one of the polygons themselves (with the corners where two polygons touch still closed).
+/// Any other scene is left as it is.
+fn snap_to_corners(
+    out: Option<ShortestPath>,
+    obstacles: &[Obstacle],
+    bounds: &Bounds,
+) -> Option<ShortestPath> {
+    let mut p = out?;
+    if obstacles.is_empty() || !obstacles.iter().all(|o| !o.is_disc() && o.radius == 0.0) {
+        return Some(p);
+    }
+    let reach = 3.0 * HAIR * bounds.size().max_element().max(1.0);
+    let mut corners = Vec::new();
+    for o in obstacles {
+        corners::corner_discs(o, &mut corners);
+    }
+    let last = p.vertices.len().saturating_sub(1);
+    let mut snapped: Vec<DVec2> = Vec::with_capacity(p.vertices.len());
+    for (k, v) in p.vertices.iter().enumerate() {
+        let near = if k == 0 || k == last {
+            None
+        } else {
+            corners
+                .iter()
+                .map(|c| c.center)
+                .filter(|c| (*c - *v).length() <= reach)
+                .min_by(|a, b| (*a - *v).length().total_cmp(&(*b - *v).length()))
+        };
+        let q = near.unwrap_or(*v);
+        if snapped.last() != Some(&q) {
+            snapped.push(q);
+        }
+    }
+    p.length = snapped.windows(2).map(|w| (w[1] - w[0]).length()).sum();
+    p.vertices = snapped;
+    Some(p)
 }
 
 /// The same as [`shortest_in`] with the whole tangent graph built first (every bitangent of
@@ -134,7 +176,8 @@ pub fn shortest_in_eager(
     let grown = grown_discs(start, goal, bounds, discs);
     let all = grown.as_deref().unwrap_or(discs);
     let (circles, walls) = corners::split(all, tolerance(bounds));
-    timed(|| Graph::build(start, goal, bounds, &circles, &walls).solve())
+    let out = timed(|| Graph::build(start, goal, bounds, &circles, &walls).solve());
+    snap_to_corners(out, discs, bounds)
 }
 
 /// The discs grown by a hair (see [`shortest_in`]), or `None` when start or goal lies within
@@ -146,12 +189,33 @@ fn grown_discs(
     discs: &[Obstacle],
 ) -> Option<Vec<Obstacle>> {
     let hair = HAIR * bounds.size().max_element().max(1.0);
+    let clear = |o: &Obstacle| {
+        distance_point_circle(start, o) > 0.0 && distance_point_circle(goal, o) > 0.0
+    };
     let grown = discs
         .iter()
         .map(|o| o.grown(hair))
-        .filter(|o| distance_point_circle(start, o) > 0.0 && distance_point_circle(goal, o) > 0.0)
+        .filter(clear)
         .collect::<Vec<_>>();
-    (grown.len() == discs.len()).then_some(grown)
+    if grown.len() == discs.len() {
+        return Some(grown);
+    }
+    // Ours (issue 34): a start or goal on a shape (a grid vertex of an any-angle problem):
+    // the discs as they are (as before), every shape grown but the ones it touches, so the
+    // corners where shapes meet stay closed.
+    discs.iter().any(|o| !o.is_disc()).then(|| {
+        discs
+            .iter()
+            .map(|o| {
+                let g = o.grown(hair);
+                if o.is_disc() || !clear(&g) {
+                    o.clone()
+                } else {
+                    g
+                }
+            })
+            .collect()
+    })
 }
 
 fn timed(f: impl FnOnce() -> Option<ShortestPath>) -> Option<ShortestPath> {
