@@ -144,8 +144,10 @@ test('a lesson\'s sweep runs in place; a scene opened from it is named, and the 
   await page.locator('#lesson-sweep').click();
   await page.waitForFunction(() => document.body.dataset.sweep === 'done', null, { timeout: 120000 });
   const after = await page.evaluate(() => ({ y: window.scrollY, lesson: document.getElementById('lesson').getBoundingClientRect().top }));
-  assert.equal(after.y, before.y, `the window does not jump (scrollY ${before.y} -> ${after.y})`);
-  assert.equal(after.lesson, before.lesson, 'the lesson box stays where it was');
+  // The window may move just enough to show the chart's foot when the lesson box leaves the
+  // panel too little room (wide fonts), never a jump, and the lesson box's head stays on screen.
+  assert.ok(after.y - before.y >= 0 && after.y - before.y <= 120, `the window does not jump (scrollY ${before.y} -> ${after.y})`);
+  assert.ok(after.lesson >= 0 && before.lesson - after.lesson === after.y - before.y, `the lesson box stays on screen and moves only with the window (${before.lesson} -> ${after.lesson})`);
   const chart = await page.locator('#sweep-chart').boundingBox();
   assert.ok(chart.y >= 0 && chart.y + chart.height <= 800, `the sweep's chart is in view (${chart.y.toFixed(0)}-${(chart.y + chart.height).toFixed(0)} px)`);
   // A See it button opens one of the sweep's scenes: the lesson names it and waits.

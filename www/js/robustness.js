@@ -202,14 +202,37 @@ export function runSweepWith({ kind = 'random', fields = 100, seed = 0, densitie
   if (densities) $('sweep-densities').value = densities.join(',');
   for (let p = $('sweep-run').parentElement; p; p = p.parentElement) if (p.tagName === 'DETAILS') p.open = true;
   $('sweep-run').click();
-  // Into view inside the side panel when it scrolls by itself (desktop: the page and the
-  // lesson box stay where they are); the page scrolls only on a phone, where the panel does not.
+  chartIntoView();
+  // Again once the sweep is done: its table above the chart has grown by then.
+  chartWanted = true;
+}
+
+let chartWanted = false; // a lesson ran the sweep: keep its chart in view when it finishes
+
+// The chart into view inside the side panel when the panel scrolls by itself (desktop: the
+// page and the lesson box stay where they are); the page scrolls only on a phone, where the
+// panel does not. Nothing moves when the chart is already in view.
+function chartIntoView() {
   const chart = $('sweep-chart');
   const panel = chart.closest('.panel');
   if (panel && getComputedStyle(panel).overflowY !== 'visible' && panel.scrollHeight > panel.clientHeight) {
     const r = chart.getBoundingClientRect();
     const pr = panel.getBoundingClientRect();
-    panel.scrollTop += r.top - pr.top - 12;
+    const top = Math.max(pr.top, 0);
+    const bottom = Math.min(pr.bottom, window.innerHeight);
+    if (r.top < top || r.bottom > bottom) {
+      // The chart's foot at the visible foot, unless that would hide its head.
+      const by = r.height + 24 <= bottom - top ? r.bottom - bottom + 12 : r.top - top - 12;
+      panel.scrollTop += by;
+    }
+    // A tall lesson box above leaves the panel less room than the chart needs (long texts,
+    // wide fonts): the window moves just enough to show the chart's foot, never so far that
+    // the lesson box's head leaves the screen.
+    const after = chart.getBoundingClientRect();
+    const lesson = document.getElementById('lesson');
+    const head = lesson && !lesson.hidden ? lesson.getBoundingClientRect().top : Infinity;
+    const need = after.bottom - window.innerHeight + 8;
+    if (need > 0) window.scrollBy(0, Math.min(need, Math.max(0, head - 4)));
   } else {
     chart.scrollIntoView({ block: 'nearest' });
   }
@@ -229,8 +252,9 @@ export function setupRobustness({ module, showError, openScene }) {
     $('sweep-run').disabled = false;
     $('sweep-cancel').disabled = true;
     $('sweep-csv').disabled = rows.length === 0;
-    document.body.dataset.sweep = state;
     status(text);
+    if (chartWanted) { chartWanted = false; chartIntoView(); }
+    document.body.dataset.sweep = state;
   };
   const show = (summary) => {
     rows = summary;
