@@ -2,7 +2,7 @@
 // lesson files themselves: every lesson is well formed and refers to things that exist.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { readFileSync, readdirSync } from 'node:fs';
+import { existsSync, readFileSync, readdirSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { niceTicks, heatPosition, heatTicks, stepBins, targetsFor, humanize, nextStep, roundForHumans } from '../../www/js/util.js';
 import { actionDone, expectationsFailed, evidence, predictionVerdict } from '../../www/js/lessons.js';
@@ -104,7 +104,7 @@ test('every lesson file is listed, well formed and refers to scenes, toggles and
       const where = `${name} step ${i + 1}`;
       assert.ok(s.text, `${where}: has text`);
       if (s.setup) {
-        if (s.setup.scenario) assert.ok(scenarios.includes(s.setup.scenario), `${where}: scenario ${s.setup.scenario} exists`);
+        if (s.setup.scenario) assert.ok(scenarios.includes(s.setup.scenario) || existsSync(`${root}/scenarios/${s.setup.scenario}`), `${where}: scenario ${s.setup.scenario} exists`);
         if (s.setup.planner) assert.ok(PRESETS.includes(s.setup.planner), `${where}: preset ${s.setup.planner}`);
         for (const k of Object.keys(s.setup.improvements ?? {})) assert.ok(TOGGLES.includes(k), `${where}: toggle ${k}`);
         for (const k of Object.keys(s.setup.params ?? {})) assert.ok(PARAMS.length === 0 || PARAMS.includes(k), `${where}: parameter ${k}`);
