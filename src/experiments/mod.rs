@@ -19,6 +19,7 @@ pub mod crowd;
 pub mod density;
 pub mod figures;
 pub mod looping;
+pub mod maps;
 pub mod ours;
 pub mod report;
 pub mod robustness;

@@ -20,6 +20,9 @@ use crate::scenario::Scenario;
 pub struct Settings {
     /// Ours: the BARN scenarios (`index.json`, `dwa.json`, the worlds); `None` skips them.
     pub barn_dir: Option<std::path::PathBuf>,
+    /// Ours: the public maps and worlds (`../shared/benchmarks`: Moving AI, any-angle,
+    /// Gazebo); `None` skips them.
+    pub benchmarks_dir: Option<std::path::PathBuf>,
     /// Table 2 trials per method.
     pub trials: usize,
     /// Random fields.
@@ -52,6 +55,7 @@ impl Default for Settings {
             // The BARN block needs the challenge's worlds (not part of the project): left as
             // it is in RESULTS.md when they are not here.
             barn_dir: Some(super::barn::default_dir()).filter(|d| super::barn::present(d)),
+            benchmarks_dir: super::maps::default_dir(),
         }
     }
 }
@@ -391,6 +395,9 @@ pub fn all(
         let worlds = super::barn::load(dir, None)?;
         let (table, _) = super::barn::run(&worlds, dir, super::barn::ROBOT_SPEED, opts)?;
         out.push(("barn", (vec![table], Vec::new())));
+    }
+    if let Some(dir) = &settings.benchmarks_dir {
+        out.push(("maps", super::maps::output(dir)?));
     }
     Ok(out)
 }
