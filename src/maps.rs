@@ -424,6 +424,40 @@ pub fn read_ros(yaml_path: &Path, unknown: Unknown) -> Result<Grid, Error> {
     let what = yaml_path.display().to_string();
     let text =
         std::fs::read_to_string(yaml_path).map_err(|e| bad(&what, format!("cannot read: {e}")))?;
+    let meta = ros_yaml(&text, &what)?;
+    let path = yaml_path
+        .parent()
+        .unwrap_or(Path::new("."))
+        .join(&meta.image);
+    let pwhat = path.display().to_string();
+    let bytes =
+        std::fs::read(&path).map_err(|e| bad(&pwhat, format!("cannot read the map image: {e}")))?;
+    ros_grid(&meta, &bytes, &pwhat, unknown)
+}
+
+/// What a ROS map's YAML says.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RosMeta {
+    /// The image file, relative to the YAML.
+    pub image: String,
+    /// Metres per cell.
+    pub resolution: f64,
+    /// The lower-left corner in the scene.
+    pub origin: DVec2,
+    /// Occupancy above which a cell is blocked.
+    pub occupied_thresh: f64,
+    /// Occupancy below which a cell is free.
+    pub free_thresh: f64,
+    /// Whether black means free.
+    pub negate: bool,
+}
+
+/// Parse a ROS map's YAML (flat `key: value` lines, as `map_server` writes them).
+///
+/// # Errors
+/// A missing or malformed key, an unsupported mode or origin yaw, named with `what`.
+pub fn ros_yaml(text: &str, what: &str) -> Result<RosMeta, Error> {
+    let what = what.to_string();
     let mut image = None;
     let (mut resolution, mut origin) = (None, None);
     let (mut occupied, mut free, mut negate) = (0.65, 0.196, false);
@@ -488,8 +522,23 @@ pub fn read_ros(yaml_path: &Path, unknown: Unknown) -> Result<Grid, Error> {
         .filter(|r| *r > 0.0)
         .ok_or_else(|| bad(&what, "needs a positive `resolution:`".into()))?;
     let origin = origin.ok_or_else(|| bad(&what, "has no `origin:`".into()))?;
-    let path = yaml_path.parent().unwrap_or(Path::new(".")).join(&image);
-    let (width, height, pixels) = read_image(&path)?;
+    Ok(RosMeta {
+        image,
+        resolution,
+        origin,
+        occupied_thresh: occupied,
+        free_thresh: free,
+        negate,
+    })
+}
+
+/// The grid of a ROS map from its YAML's `meta` and its image's bytes (PGM or PNG).
+///
+/// # Errors
+/// An image that is not an 8-bit PGM or PNG, or is too large, named with `what`.
+pub fn ros_grid(meta: &RosMeta, bytes: &[u8], what: &str, unknown: Unknown) -> Result<Grid, Error> {
+    let (occupied, free, negate) = (meta.occupied_thresh, meta.free_thresh, meta.negate);
+    let (width, height, pixels) = decode_image(bytes, what)?;
     let mut blocked = Vec::with_capacity(width * height);
     // Image row 0 is the top; grid row 0 the bottom (map_server's origin is the lower left).
     for y in 0..height {
@@ -513,18 +562,16 @@ pub fn read_ros(yaml_path: &Path, unknown: Unknown) -> Result<Grid, Error> {
         width,
         height,
         blocked,
-        resolution,
-        origin,
+        resolution: meta.resolution,
+        origin: meta.origin,
     })
 }
 
 /// A greyscale image: PGM (P5 binary or P2 text, 8-bit) or PNG (through the `png` crate).
-fn read_image(path: &Path) -> Result<(usize, usize, Vec<u8>), Error> {
-    let what = path.display().to_string();
-    let bytes =
-        std::fs::read(path).map_err(|e| bad(&what, format!("cannot read the map image: {e}")))?;
+fn decode_image(bytes: &[u8], what: &str) -> Result<(usize, usize, Vec<u8>), Error> {
+    let what = what.to_string();
     if bytes.starts_with(b"\x89PNG") {
-        let decoder = png::Decoder::new(std::io::Cursor::new(&bytes[..]));
+        let decoder = png::Decoder::new(std::io::Cursor::new(bytes));
         let mut reader = decoder
             .read_info()
             .map_err(|e| bad(&what, format!("not a readable PNG: {e}")))?;
@@ -596,7 +643,7 @@ fn read_image(path: &Path) -> Result<(usize, usize, Vec<u8>), Error> {
     }
     let scale = |v: usize| ((v * 255) / max) as u8;
     let pixels: Vec<u8> = if binary {
-        let data = &bytes[pos + 1..];
+        let data = bytes.get(pos + 1..).unwrap_or_default();
         if data.len() < w * h {
             return Err(bad(
                 &what,
@@ -689,4 +736,67 @@ pub fn read_file(path: &Path, unknown: Unknown) -> Option<Result<Grid, Error>> {
         "yaml" | "yml" => Some(read_ros(path, unknown)),
         _ => None,
     }
+}
+
+/// A start and a goal for a map opened without them: the centre of the first free cell from
+/// the lower left, and of the last one toward the upper right (the user drags them after).
+///
+/// # Errors
+/// A map with fewer than two free cells.
+pub fn default_ends(grid: &Grid) -> Result<(DVec2, DVec2), Error> {
+    let free: Vec<usize> = (0..grid.blocked.len())
+        .filter(|k| !grid.blocked[*k])
+        .collect();
+    if free.len() < 2 {
+        return Err(Error::Invalid(format!(
+            "a {} x {} map with {} free cell(s) leaves no room for a start and a goal",
+            grid.width,
+            grid.height,
+            free.len()
+        )));
+    }
+    let centre = |k: usize| {
+        grid.origin
+            + DVec2::new((k % grid.width) as f64 + 0.5, (k / grid.width) as f64 + 0.5)
+                * grid.resolution
+    };
+    Ok((centre(free[0]), centre(free[free.len() - 1])))
+}
+
+/// A map opened in the page: a Moving AI `.map` (its text), or a ROS `.yaml` with the image
+/// it names (`image` and its bytes, which must be the file the YAML names), as a scenario with
+/// [`default_ends`].
+///
+/// # Errors
+/// A file of another kind, a YAML without its image, or any reader's error.
+pub fn open_map(
+    name: &str,
+    bytes: &[u8],
+    image_name: &str,
+    image: &[u8],
+    unknown: Unknown,
+) -> Result<crate::Scenario, Error> {
+    let lower = name.to_lowercase();
+    let text = || std::str::from_utf8(bytes).map_err(|_| bad(name, "is not a text file".into()));
+    let grid = if lower.ends_with(".map") {
+        read_movingai(text()?, name)?
+    } else if lower.ends_with(".yaml") || lower.ends_with(".yml") {
+        let meta = ros_yaml(text()?, name)?;
+        let wanted = meta.image.rsplit(['/', '\\']).next().unwrap_or(&meta.image);
+        if image.is_empty() || image_name != wanted {
+            return Err(bad(
+                name,
+                format!("names the image `{}`: open it together with the YAML (pick both files, or drop both)", meta.image),
+            ));
+        }
+        ros_grid(&meta, image, image_name, unknown)?
+    } else {
+        return Err(bad(
+            name,
+            "is not a map: open a Moving AI .map, or a ROS .yaml with its image".into(),
+        ));
+    };
+    let (start, goal) = default_ends(&grid)?;
+    let stem = name.rsplit_once('.').map_or(name, |(a, _)| a);
+    scenario(&grid, stem, start, goal, None)
 }

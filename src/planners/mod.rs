@@ -426,7 +426,19 @@ impl Context {
     /// [`YARDSTICK_MAX_OBSTACLES`]).
     #[must_use]
     pub fn yardstick_up_to(&self, max: usize) -> Option<f64> {
-        if self.obstacles.all().len() > max.min(YARDSTICK_MAX_OBSTACLES) {
+        let max = max.min(YARDSTICK_MAX_OBSTACLES);
+        if self.obstacles.all().len() > max {
+            return None;
+        }
+        // Ours (issue 34): a shape enters the search as its corners; at most 8 per obstacle
+        // allowed on average (a disc is one; a 500-wall house has 2000, a city map thousands).
+        let corners: usize = self
+            .obstacles
+            .all()
+            .iter()
+            .map(|o| o.shape.as_ref().map_or(1, |s| s.edges().len()))
+            .sum();
+        if corners > 8 * max {
             return None;
         }
         self.shortest().ok().flatten().map(|p| p.length)

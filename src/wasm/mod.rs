@@ -91,6 +91,28 @@ pub fn random_scenario(seed: f64) -> Result<JsValue, JsError> {
     ))
 }
 
+/// Ours (issue 34): a map opened in the page as scenario JSON: a Moving AI `.map` (`bytes`,
+/// no image), or a ROS `.yaml` with the image it names (`image_name`, `image`: PGM or PNG);
+/// unknown cells free when `unknown_free`. The start and goal are the first and the last free
+/// cell (to be dragged).
+#[wasm_bindgen(js_name = mapScenario)]
+pub fn map_scenario(
+    name: &str,
+    bytes: &[u8],
+    image_name: &str,
+    image: &[u8],
+    unknown_free: bool,
+) -> Result<String, JsError> {
+    let unknown = if unknown_free {
+        crate::maps::Unknown::Free
+    } else {
+        crate::maps::Unknown::Blocked
+    };
+    crate::maps::open_map(name, bytes, image_name, image, unknown)
+        .map(|s| s.to_json())
+        .map_err(convert::js_err)
+}
+
 /// The planner registry: `[{planner, name, label, description, toggles, preset, ours}]`, the
 /// same list the CLI's `--planner` reads.
 #[wasm_bindgen]

@@ -83,3 +83,40 @@ test('a box is selected and dragged by its body; the wheel over it zooms instead
   assert.deepEqual(again.scene.obstacles[0], ROOM.obstacles[0], 'the wall is unchanged');
   assert.deepEqual(errors, [], 'no page errors');
 });
+
+test('a Moving AI map and a ROS map open from Import or a drop on the map, as exact polygons', async () => {
+  const { page, errors } = await session.openPage();
+  await settle(page);
+  // A 6 x 4 map with a wall; Import takes .map files.
+  const map = 'type octile\nheight 4\nwidth 6\nmap\n..@...\n..@...\n..@...\n......\n';
+  await page.locator('#import').setInputFiles({ name: 'wall.map', mimeType: 'text/plain', buffer: Buffer.from(map) });
+  await page.waitForFunction(() => window.playground.getState().scene.name === 'wall');
+  await settle(page);
+  let s = await page.evaluate(() => window.playground.getState());
+  assert.deepEqual(s.scene.bounds, [0, 0, 6, 4], 'the grid is the bounds');
+  assert.equal(s.scene.obstacles.length, 1, 'three cells are one polygon');
+  assert.equal(s.scene.obstacles[0].polygon.length, 4, `a rectangle: ${JSON.stringify(s.scene.obstacles[0])}`);
+  assert.deepEqual([s.scene.start, s.scene.goal], [[0.5, 0.5], [5.5, 3.5]], 'start and goal on the first and the last free cell');
+  // A ROS map (YAML + PGM) dropped on the map together.
+  const yaml = 'image: room.pgm\nresolution: 0.5\norigin: [1.0, 2.0, 0.0]\noccupied_thresh: 0.65\nfree_thresh: 0.196\nnegate: 0\n';
+  const pgm = [...Buffer.from('P5\n4 2\n255\n'), 254, 0, 0, 254, 254, 254, 254, 254];
+  const drop = async (files) => page.evaluate(async (files) => {
+    const dt = new DataTransfer();
+    for (const f of files) dt.items.add(new File([new Uint8Array(f.bytes)], f.name));
+    const target = document.getElementById('scene');
+    target.dispatchEvent(new DragEvent('dragover', { dataTransfer: dt, bubbles: true, cancelable: true }));
+    target.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
+  }, files);
+  await drop([{ name: 'room.yaml', bytes: [...Buffer.from(yaml)] }, { name: 'room.pgm', bytes: pgm }]);
+  await page.waitForFunction(() => window.playground.getState().scene.name === 'room');
+  await settle(page);
+  s = await page.evaluate(() => window.playground.getState());
+  assert.deepEqual(s.scene.bounds, [1, 2, 3, 3], 'origin and resolution place the map');
+  // The image's top row (y 2.5..3) has two black pixels: the cells x 1.5..2.5.
+  assert.deepEqual(s.scene.obstacles.map((o) => o.polygon), [[[1.5, 2.5], [2.5, 2.5], [2.5, 3], [1.5, 3]]]);
+  // A YAML without its image: a message, the scene unchanged.
+  await drop([{ name: 'alone.yaml', bytes: [...Buffer.from(yaml)] }]);
+  await page.waitForFunction(() => /room\.pgm/.test(document.body.textContent) && /together/.test(document.body.textContent));
+  assert.equal((await page.evaluate(() => window.playground.getState())).scene.name, 'room', 'the scene is unchanged');
+  assert.deepEqual(errors, [], 'no page errors');
+});

@@ -15,7 +15,7 @@
 // paints. `changed()` below is the one path every edit takes.
 import init, { World, validateScenario, randomScenario, planners, toggleInfo, sweepScene } from '../pkg/apf.js';
 import { $, showError, clearError, errorText, fmt } from './dom.js';
-import { model, ui, registry, GHOSTS, LIVE_YARDSTICK, fieldKind, heatKind, gridSize, fullToggles, sceneMoves, kindOf } from './model.js';
+import { model, ui, registry, GHOSTS, LIVE_YARDSTICK, liveYardstick, fieldKind, heatKind, gridSize, fullToggles, sceneMoves, kindOf } from './model.js';
 import { results, resultOk, heatOk, targetAt, accept, recordTiming } from './results.js';
 import * as pipeline from './pipeline.js';
 import { track } from './sync.js';
@@ -95,7 +95,7 @@ function buildJob() {
   }
   if (ui.compareOn || ui.split) wants.compare = GHOSTS.map(([name]) => name);
   wants.compareFull = ui.split; // the split view plays every planner's path step by step
-  wants.shortest = (ui.layers.shortest || ui.compareOn) && model.scene.obstacles.length <= LIVE_YARDSTICK;
+  wants.shortest = (ui.layers.shortest || ui.compareOn) && liveYardstick(model.scene);
   if ((ui.layers.rrt || ui.compareOn) && !dragState()) wants.rrtSeed = Number($('rrt-seed').value);
   // The readout's forces at the robot (the start before playback).
   const q = resultOk() && idx > 0 ? pointAt(results.result.path, Math.min(idx, pointCount(results.result.path) - 1)) : model.scene.start;

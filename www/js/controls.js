@@ -3,7 +3,7 @@
 // Owns no state of its own: each control edits the model (through the World) and calls
 // `app.changed()`; `app` (given to setupControls) supplies the app's actions.
 import { $, showError, errorText, numberIn } from './dom.js';
-import { World } from '../pkg/apf.js';
+import { World, mapScenario } from '../pkg/apf.js';
 import { PARAMS } from './params.js';
 import { model, ui, registry, fullToggles, stampInput, edit } from './model.js';
 import { results, resultOk } from './results.js';
@@ -274,10 +274,23 @@ function setupFiles(app) {
     if (ev.key === 'Enter' || ev.key === ' ') { ev.preventDefault(); $('import').click(); }
   });
   $('import').addEventListener('change', async () => {
-    const file = $('import').files[0];
-    if (!file) return;
-    const text = await file.text();
+    const files = [...$('import').files];
     $('import').value = '';
+    if (files.length) await openFiles(app, files);
+  });
+  // Ours (issue 34): a scenario or a map dropped on the map opens as Import does.
+  const wrap = $('scene').closest('.canvas-wrap') || $('scene');
+  wrap.addEventListener('dragover', (ev) => {
+    if (ev.dataTransfer && [...ev.dataTransfer.types].includes('Files')) { ev.preventDefault(); ev.dataTransfer.dropEffect = 'copy'; }
+  });
+  wrap.addEventListener('drop', async (ev) => {
+    const files = ev.dataTransfer ? [...ev.dataTransfer.files] : [];
+    if (!files.length) return;
+    ev.preventDefault();
+    await openFiles(app, files);
+  });
+  async function openJson(file) {
+    const text = await file.text();
     try {
       JSON.parse(text);
     } catch (e) {
@@ -290,7 +303,32 @@ function setupFiles(app) {
     } catch (e) {
       showError(`Import of ${file.name} failed: ${humanize(errorText(e))}; the scene is unchanged. Fix that in the file (README, "The scenario format") and import it again.`);
     }
-  });
+  }
+  // A scenario (.json), a Moving AI map (.map), or a ROS map (.yaml with its image, picked or
+  // dropped together): maps become exact polygons, start and goal on the first and last free
+  // cell, to be dragged.
+  async function openFiles(app, files) {
+    const map = files.find((f) => /\.(map|ya?ml)$/i.test(f.name));
+    if (!map) {
+      const json = files.find((f) => /\.json$/i.test(f.name)) || files[0];
+      if (/\.(pgm|png)$/i.test(json.name)) {
+        showError(`Import of ${json.name} failed: a map image needs its .yaml (resolution and origin); pick or drop both files together. The scene is unchanged.`);
+        return;
+      }
+      await openJson(json);
+      return;
+    }
+    try {
+      const bytes = new Uint8Array(await map.arrayBuffer());
+      const image = files.find((f) => f !== map && /\.(pgm|png)$/i.test(f.name));
+      const imageBytes = image ? new Uint8Array(await image.arrayBuffer()) : new Uint8Array(0);
+      const text = mapScenario(map.name, bytes, image ? image.name : '', imageBytes, false);
+      app.loadScene(text);
+      app.markCustom();
+    } catch (e) {
+      showError(`Import of ${map.name} failed: ${humanize(errorText(e))}; the scene is unchanged.`);
+    }
+  }
   $('share').addEventListener('click', async () => {
     const lesson = app.lessons ? app.lessons()?.active() : null;
     const url = shareUrl({ at: robot.index, lesson });

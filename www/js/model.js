@@ -7,6 +7,7 @@
 // - `ui`: what is shown (layers, heat field, shared scale, compare) and the editing tool.
 // - `registry`: the planners' presets and the toggles, read from the wasm module at start.
 import { tryEdit } from './dom.js';
+import { cornerCount } from './shapes.js';
 
 export const model = {
   world: null,
@@ -48,8 +49,11 @@ export const GHOSTS = [
   ['guided', 'rgba(0,160,175,0.9)', [6, 3, 6, 9]],
 ];
 
-// Scenes up to this many obstacles get the live yardstick (the exact shortest path).
+// Scenes up to this many obstacles get the live yardstick (the exact shortest path), and up to
+// 8 corners per obstacle on average (ours, issue 34: a map's polygons have thousands).
 export const LIVE_YARDSTICK = 400;
+export const liveYardstick = (scene) => scene.obstacles.length <= LIVE_YARDSTICK
+  && cornerCount(scene.obstacles) <= 8 * LIVE_YARDSTICK;
 
 export const stampInput = () => { model.inputAt = performance.now(); };
 

@@ -4,7 +4,7 @@
 import { anchorOf, kindOf } from './shapes.js';
 import { $, fmt, pt } from './dom.js';
 import { EXPLAIN } from './params.js';
-import { model, ui, registry, GHOSTS, LIVE_YARDSTICK, fieldKind } from './model.js';
+import { model, ui, registry, GHOSTS, LIVE_YARDSTICK, liveYardstick, fieldKind } from './model.js';
 import { results, resultOk, rrtOk, targetAt, forceAtIndex, planFailed } from './results.js';
 import { humanize } from './util.js';
 import { planDeferred } from './pipeline.js';
@@ -249,8 +249,8 @@ export function updateMetrics() {
     body.append(metricRow('shortest', results.shortestResult));
   } else if (ui.compareOn && results.skipped?.shortest) {
     body.append(reasonRow('shortest', `not computed: ${humanize(results.skipped.shortest)}`));
-  } else if (ui.compareOn && model.scene && model.scene.obstacles.length > LIVE_YARDSTICK) {
-    body.append(reasonRow('shortest', `not computed live above ${LIVE_YARDSTICK} obstacles (apf plan --planner shortest computes it)`));
+  } else if (ui.compareOn && model.scene && !liveYardstick(model.scene)) {
+    body.append(reasonRow('shortest', `not computed live above ${LIVE_YARDSTICK} obstacles or ${8 * LIVE_YARDSTICK} corners (apf plan --planner shortest computes it)`));
   }
   if (rrtOk() && (ui.compareOn || ui.layers.rrt)) {
     body.append(metricRow('RRT', results.rrt.result));

@@ -124,3 +124,14 @@ export function fillGrown(ctx, view, obstacles, grow, style, minPx = 0) {
     }
   }
 }
+
+// How many corners the exact shortest path searches among (a disc is one): the live yardstick
+// runs up to 8 per obstacle on average, as the wasm side does (src/planners/mod.rs).
+export function cornerCount(obstacles) {
+  let n = 0;
+  for (const o of obstacles) {
+    const rs = rings(o);
+    n += rs ? rs.reduce((k, r) => k + r.length, 0) : 1;
+  }
+  return n;
+}
