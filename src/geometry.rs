@@ -232,7 +232,7 @@ fn closest_t(a: DVec2, b: DVec2, c: DVec2) -> f64 {
 #[must_use]
 pub fn segment_intersects_circle(a: DVec2, b: DVec2, obs: &Obstacle) -> bool {
     if let Some(s) = &obs.shape {
-        return s.segment_distance(a - obs.center, b - obs.center) <= obs.radius;
+        return s.segment_within(a - obs.center, b - obs.center, obs.radius, false);
     }
     let t = closest_t(a, b, obs.center);
     let p = a + (b - a) * t;

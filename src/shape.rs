@@ -242,16 +242,44 @@ impl Shape {
         if !(p.x >= self.lo.x && p.x <= self.hi.x && p.y >= self.lo.y && p.y <= self.hi.y) {
             return false;
         }
+        let crosses = |a: &DVec2, b: &DVec2| -> Option<f64> {
+            ((a.y > p.y) != (b.y > p.y)).then(|| a.x + (p.y - a.y) / (b.y - a.y) * (b.x - a.x))
+        };
         let mut inside = false;
+        if let Some(g) = &self.grid {
+            // The ray to +x through the cells of p's row; a crossing is counted in the one
+            // cell that holds it (an edge is listed in every cell its box meets).
+            let (cx, _, cy, _) = g.range(p, p);
+            for x in cx..g.nx {
+                for &i in g.cell_items(x, cy) {
+                    let (a, b) = &self.edges[i as usize];
+                    if let Some(at) = crosses(a, b) {
+                        let here = g.range(DVec2::new(at, p.y), DVec2::new(at, p.y)).0;
+                        if p.x < at && here == x {
+                            inside = !inside;
+                        }
+                    }
+                }
+            }
+            return inside;
+        }
         for (a, b) in &self.edges {
-            if (a.y > p.y) != (b.y > p.y) {
-                let x = a.x + (p.y - a.y) / (b.y - a.y) * (b.x - a.x);
-                if p.x < x {
+            if let Some(at) = crosses(a, b) {
+                if p.x < at {
                     inside = !inside;
                 }
             }
         }
         inside
+    }
+
+    /// Indices of the edges that can come within `r` of the segment `a`-`b` (all of them
+    /// without a grid; with one, the edges of the cells near the segment).
+    fn edges_near(&self, a: DVec2, b: DVec2, r: f64) -> Vec<u32> {
+        match &self.grid {
+            None => (0..self.edges.len() as u32).collect(),
+            Some(g) => g.near_segment(a, b, r),
+        }
     }
 
     /// Signed distance from `p` to the boundary (negative inside) and the nearest boundary point.
@@ -309,17 +337,36 @@ impl Shape {
         best
     }
 
+    /// Whether the closed segment `a`-`b` comes within `r` of the region (`<= r`; `< r` when
+    /// `strict`).
+    #[must_use]
+    pub fn segment_within(&self, a: DVec2, b: DVec2, r: f64, strict: bool) -> bool {
+        if self.contains(a) || self.contains(b) {
+            return if strict { r > 0.0 } else { r >= 0.0 };
+        }
+        self.edges_near(a, b, r.max(0.0)).into_iter().any(|i| {
+            let (c, d) = self.edges[i as usize];
+            let dist = segment_segment(a, b, c, d);
+            if strict {
+                dist < r
+            } else {
+                dist <= r
+            }
+        })
+    }
+
     /// Whether the segment `a`-`b` goes deeper than `tol` into the region grown by `r`.
     #[must_use]
     pub fn segment_enters(&self, a: DVec2, b: DVec2, r: f64, tol: f64) -> bool {
         if r > tol {
-            return self.segment_distance(a, b) < r - tol;
+            return self.segment_within(a, b, r - tol, true);
         }
         // Thin or no growth: cut the segment where it crosses the outline and test the middle
         // of every piece (a piece lies wholly inside or outside the outline).
         let d = b - a;
         let mut cuts = vec![0.0, 1.0];
-        for (c, e) in &self.edges {
+        for i in self.edges_near(a, b, 0.0) {
+            let (c, e) = &self.edges[i as usize];
             if let Some(t) = segment_cross(a, d, *c, *e) {
                 cuts.push(t);
             }
@@ -344,7 +391,8 @@ impl Shape {
         }
         let dir = ab / len;
         let mut best: Option<f64> = None;
-        for (c, d) in &self.edges {
+        for i in self.edges_near(a, b, r.max(0.0)) {
+            let (c, d) = &self.edges[i as usize];
             let s = if r > 0.0 {
                 capsule_entry(a, dir, len, *c, *d, r)
             } else {
@@ -601,6 +649,58 @@ impl EdgeGrid {
             c(l.y, self.ny),
             c(h.y, self.ny),
         )
+    }
+
+    /// The edges of every cell within `r` (plus a cell) of the segment `a`-`b`, sorted, once
+    /// each: the segment clipped to the grid's box grown by that margin, sampled every half
+    /// cell, each sample's cells and their neighbours within the margin.
+    fn near_segment(&self, a: DVec2, b: DVec2, r: f64) -> Vec<u32> {
+        let margin = r + self.cell;
+        let lo = self.origin - DVec2::splat(margin);
+        let hi = self.origin
+            + DVec2::new(self.nx as f64, self.ny as f64) * self.cell
+            + DVec2::splat(margin);
+        // Liang-Barsky clip of a-b to [lo, hi].
+        let d = b - a;
+        let (mut t0, mut t1) = (0.0f64, 1.0f64);
+        for (p, dv, l, h) in [(a.x, d.x, lo.x, hi.x), (a.y, d.y, lo.y, hi.y)] {
+            if dv == 0.0 {
+                if p < l || p > h {
+                    return Vec::new();
+                }
+            } else {
+                let (u, v) = ((l - p) / dv, (h - p) / dv);
+                t0 = t0.max(u.min(v));
+                t1 = t1.min(u.max(v));
+            }
+        }
+        if t0 > t1 || t0.is_nan() || t1.is_nan() {
+            return Vec::new();
+        }
+        let (p0, p1) = (a + d * t0, a + d * t1);
+        let steps = (((p1 - p0).length() / (0.5 * self.cell)).ceil() as usize).max(1);
+        let k = (r / self.cell).ceil() as usize + 1;
+        let mut cells: Vec<usize> = Vec::new();
+        for i in 0..=steps {
+            let p = p0.lerp(p1, i as f64 / steps as f64);
+            let (cx, _, cy, _) = self.range(p, p);
+            for y in cy.saturating_sub(k)..=(cy + k).min(self.ny - 1) {
+                for x in cx.saturating_sub(k)..=(cx + k).min(self.nx - 1) {
+                    cells.push(y * self.nx + x);
+                }
+            }
+        }
+        cells.sort_unstable();
+        cells.dedup();
+        let mut out = Vec::new();
+        for c in cells {
+            out.extend_from_slice(
+                &self.items[self.starts[c] as usize..self.starts[c + 1] as usize],
+            );
+        }
+        out.sort_unstable();
+        out.dedup();
+        out
     }
 
     fn cell_items(&self, x: usize, y: usize) -> &[u32] {

@@ -5,10 +5,12 @@
 
 use std::path::{Path, PathBuf};
 
-use super::report::Output;
 use super::{col, Cell, Table};
 use crate::maps::{read_anyangle, read_movingai, read_scen, scenario};
 use crate::planners::{Context, Planner};
+
+/// Tables and SVG figures `(file name, svg)`, as the report takes them.
+pub type Tables = (Vec<Table>, Vec<(String, String)>);
 
 /// The Moving AI maps of the table with how many of their cases (from the first).
 pub const MOVINGAI: &[(&str, usize)] = &[("arena", 160), ("Berlin_0_256", 20)];
@@ -45,7 +47,7 @@ fn read(p: &Path) -> Result<String, String> {
 ///
 /// # Errors
 /// A benchmark file that cannot be read or parsed.
-pub fn output(dir: &Path) -> Result<Output, String> {
+pub fn output(dir: &Path) -> Result<Tables, String> {
     Ok((
         vec![movingai(dir)?, anyangle(dir)?, gazebo(dir)?],
         Vec::new(),
