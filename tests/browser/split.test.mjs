@@ -79,6 +79,8 @@ test('split view: in the map\'s place, every planner on its own map with its fie
     // Back to one map.
     await page.locator('#view-overlay').click();
     assert.equal(await page.evaluate(() => window.playground.split()), null);
+    // The map comes back with the next frame (the page paints on requestAnimationFrame).
+    await page.locator('#scene').waitFor({ state: 'visible', timeout: 10000 });
     assert.equal(await page.locator('#scene').isVisible(), true);
     assert.deepEqual(errors, [], 'no page errors');
     await page.context().close();
