@@ -53,6 +53,28 @@ pub struct Case {
 pub const MAX_CELLS: usize = 4096 * 4096;
 
 impl Grid {
+    /// A grid of 1 m cells with its corner at the origin (Moving AI, any-angle).
+    #[must_use]
+    pub fn unit(width: usize, height: usize, blocked: Vec<bool>) -> Self {
+        Self {
+            width,
+            height,
+            blocked,
+            resolution: 1.0,
+            origin: DVec2::ZERO,
+        }
+    }
+
+    /// [`Grid::bounds`] as a rectangle.
+    #[must_use]
+    pub fn rect(&self) -> crate::geometry::Bounds {
+        let b = self.bounds();
+        crate::geometry::Bounds {
+            min: DVec2::new(b[0], b[1]),
+            max: DVec2::new(b[2], b[3]),
+        }
+    }
+
     fn at(&self, x: i64, y: i64) -> bool {
         x >= 0
             && y >= 0
@@ -308,13 +330,7 @@ pub fn read_movingai(text: &str, what: &str) -> Result<Grid, Error> {
             });
         }
     }
-    Ok(Grid {
-        width,
-        height,
-        blocked,
-        resolution: 1.0,
-        origin: DVec2::ZERO,
-    })
+    Ok(Grid::unit(width, height, blocked))
 }
 
 /// The cases of a Moving AI `.scen` (`version 1`, then `bucket map width height sx sy gx gy
@@ -393,13 +409,7 @@ pub fn read_anyangle(text: &str, what: &str) -> Result<Grid, Error> {
             v => return Err(bad(what, format!("cell {k}: {v} is not 0 or 1"))),
         });
     }
-    Ok(Grid {
-        width,
-        height,
-        blocked,
-        resolution: 1.0,
-        origin: DVec2::ZERO,
-    })
+    Ok(Grid::unit(width, height, blocked))
 }
 
 /// What to do with a ROS map's unknown cells.

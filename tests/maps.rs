@@ -11,13 +11,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 fn grid(w: usize, h: usize, blocked: Vec<bool>) -> Grid {
-    Grid {
-        width: w,
-        height: h,
-        blocked,
-        resolution: 1.0,
-        origin: DVec2::ZERO,
-    }
+    Grid::unit(w, h, blocked)
 }
 
 fn benchmarks() -> Option<std::path::PathBuf> {
@@ -282,11 +276,7 @@ fn shortest_is_never_longer_than_the_moving_ai_optimum() {
     )
     .unwrap();
     let obs = g.obstacles();
-    let b = g.bounds();
-    let bounds = Bounds {
-        min: DVec2::new(b[0], b[1]),
-        max: DVec2::new(b[2], b[3]),
-    };
+    let bounds = g.rect();
     let mut compared = 0;
     for (k, c) in cases.iter().enumerate() {
         let p = shortest_in(c.start, c.goal, &bounds, &obs)
@@ -313,11 +303,7 @@ fn the_any_angle_problems_optimal_lengths_are_matched() {
     )
     .unwrap();
     let obs = g.obstacles();
-    let b = g.bounds();
-    let bounds = Bounds {
-        min: DVec2::new(b[0], b[1]),
-        max: DVec2::new(b[2], b[3]),
-    };
+    let bounds = g.rect();
     let mut n = 0;
     for e in std::fs::read_dir(&a).unwrap() {
         let p = e.unwrap().path();

@@ -117,11 +117,7 @@ fn anyangle(dir: &Path) -> Result<Table, String> {
     let a = dir.join("anyangle/def_i0EREKID_iED_iED_iP");
     let grid = read_anyangle(&read(&a.join("maze.txt"))?, "maze.txt").map_err(|e| e.to_string())?;
     let obstacles = grid.obstacles();
-    let b = grid.bounds();
-    let bounds = crate::geometry::Bounds {
-        min: glam::DVec2::new(b[0], b[1]),
-        max: glam::DVec2::new(b[2], b[3]),
-    };
+    let bounds = grid.rect();
     let mut files: Vec<PathBuf> = std::fs::read_dir(&a)
         .map_err(|e| format!("{}: {e}", a.display()))?
         .filter_map(|e| e.ok().map(|e| e.path()))
