@@ -997,8 +997,12 @@ fn run_import(file: &Path, args: ImportArgs) -> Result<(), String> {
         eprintln!("{}: warning: {w}", file.display());
     }
     eprintln!("{}: {}", file.display(), imported.summary.line(slice));
-    if let Some(svg) = &svg {
-        let s = &imported.scenario;
+    write_imported(&imported.scenario, svg.as_deref(), out)
+}
+
+/// An imported scenario: its picture to `svg` when asked, its JSON to `out` or stdout.
+fn write_imported(s: &Scenario, svg: Option<&Path>, out: Option<&Path>) -> Result<(), String> {
+    if let Some(svg) = svg {
         let picture = crate::experiments::figures::world_svg(
             &s.name,
             s.bounds,
@@ -1009,7 +1013,7 @@ fn run_import(file: &Path, args: ImportArgs) -> Result<(), String> {
         std::fs::write(svg, picture)
             .map_err(|e| format!("{}: cannot write: {e}", svg.display()))?;
     }
-    let json = imported.scenario.to_json();
+    let json = s.to_json();
     match out {
         Some(p) => std::fs::write(p, json + "\n")
             .map_err(|e| format!("{}: cannot write: {e}", p.display()))?,
@@ -1069,24 +1073,7 @@ fn import_map(
         grid.height,
         s.obstacles.len()
     );
-    if let Some(svg) = svg {
-        let picture = crate::experiments::figures::world_svg(
-            &s.name,
-            s.bounds,
-            &s.obstacles,
-            Some(s.start),
-            Some(s.goal),
-        )?;
-        std::fs::write(svg, picture)
-            .map_err(|e| format!("{}: cannot write: {e}", svg.display()))?;
-    }
-    let json = s.to_json();
-    match out {
-        Some(p) => std::fs::write(p, json + "\n")
-            .map_err(|e| format!("{}: cannot write: {e}", p.display()))?,
-        None => println!("{json}"),
-    }
-    Ok(())
+    write_imported(&s, svg, out)
 }
 
 /// `apf movingai`: the output and whether `shortest` was never longer than the optimum.
