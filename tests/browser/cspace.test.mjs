@@ -2,22 +2,12 @@
 // vehicle's radius and the safety margin our `inflate` keeps: what the planners avoid.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { startSession, selectScenario, settle, artifacts } from './harness.mjs';
+import { startSession, selectScenario, settle, artifacts, pixelAt } from './harness.mjs';
 
 let session;
 before(async () => { session = await startSession(); });
 after(async () => { await session?.close(); });
 
-// The canvas pixel (RGBA) at world point `w`.
-async function pixelAt(page, w) {
-  return page.evaluate((w) => {
-    const [cx, cy] = window.playground.worldToClient(w);
-    const canvas = document.getElementById('scene');
-    const r = canvas.getBoundingClientRect();
-    const k = canvas.width / r.width;
-    return Array.from(canvas.getContext('2d').getImageData(Math.round((cx - r.left) * k), Math.round((cy - r.top) * k), 1, 1).data);
-  }, w);
-}
 
 test('the configuration-space layer grows every obstacle by the footprint and the margin', async () => {
   const { page, errors } = await session.openPage();

@@ -118,3 +118,14 @@ export function apf(args, { ok = [0] } = {}) {
   if (!ok.includes(out.status)) throw new Error(`apf ${args.join(' ')} failed (${out.status}): ${out.stderr}`);
   return out.stdout;
 }
+
+// The map's canvas pixel (RGBA) at world point `w`.
+export async function pixelAt(page, w) {
+  return page.evaluate((w) => {
+    const [cx, cy] = window.playground.worldToClient(w);
+    const canvas = document.getElementById('scene');
+    const r = canvas.getBoundingClientRect();
+    const k = canvas.width / r.width;
+    return Array.from(canvas.getContext('2d').getImageData(Math.round((cx - r.left) * k), Math.round((cy - r.top) * k), 1, 1).data);
+  }, w);
+}

@@ -2,7 +2,7 @@
 // dragged like discs, planned around by every planner with the same yardstick as the CLI.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { startSession, settle, drag, artifacts } from './harness.mjs';
+import { startSession, settle, drag, artifacts, pixelAt } from './harness.mjs';
 
 let session;
 before(async () => { session = await startSession(); });
@@ -22,16 +22,6 @@ const ROOM = {
   ],
 };
 
-// The canvas pixel (RGBA) at world point `w`.
-async function pixelAt(page, w) {
-  return page.evaluate((w) => {
-    const [cx, cy] = window.playground.worldToClient(w);
-    const canvas = document.getElementById('scene');
-    const r = canvas.getBoundingClientRect();
-    const k = canvas.width / r.width;
-    return Array.from(canvas.getContext('2d').getImageData(Math.round((cx - r.left) * k), Math.round((cy - r.top) * k), 1, 1).data);
-  }, w);
-}
 
 const dark = (px) => px[0] < 90 && px[1] < 90 && px[2] < 100;
 
