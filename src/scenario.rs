@@ -317,6 +317,42 @@ impl ObstacleFile {
     }
 }
 
+/// Ours (issue 34): one obstacle entry in the file's format (a disc, `box`, `wall` or
+/// `polygon`, without `velocity` or `trajectory`) from JSON text, for an edit that adds or
+/// reshapes obstacle `index` (the page's drawing tools). The values are checked when the
+/// edited scene is validated as a whole.
+///
+/// # Errors
+/// [`Error::Json`] for text that is not such an entry, naming `obstacles[index]`.
+pub fn parse_obstacle(text: &str, index: usize) -> Result<Obstacle, Error> {
+    let mut de = serde_json::Deserializer::from_str(text);
+    let o = obstacle_from(&mut de, index)?;
+    de.end()
+        .map_err(|e| Error::Json(format!("obstacles[{index}]: {e}")))?;
+    Ok(o)
+}
+
+/// [`parse_obstacle`] from any serde deserializer (the wasm edge reads a JS object).
+///
+/// # Errors
+/// [`Error::Json`] for a value that is not an obstacle entry, naming `obstacles[index]`.
+pub fn obstacle_from<'de, D: serde::Deserializer<'de>>(
+    d: D,
+    index: usize,
+) -> Result<Obstacle, Error>
+where
+    D::Error: std::fmt::Display,
+{
+    let f = ObstacleFile::deserialize(d)
+        .map_err(|e| Error::Json(format!("obstacles[{index}]: {e}")))?;
+    if f.velocity.is_some() || f.trajectory.is_some() {
+        return Err(Error::Json(format!(
+            "obstacles[{index}]: a drawn or reshaped obstacle is given without \"velocity\" or \"trajectory\" (an obstacle keeps its own motion)"
+        )));
+    }
+    f.obstacle(index).map_err(Error::Json)
+}
+
 impl TryFrom<ScenarioFile> for Scenario {
     type Error = String;
     fn try_from(f: ScenarioFile) -> Result<Self, String> {

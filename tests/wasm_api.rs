@@ -631,3 +631,84 @@ fn plan_rrt_is_judged_over_time_among_moving_discs() {
     );
     assert!(m["min_clearance"].as_f64().unwrap() < 0.0, "{m}");
 }
+
+/// Ours (issue 34): the drawing tools' edits, `addShape` and `setShape`, validated as the file.
+#[test]
+fn shapes_are_added_and_reshaped_as_the_file_reads_them() {
+    let mut w = world("s1_open");
+    let obj = js_sys::JSON::parse(r#"{"box": {"center": [10, 15], "size": [2, 1], "yaw": 0.5}}"#)
+        .unwrap();
+    assert_eq!(w.add_shape(obj).unwrap(), 5, "the box is obstacle 6");
+    let text = JsValue::from_str(r#"{"wall": {"from": [6, 8], "to": [9, 8], "thickness": 0.2}}"#);
+    assert_eq!(w.add_shape(text).unwrap(), 6, "JSON text works too");
+    let s = json(&w.scenario().unwrap());
+    assert_eq!(
+        s["obstacles"][5]["box"]["yaw"], 0.5,
+        "the box as given: {}",
+        s["obstacles"][5]
+    );
+    assert_eq!(
+        s["obstacles"][6]["wall"]["to"][0], 9.0,
+        "the wall as given: {}",
+        s["obstacles"][6]
+    );
+    // Refused with a reason naming the entry, the scene unchanged.
+    let before = w.scenario_json();
+    for (entry, why) in [
+        (
+            r#"{"polygon": [[12, 2], [15, 5], [15, 2], [12, 5]]}"#,
+            "cross",
+        ),
+        (r#"{"box": {"center": [1, 1], "size": [1, 1]}}"#, "start"),
+        (r#"{"box": {"center": [5, 5], "size": [-1, 1]}}"#, "size"),
+        (
+            r#"{"wall": {"from": [5, 5], "to": [6, 5], "thickness": 0.2, "colour": 1}}"#,
+            "unknown field",
+        ),
+        (
+            r#"{"box": {"center": [5, 5], "size": [1, 1]}, "velocity": [1, 0]}"#,
+            "velocity",
+        ),
+        ("[1, 2]", "obstacles[7]"),
+    ] {
+        let e = message(w.add_shape(JsValue::from_str(entry)).unwrap_err());
+        assert!(
+            e.contains(why),
+            "{entry}: expected an error about {why}, got {e}"
+        );
+    }
+    let nan = js_sys::JSON::parse(r#"{"box": {"center": [5, 5], "size": [1, 1]}}"#).unwrap();
+    let b = js_sys::Reflect::get(&nan, &"box".into()).unwrap();
+    let size = js_sys::Array::of2(&JsValue::from_f64(f64::NAN), &JsValue::from_f64(1.0));
+    js_sys::Reflect::set(&b, &"size".into(), &size).unwrap();
+    let e = message(w.add_shape(nan).unwrap_err());
+    assert!(
+        e.contains("obstacles[7]") && e.to_lowercase().contains("nan"),
+        "a NaN size is named: {e}"
+    );
+    assert_eq!(
+        w.scenario_json(),
+        before,
+        "no refused edit changed the scene"
+    );
+    // setShape: the box turned; a moving obstacle keeps its velocity.
+    w.set_velocity(5, 0.5, 0.0).unwrap();
+    let turned = JsValue::from_str(r#"{"box": {"center": [10, 15], "size": [2, 1], "yaw": 1.2}}"#);
+    w.set_shape(5, turned).unwrap();
+    let s = json(&w.scenario().unwrap());
+    assert_eq!(s["obstacles"][5]["box"]["yaw"], 1.2);
+    assert_eq!(
+        s["obstacles"][5]["velocity"][0], 0.5,
+        "the velocity stays: {}",
+        s["obstacles"][5]
+    );
+    let e = message(
+        w.set_shape(9, JsValue::from_str(r#"{"center": [3, 3], "radius": 1}"#))
+            .unwrap_err(),
+    );
+    assert!(
+        e.contains('9') || e.contains("10"),
+        "an index beyond the scene is named: {e}"
+    );
+    assert!(w.plan().is_ok(), "the scene with shapes plans");
+}

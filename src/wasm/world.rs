@@ -38,6 +38,35 @@ pub struct World {
     pub(super) field_time: f64,
 }
 
+/// One obstacle entry from a JS object or JSON text (ours, issue 34), with an unknown key
+/// refused as the scenario file refuses it.
+fn obstacle_from_js(value: &JsValue, index: usize) -> Result<Obstacle, Error> {
+    if let Some(text) = value.as_string() {
+        return crate::scenario::parse_obstacle(&text, index);
+    }
+    if value.is_undefined() || value.is_null() || !value.is_object() {
+        return Err(Error::Json(format!(
+            "obstacles[{index}]: expected an obstacle object such as {{\"box\": {{\"center\": [x, y], \"size\": [w, h]}}}}"
+        )));
+    }
+    let o = crate::scenario::obstacle_from(
+        serde_wasm_bindgen::Deserializer::from(value.clone()),
+        index,
+    )?;
+    // serde-wasm-bindgen skips unknown keys: the JSON text names them (see `reject_unknown_keys`).
+    if let Some(text) = js_sys::JSON::stringify(value)
+        .ok()
+        .and_then(|t| t.as_string())
+    {
+        if let Err(e) = crate::scenario::parse_obstacle(&text, index) {
+            if e.to_string().contains("unknown field") {
+                return Err(e);
+            }
+        }
+    }
+    Ok(o)
+}
+
 // Rust-only helpers.
 impl World {
     fn build(scenario: Scenario) -> Result<Self, Error> {
@@ -216,6 +245,54 @@ impl World {
         })
         .map_err(js_err)?;
         Ok(self.scenario.obstacles.len() - 1)
+    }
+
+    /// Ours (issue 34): add one obstacle given in the scenario format (`{box: {center, size,
+    /// yaw}}`, `{wall: {from, to, thickness}}`, `{polygon: [[x, y], ...], holes}` or a disc
+    /// `{center, radius}`; an object or its JSON text, without motion); returns its index.
+    /// Throws, with nothing changed, for an entry the scenario file would refuse.
+    #[wasm_bindgen(js_name = addShape)]
+    pub fn add_shape(&mut self, obstacle: JsValue) -> Result<usize, JsError> {
+        let index = self.scenario.obstacles.len();
+        let o = obstacle_from_js(&obstacle, index).map_err(js_err)?;
+        self.edit(|s| {
+            if s.obstacles.len() >= limits::MAX_OBSTACLES {
+                return Err(Error::Limit {
+                    what: "obstacles",
+                    count: s.obstacles.len() + 1,
+                    limit: limits::MAX_OBSTACLES,
+                });
+            }
+            s.obstacles.push(o);
+            if !s.velocities.is_empty() {
+                s.velocities.push(DVec2::ZERO);
+            }
+            if !s.trajectories.is_empty() {
+                s.trajectories.push(None);
+            }
+            Ok(())
+        })
+        .map_err(js_err)?;
+        Ok(index)
+    }
+
+    /// Ours (issue 34): replace obstacle `index` by another entry in the scenario format (a
+    /// box turned or resized, a wall's ends moved, a polygon scaled, or any other kind). Its
+    /// velocity stays; a keyframed trajectory moves by the change of the obstacle's anchor.
+    /// Throws, with nothing changed, for an entry the scenario file would refuse.
+    #[wasm_bindgen(js_name = setShape)]
+    pub fn set_shape(&mut self, index: usize, obstacle: JsValue) -> Result<(), JsError> {
+        self.check_index(index).map_err(js_err)?;
+        let o = obstacle_from_js(&obstacle, index).map_err(js_err)?;
+        self.apply(|s| {
+            let offset = o.center - s.obstacles[index].center;
+            s.obstacles[index] = o;
+            if let Some(Some(t)) = s.trajectories.get_mut(index) {
+                for k in &mut t.keyframes {
+                    k.1 += offset;
+                }
+            }
+        })
     }
 
     /// Remove obstacle `index` (later indices shift down by one).

@@ -8,6 +8,7 @@
 //   history.js   undo / redo          persist.js  local storage and share links
 //   render.js    painting the map     panels.js   outcome, story, metrics, readout, charts
 //   input.js     pointer, touch, keys playback.js the robot along the path
+//   draw.js      the shape tools (wall, box, polygon) and a selected shape's handles
 //   controls.js  toggles, parameters, buttons    hook.js  window.playground
 //
 // Planning, field sampling and painting the heat map happen in Rust inside the worker

@@ -11,7 +11,8 @@ import { updateExplain, toggleChanges, activePreset } from './panels.js';
 import { shareUrl, download, persistSoon } from './persist.js';
 import { robot } from './playback.js';
 import { exportCanvas, canvasState } from './render.js';
-import { setZoom } from './input.js';
+import { setZoom, cancelDraft } from './input.js';
+import { DRAW_TOOLS, sized, sizeOf, withAngle } from './draw.js';
 import { humanize } from './util.js';
 import { pointCount, zoomAbout } from './view.js';
 
@@ -94,6 +95,15 @@ export function syncParamInputs({ force = false } = {}) {
     if (force || document.activeElement !== num) num.value = finite ? String(+v.toPrecision(6)) : '';
     if (force || document.activeElement !== range) range.value = String(finite ? v : (p.unlimitedAt ?? p.max));
   }
+}
+
+// The editing tools (ours, issue 34: wall, box, polygon); a tool change drops a half-drawn shape.
+const TOOLS = ['move', 'add', 'delete', ...DRAW_TOOLS];
+export function setTool(tool) {
+  if (!TOOLS.includes(tool)) throw new Error(`unknown tool "${tool}"; the tools are ${TOOLS.join(', ')}`);
+  ui.tool = tool;
+  for (const t of TOOLS) $(`tool-${t}`).setAttribute('aria-pressed', String(t === tool));
+  cancelDraft();
 }
 
 export function setupControls(app) {
@@ -220,12 +230,18 @@ export function setupControls(app) {
   loadFrom('seed', 'random', (e) => `Random field: ${humanize(errorText(e))}. Try another seed.`);
   loadFrom('barn-world', 'barn', (e) => `BARN world: ${humanize(errorText(e))}. Pick a number from 0 to 299.`);
 
-  for (const [id, tool] of [['tool-move', 'move'], ['tool-add', 'add'], ['tool-delete', 'delete']]) {
-    $(id).addEventListener('click', () => {
-      ui.tool = tool;
-      for (const other of ['tool-move', 'tool-add', 'tool-delete']) $(other).setAttribute('aria-pressed', String(other === id));
-    });
-  }
+  for (const tool of TOOLS) $(`tool-${tool}`).addEventListener('click', () => setTool(tool));
+  // Ours (issue 34): a shape's size and turn, typed.
+  const shapeEdit = (id, change) => $(id).addEventListener('change', () => {
+    const sel = model.selected;
+    if (!sel || sel.kind !== 'obstacle') return;
+    const o = model.scene.obstacles[sel.index];
+    if (edit(`Obstacle ${sel.index + 1} shape`, () => model.world.setShape(sel.index, change(o)), $(id).closest('.toolbar'))) app.changed();
+    else app.updateSelection({ force: true });
+  });
+  shapeEdit('sel-w', (o) => sized(o, [numberIn($('sel-w')), sizeOf(o)[1]]));
+  shapeEdit('sel-h', (o) => sized(o, [sizeOf(o)[0], numberIn($('sel-h'))]));
+  shapeEdit('sel-turn', (o) => withAngle(o, (numberIn($('sel-turn')) * Math.PI) / 180));
   $('sel-radius').addEventListener('change', () => {
     const sel = model.selected;
     if (!sel || sel.kind !== 'obstacle') return;

@@ -12,7 +12,7 @@ import { historySize } from './history.js';
 import { stats } from './pipeline.js';
 import { syncStats } from './sync.js';
 import { chartsObject } from './panels.js';
-import { setImprovements } from './controls.js';
+import { setImprovements, setTool } from './controls.js';
 import { humanize } from './util.js';
 import { pointAt, pointCount } from './view.js';
 import { keyLabels } from './key.js';
@@ -137,6 +137,12 @@ export function installHook(app) {
     tally: () => tally(),
     // Ours: the map's zoom {k, c: [x, y]} (k times the fitted scale, c the world point at the
     // centre) or null when the whole map is fitted; setZoom(z) sets it (null fits again).
+    // Ours (issue 34): the editing tool (`move`, `add`, `delete`, `wall`, `box`, `polygon`),
+    // as its toolbar button sets it; `tool()` reads it. `handles()`: the selected shape's
+    // handles as drawn, `[{kind, at}]` (kind `turn`, `size`, `from`, `to`), in scene units.
+    setTool: (name) => { setTool(name); return settled(); },
+    tool: () => ui.tool,
+    handles: () => (canvasState.lastFrame && canvasState.lastFrame.handles ? canvasState.lastFrame.handles.map(({ kind, at }) => ({ kind, at: [...at] })) : []),
     zoom: () => (ui.zoom ? { k: ui.zoom.k, c: [...ui.zoom.c] } : null),
     setZoom: (z) => setZoom(z && Number.isFinite(z.k) && z.k > 1 && Array.isArray(z.c) ? { k: Math.min(40, z.k), c: [Number(z.c[0]), Number(z.c[1])] } : null),
     // Ours (the vehicle): the obstacles as drawn now ({center, radius, velocity?}; a moving

@@ -3,6 +3,7 @@
 // (`edit`) and then `app.changed()`; `app` (given to setupInput) also repaints and updates
 // the selection box.
 import { gap, anchorOf, rings } from './shapes.js';
+import { draft, DRAW_TOOLS, TURN_STEP, SCALE_STEP, defaultShape, draftShape, handleAt, dragHandle, turned, scaled } from './draw.js';
 import { $ } from './dom.js';
 import { model, ui, edit } from './model.js';
 import { canvasState } from './render.js';
@@ -57,6 +58,18 @@ export function hitTest([x, y], pointerType = 'mouse', view = canvasState.view) 
   return null;
 }
 
+// Ours (issue 34): the handle of the selected shape within reach of `p` (turn, size, a wall's
+// end), or null.
+export function handleHit(p, pointerType = 'mouse', view = canvasState.view) {
+  const sel = model.selected;
+  if (!sel || sel.kind !== 'obstacle' || sel.index >= model.scene.obstacles.length || ui.tool === 'delete') return null;
+  const shape = model.scene.obstacles[sel.index];
+  if (!rings(shape)) return null;
+  const reach = (pointerType === 'mouse' || pointerType === 'pen' ? 9 : 22) / view.scale;
+  const h = handleAt(shape, p, view.scale, reach);
+  return h ? { index: sel.index, handle: h, shape } : null;
+}
+
 // Ours (issue 20, part 4): the point of the path on screen nearest `[x, y]` within the same
 // reach as hitTest (9 CSS px for a mouse, 22 for a finger), or -1.
 export function pathHit([x, y], pointerType = 'mouse', view = canvasState.view) {
@@ -73,7 +86,8 @@ export function pathHit([x, y], pointerType = 'mouse', view = canvasState.view) 
   return best;
 }
 
-function moveSelected(kind, index, p) {
+function moveSelected(kind, index, p, d = null) {
+  if (kind === 'handle') return edit(`Obstacle ${index + 1} shape`, () => model.world.setShape(index, dragHandle(d.shape, d.handle, p, viewOf(d.surface).scale)));
   if (kind === 'start') return edit('Start', () => model.world.setStart(p[0], p[1]));
   if (kind === 'goal') return edit('Goal', () => model.world.setGoal(p[0], p[1]));
   return edit(`Obstacle ${index + 1}`, () => model.world.moveObstacle(index, p[0], p[1]));
@@ -90,10 +104,17 @@ export function applyDrag() {
   d.pending = null;
   model.inputAt = d.pendingAt;
   d.movedAt = performance.now();
-  if (moveSelected(d.kind, d.index, [p[0] - d.offset[0], p[1] - d.offset[1]])) app.changed({ keepPlayback: keepMoment() });
+  if (moveSelected(d.kind, d.index, [p[0] - d.offset[0], p[1] - d.offset[1]], d)) app.changed({ keepPlayback: keepMoment() });
   // Refine the coarse drag-time field once the pointer rests.
   clearTimeout(refineTimer);
   refineTimer = setTimeout(() => { if (drag) app.repaintField(); }, REFINE_MS + 2);
+}
+
+let renderQueued = false;
+function queueRender() {
+  if (renderQueued) return;
+  renderQueued = true;
+  requestAnimationFrame(() => { renderQueued = false; app.render(); });
 }
 
 function queueFrame() {
@@ -116,6 +137,47 @@ function deleteObstacle(index) {
     app.changed();
   }
 }
+
+// Ours (issue 34): add a drawn shape and select it; a refused one (crossing edges, outside
+// the limits, over the start) changes nothing and the message line says why.
+function addShape(o, what) {
+  let index = -1;
+  if (edit(what, () => { index = model.world.addShape(o); })) {
+    model.selected = { kind: 'obstacle', index };
+    app.changed();
+    return true;
+  }
+  return false;
+}
+
+// Replace obstacle `index` by `o` (turned, scaled, resized), one undo step per `undoKey` run.
+export function reshape(index, o, undoKey = null) {
+  if (edit(`Obstacle ${index + 1} shape`, () => model.world.setShape(index, o))) { app.changed({ undoKey }); return true; }
+  return false;
+}
+
+const DRAFT_WORDS = { wall: 'Draw wall', box: 'Draw box', polygon: 'Draw polygon' };
+
+// Close the polygon being drawn (Enter, a double-click, a click on its first vertex).
+function closePolygon() {
+  const d = draft.current;
+  if (!d || d.kind !== 'polygon') return false;
+  const s = draftShape({ ...d, hover: null });
+  if (!s) { sayDraft(); return true; }
+  if (addShape(s, DRAFT_WORDS.polygon)) draft.current = null; // refused: the corners stay to fix
+  app.render();
+  return true;
+}
+
+// The selection line tells how far a polygon is (aria-live: a screen reader hears it too).
+function sayDraft() {
+  const d = draft.current;
+  if (!d || d.kind !== 'polygon') return;
+  const n = d.points.length;
+  $('selection').textContent = `polygon: ${n} corner${n === 1 ? '' : 's'}; ${n < 3 ? 'click at least three' : 'click more, or double-click, Enter or a click on the first corner closes it'}; Backspace takes one back, Escape stops`;
+}
+
+export const cancelDraft = () => { const had = !!draft.current; draft.current = null; if (had) app.render(); return had; };
 
 function resize(index, r, undoKey = null) {
   if (edit(`Obstacle ${index + 1} radius`, () => model.world.resizeObstacle(index, r))) { app.changed({ undoKey }); return true; }
@@ -141,7 +203,9 @@ export function attachInput(c) {
   let twoFinger = null;
   c.addEventListener('touchstart', (ev) => {
     const t = ev.touches[0];
-    const claim = ev.touches.length > 1 ? true : !!hitTest(eventWorld(t, c), 'touch', viewOf(c));
+    const at = eventWorld(t, c);
+    // A drawing tool takes every touch on the map (ours, issue 34); so do the shape's handles.
+    const claim = ev.touches.length > 1 || DRAW_TOOLS.includes(ui.tool) || !!handleHit(at, 'touch', viewOf(c)) || !!hitTest(at, 'touch', viewOf(c));
     if (claim && ev.cancelable) ev.preventDefault();
   }, { passive: false });
   c.addEventListener('pointerdown', (ev) => {
@@ -151,7 +215,10 @@ export function attachInput(c) {
       if (touches.size === 2 && sel && sel.kind === 'obstacle') {
         const [a, b] = [...touches.values()];
         drag = null;
-        pinch = { d0: Math.max(1, Math.hypot(a[0] - b[0], a[1] - b[1])), r0: model.scene.obstacles[sel.index].radius, index: sel.index };
+        draft.current = null;
+        const o = model.scene.obstacles[sel.index];
+        // A shape is scaled by the pinch (ours, issue 34), a disc's radius follows it.
+        pinch = { d0: Math.max(1, Math.hypot(a[0] - b[0], a[1] - b[1])), r0: o.radius, index: sel.index, shape: rings(o) ? o : null };
         c.setPointerCapture(ev.pointerId);
         return;
       }
@@ -168,7 +235,38 @@ export function attachInput(c) {
     const p = eventWorld(ev, c);
     // A lesson waiting for a predicted point takes this click (ours, issue 20).
     if (ui.predictPoint) { const take = ui.predictPoint; ui.predictPoint = null; take(p); return; }
-    const hit = hitTest(p, ev.pointerType, viewOf(c));
+    const view = viewOf(c);
+    // Ours (issue 34): a selected shape's handles come first (turn, resize, a wall's ends).
+    const grip = draft.current ? null : handleHit(p, ev.pointerType, view);
+    if (grip) {
+      drag = { kind: 'handle', ...grip, surface: c, offset: [0, 0], pending: null, movedAt: 0 };
+      c.setPointerCapture(ev.pointerId);
+      ev.preventDefault();
+      app.render();
+      return;
+    }
+    // The drawing tools: a drag draws a wall or a box (a click places one), clicks place a
+    // polygon's corners.
+    if (ui.tool === 'wall' || ui.tool === 'box') {
+      draft.current = { kind: ui.tool, from: p, to: null, down: [ev.clientX, ev.clientY] };
+      c.setPointerCapture(ev.pointerId);
+      ev.preventDefault();
+      return;
+    }
+    if (ui.tool === 'polygon') {
+      if (!draft.current || draft.current.kind !== 'polygon') draft.current = { kind: 'polygon', points: [], hover: null };
+      const d = draft.current;
+      const reach = (ev.pointerType === 'mouse' || ev.pointerType === 'pen' ? 9 : 22) / view.scale;
+      const near = (q) => Math.hypot(q[0] - p[0], q[1] - p[1]) <= reach;
+      ev.preventDefault();
+      if (d.points.length >= 3 && near(d.points[0])) { closePolygon(); return; }
+      // The second click of a double-click lands on the last corner: it closes, not adds.
+      if (!d.points.length || !near(d.points[d.points.length - 1])) d.points.push(p);
+      sayDraft();
+      app.render();
+      return;
+    }
+    const hit = hitTest(p, ev.pointerType, view);
     if (ui.tool === 'add' && !hit) { addObstacleAt(p); return; }
     if (ui.tool === 'delete') { if (hit && hit.kind === 'obstacle') deleteObstacle(hit.index); return; }
     model.selected = hit;
@@ -199,7 +297,9 @@ export function attachInput(c) {
     if (touches.has(ev.pointerId)) touches.set(ev.pointerId, [ev.clientX, ev.clientY]);
     if (pinch && touches.size >= 2) {
       const [a, b] = [...touches.values()];
-      const r = Math.max(0.05, pinch.r0 * Math.hypot(a[0] - b[0], a[1] - b[1]) / pinch.d0);
+      const k = Math.hypot(a[0] - b[0], a[1] - b[1]) / pinch.d0;
+      if (pinch.shape) { if (reshape(pinch.index, scaled(pinch.shape, Math.round(k * 100) / 100), `pinch:${pinch.index}`)) pinch.moved = true; return; }
+      const r = Math.max(0.05, pinch.r0 * k);
       if (resize(pinch.index, Math.round(r * 100) / 100, `pinch:${pinch.index}`)) pinch.moved = true;
       return;
     }
@@ -221,8 +321,15 @@ export function attachInput(c) {
       app.render();
       return;
     }
+    const d = draft.current;
+    if (d) {
+      if (d.kind === 'polygon') d.hover = eventWorld(ev, c); else if (c.hasPointerCapture(ev.pointerId)) d.to = eventWorld(ev, c);
+      queueRender();
+      return;
+    }
     if (!drag) {
-      c.style.cursor = hitTest(eventWorld(ev, c), 'mouse', viewOf(c)) ? 'grab' : 'crosshair';
+      const at = eventWorld(ev, c);
+      c.style.cursor = DRAW_TOOLS.includes(ui.tool) ? 'crosshair' : handleHit(at, 'mouse', viewOf(c)) || hitTest(at, 'mouse', viewOf(c)) ? 'grab' : 'crosshair';
       return;
     }
     // The first move since the last applied one stamps the input time; while the worker is
@@ -236,6 +343,17 @@ export function attachInput(c) {
     if (pinch) { if (touches.size < 2) pinch = null; return; }
     if (twoFinger) { if (touches.size < 2) twoFinger = null; return; }
     if (pan) { pan = null; if (c.hasPointerCapture(ev.pointerId)) c.releasePointerCapture(ev.pointerId); return; }
+    const d = draft.current;
+    if (d && d.kind !== 'polygon') {
+      draft.current = null;
+      if (c.hasPointerCapture(ev.pointerId)) c.releasePointerCapture(ev.pointerId);
+      if (ev.type === 'pointercancel') { app.render(); return; }
+      // A click (no drag) places the tool's default shape there.
+      const moved = Math.hypot(ev.clientX - d.down[0], ev.clientY - d.down[1]) >= 5;
+      const shape = moved ? draftShape({ ...d, to: eventWorld(ev, c) }) : defaultShape(d.kind, d.from);
+      if (!shape || !addShape(shape, DRAFT_WORDS[d.kind])) app.render();
+      return;
+    }
     if (!drag) return;
     if (drag.pending) applyDrag();
     drag = null;
@@ -247,6 +365,8 @@ export function attachInput(c) {
   c.addEventListener('pointerup', end);
   c.addEventListener('pointercancel', end);
   c.addEventListener('dblclick', (ev) => {
+    if (ui.tool === 'polygon') { closePolygon(); return; }
+    if (DRAW_TOOLS.includes(ui.tool)) return;
     const p = eventWorld(ev, c);
     if (!hitTest(p, 'mouse', viewOf(c))) addObstacleAt(p);
   });
@@ -272,6 +392,27 @@ function onKey(ev) {
   const n = model.scene.obstacles.length;
   const sel = model.selected;
   const select = (s) => { model.selected = s; app.updateSelection(); app.render(); ev.preventDefault(); };
+  // Ours (issue 34): the polygon being drawn takes Enter (close), Backspace (take back the
+  // last corner) and Escape (stop); with a drawing tool on, Enter places its default shape at
+  // the centre of the view (then arrows move it, r turns it, + and - resize it).
+  const dr = draft.current;
+  if (dr && dr.kind === 'polygon' && !ev.ctrlKey && !ev.metaKey && !ev.altKey) {
+    if (ev.key === 'Enter') { closePolygon(); ev.preventDefault(); return; }
+    if (ev.key === 'Escape') { cancelDraft(); app.updateSelection(); ev.preventDefault(); return; }
+    if (ev.key === 'Backspace' || ev.key === 'Delete') {
+      dr.points.pop();
+      if (!dr.points.length) { draft.current = null; app.updateSelection(); } else sayDraft();
+      app.render();
+      ev.preventDefault();
+      return;
+    }
+  }
+  if (ev.key === 'Enter' && DRAW_TOOLS.includes(ui.tool) && !ev.ctrlKey && !ev.metaKey && !ev.altKey) {
+    const v = canvasState.view;
+    addShape(defaultShape(ui.tool, v.toWorld(v.size[0] / 2, v.size[1] / 2)), DRAFT_WORDS[ui.tool]);
+    ev.preventDefault();
+    return;
+  }
   if (ev.key === 'Escape') { select(null); return; }
   if ((ev.key === 's' || ev.key === 'g') && !ev.ctrlKey && !ev.metaKey && !ev.altKey) {
     select({ kind: ev.key === 's' ? 'start' : 'goal' });
@@ -298,6 +439,14 @@ function onKey(ev) {
   if (moves[ev.key]) {
     const at = sel.kind === 'obstacle' ? anchorOf(model.scene.obstacles[sel.index]) : model.scene[sel.kind];
     if (moveSelected(sel.kind, sel.index, [at[0] + moves[ev.key][0], at[1] + moves[ev.key][1]])) app.changed();
+    ev.preventDefault();
+  } else if (sel.kind === 'obstacle' && (ev.key === 'r' || ev.key === 'R') && !ev.ctrlKey && !ev.metaKey && !ev.altKey) {
+    // Ours (issue 34): r turns the selected shape 15 degrees counter-clockwise, R clockwise.
+    const o = model.scene.obstacles[sel.index];
+    if (rings(o)) reshape(sel.index, turned(o, ev.key === 'r' ? TURN_STEP : -TURN_STEP), `turn:${sel.index}`);
+    ev.preventDefault();
+  } else if (sel.kind === 'obstacle' && rings(model.scene.obstacles[sel.index]) && (ev.key === '+' || ev.key === '=' || ev.key === '-')) {
+    reshape(sel.index, scaled(model.scene.obstacles[sel.index], ev.key === '-' ? 1 / SCALE_STEP : SCALE_STEP), `scale:${sel.index}`);
     ev.preventDefault();
   } else if (sel.kind === 'obstacle' && (ev.key === '+' || ev.key === '=' || ev.key === '-')) {
     const o = model.scene.obstacles[sel.index];

@@ -2,6 +2,7 @@
 // line, "What happened", the explanation of the toggles, the metrics table, the readout at
 // the robot, the charts along the path and the selection box. Owns only the charts object.
 import { anchorOf, kindOf } from './shapes.js';
+import { sizeOf, angleOf } from './draw.js';
 import { $, fmt, pt } from './dom.js';
 import { EXPLAIN } from './params.js';
 import { model, ui, registry, GHOSTS, LIVE_YARDSTICK, liveYardstick, fieldKind } from './model.js';
@@ -384,7 +385,15 @@ export function updateSelection({ force = false } = {}) {
     const o = model.scene.obstacles[sel.index];
     const kind = kindOf(o);
     $('selection').textContent = kind === 'disc' ? `obstacle ${sel.index + 1} at ${pt(o.center)}`
-      : `obstacle ${sel.index + 1}, a ${kind}, at ${pt(anchorOf(o))} (its size is set in the scenario file)`;
+      : `obstacle ${sel.index + 1}, a ${kind}, at ${pt(anchorOf(o))} (drag its handles to turn or resize it; r turns it)`;
+    // Ours (issue 34): a shape's size and turn boxes (a polygon has no turn of its own).
+    const size = kind === 'disc' ? null : sizeOf(o);
+    const turn = kind === 'disc' ? null : angleOf(o);
+    for (const [id, v] of [['sel-w', size && size[0]], ['sel-h', size && size[1]], ['sel-turn', turn === null ? null : (turn * 180) / Math.PI]]) {
+      $(id).disabled = v === null;
+      if (v === null) $(id).value = '';
+      else if (!keep($(id))) $(id).value = String(+v.toFixed(id === 'sel-turn' ? 2 : 4));
+    }
     // Ours (issue 34): the radius box edits discs; a shape's size is in its file.
     input.disabled = kind !== 'disc';
     if (kind !== 'disc') input.value = '';
@@ -396,6 +405,7 @@ export function updateSelection({ force = false } = {}) {
     }
   } else {
     for (const id of ['sel-vx', 'sel-vy']) { $(id).disabled = true; $(id).value = ''; }
+    for (const id of ['sel-w', 'sel-h', 'sel-turn']) { $(id).disabled = true; $(id).value = ''; }
     if (sel && sel.kind === 'obstacle') model.selected = null;
     $('selection').textContent = sel && sel.kind !== 'obstacle' ? `${sel.kind} selected` : 'nothing selected';
     input.disabled = true;

@@ -9,6 +9,8 @@ import { results, resultOk, heatOk, arrowsOk, rrtOk, forceAtIndex, targetAt, spl
 import { robot } from './playback.js';
 import { makeView, draw, pointAt, pointCount } from './view.js';
 import { drawKey, keyHeight, keyLabels } from './key.js';
+import { rings } from './shapes.js';
+import { draft, draftPicture, handlesOf, pivotOf } from './draw.js';
 
 export const canvasState = { view: null, lastFrame: null, lastHeatOk: false, lastExport: null };
 // What each repaint showed: the scene version on screen and the versions of the path, field
@@ -41,6 +43,15 @@ export function resizeCanvas() {
   if (c.width !== w || c.height !== h) { c.width = w; c.height = h; }
   canvasState.view = makeView(c, model.scene.bounds, dpr, ui.zoom);
   return canvasState.view;
+}
+
+// The handles of the selected box, wall or polygon (none for a disc, or while one is drawn).
+function selectedHandles(view = canvasState.view) {
+  const sel = model.selected;
+  if (!sel || sel.kind !== 'obstacle' || draft.current || ui.tool === 'delete') return null;
+  const o = model.scene.obstacles[sel.index];
+  if (!o || !rings(o)) return null;
+  return handlesOf(o, view.scale).map((h) => ({ ...h, pivot: pivotOf(o) }));
 }
 
 // Draw the map; returns the time it took (ms).
@@ -82,6 +93,9 @@ export function paint() {
       ? { ...ui.layers, path: false, events: false, rrt: false, shortest: false }
       : { ...ui.layers, rrt: ui.layers.rrt || ui.compareOn },
     selected: model.selected,
+    // Ours (issue 34): the selected shape's handles and the shape being drawn.
+    handles: selectedHandles(),
+    draft: draftPicture(),
     robot: showRobot && !ui.hidePlan ? robot : null,
     activeTrap: robot.index > 0 ? trap : null,
     bins: ok ? results.bins : null,
@@ -185,6 +199,7 @@ function paintSplit(frame, ok) {
       ...frame, scene, result: r, ghosts: [], rrt: null, heat: heat ? heat.bitmap : null, contours: null, arrows: null, bins: null,
       layers: { ...frame.layers, contours: false, arrows: false, rrt: false, legend: false },
       robot: r && frame.robot ? { ...robot, index } : null, robotForces: null, activeTrap: null, mark: null, prediction: null,
+      handles: selectedHandles(view),
     });
     const m = r ? r.metrics : null;
     const traps = r ? (r.events ?? []).filter((e) => e.kind === 'trap').length : 0;

@@ -8,7 +8,7 @@
 // to the bit (tests/browser/sync.test.mjs compares the plans).
 
 // The World methods a worker replays; each validates and throws without changing anything.
-const REPLAYED = ['moveObstacle', 'resizeObstacle', 'addObstacle', 'removeObstacle', 'setStart', 'setGoal', 'setParam', 'setVelocity'];
+const REPLAYED = ['moveObstacle', 'resizeObstacle', 'addObstacle', 'removeObstacle', 'addShape', 'setShape', 'setStart', 'setGoal', 'setParam', 'setVelocity'];
 // The World methods that replace the scene or many values at once: the worker gets the text.
 const LOADS = ['loadScenario', 'setParams'];
 const KEEP = 4096; // entries kept; a worker further behind gets the scene text

@@ -145,6 +145,8 @@ export function humanize(text) {
 export function nextStep(what) {
   if (/^(Start|Goal)/.test(what)) return `Move the ${what.toLowerCase()} to a free spot inside the map, clear of every obstacle; the last good position is kept.`;
   if (/^Obstacle/.test(what) || /^Add obstacle/.test(what)) return 'Put it where it covers neither the start nor the goal, or make it smaller; the scene is unchanged.';
+  if (/^Draw polygon/.test(what)) return 'Its corners are kept: press Backspace to take back the last one, click elsewhere, or Escape to stop.';
+  if (/^Draw/.test(what)) return 'Draw it where it covers neither the start nor the goal; the scene is unchanged.';
   if (/^Parameter|^Reset parameters/.test(what)) return 'Enter a value within these limits; the last good value is kept.';
   return 'The scene is unchanged; undo (Ctrl+Z) goes back further.';
 }

@@ -615,6 +615,8 @@ export function draw(ctx, view, s) {
       ctx.beginPath(); ctx.arc(x, y, 11, 0, 2 * Math.PI); ctx.stroke();
     }
   }
+  if (s.handles && s.handles.length) drawHandles(ctx, view, s.handles);
+  if (s.draft) drawDraft(ctx, view, s.draft);
   if (s.robot && res && pointCount(res.path)) {
     const p = pointAt(res.path, Math.min(s.robot.index, pointCount(res.path) - 1));
     const [x, y] = view.toPx(p);
@@ -633,6 +635,48 @@ export function draw(ctx, view, s) {
 // Colour of step-size bin b of n: orange (short steps, near obstacles) to deep blue (long).
 export function binColor(b, n) {
   return stepColor(n <= 1 ? 1 : b / (n - 1));
+}
+
+// Ours (issue 34): the handles of the selected shape (a round grip each; the turn handle is
+// joined to the shape's pivot by a thin line) and the shape being drawn (dashed, in blue).
+function drawHandles(ctx, view, handles) {
+  ctx.save();
+  for (const h of handles) {
+    const [x, y] = view.toPx(h.at);
+    if (h.kind === 'turn' && h.pivot) {
+      const [px, py] = view.toPx(h.pivot);
+      ctx.strokeStyle = '#ffb000'; ctx.lineWidth = 1.5; ctx.setLineDash([3, 3]);
+      ctx.beginPath(); ctx.moveTo(px, py); ctx.lineTo(x, y); ctx.stroke();
+      ctx.setLineDash([]);
+    }
+    ctx.fillStyle = h.kind === 'turn' ? '#ffb000' : '#ffffff';
+    ctx.strokeStyle = '#111'; ctx.lineWidth = 2;
+    ctx.beginPath(); ctx.arc(x, y, 6, 0, 2 * Math.PI); ctx.fill(); ctx.stroke();
+  }
+  ctx.restore();
+}
+
+function drawDraft(ctx, view, { outline, line }) {
+  ctx.save();
+  ctx.strokeStyle = '#0b57d0'; ctx.lineWidth = 2; ctx.setLineDash([6, 4]);
+  ctx.fillStyle = 'rgba(11,87,208,0.25)';
+  if (outline) {
+    ctx.beginPath();
+    for (const r of outline) {
+      r.forEach((p, i) => { const [x, y] = view.toPx(p); if (i === 0) ctx.moveTo(x, y); else ctx.lineTo(x, y); });
+      ctx.closePath();
+    }
+    ctx.fill('evenodd'); ctx.stroke();
+  }
+  if (line && line.length) {
+    ctx.beginPath();
+    line.forEach((p, i) => { const [x, y] = view.toPx(p); if (i === 0) ctx.moveTo(x, y); else ctx.lineTo(x, y); });
+    ctx.stroke();
+    ctx.setLineDash([]);
+    ctx.fillStyle = '#0b57d0';
+    for (const p of line) { const [x, y] = view.toPx(p); ctx.beginPath(); ctx.arc(x, y, 3.5, 0, 2 * Math.PI); ctx.fill(); }
+  }
+  ctx.restore();
 }
 
 // Ours: a revealed point prediction: the learner's mark (a cross) beside where the robot really
