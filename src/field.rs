@@ -16,7 +16,9 @@
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
-use crate::geometry::{distance_point_circle, gradient_point_circle, Obstacle};
+use crate::geometry::{
+    distance_point_circle, gradient_point_circle, shape_distance_gradient, Obstacle,
+};
 use crate::params::Params;
 use crate::spatial::ObstacleSet;
 
@@ -84,10 +86,22 @@ fn active_term(rho: f64, rho0: f64) -> Option<f64> {
 /// `k_rep (1/rho - 1/rho0) (1/rho^2) grad rho`; zero outside `0 < rho <= rho0`.
 #[must_use]
 pub fn repulsive_force_traditional(q: DVec2, obs: &Obstacle, k_rep: f64, rho0: f64) -> DVec2 {
-    let rho = distance_point_circle(q, obs);
+    let (rho, grad) = rho_of(q, obs);
     match active_term(rho, rho0) {
-        Some(t) => gradient_point_circle(q, obs) * (k_rep * t / (rho * rho)),
+        Some(t) => {
+            grad.unwrap_or_else(|| gradient_point_circle(q, obs)) * (k_rep * t / (rho * rho))
+        }
         None => DVec2::ZERO,
+    }
+}
+
+/// rho at `q` and, for a shape, its gradient from the same search (a disc's gradient is
+/// computed only where the force needs it, as before: the same bits).
+#[inline]
+fn rho_of(q: DVec2, obs: &Obstacle) -> (f64, Option<DVec2>) {
+    match shape_distance_gradient(q, obs) {
+        Some((rho, g)) => (rho, Some(g)),
+        None => (distance_point_circle(q, obs), None),
     }
 }
 
@@ -131,11 +145,12 @@ pub fn repulsive_force_improved(
     rho0: f64,
     n: f64,
 ) -> (DVec2, DVec2) {
-    let rho = distance_point_circle(q, obs);
+    let (rho, grad) = rho_of(q, obs);
     match active_term(rho, rho0) {
         Some(t) => {
             let (factor, toward) = distance_factor(q, target, n);
-            let rep1 = gradient_point_circle(q, obs) * (k_rep * t * factor / (rho * rho));
+            let g = grad.unwrap_or_else(|| gradient_point_circle(q, obs));
+            let rep1 = g * (k_rep * t * factor / (rho * rho));
             let rep2 = toward * (-0.5 * n * k_rep * t * t);
             (rep1, rep2)
         }
@@ -196,11 +211,12 @@ pub fn repulsive_force_bounded(
     target: DVec2,
     params: &Params,
 ) -> (DVec2, DVec2) {
-    let rho = distance_point_circle(q, obs);
+    let (rho, grad) = rho_of(q, obs);
     match active_term(rho, params.rho0) {
         Some(t) => {
             let (phi, grad_phi) = bounded_factor(q, target, params.n, params.factor_distance);
-            let rep1 = gradient_point_circle(q, obs) * (params.k_rep * t * phi / (rho * rho));
+            let g = grad.unwrap_or_else(|| gradient_point_circle(q, obs));
+            let rep1 = g * (params.k_rep * t * phi / (rho * rho));
             let rep2 = grad_phi * (-0.5 * params.k_rep * t * t);
             (rep1, rep2)
         }

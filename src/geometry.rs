@@ -196,6 +196,17 @@ pub fn distance_point_circle(q: DVec2, obs: &Obstacle) -> f64 {
     }
 }
 
+/// Ours (issue 34): for a shape, [`distance_point_circle`] and [`gradient_point_circle`] from one
+/// nearest-point search (the same numbers); `None` for a disc, whose two stay separate.
+#[must_use]
+#[inline]
+pub fn shape_distance_gradient(q: DVec2, obs: &Obstacle) -> Option<(f64, DVec2)> {
+    obs.shape.as_ref().map(|s| {
+        let (d, g) = s.distance_gradient(q - obs.center);
+        (d - obs.radius, g)
+    })
+}
+
 /// Unit gradient of the surface distance, `(q - c)/|q - c|` for a disc.
 ///
 /// Returns the zero vector where the direction is undefined (a disc's centre, a shape's

@@ -132,11 +132,37 @@ pub const TOUCH_TOLERANCE: f64 = 1e-7;
 /// True when no segment of `path` comes closer than `radius - TOUCH_TOLERANCE` to a centre.
 #[must_use]
 pub fn segments_clear(path: &[DVec2], obstacles: &ObstacleSet) -> bool {
+    let mut seen = Recent::default();
     path.windows(2).all(|w| {
-        !obstacles.any_near_segment(w[0], w[1], |o| {
-            crate::geometry::segment_enters(w[0], w[1], o, TOUCH_TOLERANCE)
-        })
+        // A run stuck in a trap retraces the same few segments thousands of times: a segment
+        // equal (to the bit) to one just checked has the same answer.
+        seen.repeat((w[0], w[1]))
+            || !obstacles.any_near_segment(w[0], w[1], |o| {
+                crate::geometry::segment_enters(w[0], w[1], o, TOUCH_TOLERANCE)
+            })
     })
+}
+
+/// The last few segments (or points) looked at, to skip an exact repeat (ours, issue 34: a
+/// stalled run's metrics cost more than its plan among polygons). Exact: only a value equal
+/// to the bit is skipped, and every metric it serves (all clear, the minimum clearance) is
+/// the same over a list with or without repeats.
+#[derive(Default)]
+struct Recent<T> {
+    items: [Option<T>; 16],
+    next: usize,
+}
+
+impl<T: PartialEq + Copy> Recent<T> {
+    /// Whether `x` was among the last 16 seen; records it when it was not.
+    fn repeat(&mut self, x: T) -> bool {
+        if self.items.iter().any(|s| *s == Some(x)) {
+            return true;
+        }
+        self.items[self.next] = Some(x);
+        self.next = (self.next + 1) % self.items.len();
+        false
+    }
 }
 
 /// Distance from `c` to the segment `a`-`b`.
@@ -235,8 +261,10 @@ pub fn min_clearance(path: &[DVec2], obstacles: &ObstacleSet) -> Option<f64> {
     if obstacles.all().is_empty() || path.is_empty() {
         return None;
     }
+    let mut seen = Recent::default();
     Some(
         path.iter()
+            .filter(|&&q| !seen.repeat(q))
             .map(|&q| obstacles.nearest_distance(q))
             .fold(f64::INFINITY, f64::min),
     )

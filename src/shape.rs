@@ -311,14 +311,17 @@ impl Shape {
     /// undefined: on the boundary).
     #[must_use]
     pub fn gradient(&self, p: DVec2) -> DVec2 {
+        self.distance_gradient(p).1
+    }
+
+    /// The signed distance at `p` and its [`Shape::gradient`], from one nearest-point search
+    /// (the force terms need both).
+    #[must_use]
+    pub fn distance_gradient(&self, p: DVec2) -> (f64, DVec2) {
         let (d, n) = self.distance(p);
         let v = if d < 0.0 { n - p } else { p - n };
         let len = v.length();
-        if len > 0.0 {
-            v / len
-        } else {
-            DVec2::ZERO
-        }
+        (d, if len > 0.0 { v / len } else { DVec2::ZERO })
     }
 
     /// Distance between the closed segment `a`-`b` and the region (0 when they meet).
