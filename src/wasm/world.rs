@@ -141,12 +141,14 @@ impl World {
     /// yardstick live up to [`LIVE_YARDSTICK_MAX_OBSTACLES`]; in a moving scene the arrival
     /// against the space-time yardstick).
     fn run_plan(&mut self) -> Result<&PlanResult, Error> {
-        let run = self.ctx.run_within(
-            Planner::Improved,
-            Some(self.improvements),
-            0,
-            LIVE_YARDSTICK_MAX_OBSTACLES,
-        )?;
+        self.run_plan_within(LIVE_YARDSTICK_MAX_OBSTACLES)
+    }
+
+    /// [`World::run_plan`] with the yardstick up to `yardstick_max` obstacles.
+    fn run_plan_within(&mut self, yardstick_max: usize) -> Result<&PlanResult, Error> {
+        let run =
+            self.ctx
+                .run_within(Planner::Improved, Some(self.improvements), 0, yardstick_max)?;
         Ok(self.last.insert(run.result))
     }
 }
@@ -406,9 +408,15 @@ impl World {
     /// Ours (issue 19): `planPacked()` as one `Float64Array` in the layout of `flatLayout()`
     /// (`www/js/flat.js` reads it back into the object of `planPacked()`): one copy instead
     /// of a result object built key by key through the boundary.
+    ///
+    /// Ours (issue 34): `yardstickMax` (optional) computes the yardstick for scenes of up to
+    /// that many obstacles (at most 1000, as `yardstick()`) instead of the live 400; the page
+    /// asks for it once the pointer rests, so a 500-wall house gets its ratio.
     #[wasm_bindgen(js_name = planFlat)]
-    pub fn plan_flat(&mut self) -> Result<Float64Array, JsError> {
-        let r = self.run_plan().map_err(js_err)?;
+    pub fn plan_flat(&mut self, yardstick_max: Option<usize>) -> Result<Float64Array, JsError> {
+        let r = self
+            .run_plan_within(yardstick_max.unwrap_or(LIVE_YARDSTICK_MAX_OBSTACLES))
+            .map_err(js_err)?;
         Ok(super::flat::flat_result(r))
     }
 

@@ -228,3 +228,39 @@ test('a finger draws a wall and pinches a selected box bigger', async () => {
   assert.ok(size > 2.5 && size < 3.5, `the pinch from 20 to 60 px made the box three times as wide: ${size}`);
   assert.deepEqual(errors, [], 'no page errors');
 });
+
+// A house of 500 walls (10 x 10 rooms of 5 m, a 1 m doorway in every wall, a short wall in
+// 60 of the rooms): beyond the live yardstick (400 obstacles), within what the page computes
+// once the pointer rests (1000 obstacles, 4000 corners).
+function house() {
+  const obstacles = [];
+  const t = 0.15;
+  for (let k = 0; k <= 10; k++) {
+    for (let j = 0; j < 10; j++) {
+      const [a, b] = [5 * j, 5 * j + 5];
+      obstacles.push({ wall: { from: [5 * k, a], to: [5 * k, a + 2], thickness: t } }, { wall: { from: [5 * k, a + 3], to: [5 * k, b], thickness: t } });
+      obstacles.push({ wall: { from: [a, 5 * k], to: [a + 2, 5 * k], thickness: t } }, { wall: { from: [a + 3, 5 * k], to: [b, 5 * k], thickness: t } });
+    }
+  }
+  for (let r = 0; obstacles.length < 500; r++) {
+    const [cx, cy] = [5 * (r % 10) + 2.5, 5 * Math.floor(r / 10) + 2.5];
+    if (r === 0 || r === 99) continue;
+    obstacles.push({ wall: { from: [cx - 0.6, cy + 1], to: [cx + 0.6, cy + 1], thickness: t } });
+  }
+  return { name: 'house of 500 walls', bounds: [-1, -1, 51, 51], start: [2.5, 2.5], goal: [47.5, 47.5], obstacles };
+}
+
+test('a 500-wall house gets its length ratio in the page once the pointer rests', async () => {
+  const { page, errors } = await session.openPage();
+  const h = house();
+  assert.equal(h.obstacles.length, 500);
+  await page.evaluate((s) => window.playground.loadScenario(s), h);
+  await page.evaluate(() => window.playground.setPlanner('guided'));
+  const s = await state(page);
+  const m = s.result.metrics;
+  assert.ok(Number.isFinite(m.shortest_length) && m.shortest_length >= Math.hypot(45, 45), `a yardstick through the doorways: ${m.shortest_length}`);
+  assert.ok(Number.isFinite(m.length_ratio) && m.length_ratio >= 1 - 1e-9, `and a ratio: ${m.length_ratio}`);
+  const shown = await page.locator('#outcome').getAttribute('data-ratio');
+  assert.equal(Number(shown), m.length_ratio, 'the outcome line carries the ratio');
+  assert.deepEqual(errors, [], 'no page errors');
+});

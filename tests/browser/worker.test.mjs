@@ -317,7 +317,7 @@ async function frameBudgetRun() {
   await settle(page);
   const all = (await page.evaluate(() => window.playground.timings())).slice(n0);
   const t = all.filter((x) => x.dragging);
-  const pick = (list, k) => +median(list.map((x) => x[k])).toFixed(2);
+  const pick = (list, k) => (list.length ? +median(list.map((x) => x[k])).toFixed(2) : null);
   const report = { s5_drag: { frames: t.length, latency_ms: pick(t, 'latency'), plan_ms: pick(t, 'plan'), field_ms: pick(t, 'field'),
     draw_ms: pick(t, 'draw'), worker_ms: pick(t, 'worker') }, clouds: {} };
   assert.ok(t.length >= 20, `expected replans during the drag, got ${t.length}`);
@@ -344,6 +344,57 @@ async function frameBudgetRun() {
     const tt = (await page.evaluate(() => window.playground.timings())).slice(s0).filter((x) => x.dragging);
     report.clouds[n] = { frames: tt.length, latency_ms: pick(tt, 'latency'), plan_ms: pick(tt, 'plan'), field_ms: pick(tt, 'field'), draw_ms: pick(tt, 'draw') };
   }
+  // Ours (issue 34): a 1000-shape cloud (turned boxes, walls and triangles) with one box
+  // dragged, and a 512 x 512 grid map (rooms of 32 cells with doorways and blocks in them,
+  // opened from Import as a user does) with its start dragged.
+  await page.evaluate(() => {
+    let x = 777;
+    const rnd = () => { x = (x * 1103515245 + 12345) % 2147483648; return x / 2147483648; };
+    const obstacles = [];
+    while (obstacles.length < 1000) {
+      const c = [2 + rnd() * 56, 2 + rnd() * 56];
+      if (Math.hypot(c[0] - 1, c[1] - 1) < 2.5 || Math.hypot(c[0] - 58, c[1] - 58) < 2.5) continue;
+      const k = obstacles.length % 3;
+      const a = rnd() * Math.PI;
+      const [u, v] = [0.3 * Math.cos(a), 0.3 * Math.sin(a)];
+      obstacles.push(k === 0 ? { box: { center: c, size: [0.4, 0.25], yaw: a } }
+        : k === 1 ? { wall: { from: [c[0] - u, c[1] - v], to: [c[0] + u, c[1] + v], thickness: 0.1 } }
+          : { polygon: [[c[0], c[1]], [c[0] + 0.4, c[1] + 0.05], [c[0] + 0.1, c[1] + 0.35]] });
+    }
+    return window.playground.loadScenario({ name: 'shape cloud 1000', bounds: [0, 0, 60, 60], start: [1, 1], goal: [58, 58], obstacles });
+  });
+  report.shapes = {};
+  const timed = async (name, from) => {
+    await page.evaluate(() => window.scrollTo(0, 0));
+    const s0 = (await page.evaluate(() => window.playground.timings())).length;
+    await page.waitForTimeout(100);
+    await page.evaluate(() => { window.__longTasks.length = 0; });
+    await dragMoves(page, from, 30);
+    await settle(page);
+    report.drag_long_tasks.push(...await page.evaluate(() => window.__longTasks.splice(0)));
+    const tt = (await page.evaluate(() => window.playground.timings())).slice(s0).filter((x) => x.dragging);
+    report.shapes[name] = { frames: tt.length, latency_ms: pick(tt, 'latency'), plan_ms: pick(tt, 'plan'), field_ms: pick(tt, 'field'), draw_ms: pick(tt, 'draw') };
+  };
+  await timed('cloud_1000', (await settledState(page)).scene.obstacles[0].box.center);
+  const rows = [];
+  for (let y = 0; y < 512; y++) {
+    let row = '';
+    for (let x = 0; x < 512; x++) {
+      const wall = (x % 32 === 0 || y % 32 === 0) && !((x % 32 >= 14 && x % 32 < 18) || (y % 32 >= 14 && y % 32 < 18));
+      const block = x % 32 >= 8 && x % 32 < 11 && y % 32 >= 20 && y % 32 < 24 && ((x >> 5) + (y >> 5)) % 2 === 0;
+      row += wall || block ? '@' : '.';
+    }
+    rows.push(row);
+  }
+  const map = `type octile\nheight 512\nwidth 512\nmap\n${rows.join('\n')}\n`;
+  await page.locator('#import').setInputFiles({ name: 'rooms512.map', mimeType: 'text/plain', buffer: Buffer.from(map) });
+  await page.waitForFunction(() => window.playground.getState().scene.name === 'rooms512');
+  const m = await settledState(page);
+  // The start and the goal in the middle of a corner room each, so the drag stays in the room.
+  await page.evaluate((s) => window.playground.loadScenario({ ...s, start: [16.5, 24.5], goal: [495.5, 487.5] }), m.scene);
+  await settle(page);
+  await timed('map_512', [16.5, 24.5]);
+  report.shapes.map_512.obstacles = m.scene.obstacles.length;
   // A 30-move mouse drag of an obstacle in S3 while traditional APF plans 10^6 steps: how
   // long the page takes to take the 30 moves, driven two ways: each move followed by a frame
   // (`deliver_ms`, the protocol of the issue's 6.6 s), and move after move as the page takes
@@ -383,6 +434,7 @@ const median = (v) => { const s = [...v].sort((a, b) => a - b); return s[s.lengt
 // The median over runs of every number in the runs' reports (same shape); lists are joined.
 function medianReport(runs) {
   const merge = (vals) => {
+    if (vals.some((v) => v === null || v === undefined)) return null; // a drag without frames
     if (Array.isArray(vals[0])) return vals.flat();
     if (typeof vals[0] === 'number') return +median(vals).toFixed(2);
     const out = {};

@@ -16,7 +16,7 @@
 // paints. `changed()` below is the one path every edit takes.
 import init, { World, validateScenario, randomScenario, planners, toggleInfo, sweepScene } from '../pkg/apf.js';
 import { $, showError, clearError, errorText, fmt } from './dom.js';
-import { model, ui, registry, GHOSTS, LIVE_YARDSTICK, liveYardstick, fieldKind, heatKind, gridSize, fullToggles, sceneMoves, kindOf } from './model.js';
+import { model, ui, registry, GHOSTS, liveYardstick, restYardstick, REST_YARDSTICK, fieldKind, heatKind, gridSize, fullToggles, sceneMoves, kindOf } from './model.js';
 import { results, resultOk, heatOk, targetAt, accept, recordTiming } from './results.js';
 import * as pipeline from './pipeline.js';
 import { track } from './sync.js';
@@ -96,7 +96,9 @@ function buildJob() {
   }
   if (ui.compareOn || ui.split) wants.compare = GHOSTS.map(([name]) => name);
   wants.compareFull = ui.split; // the split view plays every planner's path step by step
-  wants.shortest = (ui.layers.shortest || ui.compareOn) && liveYardstick(model.scene);
+  // Ours (issue 34): beyond the live size, the yardstick once the pointer rests.
+  wants.restYardstick = !dragState() && restYardstick(model.scene) ? REST_YARDSTICK : 0;
+  wants.shortest = (ui.layers.shortest || ui.compareOn) && (liveYardstick(model.scene) || wants.restYardstick > 0);
   if ((ui.layers.rrt || ui.compareOn) && !dragState()) wants.rrtSeed = Number($('rrt-seed').value);
   // The readout's forces at the robot (the start before playback).
   const q = resultOk() && idx > 0 ? pointAt(results.result.path, Math.min(idx, pointCount(results.result.path) - 1)) : model.scene.start;

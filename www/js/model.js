@@ -55,6 +55,15 @@ export const LIVE_YARDSTICK = 400;
 export const liveYardstick = (scene) => scene.obstacles.length <= LIVE_YARDSTICK
   && cornerCount(scene.obstacles) <= 8 * LIVE_YARDSTICK;
 
+// Ours (issue 34): a larger scene gets its yardstick once the pointer rests (not while a drag
+// moves), up to the automatic yardstick's 1000 obstacles and REST_CORNERS corners: a 500-wall
+// house (2000 corners, about 2 s native) has its ratio; a city map of 5000 corners, whose
+// search can take a minute, is left to `apf plan --planner shortest`.
+export const REST_YARDSTICK = 1000;
+export const REST_CORNERS = 4000;
+export const restYardstick = (scene) => !liveYardstick(scene) && scene.obstacles.length <= REST_YARDSTICK
+  && cornerCount(scene.obstacles) <= REST_CORNERS;
+
 export const stampInput = () => { model.inputAt = performance.now(); };
 
 // An edit of the model World, stamped with the input time (see dom.js `tryEdit`).

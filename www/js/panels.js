@@ -5,7 +5,7 @@ import { anchorOf, kindOf } from './shapes.js';
 import { sizeOf, angleOf } from './draw.js';
 import { $, fmt, pt } from './dom.js';
 import { EXPLAIN } from './params.js';
-import { model, ui, registry, GHOSTS, LIVE_YARDSTICK, liveYardstick, fieldKind } from './model.js';
+import { model, ui, registry, GHOSTS, LIVE_YARDSTICK, liveYardstick, restYardstick, REST_YARDSTICK, REST_CORNERS, fieldKind } from './model.js';
 import { results, resultOk, rrtOk, targetAt, forceAtIndex, planFailed } from './results.js';
 import { humanize } from './util.js';
 import { planDeferred } from './pipeline.js';
@@ -251,7 +251,9 @@ export function updateMetrics() {
   } else if (ui.compareOn && results.skipped?.shortest) {
     body.append(reasonRow('shortest', `not computed: ${humanize(results.skipped.shortest)}`));
   } else if (ui.compareOn && model.scene && !liveYardstick(model.scene)) {
-    body.append(reasonRow('shortest', `not computed live above ${LIVE_YARDSTICK} obstacles or ${8 * LIVE_YARDSTICK} corners (apf plan --planner shortest computes it)`));
+    body.append(reasonRow('shortest', restYardstick(model.scene)
+      ? `computed once the pointer rests (above ${LIVE_YARDSTICK} obstacles or ${8 * LIVE_YARDSTICK} corners it is not computed while a drag moves)`
+      : `not computed in the page above ${REST_YARDSTICK} obstacles or ${REST_CORNERS} corners (apf plan --planner shortest computes it)`));
   }
   if (rrtOk() && (ui.compareOn || ui.layers.rrt)) {
     body.append(metricRow('RRT', results.rrt.result));

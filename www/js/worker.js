@@ -90,11 +90,12 @@ function paintField(job, f) {
 }
 
 function plan(job) {
-  const key = `${JSON.stringify(job.toggles)}|${job.wants.compare.join(',')}|${job.wants.shortest}`;
+  const key = `${JSON.stringify(job.toggles)}|${job.wants.compare.join(',')}|${job.wants.shortest}|${job.wants.restYardstick || 0}`;
   if (key === planKey && cached) return cached;
   const t0 = performance.now();
   world.setToggles(job.toggles);
-  const result = read(world.planFlat());
+  // Ours (issue 34): a scene beyond the live yardstick's size gets it once the pointer rests.
+  const result = read(world.planFlat(job.wants.restYardstick || undefined));
   const compare = {};
   // A planner that cannot run this scene (ours with moving obstacles, say) is left out of
   // the comparison with its reason instead of failing the whole job.
