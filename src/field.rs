@@ -86,6 +86,9 @@ fn active_term(rho: f64, rho0: f64) -> Option<f64> {
 /// `k_rep (1/rho - 1/rho0) (1/rho^2) grad rho`; zero outside `0 < rho <= rho0`.
 #[must_use]
 pub fn repulsive_force_traditional(q: DVec2, obs: &Obstacle, k_rep: f64, rho0: f64) -> DVec2 {
+    if beyond_influence(q, obs, rho0) {
+        return DVec2::ZERO;
+    }
     let (rho, grad) = rho_of(q, obs);
     match active_term(rho, rho0) {
         Some(t) => {
@@ -93,6 +96,15 @@ pub fn repulsive_force_traditional(q: DVec2, obs: &Obstacle, k_rep: f64, rho0: f
         }
         None => DVec2::ZERO,
     }
+}
+
+/// Ours (issue 34): whether `obs` is provably farther than `rho0` from `q`: a shape whose
+/// bounding box is (with a margin of a few ulps over the distance's rounding). Its repulsive
+/// terms are then zero exactly as computed, so they are returned without the distance. Never
+/// for a disc, whose distance costs no more than the test.
+#[inline]
+fn beyond_influence(q: DVec2, obs: &Obstacle, rho0: f64) -> bool {
+    crate::geometry::shape_beyond(q, obs, rho0)
 }
 
 /// rho at `q` and, for a shape, its gradient from the same search (a disc's gradient is
@@ -108,6 +120,9 @@ fn rho_of(q: DVec2, obs: &Obstacle) -> (f64, Option<DVec2>) {
 /// Traditional repulsive potential of one obstacle, Eq. (3): `k_rep (1/rho - 1/rho0)^2 / 2`.
 #[must_use]
 pub fn repulsive_potential_traditional(q: DVec2, obs: &Obstacle, k_rep: f64, rho0: f64) -> f64 {
+    if beyond_influence(q, obs, rho0) {
+        return 0.0;
+    }
     let rho = distance_point_circle(q, obs);
     active_term(rho, rho0).map_or(0.0, |t| 0.5 * k_rep * t * t)
 }
@@ -145,6 +160,9 @@ pub fn repulsive_force_improved(
     rho0: f64,
     n: f64,
 ) -> (DVec2, DVec2) {
+    if beyond_influence(q, obs, rho0) {
+        return (DVec2::ZERO, DVec2::ZERO);
+    }
     let (rho, grad) = rho_of(q, obs);
     match active_term(rho, rho0) {
         Some(t) => {
@@ -169,6 +187,9 @@ pub fn repulsive_potential_improved(
     rho0: f64,
     n: f64,
 ) -> f64 {
+    if beyond_influence(q, obs, rho0) {
+        return 0.0;
+    }
     let rho = distance_point_circle(q, obs);
     active_term(rho, rho0).map_or(0.0, |t| {
         0.5 * k_rep * t * t * distance_factor(q, target, n).0
@@ -211,6 +232,9 @@ pub fn repulsive_force_bounded(
     target: DVec2,
     params: &Params,
 ) -> (DVec2, DVec2) {
+    if beyond_influence(q, obs, params.rho0) {
+        return (DVec2::ZERO, DVec2::ZERO);
+    }
     let (rho, grad) = rho_of(q, obs);
     match active_term(rho, params.rho0) {
         Some(t) => {
@@ -232,6 +256,9 @@ pub fn repulsive_potential_bounded(
     target: DVec2,
     params: &Params,
 ) -> f64 {
+    if beyond_influence(q, obs, params.rho0) {
+        return 0.0;
+    }
     let rho = distance_point_circle(q, obs);
     active_term(rho, params.rho0).map_or(0.0, |t| {
         0.5 * params.k_rep * t * t * bounded_factor(q, target, params.n, params.factor_distance).0

@@ -230,6 +230,14 @@ impl Shape {
         (self.lo, self.hi)
     }
 
+    /// Distance from `p` to the vertices' bounding box (0 inside it): a lower bound of the
+    /// distance to the shape, at the cost of two comparisons.
+    #[must_use]
+    #[inline]
+    pub fn box_distance(&self, p: DVec2) -> f64 {
+        (self.lo - p).max(p - self.hi).max(DVec2::ZERO).length()
+    }
+
     /// The largest distance from the anchor to a vertex.
     #[must_use]
     pub fn reach(&self) -> f64 {
@@ -361,6 +369,16 @@ impl Shape {
     /// Whether the segment `a`-`b` goes deeper than `tol` into the region grown by `r`.
     #[must_use]
     pub fn segment_enters(&self, a: DVec2, b: DVec2, r: f64, tol: f64) -> bool {
+        // A segment whose bounding box misses the grown bounding box cannot enter.
+        let g = r.max(0.0);
+        let (lo, hi) = (a.min(b), a.max(b));
+        if lo.x > self.hi.x + g
+            || lo.y > self.hi.y + g
+            || hi.x < self.lo.x - g
+            || hi.y < self.lo.y - g
+        {
+            return false;
+        }
         if r > tol {
             return self.segment_within(a, b, r - tol, true);
         }

@@ -13,7 +13,7 @@
 use glam::DVec2;
 use rstar::{PointDistance, RTree, RTreeObject, AABB};
 
-use crate::geometry::{distance_point_circle, min_num, Obstacle};
+use crate::geometry::{distance_point_circle, min_num, shape_beyond, Obstacle};
 
 /// An obstacle in the R*-tree: its bounding box, distance = to the surface.
 #[derive(Debug, Clone)]
@@ -232,9 +232,15 @@ impl ObstacleSet {
     /// otherwise some value `> reach` (possibly infinite). Enough for Eq. (11) and collisions.
     #[must_use]
     pub fn nearest_distance_capped(&self, q: DVec2) -> f64 {
-        self.candidates(q)
-            .map(|o| distance_point_circle(q, o))
-            .fold(f64::INFINITY, min_num)
+        // A shape whose bounding box is farther than the nearest so far cannot be nearer
+        // (ours, issue 34): the same minimum without its distance.
+        self.candidates(q).fold(f64::INFINITY, |best, o| {
+            if shape_beyond(q, o, best) {
+                best
+            } else {
+                min_num(best, distance_point_circle(q, o))
+            }
+        })
     }
 
     /// Whether `q` lies on or inside an obstacle's disc: `nearest_distance_capped(q) <= 0`,
@@ -244,7 +250,7 @@ impl ObstacleSet {
     pub fn touches(&self, q: DVec2) -> bool {
         self.candidates(q).any(|o| {
             if !o.is_disc() {
-                return distance_point_circle(q, o) <= 0.0;
+                return !shape_beyond(q, o, 0.0) && distance_point_circle(q, o) <= 0.0;
             }
             let s = (q - o.center).length_squared();
             let r2 = o.radius * o.radius;
