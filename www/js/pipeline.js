@@ -82,7 +82,9 @@ function onWorkerMessage(l, m) {
     return;
   }
   if (m.type === 'done') {
-    if (l.busy && l.busy.seq === m.seq) { l.lastMs = performance.now() - l.busy.sentAt; l.busy = null; }
+    // A plan with the resting yardstick (ours, issue 34) is not what a drag runs: its time
+    // does not defer the drag's plans.
+    if (l.busy && l.busy.seq === m.seq) { if (!l.busy.rest) l.lastMs = performance.now() - l.busy.sentAt; l.busy = null; }
   }
   handler(m);
   if (m.type === 'done') { pump(l); onSettle(); }
@@ -118,7 +120,7 @@ export function pump(l = null) {
     const age = performance.now() - l.busy.sentAt;
     // A superseded job that is still running after SUPERSEDE_MS is abandoned rather than
     // waited for: its result would be dropped anyway.
-    if (age >= SUPERSEDE_MS && l.busy.version !== l.pending.version) { l.lastMs = Math.max(l.lastMs, age); restartWorker(l); return; }
+    if (age >= SUPERSEDE_MS && l.busy.version !== l.pending.version) { if (!l.busy.rest) l.lastMs = Math.max(l.lastMs, age); restartWorker(l); return; }
     l.timer = setTimeout(() => pump(l), Math.max(5, SUPERSEDE_MS - age + 1));
     return;
   }
@@ -129,7 +131,7 @@ export function pump(l = null) {
   job.scene = sceneFor(l.have);
   l.have = job.scene.id;
   l.sent = { ...job, scene: undefined };
-  l.busy = { seq: job.seq, version: job.version, sentAt: performance.now(), inputAt: job.inputAt };
+  l.busy = { seq: job.seq, version: job.version, sentAt: performance.now(), inputAt: job.inputAt, rest: !!(job.wants && job.wants.restYardstick) };
   if (l.role === 'plan') pipe.sent = { seq: job.seq, at: l.busy.sentAt };
   l.worker.postMessage(job);
 }
