@@ -44,9 +44,6 @@ export function rings(o) {
   } else {
     out = [o.polygon, ...(o.holes || [])];
   }
-  // One orientation for all (the outline counter-clockwise, holes clockwise), so every
-  // obstacle's outline fills as one non-zero path: their union, in one fill (fillGrown).
-  out = out.map((r, k) => ((area(r) > 0) === (k === 0) ? r : [...r].reverse()));
   if (o.center) {
     const a = fileAnchor(o);
     const [dx, dy] = [o.center[0] - a[0], o.center[1] - a[1]];
@@ -55,12 +52,6 @@ export function rings(o) {
   RINGS.set(o, out);
   return out;
 }
-
-const area = (r) => {
-  let a = 0;
-  for (let i = 0; i < r.length; i++) { const p = r[i]; const q = r[(i + 1) % r.length]; a += p[0] * q[1] - q[0] * p[1]; }
-  return a / 2;
-};
 
 const segDist = (px, py, [ax, ay], [bx, by]) => {
   const [dx, dy] = [bx - ax, by - ay];
@@ -106,31 +97,31 @@ export function traceOutline(path, view, o, grow, minPx = 0) {
   return grow + (o.radius || 0) > 0;
 }
 
-// Fill every obstacle grown by `grow` in `style`: discs and shape outlines in one non-zero
-// path (each shape's rings are oriented alike, so the fill is the union, holes kept), and the
-// shapes' growth as one round-joined stroke per width 2 (grow + radius) (the outline swept by
-// a disc: the grown shape exactly). A thousand shapes are a few calls, not a thousand fills.
+// Fill every obstacle grown by `grow` in `style`: discs and shape outlines in one even-odd
+// path per shape, and each shape's growth as a round-joined stroke of width 2 grow (the
+// outline swept by a disc: the grown shape exactly).
 export function fillGrown(ctx, view, obstacles, grow, style, minPx = 0) {
   ctx.fillStyle = style;
   ctx.beginPath();
-  const byWidth = new Map();
+  const shapes = [];
   for (const o of obstacles) {
-    if (!rings(o)) { traceOutline(ctx, view, o, grow, minPx); continue; }
-    traceOutline(ctx, view, o, grow);
-    const w = 2 * (grow + (o.radius || 0)) * view.scale;
-    if (w > 0) { if (!byWidth.has(w)) byWidth.set(w, []); byWidth.get(w).push(o); }
+    if (rings(o)) shapes.push(o); else traceOutline(ctx, view, o, grow, minPx);
   }
   ctx.fill();
-  for (const [w, shapes] of byWidth) {
-    ctx.save();
+  for (const o of shapes) {
     ctx.beginPath();
-    for (const o of shapes) traceOutline(ctx, view, o, grow);
-    ctx.strokeStyle = style;
-    ctx.setLineDash([]);
-    ctx.lineJoin = 'round';
-    ctx.lineWidth = w;
-    ctx.stroke();
-    ctx.restore();
+    const strokes = traceOutline(ctx, view, o, grow);
+    ctx.fill('evenodd');
+    const w = 2 * (grow + (o.radius || 0)) * view.scale;
+    if (strokes && w > 0) {
+      ctx.save();
+      ctx.strokeStyle = style;
+      ctx.setLineDash([]);
+      ctx.lineJoin = 'round';
+      ctx.lineWidth = w;
+      ctx.stroke();
+      ctx.restore();
+    }
   }
 }
 
