@@ -29,13 +29,13 @@ async function observeLongTasks(page) {
 // release; resolves to the milliseconds the moves took. Chromium acknowledges a move once the
 // page has handled it, at its next frame, so `frames = 0` drives the moves as fast as the page
 // takes them (a mouse sending a move every frame). `hover: true` moves without pressing.
-async function dragMoves(page, from, moves, frames = 1, { hover = false } = {}) {
+async function dragMoves(page, from, moves, frames = 1, { hover = false, amp = 1 } = {}) {
   const a = await page.evaluate((p) => window.playground.worldToClient(p), from);
   await page.mouse.move(a[0], a[1]);
   if (!hover) await page.mouse.down();
   const t0 = Date.now();
   for (let i = 1; i <= moves; i++) {
-    await page.mouse.move(a[0] + 60 * Math.sin(i / 7), a[1] + 40 * Math.sin(i / 11));
+    await page.mouse.move(a[0] + 60 * amp * Math.sin(i / 7), a[1] + 40 * amp * Math.sin(i / 11));
     for (let f = 0; f < frames; f++) await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r())));
   }
   const ms = Date.now() - t0;
@@ -364,12 +364,12 @@ async function frameBudgetRun() {
     return window.playground.loadScenario({ name: 'shape cloud 1000', bounds: [0, 0, 60, 60], start: [1, 1], goal: [58, 58], obstacles });
   });
   report.shapes = {};
-  const timed = async (name, from) => {
+  const timed = async (name, from, amp = 1) => {
     await page.evaluate(() => window.scrollTo(0, 0));
     const s0 = (await page.evaluate(() => window.playground.timings())).length;
     await page.waitForTimeout(100);
     await page.evaluate(() => { window.__longTasks.length = 0; });
-    await dragMoves(page, from, 30);
+    await dragMoves(page, from, 30, 1, { amp });
     await settle(page);
     report.drag_long_tasks.push(...await page.evaluate(() => window.__longTasks.splice(0)));
     const tt = (await page.evaluate(() => window.playground.timings())).slice(s0).filter((x) => x.dragging);
@@ -391,9 +391,10 @@ async function frameBudgetRun() {
   await page.waitForFunction(() => window.playground.getState().scene.name === 'rooms512');
   const m = await settledState(page);
   // The start and the goal in the middle of a corner room each, so the drag stays in the room.
-  await page.evaluate((s) => window.playground.loadScenario({ ...s, start: [16.5, 24.5], goal: [495.5, 487.5] }), m.scene);
+  await page.evaluate((s) => window.playground.loadScenario({ ...s, start: [16.5, 16.5], goal: [495.5, 495.5] }), m.scene);
   await settle(page);
-  await timed('map_512', [16.5, 24.5]);
+  // (A small drag, so the start stays in its room: about +-10 m.)
+  await timed('map_512', [16.5, 16.5], 0.2);
   report.shapes.map_512.obstacles = m.scene.obstacles.length;
   // A 30-move mouse drag of an obstacle in S3 while traditional APF plans 10^6 steps: how
   // long the page takes to take the 30 moves, driven two ways: each move followed by a frame
