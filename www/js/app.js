@@ -457,7 +457,7 @@ async function main() {
   if (saved) applySettings(saved);
   if (shared) applySettings({ improvements: shared.improvements });
   setImprovements(model.improvements);
-  setupRender({ isDragging: () => !!dragState(), attach: attachInput });
+  setupRender({ isDragging: () => !!dragState(), dragged: () => dragState(), attach: attachInput });
   setupControls(appApi);
   setupInput(appApi);
   setupPlayback(onRobotMoved);

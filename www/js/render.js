@@ -19,8 +19,9 @@ export const renderLog = [];
 let dragging = () => false;
 
 // `attach(canvas)`: makes a split map take the same pointer, wheel and key input as the map.
-export function setupRender({ isDragging, attach = () => {} }) {
+export function setupRender({ isDragging, dragged = () => null, attach = () => {} }) {
   dragging = isDragging;
+  draggedNow = dragged;
   attachSurface = attach;
 }
 
@@ -43,6 +44,13 @@ export function resizeCanvas() {
   if (c.width !== w || c.height !== h) { c.width = w; c.height = h; }
   canvasState.view = makeView(c, model.scene.bounds, dpr, ui.zoom);
   return canvasState.view;
+}
+
+let draggedNow = () => null;
+function stillDuring(vehicle) {
+  const d = draggedNow();
+  if (!d || vehicle.moving) return null;
+  return { token: d, index: d.kind === 'obstacle' || d.kind === 'handle' ? d.index : -1 };
 }
 
 // The handles of the selected box, wall or polygon (none for a disc, or while one is drawn).
@@ -93,6 +101,9 @@ export function paint() {
       ? { ...ui.layers, path: false, events: false, rrt: false, shortest: false }
       : { ...ui.layers, rrt: ui.layers.rrt || ui.compareOn },
     selected: model.selected,
+    // Ours (issue 34): while an obstacle is dragged the others stand still: the map keeps
+    // their picture (token: the drag) and repaints only the dragged one.
+    still: stillDuring(vehicle),
     // Ours (issue 34): the selected shape's handles and the shape being drawn.
     handles: selectedHandles(),
     draft: draftPicture(),

@@ -302,6 +302,51 @@ function influenceUnion(ctx, view, obstacles, grow) {
   ctx.stroke();
 }
 
+// The obstacles' layers in drawing order: influence (dashed rings up to RINGS_EACH obstacles,
+// `many`: their union above), configuration space (growth `g` from cspaceGrowth) and the
+// obstacles themselves.
+function obstacleLayers(ctx, view, layers, params, obstacles, g, many) {
+  // Obstacles and their influence discs (radius r + rho0, measured from the surface). Up to
+  // RINGS_EACH obstacles each ring is dashed; above, the rings would fog the map where they
+  // overlap (a BARN world, a cloud), so the region they cover is drawn once: one light fill
+  // of their union and its outline (ours, issue 30).
+  if (layers.influence && obstacles.length > 0) {
+    ctx.save();
+    if (!many) {
+      ctx.setLineDash([4, 4]);
+      ctx.strokeStyle = 'rgba(30,30,30,0.35)';
+      ctx.lineWidth = 1;
+      ctx.beginPath();
+      for (const o of obstacles) if (!rings(o)) traceOutline(ctx, view, o, params.rho0);
+      ctx.stroke();
+      // A shape's influence region (its outline swept by rho0) is shaded, not outlined.
+      const shapes = obstacles.filter((o) => rings(o));
+      if (shapes.length) fillGrown(ctx, view, shapes, params.rho0, 'rgba(30,30,30,0.05)');
+    } else {
+      influenceUnion(ctx, view, obstacles, params.rho0);
+    }
+    ctx.restore();
+  }
+  // Ours (issue 20): the configuration space, each obstacle grown by the vehicle's radius
+  // (solid rim) and by the safety margin our `inflate` keeps (shaded): where the vehicle's
+  // centre may not go.
+  if (layers.cspace && g) {
+    ctx.save();
+    fillGrown(ctx, view, obstacles, g.footprint + g.margin, 'rgba(230,120,20,0.28)');
+    fillGrown(ctx, view, obstacles, g.footprint, 'rgba(200,90,10,0.45)');
+    // The discs' solid rim (a shape's grown outline is its shaded edge).
+    ctx.beginPath();
+    for (const o of obstacles) if (!rings(o)) traceOutline(ctx, view, o, g.footprint);
+    ctx.strokeStyle = 'rgba(160,70,0,0.9)';
+    ctx.lineWidth = 1.5;
+    ctx.stroke();
+    ctx.restore();
+  }
+  fillGrown(ctx, view, obstacles, 0, '#3d4450', 2);
+}
+
+const LAYER_CACHE = new WeakMap(); // canvas -> {token, key, canvas}: the still obstacles of a drag
+
 export function draw(ctx, view, s) {
   const { scene, params, layers } = s;
   const { dpr } = view;
@@ -339,45 +384,35 @@ export function draw(ctx, view, s) {
     ctx.restore();
   }
 
-  // Obstacles and their influence discs (radius r + rho0, measured from the surface). Up to
-  // RINGS_EACH obstacles each ring is dashed; above, the rings would fog the map where they
-  // overlap (a BARN world, a cloud), so the region they cover is drawn once: one light fill
-  // of their union and its outline (ours, issue 30).
+  // Obstacles, their influence and the configuration space (obstacleLayers). While one
+  // obstacle (or the start or goal) is dragged in a crowded scene the others stand still:
+  // their picture is kept in an offscreen canvas for the drag and only the dragged one is
+  // drawn (ours, issue 34: a thousand shapes' influence bands are a few ms a frame).
   const n = scene.obstacles.length;
-  if (layers.influence && n > 0) {
-    ctx.save();
-    if (n <= RINGS_EACH) {
-      ctx.setLineDash([4, 4]);
-      ctx.strokeStyle = 'rgba(30,30,30,0.35)';
-      ctx.lineWidth = 1;
-      ctx.beginPath();
-      for (const o of scene.obstacles) if (!rings(o)) traceOutline(ctx, view, o, params.rho0);
-      ctx.stroke();
-      // A shape's influence region (its outline swept by rho0) is shaded, not outlined.
-      const shapes = scene.obstacles.filter((o) => rings(o));
-      if (shapes.length) fillGrown(ctx, view, shapes, params.rho0, 'rgba(30,30,30,0.05)');
-    } else {
-      influenceUnion(ctx, view, scene.obstacles, params.rho0);
+  const growth = layers.cspace ? cspaceGrowth(scene.obstacles, scene.start, scene.goal, params, s.improvements) : null;
+  const many = n > RINGS_EACH;
+  if (s.still && many && typeof document !== 'undefined') {
+    const c = ctx.canvas;
+    const key = [view.scale, r.x, r.y, r.w, r.h, c.width, c.height, dpr, layers.influence, layers.cspace, params.rho0, growth && growth.footprint, growth && growth.margin].join('|');
+    let cache = LAYER_CACHE.get(c);
+    if (!cache || cache.token !== s.still.token || cache.key !== key) {
+      const off = cache ? cache.canvas : document.createElement('canvas');
+      off.width = c.width; off.height = c.height;
+      const octx = off.getContext('2d');
+      octx.setTransform(dpr, 0, 0, dpr, 0, 0);
+      octx.clearRect(0, 0, c.width, c.height);
+      obstacleLayers(octx, view, layers, params, scene.obstacles.filter((_, i) => i !== s.still.index), growth, true);
+      cache = { token: s.still.token, key, canvas: off };
+      LAYER_CACHE.set(c, cache);
     }
-    ctx.restore();
-  }
-  // Ours (issue 20): the configuration space, each obstacle grown by the vehicle's radius
-  // (solid rim) and by the safety margin our `inflate` keeps (shaded): where the vehicle's
-  // centre may not go.
-  if (layers.cspace) {
-    const g = cspaceGrowth(scene.obstacles, scene.start, scene.goal, params, s.improvements);
     ctx.save();
-    fillGrown(ctx, view, scene.obstacles, g.footprint + g.margin, 'rgba(230,120,20,0.28)');
-    fillGrown(ctx, view, scene.obstacles, g.footprint, 'rgba(200,90,10,0.45)');
-    // The discs' solid rim (a shape's grown outline is its shaded edge).
-    ctx.beginPath();
-    for (const o of scene.obstacles) if (!rings(o)) traceOutline(ctx, view, o, g.footprint);
-    ctx.strokeStyle = 'rgba(160,70,0,0.9)';
-    ctx.lineWidth = 1.5;
-    ctx.stroke();
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.drawImage(cache.canvas, 0, 0);
     ctx.restore();
+    if (s.still.index >= 0 && s.still.index < n) obstacleLayers(ctx, view, layers, params, [scene.obstacles[s.still.index]], growth, true);
+  } else {
+    obstacleLayers(ctx, view, layers, params, scene.obstacles, growth, many);
   }
-  fillGrown(ctx, view, scene.obstacles, 0, '#3d4450', 2);
   if (s.selected && s.selected.kind === 'obstacle' && s.selected.index < n) {
     const o = scene.obstacles[s.selected.index];
     ctx.strokeStyle = '#ffb000';
