@@ -26,6 +26,7 @@ import { setupRecording } from './record.js';
 import { paint, resizeCanvas, deferred, setupRender, canvasState, exportCanvas } from './render.js';
 import { updateOutcome, updateStory, updateMetrics, updateReadout, updateCharts, updateSelection, setCharts, quoteDecisions } from './panels.js';
 import { setupInput, attachInput, applyDrag, dragState, dragMoving, setZoom } from './input.js';
+import { draft } from './draw.js';
 import { robot, resetRobot, seek, setupPlayback, syncScrub } from './playback.js';
 import { setImprovements, buildOurToggles, buildParams, syncParamInputs, setupControls } from './controls.js';
 import { installHook } from './hook.js';
@@ -286,6 +287,7 @@ const scheduleCharts = deferred(() => updateCharts());
 // Put an undo/redo snapshot on screen.
 function applySnapshot(snap) {
   model.world.loadScenario(snap.scene);
+  draft.current = null;
   setImprovements(snap.improvements);
   if (model.selected && model.selected.kind === 'obstacle' && model.selected.index >= model.world.obstacleCount()) model.selected = null;
   clearError();
@@ -323,6 +325,7 @@ function loadScene(scene, { keepSelection = false, keepVehicle = false } = {}) {
   const vehicle = keepVehicle ? userVehicle() : {};
   if (model.world) model.world.loadScenario(scene);
   else model.world = track(new World(scene));
+  draft.current = null; // a half-drawn shape belongs to the scene it was begun on
   const own = (typeof scene === 'string' ? JSON.parse(scene) : scene).params ?? {};
   const kept = []; const theirs = [];
   for (const [k, v] of Object.entries(vehicle)) {
