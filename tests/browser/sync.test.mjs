@@ -16,7 +16,12 @@ async function freshPlan(page) {
     const st = window.playground.getState();
     const w = new World(JSON.stringify(st.scene));
     w.setToggles(st.improvements);
-    const r = w.planPacked();
+    // Above the live yardstick's 400 obstacles the page's resting plan carries the yardstick
+    // up to 1000 (issue 34): the fresh plan asks for the same.
+    const { makeReader } = await import('./js/flat.js');
+    const { flatLayout } = await import('./pkg/apf.js');
+    const n = st.scene.obstacles.length;
+    const r = n > 400 && n <= 1000 ? makeReader(flatLayout())(w.planFlat(1000)) : w.planPacked();
     w.free();
     const flat = st.result.path.flat();
     const strip = (m) => ({ ...m, time_ms: 0 });

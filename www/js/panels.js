@@ -391,6 +391,11 @@ export function updateSelection({ force = false } = {}) {
     // Ours (issue 34): a shape's size and turn boxes (a polygon has no turn of its own).
     const size = kind === 'disc' ? null : sizeOf(o);
     const turn = kind === 'disc' ? null : angleOf(o);
+    // A shape shows its size and turn boxes in the radius box's place (the toolbar keeps its
+    // height: a disc shows the radius box).
+    $('sel-size').hidden = kind === 'disc';
+    $('sel-turn-box').hidden = turn === null;
+    $('sel-radius-box').hidden = kind !== 'disc';
     for (const [id, v] of [['sel-w', size && size[0]], ['sel-h', size && size[1]], ['sel-turn', turn === null ? null : (turn * 180) / Math.PI]]) {
       $(id).disabled = v === null;
       if (v === null) $(id).value = '';
@@ -408,6 +413,9 @@ export function updateSelection({ force = false } = {}) {
   } else {
     for (const id of ['sel-vx', 'sel-vy']) { $(id).disabled = true; $(id).value = ''; }
     for (const id of ['sel-w', 'sel-h', 'sel-turn']) { $(id).disabled = true; $(id).value = ''; }
+    $('sel-size').hidden = true;
+    $('sel-turn-box').hidden = true;
+    $('sel-radius-box').hidden = false;
     if (sel && sel.kind === 'obstacle') model.selected = null;
     $('selection').textContent = sel && sel.kind !== 'obstacle' ? `${sel.kind} selected` : 'nothing selected';
     input.disabled = true;
