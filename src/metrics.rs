@@ -156,7 +156,7 @@ struct Recent<T> {
 impl<T: PartialEq + Copy> Recent<T> {
     /// Whether `x` was among the last 16 seen; records it when it was not.
     fn repeat(&mut self, x: T) -> bool {
-        if self.items.iter().any(|s| *s == Some(x)) {
+        if self.items.contains(&Some(x)) {
             return true;
         }
         self.items[self.next] = Some(x);

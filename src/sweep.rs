@@ -22,7 +22,94 @@ pub struct Trial {
     /// The goal is reachable with the safety margin (what robust/guided need).
     pub margin: bool,
     /// Per planner in [`Planner::STATIC`] order; `None` when the planner reported an error.
-    pub runs: Vec<Option<Metrics>>,
+    pub runs: Vec<Option<RunNumbers>>,
+}
+
+/// What a sweep keeps of one planner's run: the metrics its rows are made of.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RunNumbers {
+    /// Reached the goal (the paper's success).
+    pub success: bool,
+    /// Reached, inside the bounds, no segment through an obstacle.
+    pub strict_success: bool,
+    /// Length over the shortest possible (`None`: no yardstick).
+    pub length_ratio: Option<f64>,
+    /// Smallest distance to an obstacle along the path (`None`: no obstacles).
+    pub min_clearance: Option<f64>,
+}
+
+impl From<Metrics> for RunNumbers {
+    fn from(m: Metrics) -> Self {
+        Self {
+            success: m.success,
+            strict_success: m.strict_success,
+            length_ratio: m.length_ratio,
+            min_clearance: m.min_clearance,
+        }
+    }
+}
+
+/// Numbers per planner run in [`Trial::to_flat`]: present, success, strict, has ratio, ratio,
+/// has clearance, clearance.
+const FLAT_RUN: usize = 7;
+
+impl Trial {
+    /// Ours (issue 32): the trial (`None`: the scene could not be built) as numbers, so the
+    /// page's pool of workers can hand its trials to the page exactly (a `Float64Array` keeps
+    /// every bit): `[present, reachable, margin, then FLAT_RUN per planner]`.
+    pub fn to_flat(t: Option<&Trial>, out: &mut Vec<f64>) {
+        let b = |x: bool| f64::from(u8::from(x));
+        let Some(t) = t else {
+            out.push(0.0);
+            out.resize(out.len() + 2 + FLAT_RUN * Planner::STATIC.len(), 0.0);
+            return;
+        };
+        out.extend([1.0, b(t.reachable), b(t.margin)]);
+        for r in &t.runs {
+            match r {
+                None => out.extend([0.0; FLAT_RUN]),
+                Some(r) => out.extend([
+                    1.0,
+                    b(r.success),
+                    b(r.strict_success),
+                    b(r.length_ratio.is_some()),
+                    r.length_ratio.unwrap_or(0.0),
+                    b(r.min_clearance.is_some()),
+                    r.min_clearance.unwrap_or(0.0),
+                ]),
+            }
+        }
+    }
+
+    /// How many numbers [`Trial::to_flat`] writes per trial.
+    #[must_use]
+    pub const fn flat_len() -> usize {
+        3 + FLAT_RUN * Planner::STATIC.len()
+    }
+
+    /// The trial back from [`Trial::to_flat`]'s numbers (`v` of [`Trial::flat_len`]).
+    #[must_use]
+    pub fn from_flat(v: &[f64]) -> Option<Trial> {
+        if v.len() != Self::flat_len() || v[0] == 0.0 {
+            return None;
+        }
+        let runs = v[3..]
+            .chunks(FLAT_RUN)
+            .map(|r| {
+                (r[0] != 0.0).then(|| RunNumbers {
+                    success: r[1] != 0.0,
+                    strict_success: r[2] != 0.0,
+                    length_ratio: (r[3] != 0.0).then_some(r[4]),
+                    min_clearance: (r[5] != 0.0).then_some(r[6]),
+                })
+            })
+            .collect();
+        Some(Trial {
+            reachable: v[1] != 0.0,
+            margin: v[2] != 0.0,
+            runs,
+        })
+    }
 }
 
 fn trial(s: &Scenario, i: usize) -> Option<Trial> {
@@ -31,7 +118,11 @@ fn trial(s: &Scenario, i: usize) -> Option<Trial> {
     let margin = ctx.guidance().ok().flatten().is_some();
     let runs = Planner::STATIC
         .iter()
-        .map(|&p| ctx.run(p, None, i as u64).ok().map(|r| r.result.metrics))
+        .map(|&p| {
+            ctx.run(p, None, i as u64)
+                .ok()
+                .map(|r| r.result.metrics.into())
+        })
         .collect();
     Some(Trial {
         reachable,
@@ -279,12 +370,24 @@ impl Sweep {
             if k >= self.total() {
                 return;
             }
-            let t = match &self.kind {
-                SweepKind::Random => random_trial(self.seed, k),
-                SweepKind::Density(d) => {
-                    density_trial(d[k / self.fields], self.seed, k % self.fields)
-                }
-            };
+            let t = self.trial_at(k);
+            self.trials.push(t);
+        }
+    }
+
+    /// Ours (issue 32): trial `k` of the sweep (density-major), whatever has run before.
+    #[must_use]
+    pub fn trial_at(&self, k: usize) -> Option<Trial> {
+        match &self.kind {
+            SweepKind::Random => random_trial(self.seed, k),
+            SweepKind::Density(d) => density_trial(d[k / self.fields], self.seed, k % self.fields),
+        }
+    }
+
+    /// Ours (issue 32): append a trial run elsewhere (the next one in order, as [`Sweep::step`]
+    /// would have run it), so a pool of workers gives the rows of one.
+    pub fn push(&mut self, t: Option<Trial>) {
+        if self.trials.len() < self.total() {
             self.trials.push(t);
         }
     }

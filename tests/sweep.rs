@@ -139,3 +139,44 @@ fn a_quantile_ranks_values_given_in_any_order() {
     assert_eq!(apf::sweep::quantile(&v, 0.0), Some(1.0), "lowest rank");
     assert_eq!(apf::sweep::quantile(&[], 0.5), None, "no values, no median");
 }
+
+/// Ours (issue 32): trials run apart (out of order, as a pool of workers returns them), passed
+/// as numbers and put back in order give the rows of one sweep run trial by trial.
+#[test]
+fn trials_run_apart_and_put_back_in_order_give_the_same_rows() {
+    use apf::sweep::Trial;
+    let kind = SweepKind::Density(vec![0.03, 0.05]);
+    let mut one = Sweep::new(kind.clone(), 4, 11).unwrap();
+    one.step(100);
+    let source = Sweep::new(kind.clone(), 4, 11).unwrap();
+    // Chunks of three computed last to first, each as numbers.
+    let chunks: Vec<(usize, Vec<f64>)> = (0..source.total())
+        .step_by(3)
+        .rev()
+        .map(|from| {
+            let mut flat = Vec::new();
+            for k in from..(from + 3).min(source.total()) {
+                Trial::to_flat(source.trial_at(k).as_ref(), &mut flat);
+            }
+            (from, flat)
+        })
+        .collect();
+    let mut pooled = Sweep::new(kind, 4, 11).unwrap();
+    for (_, flat) in chunks.iter().rev() {
+        assert_eq!(flat.len() % Trial::flat_len(), 0, "whole trials");
+        for t in flat.chunks(Trial::flat_len()) {
+            pooled.push(Trial::from_flat(t));
+        }
+    }
+    assert_eq!(pooled.done(), one.done());
+    assert_eq!(pooled.summary(), one.summary(), "the same rows, to the bit");
+    // A trial survives the numbers exactly; a missing scene stays missing.
+    let t = source.trial_at(0);
+    let mut flat = Vec::new();
+    Trial::to_flat(t.as_ref(), &mut flat);
+    assert_eq!(Trial::from_flat(&flat), t);
+    flat.clear();
+    Trial::to_flat(None, &mut flat);
+    assert_eq!(flat.len(), Trial::flat_len());
+    assert_eq!(Trial::from_flat(&flat), None);
+}

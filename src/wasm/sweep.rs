@@ -55,6 +55,41 @@ impl SweepRun {
         self.inner.step(n);
     }
 
+    /// Ours (issue 32): trials `from..to` of the sweep (density-major), run here without
+    /// touching this sweep's own trials, as one `Float64Array` for `pushTrials` (a pool of
+    /// workers each runs some; the page puts them back in order).
+    #[wasm_bindgen(js_name = runTrials)]
+    pub fn run_trials(&self, from: usize, to: usize) -> Result<js_sys::Float64Array, JsError> {
+        let total = self.inner.total();
+        if from > to || to > total {
+            return Err(JsError::new(&format!(
+                "trials {from}..{to} are outside the sweep's 0..{total}"
+            )));
+        }
+        let mut out = Vec::with_capacity((to - from) * crate::sweep::Trial::flat_len());
+        for k in from..to {
+            crate::sweep::Trial::to_flat(self.inner.trial_at(k).as_ref(), &mut out);
+        }
+        Ok(js_sys::Float64Array::from(out.as_slice()))
+    }
+
+    /// Ours (issue 32): append trials from `runTrials` (the next ones in order); returns how
+    /// many trials the sweep now has. Throws for an array that is not whole trials.
+    #[wasm_bindgen(js_name = pushTrials)]
+    pub fn push_trials(&mut self, flat: &[f64]) -> Result<usize, JsError> {
+        let n = crate::sweep::Trial::flat_len();
+        if flat.len() % n != 0 {
+            return Err(JsError::new(&format!(
+                "expected whole trials of {n} numbers each, got {} numbers",
+                flat.len()
+            )));
+        }
+        for t in flat.chunks(n) {
+            self.inner.push(crate::sweep::Trial::from_flat(t));
+        }
+        Ok(self.inner.done())
+    }
+
     /// The rows so far: `[{density, random, planner, label, ours, fields, reachable,
     /// reachable_margin, successes, success_rate, ci_low, ci_high, paper_successes,
     /// ratio_median, ratio_p90, ratio_min, ratio_max, min_clearance, failed}]` (ratios over

@@ -306,6 +306,35 @@ test('the Robustness panel gives the numbers of apf robustness for the same seed
   await page.context().close();
 });
 
+// Ours (issue 32, part 5): the sweep on a pool of workers gives one worker's rows exactly; the
+// times of both are figures for the README (`APF_POOL_SCENES=300` for the issue's 300 scenes).
+test('the Robustness sweep on a pool of workers gives one worker\'s rows, to the digit', async () => {
+  const scenes = Number(process.env.APF_POOL_SCENES ?? 24);
+  const sweep = async (workers) => {
+    const { page, errors } = await session.openPage({ url: `${session.base}?sweepWorkers=${workers}` });
+    await page.getByLabel('Scenes', { exact: true }).selectOption('density');
+    await page.getByLabel('Scenes (per density)').fill(String(scenes / 3));
+    await page.getByLabel('First seed').fill('7');
+    const t0 = Date.now();
+    await page.getByRole('button', { name: 'Run sweep' }).click();
+    await page.waitForFunction(() => document.body.dataset.sweep === 'done', null, { timeout: 600000 });
+    const ms = Date.now() - t0;
+    const status = await page.locator('#sweep-status').textContent();
+    const rows = await page.evaluate(() => document.getElementById('sweep-table').querySelector('tbody').innerText);
+    assert.deepEqual(errors, []);
+    await page.context().close();
+    return { ms, status, rows };
+  };
+  const one = await sweep(1);
+  const two = await sweep(2);
+  assert.match(one.status, /\(1 worker\)/, one.status);
+  assert.match(two.status, /\(2 workers\)/, two.status);
+  assert.equal(two.rows, one.rows, 'two workers give the table of one, cell for cell');
+  const report = { scenes, one_worker_ms: one.ms, two_workers_ms: two.ms, speedup: +(one.ms / two.ms).toFixed(2) };
+  writeFileSync(`${artifacts}/sweep-pool.json`, JSON.stringify(report, null, 2));
+  console.log(`sweep pool: ${JSON.stringify(report)}`);
+});
+
 // One run of the frame-budget benchmark on a fresh page: medians over the drags' frames.
 async function frameBudgetRun() {
   const { page, errors } = await session.openPage();

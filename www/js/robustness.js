@@ -1,7 +1,19 @@
-// The Robustness panel: seed sweeps of every planner in a worker of their own (the editing
-// worker stays free), with progress, cancel, a chart and CSV export. The numbers come from the
-// wasm Sweep, the same trials as `apf robustness` for the same seeds.
+// The Robustness panel: seed sweeps of every planner on a pool of workers of their own (one per
+// core the browser reports; the editing workers stay free), with progress, cancel, a chart and
+// CSV export. The numbers come from the wasm Sweep, the same trials as `apf robustness` for the
+// same seeds: each worker runs chunks of trials, and the page puts them back in order into one
+// Sweep, so the rows are exactly one worker's (ours, issue 32).
+import { Sweep } from '../pkg/apf.js';
+
 const $ = (id) => document.getElementById(id);
+const CHUNK = 4; // trials a worker runs per request (small, so the cores stay evenly busy)
+const POOL_MAX = 8;
+// Workers in the pool: `?sweepWorkers=N` (1 to 8) for a comparison, else one per core.
+export function poolSize() {
+  const asked = Number(new URLSearchParams(location.search).get('sweepWorkers'));
+  if (Number.isInteger(asked) && asked >= 1) return Math.min(POOL_MAX, asked);
+  return Math.max(1, Math.min(POOL_MAX, navigator.hardwareConcurrency || 1));
+}
 
 const COLORS = {
   traditional: 'rgb(230,120,0)', improved: 'rgb(0,110,255)', rrt: 'rgb(130,40,170)',
@@ -239,16 +251,21 @@ function chartIntoView() {
 }
 
 export function setupRobustness({ module, showError, openScene }) {
-  let worker = null;
+  let pool = []; // the sweep's workers
+  let acc = null; // the Sweep the chunks are put back into, in order
   let rows = [];
   let meta = '';
   let ran = null; // the inputs of the sweep on screen
   // A row's scene: the same scene the sweep's trial planned (seed + index, its density).
   const open = openScene ? (r, i) => openScene({ seed: ran.seed, index: i, density: r.random ? null : r.density, planner: r.planner }) : null;
   const status = (t) => { $('sweep-status').textContent = t; };
+  const stop = () => {
+    for (const w of pool) w.terminate();
+    pool = [];
+    if (acc) { acc.free(); acc = null; }
+  };
   const finish = (text, state) => {
-    if (worker) worker.terminate();
-    worker = null;
+    stop();
     $('sweep-run').disabled = false;
     $('sweep-cancel').disabled = true;
     $('sweep-csv').disabled = rows.length === 0;
@@ -264,12 +281,14 @@ export function setupRobustness({ module, showError, openScene }) {
   $('sweep-run').addEventListener('click', () => {
     let inputs;
     try { inputs = readInputs(); } catch (e) { showError(`Robustness: ${e.message}`, $('sweep-run').parentElement); return; }
-    if (worker) worker.terminate();
+    stop();
+    try {
+      acc = new Sweep(inputs.kind, inputs.fields, inputs.seed, inputs.densities ? Float64Array.from(inputs.densities) : undefined);
+    } catch (e) { showError(`Robustness: ${e.message || e}`, $('sweep-run').parentElement); return; }
     ran = inputs;
     rows = [];
     show([]);
     meta = `apf robustness equivalent: ${inputs.kind} scenes, ${inputs.fields} per density from seed ${inputs.seed}${inputs.densities ? `, densities ${inputs.densities.join(' ')}` : ''}`;
-    worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
     $('sweep-run').disabled = true;
     $('sweep-cancel').disabled = false;
     $('sweep-csv').disabled = true;
@@ -277,25 +296,55 @@ export function setupRobustness({ module, showError, openScene }) {
     document.body.dataset.sweep = 'running';
     status('starting…');
     const t0 = performance.now();
-    worker.onmessage = (ev) => {
-      const m = ev.data;
-      if (m.type === 'ready') {
-        worker.postMessage({ type: 'sweep', ...inputs });
-      } else if (m.type === 'progress') {
-        $('sweep-progress').value = m.done / m.total;
-        status(`${m.done} of ${m.total} scenes`);
-        show(m.summary);
-      } else if (m.type === 'summary') {
-        show(m.summary);
+    const total = acc.total();
+    const chunks = [];
+    for (let k = 0; k < total; k += CHUNK) chunks.push([k, Math.min(total, k + CHUNK)]);
+    let next = 0; // the next chunk to hand out
+    const back = new Map(); // from -> trials that came back ahead of their turn
+    let shownAt = 0;
+    const sweepAcc = acc;
+    const give = (w) => {
+      if (next >= chunks.length) return;
+      const [from, to] = chunks[next++];
+      w.postMessage({ type: 'trials', ...inputs, from, to });
+    };
+    const take = (m) => {
+      if (acc !== sweepAcc) return; // a message of a sweep already stopped
+      back.set(m.from, m.flat);
+      // Put every chunk whose turn has come into the Sweep, in order.
+      while (back.has(acc.done())) {
+        const k = acc.done();
+        acc.pushTrials(back.get(k));
+        back.delete(k);
+      }
+      const done = acc.done();
+      const now = performance.now();
+      if (done === total) {
+        show(acc.summary());
         $('sweep-progress').value = 1;
-        finish(`done: ${rows.length ? rows[0].fields : 0} scenes per group in ${((performance.now() - t0) / 1000).toFixed(1)} s`, 'done');
-      } else if (m.type === 'error' || m.type === 'fatal') {
-        showError(`Robustness: ${m.message}`);
-        finish('failed', 'failed');
+        finish(`done: ${rows.length ? rows[0].fields : 0} scenes per group in ${((now - t0) / 1000).toFixed(1)} s (${pool.length} worker${pool.length === 1 ? '' : 's'})`, 'done');
+      } else if (now - shownAt > 250) {
+        shownAt = now;
+        $('sweep-progress').value = done / total;
+        status(`${done} of ${total} scenes`);
+        show(acc.summary());
       }
     };
-    worker.onerror = (e) => { showError(`Robustness: the sweep worker failed (${e.message || 'unknown error'})`); finish('failed', 'failed'); };
-    worker.postMessage({ type: 'init', module: module() });
+    const n = Math.min(poolSize(), chunks.length);
+    for (let i = 0; i < n; i++) {
+      const w = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+      pool.push(w);
+      w.onmessage = (ev) => {
+        const m = ev.data;
+        if (m.type === 'ready') give(w);
+        else if (m.type === 'trials') { take(m); give(w); } else if (m.type === 'error' || m.type === 'fatal') {
+          showError(`Robustness: ${m.message}`);
+          finish('failed', 'failed');
+        }
+      };
+      w.onerror = (e) => { showError(`Robustness: the sweep worker failed (${e.message || 'unknown error'})`); finish('failed', 'failed'); };
+      w.postMessage({ type: 'init', module: module() });
+    }
   });
   // A click on a bar opens that row's scene, as its See it button does (ours, issue 20).
   $('sweep-chart').addEventListener('click', (ev) => {

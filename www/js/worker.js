@@ -274,6 +274,23 @@ function runSweep(m) {
   }
 }
 
+// Ours (issue 32): one chunk of a sweep for the page's pool of sweep workers: trials
+// `from..to` as numbers (the page puts the chunks back in order, so the rows are one worker's).
+let poolSweep = null; // {key, sweep}: the sweep these chunks belong to
+function runTrials(m) {
+  try {
+    const key = JSON.stringify([m.kind, m.fields, m.seed, m.densities]);
+    if (!poolSweep || poolSweep.key !== key) {
+      if (poolSweep) poolSweep.sweep.free();
+      poolSweep = { key, sweep: new Sweep(m.kind, m.fields, m.seed, m.densities ? Float64Array.from(m.densities) : undefined) };
+    }
+    const flat = poolSweep.sweep.runTrials(m.from, m.to);
+    post({ type: 'trials', from: m.from, to: m.to, flat }, [flat.buffer]);
+  } catch (e) {
+    post({ type: 'error', message: message(e) });
+  }
+}
+
 self.onmessage = async (ev) => {
   const m = ev.data;
   if (m.type === 'init') {
@@ -289,5 +306,7 @@ self.onmessage = async (ev) => {
     runJob(m);
   } else if (m.type === 'sweep') {
     runSweep(m);
+  } else if (m.type === 'trials') {
+    runTrials(m);
   }
 };
