@@ -40,6 +40,7 @@ stage:
 	@rm -rf www/scenarios/barn
 	@if [ -f "$(BARN)/index.json" ]; then mkdir -p www/scenarios/barn && cp "$(BARN)"/*.json www/scenarios/barn/; \
 	else echo "note: no BARN worlds at $(BARN) (set BARN=DIR or BENCHMARKS=DIR): the page's BARN world box says how to get them"; fi
+	@scripts/precache.sh
 
 build: wasm-web stage
 

@@ -47,7 +47,9 @@ export async function startSession() {
 
   // A fresh page with the playground loaded; `errors` collects console errors and page errors.
   async function openPage({ url = base, width = 1280, height = 800, context = null } = {}) {
-    const ctx = context ?? await browser.newContext({ viewport: { width, height } });
+    // The offline copy (www/sw.js) is blocked unless a test asks for it (offline.test.mjs):
+    // every other page is served by the test's server, as it changes.
+    const ctx = context ?? await browser.newContext({ viewport: { width, height }, serviceWorkers: 'block' });
     const page = await ctx.newPage();
     const errors = [];
     page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });

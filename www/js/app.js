@@ -30,6 +30,7 @@ import { draft } from './draw.js';
 import { robot, resetRobot, seek, setupPlayback, syncScrub } from './playback.js';
 import { setImprovements, buildOurToggles, buildParams, syncParamInputs, setupControls } from './controls.js';
 import { installHook } from './hook.js';
+import { setupOffline } from './offline.js';
 import { setupRobustness, runSweepWith } from './robustness.js';
 import { humanize } from './util.js';
 import { makeCharts } from './charts.js';
@@ -545,6 +546,7 @@ async function main() {
   });
   await settled();
   installHook(appApi);
+  setupOffline(); // ours (issue 32): the offline copy, in the background
   document.body.dataset.ready = 'true';
 }
 

@@ -18,6 +18,7 @@ import { pointAt, pointCount } from './view.js';
 import { keyLabels } from './key.js';
 import { tally } from './lessons.js';
 import { setZoom } from './input.js';
+import { offlineState } from './offline.js';
 
 // The packed result (flat Float64Array path) in the CLI's JSON shape: path as [x, y] pairs.
 function unpack(r) {
@@ -142,6 +143,9 @@ export function installHook(app) {
     // handles as drawn, `[{kind, at}]` (kind `turn`, `size`, `from`, `to`), in scene units.
     setTool: (name) => { setTool(name); return settled(); },
     tool: () => ui.tool,
+    // Ours (issue 32): the offline copy: `{controlled, version, updateReady}` (served by the
+    // service worker; the version of the files it keeps; whether a newer one waits).
+    offline: () => offlineState(),
     handles: () => (canvasState.lastFrame && canvasState.lastFrame.handles ? canvasState.lastFrame.handles.map(({ kind, at }) => ({ kind, at: [...at] })) : []),
     zoom: () => (ui.zoom ? { k: ui.zoom.k, c: [...ui.zoom.c] } : null),
     setZoom: (z) => setZoom(z && Number.isFinite(z.k) && z.k > 1 && Array.isArray(z.c) ? { k: Math.min(40, z.k), c: [Number(z.c[0]), Number(z.c[1])] } : null),
