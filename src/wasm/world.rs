@@ -129,6 +129,42 @@ impl World {
         self.ctx.run(planner, None, seed).map_err(js_err)
     }
 
+    /// Add `o` at the end (standing still in a moving scene); returns its index.
+    fn push_obstacle(&mut self, o: Obstacle) -> Result<usize, Error> {
+        self.edit(|s| {
+            if s.obstacles.len() >= limits::MAX_OBSTACLES {
+                return Err(Error::Limit {
+                    what: "obstacles",
+                    count: s.obstacles.len() + 1,
+                    limit: limits::MAX_OBSTACLES,
+                });
+            }
+            s.obstacles.push(o);
+            if !s.velocities.is_empty() {
+                s.velocities.push(DVec2::ZERO);
+            }
+            if !s.trajectories.is_empty() {
+                s.trajectories.push(None);
+            }
+            Ok(())
+        })?;
+        Ok(self.scenario.obstacles.len() - 1)
+    }
+
+    /// Put obstacle `index` at `o` (same or another shape); a keyframed trajectory moves with
+    /// its anchor.
+    fn replace_obstacle(&mut self, index: usize, o: Obstacle) -> Result<(), JsError> {
+        self.apply(|s| {
+            let offset = o.center - s.obstacles[index].center;
+            s.obstacles[index] = o;
+            if let Some(Some(t)) = s.trajectories.get_mut(index) {
+                for k in &mut t.keyframes {
+                    k.1 += offset;
+                }
+            }
+        })
+    }
+
     fn check_index(&self, index: usize) -> Result<(), Error> {
         let len = self.scenario.obstacles.len();
         if index >= len {
@@ -195,15 +231,11 @@ impl World {
     pub fn move_obstacle(&mut self, index: usize, x: f64, y: f64) -> Result<(), JsError> {
         self.check_index(index).map_err(js_err)?;
         let c = finite_point("obstacle centre", x, y).map_err(js_err)?;
-        self.apply(|s| {
-            let offset = c - s.obstacles[index].center;
-            s.obstacles[index].center = c;
-            if let Some(Some(t)) = s.trajectories.get_mut(index) {
-                for k in &mut t.keyframes {
-                    k.1 += offset;
-                }
-            }
-        })
+        let moved = Obstacle {
+            center: c,
+            ..self.scenario.obstacles[index].clone()
+        };
+        self.replace_obstacle(index, moved)
     }
 
     /// Set obstacle `index`'s radius (>= 0).
@@ -228,25 +260,8 @@ impl World {
     #[wasm_bindgen(js_name = addObstacle)]
     pub fn add_obstacle(&mut self, x: f64, y: f64, radius: f64) -> Result<usize, JsError> {
         let c = finite_point("obstacle centre", x, y).map_err(js_err)?;
-        self.edit(|s| {
-            if s.obstacles.len() >= limits::MAX_OBSTACLES {
-                return Err(Error::Limit {
-                    what: "obstacles",
-                    count: s.obstacles.len() + 1,
-                    limit: limits::MAX_OBSTACLES,
-                });
-            }
-            s.obstacles.push(Obstacle::disc(c, radius));
-            if !s.velocities.is_empty() {
-                s.velocities.push(DVec2::ZERO);
-            }
-            if !s.trajectories.is_empty() {
-                s.trajectories.push(None);
-            }
-            Ok(())
-        })
-        .map_err(js_err)?;
-        Ok(self.scenario.obstacles.len() - 1)
+        self.push_obstacle(Obstacle::disc(c, radius))
+            .map_err(js_err)
     }
 
     /// Ours (issue 34): add one obstacle given in the scenario format (`{box: {center, size,
@@ -255,27 +270,8 @@ impl World {
     /// Throws, with nothing changed, for an entry the scenario file would refuse.
     #[wasm_bindgen(js_name = addShape)]
     pub fn add_shape(&mut self, obstacle: JsValue) -> Result<usize, JsError> {
-        let index = self.scenario.obstacles.len();
-        let o = obstacle_from_js(&obstacle, index).map_err(js_err)?;
-        self.edit(|s| {
-            if s.obstacles.len() >= limits::MAX_OBSTACLES {
-                return Err(Error::Limit {
-                    what: "obstacles",
-                    count: s.obstacles.len() + 1,
-                    limit: limits::MAX_OBSTACLES,
-                });
-            }
-            s.obstacles.push(o);
-            if !s.velocities.is_empty() {
-                s.velocities.push(DVec2::ZERO);
-            }
-            if !s.trajectories.is_empty() {
-                s.trajectories.push(None);
-            }
-            Ok(())
-        })
-        .map_err(js_err)?;
-        Ok(index)
+        let o = obstacle_from_js(&obstacle, self.scenario.obstacles.len()).map_err(js_err)?;
+        self.push_obstacle(o).map_err(js_err)
     }
 
     /// Ours (issue 34): replace obstacle `index` by another entry in the scenario format (a
@@ -286,15 +282,7 @@ impl World {
     pub fn set_shape(&mut self, index: usize, obstacle: JsValue) -> Result<(), JsError> {
         self.check_index(index).map_err(js_err)?;
         let o = obstacle_from_js(&obstacle, index).map_err(js_err)?;
-        self.apply(|s| {
-            let offset = o.center - s.obstacles[index].center;
-            s.obstacles[index] = o;
-            if let Some(Some(t)) = s.trajectories.get_mut(index) {
-                for k in &mut t.keyframes {
-                    k.1 += offset;
-                }
-            }
-        })
+        self.replace_obstacle(index, o)
     }
 
     /// Remove obstacle `index` (later indices shift down by one).

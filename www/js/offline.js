@@ -20,6 +20,7 @@ export async function setupOffline() {
   } catch (e) {
     return; // a browser that refuses (private mode, a policy): the page works online as before
   }
+  if (!reg) return; // service workers blocked (an automated browser's setting)
   const note = $('update-note');
   const offer = (worker) => {
     note.hidden = false;

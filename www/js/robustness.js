@@ -171,7 +171,8 @@ function fillTable(rows, open) {
       b.title = r.failed && r.failed.length
         ? `Open scene ${i + 1}, where ${r.label} did not succeed (${r.failed.length} such scene${r.failed.length === 1 ? '' : 's'} in this row)`
         : `${r.label} succeeded in every reachable scene: open scene ${i + 1}`;
-      b.setAttribute('aria-label', `See it: ${b.title}`);
+      // The name begins with the words on the button (WCAG 2.5.3, label in name).
+      b.setAttribute('aria-label', `${b.textContent}: see it. ${b.title}`);
       b.addEventListener('click', () => open(r, i));
       td.append(b);
     }
