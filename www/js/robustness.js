@@ -252,7 +252,14 @@ function chartIntoView() {
 }
 
 export function setupRobustness({ module, showError, openScene }) {
-  let pool = []; // the sweep's workers
+  // The pool: workers started when a sweep's settings are first touched (so they are ready by
+  // the time Run is pressed) and kept for the next sweep, IDLE_MS after the last; Cancel or a
+  // failure ends them. Each is {w, ready}; `cur` is the running sweep's dispatcher.
+  let pool = [];
+  let cur = null; // {give(slot), take(message)} of the sweep running, or null
+  let idleTimer = 0;
+  let sweeps = 0; // sweeps started: each chunk carries its sweep's number
+  const IDLE_MS = 120000;
   let acc = null; // the Sweep the chunks are put back into, in order
   let rows = [];
   let meta = '';
@@ -260,13 +267,35 @@ export function setupRobustness({ module, showError, openScene }) {
   // A row's scene: the same scene the sweep's trial planned (seed + index, its density).
   const open = openScene ? (r, i) => openScene({ seed: ran.seed, index: i, density: r.random ? null : r.density, planner: r.planner }) : null;
   const status = (t) => { $('sweep-status').textContent = t; };
-  const stop = () => {
-    for (const w of pool) w.terminate();
+  const endPool = () => {
+    clearTimeout(idleTimer);
+    for (const slot of pool) slot.w.terminate();
     pool = [];
+  };
+  const warm = () => {
+    clearTimeout(idleTimer);
+    while (pool.length < poolSize()) {
+      const slot = { w: new Worker(new URL('./worker.js', import.meta.url), { type: 'module' }), ready: false };
+      slot.w.onmessage = (ev) => {
+        const m = ev.data;
+        if (m.type === 'ready') { slot.ready = true; if (cur) cur.give(slot); } else if (m.type === 'trials') { if (cur) { cur.take(m); if (cur) cur.give(slot); } } else if ((m.type === 'error' || m.type === 'fatal') && cur) {
+          showError(`Robustness: ${m.message}`);
+          finish('failed', 'failed');
+        }
+      };
+      slot.w.onerror = (e) => { if (!cur) { endPool(); return; } showError(`Robustness: the sweep worker failed (${e.message || 'unknown error'})`); finish('failed', 'failed'); };
+      slot.w.postMessage({ type: 'init', module: module() });
+      pool.push(slot);
+    }
+  };
+  const stop = (keepPool) => {
+    cur = null;
+    if (!keepPool) endPool();
+    else { clearTimeout(idleTimer); idleTimer = setTimeout(endPool, IDLE_MS); }
     if (acc) { acc.free(); acc = null; }
   };
   const finish = (text, state) => {
-    stop();
+    stop(state === 'done');
     $('sweep-run').disabled = false;
     $('sweep-cancel').disabled = true;
     $('sweep-csv').disabled = rows.length === 0;
@@ -279,10 +308,12 @@ export function setupRobustness({ module, showError, openScene }) {
     fillTable(rows, open);
     drawChart($('sweep-chart'), rows);
   };
+  // Touching a sweep's settings starts the workers.
+  for (const id of ['sweep-kind', 'sweep-fields', 'sweep-seed', 'sweep-densities']) $(id)?.addEventListener('focus', warm);
   $('sweep-run').addEventListener('click', () => {
     let inputs;
     try { inputs = readInputs(); } catch (e) { showError(`Robustness: ${e.message}`, $('sweep-run').parentElement); return; }
-    stop();
+    stop(true);
     try {
       acc = new Sweep(inputs.kind, inputs.fields, inputs.seed, inputs.densities ? Float64Array.from(inputs.densities) : undefined);
     } catch (e) { showError(`Robustness: ${e.message || e}`, $('sweep-run').parentElement); return; }
@@ -303,49 +334,41 @@ export function setupRobustness({ module, showError, openScene }) {
     let next = 0; // the next chunk to hand out
     const back = new Map(); // from -> trials that came back ahead of their turn
     let shownAt = 0;
-    const sweepAcc = acc;
-    const give = (w) => {
-      if (next >= chunks.length) return;
-      const [from, to] = chunks[next++];
-      w.postMessage({ type: 'trials', ...inputs, from, to });
-    };
-    const take = (m) => {
-      if (acc !== sweepAcc) return; // a message of a sweep already stopped
-      back.set(m.from, m.flat);
-      // Put every chunk whose turn has come into the Sweep, in order.
-      while (back.has(acc.done())) {
-        const k = acc.done();
-        acc.pushTrials(back.get(k));
-        back.delete(k);
-      }
-      const done = acc.done();
-      const now = performance.now();
-      if (done === total) {
-        show(acc.summary());
-        $('sweep-progress').value = 1;
-        finish(`done: ${rows.length ? rows[0].fields : 0} scenes per group in ${((now - t0) / 1000).toFixed(1)} s (${pool.length} worker${pool.length === 1 ? '' : 's'})`, 'done');
-      } else if (now - shownAt > 250) {
-        shownAt = now;
-        $('sweep-progress').value = done / total;
-        status(`${done} of ${total} scenes`);
-        show(acc.summary());
-      }
-    };
-    const n = Math.min(poolSize(), chunks.length);
-    for (let i = 0; i < n; i++) {
-      const w = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
-      pool.push(w);
-      w.onmessage = (ev) => {
-        const m = ev.data;
-        if (m.type === 'ready') give(w);
-        else if (m.type === 'trials') { take(m); give(w); } else if (m.type === 'error' || m.type === 'fatal') {
-          showError(`Robustness: ${m.message}`);
-          finish('failed', 'failed');
+    const used = new Set();
+    const tag = ++sweeps;
+    const sweep = {
+      give: (slot) => {
+        if (next >= chunks.length) return;
+        const [from, to] = chunks[next++];
+        used.add(slot);
+        slot.w.postMessage({ type: 'trials', ...inputs, from, to, tag });
+      },
+      take: (m) => {
+        if (m.tag !== tag) return; // a chunk of an earlier sweep
+        back.set(m.from, m.flat);
+        // Put every chunk whose turn has come into the Sweep, in order.
+        while (back.has(acc.done())) {
+          const k = acc.done();
+          acc.pushTrials(back.get(k));
+          back.delete(k);
         }
-      };
-      w.onerror = (e) => { showError(`Robustness: the sweep worker failed (${e.message || 'unknown error'})`); finish('failed', 'failed'); };
-      w.postMessage({ type: 'init', module: module() });
-    }
+        const done = acc.done();
+        const now = performance.now();
+        if (done === total) {
+          show(acc.summary());
+          $('sweep-progress').value = 1;
+          finish(`done: ${rows.length ? rows[0].fields : 0} scenes per group in ${((now - t0) / 1000).toFixed(1)} s (${used.size} worker${used.size === 1 ? '' : 's'})`, 'done');
+        } else if (now - shownAt > 250) {
+          shownAt = now;
+          $('sweep-progress').value = done / total;
+          status(`${done} of ${total} scenes`);
+          show(acc.summary());
+        }
+      },
+    };
+    cur = sweep;
+    warm();
+    for (const slot of pool) if (slot.ready) sweep.give(slot);
   });
   // A click on a bar opens that row's scene, as its See it button does (ours, issue 20).
   $('sweep-chart').addEventListener('click', (ev) => {

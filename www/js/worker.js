@@ -285,7 +285,7 @@ function runTrials(m) {
       poolSweep = { key, sweep: new Sweep(m.kind, m.fields, m.seed, m.densities ? Float64Array.from(m.densities) : undefined) };
     }
     const flat = poolSweep.sweep.runTrials(m.from, m.to);
-    post({ type: 'trials', from: m.from, to: m.to, flat }, [flat.buffer]);
+    post({ type: 'trials', tag: m.tag, from: m.from, to: m.to, flat }, [flat.buffer]);
   } catch (e) {
     post({ type: 'error', message: message(e) });
   }
