@@ -35,7 +35,7 @@ import { setupRobustness, runSweepWith } from './robustness.js';
 import { humanize } from './util.js';
 import { makeCharts } from './charts.js';
 import { setupLessons } from './lessons.js';
-import { pointAt, pointCount } from './view.js';
+import { pointAt, pointCount, sceneReplaced } from './view.js';
 import { PARAMS } from './params.js';
 
 const HEAT_MAX = 512;      // heat-map pixels along the longer side (device pixels, at most)
@@ -289,6 +289,7 @@ const scheduleCharts = deferred(() => updateCharts());
 function applySnapshot(snap) {
   model.world.loadScenario(snap.scene);
   draft.current = null;
+  sceneReplaced();
   setImprovements(snap.improvements);
   if (model.selected && model.selected.kind === 'obstacle' && model.selected.index >= model.world.obstacleCount()) model.selected = null;
   clearError();
@@ -327,6 +328,7 @@ function loadScene(scene, { keepSelection = false, keepVehicle = false } = {}) {
   if (model.world) model.world.loadScenario(scene);
   else model.world = track(new World(scene));
   draft.current = null; // a half-drawn shape belongs to the scene it was begun on
+  sceneReplaced();
   const own = (typeof scene === 'string' ? JSON.parse(scene) : scene).params ?? {};
   const kept = []; const theirs = [];
   for (const [k, v] of Object.entries(vehicle)) {

@@ -346,6 +346,10 @@ function obstacleLayers(ctx, view, layers, params, obstacles, g, many) {
 }
 
 const LAYER_CACHE = new WeakMap(); // canvas -> {token, key, canvas}: the still obstacles of a drag
+let sceneGeneration = 0;
+// A change of the scene that is not the drag's own move (an undo or a load during a drag)
+// makes the kept picture of the still obstacles stale: the next frame draws them again.
+export const sceneReplaced = () => { sceneGeneration += 1; };
 
 export function draw(ctx, view, s) {
   const { scene, params, layers } = s;
@@ -393,7 +397,7 @@ export function draw(ctx, view, s) {
   const many = n > RINGS_EACH;
   if (s.still && many && typeof document !== 'undefined') {
     const c = ctx.canvas;
-    const key = [view.scale, r.x, r.y, r.w, r.h, c.width, c.height, dpr, layers.influence, layers.cspace, params.rho0, growth && growth.footprint, growth && growth.margin].join('|');
+    const key = [sceneGeneration, n, view.scale, r.x, r.y, r.w, r.h, c.width, c.height, dpr, layers.influence, layers.cspace, params.rho0, growth && growth.footprint, growth && growth.margin].join('|');
     let cache = LAYER_CACHE.get(c);
     if (!cache || cache.token !== s.still.token || cache.key !== key) {
       const off = cache ? cache.canvas : document.createElement('canvas');
