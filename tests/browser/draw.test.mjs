@@ -92,7 +92,6 @@ test('a crossing polygon is refused with its corners kept; Backspace, Escape and
   const c = await client(page, [14, 4]);
   await page.mouse.click(c[0], c[1]);
   await page.keyboard.press('Escape');
-  assert.equal(await page.evaluate(() => window.playground.handles().length >= 0), true);
   assert.doesNotMatch(await page.locator('#selection').textContent(), /polygon: /, 'the draft is gone');
   assert.equal((await state(page)).scene.obstacles.length, 1, 'and nothing was added');
   // A wall over the start is refused and says why; the scene is unchanged.

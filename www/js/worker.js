@@ -10,7 +10,8 @@
 //                   {type: 'job', seq, version, scene, toggles, wants}
 //                     scene: {id, text} (the whole scene) or {id, edits: [{op, args}]} (the
 //                     World edits since the scene this worker holds: sync.js)
-//                   {type: 'sweep', kind, fields, seed, densities}   (sweep workers only)
+//                   {type: 'trials', tag, kind, fields, seed, densities, from, to}   (sweep workers:
+//                     trials from..to, answered {type: 'trials', tag, from, to, flat})
 //   worker -> main  {type: 'ready'} | {type: 'fatal', message}
 //                   {type: 'field', seq, version, key, bitmap, min, max, contours, arrows, ms}
 //                   {type: 'splitFields', seq, version, key, maps: {kind: {bitmap, min, max}}}
@@ -20,7 +21,6 @@
 //                   {type: 'error', seq, version, message, lane}
 //                   {type: 'resync', seq}   the edits did not apply: send the scene text
 //                   {type: 'done', seq}
-//                   {type: 'progress', done, total} / {type: 'summary', summary}
 // A job is one complete description of what the page shows of one lane; the plan worker
 // caches the plan per scene and toggles so a playback frame (same scene, new field target)
 // plans nothing. Cancelling is the page's business: it terminates a worker and starts a new one.
@@ -252,28 +252,6 @@ function planJob(job, t0, tLoad) {
   }
 }
 
-// A seed sweep (the Robustness panel): trial by trial, reporting progress; the page cancels
-// it by terminating this worker.
-function runSweep(m) {
-  try {
-    const sweep = new Sweep(m.kind, m.fields, m.seed, m.densities ? Float64Array.from(m.densities) : undefined);
-    const total = sweep.total();
-    let last = 0;
-    while (sweep.done() < total) {
-      sweep.step(1);
-      const now = performance.now();
-      if (now - last > 50 || sweep.done() === total) {
-        post({ type: 'progress', done: sweep.done(), total, summary: sweep.summary() });
-        last = now;
-      }
-    }
-    post({ type: 'summary', summary: sweep.summary() });
-    sweep.free();
-  } catch (e) {
-    post({ type: 'error', message: message(e) });
-  }
-}
-
 // Ours (issue 32): one chunk of a sweep for the page's pool of sweep workers: trials
 // `from..to` as numbers (the page puts the chunks back in order, so the rows are one worker's).
 let poolSweep = null; // {key, sweep}: the sweep these chunks belong to
@@ -304,8 +282,6 @@ self.onmessage = async (ev) => {
     }
   } else if (m.type === 'job') {
     runJob(m);
-  } else if (m.type === 'sweep') {
-    runSweep(m);
   } else if (m.type === 'trials') {
     runTrials(m);
   }
