@@ -103,9 +103,14 @@ enum Command {
         planner: Planner,
         #[arg(long, help = toggles_help())]
         improvements: Option<String>,
-        /// Override a parameter, e.g. --param k_rep=100 (repeatable; applied after the file's).
+        /// Override a parameter, e.g. --param k_rep=100 (repeatable; applied after the file's
+        /// and the vehicle's, all together).
         #[arg(long = "param", value_name = "NAME=VALUE")]
         params: Vec<String>,
+        /// Ours: a vehicle preset applied before the --param overrides: `jackal` (the BARN
+        /// challenge's robot and laser; README, "The Jackal").
+        #[arg(long)]
+        vehicle: Option<String>,
         /// RRT seed.
         #[arg(long, default_value_t = 0)]
         seed: u64,
@@ -151,9 +156,16 @@ enum Command {
         #[arg(long)]
         worlds: Option<usize>,
         /// Travel speed (m/s) for the travel time and the score (default: 0.5, the top speed
-        /// of the challenge's DWA configuration).
-        #[arg(long, default_value_t = 0.5)]
-        robot_speed: f64,
+        /// of the challenge's DWA configuration; not with --vehicle, whose own speed counts).
+        #[arg(long)]
+        robot_speed: Option<f64>,
+        /// Ours: run the planners through a vehicle's own laser instead of telling them the
+        /// cylinders: `jackal` (the challenge's robot, laser and limits; table barn_jackal).
+        #[arg(long)]
+        vehicle: Option<String>,
+        /// With --vehicle: laser noise seeds per world and planner (0 to N-1).
+        #[arg(long, default_value_t = 10)]
+        seeds: u64,
         /// Also refresh the `barn` block of this RESULTS.md.
         #[arg(long, value_name = "FILE")]
         results_md: Option<PathBuf>,
@@ -567,16 +579,51 @@ fn run_experiment(command: Command) -> Result<(), String> {
             dir,
             worlds,
             robot_speed,
+            vehicle,
+            seeds,
             results_md,
             common,
         } => {
+            if vehicle.is_some() && robot_speed.is_some() {
+                return Err(
+                    "--robot-speed does not go with --vehicle: the vehicle drives at its own speed"
+                        .into(),
+                );
+            }
+            let robot_speed = robot_speed.unwrap_or(crate::experiments::barn::ROBOT_SPEED);
             if !(robot_speed.is_finite() && robot_speed > 0.0) {
                 return Err(format!("--robot-speed must be > 0 m/s, got {robot_speed}"));
             }
+            if let Some(v) = &vehicle {
+                // A bad preset or seed count fails before the worlds are read.
+                crate::vehicle::apply_preset(v, &mut crate::params::Params::default())?;
+                if seeds == 0 {
+                    return Err("--seeds must be at least 1".into());
+                }
+            }
             let dir = dir.unwrap_or_else(crate::experiments::barn::default_dir);
             let list = crate::experiments::barn::load(&dir, worlds)?;
-            let (table, _) =
-                crate::experiments::barn::run(&list, &dir, robot_speed, run_opts(common.jobs)?)?;
+            let (table, _) = match &vehicle {
+                Some(v) => {
+                    let (t, trials) = crate::experiments::barn::run_vehicle(
+                        &list,
+                        &dir,
+                        v,
+                        seeds,
+                        run_opts(common.jobs)?,
+                    )?;
+                    (t, trials.len())
+                }
+                None => {
+                    let (t, trials) = crate::experiments::barn::run(
+                        &list,
+                        &dir,
+                        robot_speed,
+                        run_opts(common.jobs)?,
+                    )?;
+                    (t, trials.len())
+                }
+            };
             if let Some(md) = results_md {
                 let text =
                     std::fs::read_to_string(&md).map_err(|e| format!("{}: {e}", md.display()))?;
@@ -601,7 +648,9 @@ pub fn load_scenario(path: &Path) -> Result<Scenario, String> {
 }
 
 /// Apply `NAME=VALUE` overrides to a scenario's parameters.
+/// All are applied together and validated once, so their order does not matter.
 pub fn apply_params(scenario: &mut Scenario, overrides: &[String]) -> Result<(), Error> {
+    let mut values = Vec::with_capacity(overrides.len());
     for text in overrides {
         let (name, value) = text
             .split_once('=')
@@ -610,9 +659,9 @@ pub fn apply_params(scenario: &mut Scenario, overrides: &[String]) -> Result<(),
             .trim()
             .parse()
             .map_err(|_| Error::Invalid(format!("--param {name}: `{value}` is not a number")))?;
-        scenario.params.set(name.trim(), value)?;
+        values.push((name.trim(), value));
     }
-    Ok(())
+    scenario.params.set_many(&values)
 }
 
 fn json_name<T: serde::Serialize>(v: &T) -> String {
@@ -735,9 +784,13 @@ fn run_plan(
     planner: Planner,
     improvements: Option<&str>,
     params: &[String],
+    vehicle: Option<&str>,
     seed: u64,
 ) -> Result<PlanResult, String> {
     let mut scenario = load_scenario(file)?;
+    if let Some(v) = vehicle {
+        crate::vehicle::apply_preset(v, &mut scenario.params)?;
+    }
     apply_params(&mut scenario, params).map_err(|e| e.to_string())?;
     let toggles = improvements
         .map(Improvements::parse_list)
@@ -1210,9 +1263,17 @@ pub fn main() -> ExitCode {
             planner,
             improvements,
             params,
+            vehicle,
             seed,
             format,
-        } => match run_plan(&file, planner, improvements.as_deref(), &params, seed) {
+        } => match run_plan(
+            &file,
+            planner,
+            improvements.as_deref(),
+            &params,
+            vehicle.as_deref(),
+            seed,
+        ) {
             Ok(result) => {
                 match format {
                     PlanFormat::Json => println!("{}", result.to_json()),

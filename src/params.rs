@@ -33,6 +33,8 @@ pub mod limits {
     pub const MAX_SPEED: f64 = 1e4;
     /// Most LiDAR beams.
     pub const MAX_BEAMS: usize = 4096;
+    /// Smallest cell (m) of the LiDAR's occupancy grid (`lidar_grid`).
+    pub const MIN_GRID_CELL: f64 = 0.005;
 }
 
 /// All planner parameters. Field names are the scenario format's JSON names.
@@ -101,6 +103,25 @@ pub struct Params {
     pub lidar_noise: f64,
     /// Ours: seed of the LiDAR noise (a run replays exactly).
     pub lidar_seed: u64,
+    /// Ours: the LiDAR's field of view (degrees, centred on the vehicle's heading); 360 = all
+    /// round (beam 0 along +x, as always). Below 360 the beams spread evenly from
+    /// `-fov/2` to `+fov/2` about the heading (the direction of the last step).
+    pub lidar_fov: f64,
+    /// Ours: the shortest range (m) the LiDAR reports; a return closer than this is dropped.
+    pub lidar_min_range: f64,
+    /// Ours: where the LiDAR sits (m along the heading from the vehicle's centre; negative =
+    /// behind).
+    pub lidar_offset: f64,
+    /// Ours: cell size (m) of the occupancy grid that `robust` and `guided` build from the
+    /// scans (log-odds per beam, [`crate::planners::occupancy`]); the LiDAR then sees the
+    /// obstacles' true surfaces and the planners grow what the grid holds by the footprint.
+    /// 0 = no grid (perceived discs are fitted to the hits, and the LiDAR sees the
+    /// footprint-grown discs).
+    pub lidar_grid: f64,
+    /// Ours: the vehicle's largest turn rate (rad/s); a step that turns by `a` takes at least
+    /// `a / max_turn_rate` seconds (a differential drive turns on the spot, then drives).
+    /// 0 = turning takes no time.
+    pub max_turn_rate: f64,
     /// Ours: the vehicle's speed (m/s): a step of length d takes d / robot_speed seconds, while
     /// moving obstacles travel `velocity * d / robot_speed`.
     pub robot_speed: f64,
@@ -146,13 +167,18 @@ impl Default for Params {
             lidar_beams: 0,
             lidar_noise: 0.0,
             lidar_seed: 0,
+            lidar_fov: 360.0,
+            lidar_min_range: 0.0,
+            lidar_offset: 0.0,
+            lidar_grid: 0.0,
+            max_turn_rate: 0.0,
             robot_speed: 1.0,
         }
     }
 }
 
 /// Every parameter name, in documentation order.
-pub const PARAM_NAMES: [&str; 26] = [
+pub const PARAM_NAMES: [&str; 31] = [
     "k_att",
     "k_rep",
     "rho0",
@@ -178,6 +204,11 @@ pub const PARAM_NAMES: [&str; 26] = [
     "lidar_beams",
     "lidar_noise",
     "lidar_seed",
+    "lidar_fov",
+    "lidar_min_range",
+    "lidar_offset",
+    "lidar_grid",
+    "max_turn_rate",
     "robot_speed",
 ];
 
@@ -241,6 +272,11 @@ impl Params {
             "lidar_beams" => self.lidar_beams as f64,
             "lidar_noise" => self.lidar_noise,
             "lidar_seed" => self.lidar_seed as f64,
+            "lidar_fov" => self.lidar_fov,
+            "lidar_min_range" => self.lidar_min_range,
+            "lidar_offset" => self.lidar_offset,
+            "lidar_grid" => self.lidar_grid,
+            "max_turn_rate" => self.max_turn_rate,
             "robot_speed" => self.robot_speed,
             other => return Err(Error::unknown_param(other)),
         })
@@ -250,7 +286,25 @@ impl Params {
     ///
     /// On error `self` is left unchanged, so a rejected edit never loses the last good values.
     pub fn set(&mut self, name: &str, value: f64) -> Result<(), Error> {
+        self.set_many(&[(name, value)])
+    }
+
+    /// Set several parameters at once, then validate the whole set once (so the order does
+    /// not matter: `lidar_beams` before `sensor_range` is as good as after). On error `self`
+    /// is left unchanged.
+    pub fn set_many(&mut self, values: &[(&str, f64)]) -> Result<(), Error> {
         let mut next = *self;
+        for &(name, value) in values {
+            next.assign(name, value)?;
+        }
+        next.validate()?;
+        *self = next;
+        Ok(())
+    }
+
+    /// Set one parameter without validating the set (the whole-number checks apply).
+    fn assign(&mut self, name: &str, value: f64) -> Result<(), Error> {
+        let next = self;
         match name {
             "k_att" => next.k_att = value,
             "k_rep" => next.k_rep = value,
@@ -285,11 +339,14 @@ impl Params {
             "lidar_seed" => {
                 next.lidar_seed = to_whole(name, value, 0, u32::MAX as usize)? as u64;
             }
+            "lidar_fov" => next.lidar_fov = value,
+            "lidar_min_range" => next.lidar_min_range = value,
+            "lidar_offset" => next.lidar_offset = value,
+            "lidar_grid" => next.lidar_grid = value,
+            "max_turn_rate" => next.max_turn_rate = value,
             "robot_speed" => next.robot_speed = value,
             other => return Err(Error::unknown_param(other)),
         }
-        next.validate()?;
-        *self = next;
         Ok(())
     }
 
@@ -444,6 +501,65 @@ impl Params {
                 "lidar_beams",
                 self.lidar_beams as f64,
                 "a LiDAR needs a finite sensor_range (its beams' reach)",
+            ));
+        }
+        if !self.lidar_fov.is_finite() || self.lidar_fov <= 0.0 || self.lidar_fov > 360.0 {
+            errors.push(bad(
+                "lidar_fov",
+                self.lidar_fov,
+                "must be > 0 and at most 360 degrees",
+            ));
+        }
+        length("lidar_min_range", self.lidar_min_range, &mut errors);
+        if self.lidar_min_range.is_finite()
+            && self.sensor_range.is_finite()
+            && self.lidar_min_range >= self.sensor_range
+        {
+            errors.push(bad(
+                "lidar_min_range",
+                self.lidar_min_range,
+                format!(
+                    "must be below sensor_range ({} m): the LiDAR would report nothing",
+                    self.sensor_range
+                ),
+            ));
+        }
+        if !self.lidar_offset.is_finite() || self.lidar_offset.abs() > limits::MAX_COORD {
+            errors.push(bad(
+                "lidar_offset",
+                self.lidar_offset,
+                format!(
+                    "must be a finite length of at most {:e} m",
+                    limits::MAX_COORD
+                ),
+            ));
+        }
+        if !self.lidar_grid.is_finite()
+            || self.lidar_grid < 0.0
+            || (self.lidar_grid > 0.0 && self.lidar_grid < limits::MIN_GRID_CELL)
+            || self.lidar_grid > limits::MAX_COORD
+        {
+            errors.push(bad(
+                "lidar_grid",
+                self.lidar_grid,
+                format!(
+                    "must be 0 (no grid) or a cell size between {} and {:e} m",
+                    limits::MIN_GRID_CELL,
+                    limits::MAX_COORD
+                ),
+            ));
+        }
+        if !self.max_turn_rate.is_finite()
+            || self.max_turn_rate < 0.0
+            || self.max_turn_rate > limits::MAX_SPEED
+        {
+            errors.push(bad(
+                "max_turn_rate",
+                self.max_turn_rate,
+                format!(
+                    "must be 0 (turning takes no time) or a rate of at most {:e} rad/s",
+                    limits::MAX_SPEED
+                ),
             ));
         }
         if !self.robot_speed.is_finite()

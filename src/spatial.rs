@@ -150,7 +150,9 @@ pub struct ObstacleSet {
     obstacles: Vec<Obstacle>,
     reach: f64,
     grid: Option<Grid>,
-    tree: Option<RTree<Item>>,
+    /// The R*-tree for nearest distances beyond the reach, built on first use (most sets —
+    /// a LiDAR's view rebuilt every step — never need it).
+    tree: std::sync::OnceLock<Option<RTree<Item>>>,
 }
 
 /// Candidate obstacles for one query point, in ascending index order.
@@ -188,14 +190,11 @@ impl ObstacleSet {
         } else {
             None
         };
-        let tree = grid
-            .as_ref()
-            .map(|_| RTree::bulk_load(obstacles.iter().cloned().map(Item).collect()));
         Self {
             obstacles: obstacles.to_vec(),
             reach,
             grid,
-            tree,
+            tree: std::sync::OnceLock::new(),
         }
     }
 
@@ -271,7 +270,12 @@ impl ObstacleSet {
         if near <= self.reach {
             return near;
         }
-        if let Some(tree) = &self.tree {
+        let tree = self.tree.get_or_init(|| {
+            self.grid
+                .as_ref()
+                .map(|_| RTree::bulk_load(self.obstacles.iter().cloned().map(Item).collect()))
+        });
+        if let Some(tree) = tree {
             // Outside every influence disc: the tree finds the nearest surface exactly.
             return tree
                 .nearest_neighbor(&[q.x, q.y])

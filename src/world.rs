@@ -316,3 +316,178 @@ fn ray_circle(q: DVec2, dir: DVec2, o: &Obstacle) -> Option<f64> {
     }
     Some(-b - disc.sqrt())
 }
+
+/// One beam of a [`Scan`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Beam {
+    /// Unit direction of the beam (world frame).
+    pub dir: DVec2,
+    /// The range it reports (m): to the hit, or the sensor's reach when nothing returned.
+    pub range: f64,
+    /// Whether something returned (a hit at `range`), or the beam reached `sensor_range`.
+    pub hit: bool,
+}
+
+impl Beam {
+    /// Where the beam ends, from `origin`.
+    #[must_use]
+    pub fn end(&self, origin: DVec2) -> DVec2 {
+        origin + self.dir * self.range
+    }
+}
+
+/// What one turn of the vehicle's laser reports (ours, issue 31): where the laser was and each
+/// beam's range. Beams whose return fell below `lidar_min_range` are left out (no information).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Scan {
+    /// The laser's position.
+    pub origin: DVec2,
+    /// Every beam that reported (a hit, or nothing within range).
+    pub beams: Vec<Beam>,
+}
+
+impl Scan {
+    /// The hit points.
+    #[must_use]
+    pub fn hits(&self) -> Vec<DVec2> {
+        self.beams
+            .iter()
+            .filter(|b| b.hit)
+            .map(|b| b.end(self.origin))
+            .collect()
+    }
+}
+
+/// The direction of beam `b` of `n`: over 360 degrees beam 0 points along +x whatever the
+/// heading (as [`lidar_scan`]); over a narrower `lidar_fov` the beams spread evenly from
+/// `-fov/2` to `+fov/2` about `heading` (radians).
+#[must_use]
+pub fn beam_angle(b: usize, n: usize, heading: f64, params: &Params) -> f64 {
+    if params.lidar_fov >= 360.0 {
+        std::f64::consts::TAU * b as f64 / n as f64
+    } else {
+        let fov = params.lidar_fov.to_radians();
+        let spacing = if n > 1 { fov / (n - 1) as f64 } else { 0.0 };
+        heading - 0.5 * fov + spacing * b as f64
+    }
+}
+
+/// One scan of the physical laser (ours, issue 31): from the vehicle at `q` facing `heading`
+/// (radians), the laser sits `lidar_offset` ahead of the centre; `lidar_beams` beams over
+/// `lidar_fov` ([`beam_angle`]) reach `sensor_range`, see the obstacles' true surfaces
+/// (`obstacles` as the scene gives them, not grown by the footprint), and carry Gaussian noise
+/// of `lidar_noise` (stream `step` of the `lidar_seed` generator, one draw per hit in beam order,
+/// as [`lidar_scan`]); a return shorter than `lidar_min_range` is dropped. Each obstacle is
+/// tested only against the beams inside its angular extent (its bounding circle as seen from
+/// the laser), so a scan costs about the obstacles in range plus the beams that meet them.
+#[must_use]
+#[inline(never)]
+pub fn laser_scan(
+    q: DVec2,
+    heading: f64,
+    obstacles: &[Obstacle],
+    params: &Params,
+    step: u64,
+) -> Scan {
+    use std::f64::consts::TAU;
+    let n = params.lidar_beams;
+    let range = params.sensor_range;
+    let origin = q + DVec2::new(libm::cos(heading), libm::sin(heading)) * params.lidar_offset;
+    let dirs: Vec<DVec2> = (0..n)
+        .map(|b| {
+            let a = beam_angle(b, n, heading, params);
+            DVec2::new(libm::cos(a), libm::sin(a))
+        })
+        .collect();
+    let mut best = vec![f64::INFINITY; n];
+    // Beam angles relative to the first beam's, increasing by `spacing`, over `span`.
+    let full = params.lidar_fov >= 360.0;
+    let first = beam_angle(0, n, heading, params);
+    let spacing = if full {
+        TAU / n.max(1) as f64
+    } else if n > 1 {
+        params.lidar_fov.to_radians() / (n - 1) as f64
+    } else {
+        0.0
+    };
+    let mut test = |b: usize, o: &Obstacle| {
+        let dir = dirs[b];
+        let hit = if o.is_disc() {
+            ray_circle(origin, dir, o)
+        } else {
+            let far = (o.center - origin).length() + o.bounding_radius() + 1.0;
+            crate::geometry::segment_circle_entry(origin, origin + dir * range.min(far), o)
+        };
+        if let Some(s) = hit {
+            if s < best[b] {
+                best[b] = s;
+            }
+        }
+    };
+    for o in obstacles {
+        let to = o.center - origin;
+        let d = to.length();
+        let r = o.bounding_radius();
+        if d - r > range {
+            continue;
+        }
+        if d <= r || spacing == 0.0 {
+            for b in 0..n {
+                test(b, o);
+            }
+            continue;
+        }
+        // The bounding circle's angular extent, relative to the first beam, in [0, TAU).
+        let half = (r / d).clamp(-1.0, 1.0).asin() + 1e-9;
+        let centre = libm::atan2(to.y, to.x) - first;
+        let lo = (centre - half).rem_euclid(TAU);
+        let width = 2.0 * half;
+        // Beams k with lo <= k * spacing <= lo + width, modulo TAU: round the full circle
+        // the indices wrap; over a narrower view the extent may also sit one turn lower.
+        if full {
+            let k0 = (lo / spacing).ceil() as i64;
+            let k1 = ((lo + width) / spacing).floor() as i64;
+            for k in k0..=k1 {
+                test(k.rem_euclid(n as i64) as usize, o);
+            }
+        } else {
+            for shift in [0.0, TAU] {
+                let k0 = ((lo - shift) / spacing).ceil().max(0.0);
+                let k1 = ((lo + width - shift) / spacing).floor().min((n - 1) as f64);
+                if k0 <= k1 {
+                    for k in k0 as usize..=k1 as usize {
+                        test(k, o);
+                    }
+                }
+            }
+        }
+    }
+    let mut rng = ChaCha8Rng::seed_from_u64(params.lidar_seed);
+    rng.set_stream(step);
+    let noise = Normal::new(0.0, params.lidar_noise).ok();
+    let mut beams = Vec::with_capacity(n);
+    for (b, &s) in best.iter().enumerate() {
+        if s <= range {
+            let e = match noise {
+                Some(d) if params.lidar_noise > 0.0 => d.sample(&mut rng),
+                _ => 0.0,
+            };
+            let measured = (s + e).clamp(0.0, range);
+            if measured < params.lidar_min_range {
+                continue;
+            }
+            beams.push(Beam {
+                dir: dirs[b],
+                range: measured,
+                hit: true,
+            });
+        } else {
+            beams.push(Beam {
+                dir: dirs[b],
+                range,
+                hit: false,
+            });
+        }
+    }
+    Scan { origin, beams }
+}

@@ -40,6 +40,7 @@ const LAYERS: &[&str] = &[
     "planners::rrt",
     "planners::apf",
     "planners::memory",
+    "planners::occupancy",
     "planners::perception",
     "planners::tracking",
     "planners::robust",

@@ -152,10 +152,12 @@ pub enum Verdict {
 pub struct Trial {
     /// The verdict.
     pub verdict: Verdict,
-    /// Travel time at `robot_speed` (s).
+    /// Travel time at `robot_speed` (s), or the vehicle's own time when the run has one.
     pub travel: f64,
-    /// The challenge's score.
+    /// The challenge's score (the form since 2024).
     pub score: f64,
+    /// The 2022-23 form of the score.
+    pub score_2022: f64,
     /// Planning time (ms).
     pub ms: f64,
 }
@@ -164,7 +166,11 @@ pub struct Trial {
 #[must_use]
 pub fn judge(r: &PlanResult, reference_length: f64, robot_speed: f64) -> Trial {
     let m = &r.metrics;
-    let travel = m.length / robot_speed;
+    // The vehicle's own clock when it kept one (turns take time at `max_turn_rate`).
+    let travel = match r.times.last() {
+        Some(&t) if r.times.len() == r.path.len() => t,
+        _ => m.length / robot_speed,
+    };
     let verdict = if m.strict_success && travel <= TIME_LIMIT {
         Verdict::Success
     } else if r.outcome == Outcome::Collision || !m.segments_clear {
@@ -174,12 +180,26 @@ pub fn judge(r: &PlanResult, reference_length: f64, robot_speed: f64) -> Trial {
     } else {
         Verdict::Timeout
     };
-    let score = score(verdict == Verdict::Success, travel, reference_length);
+    let success = verdict == Verdict::Success;
     Trial {
         verdict,
         travel,
-        score,
+        score: score(success, travel, reference_length),
+        score_2022: score_2022(success, travel, reference_length),
         ms: m.time_ms,
+    }
+}
+
+/// The score of the challenge's 2022 and 2023 editions: `success * opt / clip(t, 4 opt,
+/// 8 opt)` with `opt = reference_length / 2 m/s` (ceiling 0.25; since 2024 the lower clip is
+/// `2 opt`, [`score`]).
+#[must_use]
+pub fn score_2022(success: bool, travel: f64, reference_length: f64) -> f64 {
+    let opt = reference_length / 2.0;
+    if success {
+        opt / travel.clamp(4.0 * opt, 8.0 * opt)
+    } else {
+        0.0
     }
 }
 
@@ -347,4 +367,166 @@ fn dwa_row(dir: &Path, worlds: &[World]) -> Result<Option<Vec<Cell>>, String> {
         crate::sweep::quantile(&travel, 0.5).map_or(Cell::Missing, |v| Cell::Num(v, 1)),
         Cell::Missing,
     ]))
+}
+
+/// Planners of the run through the laser (`apf barn --vehicle`): RRT and `shortest` are
+/// global planners that are told the map, so they have no place here.
+pub const VEHICLE_PLANNERS: [Planner; 4] = [
+    Planner::Traditional,
+    Planner::Improved,
+    Planner::Robust,
+    Planner::Guided,
+];
+
+/// Run `planner` on world `w` with vehicle preset `vehicle` ([`crate::vehicle::apply_preset`])
+/// and laser noise seed `seed`: the planner sees the world only through the preset's laser,
+/// and travel is the vehicle's own time.
+pub fn vehicle_trial(
+    w: &World,
+    vehicle: &str,
+    planner: Planner,
+    seed: u64,
+) -> Result<Trial, String> {
+    let mut s = w.scenario.clone();
+    crate::vehicle::apply_preset(vehicle, &mut s.params)?;
+    s.params.lidar_seed = seed;
+    let ctx = Context::new(&s).map_err(|e| e.to_string())?;
+    let r = ctx
+        .run_toggles(planner.info().preset)
+        .map_err(|e| e.to_string())?;
+    Ok(judge(&r, w.entry.reference_length, s.params.robot_speed))
+}
+
+/// Every trial of the run through the laser: `[world][planner][seed]`.
+pub type VehicleTrials = Vec<Vec<Vec<Trial>>>;
+
+/// The experiment through the laser: table `barn_<vehicle>` (per split and planner over
+/// `seeds` noise seeds per world, beside the challenge's DWA on the test set) and every trial
+/// (`[world][planner][seed]`).
+pub fn run_vehicle(
+    worlds: &[World],
+    dir: &Path,
+    vehicle: &str,
+    seeds: u64,
+    opts: RunOptions,
+) -> Result<(Table, VehicleTrials), String> {
+    if seeds == 0 {
+        return Err("--seeds must be at least 1".into());
+    }
+    // Fail on a bad preset before any work.
+    crate::vehicle::apply_preset(vehicle, &mut crate::params::Params::default())?;
+    let trials: Vec<Result<Vec<Vec<Trial>>, String>> = run_all("barn", worlds, opts, |w| {
+        VEHICLE_PLANNERS
+            .iter()
+            .map(|&p| {
+                (0..seeds)
+                    .map(|s| vehicle_trial(w, vehicle, p, s))
+                    .collect()
+            })
+            .collect()
+    });
+    let trials: VehicleTrials = trials.into_iter().collect::<Result<_, _>>()?;
+    let mut rows = Vec::new();
+    let splits: [(&str, Split); 3] = [
+        ("test (index % 6 = 0)", |e| e.test),
+        ("training", |e| !e.test),
+        ("all", |_| true),
+    ];
+    for (split, keep) in splits {
+        let mine: Vec<usize> = (0..worlds.len())
+            .filter(|&i| keep(&worlds[i].entry))
+            .collect();
+        if mine.is_empty() {
+            continue;
+        }
+        for (pi, p) in VEHICLE_PLANNERS.iter().enumerate() {
+            let ts: Vec<&Trial> = mine.iter().flat_map(|&i| trials[i][pi].iter()).collect();
+            rows.push(summary_row(split, p.info().label, &ts));
+        }
+        if split.starts_with("test") {
+            if let Some(row) = dwa_vehicle_row(dir, worlds)? {
+                rows.push(row);
+            }
+        }
+    }
+    let table = Table {
+        name: format!("barn_{vehicle}"),
+        title: format!(
+            "Ours: the BARN benchmark through the robot's own laser ({} worlds x {seeds} noise seeds), the {vehicle} preset; strict success as the challenge counts it, travel at the vehicle's own speed and turn rate in a kinematic simulation; DWA: the challenge's published Gazebo runs (10 per test world)",
+            worlds.len()
+        ),
+        columns: vec![
+            col("split", "Worlds"),
+            col("planner", "Planner"),
+            col("runs", "Runs"),
+            col("success", "Success (%)"),
+            col("collision", "Collision (%)"),
+            col("left_map", "Left the map (%)"),
+            col("timeout", "Timeout (%)"),
+            col("score", "Score since 2024 (mean)"),
+            col("score_2022", "Score 2022-23 (mean)"),
+            col("travel", "Travel of successes, median (s)"),
+            super::time_col("plan_ms", "Planning time per run (ms)"),
+        ],
+        rows,
+    };
+    Ok((table, trials))
+}
+
+/// One row of the table through the laser: the split, the planner, its trials.
+fn summary_row(split: &str, label: &str, ts: &[&Trial]) -> Vec<Cell> {
+    let n = ts.len() as f64;
+    let pct = |v: Verdict| 100.0 * ts.iter().filter(|t| t.verdict == v).count() as f64 / n;
+    let mut travel: Vec<f64> = ts
+        .iter()
+        .filter(|t| t.verdict == Verdict::Success)
+        .map(|t| t.travel)
+        .collect();
+    travel.sort_by(f64::total_cmp);
+    vec![
+        Cell::text(split),
+        Cell::text(label),
+        Cell::Num(n, 0),
+        Cell::Num(pct(Verdict::Success), 1),
+        Cell::Num(pct(Verdict::Collision), 1),
+        Cell::Num(pct(Verdict::LeftMap), 1),
+        Cell::Num(pct(Verdict::Timeout), 1),
+        Cell::Num(ts.iter().map(|t| t.score).sum::<f64>() / n, 4),
+        Cell::Num(ts.iter().map(|t| t.score_2022).sum::<f64>() / n, 4),
+        crate::sweep::quantile(&travel, 0.5).map_or(Cell::Missing, |v| Cell::Num(v, 1)),
+        Cell::Num(ts.iter().map(|t| t.ms).sum::<f64>() / n, 1),
+    ]
+}
+
+/// The challenge's DWA runs on the test worlds with both forms of the score.
+fn dwa_vehicle_row(dir: &Path, worlds: &[World]) -> Result<Option<Vec<Cell>>, String> {
+    let Some(mut row) = dwa_row(dir, worlds)? else {
+        return Ok(None);
+    };
+    let text = std::fs::read_to_string(dir.join("dwa.json"))
+        .map_err(|e| format!("{}/dwa.json: {e}", dir.display()))?;
+    let dwa: Dwa =
+        serde_json::from_str(&text).map_err(|e| format!("{}/dwa.json: {e}", dir.display()))?;
+    let reference = |w: usize| {
+        worlds
+            .iter()
+            .find(|x| x.entry.world == w)
+            .map(|x| x.entry.reference_length)
+    };
+    let mut per_world: std::collections::BTreeMap<usize, Vec<f64>> = Default::default();
+    for r in &dwa.runs {
+        if let Some(len) = reference(r.world) {
+            per_world
+                .entry(r.world)
+                .or_default()
+                .push(score_2022(r.success, r.time, len));
+        }
+    }
+    let s2022 = per_world
+        .values()
+        .map(|v| v.iter().sum::<f64>() / v.len() as f64)
+        .sum::<f64>()
+        / per_world.len().max(1) as f64;
+    row.insert(8, Cell::Num(s2022, 4));
+    Ok(Some(row))
 }

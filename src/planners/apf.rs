@@ -95,6 +95,9 @@ pub fn plan_vehicle(d: &Drive<'_>, improvements: Improvements) -> PlanResult {
     if moving {
         judge_over_time(&mut result.metrics, &result.path, &times, d);
         result.times = times;
+    } else if d.params.max_turn_rate > 0.0 {
+        // Time is no longer length / speed: the turns take their own.
+        result.times = times;
     }
     result
 }

@@ -37,6 +37,7 @@ use glam::DVec2;
 
 use crate::geometry::{Bounds, Obstacle};
 use crate::params::{Improvements, Params};
+use crate::planners::occupancy::OccupancyGrid;
 use crate::planners::perception::DiscMap;
 use crate::planners::robust::Extended;
 use crate::planners::tracking::Tracker;
@@ -137,6 +138,9 @@ enum Perception {
     Map(DiscMap),
     /// A LiDAR among moving discs: still discs and tracks with velocities ([`Tracker`]).
     Tracks(Tracker),
+    /// The physical laser in a static scene (`lidar_grid > 0`, issue 31): an occupancy grid
+    /// ([`OccupancyGrid`]) whose confirmed cells, grown by the footprint, are the world.
+    Grid(OccupancyGrid),
 }
 
 impl TimeAware<'_> {
@@ -274,7 +278,7 @@ impl Policy for TimeAware<'_> {
     ) -> Decision {
         let hits = || seen.all().iter().map(|o| o.center).collect::<Vec<DVec2>>();
         let new = match &mut self.perception {
-            Perception::Exact => Vec::new(),
+            Perception::Exact | Perception::Grid(_) => Vec::new(),
             Perception::Map(map) => map.update(q, &hits(), self.params),
             Perception::Tracks(tracker) => tracker.update(q, self.time, &hits(), self.params),
         };
@@ -331,6 +335,17 @@ impl Policy for TimeAware<'_> {
     fn moved(&mut self, dir: DVec2) {
         self.inner.moved(dir);
     }
+
+    fn scanned(&mut self, q: DVec2, scan: &crate::world::Scan) {
+        if let Perception::Grid(grid) = &mut self.perception {
+            let up = grid.update(scan);
+            let r = self.params.robot_radius;
+            let new: Vec<Obstacle> = up.new.iter().map(|o| o.grown(r)).collect();
+            let changed: Vec<(usize, Obstacle)> =
+                up.changed.iter().map(|(i, o)| (*i, o.grown(r))).collect();
+            self.inner.perceived(q, &new, &changed);
+        }
+    }
 }
 
 /// Run `toggles` (ours) through the vehicle's world: `static_set` holds the discs that do not
@@ -352,6 +367,11 @@ pub(crate) fn plan_time_aware(
         toggles,
         guidance,
     );
+    let mut inner = inner;
+    if params.lidar_beams > 0 && params.lidar_grid > 0.0 && toggles.waypoints && guidance.is_none()
+    {
+        inner.plan_from_memory();
+    }
     let margin = inner.margin();
     let motion = drive.motion();
     let moving = motion.moving_discs(drive.discs);
@@ -368,6 +388,11 @@ pub(crate) fn plan_time_aware(
         waits: 0,
         perception: match (params.lidar_beams > 0, motion.moving()) {
             (false, _) => Perception::Exact,
+            (true, false) if params.lidar_grid > 0.0 => Perception::Grid(OccupancyGrid::new(
+                params.lidar_grid,
+                params.lidar_noise,
+                Some(drive.bounds),
+            )),
             (true, false) => Perception::Map(DiscMap::new()),
             (true, true) => Perception::Tracks(Tracker::new()),
         },
@@ -401,6 +426,9 @@ pub(crate) fn plan_time_aware(
     let times = world.take_times();
     if world.moving() {
         judge_over_time(&mut r.metrics, &r.path, &times, drive);
+        r.times = times;
+    } else if params.max_turn_rate > 0.0 {
+        // Time is no longer length / speed: the turns take their own.
         r.times = times;
     }
     r

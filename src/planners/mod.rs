@@ -20,6 +20,7 @@ mod corners;
 mod disc_grid;
 pub mod dynamic;
 pub mod memory;
+pub mod occupancy;
 pub mod perception;
 pub mod robust;
 pub mod rrt;
@@ -709,7 +710,10 @@ impl Context {
         } else {
             still.clone()
         };
-        let guidance = if toggles.waypoints {
+        // Through the physical laser (`lidar_grid`, issue 31) nothing comes from the map:
+        // `guided` plans its waypoints over what it has seen ([`robust`]'s memory).
+        let seen_only = p.lidar_beams > 0 && p.lidar_grid > 0.0;
+        let guidance = if toggles.waypoints && !seen_only {
             if still.all().len() > SHORTEST_MAX_OBSTACLES {
                 self.too_many_for_shortest()?;
             }

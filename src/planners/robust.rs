@@ -648,6 +648,9 @@ pub(crate) struct Extended<'a> {
     memory_off: bool,
     replans: usize,
     margin: f64,
+    /// Ours (issue 31): plan over the memory from the first step (`guided` without a map: its
+    /// waypoints come from what it has seen).
+    memory_first: bool,
 }
 
 /// A way to the goal planned over the remembered discs.
@@ -725,7 +728,15 @@ impl<'a> Extended<'a> {
             memory_off: false,
             replans: 0,
             margin,
+            memory_first: false,
         }
+    }
+
+    /// Plan over the memory from the first step, and again whenever no way is being followed
+    /// (issue 31: `guided` through the laser has no map to take waypoints from, so it plans
+    /// them over the discs it has seen, everything unseen assumed free).
+    pub(crate) fn plan_from_memory(&mut self) {
+        self.memory_first = true;
     }
 
     /// Whether a step of `delta` from `q` along `dir` stays clear of the (inflated) discs known
@@ -757,10 +768,45 @@ impl<'a> Extended<'a> {
             return;
         }
         for o in new {
-            let room = distance_point_circle(q, o).min(distance_point_circle(self.goal, o));
-            let m = self.margin.min(0.9 * room).max(0.0);
-            self.w.discs.push(o.grown(m));
+            let grown = self.grown_perceived(q, o);
+            self.w.discs.push(grown);
         }
+        self.reindex();
+    }
+
+    /// Append `new` perceived discs and replace `changed` ones by refined discs (the occupancy
+    /// grid's, issue 31), all grown as [`Self::add_discs`] grows them, with one re-index;
+    /// indices stay. A memory grid that holds a replaced disc is dropped (the next replan
+    /// rebuilds it from the remembered discs).
+    pub(crate) fn perceived(&mut self, q: DVec2, new: &[Obstacle], changed: &[(usize, Obstacle)]) {
+        if new.is_empty() && changed.is_empty() {
+            return;
+        }
+        for o in new {
+            let grown = self.grown_perceived(q, o);
+            self.w.discs.push(grown);
+        }
+        for (i, o) in changed {
+            let grown = self.grown_perceived(q, o);
+            if let Some(d) = self.w.discs.get_mut(*i) {
+                *d = grown;
+                if self.remembered.get(*i).copied().unwrap_or(false) {
+                    self.grid = None;
+                }
+            }
+        }
+        self.reindex();
+    }
+
+    /// A perceived disc grown by the margin as far as that leaves `q` and the goal outside.
+    fn grown_perceived(&self, q: DVec2, o: &Obstacle) -> Obstacle {
+        let room = distance_point_circle(q, o).min(distance_point_circle(self.goal, o));
+        let m = self.margin.min(0.9 * room).max(0.0);
+        o.grown(m)
+    }
+
+    /// Index the discs again after some were appended or replaced.
+    fn reindex(&mut self) {
         self.w.field = ObstacleSet::new(&self.w.discs, self.params.rho0);
         if self.imp.sensing {
             self.w.sense = Some(ObstacleSet::with_index(
@@ -931,6 +977,10 @@ impl Policy for Extended<'_> {
         };
         if imp.follow && self.remember(&known) && !self.replan(q, step_no, events) {
             self.mode = Mode::Field;
+        }
+        if self.memory_first && self.memory.is_none() && !self.memory_off {
+            // Without a way yet (or after one ended): plan one over what has been seen.
+            let _ = self.replan(q, step_no, events);
         }
         if self.memory.is_some() {
             if let Some(decision) = self.memory_step(q, step_no, delta, &known, events) {

@@ -20,12 +20,19 @@ pub mod vehicle;
 use glam::DVec2;
 
 use crate::spatial::ObstacleSet;
+use crate::world::Scan;
 pub use result::{Event, FollowEndReason, Hand, Outcome, PlanResult, ReleaseReason, Run, Side};
 
 /// What the loop perceives and collides with.
 pub trait Surroundings {
     /// The obstacles the planner may use now, from `q` (what its sensor returns).
     fn sensed(&mut self, q: DVec2) -> &ObstacleSet;
+    /// [`Self::sensed`] and, when the vehicle carries the physical laser (ours, issue 31),
+    /// the scan it took: the policy builds its own map from it ([`Policy::scanned`]).
+    #[inline]
+    fn sensed_scan(&mut self, q: DVec2) -> (&ObstacleSet, Option<&Scan>) {
+        (self.sensed(q), None)
+    }
     /// The direction the vehicle can actually take toward `dir` for a step of `delta`.
     fn steer(&mut self, dir: DVec2, delta: f64) -> DVec2;
     /// Time passes by one step of length `delta`.
@@ -105,6 +112,11 @@ pub trait Policy {
     /// The vehicle moved along `dir` (after steering) by the step decided.
     #[inline]
     fn moved(&mut self, _dir: DVec2) {}
+
+    /// Ours (issue 31): the laser's scan at `q`, before [`Self::decide`] (only when the vehicle
+    /// carries the physical laser).
+    #[inline]
+    fn scanned(&mut self, _q: DVec2, _scan: &Scan) {}
 }
 
 /// Run `policy` in `world` from `start` until it is within `goal_tolerance` of `goal`, stops,
@@ -130,7 +142,10 @@ pub fn simulate<P: Policy, W: Surroundings>(
             break;
         }
         // Sense, decide.
-        let seen = world.sensed(q);
+        let (seen, scan) = world.sensed_scan(q);
+        if let Some(scan) = scan {
+            policy.scanned(q, scan);
+        }
         let (dir, delta, seconds) = match policy.decide(q, &path, seen, &mut events) {
             Decision::Move { dir, delta } => (dir, delta, None),
             Decision::Drive {

@@ -19,7 +19,7 @@ use crate::params::Params;
 use crate::scenario::Trajectory;
 use crate::sim::{PlanResult, Surroundings};
 use crate::spatial::ObstacleSet;
-use crate::world::{in_range, lidar_scan, Motion};
+use crate::world::{in_range, laser_scan, lidar_scan, Motion, Scan};
 
 /// Whether any vehicle feature is on for `params` and these velocities (else the paper's
 /// static loop runs unchanged).
@@ -38,6 +38,7 @@ pub fn active(params: &Params, velocities: &[DVec2]) -> bool {
 #[must_use]
 pub fn active_with(params: &Params, motion: Motion<'_>) -> bool {
     params.min_turn_radius > 0.0
+        || params.max_turn_rate > 0.0
         || params.sensor_range.is_finite()
         || params.lidar_beams > 0
         || motion.moving()
@@ -54,6 +55,13 @@ pub struct Vehicle<'a> {
     step: u64,
     /// The current heading when the turning limit is on.
     heading: Option<DVec2>,
+    /// Where the vehicle faces (radians): its last step's direction (the laser's frame).
+    facing: f64,
+    /// The time (s) the turn of the step just steered takes at `max_turn_rate`.
+    turning: f64,
+    /// The last scan of the physical laser (`lidar_grid > 0`) and the step it was taken at.
+    scan: Option<Scan>,
+    scanned_at: Option<u64>,
     /// The true discs now.
     truth: ObstacleSet,
     /// What the planner uses now (rebuilt per step when sensing is limited).
@@ -82,6 +90,17 @@ impl<'a> Vehicle<'a> {
             Some(h) => DVec2::new(h.cos(), h.sin()),
             None => (goal - start).try_normalize().unwrap_or(DVec2::X),
         });
+        let facing = match start_heading {
+            Some(h) => h,
+            None => {
+                let d = goal - start;
+                if d == DVec2::ZERO {
+                    0.0
+                } else {
+                    libm::atan2(d.y, d.x)
+                }
+            }
+        };
         Self {
             base,
             motion,
@@ -90,6 +109,10 @@ impl<'a> Vehicle<'a> {
             time: 0.0,
             step: 0,
             heading,
+            facing,
+            turning: 0.0,
+            scan: None,
+            scanned_at: None,
             truth: inflated.clone(),
             view: None,
             times: vec![0.0],
@@ -102,6 +125,23 @@ impl<'a> Vehicle<'a> {
         self.motion.moving()
     }
 
+    /// The direction the vehicle can take toward `dir` for a step of `delta` under the turning
+    /// limit (`dir` itself without one).
+    fn turn_toward(&mut self, dir: DVec2, delta: f64) -> DVec2 {
+        let Some(h) = self.heading else {
+            return dir;
+        };
+        let max = delta / self.params.min_turn_radius;
+        let turn = h.perp_dot(dir).atan2(h.dot(dir));
+        let next = if turn.abs() <= max {
+            dir
+        } else {
+            DVec2::from_angle(max.copysign(turn)).rotate(h).normalize()
+        };
+        self.heading = Some(next);
+        next
+    }
+
     /// Take the time (s) of each path point out of the vehicle.
     pub fn take_times(&mut self) -> Vec<f64> {
         std::mem::take(&mut self.times)
@@ -109,6 +149,36 @@ impl<'a> Vehicle<'a> {
 }
 
 impl Surroundings for Vehicle<'_> {
+    fn sensed_scan(&mut self, q: DVec2) -> (&ObstacleSet, Option<&Scan>) {
+        let p = self.params;
+        if p.lidar_beams > 0 && p.lidar_grid > 0.0 {
+            // No time passed since the last scan (the policy decided again): the same view,
+            // and no new scan to map.
+            let fresh = self.scanned_at != Some(self.step) || self.view.is_none();
+            if fresh {
+                self.scanned_at = Some(self.step);
+                // The physical laser: true surfaces (the scene's obstacles where they are
+                // now), from its mount, over its field of view; the paper's planners meet each
+                // hit grown by the footprint.
+                let now = self.motion.discs_at(self.base, &self.bounds, self.time);
+                let scan = laser_scan(q, self.facing, &now, p, self.step);
+                let points: Vec<Obstacle> = scan
+                    .hits()
+                    .into_iter()
+                    .map(|c| Obstacle::disc(c, p.robot_radius))
+                    .collect();
+                self.view = Some(ObstacleSet::new(&points, p.rho0));
+                self.scan = Some(scan);
+            }
+            let view = match &self.view {
+                Some(v) => v,
+                None => &self.truth,
+            };
+            return (view, if fresh { self.scan.as_ref() } else { None });
+        }
+        (self.sensed(q), None)
+    }
+
     fn sensed(&mut self, q: DVec2) -> &ObstacleSet {
         let p = self.params;
         if p.lidar_beams > 0 {
@@ -124,18 +194,18 @@ impl Surroundings for Vehicle<'_> {
     }
 
     fn steer(&mut self, dir: DVec2, delta: f64) -> DVec2 {
-        let Some(h) = self.heading else {
-            return dir;
-        };
-        let max = delta / self.params.min_turn_radius;
-        let turn = h.perp_dot(dir).atan2(h.dot(dir));
-        let next = if turn.abs() <= max {
-            dir
-        } else {
-            DVec2::from_angle(max.copysign(turn)).rotate(h).normalize()
-        };
-        self.heading = Some(next);
-        next
+        let taken = self.turn_toward(dir, delta);
+        if taken != DVec2::ZERO {
+            let a = libm::atan2(taken.y, taken.x);
+            if self.params.max_turn_rate > 0.0 {
+                let turn = (a - self.facing + std::f64::consts::PI)
+                    .rem_euclid(std::f64::consts::TAU)
+                    - std::f64::consts::PI;
+                self.turning = turn.abs() / self.params.max_turn_rate;
+            }
+            self.facing = a;
+        }
+        taken
     }
 
     fn advance(&mut self, delta: f64) {
@@ -143,6 +213,8 @@ impl Surroundings for Vehicle<'_> {
     }
 
     fn wait(&mut self, seconds: f64) {
+        // A step's turn at `max_turn_rate` may take longer than its drive (0 without a limit).
+        let seconds = seconds.max(std::mem::take(&mut self.turning));
         self.time += seconds;
         self.step += 1;
         self.times.push(self.time);

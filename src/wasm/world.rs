@@ -557,9 +557,26 @@ impl World {
     /// Ours: the LiDAR hit points `[x0, y0, ...]` seen from `(x, y)` at time `t` for scan
     /// number `step` (the planner's step index), exactly as the planner saw them; empty when
     /// `lidar_beams` is 0.
+    ///
+    /// With the physical laser (`lidar_grid > 0`, issue 31) the laser sees the true surfaces
+    /// from its mount over its field of view about `heading` (radians; default toward the
+    /// goal from the start, as at the first scan).
     #[wasm_bindgen(js_name = lidarScan)]
-    pub fn lidar_scan(&self, x: f64, y: f64, t: f64, step: f64) -> Result<Float64Array, JsError> {
+    pub fn lidar_scan(
+        &self,
+        x: f64,
+        y: f64,
+        t: f64,
+        step: f64,
+        heading: Option<f64>,
+    ) -> Result<Float64Array, JsError> {
         let q = finite_point("point", x, y).map_err(js_err)?;
+        if heading.is_some_and(|h| !h.is_finite()) {
+            return Err(JsError::new(&format!(
+                "lidarScan: heading must be a finite angle in radians, got {}",
+                heading.unwrap_or(f64::NAN)
+            )));
+        }
         if !t.is_finite() || t < 0.0 || !step.is_finite() || step < 0.0 || step.fract() != 0.0 {
             return Err(JsError::new(&format!(
                 "lidarScan needs a time >= 0 and a whole step >= 0, got {t} and {step}"
@@ -569,11 +586,101 @@ impl World {
         if s.params.lidar_beams == 0 {
             return Ok(Float64Array::new_with_length(0));
         }
+        if s.params.lidar_grid > 0.0 {
+            let now = crate::world::Motion::of(s).discs_at(&s.obstacles, &s.bounds_rect(), t);
+            let h = heading.unwrap_or_else(|| {
+                crate::planners::occupancy::facings(&[s.start], s.start_heading, s.goal)[0]
+            });
+            let scan = crate::world::laser_scan(q, h, &now, &s.params, step as u64);
+            let flat: Vec<f64> = scan.hits().iter().flat_map(|p| [p.x, p.y]).collect();
+            return Ok(Float64Array::from(flat.as_slice()));
+        }
         let now =
             crate::world::Motion::of(s).footprint_at(&s.obstacles, &s.bounds_rect(), t, &s.params);
         let hits = crate::vehicle::lidar_scan(q, &now, &s.params, step as u64);
         let flat: Vec<f64> = hits.iter().flat_map(|p| [p.x, p.y]).collect();
         Ok(Float64Array::from(flat.as_slice()))
+    }
+
+    /// Ours (issue 31): what a vehicle with the physical laser (`lidar_grid > 0`) saw along
+    /// `path` (`[x0, y0, ...]`, a plan's path; `times` its times when the scene moves): the
+    /// occupancy grid its scans build, replayed scan by scan as the planner took them
+    /// (`planners::occupancy::replay`). Returns `{cell, occupied, free, unknown, discs}`:
+    /// `cell` the side (m); `occupied` / `free` / `unknown` the lower-left corners
+    /// `[x0, y0, ...]` of the cells the scans touched in each state (every other cell of the
+    /// map is unknown); `discs` `[x, y, r, ...]` the confirmed cells as the planner meets them
+    /// (before the footprint). Empty without a LiDAR; throws on an odd or non-finite path.
+    #[wasm_bindgen(js_name = seenMap)]
+    pub fn seen_map(&self, path: &[f64], times: Option<Vec<f64>>) -> Result<JsValue, JsError> {
+        if path.len() % 2 != 0 {
+            return Err(JsError::new(&format!(
+                "seenMap: the path must be [x0, y0, x1, y1, ...], got {} numbers",
+                path.len()
+            )));
+        }
+        if path.len() / 2 > self.scenario.params.max_iterations + 1 {
+            return Err(JsError::new(&format!(
+                "seenMap: a path of {} points is longer than any plan (max_iterations + 1 = {})",
+                path.len() / 2,
+                self.scenario.params.max_iterations + 1
+            )));
+        }
+        if let Some(k) = path.iter().position(|v| !v.is_finite()) {
+            return Err(JsError::new(&format!(
+                "seenMap: path[{k}] = {} is not a finite number",
+                path[k]
+            )));
+        }
+        let times = times.unwrap_or_default();
+        if let Some(k) = times.iter().position(|v| !v.is_finite() || *v < 0.0) {
+            return Err(JsError::new(&format!(
+                "seenMap: times[{k}] = {} is not a time >= 0",
+                times[k]
+            )));
+        }
+        let pts: Vec<DVec2> = path.chunks(2).map(|c| DVec2::new(c[0], c[1])).collect();
+        let grid = crate::planners::occupancy::replay(&self.scenario, &pts, &times);
+        #[derive(serde::Serialize)]
+        struct Seen {
+            cell: f64,
+            occupied: Vec<f64>,
+            free: Vec<f64>,
+            unknown: Vec<f64>,
+            discs: Vec<f64>,
+        }
+        let mut out = Seen {
+            cell: grid.cell_size(),
+            occupied: Vec::new(),
+            free: Vec::new(),
+            unknown: Vec::new(),
+            discs: grid
+                .discs()
+                .iter()
+                .flat_map(|o| [o.center.x, o.center.y, o.radius])
+                .collect(),
+        };
+        if self.scenario.params.lidar_beams > 0 {
+            let c = grid.cell_size();
+            for (k, cell) in grid.cells() {
+                let corner = [k.0 as f64 * c, k.1 as f64 * c];
+                use crate::planners::occupancy::State;
+                match cell.state() {
+                    State::Occupied => out.occupied.extend_from_slice(&corner),
+                    State::Free => out.free.extend_from_slice(&corner),
+                    State::Unknown => out.unknown.extend_from_slice(&corner),
+                }
+            }
+        }
+        to_js(&out)
+    }
+
+    /// Ours (issue 31): the scene's parameters with vehicle preset `name` applied (`jackal`),
+    /// for `setParams`; throws naming the presets for an unknown name.
+    #[wasm_bindgen(js_name = vehicleParams)]
+    pub fn vehicle_params(&self, name: &str) -> Result<JsValue, JsError> {
+        let mut p = self.scenario.params;
+        crate::vehicle::apply_preset(name, &mut p).map_err(|e| JsError::new(&e))?;
+        to_js(&p)
     }
 
     /// Ours: set obstacle `index`'s velocity (m/s); `(0, 0)` stops it.

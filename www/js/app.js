@@ -511,7 +511,8 @@ async function main() {
     loadNamed: (key) => loadNamed(key),
     setPreset: (name) => { setImprovements(registry.presets[name]); changed(); },
     setToggles: (t) => { setImprovements({ ...model.improvements, ...t }); changed(); },
-    setParams: (ps) => { for (const [k, v] of Object.entries(ps)) model.world.setParam(k, v); changed(); },
+    // All together, validated once (a LiDAR and its range in either order).
+    setParams: (ps) => { model.world.setParams({ ...model.world.params(), ...ps }); changed(); },
     moveTo: (target, index, [x, y]) => {
       if (target === 'start') model.world.setStart(x, y);
       else if (target === 'goal') model.world.setGoal(x, y);

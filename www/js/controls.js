@@ -95,6 +95,9 @@ export function syncParamInputs({ force = false } = {}) {
     if (force || document.activeElement !== num) num.value = finite ? String(+v.toPrecision(6)) : '';
     if (force || document.activeElement !== range) range.value = String(finite ? v : (p.unlimitedAt ?? p.max));
   }
+  // Told or seen: seen whenever the planners see through the laser's grid.
+  const seen = model.params.lidar_beams > 0 && model.params.lidar_grid > 0;
+  $('vehicle').value = seen ? 'jackal' : 'told';
 }
 
 // The editing tools (ours, issue 34: wall, box, polygon); a tool change drops a half-drawn shape.
@@ -129,7 +132,7 @@ export function setupControls(app) {
   }
 
   for (const [id, key] of [['l-heat', 'heat'], ['l-contours', 'contours'], ['l-arrows', 'arrows'], ['l-influence', 'influence'],
-    ['l-cspace', 'cspace'], ['l-path', 'path'], ['l-events', 'events'], ['l-rrt', 'rrt'], ['l-shortest', 'shortest'], ['l-legend', 'legend']]) {
+    ['l-cspace', 'cspace'], ['l-seen', 'seen'], ['l-path', 'path'], ['l-events', 'events'], ['l-rrt', 'rrt'], ['l-shortest', 'shortest'], ['l-legend', 'legend']]) {
     $(id).checked = ui.layers[key];
     $(id).addEventListener('change', () => { ui.layers[key] = $(id).checked; app.changed(); });
   }
@@ -271,6 +274,14 @@ export function setupControls(app) {
       else app.updateSelection({ force: true });
     });
   }
+  // Ours (issue 31): told the map, or seeing it through the Jackal's own laser.
+  $('vehicle').addEventListener('change', () => {
+    const v = $('vehicle').value;
+    const ok = v === 'told'
+      ? edit('Told: the map', () => model.world.setParams({ ...model.world.params(), lidar_beams: 0, lidar_grid: 0, sensor_range: null }), $('vehicle'))
+      : edit('Seen: the Jackal\'s laser', () => model.world.setParams(model.world.vehicleParams(v)), $('vehicle'));
+    if (ok) app.changed(); else syncParamInputs({ force: true });
+  });
   $('reset-params').addEventListener('click', () => {
     if (edit('Reset parameters', () => model.world.setParams(World.defaultParams()))) app.changed();
   });

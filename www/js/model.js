@@ -28,7 +28,7 @@ export const ui = {
   rrtGrow: 1, // ours (issue 20): the fraction of RRT's tree drawn, in the order it grew
   hidePlan: false, // ours (issue 20): a lesson's prediction is pending, so the run is hidden
   predictPoint: null, // ours (issue 20): a lesson takes the next map click as a prediction
-  layers: { heat: true, contours: false, arrows: false, influence: true, cspace: false, path: true, events: true, rrt: false, shortest: true, legend: true },
+  layers: { heat: true, contours: false, arrows: false, influence: true, cspace: false, path: true, events: true, rrt: false, shortest: true, legend: true, seen: true },
   zoom: null, // ours: the map's zoom {k, c: [x, y]} (k times the fitted scale, c at the centre), or null: fitted
   sharedScale: null, // {min, max}: the heat-map scale kept across fields, or null (each field its own)
   heatField: 'auto',

@@ -27,6 +27,11 @@ export const PARAMS = [
   { group: 'The vehicle (ours)', name: 'lidar_beams', label: 'LiDAR beams (0: off; needs a sensor range)', unit: 'n', min: 0, max: 720, step: 1 },
   { group: 'The vehicle (ours)', name: 'lidar_noise', label: 'LiDAR range noise (std. dev.)', unit: 'm', min: 0, max: 0.5, step: 0.01 },
   { group: 'The vehicle (ours)', name: 'lidar_seed', label: 'LiDAR noise seed', unit: '#', min: 0, max: 100, step: 1 },
+  { group: 'The vehicle (ours)', name: 'lidar_fov', label: 'LiDAR field of view, about the heading (360: all round)', unit: '°', min: 10, max: 360, step: 5 },
+  { group: 'The vehicle (ours)', name: 'lidar_min_range', label: 'LiDAR shortest range (closer returns are dropped)', unit: 'm', min: 0, max: 2, step: 0.05 },
+  { group: 'The vehicle (ours)', name: 'lidar_offset', label: 'LiDAR mount, ahead of the centre (negative: behind)', unit: 'm', min: -1, max: 1, step: 0.005 },
+  { group: 'The vehicle (ours)', name: 'lidar_grid', label: 'Occupancy grid cell (0: fit discs to the hits; > 0: the laser sees true surfaces and robust/guided map them)', unit: 'm', min: 0, max: 0.5, step: 0.005 },
+  { group: 'The vehicle (ours)', name: 'max_turn_rate', label: 'Largest turn rate (0: turning takes no time)', unit: 'rad/s', min: 0, max: 10, step: 0.1 },
   { group: 'The vehicle (ours)', name: 'robot_speed', label: 'Vehicle speed (sets how far obstacles move per step)', unit: 'm/s', min: 0.1, max: 5, step: 0.1 },
 ];
 

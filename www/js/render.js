@@ -91,6 +91,7 @@ export function paint() {
     result: ok ? results.result : null,
     improvements: model.improvements,
     heat: heat ? results.heat : null,
+    seen: seenMap(ok),
     contours: heat ? results.contours : null,
     arrows: ok && arrowsOk() ? results.arrows : null,
     rrt: (ui.layers.rrt || ui.compareOn) && rrt ? results.rrt : null,
@@ -235,6 +236,32 @@ function paintSplit(frame, ok) {
   $('split-diff').textContent = splitState.diff;
 }
 
+// Where the robot faces at path point `idx` (radians): the direction of its last step that
+// moved, else its start heading, else toward the goal (as the planner's laser).
+function facingAt(path, idx) {
+  for (let k = Math.min(idx, pointCount(path) - 1); k > 0; k--) {
+    const dx = path[2 * k] - path[2 * k - 2]; const dy = path[2 * k + 1] - path[2 * k - 1];
+    if (dx || dy) return Math.atan2(dy, dx);
+  }
+  const s = model.scene;
+  return s.start_heading ?? Math.atan2(s.goal[1] - s.start[1], s.goal[0] - s.start[0]);
+}
+
+// Ours (issue 31): the occupancy grid the robot's laser built over the whole run, replayed
+// from its path by the model World, once per result.
+let seenCache = { version: null, map: null };
+function seenMap(ok) {
+  const p = model.params;
+  if (!ok || !ui.layers.seen || !(p.lidar_beams > 0 && p.lidar_grid > 0)) return null;
+  if (seenCache.version !== results.resultVersion) {
+    const r = results.result;
+    let map = null;
+    try { map = model.world.seenMap(r.path, r.times && r.times.length ? Float64Array.from(r.times) : undefined); } catch { map = null; }
+    seenCache = { version: results.resultVersion, map };
+  }
+  return seenCache.map;
+}
+
 // Ours (the vehicle): where the obstacles are at the robot's moment (moving scenes), the
 // vehicle's disc, its sensor range and LiDAR hits, all from the model World (same formulas as
 // the planner in the worker).
@@ -254,7 +281,9 @@ function vehicleView(ok, showRobot) {
   const range = Number.isFinite(p.sensor_range) ? p.sensor_range : null;
   let rays = null;
   if (p.lidar_beams > 0 && range !== null) {
-    try { rays = model.world.lidarScan(at[0], at[1], t, idx); } catch { rays = null; }
+    // The physical laser (issue 31) faces where the robot last moved.
+    const facing = p.lidar_grid > 0 && ok ? facingAt(r.path, idx) : undefined;
+    try { rays = model.world.lidarScan(at[0], at[1], t, idx, facing); } catch { rays = null; }
   }
   return { scene, moving, t, at, radius: p.robot_radius ?? 0, range, rays, heading: p.min_turn_radius > 0 ? model.scene.start_heading ?? null : null };
 }

@@ -388,6 +388,32 @@ export function draw(ctx, view, s) {
     ctx.restore();
   }
 
+  // Ours (issue 31): what the robot saw, its occupancy grid: unknown grey over the map, the
+  // cells its beams crossed white (free), those they hit black (occupied), the rest of what
+  // they touched left grey (unknown).
+  if (layers.seen && s.seen) {
+    const g = s.seen;
+    const [x0, y0, x1, y1] = scene.bounds;
+    const [ax, ay] = view.toPx([x0, y1]);
+    const [bx, by] = view.toPx([x1, y0]);
+    const side = g.cell * view.scale;
+    ctx.save();
+    ctx.fillStyle = 'rgba(110,110,110,0.35)';
+    ctx.fillRect(ax, ay, bx - ax, by - ay);
+    const cells = (list, style) => {
+      ctx.fillStyle = style;
+      ctx.beginPath();
+      for (let i = 0; i + 1 < list.length; i += 2) {
+        const [px, py] = view.toPx([list[i], list[i + 1] + g.cell]);
+        ctx.rect(px, py, side + 0.5, side + 0.5);
+      }
+      ctx.fill();
+    };
+    cells(g.free, 'rgba(255,255,255,0.75)');
+    cells(g.occupied, 'rgba(0,0,0,0.85)');
+    ctx.restore();
+  }
+
   // Obstacles, their influence and the configuration space (obstacleLayers). While one
   // obstacle (or the start or goal) is dragged in a crowded scene the others stand still:
   // their picture is kept in an offscreen canvas for the drag and only the dragged one is
