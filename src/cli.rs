@@ -166,6 +166,14 @@ enum Command {
         /// With --vehicle: laser noise seeds per world and planner (0 to N-1).
         #[arg(long, default_value_t = 10)]
         seeds: u64,
+        /// With --vehicle: the planners, comma-separated (default
+        /// traditional,improved,robust,guided: those that can run through a laser).
+        #[arg(long, value_delimiter = ',')]
+        planners: Vec<String>,
+        /// With --vehicle: set a parameter after the preset, e.g. --param lidar_noise=0.01
+        /// (repeatable, all together).
+        #[arg(long = "param", value_name = "NAME=VALUE")]
+        params: Vec<String>,
         /// Also refresh the `barn` block of this RESULTS.md.
         #[arg(long, value_name = "FILE")]
         results_md: Option<PathBuf>,
@@ -581,9 +589,17 @@ fn run_experiment(command: Command) -> Result<(), String> {
             robot_speed,
             vehicle,
             seeds,
+            planners,
+            params,
             results_md,
             common,
         } => {
+            if vehicle.is_none() && (!planners.is_empty() || !params.is_empty()) {
+                return Err(
+                    "--planners and --param go with --vehicle (the told run keeps the paper's settings)"
+                        .into(),
+                );
+            }
             if vehicle.is_some() && robot_speed.is_some() {
                 return Err(
                     "--robot-speed does not go with --vehicle: the vehicle drives at its own speed"
@@ -594,22 +610,41 @@ fn run_experiment(command: Command) -> Result<(), String> {
             if !(robot_speed.is_finite() && robot_speed > 0.0) {
                 return Err(format!("--robot-speed must be > 0 m/s, got {robot_speed}"));
             }
-            if let Some(v) = &vehicle {
-                // A bad preset or seed count fails before the worlds are read.
-                crate::vehicle::apply_preset(v, &mut crate::params::Params::default())?;
-                if seeds == 0 {
-                    return Err("--seeds must be at least 1".into());
+            let run = match &vehicle {
+                Some(v) => {
+                    // A bad preset, seed count, planner or parameter fails before the worlds
+                    // are read.
+                    let mut check = crate::params::Params::default();
+                    crate::vehicle::apply_preset(v, &mut check)?;
+                    if seeds == 0 {
+                        return Err("--seeds must be at least 1".into());
+                    }
+                    let mut run = crate::experiments::barn::VehicleRun::new(v, seeds);
+                    if !planners.is_empty() {
+                        run.planners = planners
+                            .iter()
+                            .map(|p| parse_planner(p.trim()))
+                            .collect::<Result<_, _>>()?;
+                    }
+                    run.overrides = parse_overrides(&params).map_err(|e| e.to_string())?;
+                    let set: Vec<(&str, f64)> = run
+                        .overrides
+                        .iter()
+                        .map(|(n, v)| (n.as_str(), *v))
+                        .collect();
+                    check.set_many(&set).map_err(|e| e.to_string())?;
+                    Some(run)
                 }
-            }
+                None => None,
+            };
             let dir = dir.unwrap_or_else(crate::experiments::barn::default_dir);
             let list = crate::experiments::barn::load(&dir, worlds)?;
-            let (table, _) = match &vehicle {
-                Some(v) => {
+            let (table, _) = match &run {
+                Some(run) => {
                     let (t, trials) = crate::experiments::barn::run_vehicle(
                         &list,
                         &dir,
-                        v,
-                        seeds,
+                        run,
                         run_opts(common.jobs)?,
                     )?;
                     (t, trials.len())
@@ -650,6 +685,13 @@ pub fn load_scenario(path: &Path) -> Result<Scenario, String> {
 /// Apply `NAME=VALUE` overrides to a scenario's parameters.
 /// All are applied together and validated once, so their order does not matter.
 pub fn apply_params(scenario: &mut Scenario, overrides: &[String]) -> Result<(), Error> {
+    let values = parse_overrides(overrides)?;
+    let set: Vec<(&str, f64)> = values.iter().map(|(n, v)| (n.as_str(), *v)).collect();
+    scenario.params.set_many(&set)
+}
+
+/// `NAME=VALUE` overrides as names and numbers (not yet checked against the parameters).
+pub fn parse_overrides(overrides: &[String]) -> Result<Vec<(String, f64)>, Error> {
     let mut values = Vec::with_capacity(overrides.len());
     for text in overrides {
         let (name, value) = text
@@ -659,9 +701,9 @@ pub fn apply_params(scenario: &mut Scenario, overrides: &[String]) -> Result<(),
             .trim()
             .parse()
             .map_err(|_| Error::Invalid(format!("--param {name}: `{value}` is not a number")))?;
-        values.push((name.trim(), value));
+        values.push((name.trim().to_string(), value));
     }
-    scenario.params.set_many(&values)
+    Ok(values)
 }
 
 fn json_name<T: serde::Serialize>(v: &T) -> String {

@@ -580,6 +580,97 @@ fn the_barn_worlds_are_complete_and_apf_barn_reports_them() {
     }
 }
 
+/// Ours (issue 31): `apf barn --vehicle jackal` runs the planners through the Jackal's laser
+/// (both forms of the score, the vehicle's own time) and refuses what does not go with it.
+#[test]
+fn apf_barn_through_the_jackals_laser() {
+    for (args, says) in [
+        (
+            vec!["barn", "--vehicle", "roomba"],
+            "unknown vehicle `roomba`",
+        ),
+        (
+            vec!["barn", "--vehicle", "jackal", "--robot-speed", "1"],
+            "--robot-speed does not go with --vehicle",
+        ),
+        (
+            vec!["barn", "--vehicle", "jackal", "--seeds", "0"],
+            "--seeds must be at least 1",
+        ),
+        (vec!["barn", "--planners", "robust"], "go with --vehicle"),
+        (
+            vec!["barn", "--vehicle", "jackal", "--param", "lidar_fov=400"],
+            "lidar_fov",
+        ),
+        (
+            vec!["barn", "--vehicle", "jackal", "--planners", "dwa"],
+            "unknown planner",
+        ),
+    ] {
+        let out = apf(&args);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?} is refused: {err}");
+        assert!(
+            err.contains(says),
+            "{args:?}: the error says `{says}`: {err}"
+        );
+    }
+    let dir = apf::experiments::barn::default_dir();
+    if !apf::experiments::barn::present(&dir) {
+        eprintln!("SKIPPED: the BARN worlds are not at {}", dir.display());
+        return;
+    }
+    let out = apf(&[
+        "barn",
+        "--vehicle",
+        "jackal",
+        "--worlds",
+        "2",
+        "--seeds",
+        "1",
+        "--planners",
+        "robust,guided",
+        "--format",
+        "csv",
+    ]);
+    let csv = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "stderr: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let header = csv.lines().next().unwrap_or("");
+    assert!(
+        header.contains("score") && header.contains("score_2022"),
+        "both forms of the score: {header}"
+    );
+    for p in ["Robust APF (ours)", "Guided APF (ours)"] {
+        let row = csv
+            .lines()
+            .find(|l| l.starts_with("all,") && l.contains(p))
+            .unwrap_or_else(|| panic!("an `all` row for {p}:\n{csv}"));
+        let c: Vec<f64> = row
+            .split(',')
+            .skip(2)
+            .map(|x| x.parse().unwrap_or(f64::NAN))
+            .collect();
+        assert_eq!(c[0], 2.0, "two runs: {row}");
+        assert_eq!(
+            c[1], 100.0,
+            "{p} reaches worlds 0 and 1 through the laser: {row}"
+        );
+        assert!(
+            c[5] > 0.25 && c[5] <= 0.5,
+            "score since 2024 within (0.25, 0.5]: {row}"
+        );
+        assert!(
+            c[6] > 0.0 && c[6] <= 0.25,
+            "the 2022-23 score at most 0.25: {row}"
+        );
+    }
+}
+
 /// Ours (issue 16): `apf crowd` reports every planner per crowd size, and refuses bad sizes.
 #[test]
 fn apf_crowd_reports_the_circle_crossing_and_refuses_bad_sizes() {

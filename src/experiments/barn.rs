@@ -378,18 +378,56 @@ pub const VEHICLE_PLANNERS: [Planner; 4] = [
     Planner::Guided,
 ];
 
-/// Run `planner` on world `w` with vehicle preset `vehicle` ([`crate::vehicle::apply_preset`])
-/// and laser noise seed `seed`: the planner sees the world only through the preset's laser,
-/// and travel is the vehicle's own time.
+/// How the run through the laser is set up (`apf barn --vehicle`).
+#[derive(Debug, Clone)]
+pub struct VehicleRun {
+    /// The vehicle preset ([`crate::vehicle::apply_preset`]).
+    pub vehicle: String,
+    /// Laser noise seeds per world and planner: 0 to `seeds - 1`.
+    pub seeds: u64,
+    /// The planners (default [`VEHICLE_PLANNERS`]).
+    pub planners: Vec<Planner>,
+    /// Parameters set after the preset (e.g. `lidar_noise`), all together.
+    pub overrides: Vec<(String, f64)>,
+}
+
+impl VehicleRun {
+    /// The preset's run: every planner of [`VEHICLE_PLANNERS`], `seeds` seeds, no overrides.
+    #[must_use]
+    pub fn new(vehicle: &str, seeds: u64) -> Self {
+        Self {
+            vehicle: vehicle.to_string(),
+            seeds,
+            planners: VEHICLE_PLANNERS.to_vec(),
+            overrides: Vec::new(),
+        }
+    }
+
+    /// The parameters of world `w` for this run and `seed`.
+    pub fn params(&self, w: &World, seed: u64) -> Result<crate::params::Params, String> {
+        let mut p = w.scenario.params;
+        crate::vehicle::apply_preset(&self.vehicle, &mut p)?;
+        let set: Vec<(&str, f64)> = self
+            .overrides
+            .iter()
+            .map(|(n, v)| (n.as_str(), *v))
+            .chain(std::iter::once(("lidar_seed", seed as f64)))
+            .collect();
+        p.set_many(&set).map_err(|e| e.to_string())?;
+        Ok(p)
+    }
+}
+
+/// Run `planner` on world `w` as `run` says, with laser noise seed `seed`: the planner sees
+/// the world only through the preset's laser, and travel is the vehicle's own time.
 pub fn vehicle_trial(
     w: &World,
-    vehicle: &str,
+    run: &VehicleRun,
     planner: Planner,
     seed: u64,
 ) -> Result<Trial, String> {
     let mut s = w.scenario.clone();
-    crate::vehicle::apply_preset(vehicle, &mut s.params)?;
-    s.params.lidar_seed = seed;
+    s.params = run.params(w, seed)?;
     let ctx = Context::new(&s).map_err(|e| e.to_string())?;
     let r = ctx
         .run_toggles(planner.info().preset)
@@ -400,27 +438,30 @@ pub fn vehicle_trial(
 /// Every trial of the run through the laser: `[world][planner][seed]`.
 pub type VehicleTrials = Vec<Vec<Vec<Trial>>>;
 
-/// The experiment through the laser: table `barn_<vehicle>` (per split and planner over
-/// `seeds` noise seeds per world, beside the challenge's DWA on the test set) and every trial
-/// (`[world][planner][seed]`).
+/// The experiment through the laser: table `barn_<vehicle>` (per split and planner over the
+/// run's seeds per world, beside the challenge's DWA on the test set) and every trial.
 pub fn run_vehicle(
     worlds: &[World],
     dir: &Path,
-    vehicle: &str,
-    seeds: u64,
+    run: &VehicleRun,
     opts: RunOptions,
 ) -> Result<(Table, VehicleTrials), String> {
-    if seeds == 0 {
+    if run.seeds == 0 {
         return Err("--seeds must be at least 1".into());
     }
-    // Fail on a bad preset before any work.
-    crate::vehicle::apply_preset(vehicle, &mut crate::params::Params::default())?;
+    if run.planners.is_empty() {
+        return Err("--planners names no planner".into());
+    }
+    // Fail on a bad preset or override before any work.
+    if let Some(w) = worlds.first() {
+        run.params(w, 0)?;
+    }
     let trials: Vec<Result<Vec<Vec<Trial>>, String>> = run_all("barn", worlds, opts, |w| {
-        VEHICLE_PLANNERS
+        run.planners
             .iter()
             .map(|&p| {
-                (0..seeds)
-                    .map(|s| vehicle_trial(w, vehicle, p, s))
+                (0..run.seeds)
+                    .map(|s| vehicle_trial(w, run, p, s))
                     .collect()
             })
             .collect()
@@ -439,7 +480,7 @@ pub fn run_vehicle(
         if mine.is_empty() {
             continue;
         }
-        for (pi, p) in VEHICLE_PLANNERS.iter().enumerate() {
+        for (pi, p) in run.planners.iter().enumerate() {
             let ts: Vec<&Trial> = mine.iter().flat_map(|&i| trials[i][pi].iter()).collect();
             rows.push(summary_row(split, p.info().label, &ts));
         }
@@ -449,11 +490,25 @@ pub fn run_vehicle(
             }
         }
     }
+    let changed = if run.overrides.is_empty() {
+        String::new()
+    } else {
+        format!(
+            " with {}",
+            run.overrides
+                .iter()
+                .map(|(n, v)| format!("{n} = {v}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        )
+    };
     let table = Table {
-        name: format!("barn_{vehicle}"),
+        name: format!("barn_{}", run.vehicle),
         title: format!(
-            "Ours: the BARN benchmark through the robot's own laser ({} worlds x {seeds} noise seeds), the {vehicle} preset; strict success as the challenge counts it, travel at the vehicle's own speed and turn rate in a kinematic simulation; DWA: the challenge's published Gazebo runs (10 per test world)",
-            worlds.len()
+            "Ours: the BARN benchmark through the robot's own laser ({} worlds x {} noise seeds), the {} preset{changed}; strict success as the challenge counts it, travel at the vehicle's own speed and turn rate in a kinematic simulation; DWA: the challenge's published Gazebo runs (10 per test world)",
+            worlds.len(),
+            run.seeds,
+            run.vehicle
         ),
         columns: vec![
             col("split", "Worlds"),
