@@ -680,6 +680,7 @@ fn the_worlds_of_walls_meet_their_expectations_and_robust_and_the_yardstick_solv
     use apf::scenario::Expectation;
     let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/worlds");
     let mut count = 0;
+    let mut walls = 0;
     for entry in std::fs::read_dir(dir).expect("scenarios/worlds exists") {
         let path = entry.unwrap().path();
         if !path.extension().is_some_and(|e| e == "json") {
@@ -688,10 +689,9 @@ fn the_worlds_of_walls_meet_their_expectations_and_robust_and_the_yardstick_solv
         let name = path.display().to_string();
         let s = Scenario::from_json(&std::fs::read_to_string(&path).unwrap())
             .unwrap_or_else(|e| panic!("{name} must load: {e}"));
-        assert!(
-            s.obstacles.iter().any(|o| !o.is_disc()),
-            "{name}: a world of walls has shapes"
-        );
+        // The worlds of walls have shapes; a world of discs (the BARN gap of the lesson on
+        // seeing, issue 31) meets the same checks.
+        walls += usize::from(s.obstacles.iter().any(|o| !o.is_disc()));
         let checks = [
             (Planner::Traditional, s.expect.traditional),
             (Planner::Improved, s.expect.improved),
@@ -719,7 +719,7 @@ fn the_worlds_of_walls_meet_their_expectations_and_robust_and_the_yardstick_solv
         count += 1;
     }
     assert!(
-        count >= 5,
-        "expected the five worlds of walls, found {count}"
+        walls >= 5 && count > walls,
+        "expected the five worlds of walls and the BARN gap, found {walls} with shapes of {count}"
     );
 }

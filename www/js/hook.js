@@ -152,6 +152,13 @@ export function installHook(app) {
     // Ours (the vehicle): the obstacles as drawn now ({center, radius, velocity?}; a moving
     // scene shows them at the robot's moment) and that moment's time in seconds.
     drawnObstacles: () => (canvasState.lastFrame ? { t: canvasState.lastFrame.vehicle.t, obstacles: canvasState.lastFrame.scene.obstacles } : null),
+    // Ours (issue 31): the robot's occupancy grid as the "What the robot saw" layer draws it
+    // ({cell, occupied, free, unknown, discs}: cell counts and the confirmed discs), or null
+    // when the layer draws nothing (no laser grid, the layer off, or no plan on screen).
+    seen: () => {
+      const g = canvasState.lastFrame ? canvasState.lastFrame.seen : null;
+      return g ? { cell: g.cell, occupied: g.occupied.length / 2, free: g.free.length / 2, unknown: g.unknown.length / 2, discs: g.discs.length / 3 } : null;
+    },
     // The key's entries in words, as drawn under the map (and into Save PNG).
     key: () => (canvasState.lastFrame ? keyLabels(keyInfo(canvasState.lastFrame, heatOk())) : []),
     // Client x of path index i on the charts (for tests that hover like a user).
