@@ -105,7 +105,9 @@ pub struct Params {
     pub lidar_seed: u64,
     /// Ours: the LiDAR's field of view (degrees, centred on the vehicle's heading); 360 = all
     /// round (beam 0 along +x, as always). Below 360 the beams spread evenly from
-    /// `-fov/2` to `+fov/2` about the heading (the direction of the last step).
+    /// `-fov/2` to `+fov/2` about the heading (the direction of the last step). Like
+    /// `lidar_min_range` and `lidar_offset` it shapes the beams of either LiDAR (the
+    /// physical laser of `lidar_grid` > 0, or the fitted-disc LiDAR's on grown discs).
     pub lidar_fov: f64,
     /// Ours: the shortest range (m) the LiDAR reports; a return closer than this is dropped.
     pub lidar_min_range: f64,

@@ -183,3 +183,37 @@ fn robust_and_guided_find_a_barn_gap_through_the_laser() {
         }
     }
 }
+
+#[test]
+fn the_grid_is_refused_among_moving_obstacles_and_the_view_shapes_either_lidar() {
+    let mut s = open_scene(None);
+    s.velocities = vec![DVec2::new(0.3, 0.0)];
+    apply_preset("jackal", &mut s.params).unwrap();
+    let ctx = Context::new(&s).unwrap();
+    let err = ctx.run(Planner::Robust, None, 0).unwrap_err().to_string();
+    assert!(
+        err.contains("lidar_grid") && err.contains("stands still"),
+        "the error says the grid needs a still scene and what to do: {err}"
+    );
+    // The fitted-disc LiDAR (lidar_grid 0) with a narrower view: a disc right behind the start
+    // pushes the paper's planner when seen all round, not when the laser faces the goal.
+    let mut behind = open_scene(None);
+    behind.obstacles = vec![Obstacle::disc(DVec2::new(1.2, 5.6), 0.3)];
+    behind.params.sensor_range = 4.0;
+    behind.params.lidar_beams = 360;
+    let first = |s: &Scenario| {
+        let r = Context::new(s)
+            .unwrap()
+            .run(Planner::Traditional, None, 0)
+            .unwrap()
+            .result;
+        r.path[1]
+    };
+    let all_round = first(&behind);
+    behind.params.lidar_fov = 180.0;
+    let ahead = first(&behind);
+    assert!(
+        (all_round - ahead).length() > 1e-6,
+        "a 180-degree view must not see the disc behind: first steps {all_round} and {ahead}"
+    );
+}

@@ -691,6 +691,16 @@ impl Context {
         let clock = web_time::Instant::now();
         let p = &self.params;
         let motion = self.drive().motion();
+        if p.lidar_beams > 0 && p.lidar_grid > 0.0 && motion.moving() {
+            // The grid maps a world that stands still; among moving obstacles the scans feed
+            // the tracker, which reads the footprint-grown discs of `lidar_grid` 0.
+            return Err(Error::Invalid(
+                "robust and guided build an occupancy grid (lidar_grid > 0) only in a scene \
+                 that stands still; with moving obstacles set lidar_grid to 0 (the LiDAR then \
+                 feeds the tracker)"
+                    .into(),
+            ));
+        }
         let mut narrowed = *p;
         if toggles.sensing {
             narrowed.sensing_radius = p.sensing_radius.min(p.sensor_range);

@@ -182,7 +182,13 @@ impl Surroundings for Vehicle<'_> {
     fn sensed(&mut self, q: DVec2) -> &ObstacleSet {
         let p = self.params;
         if p.lidar_beams > 0 {
-            let hits = lidar_scan(q, self.truth.all(), p, self.step);
+            // A narrower view, a mount off the centre or a shortest range: the same beams as
+            // the physical laser's, on the footprint-grown discs of this mode.
+            let hits = if p.lidar_fov < 360.0 || p.lidar_offset != 0.0 || p.lidar_min_range > 0.0 {
+                laser_scan(q, self.facing, self.truth.all(), p, self.step).hits()
+            } else {
+                lidar_scan(q, self.truth.all(), p, self.step)
+            };
             let points: Vec<Obstacle> = hits.into_iter().map(|c| Obstacle::disc(c, 0.0)).collect();
             return self.view.insert(ObstacleSet::new(&points, p.rho0));
         }

@@ -597,7 +597,15 @@ impl World {
         }
         let now =
             crate::world::Motion::of(s).footprint_at(&s.obstacles, &s.bounds_rect(), t, &s.params);
-        let hits = crate::vehicle::lidar_scan(q, &now, &s.params, step as u64);
+        let p = &s.params;
+        let hits = if p.lidar_fov < 360.0 || p.lidar_offset != 0.0 || p.lidar_min_range > 0.0 {
+            let h = heading.unwrap_or_else(|| {
+                crate::planners::occupancy::facings(&[s.start], s.start_heading, s.goal)[0]
+            });
+            crate::world::laser_scan(q, h, &now, p, step as u64).hits()
+        } else {
+            crate::vehicle::lidar_scan(q, &now, p, step as u64)
+        };
         let flat: Vec<f64> = hits.iter().flat_map(|p| [p.x, p.y]).collect();
         Ok(Float64Array::from(flat.as_slice()))
     }

@@ -282,7 +282,7 @@ function vehicleView(ok, showRobot) {
   let rays = null;
   if (p.lidar_beams > 0 && range !== null) {
     // The physical laser (issue 31) faces where the robot last moved.
-    const facing = p.lidar_grid > 0 && ok ? facingAt(r.path, idx) : undefined;
+    const facing = ok ? facingAt(r.path, idx) : undefined;
     try { rays = model.world.lidarScan(at[0], at[1], t, idx, facing); } catch { rays = null; }
   }
   return { scene, moving, t, at, radius: p.robot_radius ?? 0, range, rays, heading: p.min_turn_radius > 0 ? model.scene.start_heading ?? null : null };
