@@ -208,3 +208,47 @@ fn robust_and_guided_drive_on_tracks_among_moving_discs() {
         }
     }
 }
+
+/// Ours (issue 31): the page's picture of the tracks (`tracking::replay`) follows the moving
+/// discs of a run: at the run's middle every disc within 3 m of the robot and in plain view
+/// has a track within 0.3 m of where it really is.
+#[cfg(not(target_family = "wasm"))]
+#[test]
+fn the_replayed_tracks_follow_the_moving_discs() {
+    use apf::experiments::crowd::crowd_scenario;
+    use apf::planners::{tracking::replay, Context, Planner};
+    let mut s = crowd_scenario(5, 5100);
+    s.params.sensor_range = 4.0;
+    s.params.lidar_beams = 360;
+    s.params.lidar_seed = 5100;
+    let r = Context::new(&s)
+        .unwrap()
+        .run(Planner::Robust, None, 0)
+        .unwrap()
+        .result;
+    let mid = r.path.len() / 2;
+    let (tracks, _) = replay(&s, &r.path, &r.times, mid);
+    assert!(!tracks.is_empty(), "a crowd of 5 has tracks at the middle of the run");
+    let t = r.times[mid];
+    let now = apf::world::Motion::of(&s).discs_at(&s.obstacles, &s.bounds_rect(), t);
+    let q = r.path[mid];
+    for o in now.iter().filter(|o| (o.center - q).length() < 3.0) {
+        // In plain view: no other disc between the robot and this one.
+        let hidden = now.iter().any(|b| {
+            !std::ptr::eq(b, o)
+                && apf::geometry::segment_circle_entry(q, o.center, b).is_some()
+        });
+        if hidden {
+            continue;
+        }
+        let best = tracks
+            .iter()
+            .map(|k| (k.center - o.center).length())
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            best < 0.3,
+            "a disc at {} (t = {t:.2} s) has no track within 0.3 m (nearest {best:.3} m)",
+            o.center
+        );
+    }
+}

@@ -428,3 +428,39 @@ impl Tracker {
             .collect()
     }
 }
+
+/// The tracks a vehicle's LiDAR keeps along `path` (point `k` at `times[k]`) up to point
+/// `upto`, replayed scan by scan as the time-aware planner takes them (the fitted-disc LiDAR
+/// on the footprint-grown discs where they are at each moment, noise stream `k`): what the
+/// robot believes moves around it there (the page draws them with their velocities). A
+/// decision the planner takes twice at one point is replayed once, so the picture may differ
+/// from the planner's own in that detail.
+#[must_use]
+pub fn replay(
+    s: &crate::scenario::Scenario,
+    path: &[DVec2],
+    times: &[f64],
+    upto: usize,
+) -> (Vec<Seen>, Vec<Obstacle>) {
+    let p = &s.params;
+    let mut tracker = Tracker::new();
+    if p.lidar_beams == 0 || path.is_empty() {
+        return (Vec::new(), Vec::new());
+    }
+    let bounds = s.bounds_rect();
+    let motion = crate::world::Motion::of(s);
+    let last = upto.min(path.len() - 1);
+    let heads = super::occupancy::facings(&path[..=last], s.start_heading, s.goal);
+    let mut t = 0.0;
+    for k in 0..=last {
+        t = times.get(k).copied().unwrap_or(t);
+        let now = motion.footprint_at(&s.obstacles, &bounds, t, p);
+        let hits = if p.lidar_fov < 360.0 || p.lidar_offset != 0.0 || p.lidar_min_range > 0.0 {
+            crate::world::laser_scan(path[k], heads[k], &now, p, k as u64).hits()
+        } else {
+            crate::world::lidar_scan(path[k], &now, p, k as u64)
+        };
+        tracker.update(path[k], t, &hits, p);
+    }
+    (tracker.seen(t, p), tracker.still().to_vec())
+}

@@ -682,6 +682,72 @@ impl World {
         to_js(&out)
     }
 
+    /// Ours (issue 31): what the robot's LiDAR tracker believes at path point `upto` of a run
+    /// among moving obstacles (`path` `[x0, y0, ...]` and `times` of a plan; the fitted-disc
+    /// LiDAR, `lidar_grid` 0), replayed scan by scan: `{tracks, still}`, `tracks`
+    /// `[x, y, vx, vy, r, known, ...]` (each track's estimated disc, grown by the footprint as
+    /// the scan sees it, its velocity in m/s, and 1 once its velocity is trusted), `still`
+    /// `[x, y, r, ...]` the discs it has settled as standing still. Empty without a LiDAR.
+    #[wasm_bindgen(js_name = seenTracks)]
+    pub fn seen_tracks(
+        &self,
+        path: &[f64],
+        times: Vec<f64>,
+        upto: usize,
+    ) -> Result<JsValue, JsError> {
+        if path.len() % 2 != 0 || path.is_empty() {
+            return Err(JsError::new(&format!(
+                "seenTracks: the path must be [x0, y0, x1, y1, ...], got {} numbers",
+                path.len()
+            )));
+        }
+        if path.len() / 2 > self.scenario.params.max_iterations + 1 {
+            return Err(JsError::new(&format!(
+                "seenTracks: a path of {} points is longer than any plan (max_iterations + 1 = {})",
+                path.len() / 2,
+                self.scenario.params.max_iterations + 1
+            )));
+        }
+        if let Some(k) = path.iter().position(|v| !v.is_finite()) {
+            return Err(JsError::new(&format!(
+                "seenTracks: path[{k}] = {} is not a finite number",
+                path[k]
+            )));
+        }
+        if let Some(k) = times.iter().position(|v| !v.is_finite() || *v < 0.0) {
+            return Err(JsError::new(&format!(
+                "seenTracks: times[{k}] = {} is not a time >= 0",
+                times[k]
+            )));
+        }
+        let pts: Vec<DVec2> = path.chunks(2).map(|c| DVec2::new(c[0], c[1])).collect();
+        let (tracks, still) = crate::planners::tracking::replay(&self.scenario, &pts, &times, upto);
+        #[derive(serde::Serialize)]
+        struct Tracks {
+            tracks: Vec<f64>,
+            still: Vec<f64>,
+        }
+        to_js(&Tracks {
+            tracks: tracks
+                .iter()
+                .flat_map(|t| {
+                    [
+                        t.center.x,
+                        t.center.y,
+                        t.velocity.x,
+                        t.velocity.y,
+                        t.radius,
+                        f64::from(u8::from(t.known)),
+                    ]
+                })
+                .collect(),
+            still: still
+                .iter()
+                .flat_map(|o| [o.center.x, o.center.y, o.radius])
+                .collect(),
+        })
+    }
+
     /// Ours (issue 31): the scene's parameters with vehicle preset `name` applied (`jackal`),
     /// for `setParams`; throws naming the presets for an unknown name.
     #[wasm_bindgen(js_name = vehicleParams)]

@@ -80,3 +80,32 @@ test('a refused laser parameter says why and keeps the last good value', async (
   assert.deepEqual(errors.filter((e) => !/lidar_fov/.test(e)), [], 'no page errors');
   await page.close();
 });
+
+test('among moving obstacles the LiDAR\'s tracks are drawn with their velocities; the grid is refused with its reason', async () => {
+  const { page, errors } = await session.openPage();
+  const s7 = JSON.parse(readFileSync(new URL('../../scenarios/s7_crossing.json', import.meta.url), 'utf8'));
+  await page.evaluate((s) => window.playground.loadScenario(s), s7);
+  await page.evaluate(() => window.playground.setPlanner('robust'));
+  await page.evaluate(() => window.playground.setParam('sensor_range', 4));
+  await page.evaluate(() => window.playground.setParam('lidar_beams', 360));
+  await settle(page);
+  const s = await state(page);
+  assert.ok(s.result && s.result.path.length > 20, 'robust plans through the LiDAR among the moving discs');
+  const mid = Math.floor(s.result.path.length / 2);
+  await page.locator('#play').click();
+  await page.waitForFunction((k) => window.playground.playback().index >= k, mid, { timeout: 20000 });
+  await page.locator('#play').click();
+  const tracks = await page.evaluate(() => window.playground.tracks());
+  assert.ok(tracks && tracks.length >= 1, `the tracker's tracks are drawn: ${JSON.stringify(tracks)}`);
+  assert.ok(tracks.some((t) => t.known && Math.hypot(...t.velocity) > 0.2),
+    `a crossing disc's velocity is known (0.6 m/s): ${JSON.stringify(tracks)}`);
+  const key = await page.evaluate(() => window.playground.key());
+  assert.ok(key.some((k) => /tracked by the LiDAR/.test(k)), `the key names the tracks: ${key.join(' | ')}`);
+  // The grid maps still worlds only: Seen on a moving scene says so instead of planning.
+  await page.locator('#vehicle').selectOption('jackal');
+  await settle(page);
+  const text = await page.locator('body').innerText();
+  assert.match(text, /lidar_grid/, 'the page says why robust does not plan with the grid here');
+  assert.deepEqual(errors.filter((e) => !/lidar_grid/.test(e)), [], 'no page errors');
+  await page.close();
+});

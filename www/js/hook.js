@@ -159,6 +159,15 @@ export function installHook(app) {
       const g = canvasState.lastFrame ? canvasState.lastFrame.seen : null;
       return g ? { cell: g.cell, occupied: g.occupied.length / 2, free: g.free.length / 2, unknown: g.unknown.length / 2, discs: g.discs.length / 3 } : null;
     },
+    // Ours (issue 31): the LiDAR tracker's tracks as drawn at the robot's moment
+    // ([{center, velocity, radius, known}]), or null when none are drawn.
+    tracks: () => {
+      const v = canvasState.lastFrame ? canvasState.lastFrame.vehicle : null;
+      if (!v || !v.tracks) return null;
+      const tr = v.tracks.tracks; const out = [];
+      for (let i = 0; i + 5 < tr.length; i += 6) out.push({ center: [tr[i], tr[i + 1]], velocity: [tr[i + 2], tr[i + 3]], radius: tr[i + 4], known: tr[i + 5] > 0 });
+      return out;
+    },
     // The key's entries in words, as drawn under the map (and into Save PNG).
     key: () => (canvasState.lastFrame ? keyLabels(keyInfo(canvasState.lastFrame, heatOk())) : []),
     // Client x of path index i on the charts (for tests that hover like a user).

@@ -73,6 +73,8 @@ function keyItems(info) {
     if (v.radius > 0) items.push([sw((c, x, y) => { c.strokeStyle = '#111'; c.setLineDash([3, 2]); c.beginPath(); c.arc(x + 11, y, 7, 0, 7); c.stroke(); }), `vehicle, to scale (robot_radius ${v.radius} m)`]);
     if (v.range !== null) items.push([sw((c, x, y) => { c.strokeStyle = 'rgba(31,111,235,0.8)'; c.setLineDash([4, 3]); c.beginPath(); c.arc(x + 11, y, 8, 0, 7); c.stroke(); }), `sensor range ${v.range} m`]);
     if (v.rays && v.rays.length) items.push([sw((c, x, y) => { c.fillStyle = '#e07a00'; c.beginPath(); c.arc(x + 11, y, 3, 0, 7); c.fill(); }), `LiDAR hits (${v.rays.length / 2} of ${f.params.lidar_beams} beams)`]);
+    if (v.tracks && v.tracks.tracks.length) items.push([sw((c, x, y) => { c.strokeStyle = 'rgba(200,90,0,0.95)'; c.setLineDash([4, 2]); c.beginPath(); c.arc(x + 7, y, 6, 0, 7); c.stroke(); c.setLineDash([]); arrow(c, x + 7, y, 12, 0, 'rgba(200,90,0,0.95)', 2); }),
+      `tracked by the LiDAR (${v.tracks.tracks.length / 6}): the disc it estimates and its velocity (1 s; grey until trusted)`]);
     if (f.params.min_turn_radius > 0) items.push([sw((c, x, y) => arrow(c, x + 2, y, 18, 0, '#067647', 2.5)), `start heading (turning radius ${f.params.min_turn_radius} m)`]);
   }
   if (f.mark) items.push([sw((c, x, y) => { c.strokeStyle = '#111'; c.lineWidth = 2.5; c.setLineDash([4, 3]); c.beginPath(); c.arc(x + 11, y, 7, 0, 7); c.stroke(); }), 'lesson: the spot to drag to']);

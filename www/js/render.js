@@ -247,6 +247,8 @@ function facingAt(path, idx) {
   return s.start_heading ?? Math.atan2(s.goal[1] - s.start[1], s.goal[0] - s.start[0]);
 }
 
+let tracksCache = { key: null, value: null };
+
 // Ours (issue 31): the occupancy grid the robot's laser built over the whole run, replayed
 // from its path by the model World, once per result.
 let seenCache = { version: null, map: null };
@@ -285,7 +287,19 @@ function vehicleView(ok, showRobot) {
     const facing = ok ? facingAt(r.path, idx) : undefined;
     try { rays = model.world.lidarScan(at[0], at[1], t, idx, facing); } catch { rays = null; }
   }
-  return { scene, moving, t, at, radius: p.robot_radius ?? 0, range, rays, heading: p.min_turn_radius > 0 ? model.scene.start_heading ?? null : null };
+  // Ours (issue 31): among moving obstacles the LiDAR feeds a tracker; what it believes at
+  // the robot's moment (replayed by the model World, once per result and step).
+  let tracks = null;
+  if (ok && moving && p.lidar_beams > 0 && !(p.lidar_grid > 0) && range !== null && ui.layers.seen) {
+    const key = `${results.resultVersion}|${idx}`;
+    if (tracksCache.key !== key) {
+      let value = null;
+      try { value = model.world.seenTracks(r.path, Float64Array.from(r.times ?? []), idx); } catch { value = null; }
+      tracksCache = { key, value };
+    }
+    tracks = tracksCache.value;
+  }
+  return { scene, moving, t, at, radius: p.robot_radius ?? 0, range, rays, tracks, heading: p.min_turn_radius > 0 ? model.scene.start_heading ?? null : null };
 }
 
 // The key under the map: every symbol on the canvas, the step-size bins of this run, the

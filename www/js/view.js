@@ -640,6 +640,22 @@ export function draw(ctx, view, s) {
       ctx.fill();
       ctx.restore();
     }
+    // Ours (issue 31): the tracks the LiDAR keeps (dashed: the disc it estimates, grown by
+    // the footprint as the scan sees it; the arrow: its velocity, 1 s of motion; grey until
+    // the velocity is trusted).
+    if (v.tracks && v.tracks.tracks.length) {
+      const tr = v.tracks.tracks;
+      ctx.save();
+      ctx.setLineDash([5, 3]); ctx.lineWidth = 1.5;
+      for (let i = 0; i + 5 < tr.length; i += 6) {
+        const [cx, cy] = view.toPx([tr[i], tr[i + 1]]);
+        const known = tr[i + 5] > 0;
+        ctx.strokeStyle = known ? 'rgba(200,90,0,0.95)' : 'rgba(120,120,120,0.9)';
+        ctx.beginPath(); ctx.arc(cx, cy, tr[i + 4] * view.scale, 0, 2 * Math.PI); ctx.stroke();
+        if (known && (tr[i + 2] || tr[i + 3])) arrow(ctx, cx, cy, tr[i + 2] * view.scale, -tr[i + 3] * view.scale, 'rgba(200,90,0,0.95)', 2);
+      }
+      ctx.restore();
+    }
     if (v.radius > 0) {
       ctx.save();
       ctx.fillStyle = 'rgba(255,255,255,0.35)'; ctx.strokeStyle = '#111'; ctx.lineWidth = 1.5; ctx.setLineDash([3, 2]);
