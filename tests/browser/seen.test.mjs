@@ -4,7 +4,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
-import { startSession, settle } from './harness.mjs';
+import { startSession, settle, artifacts } from './harness.mjs';
 
 let session;
 before(async () => { session = await startSession(); });
@@ -37,6 +37,7 @@ test('Seen plans through the Jackal\'s laser and shows the grid it built; Told g
     `occupied cells along the cylinders, free ones where the beams passed: ${JSON.stringify(seen)}`);
   const key = await page.evaluate(() => window.playground.key());
   assert.ok(key.some((k) => /what the robot saw/.test(k)), `the key names the grid: ${key.join(' | ')}`);
+  await page.locator('#scene').screenshot({ path: `${artifacts}/seen-barn-gap.png` });
 
   // At the robot the laser sees only ahead: fewer hits than beams, from where it faces.
   await page.locator('#play').click();

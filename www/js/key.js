@@ -36,7 +36,7 @@ function keyItems(info) {
       `configuration space: each obstacle grown by ${parts.join(' and ')}; the vehicle's centre stays outside`]);
   }
   if (L.seen && f.seen) {
-    items.push([sw((c, x, y) => { c.fillStyle = 'rgba(110,110,110,0.5)'; c.fillRect(x + 2, y - 6, 6, 12); c.fillStyle = '#fff'; c.strokeStyle = '#999'; c.fillRect(x + 8, y - 6, 6, 12); c.strokeRect(x + 8, y - 6, 6, 12); c.fillStyle = '#111'; c.fillRect(x + 14, y - 6, 6, 12); }),
+    items.push([sw((c, x, y) => { c.fillStyle = 'rgba(80,80,80,0.55)'; c.fillRect(x + 2, y - 6, 6, 12); c.fillStyle = '#fff'; c.strokeStyle = '#999'; c.fillRect(x + 8, y - 6, 6, 12); c.strokeRect(x + 8, y - 6, 6, 12); c.fillStyle = '#111'; c.fillRect(x + 14, y - 6, 6, 12); }),
       `what the robot saw (its occupancy grid, ${f.seen.cell} m cells): grey unknown, white free, black occupied`]);
   }
   if (f.selected) items.push([sw((c, x, y) => { c.strokeStyle = '#ffb000'; c.lineWidth = 3; c.beginPath(); c.arc(x + 11, y, 7, 0, 7); c.stroke(); }), 'selected (Esc deselects)']);

@@ -398,7 +398,7 @@ export function draw(ctx, view, s) {
     const [bx, by] = view.toPx([x1, y0]);
     const side = g.cell * view.scale;
     ctx.save();
-    ctx.fillStyle = 'rgba(110,110,110,0.35)';
+    ctx.fillStyle = 'rgba(80,80,80,0.55)';
     ctx.fillRect(ax, ay, bx - ax, by - ay);
     const cells = (list, style) => {
       ctx.fillStyle = style;
@@ -409,7 +409,7 @@ export function draw(ctx, view, s) {
       }
       ctx.fill();
     };
-    cells(g.free, 'rgba(255,255,255,0.75)');
+    cells(g.free, 'rgba(255,255,255,0.8)');
     cells(g.occupied, 'rgba(0,0,0,0.85)');
     ctx.restore();
   }
