@@ -2,6 +2,9 @@
 //! cast, the grid's update against a brute-force reference, the discs it gives the planners,
 //! and a BARN gap that noise must not close.
 
+#[cfg(target_family = "wasm")]
+use wasm_bindgen_test::wasm_bindgen_test as test;
+
 use std::collections::{HashMap, HashSet};
 
 use apf::geometry::Obstacle;
