@@ -228,15 +228,17 @@ fn the_replayed_tracks_follow_the_moving_discs() {
         .result;
     let mid = r.path.len() / 2;
     let (tracks, _) = replay(&s, &r.path, &r.times, mid);
-    assert!(!tracks.is_empty(), "a crowd of 5 has tracks at the middle of the run");
+    assert!(
+        !tracks.is_empty(),
+        "a crowd of 5 has tracks at the middle of the run"
+    );
     let t = r.times[mid];
     let now = apf::world::Motion::of(&s).discs_at(&s.obstacles, &s.bounds_rect(), t);
     let q = r.path[mid];
     for o in now.iter().filter(|o| (o.center - q).length() < 3.0) {
         // In plain view: no other disc between the robot and this one.
         let hidden = now.iter().any(|b| {
-            !std::ptr::eq(b, o)
-                && apf::geometry::segment_circle_entry(q, o.center, b).is_some()
+            !std::ptr::eq(b, o) && apf::geometry::segment_circle_entry(q, o.center, b).is_some()
         });
         if hidden {
             continue;
