@@ -251,48 +251,14 @@ pub fn run(
         PLANNERS.iter().map(|&p| trial(w, p, robot_speed)).collect()
     });
     let trials: Vec<Vec<Trial>> = trials.into_iter().collect::<Result<_, _>>()?;
-    let mut rows = Vec::new();
-    let splits: [(&str, Split); 3] = [
-        ("test (index % 6 = 0)", |e| e.test),
-        ("training", |e| !e.test),
-        ("all", |_| true),
-    ];
-    for (split, keep) in splits {
-        let mine: Vec<usize> = (0..worlds.len())
-            .filter(|&i| keep(&worlds[i].entry))
-            .collect();
-        if mine.is_empty() {
-            continue;
-        }
-        for (pi, p) in PLANNERS.iter().enumerate() {
-            let ts: Vec<&Trial> = mine.iter().map(|&i| &trials[i][pi]).collect();
-            let n = ts.len() as f64;
-            let pct = |v: Verdict| 100.0 * ts.iter().filter(|t| t.verdict == v).count() as f64 / n;
-            let mut travel: Vec<f64> = ts
-                .iter()
-                .filter(|t| t.verdict == Verdict::Success)
-                .map(|t| t.travel)
-                .collect();
-            travel.sort_by(f64::total_cmp);
-            rows.push(vec![
-                Cell::text(split),
-                Cell::text(p.info().label),
-                Cell::Num(n, 0),
-                Cell::Num(pct(Verdict::Success), 1),
-                Cell::Num(pct(Verdict::Collision), 1),
-                Cell::Num(pct(Verdict::LeftMap), 1),
-                Cell::Num(pct(Verdict::Timeout), 1),
-                Cell::Num(ts.iter().map(|t| t.score).sum::<f64>() / n, 4),
-                crate::sweep::quantile(&travel, 0.5).map_or(Cell::Missing, |v| Cell::Num(v, 1)),
-                Cell::Num(ts.iter().map(|t| t.ms).sum::<f64>() / n, 1),
-            ]);
-        }
-        if split.starts_with("test") {
-            if let Some(row) = dwa_row(dir, worlds)? {
-                rows.push(row);
-            }
-        }
-    }
+    let labels: Vec<&str> = PLANNERS.iter().map(|p| p.info().label).collect();
+    let rows = split_rows(
+        worlds,
+        &labels,
+        |w, p| vec![&trials[w][p]],
+        false,
+        dwa_row(dir, worlds, false)?,
+    );
     let table = Table {
         name: "barn".into(),
         title: format!(
@@ -321,7 +287,7 @@ type Split = fn(&WorldEntry) -> bool;
 
 /// The challenge's DWA baseline on the test worlds (`dir/dwa.json`), scored like ours: the
 /// mean over worlds of each world's mean score (the challenge's `report_test.py`).
-fn dwa_row(dir: &Path, worlds: &[World]) -> Result<Option<Vec<Cell>>, String> {
+fn dwa_row(dir: &Path, worlds: &[World], with_2022: bool) -> Result<Option<Vec<Cell>>, String> {
     let Ok(text) = std::fs::read_to_string(dir.join("dwa.json")) else {
         return Ok(None);
     };
@@ -343,19 +309,22 @@ fn dwa_row(dir: &Path, worlds: &[World]) -> Result<Option<Vec<Cell>>, String> {
     }
     let n = runs.len() as f64;
     let pct = |f: &dyn Fn(&DwaRun) -> bool| 100.0 * runs.iter().filter(|r| f(r)).count() as f64 / n;
-    let mut per_world: std::collections::BTreeMap<usize, Vec<f64>> = Default::default();
-    for r in &runs {
-        let s = score(r.success, r.time, reference(r.world).unwrap_or(1.0));
-        per_world.entry(r.world).or_default().push(s);
-    }
-    let score = per_world
-        .values()
-        .map(|v| v.iter().sum::<f64>() / v.len() as f64)
-        .sum::<f64>()
-        / per_world.len() as f64;
+    // The mean over worlds of each world's mean score (the challenge's `report_test.py`).
+    let mean_score = |form: fn(bool, f64, f64) -> f64| {
+        let mut per_world: std::collections::BTreeMap<usize, Vec<f64>> = Default::default();
+        for r in &runs {
+            let s = form(r.success, r.time, reference(r.world).unwrap_or(1.0));
+            per_world.entry(r.world).or_default().push(s);
+        }
+        per_world
+            .values()
+            .map(|v| v.iter().sum::<f64>() / v.len() as f64)
+            .sum::<f64>()
+            / per_world.len() as f64
+    };
     let mut travel: Vec<f64> = runs.iter().filter(|r| r.success).map(|r| r.time).collect();
     travel.sort_by(f64::total_cmp);
-    Ok(Some(vec![
+    let mut row = vec![
         Cell::text("test (index % 6 = 0)"),
         Cell::text("DWA (the challenge's baseline, Gazebo; published)"),
         Cell::Num(n, 0),
@@ -363,10 +332,14 @@ fn dwa_row(dir: &Path, worlds: &[World]) -> Result<Option<Vec<Cell>>, String> {
         Cell::Num(pct(&|r| r.collision), 1),
         Cell::Missing,
         Cell::Num(pct(&|r| r.timeout), 1),
-        Cell::Num(score, 4),
-        crate::sweep::quantile(&travel, 0.5).map_or(Cell::Missing, |v| Cell::Num(v, 1)),
-        Cell::Missing,
-    ]))
+        Cell::Num(mean_score(score), 4),
+    ];
+    if with_2022 {
+        row.push(Cell::Num(mean_score(score_2022), 4));
+    }
+    row.push(crate::sweep::quantile(&travel, 0.5).map_or(Cell::Missing, |v| Cell::Num(v, 1)));
+    row.push(Cell::Missing);
+    Ok(Some(row))
 }
 
 /// Planners of the run through the laser (`apf barn --vehicle`): RRT and `shortest` are
@@ -467,29 +440,14 @@ pub fn run_vehicle(
             .collect()
     });
     let trials: VehicleTrials = trials.into_iter().collect::<Result<_, _>>()?;
-    let mut rows = Vec::new();
-    let splits: [(&str, Split); 3] = [
-        ("test (index % 6 = 0)", |e| e.test),
-        ("training", |e| !e.test),
-        ("all", |_| true),
-    ];
-    for (split, keep) in splits {
-        let mine: Vec<usize> = (0..worlds.len())
-            .filter(|&i| keep(&worlds[i].entry))
-            .collect();
-        if mine.is_empty() {
-            continue;
-        }
-        for (pi, p) in run.planners.iter().enumerate() {
-            let ts: Vec<&Trial> = mine.iter().flat_map(|&i| trials[i][pi].iter()).collect();
-            rows.push(summary_row(split, p.info().label, &ts));
-        }
-        if split.starts_with("test") {
-            if let Some(row) = dwa_vehicle_row(dir, worlds)? {
-                rows.push(row);
-            }
-        }
-    }
+    let labels: Vec<&str> = run.planners.iter().map(|p| p.info().label).collect();
+    let rows = split_rows(
+        worlds,
+        &labels,
+        |w, p| trials[w][p].iter().collect(),
+        true,
+        dwa_row(dir, worlds, true)?,
+    );
     let changed = if run.overrides.is_empty() {
         String::new()
     } else {
@@ -528,8 +486,45 @@ pub fn run_vehicle(
     Ok((table, trials))
 }
 
-/// One row of the table through the laser: the split, the planner, its trials.
-fn summary_row(split: &str, label: &str, ts: &[&Trial]) -> Vec<Cell> {
+/// The rows of a BARN table: for the test set, the training set and all worlds, one row per
+/// planner (`labels[p]`) over its trials (`trials_of(world, planner)`), and after the test
+/// rows the challenge's DWA row when there is one. `with_2022` adds the 2022-23 score.
+fn split_rows<'a>(
+    worlds: &[World],
+    labels: &[&str],
+    trials_of: impl Fn(usize, usize) -> Vec<&'a Trial>,
+    with_2022: bool,
+    dwa: Option<Vec<Cell>>,
+) -> Vec<Vec<Cell>> {
+    let mut rows = Vec::new();
+    let splits: [(&str, Split); 3] = [
+        ("test (index % 6 = 0)", |e| e.test),
+        ("training", |e| !e.test),
+        ("all", |_| true),
+    ];
+    for (split, keep) in splits {
+        let mine: Vec<usize> = (0..worlds.len())
+            .filter(|&i| keep(&worlds[i].entry))
+            .collect();
+        if mine.is_empty() {
+            continue;
+        }
+        for (pi, label) in labels.iter().enumerate() {
+            let ts: Vec<&Trial> = mine.iter().flat_map(|&i| trials_of(i, pi)).collect();
+            rows.push(summary_row(split, label, &ts, with_2022));
+        }
+        if split.starts_with("test") {
+            if let Some(row) = &dwa {
+                rows.push(row.clone());
+            }
+        }
+    }
+    rows
+}
+
+/// One row of a BARN table: the split, the planner, the verdicts of its trials, the score
+/// (and its 2022-23 form with `with_2022`), the median travel and the planning time.
+fn summary_row(split: &str, label: &str, ts: &[&Trial], with_2022: bool) -> Vec<Cell> {
     let n = ts.len() as f64;
     let pct = |v: Verdict| 100.0 * ts.iter().filter(|t| t.verdict == v).count() as f64 / n;
     let mut travel: Vec<f64> = ts
@@ -538,7 +533,7 @@ fn summary_row(split: &str, label: &str, ts: &[&Trial]) -> Vec<Cell> {
         .map(|t| t.travel)
         .collect();
     travel.sort_by(f64::total_cmp);
-    vec![
+    let mut row = vec![
         Cell::text(split),
         Cell::text(label),
         Cell::Num(n, 0),
@@ -547,41 +542,14 @@ fn summary_row(split: &str, label: &str, ts: &[&Trial]) -> Vec<Cell> {
         Cell::Num(pct(Verdict::LeftMap), 1),
         Cell::Num(pct(Verdict::Timeout), 1),
         Cell::Num(ts.iter().map(|t| t.score).sum::<f64>() / n, 4),
-        Cell::Num(ts.iter().map(|t| t.score_2022).sum::<f64>() / n, 4),
-        crate::sweep::quantile(&travel, 0.5).map_or(Cell::Missing, |v| Cell::Num(v, 1)),
-        Cell::Num(ts.iter().map(|t| t.ms).sum::<f64>() / n, 1),
-    ]
-}
-
-/// The challenge's DWA runs on the test worlds with both forms of the score.
-fn dwa_vehicle_row(dir: &Path, worlds: &[World]) -> Result<Option<Vec<Cell>>, String> {
-    let Some(mut row) = dwa_row(dir, worlds)? else {
-        return Ok(None);
-    };
-    let text = std::fs::read_to_string(dir.join("dwa.json"))
-        .map_err(|e| format!("{}/dwa.json: {e}", dir.display()))?;
-    let dwa: Dwa =
-        serde_json::from_str(&text).map_err(|e| format!("{}/dwa.json: {e}", dir.display()))?;
-    let reference = |w: usize| {
-        worlds
-            .iter()
-            .find(|x| x.entry.world == w)
-            .map(|x| x.entry.reference_length)
-    };
-    let mut per_world: std::collections::BTreeMap<usize, Vec<f64>> = Default::default();
-    for r in &dwa.runs {
-        if let Some(len) = reference(r.world) {
-            per_world
-                .entry(r.world)
-                .or_default()
-                .push(score_2022(r.success, r.time, len));
-        }
+    ];
+    if with_2022 {
+        row.push(Cell::Num(
+            ts.iter().map(|t| t.score_2022).sum::<f64>() / n,
+            4,
+        ));
     }
-    let s2022 = per_world
-        .values()
-        .map(|v| v.iter().sum::<f64>() / v.len() as f64)
-        .sum::<f64>()
-        / per_world.len().max(1) as f64;
-    row.insert(8, Cell::Num(s2022, 4));
-    Ok(Some(row))
+    row.push(crate::sweep::quantile(&travel, 0.5).map_or(Cell::Missing, |v| Cell::Num(v, 1)));
+    row.push(Cell::Num(ts.iter().map(|t| t.ms).sum::<f64>() / n, 1));
+    row
 }

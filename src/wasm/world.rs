@@ -165,6 +165,38 @@ impl World {
         })
     }
 
+    /// A plan's path `[x0, y0, ...]` and its `times` as handed back by JavaScript, checked
+    /// (`what` names the call in the errors): pairs of finite numbers, no longer than any plan,
+    /// times finite and >= 0.
+    fn plan_path(&self, what: &str, path: &[f64], times: &[f64]) -> Result<Vec<DVec2>, JsError> {
+        if path.len() % 2 != 0 {
+            return Err(JsError::new(&format!(
+                "{what}: the path must be [x0, y0, x1, y1, ...], got {} numbers",
+                path.len()
+            )));
+        }
+        let most = self.scenario.params.max_iterations + 1;
+        if path.len() / 2 > most {
+            return Err(JsError::new(&format!(
+                "{what}: a path of {} points is longer than any plan (max_iterations + 1 = {most})",
+                path.len() / 2
+            )));
+        }
+        if let Some(k) = path.iter().position(|v| !v.is_finite()) {
+            return Err(JsError::new(&format!(
+                "{what}: path[{k}] = {} is not a finite number",
+                path[k]
+            )));
+        }
+        if let Some(k) = times.iter().position(|v| !v.is_finite() || *v < 0.0) {
+            return Err(JsError::new(&format!(
+                "{what}: times[{k}] = {} is not a time >= 0",
+                times[k]
+            )));
+        }
+        Ok(path.chunks(2).map(|c| DVec2::new(c[0], c[1])).collect())
+    }
+
     fn check_index(&self, index: usize) -> Result<(), Error> {
         let len = self.scenario.obstacles.len();
         if index >= len {
@@ -620,33 +652,8 @@ impl World {
     /// (before the footprint). Empty without a LiDAR; throws on an odd or non-finite path.
     #[wasm_bindgen(js_name = seenMap)]
     pub fn seen_map(&self, path: &[f64], times: Option<Vec<f64>>) -> Result<JsValue, JsError> {
-        if path.len() % 2 != 0 {
-            return Err(JsError::new(&format!(
-                "seenMap: the path must be [x0, y0, x1, y1, ...], got {} numbers",
-                path.len()
-            )));
-        }
-        if path.len() / 2 > self.scenario.params.max_iterations + 1 {
-            return Err(JsError::new(&format!(
-                "seenMap: a path of {} points is longer than any plan (max_iterations + 1 = {})",
-                path.len() / 2,
-                self.scenario.params.max_iterations + 1
-            )));
-        }
-        if let Some(k) = path.iter().position(|v| !v.is_finite()) {
-            return Err(JsError::new(&format!(
-                "seenMap: path[{k}] = {} is not a finite number",
-                path[k]
-            )));
-        }
         let times = times.unwrap_or_default();
-        if let Some(k) = times.iter().position(|v| !v.is_finite() || *v < 0.0) {
-            return Err(JsError::new(&format!(
-                "seenMap: times[{k}] = {} is not a time >= 0",
-                times[k]
-            )));
-        }
-        let pts: Vec<DVec2> = path.chunks(2).map(|c| DVec2::new(c[0], c[1])).collect();
+        let pts = self.plan_path("seenMap", path, &times)?;
         let grid = crate::planners::occupancy::replay(&self.scenario, &pts, &times);
         #[derive(serde::Serialize)]
         struct Seen {
@@ -695,32 +702,10 @@ impl World {
         times: Vec<f64>,
         upto: usize,
     ) -> Result<JsValue, JsError> {
-        if path.len() % 2 != 0 || path.is_empty() {
-            return Err(JsError::new(&format!(
-                "seenTracks: the path must be [x0, y0, x1, y1, ...], got {} numbers",
-                path.len()
-            )));
+        let pts = self.plan_path("seenTracks", path, &times)?;
+        if pts.is_empty() {
+            return Err(JsError::new("seenTracks: the path is empty"));
         }
-        if path.len() / 2 > self.scenario.params.max_iterations + 1 {
-            return Err(JsError::new(&format!(
-                "seenTracks: a path of {} points is longer than any plan (max_iterations + 1 = {})",
-                path.len() / 2,
-                self.scenario.params.max_iterations + 1
-            )));
-        }
-        if let Some(k) = path.iter().position(|v| !v.is_finite()) {
-            return Err(JsError::new(&format!(
-                "seenTracks: path[{k}] = {} is not a finite number",
-                path[k]
-            )));
-        }
-        if let Some(k) = times.iter().position(|v| !v.is_finite() || *v < 0.0) {
-            return Err(JsError::new(&format!(
-                "seenTracks: times[{k}] = {} is not a time >= 0",
-                times[k]
-            )));
-        }
-        let pts: Vec<DVec2> = path.chunks(2).map(|c| DVec2::new(c[0], c[1])).collect();
         let (tracks, still) = crate::planners::tracking::replay(&self.scenario, &pts, &times, upto);
         #[derive(serde::Serialize)]
         struct Tracks {
