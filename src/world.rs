@@ -358,6 +358,20 @@ impl Scan {
     }
 }
 
+/// Where a vehicle faces at the start (radians): `start_heading`, else toward the goal (0 when
+/// the goal is the start) — the laser's frame for the first scan.
+#[must_use]
+pub fn initial_facing(start_heading: Option<f64>, start: DVec2, goal: DVec2) -> f64 {
+    start_heading.unwrap_or_else(|| {
+        let d = goal - start;
+        if d == DVec2::ZERO {
+            0.0
+        } else {
+            libm::atan2(d.y, d.x)
+        }
+    })
+}
+
 /// The direction of beam `b` of `n`: over 360 degrees beam 0 points along +x whatever the
 /// heading (as [`lidar_scan`]); over a narrower `lidar_fov` the beams spread evenly from
 /// `-fov/2` to `+fov/2` about `heading` (radians).

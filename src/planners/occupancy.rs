@@ -393,14 +393,7 @@ pub fn facings(path: &[DVec2], start_heading: Option<f64>, goal: DVec2) -> Vec<f
     let Some(&start) = path.first() else {
         return out;
     };
-    let mut f = start_heading.unwrap_or_else(|| {
-        let d = goal - start;
-        if d == DVec2::ZERO {
-            0.0
-        } else {
-            libm::atan2(d.y, d.x)
-        }
-    });
+    let mut f = crate::world::initial_facing(start_heading, start, goal);
     out.push(f);
     for w in path.windows(2) {
         let d = w[1] - w[0];

@@ -90,17 +90,7 @@ impl<'a> Vehicle<'a> {
             Some(h) => DVec2::new(h.cos(), h.sin()),
             None => (goal - start).try_normalize().unwrap_or(DVec2::X),
         });
-        let facing = match start_heading {
-            Some(h) => h,
-            None => {
-                let d = goal - start;
-                if d == DVec2::ZERO {
-                    0.0
-                } else {
-                    libm::atan2(d.y, d.x)
-                }
-            }
-        };
+        let facing = crate::world::initial_facing(start_heading, start, goal);
         Self {
             base,
             motion,

@@ -620,9 +620,8 @@ impl World {
         }
         if s.params.lidar_grid > 0.0 {
             let now = crate::world::Motion::of(s).discs_at(&s.obstacles, &s.bounds_rect(), t);
-            let h = heading.unwrap_or_else(|| {
-                crate::planners::occupancy::facings(&[s.start], s.start_heading, s.goal)[0]
-            });
+            let h = heading
+                .unwrap_or_else(|| crate::world::initial_facing(s.start_heading, s.start, s.goal));
             let scan = crate::world::laser_scan(q, h, &now, &s.params, step as u64);
             let flat: Vec<f64> = scan.hits().iter().flat_map(|p| [p.x, p.y]).collect();
             return Ok(Float64Array::from(flat.as_slice()));
@@ -631,9 +630,8 @@ impl World {
             crate::world::Motion::of(s).footprint_at(&s.obstacles, &s.bounds_rect(), t, &s.params);
         let p = &s.params;
         let hits = if p.lidar_fov < 360.0 || p.lidar_offset != 0.0 || p.lidar_min_range > 0.0 {
-            let h = heading.unwrap_or_else(|| {
-                crate::planners::occupancy::facings(&[s.start], s.start_heading, s.goal)[0]
-            });
+            let h = heading
+                .unwrap_or_else(|| crate::world::initial_facing(s.start_heading, s.start, s.goal));
             crate::world::laser_scan(q, h, &now, p, step as u64).hits()
         } else {
             crate::vehicle::lidar_scan(q, &now, p, step as u64)
