@@ -352,6 +352,13 @@ impl Params {
         Ok(())
     }
 
+    /// Whether the LiDAR's beams are shaped (a view under 360 degrees, a mount off the
+    /// centre or a shortest range), so the laser's scan replaces the all-round one.
+    #[must_use]
+    pub fn lidar_shaped(&self) -> bool {
+        self.lidar_fov < 360.0 || self.lidar_offset != 0.0 || self.lidar_min_range > 0.0
+    }
+
     /// Every range problem in this parameter set (empty when valid).
     #[must_use]
     pub fn problems(&self) -> Vec<Error> {

@@ -455,7 +455,7 @@ pub fn replay(
     for k in 0..=last {
         t = times.get(k).copied().unwrap_or(t);
         let now = motion.footprint_at(&s.obstacles, &bounds, t, p);
-        let hits = if p.lidar_fov < 360.0 || p.lidar_offset != 0.0 || p.lidar_min_range > 0.0 {
+        let hits = if p.lidar_shaped() {
             crate::world::laser_scan(path[k], heads[k], &now, p, k as u64).hits()
         } else {
             crate::world::lidar_scan(path[k], &now, p, k as u64)

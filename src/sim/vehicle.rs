@@ -174,7 +174,7 @@ impl Surroundings for Vehicle<'_> {
         if p.lidar_beams > 0 {
             // A narrower view, a mount off the centre or a shortest range: the same beams as
             // the physical laser's, on the footprint-grown discs of this mode.
-            let hits = if p.lidar_fov < 360.0 || p.lidar_offset != 0.0 || p.lidar_min_range > 0.0 {
+            let hits = if p.lidar_shaped() {
                 laser_scan(q, self.facing, self.truth.all(), p, self.step).hits()
             } else {
                 lidar_scan(q, self.truth.all(), p, self.step)

@@ -629,7 +629,7 @@ impl World {
         let now =
             crate::world::Motion::of(s).footprint_at(&s.obstacles, &s.bounds_rect(), t, &s.params);
         let p = &s.params;
-        let hits = if p.lidar_fov < 360.0 || p.lidar_offset != 0.0 || p.lidar_min_range > 0.0 {
+        let hits = if p.lidar_shaped() {
             let h = heading
                 .unwrap_or_else(|| crate::world::initial_facing(s.start_heading, s.start, s.goal));
             crate::world::laser_scan(q, h, &now, p, step as u64).hits()
