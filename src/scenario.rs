@@ -114,6 +114,20 @@ impl Trajectory {
         Some((k - 1, if span > 0.0 { (u - a.0) / span } else { 0.0 }))
     }
 
+    /// The first jump of a looped trajectory in `(t0, t1]`: the time it wraps, where it was
+    /// just before (the last keyframe) and where it goes (the first). `None` when it does not
+    /// loop, when its loop closes (last keyframe at the first), or when no wrap falls inside.
+    #[must_use]
+    pub fn jump(&self, t0: f64, t1: f64) -> Option<(f64, DVec2, DVec2)> {
+        let period = self.period();
+        let (first, last) = (self.keyframes.first()?.1, self.keyframes.last()?.1);
+        if !self.looped || period <= 0.0 || first == last || t1 <= t0 {
+            return None;
+        }
+        let at = ((t0 / period).floor() + 1.0) * period;
+        (at <= t1).then_some((at, last, first))
+    }
+
     /// The position at time `t`.
     #[must_use]
     pub fn position(&self, t: f64) -> DVec2 {

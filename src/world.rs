@@ -129,6 +129,16 @@ impl<'a> Motion<'a> {
         }
     }
 
+    /// Where disc `i` jumps in `(t0, t1]` ([`Trajectory::jump`]): a looped keyframe trajectory
+    /// that does not close teleports back to its start, as Gazebo's animations do.
+    #[must_use]
+    pub fn jump(&self, i: usize, t0: f64, t1: f64) -> Option<(f64, DVec2, DVec2)> {
+        match self.trajectories.get(i) {
+            Some(Some(tr)) => tr.jump(t0, t1),
+            _ => None,
+        }
+    }
+
     /// Whether disc `i` ever moves.
     #[must_use]
     pub fn moves(&self, i: usize) -> bool {

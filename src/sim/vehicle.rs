@@ -284,6 +284,19 @@ pub fn replay_over_time(result: &mut PlanResult, d: &Drive<'_>) {
 /// disc (a bounce inside it is the only thing it may miss).
 pub const JUDGE_PIECE: f64 = 0.05;
 
+/// The closest distance between a vehicle moving straight from `a` to `b` and a disc centre
+/// moving straight from `c0` to `c1` over the same interval (their relative motion).
+fn closest_relative(a: DVec2, b: DVec2, c0: DVec2, c1: DVec2) -> f64 {
+    let r0 = a - c0;
+    let w = (b - a) - (c1 - c0);
+    let u = if w == DVec2::ZERO {
+        0.0
+    } else {
+        (-r0.dot(w) / w.length_squared()).clamp(0.0, 1.0)
+    };
+    (r0 + w * u).length()
+}
+
 /// Clearance and segment checks of `path` (point `k` at `times[k]`) against the discs where
 /// they are *at every instant*: each step is cut into pieces of at most [`JUDGE_PIECE`] s, in
 /// which the vehicle and every disc move straight (the disc's ends exactly where the scene puts
@@ -314,7 +327,23 @@ pub fn judge_over_time(m: &mut Metrics, path: &[DVec2], times: &[f64], d: &Drive
             let s0 = (piece - 1) as f64 / pieces as f64;
             let now = at(t0 + (t1 - t0) * s);
             let (p0, p1) = (a.lerp(b, s0), a.lerp(b, s));
-            for (o0, o1) in prev.iter().zip(&now) {
+            let (ta, tb) = (t0 + (t1 - t0) * s0, t0 + (t1 - t0) * s);
+            for (i, (o0, o1)) in prev.iter().zip(&now).enumerate() {
+                if let Some((tw, before, after)) = motion.jump(i, ta, tb) {
+                    // A loop that teleports back to its start: the disc's two ends of the
+                    // piece, each against where the vehicle is then (not a sweep across).
+                    let f = if tb > ta { (tw - ta) / (tb - ta) } else { 1.0 };
+                    let pw = p0.lerp(p1, f);
+                    for (a, b, c0, c1) in [(p0, pw, o0.center, before), (pw, p1, after, o1.center)]
+                    {
+                        let closest = closest_relative(a, b, c0, c1);
+                        clearance = clearance.min(closest - o1.radius);
+                        if closest < o1.radius - TOUCH_TOLERANCE {
+                            clear = false;
+                        }
+                    }
+                    continue;
+                }
                 if !o1.is_disc() {
                     // A shape moves by translation: the vehicle's motion relative to it, as a
                     // segment against the shape where it is at the piece's end.
@@ -326,15 +355,7 @@ pub fn judge_over_time(m: &mut Metrics, path: &[DVec2], times: &[f64], d: &Drive
                     }
                     continue;
                 }
-                // Relative motion of the vehicle against the disc, straight within the piece.
-                let r0 = p0 - o0.center;
-                let w = (p1 - p0) - (o1.center - o0.center);
-                let u = if w == DVec2::ZERO {
-                    0.0
-                } else {
-                    (-r0.dot(w) / w.length_squared()).clamp(0.0, 1.0)
-                };
-                let closest = (r0 + w * u).length();
+                let closest = closest_relative(p0, p1, o0.center, o1.center);
                 clearance = clearance.min(closest - o1.radius);
                 if closest < o1.radius - TOUCH_TOLERANCE {
                     clear = false;
