@@ -254,3 +254,108 @@ fn the_replayed_tracks_follow_the_moving_discs() {
         );
     }
 }
+
+/// Issue 31: a long wall the vehicle drives along (1 mm of noise, a 30 m laser, as DynaBARN's
+/// walls through the Jackal's) is still structure from the first scan: no track slides along
+/// it, and its hits are mapped as still discs on its surface.
+#[test]
+fn a_wall_driven_along_is_mapped_at_once_and_never_tracked_as_a_mover() {
+    let p = Params {
+        sensor_range: 30.0,
+        lidar_beams: 720,
+        lidar_noise: 0.001,
+        ..Default::default()
+    };
+    let wall = Obstacle::shaped(
+        DVec2::new(0.0, 2.0),
+        apf::shape::Shape::new(apf::shape::Spec::Box {
+            size: DVec2::new(20.0, 0.5),
+            yaw: 0.0,
+        }),
+    );
+    let (tracker, all) = follow(
+        &p,
+        30,
+        |t| DVec2::new(-3.0 + 2.0 * t, 0.0),
+        |_| vec![wall.clone()],
+    );
+    for (k, seen) in all.iter().enumerate() {
+        let q = DVec2::new(-3.0 + 0.2 * k as f64, 0.0);
+        // Far along the wall, where its hits grow sparse (a beam every 0.7 m at 12 m), a
+        // fragment may appear before it settles; none is near the vehicle and none is
+        // trusted to move.
+        let wrong: Vec<&Seen> = seen
+            .iter()
+            .filter(|s| (s.center.y - 1.75).abs() < 1.0)
+            .filter(|s| (s.known && s.velocity != DVec2::ZERO) || (s.center - q).length() < 4.0)
+            .collect();
+        assert!(
+            wrong.is_empty(),
+            "scan {k}: expected no trusted moving track on the wall's face and none within 4 m, got {wrong:?}"
+        );
+    }
+    let on_face = tracker
+        .still()
+        .iter()
+        .filter(|o| (o.center.y - o.radius - 1.75).abs() < 0.05)
+        .count();
+    assert!(
+        on_face >= 10,
+        "the wall's face is mapped as still discs on it: {on_face} of {}",
+        tracker.still().len()
+    );
+}
+
+/// ... while discs side by side in a row (a queue of people) are not a wall: each is tracked.
+#[test]
+fn a_row_of_discs_side_by_side_is_not_a_wall() {
+    let p = Params {
+        sensor_range: 30.0,
+        lidar_beams: 720,
+        lidar_noise: 0.001,
+        ..Default::default()
+    };
+    let row = |t: f64| -> Vec<Obstacle> {
+        (0..6)
+            .map(|k| Obstacle::disc(DVec2::new(-2.5 + f64::from(k), 3.0 + 0.5 * t), 0.45))
+            .collect()
+    };
+    let (_, all) = follow(&p, 10, |_| DVec2::ZERO, row);
+    let last = all.last().expect("scans");
+    for o in row(0.9) {
+        let s = nearest(last, o.center).expect("a track");
+        assert!(
+            (s.center - o.center).length() < 0.05 && s.velocity.y > 0.3,
+            "disc at {:?}: expected a track moving up at 0.5 m/s, nearest {s:?}",
+            o.center
+        );
+    }
+}
+
+/// A 270-degree laser does not see behind the vehicle: a track there coasts (it is not taken
+/// for gone because no beam returned from where the laser does not look).
+#[test]
+fn a_track_behind_a_narrow_laser_coasts_instead_of_vanishing() {
+    let p = Params {
+        sensor_range: 10.0,
+        lidar_beams: 540,
+        lidar_fov: 270.0,
+        ..Default::default()
+    };
+    let mut tracker = Tracker::new();
+    let disc = |t: f64| Obstacle::disc(DVec2::new(2.0 - 0.5 * t, 0.0), 0.3);
+    // Facing +x the disc is in view for a second; then the vehicle faces -x.
+    for step in 0..15u64 {
+        let t = step as f64 * 0.1;
+        let facing = if t < 1.0 { 0.0 } else { std::f64::consts::PI };
+        let hits = apf::world::laser_scan(DVec2::ZERO, facing, &[disc(t)], &p, step).hits();
+        tracker.update_facing(DVec2::ZERO, Some(facing), t, &hits, &p);
+    }
+    let seen = tracker.seen(1.4, &p);
+    let s = nearest(&seen, disc(1.4).center).expect("the disc is still tracked behind");
+    assert!(
+        (s.center - disc(1.4).center).length() < 0.1,
+        "predicted where it went: {s:?}, expected near {:?}",
+        disc(1.4).center
+    );
+}

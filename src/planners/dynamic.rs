@@ -124,7 +124,13 @@ struct TimeAware<'a> {
     imp: Improvements,
     goal: DVec2,
     margin: f64,
+    /// The vehicle's clock (s), kept as [`Vehicle`] keeps it: a step takes its drive or its
+    /// turn at `max_turn_rate`, whichever is longer.
     time: f64,
+    /// Where the vehicle faces (radians), as [`Vehicle`] turns it.
+    facing: f64,
+    /// The drive time of the step just decided, counted once the vehicle has turned.
+    pending: f64,
     waits: usize,
     /// With a LiDAR: what the scans have shown so far.
     perception: Perception,
@@ -144,6 +150,18 @@ enum Perception {
 }
 
 impl TimeAware<'_> {
+    /// The time (s) turning from where the vehicle faces to `d` takes (0 without a limit).
+    fn turn_time(&self, d: DVec2) -> f64 {
+        if self.params.max_turn_rate > 0.0 && d != DVec2::ZERO {
+            let turn = (libm::atan2(d.y, d.x) - self.facing + std::f64::consts::PI)
+                .rem_euclid(std::f64::consts::TAU)
+                - std::f64::consts::PI;
+            turn.abs() / self.params.max_turn_rate
+        } else {
+            0.0
+        }
+    }
+
     /// The moving discs the vehicle senses at `q` now.
     fn tracks(&self, q: DVec2) -> Vec<Track> {
         let range = if self.imp.sensing {
@@ -211,7 +229,12 @@ impl TimeAware<'_> {
                     continue;
                 }
             }
-            let u = c.map_or(DVec2::ZERO, |(d, f)| d * speed * f);
+            // A step that turns far takes its turn's time at `max_turn_rate`: over that time
+            // the vehicle covers the step's distance (its velocity is that much lower).
+            let (u, span) = c.map_or((DVec2::ZERO, dt), |(d, f)| {
+                let span = dt.max(self.turn_time(d));
+                (d * speed * f * dt / span, span)
+            });
             // hard: the closest approach to a footprint before the next decision; soft: the
             // time to contact with the footprint grown by the margin; room: the closest
             // approach over the next FLEE seconds (what a way out is judged by).
@@ -219,7 +242,7 @@ impl TimeAware<'_> {
             let mut snap = f64::INFINITY;
             for t in &tracks {
                 let (p, w) = (t.center - q, t.velocity - u);
-                hard = hard.min(closest_approach(p, w, dt) - t.radius);
+                hard = hard.min(closest_approach(p, w, span) - t.radius);
                 room = room.min(closest_approach(p, w, FLEE) - t.radius);
                 // A disc faster than the vehicle may turn at any moment and cannot be outrun
                 // (nor can a tracked disc whose velocity is not known yet): also keep clear
@@ -280,7 +303,9 @@ impl Policy for TimeAware<'_> {
         let new = match &mut self.perception {
             Perception::Exact | Perception::Grid(_) => Vec::new(),
             Perception::Map(map) => map.update(q, &hits(), self.params),
-            Perception::Tracks(tracker) => tracker.update(q, self.time, &hits(), self.params),
+            Perception::Tracks(tracker) => {
+                tracker.update_facing(q, Some(self.facing), self.time, &hits(), self.params)
+            }
         };
         if !new.is_empty() {
             self.inner.add_discs(q, &new);
@@ -310,11 +335,11 @@ impl Policy for TimeAware<'_> {
                 let dt = delta / self.params.robot_speed;
                 match self.choose(q, dir, delta, dt) {
                     Some((dir, f)) if f >= 1.0 => {
-                        self.time += dt;
+                        self.pending = dt;
                         Decision::Move { dir, delta }
                     }
                     Some((dir, f)) => {
-                        self.time += dt;
+                        self.pending = dt;
                         Decision::Drive {
                             dir,
                             delta: delta * f,
@@ -333,6 +358,13 @@ impl Policy for TimeAware<'_> {
     }
 
     fn moved(&mut self, dir: DVec2) {
+        if !self.moving.is_empty() {
+            // The vehicle's own rule for the step's time (`Vehicle::wait`).
+            self.time += std::mem::take(&mut self.pending).max(self.turn_time(dir));
+        }
+        if dir != DVec2::ZERO {
+            self.facing = libm::atan2(dir.y, dir.x);
+        }
         self.inner.moved(dir);
     }
 
@@ -385,6 +417,8 @@ pub(crate) fn plan_time_aware(
         goal: drive.goal,
         margin,
         time: 0.0,
+        facing: crate::world::initial_facing(drive.start_heading, drive.start, drive.goal),
+        pending: 0.0,
         waits: 0,
         perception: match (params.lidar_beams > 0, motion.moving()) {
             (false, _) => Perception::Exact,

@@ -92,6 +92,18 @@ const RADIUS_GAIN: f64 = 0.2;
 /// still be the track's.
 const OFF: f64 = 0.02;
 
+/// A straight run of hits at least this long (m) is a wall, not a disc: a disc's arc this long
+/// bends away from its chord by more than the fit's tolerance unless its radius is some ten
+/// metres (and discs side by side leave gaps in the run, which [`WALL_GAPS`] rejects).
+const WALL_LENGTH: f64 = 1.5;
+/// The widest gap between neighbouring hits on a wall, in units of the gaps beside it (along a
+/// wall seen at a slant the spacing grows smoothly; between two discs in a row it jumps).
+const WALL_GAPS: f64 = 3.0;
+/// The fewest hits on a wall's run.
+const WALL_HITS: usize = 6;
+/// How far (m, plus three noise deviations) a wall's hits may lie off their line.
+const WALL_TOLERANCE: f64 = 0.01;
+
 /// A disc followed over several scans.
 #[derive(Debug, Clone)]
 struct Track {
@@ -169,11 +181,137 @@ impl Track {
     }
 }
 
+/// The hits of a scan from `q` that lie on walls: straight runs of at least [`WALL_HITS`] hits
+/// over at least [`WALL_LENGTH`], neighbours in bearing and in space (split where a run bends
+/// more than `tolerance` off the chord of its ends, the end-point fit of line extraction).
+/// Returns (walls, the rest).
+fn split_walls(q: DVec2, hits: &[DVec2], tolerance: f64) -> (Vec<DVec2>, Vec<DVec2>) {
+    if hits.len() < WALL_HITS {
+        return (Vec::new(), hits.to_vec());
+    }
+    // By bearing (the hits keep their own order in what is returned).
+    let mut order: Vec<(f64, usize)> = hits
+        .iter()
+        .enumerate()
+        .map(|(i, h)| {
+            let v = *h - q;
+            (v.y.atan2(v.x), i)
+        })
+        .collect();
+    order.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let pts: Vec<DVec2> = order.iter().map(|(_, i)| hits[*i]).collect();
+    let mut wall = vec![false; pts.len()];
+    let mut lines: Vec<(DVec2, DVec2)> = Vec::new();
+    // Runs of neighbours: consecutive in bearing and close in space (a gap of more than a
+    // quarter metre and [`WALL_GAPS`] times the one before ends a run).
+    let mut start = 0;
+    for k in 1..=pts.len() {
+        let breaks = k == pts.len() || {
+            let gap = (pts[k] - pts[k - 1]).length();
+            let before = if k >= start + 2 {
+                (pts[k - 1] - pts[k - 2]).length()
+            } else {
+                gap
+            };
+            gap > 0.25 && gap > WALL_GAPS * before
+        };
+        if breaks {
+            mark_lines(&pts, start, k - 1, tolerance, &mut wall, &mut lines);
+            start = k;
+        }
+    }
+    let mut on_wall = vec![false; hits.len()];
+    for ((_, i), w) in order.iter().zip(&wall) {
+        // A hit left over between two pieces of a wall, or beyond its end where its hits
+        // grow sparse, lies on a wall line found (extended by a metre): it is the wall's.
+        on_wall[*i] = *w
+            || lines.iter().any(|(a, b)| {
+                let d = (*b - *a).normalize_or_zero();
+                let h = hits[*i];
+                let along = (h - *a).dot(d);
+                along >= -1.0
+                    && along <= (*b - *a).length() + 1.0
+                    && d.perp_dot(h - *a).abs() <= tolerance
+            });
+    }
+    let (mut walls, mut rest) = (Vec::new(), Vec::new());
+    for (h, w) in hits.iter().zip(on_wall) {
+        if w {
+            walls.push(*h);
+        } else {
+            rest.push(*h);
+        }
+    }
+    (walls, rest)
+}
+
+/// Mark the points `lo..=hi` of `pts` that lie on a long straight piece (recursive end-point
+/// fit: split at the point farthest off the chord while it is more than `tolerance` off).
+fn mark_lines(
+    pts: &[DVec2],
+    lo: usize,
+    hi: usize,
+    tolerance: f64,
+    wall: &mut [bool],
+    lines: &mut Vec<(DVec2, DVec2)>,
+) {
+    if hi < lo + WALL_HITS - 1 {
+        return;
+    }
+    let (a, b) = (pts[lo], pts[hi]);
+    let chord = b - a;
+    let len = chord.length();
+    let (mut worst, mut far) = (lo, 0.0);
+    for (i, p) in pts.iter().enumerate().take(hi).skip(lo + 1) {
+        let off = if len > 0.0 {
+            (chord.perp_dot(*p - a) / len).abs()
+        } else {
+            (*p - a).length()
+        };
+        if off > far {
+            (worst, far) = (i, off);
+        }
+    }
+    if far > tolerance {
+        mark_lines(pts, lo, worst, tolerance, wall, lines);
+        mark_lines(pts, worst, hi, tolerance, wall, lines);
+    } else if len >= WALL_LENGTH {
+        let gaps: Vec<f64> = pts[lo..=hi]
+            .windows(2)
+            .map(|w| (w[1] - w[0]).length())
+            .collect();
+        let even = (0..gaps.len()).all(|k| {
+            let beside = [k.checked_sub(1), Some(k + 1)]
+                .into_iter()
+                .flatten()
+                .filter_map(|j| gaps.get(j))
+                .fold(f64::INFINITY, |m, g| m.min(*g));
+            gaps[k] <= WALL_GAPS * beside + 0.01
+        });
+        if even {
+            wall[lo..=hi].iter_mut().for_each(|w| *w = true);
+            lines.push((a, b));
+        }
+    }
+}
+
 /// The range (m) each beam of the scan from `q` measured (the sensor range when it hit nothing).
-fn beam_ranges(q: DVec2, hits: &[DVec2], params: &Params) -> Vec<f64> {
+fn beam_ranges(q: DVec2, hits: &[DVec2], params: &Params, facing: Option<f64>) -> Vec<f64> {
     let n = params.lidar_beams.max(1);
     let spacing = std::f64::consts::TAU / n as f64;
     let mut ranges = vec![params.sensor_range; n];
+    // Bearings the laser does not cover measured nothing (NaN: never "passed through").
+    if let Some(f) = facing.filter(|_| params.lidar_fov < 360.0) {
+        let half = params.lidar_fov.to_radians() / 2.0;
+        for (b, r) in ranges.iter_mut().enumerate() {
+            let off = (b as f64 * spacing - f + std::f64::consts::PI)
+                .rem_euclid(std::f64::consts::TAU)
+                - std::f64::consts::PI;
+            if off.abs() > half {
+                *r = f64::NAN;
+            }
+        }
+    }
     for h in hits {
         let v = *h - q;
         let a = v.y.atan2(v.x).rem_euclid(std::f64::consts::TAU);
@@ -276,11 +414,33 @@ impl Tracker {
     /// Take one scan from `q` at time `t` (s); returns the discs that joined the map of still
     /// discs with it (steps 1-4 of the module's documentation).
     pub fn update(&mut self, q: DVec2, t: f64, hits: &[DVec2], params: &Params) -> Vec<Obstacle> {
+        self.update_facing(q, None, t, hits, params)
+    }
+
+    /// [`Self::update`] for a laser facing `facing` (radians; `None`: all round): a track
+    /// outside the laser's `lidar_fov` is not seen, which does not mean it is gone.
+    pub fn update_facing(
+        &mut self,
+        q: DVec2,
+        facing: Option<f64>,
+        t: f64,
+        hits: &[DVec2],
+        params: &Params,
+    ) -> Vec<Obstacle> {
         let noise = 3.0 * params.lidar_noise.max(0.0);
-        let ranges = beam_ranges(q, hits, params);
+        let ranges = beam_ranges(q, hits, params, facing);
         // Raw hits: a circle fitted to hits pulled toward the vehicle comes out too small and
         // too near, and moves as the view does; the noise margin is added when reporting.
-        let hits = self.still.off_surface(hits, noise + EXPLAINED + WANDER);
+        // 0. Walls: long straight runs of hits (in the whole scan) are still structure,
+        // mapped at once (a wall tracked as discs slides along itself as the view moves, and
+        // looks like movers).
+        let (walls, hits) = split_walls(q, hits, WALL_TOLERANCE + noise);
+        let mut joined = if walls.is_empty() {
+            Vec::new()
+        } else {
+            self.still.update(q, &walls, params)
+        };
+        let hits = self.still.off_surface(&hits, noise + EXPLAINED + WANDER);
         // 2. Each hit to the track with the nearest predicted surface, within the gate.
         let predicted: Vec<DVec2> = self.tracks.iter().map(|k| k.predicted(t)).collect();
         let mut claimed: Vec<Vec<DVec2>> = vec![Vec::new(); self.tracks.len()];
@@ -406,7 +566,8 @@ impl Tracker {
             })
             .collect();
         let discs = settled.iter().map(settle).collect();
-        self.still.insert(discs, params)
+        joined.extend(self.still.insert(discs, params));
+        joined
     }
 
     /// The tracks (every disc not in the still map) predicted to time `t`.
@@ -460,7 +621,7 @@ pub fn replay(
         } else {
             crate::world::lidar_scan(path[k], &now, p, k as u64)
         };
-        tracker.update(path[k], t, &hits, p);
+        tracker.update_facing(path[k], Some(heads[k]), t, &hits, p);
     }
     (tracker.seen(t, p), tracker.still().to_vec())
 }
