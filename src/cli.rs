@@ -326,6 +326,40 @@ enum Command {
         #[command(flatten)]
         common: ExperimentArgs,
     },
+    /// Ours: the 60 DynaBARN worlds (the challenge's 300-359) through a vehicle's own laser
+    /// and told, side by side (table dynabarn_<vehicle>)
+    Dynabarn {
+        /// The DynaBARN worlds file; default
+        /// $APF_BENCHMARKS/dynabarn/dynabarn_60_worlds.json, else
+        /// ../shared/benchmarks/dynabarn/dynabarn_60_worlds.json.
+        #[arg(long)]
+        file: Option<PathBuf>,
+        /// Only the first N worlds of the file (a quick look).
+        #[arg(long)]
+        worlds: Option<usize>,
+        /// The vehicle preset.
+        #[arg(long, default_value = "jackal")]
+        vehicle: String,
+        /// Laser noise seeds per world and planner (0 to N-1).
+        #[arg(long, default_value_t = 10)]
+        seeds: u64,
+        /// The planners, comma-separated (default traditional,improved,robust,guided).
+        #[arg(long, value_delimiter = ',')]
+        planners: Vec<String>,
+        /// Set a parameter after the preset, e.g. --param lidar_noise=0.01 (repeatable, all
+        /// together).
+        #[arg(long = "param", value_name = "NAME=VALUE")]
+        params: Vec<String>,
+        /// Also refresh the `dynabarn_<vehicle>` block of this RESULTS.md.
+        #[arg(long, value_name = "FILE")]
+        results_md: Option<PathBuf>,
+        /// Instead of running, write each world as a scenario file DIR/dynabarn_<index>.json
+        /// (for `apf plan` and the page's Import); the preset is not applied.
+        #[arg(long, value_name = "DIR")]
+        export: Option<PathBuf>,
+        #[command(flatten)]
+        common: ExperimentArgs,
+    },
     /// Run every experiment with the paper's settings; refresh RESULTS.md and results/.
     Report {
         /// Folder of scenario files.
@@ -659,6 +693,59 @@ fn run_experiment(command: Command) -> Result<(), String> {
                     (t, trials.len())
                 }
             };
+            if let Some(md) = results_md {
+                let text =
+                    std::fs::read_to_string(&md).map_err(|e| format!("{}: {e}", md.display()))?;
+                let filled = report::fill(&text, &[(table.name.clone(), table.markdown(false))])?;
+                std::fs::write(&md, filled).map_err(|e| format!("{}: {e}", md.display()))?;
+            }
+            emit(&common, (vec![table], Vec::new()))
+        }
+        Command::Dynabarn {
+            file,
+            worlds,
+            vehicle,
+            seeds,
+            planners,
+            params,
+            results_md,
+            export,
+            common,
+        } => {
+            use crate::experiments::dynabarn;
+            // A bad preset, seed count, planner or parameter fails before the worlds are read.
+            let mut check = crate::params::Params::default();
+            crate::vehicle::apply_preset(&vehicle, &mut check)?;
+            if seeds == 0 {
+                return Err("--seeds must be at least 1".into());
+            }
+            let mut run = dynabarn::Run::new(&vehicle, seeds);
+            if !planners.is_empty() {
+                run.planners = planners
+                    .iter()
+                    .map(|p| parse_planner(p.trim()))
+                    .collect::<Result<_, _>>()?;
+            }
+            run.overrides = parse_overrides(&params).map_err(|e| e.to_string())?;
+            let set: Vec<(&str, f64)> = run
+                .overrides
+                .iter()
+                .map(|(n, v)| (n.as_str(), *v))
+                .collect();
+            check.set_many(&set).map_err(|e| e.to_string())?;
+            let file = file.unwrap_or_else(dynabarn::default_file);
+            let list = dynabarn::load(&file, worlds)?;
+            if let Some(dir) = export {
+                std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+                for w in &list {
+                    let path = dir.join(format!("dynabarn_{}.json", w.index));
+                    std::fs::write(&path, w.scenario.to_json())
+                        .map_err(|e| format!("{}: {e}", path.display()))?;
+                }
+                eprintln!("wrote {} scenario files to {}", list.len(), dir.display());
+                return Ok(());
+            }
+            let (table, _) = dynabarn::run(&list, &run, run_opts(common.jobs)?)?;
             if let Some(md) = results_md {
                 let text =
                     std::fs::read_to_string(&md).map_err(|e| format!("{}: {e}", md.display()))?;

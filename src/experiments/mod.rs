@@ -17,6 +17,7 @@ pub mod ablation;
 pub mod barn;
 pub mod crowd;
 pub mod density;
+pub mod dynabarn;
 pub mod figures;
 pub mod looping;
 pub mod maps;
