@@ -648,26 +648,7 @@ fn run_experiment(command: Command) -> Result<(), String> {
                 Some(v) => {
                     // A bad preset, seed count, planner or parameter fails before the worlds
                     // are read.
-                    let mut check = crate::params::Params::default();
-                    crate::vehicle::apply_preset(v, &mut check)?;
-                    if seeds == 0 {
-                        return Err("--seeds must be at least 1".into());
-                    }
-                    let mut run = crate::experiments::barn::VehicleRun::new(v, seeds);
-                    if !planners.is_empty() {
-                        run.planners = planners
-                            .iter()
-                            .map(|p| parse_planner(p.trim()))
-                            .collect::<Result<_, _>>()?;
-                    }
-                    run.overrides = parse_overrides(&params).map_err(|e| e.to_string())?;
-                    let set: Vec<(&str, f64)> = run
-                        .overrides
-                        .iter()
-                        .map(|(n, v)| (n.as_str(), *v))
-                        .collect();
-                    check.set_many(&set).map_err(|e| e.to_string())?;
-                    Some(run)
+                    Some(vehicle_run(v, seeds, &planners, &params)?)
                 }
                 None => None,
             };
@@ -714,25 +695,7 @@ fn run_experiment(command: Command) -> Result<(), String> {
         } => {
             use crate::experiments::dynabarn;
             // A bad preset, seed count, planner or parameter fails before the worlds are read.
-            let mut check = crate::params::Params::default();
-            crate::vehicle::apply_preset(&vehicle, &mut check)?;
-            if seeds == 0 {
-                return Err("--seeds must be at least 1".into());
-            }
-            let mut run = dynabarn::Run::new(&vehicle, seeds);
-            if !planners.is_empty() {
-                run.planners = planners
-                    .iter()
-                    .map(|p| parse_planner(p.trim()))
-                    .collect::<Result<_, _>>()?;
-            }
-            run.overrides = parse_overrides(&params).map_err(|e| e.to_string())?;
-            let set: Vec<(&str, f64)> = run
-                .overrides
-                .iter()
-                .map(|(n, v)| (n.as_str(), *v))
-                .collect();
-            check.set_many(&set).map_err(|e| e.to_string())?;
+            let run = vehicle_run(&vehicle, seeds, &planners, &params)?;
             let file = file.unwrap_or_else(dynabarn::default_file);
             let list = dynabarn::load(&file, worlds)?;
             if let Some(dir) = export {
@@ -760,6 +723,37 @@ fn run_experiment(command: Command) -> Result<(), String> {
         | Command::Import { .. }
         | Command::Movingai { .. } => Ok(()),
     }
+}
+
+/// The run through a vehicle's laser that `--vehicle`, `--seeds`, `--planners` and `--param`
+/// describe, every part checked (the preset, the seed count, each planner, the overrides
+/// after the preset, all together).
+fn vehicle_run(
+    vehicle: &str,
+    seeds: u64,
+    planners: &[String],
+    params: &[String],
+) -> Result<crate::experiments::barn::VehicleRun, String> {
+    let mut check = crate::params::Params::default();
+    crate::vehicle::apply_preset(vehicle, &mut check)?;
+    if seeds == 0 {
+        return Err("--seeds must be at least 1".into());
+    }
+    let mut run = crate::experiments::barn::VehicleRun::new(vehicle, seeds);
+    if !planners.is_empty() {
+        run.planners = planners
+            .iter()
+            .map(|p| parse_planner(p.trim()))
+            .collect::<Result<_, _>>()?;
+    }
+    run.overrides = parse_overrides(params).map_err(|e| e.to_string())?;
+    let set: Vec<(&str, f64)> = run
+        .overrides
+        .iter()
+        .map(|(n, v)| (n.as_str(), *v))
+        .collect();
+    check.set_many(&set).map_err(|e| e.to_string())?;
+    Ok(run)
 }
 
 /// Read and validate a scenario file; the error names the file.

@@ -11,6 +11,17 @@ fn apf(args: &[&str]) -> Output {
         .expect("apf runs")
 }
 
+/// `apf args` exits 2 with an error that says `says`.
+fn refused(args: &[&str], says: &str) {
+    let out = apf(args);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{args:?} is refused: {err}");
+    assert!(
+        err.contains(says),
+        "{args:?}: the error says `{says}`: {err}"
+    );
+}
+
 fn tmp_file(name: &str, text: &str) -> String {
     let dir = std::env::temp_dir().join(format!("apf-cli-test-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
@@ -607,13 +618,7 @@ fn apf_barn_through_the_jackals_laser() {
             "unknown planner",
         ),
     ] {
-        let out = apf(&args);
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(2), "{args:?} is refused: {err}");
-        assert!(
-            err.contains(says),
-            "{args:?}: the error says `{says}`: {err}"
-        );
+        refused(&args, says);
     }
     let dir = apf::experiments::barn::default_dir();
     if !apf::experiments::barn::present(&dir) {
@@ -667,6 +672,73 @@ fn apf_barn_through_the_jackals_laser() {
         assert!(
             c[6] > 0.0 && c[6] <= 0.25,
             "the 2022-23 score at most 0.25: {row}"
+        );
+    }
+}
+
+/// Ours (issue 31): `apf dynabarn` reports told and laser rows, and refuses bad input.
+#[test]
+fn apf_dynabarn_reports_told_and_laser_rows_and_refuses_bad_input() {
+    for (args, says) in [
+        (
+            vec!["dynabarn", "--vehicle", "roomba"],
+            "unknown vehicle `roomba`",
+        ),
+        (
+            vec!["dynabarn", "--seeds", "0"],
+            "--seeds must be at least 1",
+        ),
+        (vec!["dynabarn", "--planners", "dwa"], "unknown planner"),
+        (vec!["dynabarn", "--param", "lidar_fov=400"], "lidar_fov"),
+        (
+            vec!["dynabarn", "--file", "no/such/file.json"],
+            "DynaBARN worlds are the BARN challenge's data",
+        ),
+    ] {
+        refused(&args, says);
+    }
+    let file = apf::experiments::dynabarn::default_file();
+    if !file.is_file() {
+        eprintln!("SKIPPED: the DynaBARN worlds are not at {}", file.display());
+        return;
+    }
+    let out = apf(&[
+        "dynabarn",
+        "--worlds",
+        "1",
+        "--seeds",
+        "1",
+        "--planners",
+        "robust",
+        "--format",
+        "csv",
+    ]);
+    let csv = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "stderr: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let header = csv.lines().next().unwrap_or("");
+    for key in ["sensing", "score_official", "score_straight", "wall"] {
+        assert!(header.contains(key), "column {key}: {header}");
+    }
+    for sensing in ["told", "laser"] {
+        let row = csv
+            .lines()
+            .find(|l| l.starts_with("all,") && l.contains(&format!(",{sensing},")))
+            .unwrap_or_else(|| panic!("an `all` row {sensing}:\n{csv}"));
+        let c: Vec<f64> = row
+            .split(',')
+            .skip(3)
+            .map(|x| x.parse().unwrap_or(f64::NAN))
+            .collect();
+        assert_eq!(c[0], 1.0, "one run: {row}");
+        let official = c[6];
+        assert!(
+            official == 0.0 || official == 0.125,
+            "run.py's score is 0 or 0.125: {row}"
         );
     }
 }

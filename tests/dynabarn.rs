@@ -1,24 +1,14 @@
 //! DynaBARN through the laser (issue 31, part 4): a loop that teleports back to its start (as
 //! Gazebo's animations do) is judged as a jump, not a sweep across the arena; the challenge's
 //! DynaBARN score as its `run.py` computes it and as intended; the 60 worlds load; the planner's
-//! clock keeps the vehicle's when turns take time; `apf dynabarn` reports and refuses.
+//! clock keeps the vehicle's when turns take time (`apf dynabarn`: tests/cli.rs).
 
 #![cfg(not(target_family = "wasm"))]
-use std::process::Command;
-
 use apf::experiments::dynabarn::{self, official_score, straight_score};
 use apf::geometry::Obstacle;
 use apf::planners::{Context, Planner};
 use apf::scenario::{Scenario, Trajectory};
 use glam::DVec2;
-
-fn apf(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_apf"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("apf runs")
-}
 
 /// A disc round three corners of a square every 0.4 s, jumping from (3, -3) back to (-3, 3)
 /// across the origin, which the vehicle crosses just as it jumps.
@@ -194,75 +184,5 @@ fn told_robust_and_guided_keep_the_vehicles_clock_when_turns_take_time() {
                 t.verdict
             );
         }
-    }
-}
-
-#[test]
-fn apf_dynabarn_reports_told_and_laser_rows_and_refuses_bad_input() {
-    for (args, says) in [
-        (
-            vec!["dynabarn", "--vehicle", "roomba"],
-            "unknown vehicle `roomba`",
-        ),
-        (
-            vec!["dynabarn", "--seeds", "0"],
-            "--seeds must be at least 1",
-        ),
-        (vec!["dynabarn", "--planners", "dwa"], "unknown planner"),
-        (vec!["dynabarn", "--param", "lidar_fov=400"], "lidar_fov"),
-        (
-            vec!["dynabarn", "--file", "no/such/file.json"],
-            "DynaBARN worlds are the BARN challenge's data",
-        ),
-    ] {
-        let out = apf(&args);
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(2), "{args:?} is refused: {err}");
-        assert!(
-            err.contains(says),
-            "{args:?}: the error says `{says}`: {err}"
-        );
-    }
-    if worlds().is_none() {
-        return;
-    }
-    let out = apf(&[
-        "dynabarn",
-        "--worlds",
-        "1",
-        "--seeds",
-        "1",
-        "--planners",
-        "robust",
-        "--format",
-        "csv",
-    ]);
-    let csv = String::from_utf8_lossy(&out.stdout);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "stderr: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let header = csv.lines().next().unwrap_or("");
-    for key in ["sensing", "score_official", "score_straight", "wall"] {
-        assert!(header.contains(key), "column {key}: {header}");
-    }
-    for sensing in ["told", "laser"] {
-        let row = csv
-            .lines()
-            .find(|l| l.starts_with("all,") && l.contains(&format!(",{sensing},")))
-            .unwrap_or_else(|| panic!("an `all` row {sensing}:\n{csv}"));
-        let c: Vec<f64> = row
-            .split(',')
-            .skip(3)
-            .map(|x| x.parse().unwrap_or(f64::NAN))
-            .collect();
-        assert_eq!(c[0], 1.0, "one run: {row}");
-        let official = c[6];
-        assert!(
-            official == 0.0 || official == 0.125,
-            "run.py's score is 0 or 0.125: {row}"
-        );
     }
 }

@@ -376,6 +376,20 @@ impl VehicleRun {
         }
     }
 
+    /// " with NAME = VALUE, ..." for a table's title (empty without overrides).
+    #[must_use]
+    pub fn described(&self) -> String {
+        if self.overrides.is_empty() {
+            return String::new();
+        }
+        let set: Vec<String> = self
+            .overrides
+            .iter()
+            .map(|(n, v)| format!("{n} = {v}"))
+            .collect();
+        format!(" with {}", set.join(", "))
+    }
+
     /// The parameters of world `w` for this run and `seed`.
     pub fn params(&self, w: &World, seed: u64) -> Result<crate::params::Params, String> {
         let mut p = w.scenario.params;
@@ -448,18 +462,7 @@ pub fn run_vehicle(
         true,
         dwa_row(dir, worlds, true)?,
     );
-    let changed = if run.overrides.is_empty() {
-        String::new()
-    } else {
-        format!(
-            " with {}",
-            run.overrides
-                .iter()
-                .map(|(n, v)| format!("{n} = {v}"))
-                .collect::<Vec<_>>()
-                .join(", ")
-        )
-    };
+    let changed = run.described();
     let table = Table {
         name: format!("barn_{}", run.vehicle),
         title: format!(

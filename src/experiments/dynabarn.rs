@@ -40,12 +40,7 @@ pub const TIME_LIMIT: f64 = 100.0;
 pub const STRAIGHT: f64 = 20.0;
 /// The planners of the run (RRT and `shortest` plan over a still map; `spacetime` is told
 /// the future, so it has no place through a laser).
-pub const PLANNERS: [Planner; 4] = [
-    Planner::Traditional,
-    Planner::Improved,
-    Planner::Robust,
-    Planner::Guided,
-];
+pub const PLANNERS: [Planner; 4] = super::barn::VEHICLE_PLANNERS;
 
 /// Where the DynaBARN worlds are looked for when no file is named:
 /// `$APF_BENCHMARKS/dynabarn/dynabarn_60_worlds.json`, else
@@ -293,51 +288,29 @@ pub fn judge(r: &PlanResult, s: &Scenario) -> Trial {
     }
 }
 
-/// How the run is set up (`apf dynabarn`).
-#[derive(Debug, Clone)]
-pub struct Run {
-    /// The vehicle preset.
-    pub vehicle: String,
-    /// Laser noise seeds per world and planner: 0 to `seeds - 1`.
-    pub seeds: u64,
-    /// The planners (default [`PLANNERS`]).
-    pub planners: Vec<Planner>,
-    /// Parameters set after the preset, all together.
-    pub overrides: Vec<(String, f64)>,
-}
+/// How the run is set up (`apf dynabarn`): the vehicle, the seeds, the planners (default
+/// [`PLANNERS`]) and the overrides, as for BARN through the laser.
+pub type Run = super::barn::VehicleRun;
 
-impl Run {
-    /// The preset's run with every planner of [`PLANNERS`].
-    #[must_use]
-    pub fn new(vehicle: &str, seeds: u64) -> Self {
-        Self {
-            vehicle: vehicle.into(),
-            seeds,
-            planners: PLANNERS.to_vec(),
-            overrides: Vec::new(),
-        }
+/// The parameters of `w` for `run`: the preset, the tracker (`lidar_grid` 0), the overrides;
+/// through the laser with noise seed `seed`, or told (`None`: no laser, every disc known).
+pub fn params(run: &Run, w: &World, seed: Option<u64>) -> Result<crate::params::Params, String> {
+    let mut p = w.scenario.params;
+    crate::vehicle::apply_preset(&run.vehicle, &mut p)?;
+    let mut set: Vec<(&str, f64)> = vec![("lidar_grid", 0.0)];
+    set.extend(run.overrides.iter().map(|(n, v)| (n.as_str(), *v)));
+    match seed {
+        Some(s) => set.push(("lidar_seed", s as f64)),
+        None => set.push(("lidar_beams", 0.0)),
     }
-
-    /// The parameters of `w`: the preset, the tracker (`lidar_grid` 0), the overrides; through
-    /// the laser with noise seed `seed`, or told (`None`: no laser, every disc known).
-    pub fn params(&self, w: &World, seed: Option<u64>) -> Result<crate::params::Params, String> {
-        let mut p = w.scenario.params;
-        crate::vehicle::apply_preset(&self.vehicle, &mut p)?;
-        let mut set: Vec<(&str, f64)> = vec![("lidar_grid", 0.0)];
-        set.extend(self.overrides.iter().map(|(n, v)| (n.as_str(), *v)));
-        match seed {
-            Some(s) => set.push(("lidar_seed", s as f64)),
-            None => set.push(("lidar_beams", 0.0)),
-        }
-        p.set_many(&set).map_err(|e| e.to_string())?;
-        Ok(p)
-    }
+    p.set_many(&set).map_err(|e| e.to_string())?;
+    Ok(p)
 }
 
 /// Run `planner` on `w` through the laser (`seed`) or told (`None`).
 pub fn trial(w: &World, run: &Run, planner: Planner, seed: Option<u64>) -> Result<Trial, String> {
     let mut s = w.scenario.clone();
-    s.params = run.params(w, seed)?;
+    s.params = params(run, w, seed)?;
     let ctx = Context::new(&s).map_err(|e| e.to_string())?;
     let r = ctx
         .run_toggles(planner.info().preset)
@@ -361,7 +334,7 @@ pub fn run(worlds: &[World], run: &Run, opts: RunOptions) -> Result<(Table, Tria
         return Err("--planners names no planner".into());
     }
     if let Some(w) = worlds.first() {
-        run.params(w, Some(0))?;
+        params(run, w, Some(0))?;
     }
     let trials: Vec<Result<Vec<Pair>, String>> = run_all("dynabarn", worlds, opts, |w| {
         run.planners
@@ -404,18 +377,7 @@ pub fn run(worlds: &[World], run: &Run, opts: RunOptions) -> Result<(Table, Tria
             }
         }
     }
-    let changed = if run.overrides.is_empty() {
-        String::new()
-    } else {
-        format!(
-            " with {}",
-            run.overrides
-                .iter()
-                .map(|(n, v)| format!("{n} = {v}"))
-                .collect::<Vec<_>>()
-                .join(", ")
-        )
-    };
+    let changed = run.described();
     let table = Table {
         name: format!("dynabarn_{}", run.vehicle),
         title: format!(
