@@ -326,6 +326,39 @@ enum Command {
         #[command(flatten)]
         common: ExperimentArgs,
     },
+    /// Ours: crowds that avoid each other (ORCA), in the style of CrowdNav++'s circle crossing
+    /// (12 m arena, 5 m sensor, 50 s): every planner told and through the laser (table crowdnav)
+    Crowdnav {
+        /// Seeded episodes per crowd size.
+        #[arg(long, default_value_t = 500)]
+        episodes: usize,
+        /// First seed (episode i uses seed + i; the planners were tuned on 1000-1499).
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// Crowd sizes, comma-separated.
+        #[arg(long, default_value = "5,10,20", value_delimiter = ',')]
+        humans: Vec<usize>,
+        /// The laser's range noise (m, one standard deviation).
+        #[arg(long, default_value_t = 0.01, allow_negative_numbers = true)]
+        noise: f64,
+        /// Planners run told, comma-separated (default
+        /// traditional,improved,rrt,spacetime,robust,guided; "none" for none).
+        #[arg(long, value_delimiter = ',')]
+        told: Vec<String>,
+        /// Planners run through the laser, comma-separated (default
+        /// traditional,improved,robust,guided; "none" for none).
+        #[arg(long, value_delimiter = ',')]
+        seen: Vec<String>,
+        /// Also refresh the `crowdnav` block of this RESULTS.md.
+        #[arg(long, value_name = "FILE")]
+        results_md: Option<PathBuf>,
+        /// Instead of running, write each episode as a scenario file
+        /// DIR/crowdnav_<humans>_<seed>.json (for `apf plan` and the page's Import).
+        #[arg(long, value_name = "DIR")]
+        export: Option<PathBuf>,
+        #[command(flatten)]
+        common: ExperimentArgs,
+    },
     /// Ours: the 60 DynaBARN worlds (the challenge's 300-359) through a vehicle's own laser
     /// and told, side by side (table dynabarn_<vehicle>)
     Dynabarn {
@@ -674,6 +707,78 @@ fn run_experiment(command: Command) -> Result<(), String> {
                     (t, trials.len())
                 }
             };
+            if let Some(md) = results_md {
+                let text =
+                    std::fs::read_to_string(&md).map_err(|e| format!("{}: {e}", md.display()))?;
+                let filled = report::fill(&text, &[(table.name.clone(), table.markdown(false))])?;
+                std::fs::write(&md, filled).map_err(|e| format!("{}: {e}", md.display()))?;
+            }
+            emit(&common, (vec![table], Vec::new()))
+        }
+        Command::Crowdnav {
+            episodes,
+            seed,
+            humans,
+            noise,
+            told,
+            seen,
+            results_md,
+            export,
+            common,
+        } => {
+            use crate::experiments::crowdnav;
+            if episodes == 0 || episodes > 100_000 {
+                return Err(format!(
+                    "--episodes must be between 1 and 100000, got {episodes}"
+                ));
+            }
+            if humans.is_empty() || humans.len() > 20 || humans.iter().any(|n| *n == 0 || *n > 60) {
+                return Err(format!(
+                    "--humans must be 1 to 20 crowd sizes between 1 and 60 (the circle holds no more), got {humans:?}"
+                ));
+            }
+            if !(noise.is_finite() && (0.0..=1.0).contains(&noise)) {
+                return Err(format!(
+                    "--noise must be a range noise between 0 and 1 m, got {noise}"
+                ));
+            }
+            let planners =
+                |names: &[String], default: &[Planner]| -> Result<Vec<Planner>, String> {
+                    match names {
+                        [] => Ok(default.to_vec()),
+                        [one] if one.trim() == "none" => Ok(Vec::new()),
+                        _ => names.iter().map(|p| parse_planner(p.trim())).collect(),
+                    }
+                };
+            let setup = crowdnav::Setup {
+                humans,
+                episodes,
+                seed,
+                noise,
+                told: planners(&told, &crowdnav::TOLD)?,
+                seen: planners(&seen, &crowdnav::SEEN)?,
+            };
+            if let Some(p) = setup.seen.iter().find(|p| !crowdnav::SEEN.contains(p)) {
+                return Err(format!(
+                    "--seen: {} cannot run through the laser (it plans over a known world); use one of traditional, improved, robust, guided",
+                    p.info().name
+                ));
+            }
+            if let Some(dir) = export {
+                std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+                let mut count = 0;
+                for &n in &setup.humans {
+                    for i in 0..episodes as u64 {
+                        let path = dir.join(format!("crowdnav_{n}_{}.json", seed + i));
+                        std::fs::write(&path, crowdnav::episode(n, seed + i).to_json())
+                            .map_err(|e| format!("{}: {e}", path.display()))?;
+                        count += 1;
+                    }
+                }
+                eprintln!("wrote {count} scenario files to {}", dir.display());
+                return Ok(());
+            }
+            let (table, _) = crowdnav::run(&setup, run_opts(common.jobs)?)?;
             if let Some(md) = results_md {
                 let text =
                     std::fs::read_to_string(&md).map_err(|e| format!("{}: {e}", md.display()))?;

@@ -34,6 +34,7 @@ pub mod heatmap;
 pub mod import;
 pub mod maps;
 pub mod metrics;
+pub mod orca;
 pub mod params;
 pub mod planners;
 pub mod random_field;

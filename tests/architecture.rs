@@ -13,6 +13,7 @@ const LAYERS: &[&str] = &[
     "error",
     "shape",
     "geometry",
+    "orca",
     "maps",
     "display",
     "params",

@@ -961,3 +961,111 @@ fn apf_import_reads_a_moving_ai_map_and_apf_movingai_compares_with_its_optimum()
     assert_eq!(out.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&out.stdout).contains("LONGER THAN OPTIMAL"));
 }
+
+/// Ours (issue 31, part 5): `apf crowdnav` reports every planner told and through the laser
+/// per crowd size, writes its episodes as scenario files, and refuses bad input.
+#[test]
+fn apf_crowdnav_reports_told_and_laser_rows_exports_and_refuses_bad_input() {
+    for (args, says) in [
+        (
+            vec!["crowdnav", "--episodes", "0"],
+            "--episodes must be between 1 and 100000",
+        ),
+        (
+            vec!["crowdnav", "--humans", "0"],
+            "--humans must be 1 to 20 crowd sizes",
+        ),
+        (
+            vec!["crowdnav", "--noise", "-1"],
+            "--noise must be a range noise",
+        ),
+        (
+            vec!["crowdnav", "--noise", "NaN"],
+            "--noise must be a range noise",
+        ),
+        (
+            vec!["crowdnav", "--seen", "rrt"],
+            "cannot run through the laser",
+        ),
+        (vec!["crowdnav", "--told", "dwa"], "unknown planner"),
+    ] {
+        refused(&args, says);
+    }
+    let out = apf(&[
+        "crowdnav",
+        "--episodes",
+        "2",
+        "--humans",
+        "5",
+        "--told",
+        "robust,spacetime",
+        "--seen",
+        "robust",
+        "--format",
+        "csv",
+        "--jobs",
+        "1",
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "stderr: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let csv = String::from_utf8_lossy(&out.stdout);
+    let header = csv.lines().next().unwrap_or("");
+    for key in [
+        "humans",
+        "sensing",
+        "success",
+        "collision",
+        "time_median",
+        "ms_per_decision",
+    ] {
+        assert!(header.contains(key), "column {key}: {header}");
+    }
+    for (planner, sensing) in [
+        ("Robust APF (ours)", "told"),
+        ("Space-time (yardstick)", "told"),
+        ("Robust APF (ours)", "laser"),
+    ] {
+        assert!(
+            csv.lines()
+                .any(|l| l.contains(planner) && l.contains(&format!(",{sensing},"))),
+            "a row for {planner} {sensing}:\n{csv}"
+        );
+    }
+    let dir = std::env::temp_dir().join(format!("apf-crowdnav-export-{}", std::process::id()));
+    let out = apf(&[
+        "crowdnav",
+        "--episodes",
+        "2",
+        "--humans",
+        "5,10",
+        "--seed",
+        "40",
+        "--export",
+        dir.to_str().unwrap(),
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "stderr: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    for name in [
+        "crowdnav_5_40.json",
+        "crowdnav_5_41.json",
+        "crowdnav_10_40.json",
+        "crowdnav_10_41.json",
+    ] {
+        let path = dir.join(name);
+        let plan = apf(&["plan", path.to_str().unwrap(), "--planner", "robust"]);
+        assert!(
+            matches!(plan.status.code(), Some(0 | 1)),
+            "an exported episode {name} plans (exit 0 reached or 1 not): {}",
+            String::from_utf8_lossy(&plan.stderr)
+        );
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

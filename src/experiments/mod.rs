@@ -16,6 +16,7 @@
 pub mod ablation;
 pub mod barn;
 pub mod crowd;
+pub mod crowdnav;
 pub mod density;
 pub mod dynabarn;
 pub mod figures;
