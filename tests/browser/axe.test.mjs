@@ -53,3 +53,13 @@ test('the phone layout passes axe', async () => {
   await audit(page, 'the phone layout');
   assert.deepEqual(errors, []);
 });
+
+test('the embed passes axe, with a lesson step and with its controls', async () => {
+  for (const q of ['embed&scenario=s3_u_trap.json&controls=play,presets,toggles', 'embed&lesson=gnron&step=1&controls=play']) {
+    const { page, errors, context } = await session.openPage({ url: `${session.base}index.html?${q}`, width: 640, height: 480 });
+    await settle(page);
+    await audit(page, `the embed (?${q})`);
+    assert.deepEqual(errors, []);
+    await context.close();
+  }
+});

@@ -10,6 +10,7 @@
 //   input.js     pointer, touch, keys playback.js the robot along the path
 //   draw.js      the shape tools (wall, box, polygon) and a selected shape's handles
 //   controls.js  toggles, parameters, buttons    hook.js  window.playground
+//   frame.js     the embed mode (?embed) and the postMessage API a host page drives
 //
 // Planning, field sampling and painting the heat map happen in Rust inside the worker
 // (worker.js), so no plan, however long, freezes the page; this thread only takes input and
@@ -31,6 +32,7 @@ import { robot, resetRobot, seek, setupPlayback, syncScrub } from './playback.js
 import { setImprovements, buildOurToggles, buildParams, syncParamInputs, setupControls } from './controls.js';
 import { installHook } from './hook.js';
 import { setupOffline } from './offline.js';
+import { embed, applyEmbedLayout, setupFrameApi } from './frame.js';
 import { setupRobustness, runSweepWith } from './robustness.js';
 import { humanize } from './util.js';
 import { makeCharts } from './charts.js';
@@ -431,6 +433,10 @@ const appApi = {
   markCustom,
   changed, render, repaintField, updateSelection, undo, redo, loadScene, loadNamed, settled, settledNow,
   cancel: cancelPlanning, lessons: () => lessons,
+  // Ours (issue 32): what the frame API asks for (frame.js).
+  setParams: (ps) => { model.world.setParams({ ...model.world.params(), ...ps }); changed(); },
+  play: () => { resetRobot(); $('play').click(); },
+  step: () => { $('step').click(); },
 };
 
 async function main() {
@@ -456,13 +462,23 @@ async function main() {
   buildOurToggles();
   buildParams(appApi);
   await buildScenarioSelect();
+  // Ours (issue 32): embedded, the page shows its own scene (never the visitor's saved one)
+  // and opens what its address names.
+  applyEmbedLayout();
+  if (embed && embed.lesson && !location.hash.startsWith('#lesson=')) {
+    history.replaceState(null, '', `${location.pathname}${location.search}#lesson=${encodeURIComponent(embed.lesson)}${embed.step ? `&step=${embed.step}` : ''}`);
+  }
 
-  const saved = loadSaved();
+  const saved = embed ? null : loadSaved();
   const { shared, problem } = readShareLink();
   let linkProblem = problem ?? null;
   if (saved) applySettings(saved);
   if (shared) applySettings({ improvements: shared.improvements });
   setImprovements(model.improvements);
+  if (embed && embed.planner) {
+    if (registry.presets[embed.planner]) setImprovements(registry.presets[embed.planner]);
+    else embed.problems.push(`unknown planner "${embed.planner}" in planner= (use ${Object.keys(registry.presets).join(', ')})`);
+  }
   setupRender({ isDragging: () => !!dragState(), dragged: () => dragState(), attach: attachInput });
   setupControls(appApi);
   setupInput(appApi);
@@ -482,6 +498,7 @@ async function main() {
       markCustom();
     }]);
   }
+  if (embed && embed.scenario) attempts.push(['embedded scenario', () => loadNamed(embed.scenario)]);
   if (saved && saved.scene) attempts.push(['saved scene', () => loadScene(saved.scene)]);
   attempts.push(['default scenario', () => loadNamed(model.scenarioKey in model.scenarioNames ? model.scenarioKey : 's3_u_trap.json')]);
   attempts.push(['first scenario', () => loadNamed(Object.keys(model.scenarioNames)[0] ?? 'random')]);
@@ -542,13 +559,15 @@ async function main() {
     play: () => { resetRobot(); $('play').click(); },
     showError,
   });
-  await lessons.start({ offer: !(shared && shared.scene) });
+  await lessons.start({ offer: !embed && !(shared && shared.scene) });
   // Links are the classroom's tool: one pasted into this open tab takes effect here too.
   window.addEventListener('hashchange', () => {
     followLink().catch((e) => showError(`The link could not be opened: ${humanize(errorText(e))}.`));
   });
   await settled();
   installHook(appApi);
+  setupFrameApi(appApi); // ours (issue 32): a host page's requests (postMessage)
+  if (embed && embed.problems.length) showError(`This embedded playground's address: ${embed.problems.join('; ')}.`);
   setupOffline(); // ours (issue 32): the offline copy, in the background
   document.body.dataset.ready = 'true';
 }

@@ -14,6 +14,7 @@ import { exportCanvas, canvasState } from './render.js';
 import { setZoom, cancelDraft } from './input.js';
 import { DRAW_TOOLS, sized, sizeOf, withAngle } from './draw.js';
 import { humanize } from './util.js';
+import { embedSnippet } from './frame.js';
 import { pointCount, zoomAbout } from './view.js';
 
 // Put every toggle on (the paper's three and ours) in the model, the World and the boxes.
@@ -374,6 +375,31 @@ function setupFiles(app) {
       status.dataset.copied = 'true';
     } catch {
       status.textContent = 'The browser did not let the page copy: the link is selected in the box above, copy it with Ctrl+C (Cmd+C).';
+      status.dataset.copied = 'false';
+    }
+  });
+  // Ours (issue 32): the HTML that puts what is on screen into another page.
+  $('embed-copy').addEventListener('click', async () => {
+    const lesson = app.lessons ? app.lessons()?.active() : null;
+    const code = embedSnippet({
+      script: new URL('embed.js', location.href).href,
+      scene: model.world.scenario(),
+      preset: activePreset(),
+      improvements: model.improvements,
+      lesson,
+    });
+    const box = $('embed-code');
+    box.hidden = false;
+    box.value = code;
+    box.select();
+    const status = $('share-status');
+    status.hidden = false;
+    try {
+      await navigator.clipboard.writeText(code);
+      status.textContent = 'Embed code copied: paste it into your page (course notes, a slide made in HTML); the script comes from this server.';
+      status.dataset.copied = 'true';
+    } catch {
+      status.textContent = 'The browser did not let the page copy: the embed code is selected in the box above, copy it with Ctrl+C (Cmd+C).';
       status.dataset.copied = 'false';
     }
   });

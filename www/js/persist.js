@@ -2,6 +2,7 @@
 // edits), share links (`#state=` + base64url JSON of the scene and toggles), and applying
 // saved settings. Owns the storage key and the save timer; reads the model and the view
 // settings, writes them only in `applySettings`.
+import { embed } from './frame.js';
 import { $, errorText } from './dom.js';
 import { model, ui, fullToggles } from './model.js';
 import { humanize } from './util.js';
@@ -24,6 +25,9 @@ function snapshot() {
 
 function save() {
   saveTimer = 0;
+  // An embedded playground (ours, issue 32) shows its host's scene: it never replaces the
+  // visitor's own saved scene.
+  if (embed) return;
   try { localStorage.setItem(STORAGE_KEY, JSON.stringify(snapshot())); } catch { /* storage full or blocked */ }
 }
 

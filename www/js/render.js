@@ -29,7 +29,7 @@ const NARROW = window.matchMedia('(max-width: 900px)');
 export function resizeCanvas() {
   const c = $('scene');
   const dpr = window.devicePixelRatio || 1;
-  if (NARROW.matches && model.scene) {
+  if (NARROW.matches && model.scene && !document.body.classList.contains('embed')) {
     // On a phone the map fills the width: the canvas takes the scene's aspect ratio.
     const [x0, y0, x1, y1] = model.scene.bounds;
     const cw = c.getBoundingClientRect().width;
