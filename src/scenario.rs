@@ -558,7 +558,10 @@ impl Scenario {
                 "expected a JSON object {{...}} at the top level, got `{head}`"
             )));
         }
-        serde_json::from_str(text).map_err(|e| Error::Json(e.to_string()))
+        let mut de = serde_json::Deserializer::from_str(text);
+        let s = serde_path_to_error::deserialize(&mut de).map_err(|e| Error::Json(located(&e)))?;
+        de.end().map_err(|e| Error::Json(e.to_string()))?;
+        Ok(s)
     }
 
     /// The scenario as pretty JSON in the file format.
@@ -856,5 +859,19 @@ fn trajectory_problems(errors: &mut Vec<Error>, i: usize, t: &Trajectory, s: &Sc
         errors.push(Error::Invalid(format!(
             "{field}: a looped trajectory needs a last keyframe after time 0 (its period)"
         )));
+    }
+}
+
+/// A deserialisation error with where it happened: `obstacles[2].center: expected ...`
+/// (nothing before the message when the document itself is at fault). A JavaScript error's
+/// `Error: ` prefix (serde-wasm-bindgen's) is dropped.
+pub(crate) fn located<E: std::fmt::Display>(e: &serde_path_to_error::Error<E>) -> String {
+    let inner = e.inner().to_string();
+    let inner = inner.strip_prefix("Error: ").unwrap_or(&inner).to_string();
+    let path = e.path().to_string();
+    if path.is_empty() || path == "." {
+        inner
+    } else {
+        format!("{path}: {inner}")
     }
 }

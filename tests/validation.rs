@@ -273,3 +273,23 @@ fn as_floats(v: serde_json::Value) -> serde_json::Value {
         other => other,
     }
 }
+
+#[test]
+fn a_malformed_value_says_where_it_sits() {
+    rejects(
+        r#"{"bounds":[0,0,10],"start":[1,1],"goal":[9,9],"obstacles":[]}"#,
+        "bounds: invalid length 3, expected an array of length 4",
+    );
+    rejects(
+        &with(|v| v["obstacles"][0]["center"] = serde_json::json!([1, 2, 3])),
+        "obstacles[0].center: expected a point [x, y] of 2 numbers",
+    );
+    rejects(
+        &with(|v| v["params"] = serde_json::json!({"k_rep": "strong"})),
+        "params.k_rep: invalid type: string \"strong\"",
+    );
+    rejects(
+        r#"{"bounds":[0,0,10,10],"start":[1,1],"goal":[9,9],"obstacles":[]} trailing"#,
+        "trailing characters",
+    );
+}

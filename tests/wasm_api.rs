@@ -712,3 +712,18 @@ fn shapes_are_added_and_reshaped_as_the_file_reads_them() {
     );
     assert!(w.plan().is_ok(), "the scene with shapes plans");
 }
+
+#[test]
+fn a_malformed_object_says_where_it_sits() {
+    let obj = js_sys::JSON::parse(
+        r#"{"bounds":[0,0,10,10],"start":[1,1],"goal":[9,9],"obstacles":[{"center":[5,5],"radius":1},{"center":[1,2,3],"radius":1}]}"#,
+    )
+    .unwrap();
+    let msgs = validate_scenario(obj);
+    assert!(
+        msgs.iter().any(|m| m
+            .contains("obstacles[1].center: expected a point [x, y] of 2 numbers")
+            && !m.contains("Error: ")),
+        "the wasm API names the field as the CLI does: {msgs:?}"
+    );
+}

@@ -29,7 +29,8 @@ pub(super) fn scenario_from_js(value: JsValue) -> Result<Scenario, Error> {
         ));
     }
     let scenario =
-        serde_wasm_bindgen::from_value(value.clone()).map_err(|e| Error::Json(e.to_string()))?;
+        serde_path_to_error::deserialize(serde_wasm_bindgen::Deserializer::from(value.clone()))
+            .map_err(|e| Error::Json(crate::scenario::located(&e)))?;
     reject_unknown_keys::<Scenario>(&value)?;
     Ok(scenario)
 }

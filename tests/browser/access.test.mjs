@@ -336,3 +336,66 @@ test('a refused edit is told next to the control that caused it, as well as unde
   assert.match(await sweepNear.textContent(), /^Robustness: scenes must be a whole number/, 'the sweep error follows its buttons');
   await page.context().close();
 });
+
+// Ours (issue 32, part 6): the whole page by keyboard.
+test('Tab reaches every visible control with a visible focus ring, and a scene is edited and played without a mouse', async () => {
+  const { page, errors } = await session.openPage();
+  await settle(page);
+  // Every visible, enabled control the page shows now.
+  const controls = await page.evaluate(() => {
+    const sel = 'button, input:not([type="hidden"]), select, textarea, summary, [tabindex="0"], a[href]';
+    return [...document.querySelectorAll(sel)]
+      .filter((e) => !e.disabled && e.checkVisibility({ checkVisibilityCSS: true, contentVisibilityAuto: true }) && e.getClientRects().length > 0)
+      .map((e, i) => { e.dataset.walk = String(i); return i; });
+  });
+  const reached = new Set();
+  const noRing = [];
+  await page.evaluate(() => document.activeElement && document.activeElement.blur());
+  for (let k = 0; k < 600; k++) {
+    await page.keyboard.press('Tab');
+    const f = await page.evaluate(() => {
+      const e = document.activeElement;
+      if (!e || e === document.body) return null;
+      const s = getComputedStyle(e);
+      const ring = (s.outlineStyle !== 'none' && parseFloat(s.outlineWidth) > 0) || s.boxShadow !== 'none';
+      return { walk: e.dataset.walk ?? null, ring, name: e.id || e.getAttribute('aria-label') || e.textContent.trim().slice(0, 30) || e.tagName };
+    });
+    if (!f) continue;
+    if (f.walk !== null && reached.has(f.walk)) break; // round the page once
+    if (f.walk !== null) reached.add(f.walk);
+    if (!f.ring) noRing.push(f.name);
+  }
+  const missed = await page.evaluate((got) => [...document.querySelectorAll('[data-walk]')]
+    .filter((e) => !got.includes(e.dataset.walk))
+    .map((e) => e.id || e.getAttribute('aria-label') || e.textContent.trim().slice(0, 40) || e.tagName), [...reached]);
+  assert.deepEqual(missed, [], `every visible control takes focus by Tab (${reached.size} of ${controls.length} reached)`);
+  assert.deepEqual(noRing, [], 'a focused control shows a focus ring');
+
+  // Edit, plan and play by keyboard alone: the map takes the keys once focused.
+  await page.evaluate(() => document.activeElement && document.activeElement.blur());
+  let guard = 0;
+  while (!(await page.evaluate(() => document.activeElement && document.activeElement.id === 'scene')) && guard++ < 200) await page.keyboard.press('Tab');
+  assert.ok(guard < 200, 'the map is reached by Tab');
+  const before = await settledState(page);
+  await page.keyboard.press('s');
+  for (let i = 0; i < 5; i++) await page.keyboard.press('ArrowRight');
+  let s = await settledState(page);
+  assert.ok(Math.abs(s.scene.start[0] - before.scene.start[0] - 0.5) < 1e-9, `arrows moved the start 0.5 m: ${before.scene.start} -> ${s.scene.start}`);
+  await page.keyboard.press(']');
+  await page.keyboard.press('Delete');
+  s = await settledState(page);
+  assert.equal(s.scene.obstacles.length, before.scene.obstacles.length - 1, 'Delete removed the selected obstacle');
+  await page.keyboard.press('Control+z');
+  s = await settledState(page);
+  assert.equal(s.scene.obstacles.length, before.scene.obstacles.length, 'Ctrl+Z brought it back');
+  guard = 0;
+  while (!(await page.evaluate(() => document.activeElement && document.activeElement.id === 'play')) && guard++ < 200) await page.keyboard.press('Tab');
+  await page.keyboard.press('Enter');
+  assert.equal((await page.evaluate(() => window.playground.playback().playing)), true, 'Enter on Play plays');
+  guard = 0;
+  while (!(await page.evaluate(() => document.activeElement && document.activeElement.id === 'preset-robust')) && guard++ < 300) await page.keyboard.press('Tab');
+  await page.keyboard.press('Space');
+  s = await settledState(page);
+  assert.equal(s.improvements.tangent, true, 'Space on "Robust (ours)" switches the preset');
+  assert.deepEqual(errors, []);
+});

@@ -98,7 +98,7 @@ test('a host page on another origin drives the embedded playground through the A
   a = await call('set', { params: { rho0: -1 } });
   assert.ok(!a.ok && /rho0/.test(a.message), JSON.stringify(a));
   a = await call('load', { bounds: [0, 0, 10], start: [1, 1], goal: [9, 9], obstacles: [] });
-  assert.ok(!a.ok && /invalid length 3, expected an array of length 4/.test(a.message), `an invalid scenario: ${JSON.stringify(a)}`);
+  assert.ok(!a.ok && /bounds: invalid length 3, expected an array of length 4/.test(a.message), `an invalid scenario: ${JSON.stringify(a)}`);
   assert.equal((await frame.evaluate(() => window.playground.getState().scene.name)), 'API scene', 'the scene is kept');
   // Raw messages: an unknown type answered with an error of the same id.
   const raw = await page.evaluate(() => new Promise((resolve) => {

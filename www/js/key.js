@@ -2,6 +2,7 @@
 // step-size bins of the run and the heat-map scale with ticks. Owns no state.
 import { RINGS_EACH, dot, square, arrow, binColor, forceParts } from './view.js';
 import { heatTicks, cspaceGrowth } from './util.js';
+import { rgb } from './palette.js';
 
 // ---- the key (legend) -------------------------------------------------------------------------
 
@@ -51,7 +52,7 @@ function keyItems(info) {
       }
     } else {
       const st = res.steps && res.steps.length ? res.steps[0] : null;
-      items.push([line('#d62828'), `path${st !== null ? `, fixed step ${st.toFixed(3)} m` : ''}`]);
+      items.push([line(rgb('path')), `path${st !== null ? `, fixed step ${st.toFixed(3)} m` : ''}`]);
     }
   }
   if (L.events && res && res.events.some((e) => e.kind === 'trap')) {
@@ -62,7 +63,7 @@ function keyItems(info) {
     items.push([line('#ff006e', [3, 3], 1.5), 'dashes: trap to sub-goal']);
   }
   for (const g of f.ghosts) items.push([line(g.color, g.dash ?? [7, 5], g.width ?? 2.5), g.label === 'shortest possible (yardstick)' ? g.label : `compare: ${g.label}`]);
-  if (L.rrt && f.rrt) items.push([line('rgb(130,40,170)', [], 2.5), 'RRT path (thin: its tree)']);
+  if (L.rrt && f.rrt) items.push([line(rgb('rrt'), [], 2.5), 'RRT path (thin: its tree)']);
   if (L.arrows && f.arrows) items.push([sw((c, x, y) => arrow(c, x + 2, y, 18, 0, 'rgba(255,255,255,0.95)', 1.2)), 'force direction of the field']);
   if (L.contours && f.contours) items.push([line('rgba(120,120,120,0.9)', [], 1), 'equipotential contour']);
   if (f.robot) items.push([sw((c, x, y) => { c.fillStyle = '#fff'; c.strokeStyle = '#111'; c.lineWidth = 2; c.beginPath(); c.arc(x + 11, y, 6, 0, 7); c.fill(); c.stroke(); }), 'robot (playback)']);

@@ -8,6 +8,7 @@
 // - `registry`: the planners' presets and the toggles, read from the wasm module at start.
 import { tryEdit } from './dom.js';
 import { cornerCount } from './shapes.js';
+import { rgba } from './palette.js';
 
 export const model = {
   world: null,
@@ -43,10 +44,10 @@ export const registry = { presets: {}, toggles: [] };
 // Ghost colours of the compare view (the legend in the Compare panel uses the same words).
 // Each ghost has its own dash pattern too, so the paths stay apart without colour vision.
 export const GHOSTS = [
-  ['traditional', 'rgba(230,120,0,0.9)', [10, 5]],
-  ['improved', 'rgba(0,110,255,0.9)', [2, 4]],
-  ['robust', 'rgba(20,150,70,0.9)', [12, 4, 2, 4]],
-  ['guided', 'rgba(0,160,175,0.9)', [6, 3, 6, 9]],
+  ['traditional', rgba('traditional', 0.9), [10, 5]],
+  ['improved', rgba('improved', 0.9), [2, 4]],
+  ['robust', rgba('robust', 0.9), [12, 4, 2, 4]],
+  ['guided', rgba('guided', 0.9), [6, 3, 6, 9]],
 ];
 
 // Scenes up to this many obstacles get the live yardstick (the exact shortest path), and up to

@@ -11,6 +11,7 @@ import { makeView, draw, pointAt, pointCount } from './view.js';
 import { drawKey, keyHeight, keyLabels } from './key.js';
 import { rings } from './shapes.js';
 import { draft, draftPicture, handlesOf, pivotOf } from './draw.js';
+import { rgba } from './palette.js';
 
 export const canvasState = { view: null, lastFrame: null, lastHeatOk: false, lastExport: null };
 // What each repaint showed: the scene version on screen and the versions of the path, field
@@ -74,7 +75,7 @@ export function paint() {
     }
   }
   if (ok && results.shortest && (ui.layers.shortest || ui.compareOn)) {
-    ghosts.push({ path: results.shortest.path, color: 'rgba(20,20,20,0.85)', dash: [2, 4], width: 2, label: 'shortest possible (yardstick)' });
+    ghosts.push({ path: results.shortest.path, color: rgba('shortest', 0.85), dash: [2, 4], width: 2, label: 'shortest possible (yardstick)' });
   }
   const rrt = rrtOk();
   const { trap } = targetAt(robot.index);

@@ -4,6 +4,7 @@
 // same seeds: each worker runs chunks of trials, and the page puts them back in order into one
 // Sweep, so the rows are exactly one worker's (ours, issue 32).
 import { Sweep } from '../pkg/apf.js';
+import { rgb } from './palette.js';
 
 const $ = (id) => document.getElementById(id);
 const CHUNK = 4; // trials a worker runs per request (small, so the cores stay evenly busy)
@@ -15,10 +16,7 @@ export function poolSize() {
   return Math.max(1, Math.min(POOL_MAX, navigator.hardwareConcurrency || 1));
 }
 
-const COLORS = {
-  traditional: 'rgb(230,120,0)', improved: 'rgb(0,110,255)', rrt: 'rgb(130,40,170)',
-  shortest: 'rgb(20,20,20)', robust: 'rgb(20,150,70)', guided: 'rgb(0,160,175)',
-};
+const COLORS = Object.fromEntries(['traditional', 'improved', 'rrt', 'shortest', 'robust', 'guided'].map((n) => [n, rgb(n)]));
 const fmt = (v, d = 3) => (v === null || v === undefined || !Number.isFinite(v) ? '—' : v.toFixed(d));
 
 // Success rate bars (strict success, % of reachable, with the 95 % interval) and, on a second

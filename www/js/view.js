@@ -4,6 +4,7 @@
 import { cspaceGrowth } from './util.js';
 import { rings, fillGrown, traceOutline, anchorOf } from './shapes.js';
 import { uniqueSegments } from './segments.js';
+import { rgb } from './palette.js';
 
 let segXY = new Float64Array(0); // the path's segments in canvas px, reused from frame to frame
 
@@ -499,7 +500,7 @@ export function draw(ctx, view, s) {
     }
     ctx.stroke();
     ctx.restore();
-    if (shown >= edges) polyline(ctx, view, s.rrt.path, 'rgb(130,40,170)', 2.5);
+    if (shown >= edges) polyline(ctx, view, s.rrt.path, rgb('rrt'), 2.5);
   }
 
   const res = s.result;
@@ -531,7 +532,7 @@ export function draw(ctx, view, s) {
     // retraces a few segments thousands of times; the same pixels, a fraction of the work).
     bands.forEach((segs, b) => {
       if (!segs.length) return;
-      ctx.strokeStyle = adaptive ? binColor(b, nb) : '#d62828';
+      ctx.strokeStyle = adaptive ? binColor(b, nb) : rgb('path');
       const m = distinctSegments(view, res.path, segs);
       info.segments += m;
       ctx.beginPath();
