@@ -110,3 +110,40 @@ test('among moving obstacles the LiDAR\'s tracks are drawn with their velocities
   assert.deepEqual(errors.filter((e) => !/lidar_grid/.test(e)), [], 'no page errors');
   await page.close();
 });
+
+// Ours (issue 31, part 6): lesson 9's last step. Through the LiDAR the second of two walkers
+// in a column is hidden behind the first: when the robot first tracks anything, every track
+// sits on the first walker; the second is tracked only later.
+test('a walker hidden behind another is not tracked until the robot sees past the first', async () => {
+  const { page, errors } = await session.openPage();
+  const scene = JSON.parse(readFileSync(new URL('../../scenarios/worlds/hidden_walker.json', import.meta.url), 'utf8'));
+  await page.evaluate((s) => window.playground.loadScenario(s), scene);
+  await page.evaluate(() => window.playground.setPlanner('robust'));
+  for (const [k, v] of [['lidar_grid', 0], ['sensor_range', 4], ['lidar_beams', 360], ['lidar_noise', 0.01]]) {
+    await page.evaluate(([n, x]) => window.playground.setParam(n, x), [k, v]);
+  }
+  const s = await state(page);
+  assert.equal(s.result.metrics.strict_success, true, 'robust gets through (the lesson step expects it)');
+  const at = async (i) => page.evaluate((k) => {
+    const el = document.getElementById('scrub');
+    el.value = String(k);
+    el.dispatchEvent(new Event('input'));
+    return { tracks: window.playground.tracks() ?? [], drawn: window.playground.drawnObstacles() };
+  }, i);
+  let first = null;
+  let both = null;
+  for (let i = 1; i < s.result.path.length; i++) {
+    const { tracks, drawn } = await at(i);
+    if (!tracks.length) continue;
+    const near = (t, o) => Math.hypot(t.center[0] - o.center[0], t.center[1] - o.center[1]) < 0.6;
+    const [w1, w2] = drawn.obstacles;
+    if (!first) first = { i, onFirst: tracks.every((t) => near(t, w1)), onSecond: tracks.some((t) => near(t, w2)) };
+    if (tracks.some((t) => near(t, w2))) { both = i; break; }
+  }
+  assert.ok(first, 'the robot tracks the walkers at some moment');
+  assert.deepEqual({ onFirst: first.onFirst, onSecond: first.onSecond }, { onFirst: true, onSecond: false },
+    `when the robot first tracks anything (step ${first.i}), every track sits on the first walker`);
+  assert.ok(both && both > first.i + 5, `the second walker is tracked only later (step ${both}, first tracks at step ${first.i})`);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
