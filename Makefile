@@ -1,7 +1,7 @@
 # The two commands a newcomer needs:
 #   make serve   build the wasm module and serve the playground at http://localhost:8080/
 #   make test    run every test: fmt, clippy (native + wasm), cargo test, wasm-pack test --node,
-#                the Node example, and the headless-Chromium page suite
+#                the Node example, the headless-Chromium page suite and the npm package
 # Each installs what it needs when missing (scripts/ensure-tools.sh).
 
 SHELL := /bin/bash
@@ -9,7 +9,7 @@ export PATH := $(CURDIR)/node_modules/.bin:$(HOME)/.cargo/bin:$(PATH)
 PORT ?= 8080
 
 .PHONY: serve build wasm-web wasm-node stage tools tools-browser test lint test-native \
-        test-wasm test-node test-browser golden bench bench-wasm bench-faithful bench-frames bench-yardstick results scaling fuzz clean
+        test-wasm test-node test-browser test-package package golden bench bench-wasm bench-faithful bench-frames bench-yardstick results scaling fuzz clean
 
 tools:
 	@scripts/ensure-tools.sh build
@@ -68,7 +68,15 @@ test-node: wasm-node
 test-browser: tools-browser build
 	node --test --test-concurrency=1 tests/browser/
 
-test: lint test-native test-wasm test-node test-browser
+# Ours (issue 32): the npm package, packed, installed into an empty folder and used from Node,
+# TypeScript and a page (tests/package/).
+package: wasm-node wasm-web
+	node scripts/npm-package.mjs
+
+test-package: tools-browser package
+	node --test tests/package/
+
+test: lint test-native test-wasm test-node test-browser test-package
 	@echo "all suites passed"
 
 ## Tools for maintainers -----------------------------------------------------------------------

@@ -14,8 +14,8 @@ if ! command -v wasm-pack >/dev/null 2>&1; then
   echo "==> cargo install --locked wasm-pack (about 2 minutes, once)"
   cargo install --locked wasm-pack
 fi
-if [ ! -x node_modules/.bin/wasm-opt ] || [ ! -d node_modules/playwright-core ] || [ ! -x node_modules/.bin/http-server ] || [ ! -f node_modules/axe-core/axe.min.js ]; then
-  echo "==> npm ci (wasm-opt from binaryen, playwright-core, http-server, axe-core)"
+if [ ! -x node_modules/.bin/wasm-opt ] || [ ! -d node_modules/playwright-core ] || [ ! -x node_modules/.bin/http-server ] || [ ! -f node_modules/axe-core/axe.min.js ] || [ ! -x node_modules/.bin/tsc ]; then
+  echo "==> npm ci (wasm-opt from binaryen, playwright-core, http-server, axe-core, typescript)"
   npm ci --no-audit --no-fund
 fi
 if [ "$want" = browser ] && [ ! -x /usr/bin/chromium ]; then
