@@ -8,20 +8,28 @@ SHELL := /bin/bash
 export PATH := $(CURDIR)/node_modules/.bin:$(HOME)/.cargo/bin:$(PATH)
 PORT ?= 8080
 
-.PHONY: serve build wasm-web wasm-node stage tools tools-browser test lint test-native \
+.PHONY: help serve build wasm-web wasm-node stage tools tools-browser test lint test-native \
         test-wasm test-node test-browser test-package package golden bench bench-wasm bench-faithful bench-frames bench-yardstick results scaling fuzz clean
 
+# List the targets with the line of comment above each.
+help:
+	@awk '/^# / { if (!incomment) doc = substr($$0, 3); incomment = 1; next } { incomment = 0 } /^[a-z][a-z-]*:/ { sub(/:.*/, "", $$1); if (doc != "") printf "  make %-16s %s\n", $$1, doc; doc = "" } /^$$/ { doc = "" }' $(MAKEFILE_LIST)
+
+# Install what the build needs when missing (Rust wasm target, wasm-pack, npm packages).
 tools:
 	@scripts/ensure-tools.sh build
 
+# Install the browser the page tests drive (Debian's chromium) when missing.
 tools-browser:
 	@scripts/ensure-tools.sh browser
 
 ## Build -------------------------------------------------------------------------------------
 
+# The wasm module for the page (ES module in www/pkg/).
 wasm-web: tools
 	wasm-pack build --release --target web --out-dir www/pkg --out-name apf
 
+# The wasm module for Node (CommonJS in pkg-node/).
 wasm-node: tools
 	wasm-pack build --release --target nodejs --out-dir pkg-node --out-name apf
 
@@ -42,40 +50,51 @@ stage:
 	else echo "note: no BARN worlds at $(BARN) (set BARN=DIR or BENCHMARKS=DIR): the page's BARN world box says how to get them"; fi
 	@scripts/precache.sh
 
+# Build the page: the wasm module, the scenarios and the offline file list.
 build: wasm-web stage
 
+# Build and serve the playground at http://localhost:$(PORT)/.
 serve: build
 	@echo "Playground: http://localhost:$(PORT)/   (Ctrl-C to stop)"
 	http-server www -p $(PORT) -c-1 -a 127.0.0.1 --silent
 
 ## Tests -------------------------------------------------------------------------------------
 
+# fmt, clippy on both targets, rustdoc, the JavaScript parses, the package's types check.
 lint: tools
 	cargo fmt --all -- --check
 	cargo clippy --all-targets -- -D warnings
 	cargo clippy --all-targets --target wasm32-unknown-unknown -- -D warnings
 	RUSTDOCFLAGS="-D warnings" cargo doc --no-deps --quiet
+	@# The page's JavaScript and the scripts parse (ES modules), and the package's types check.
+	@for f in www/js/*.js www/embed.js www/sw.js scripts/*.mjs tests/node/*.mjs tests/browser/*.mjs tests/package/*.mjs; do node --check "$$f" || exit 1; done
+	tsc --noEmit --strict --skipLibCheck false npm/types/api.d.ts
 
+# cargo test --release (every Rust suite natively).
 test-native:
 	cargo test --release
 
+# wasm-pack test --node (the same test bodies on wasm).
 test-wasm: tools
 	scripts/wasm-test.sh
 
+# The Node example and the page's pure helpers and lesson files.
 test-node: wasm-node
 	node --test tests/node/
 
+# The page in headless Chromium.
 test-browser: tools-browser build
 	node --test --test-concurrency=1 tests/browser/
 
-# Ours (issue 32): the npm package, packed, installed into an empty folder and used from Node,
-# TypeScript and a page (tests/package/).
+# Assemble the npm package apf-playground in target/npm/apf-playground (ours, issue 32).
 package: wasm-node wasm-web
 	node scripts/npm-package.mjs
 
+# The npm package packed, installed into an empty folder, used from Node, TypeScript and a page.
 test-package: tools-browser package
 	node --test tests/package/
 
+# Run every test (the README's second command).
 test: lint test-native test-wasm test-node test-browser test-package
 	@echo "all suites passed"
 
@@ -106,7 +125,6 @@ bench-wasm: wasm-node
 	cargo run --release --example bench_native > target/bench_native.json
 	node examples/node/bench.mjs target/bench_native.json
 
-# The exact shortest path (lazy A*) in wasm under Node against native, 100-1000 discs.
 # The paper's planners against the version before the vehicle work (criterion baseline).
 bench-faithful:
 	scripts/bench-faithful.sh
@@ -117,10 +135,12 @@ bench-frames: tools-browser build
 	cargo run --release --example bench_native > target/bench_native.json
 	APF_FRAME_RUNS=5 APF_NATIVE=target/bench_native.json node --test --test-concurrency=1 --test-name-pattern="frame budget" tests/browser/worker.test.mjs
 
+# The exact shortest path (lazy A*) in wasm under Node against native, 100-1000 discs.
 bench-yardstick: wasm-node
 	cargo run --release --example yardstick_scenes > target/yardstick-native.json
 	node examples/node/yardstick.mjs target/yardstick-native.json
 
+# Remove every build product and the npm packages.
 clean:
 	cargo clean
 	rm -rf www/pkg pkg-node www/scenarios node_modules artifacts
