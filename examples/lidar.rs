@@ -45,7 +45,7 @@ fn moving_part(planners: &[apf::planners::Planner]) {
                 let mut s = make(n, seed);
                 s.params.sensor_range = 4.0;
                 let exact = Context::new(&s).expect("a valid case");
-                let t = trial_in(&exact, Planner::Robust, seed, limit);
+                let t = trial_in(&exact, Planner::Robust, seed, limit).expect("a crowd case plans");
                 told += usize::from(t.verdict == Verdict::Success);
                 arrive_told.extend(t.arrival);
                 s.params.lidar_beams = 360;
@@ -53,7 +53,7 @@ fn moving_part(planners: &[apf::planners::Planner]) {
                 s.params.lidar_seed = seed;
                 let ctx = Context::new(&s).expect("a valid case");
                 for (k, p) in planners.iter().enumerate() {
-                    let t = trial_in(&ctx, *p, seed, limit);
+                    let t = trial_in(&ctx, *p, seed, limit).expect("a crowd case plans");
                     ok[k] += usize::from(t.verdict == Verdict::Success);
                     hit[k] += usize::from(t.verdict == Verdict::Collision);
                     if *p == Planner::Robust {

@@ -278,3 +278,30 @@ fn results_md_matches_what_the_code_produces() {
     .unwrap();
     report::check(&outputs, &root.join("RESULTS.md")).unwrap();
 }
+
+#[test]
+fn a_sweep_scene_that_cannot_be_planned_is_reported_not_counted_as_a_timeout() {
+    use apf::experiments::crowd::{crowd_scenario, sweep_cases};
+    let broken = |n: usize, seed: u64| {
+        let mut s = crowd_scenario(n, seed);
+        s.obstacles[0].radius = -1.0;
+        s
+    };
+    let err = sweep_cases(
+        "broken",
+        &[5],
+        2,
+        0,
+        25.0,
+        RunOptions {
+            jobs: 1,
+            progress: false,
+        },
+        broken,
+    )
+    .expect_err("an invalid scene is an error of the sweep");
+    assert!(
+        err.contains("radius"),
+        "the error says what is wrong with the scene: {err}"
+    );
+}

@@ -219,7 +219,7 @@ fn robust_meets_the_moving_world_targets_on_unseen_seeds() {
     for seed in 5000..5000 + cases {
         let s = looping_scenario(10, seed);
         let ctx = Context::new(&s).expect("a looping world is valid");
-        let t = trial_in(&ctx, Planner::Robust, seed, 60.0);
+        let t = trial_in(&ctx, Planner::Robust, seed, 60.0).expect("the case plans");
         ok += usize::from(t.verdict == Verdict::Success);
     }
     assert!(
@@ -230,7 +230,7 @@ fn robust_meets_the_moving_world_targets_on_unseen_seeds() {
     for seed in 5000..5000 + cases {
         let s = crowd_scenario(10, seed);
         let ctx = Context::new(&s).expect("a crowd case is valid");
-        let t = trial_in(&ctx, Planner::Robust, seed, 25.0);
+        let t = trial_in(&ctx, Planner::Robust, seed, 25.0).expect("the case plans");
         if let Some(r) = t.time_ratio {
             ratios.push(r);
         }

@@ -197,7 +197,7 @@ fn robust_and_guided_drive_on_tracks_among_moving_discs() {
                 s.params.lidar_noise = 0.01;
                 s.params.lidar_seed = seed;
                 let ctx = Context::new(&s).expect("a valid case");
-                let t = trial_in(&ctx, planner, seed, limit);
+                let t = trial_in(&ctx, planner, seed, limit).expect("the case plans");
                 ok += usize::from(t.verdict == Verdict::Success);
             }
             assert!(

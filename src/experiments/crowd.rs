@@ -132,30 +132,24 @@ pub struct Trial {
 }
 
 /// Run `planner` on `s` (a crowd case: the 25 s limit).
-#[must_use]
-pub fn trial(s: &Scenario, planner: Planner, seed: u64) -> Trial {
-    match Context::new(s) {
-        Ok(ctx) => trial_in(&ctx, planner, seed, TIME_LIMIT),
-        Err(_) => Trial {
-            verdict: Verdict::Timeout,
-            arrival: None,
-            time_ratio: None,
-        },
-    }
+///
+/// # Errors
+/// If the scene is invalid or the planner cannot run on it (said, never counted as a timeout).
+pub fn trial(s: &Scenario, planner: Planner, seed: u64) -> Result<Trial, String> {
+    let ctx = Context::new(s).map_err(|e| format!("{}: {e}", s.name))?;
+    trial_in(&ctx, planner, seed, TIME_LIMIT)
 }
 
 /// Run `planner` in an already built context (its yardsticks shared between planners); a
 /// success must arrive within `limit` seconds.
-#[must_use]
-pub fn trial_in(ctx: &Context, planner: Planner, seed: u64, limit: f64) -> Trial {
-    let Ok(r) = ctx.run(planner, None, seed) else {
-        return Trial {
-            verdict: Verdict::Timeout,
-            arrival: None,
-            time_ratio: None,
-        };
-    };
-    let r = r.result;
+///
+/// # Errors
+/// If the planner cannot run on the scene (said, never counted as a timeout).
+pub fn trial_in(ctx: &Context, planner: Planner, seed: u64, limit: f64) -> Result<Trial, String> {
+    let r = ctx
+        .run(planner, None, seed)
+        .map_err(|e| format!("{}: {e}", planner.info().name))?
+        .result;
     let m = &r.metrics;
     let arrival = r.times.last().copied();
     let verdict = if m.strict_success && arrival.is_some_and(|t| t <= limit) {
@@ -169,16 +163,24 @@ pub fn trial_in(ctx: &Context, planner: Planner, seed: u64, limit: f64) -> Trial
         Verdict::Timeout
     };
     let ok = verdict == Verdict::Success;
-    Trial {
+    Ok(Trial {
         verdict,
         arrival: ok.then_some(arrival).flatten(),
         time_ratio: ok.then_some(m.time_ratio).flatten(),
-    }
+    })
 }
 
 /// The sweep: table `crowd` (per crowd size and planner) and the success rates per planner
 /// for a figure (`(label, [(n, success %)])`).
-pub fn run(cases: usize, seed: u64, humans: &[usize], opts: RunOptions) -> (Table, Vec<Series>) {
+///
+/// # Errors
+/// If a case cannot be planned (a bug: the cases are valid by construction).
+pub fn run(
+    cases: usize,
+    seed: u64,
+    humans: &[usize],
+    opts: RunOptions,
+) -> Result<(Table, Vec<Series>), String> {
     let (rows, series) = sweep_cases(
         "crowd",
         humans,
@@ -187,7 +189,7 @@ pub fn run(cases: usize, seed: u64, humans: &[usize], opts: RunOptions) -> (Tabl
         TIME_LIMIT,
         opts,
         crowd_scenario,
-    );
+    )?;
     let table = Table {
         name: "crowd".into(),
         title: format!(
@@ -197,7 +199,7 @@ pub fn run(cases: usize, seed: u64, humans: &[usize], opts: RunOptions) -> (Tabl
         columns: case_columns(("humans", "Humans")),
         rows,
     };
-    (table, series)
+    Ok((table, series))
 }
 
 /// The columns of a [`sweep_cases`] table, the first naming what the size counts.
@@ -219,6 +221,10 @@ pub fn case_columns(size: (&'static str, &'static str)) -> Vec<super::Column> {
 /// Every planner of [`PLANNERS`] on `cases` seeded scenes per size: the rows (size, planner,
 /// cases, success, its Wilson interval, collision, timeout, median arrival, median time ratio)
 /// and the success rates per planner for a figure.
+///
+/// # Errors
+/// If a scene is invalid or a planner cannot run on it: the first such message (a scene that
+/// cannot be planned is never counted as a timeout).
 pub fn sweep_cases(
     label: &str,
     sizes: &[usize],
@@ -227,28 +233,20 @@ pub fn sweep_cases(
     limit: f64,
     opts: RunOptions,
     scene: impl Fn(usize, u64) -> Scenario + Sync,
-) -> (Vec<Vec<Cell>>, Vec<Series>) {
+) -> Result<(Vec<Vec<Cell>>, Vec<Series>), String> {
     let jobs: Vec<(usize, u64)> = sizes
         .iter()
         .flat_map(|&n| (0..cases as u64).map(move |i| (n, seed + i)))
         .collect();
     let results = run_all(label, &jobs, opts, |&(n, case)| {
         let s = scene(n, case);
-        match Context::new(&s) {
-            Ok(ctx) => PLANNERS
-                .iter()
-                .map(|&p| trial_in(&ctx, p, case, limit))
-                .collect::<Vec<_>>(),
-            Err(_) => vec![
-                Trial {
-                    verdict: Verdict::Timeout,
-                    arrival: None,
-                    time_ratio: None,
-                };
-                PLANNERS.len()
-            ],
-        }
+        let ctx = Context::new(&s).map_err(|e| format!("{}: {e}", s.name))?;
+        PLANNERS
+            .iter()
+            .map(|&p| trial_in(&ctx, p, case, limit))
+            .collect::<Result<Vec<_>, String>>()
     });
+    let results: Vec<Vec<Trial>> = results.into_iter().collect::<Result<_, _>>()?;
     let mut rows = Vec::new();
     let mut series: Vec<Series> = PLANNERS
         .iter()
@@ -283,5 +281,5 @@ pub fn sweep_cases(
             ]);
         }
     }
-    (rows, series)
+    Ok((rows, series))
 }

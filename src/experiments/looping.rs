@@ -96,7 +96,15 @@ pub fn looping_scenario(n: usize, seed: u64) -> Scenario {
 }
 
 /// The sweep: table `looping` and the success rates per planner for a figure.
-pub fn run(cases: usize, seed: u64, discs: &[usize], opts: RunOptions) -> (Table, Vec<Series>) {
+///
+/// # Errors
+/// If a case cannot be planned (a bug: the cases are valid by construction).
+pub fn run(
+    cases: usize,
+    seed: u64,
+    discs: &[usize],
+    opts: RunOptions,
+) -> Result<(Table, Vec<Series>), String> {
     let (rows, series) = sweep_cases(
         "looping",
         discs,
@@ -105,7 +113,7 @@ pub fn run(cases: usize, seed: u64, discs: &[usize], opts: RunOptions) -> (Table
         TIME_LIMIT,
         opts,
         looping_scenario,
-    );
+    )?;
     let table = Table {
         name: "looping".into(),
         title: format!(
@@ -115,5 +123,5 @@ pub fn run(cases: usize, seed: u64, discs: &[usize], opts: RunOptions) -> (Table
         columns: case_columns(("discs", "Discs")),
         rows,
     };
-    (table, series)
+    Ok((table, series))
 }

@@ -254,7 +254,7 @@ pub fn crowd_output(
     humans: &[usize],
     opts: RunOptions,
 ) -> Result<Output, String> {
-    let (table, series) = super::crowd::run(cases, seed, humans, opts);
+    let (table, series) = super::crowd::run(cases, seed, humans, opts)?;
     let svg = lines_svg(
         "Ours: circle crossing, strict success against crowd size (25 s limit)",
         "humans",
@@ -272,7 +272,7 @@ pub fn looping_output(
     discs: &[usize],
     opts: RunOptions,
 ) -> Result<Output, String> {
-    let (table, series) = super::looping::run(cases, seed, discs, opts);
+    let (table, series) = super::looping::run(cases, seed, discs, opts)?;
     let svg = lines_svg(
         "Ours: looping worlds, strict success against disc count (60 s limit)",
         "discs",
