@@ -1,9 +1,9 @@
 //! Ours (issue 16): `robust` and `guided` on a LiDAR (discs perceived from hit points,
-//! `apf::planners::perception`). Strict success on the paper's random fields (section 4.7,
+//! `apf::perception::discs`). Strict success on the paper's random fields (section 4.7,
 //! seeds 0-99) and on BARN's 50 test worlds, for a 360-beam LiDAR reaching 4 m at 0, 0.5
 //! and 1 cm of range noise (and a 180-beam one at 2 cm); traditional APF on the same LiDAR
 //! for comparison. Then among moving discs (discs tracked from the scans,
-//! `apf::planners::tracking`): the crowd and looping sweeps (seeds 0-99; the tracker was tuned
+//! `apf::perception::tracking`): the crowd and looping sweeps (seeds 0-99; the tracker was tuned
 //! on seeds 1000-1099), with `robust` told every disc within the same 4 m exactly as the
 //! reference. `cargo run --release --example lidar` (README figures, about eight minutes;
 //! `-- moving` for the moving part alone, about two).

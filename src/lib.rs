@@ -36,6 +36,7 @@ pub mod maps;
 pub mod metrics;
 pub mod orca;
 pub mod params;
+pub mod perception;
 pub mod planners;
 pub mod random_field;
 pub mod raster;

@@ -115,7 +115,7 @@ pub struct Params {
     /// behind).
     pub lidar_offset: f64,
     /// Ours: cell size (m) of the occupancy grid that `robust` and `guided` build from the
-    /// scans (log-odds per beam, [`crate::planners::occupancy`]); the LiDAR then sees the
+    /// scans (log-odds per beam, [`crate::perception::occupancy`]); the LiDAR then sees the
     /// obstacles' true surfaces and the planners grow what the grid holds by the footprint.
     /// 0 = no grid (perceived discs are fitted to the hits, and the LiDAR sees the
     /// footprint-grown discs).

@@ -28,6 +28,11 @@ const LAYERS: &[&str] = &[
     "raster",
     // The world model (discs at time t, the footprint, sensors).
     "world",
+    // Sensing: what the LiDAR makes of the world (discs, tracks, the occupancy grid).
+    "perception::discs",
+    "perception::occupancy",
+    "perception::tracking",
+    "perception",
     // The simulation loop under every planner.
     "sim::result",
     "sim",
@@ -41,9 +46,6 @@ const LAYERS: &[&str] = &[
     "planners::rrt",
     "planners::apf",
     "planners::memory",
-    "planners::occupancy",
-    "planners::perception",
-    "planners::tracking",
     "planners::robust",
     "planners::dynamic",
     "planners",

@@ -9,7 +9,7 @@ use std::collections::{HashMap, HashSet};
 
 use apf::geometry::Obstacle;
 use apf::params::Params;
-use apf::planners::occupancy::{OccupancyGrid, L_HIT, L_MAX, L_MIN, L_MISS, L_OCCUPIED};
+use apf::perception::occupancy::{OccupancyGrid, L_HIT, L_MAX, L_MIN, L_MISS, L_OCCUPIED};
 use apf::world::{beam_angle, laser_scan, Beam, Scan};
 use glam::DVec2;
 use rand::{Rng, SeedableRng};

@@ -1,12 +1,12 @@
 //! Ours (issue 16): `robust` and `guided` with a LiDAR — discs perceived from hit points
-//! (`apf::planners::perception`), and the planners driving on them.
+//! (`apf::perception::discs`), and the planners driving on them.
 
 #[cfg(target_family = "wasm")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
 use apf::geometry::{distance_point_circle, Obstacle};
 use apf::params::Params;
-use apf::planners::perception::{discs_from_scan, fit_circle, DiscMap};
+use apf::perception::discs::{discs_from_scan, fit_circle, DiscMap};
 use apf::planners::{run, Planner};
 use apf::random_field::{random_scenario, FieldSpec};
 use apf::world::lidar_scan;

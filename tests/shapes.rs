@@ -690,13 +690,17 @@ fn the_worlds_of_walls_meet_their_expectations_and_robust_and_the_yardstick_solv
         let s = Scenario::from_json(&std::fs::read_to_string(&path).unwrap())
             .unwrap_or_else(|e| panic!("{name} must load: {e}"));
         // The worlds of walls have shapes; a world of discs (the BARN gap of the lesson on
-        // seeing, issue 31) meets the same checks.
+        // seeing, issue 31) meets the same checks. A world whose discs move (the walkers of
+        // that lesson) is judged over time, where a path planned over the discs at t = 0 (the
+        // shortest path) means nothing: robust must still reach it strictly.
         walls += usize::from(s.obstacles.iter().any(|o| !o.is_disc()));
+        let moving = s.trajectories.iter().any(Option::is_some)
+            || s.velocities.iter().any(|v| *v != DVec2::ZERO);
         let checks = [
             (Planner::Traditional, s.expect.traditional),
             (Planner::Improved, s.expect.improved),
             (Planner::Rrt, s.expect.rrt),
-            (Planner::Shortest, Some(Expectation::Reach)),
+            (Planner::Shortest, (!moving).then_some(Expectation::Reach)),
             (Planner::Robust, Some(Expectation::Reach)),
         ];
         for (planner, want) in checks {

@@ -1,13 +1,13 @@
 //! Ours (issue 16): tracking discs from LiDAR scans among moving obstacles
-//! (`apf::planners::tracking`), and `robust` / `guided` driving on the tracks.
+//! (`apf::perception::tracking`), and `robust` / `guided` driving on the tracks.
 
 #[cfg(target_family = "wasm")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
 use apf::geometry::Obstacle;
 use apf::params::Params;
-use apf::planners::perception::fit_circle_geometric;
-use apf::planners::tracking::{Seen, Tracker, SETTLE};
+use apf::perception::discs::fit_circle_geometric;
+use apf::perception::tracking::{Seen, Tracker, SETTLE};
 use apf::world::lidar_scan;
 use glam::DVec2;
 

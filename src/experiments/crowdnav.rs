@@ -23,7 +23,7 @@
 //! Every planner runs *told* (every human within 5 m, with its velocity; the space-time
 //! yardstick and RRT are told the whole future / the start) and the APF planners also *through
 //! the laser* (360 beams within 5 m, Gaussian range noise, humans tracked from the scans by
-//! [`crate::planners::tracking`]). Seeds 0-499 are reported; the parameters were set on
+//! [`crate::perception::tracking`]). Seeds 0-499 are reported; the parameters were set on
 //! seeds 1000-1499.
 
 use std::f64::consts::{SQRT_2, TAU};

@@ -8,7 +8,7 @@
 //! data, not ours, so the project does not carry them ([`default_file`]).
 //!
 //! The run: the vehicle preset ([`crate::vehicle::apply_preset`], the Jackal), its laser
-//! feeding the tracker of [`crate::planners::tracking`] (the occupancy grid is for still
+//! feeding the tracker of [`crate::perception::tracking`] (the occupancy grid is for still
 //! worlds, so `lidar_grid` is 0 here), `seeds` noise seeds per world and planner; beside it the
 //! same planners *told* every disc and its velocity (one run per world: nothing random). The
 //! challenge defines no DynaBARN test set; we hold out the worlds whose challenge index is

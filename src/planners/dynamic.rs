@@ -37,10 +37,10 @@ use glam::DVec2;
 
 use crate::geometry::{Bounds, Obstacle};
 use crate::params::{Improvements, Params};
-use crate::planners::occupancy::OccupancyGrid;
-use crate::planners::perception::DiscMap;
+use crate::perception::discs::DiscMap;
+use crate::perception::occupancy::OccupancyGrid;
+use crate::perception::tracking::Tracker;
 use crate::planners::robust::Extended;
-use crate::planners::tracking::Tracker;
 use crate::sim::vehicle::{judge_over_time, Drive, Vehicle};
 use crate::sim::{simulate, Decision, Event, Outcome, PlanResult, Policy};
 use crate::spatial::ObstacleSet;

@@ -20,13 +20,14 @@ mod corners;
 mod disc_grid;
 pub mod dynamic;
 pub mod memory;
-pub mod occupancy;
-pub mod perception;
 pub mod robust;
 pub mod rrt;
 pub mod shortest;
 pub mod spacetime;
-pub mod tracking;
+
+// Sensing lives in its own layer ([`crate::perception`]); these names keep the old paths.
+pub use crate::perception::discs as perception;
+pub use crate::perception::{occupancy, tracking};
 
 use std::cell::OnceCell;
 

@@ -762,7 +762,7 @@ impl<'a> Extended<'a> {
 
     /// Append discs perceived at `q` (true size plus the footprint, as the LiDAR sees them),
     /// grown by the margin as far as that leaves `q` and the goal outside: indices of the
-    /// discs known before stay as they are ([`crate::planners::perception`]).
+    /// discs known before stay as they are ([`crate::perception::discs`]).
     pub(crate) fn add_discs(&mut self, q: DVec2, new: &[Obstacle]) {
         if new.is_empty() {
             return;

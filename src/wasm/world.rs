@@ -643,7 +643,7 @@ impl World {
     /// Ours (issue 31): what a vehicle with the physical laser (`lidar_grid > 0`) saw along
     /// `path` (`[x0, y0, ...]`, a plan's path; `times` its times when the scene moves): the
     /// occupancy grid its scans build, replayed scan by scan as the planner took them
-    /// (`planners::occupancy::replay`). Returns `{cell, occupied, free, unknown, discs}`:
+    /// (`perception::occupancy::replay`). Returns `{cell, occupied, free, unknown, discs}`:
     /// `cell` the side (m); `occupied` / `free` / `unknown` the lower-left corners
     /// `[x0, y0, ...]` of the cells the scans touched in each state (every other cell of the
     /// map is unknown); `discs` `[x, y, r, ...]` the confirmed cells as the planner meets them
@@ -652,7 +652,7 @@ impl World {
     pub fn seen_map(&self, path: &[f64], times: Option<Vec<f64>>) -> Result<JsValue, JsError> {
         let times = times.unwrap_or_default();
         let pts = self.plan_path("seenMap", path, &times)?;
-        let grid = crate::planners::occupancy::replay(&self.scenario, &pts, &times);
+        let grid = crate::perception::occupancy::replay(&self.scenario, &pts, &times);
         #[derive(serde::Serialize)]
         struct Seen {
             cell: f64,
@@ -676,7 +676,7 @@ impl World {
             let c = grid.cell_size();
             for (k, cell) in grid.cells() {
                 let corner = [k.0 as f64 * c, k.1 as f64 * c];
-                use crate::planners::occupancy::State;
+                use crate::perception::occupancy::State;
                 match cell.state() {
                     State::Occupied => out.occupied.extend_from_slice(&corner),
                     State::Free => out.free.extend_from_slice(&corner),
@@ -704,7 +704,8 @@ impl World {
         if pts.is_empty() {
             return Err(JsError::new("seenTracks: the path is empty"));
         }
-        let (tracks, still) = crate::planners::tracking::replay(&self.scenario, &pts, &times, upto);
+        let (tracks, still) =
+            crate::perception::tracking::replay(&self.scenario, &pts, &times, upto);
         #[derive(serde::Serialize)]
         struct Tracks {
             tracks: Vec<f64>,

@@ -1,7 +1,7 @@
 //! Ours: tracking discs from LiDAR scans among moving obstacles, so that `robust` and `guided`
-//! get the positions *and velocities* their velocity obstacles need ([`super::dynamic`]).
+//! get the positions *and velocities* their velocity obstacles need (`planners::dynamic`).
 //!
-//! A scan is a list of hit points ([`crate::world::lidar_scan`]); [`super::perception`] turns
+//! A scan is a list of hit points ([`crate::world::lidar_scan`]); [`super::discs`] turns
 //! the hits of one scan into discs. Among moving discs one scan is not enough: a union map
 //! would smear every mover into a wall, and a velocity needs several scans. Each decision the
 //! tracker takes the scan through four steps (raw hits: a circle fitted to hits pulled toward
@@ -24,7 +24,7 @@
 //!    with fewer than three centres since it appeared or turned is reported as not *known*:
 //!    the planner then keeps clear of it as of a disc that may move as fast as the vehicle.
 //! 4. **New tracks and still discs.** Hits no track keeps become discs as in the static case
-//!    but split at the seams between overlapping discs ([`super::perception::discs_split`]),
+//!    but split at the seams between overlapping discs ([`super::discs::discs_split`]),
 //!    each a new track (tracks inside a new disc were fragments of it and go). A track that
 //!    stayed within a few centimetres for [`SETTLE`] seconds ([`REST`] if it ever moved: a
 //!    human who has arrived) joins the map of still discs, the extended loop's world with its
@@ -36,17 +36,15 @@
 //! predicted at constant velocity for up to two seconds and is not seen coming out before the
 //! next scan; a still disc that later moves leaves its place in the map (the map only grows).
 //! Which scenes run the tracker: those with moving discs (a static scene runs the map of
-//! [`super::perception`] alone, bit for bit as before).
+//! [`super::discs`] alone, bit for bit as before).
 
 use std::collections::VecDeque;
 
 use glam::DVec2;
 
+use super::discs::{discs_split, fit_circle, fit_circle_geometric, on_circle, DiscMap};
 use crate::geometry::Obstacle;
 use crate::params::Params;
-use crate::planners::perception::{
-    discs_split, fit_circle, fit_circle_geometric, on_circle, DiscMap,
-};
 
 /// How far (m) outside a settling disc the vehicle must be for it to join the map.
 const CLEAR: f64 = 0.05;
