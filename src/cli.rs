@@ -437,6 +437,14 @@ fn load_named(path: &Path) -> Result<(String, Scenario), String> {
     Ok((stem, s))
 }
 
+/// Refresh the block of `table` in the RESULTS.md at `md` (`--results-md`).
+fn refresh_results_md(md: &Path, table: &crate::experiments::Table) -> Result<(), String> {
+    use crate::experiments::report;
+    let text = std::fs::read_to_string(md).map_err(|e| format!("{}: {e}", md.display()))?;
+    let filled = report::fill(&text, &[(table.name.clone(), table.markdown(false))])?;
+    std::fs::write(md, filled).map_err(|e| format!("{}: {e}", md.display()))
+}
+
 fn emit(common: &ExperimentArgs, out: crate::experiments::report::Output) -> Result<(), String> {
     use crate::experiments::{render, Format};
     let format = match common.format {
@@ -708,10 +716,7 @@ fn run_experiment(command: Command) -> Result<(), String> {
                 }
             };
             if let Some(md) = results_md {
-                let text =
-                    std::fs::read_to_string(&md).map_err(|e| format!("{}: {e}", md.display()))?;
-                let filled = report::fill(&text, &[(table.name.clone(), table.markdown(false))])?;
-                std::fs::write(&md, filled).map_err(|e| format!("{}: {e}", md.display()))?;
+                refresh_results_md(&md, &table)?;
             }
             emit(&common, (vec![table], Vec::new()))
         }
@@ -780,10 +785,7 @@ fn run_experiment(command: Command) -> Result<(), String> {
             }
             let (table, _) = crowdnav::run(&setup, run_opts(common.jobs)?)?;
             if let Some(md) = results_md {
-                let text =
-                    std::fs::read_to_string(&md).map_err(|e| format!("{}: {e}", md.display()))?;
-                let filled = report::fill(&text, &[(table.name.clone(), table.markdown(false))])?;
-                std::fs::write(&md, filled).map_err(|e| format!("{}: {e}", md.display()))?;
+                refresh_results_md(&md, &table)?;
             }
             emit(&common, (vec![table], Vec::new()))
         }
@@ -815,10 +817,7 @@ fn run_experiment(command: Command) -> Result<(), String> {
             }
             let (table, _) = dynabarn::run(&list, &run, run_opts(common.jobs)?)?;
             if let Some(md) = results_md {
-                let text =
-                    std::fs::read_to_string(&md).map_err(|e| format!("{}: {e}", md.display()))?;
-                let filled = report::fill(&text, &[(table.name.clone(), table.markdown(false))])?;
-                std::fs::write(&md, filled).map_err(|e| format!("{}: {e}", md.display()))?;
+                refresh_results_md(&md, &table)?;
             }
             emit(&common, (vec![table], Vec::new()))
         }

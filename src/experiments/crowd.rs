@@ -152,7 +152,21 @@ pub fn trial_in(ctx: &Context, planner: Planner, seed: u64, limit: f64) -> Resul
         .result;
     let m = &r.metrics;
     let arrival = r.times.last().copied();
-    let verdict = if m.strict_success && arrival.is_some_and(|t| t <= limit) {
+    let verdict = verdict_of(&r, arrival, limit);
+    let ok = verdict == Verdict::Success;
+    Ok(Trial {
+        verdict,
+        arrival: ok.then_some(arrival).flatten(),
+        time_ratio: ok.then_some(m.time_ratio).flatten(),
+    })
+}
+
+/// The verdict on a run among moving humans that arrived at `arrival` (s): a strict success
+/// within `limit`, a collision (a touch at any instant), or a timeout (anything else).
+#[must_use]
+pub fn verdict_of(r: &crate::PlanResult, arrival: Option<f64>, limit: f64) -> Verdict {
+    let m = &r.metrics;
+    if m.strict_success && arrival.is_some_and(|t| t <= limit) {
         Verdict::Success
     } else if r.outcome == Outcome::Collision
         || !m.segments_clear
@@ -161,13 +175,7 @@ pub fn trial_in(ctx: &Context, planner: Planner, seed: u64, limit: f64) -> Resul
         Verdict::Collision
     } else {
         Verdict::Timeout
-    };
-    let ok = verdict == Verdict::Success;
-    Ok(Trial {
-        verdict,
-        arrival: ok.then_some(arrival).flatten(),
-        time_ratio: ok.then_some(m.time_ratio).flatten(),
-    })
+    }
 }
 
 /// The sweep: table `crowd` (per crowd size and planner) and the success rates per planner

@@ -38,7 +38,6 @@ use crate::orca::{toward, Agent, Crowd, Settings};
 use crate::planners::{Context, Planner};
 use crate::scenario::{Scenario, Trajectory};
 use crate::sweep::{quantile, wilson};
-use crate::Outcome;
 
 /// Crowd sizes of the run.
 pub const HUMANS: [usize; 3] = [5, 10, 20];
@@ -224,16 +223,9 @@ fn new_goal(
     g
 }
 
-/// One run's verdict.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Verdict {
-    /// Reached within the time limit, never touching a human.
-    Success,
-    /// Touched a human.
-    Collision,
-    /// Anything else (the limit or the budget ran out, a stall, left the map).
-    Timeout,
-}
+/// One run's verdict (a strict success, a touch of a human at any instant, anything else), as
+/// in the crowd sweep.
+pub use super::crowd::Verdict;
 
 /// One trial.
 #[derive(Debug, Clone, Copy)]
@@ -258,16 +250,7 @@ pub fn trial(ctx: &Context, planner: Planner, seed: u64) -> Result<Trial, String
         Some(&t) if r.times.len() == r.path.len() => Some(t),
         _ => None,
     };
-    let verdict = if m.strict_success && arrival.is_some_and(|t| t <= TIME_LIMIT) {
-        Verdict::Success
-    } else if r.outcome == Outcome::Collision
-        || !m.segments_clear
-        || m.min_clearance.is_some_and(|c| c <= 0.0)
-    {
-        Verdict::Collision
-    } else {
-        Verdict::Timeout
-    };
+    let verdict = super::crowd::verdict_of(&r, arrival, TIME_LIMIT);
     Ok(Trial {
         verdict,
         time: (verdict == Verdict::Success).then_some(arrival).flatten(),
