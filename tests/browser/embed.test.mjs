@@ -139,11 +139,14 @@ test('a frame hears only the origins of its allow list', async () => {
     await page.goto(`${origin.origin}/probe.html`);
     const frame = await (await page.$('#f')).contentFrame();
     await frame.waitForSelector('body[data-ready="true"]', { state: 'attached', timeout: 30000 });
-    const got = await page.evaluate(async (target) => {
+    await page.evaluate((target) => {
       document.getElementById('f').contentWindow.postMessage({ type: 'apf:result', id: 7 }, target);
-      await new Promise((r) => setTimeout(r, 1500));
-      return { answers: window.answers, readies: window.readies };
     }, new URL(session.base).origin);
+    // An allowed origin is answered (however busy the machine); a refused one is given time to
+    // be answered and must not be.
+    if (heard) await page.waitForFunction(() => window.answers.length > 0 && window.readies > 0, null, { timeout: 30000 });
+    else await page.waitForTimeout(1500);
+    const got = await page.evaluate(() => ({ answers: window.answers, readies: window.readies }));
     if (heard) {
       assert.equal(got.readies, 1, `the frame says apf:ready to an allowed origin: ${JSON.stringify(got)}`);
       assert.equal(got.answers.length, 1, `an allowed origin is answered: ${JSON.stringify(got)}`);
