@@ -357,26 +357,29 @@ function setupFiles(app) {
       showError(`Import of ${map.name} failed: ${humanize(errorText(e))}; the scene is unchanged.`);
     }
   }
-  $('share').addEventListener('click', async () => {
-    const lesson = app.lessons ? app.lessons()?.active() : null;
-    const url = shareUrl({ at: robot.index, lesson });
-    // The link is copied, not kept in the address bar: a reload shows the latest edits (from
-    // local storage), never the scene as it was when the link was made.
-    const box = $('share-url');
+  // Show `text` selected in `box` and copy it; the status line says what happened: copied
+  // (`copied`), or where to copy it from (the clipboard may be refused).
+  async function offerCopy(box, text, copied, what) {
     box.hidden = false;
-    box.value = url;
+    box.value = text;
     box.select();
-    // Say what happened: copied, or where to copy it from (the clipboard may be refused).
     const status = $('share-status');
     status.hidden = false;
     try {
-      await navigator.clipboard.writeText(url);
-      status.textContent = 'Link copied to the clipboard: paste it into a message or a tab.';
+      await navigator.clipboard.writeText(text);
+      status.textContent = copied;
       status.dataset.copied = 'true';
     } catch {
-      status.textContent = 'The browser did not let the page copy: the link is selected in the box above, copy it with Ctrl+C (Cmd+C).';
+      status.textContent = `The browser did not let the page copy: ${what} is selected in the box above, copy it with Ctrl+C (Cmd+C).`;
       status.dataset.copied = 'false';
     }
+  }
+  $('share').addEventListener('click', async () => {
+    const lesson = app.lessons ? app.lessons()?.active() : null;
+    // The link is copied, not kept in the address bar: a reload shows the latest edits (from
+    // local storage), never the scene as it was when the link was made.
+    await offerCopy($('share-url'), shareUrl({ at: robot.index, lesson }),
+      'Link copied to the clipboard: paste it into a message or a tab.', 'the link');
   });
   // Ours (issue 32): the HTML that puts what is on screen into another page.
   $('embed-copy').addEventListener('click', async () => {
@@ -388,20 +391,8 @@ function setupFiles(app) {
       improvements: model.improvements,
       lesson,
     });
-    const box = $('embed-code');
-    box.hidden = false;
-    box.value = code;
-    box.select();
-    const status = $('share-status');
-    status.hidden = false;
-    try {
-      await navigator.clipboard.writeText(code);
-      status.textContent = 'Embed code copied: paste it into your page (course notes, a slide made in HTML); the script comes from this server.';
-      status.dataset.copied = 'true';
-    } catch {
-      status.textContent = 'The browser did not let the page copy: the embed code is selected in the box above, copy it with Ctrl+C (Cmd+C).';
-      status.dataset.copied = 'false';
-    }
+    await offerCopy($('embed-code'), code,
+      'Embed code copied: paste it into your page (course notes, a slide made in HTML); the script comes from this server.', 'the embed code');
   });
   $('save-png').addEventListener('click', () => {
     exportCanvas().toBlob((blob) => blob && download('apf-scene.png', blob), 'image/png');
