@@ -17,7 +17,7 @@
 // paints. `changed()` below is the one path every edit takes.
 import init, { World, validateScenario, randomScenario, planners, toggleInfo, sweepScene } from '../pkg/apf.js';
 import { $, showError, clearError, errorText, fmt } from './dom.js';
-import { model, ui, registry, GHOSTS, liveYardstick, restYardstick, REST_YARDSTICK, fieldKind, heatKind, gridSize, fullToggles, sceneMoves, kindOf } from './model.js';
+import { model, ui, registry, GHOSTS, liveYardstick, restYardstick, REST_YARDSTICK, fieldKind, heatKind, gridSize, fullToggles, sceneMoves, kindOf, plannerName } from './model.js';
 import { results, resultOk, heatOk, targetAt, accept, recordTiming } from './results.js';
 import * as pipeline from './pipeline.js';
 import { track } from './sync.js';
@@ -35,6 +35,7 @@ import { setupOffline } from './offline.js';
 import { embed, applyEmbedLayout, setupFrameApi } from './frame.js';
 import { setupRobustness, runSweepWith } from './robustness.js';
 import { humanize } from './util.js';
+import { tl, en, tlName, setupI18n } from './i18n.js';
 import { makeCharts } from './charts.js';
 import { setupLessons } from './lessons.js';
 import { pointAt, pointCount, sceneReplaced } from './view.js';
@@ -199,19 +200,19 @@ function onWorkerMessage(m) {
       showResult(m);
     }
   } else if (kind === 'rrt') {
-    if (m.rrt.error) showError(`RRT: ${humanize(m.rrt.error)}. Try another RRT seed or a larger rrt_max_samples.`);
+    if (m.rrt.error) showError(tl('RRT: {why}. Try another RRT seed or a larger rrt_max_samples.', { why: humanize(m.rrt.error) }));
     render();
     updateMetrics();
   } else if (kind === 'error' && m.lane === 'field') {
-    showError(`Heat map: ${humanize(m.message)}. Switch the heat map off or undo the last edit (Ctrl+Z).`);
+    showError(tl('Heat map: {why}. Switch the heat map off or undo the last edit (Ctrl+Z).', { why: humanize(m.message) }));
     if (m.seq === picture.seq) picture.field = true;
     if (heldResult) showResult(releaseHeld());
   } else if (kind === 'error') {
     // Said on the outcome line (panels.js) and in the message line.
-    showError(`Planning failed: ${humanize(m.message)}. Pick another planner, undo the last edit (Ctrl+Z) or press Replan.`);
+    showError(tl('Planning failed: {why}. Pick another planner, undo the last edit (Ctrl+Z) or press Replan.', { why: humanize(m.message) }));
     clearTimeout(staleTimer);
     releaseHeld();
-    $('readout').textContent = 'No path for the scene on screen (see the outcome above).';
+    $('readout').textContent = tl('No path for the scene on screen (see the outcome above).');
     render();
     updateOutcome();
   }
@@ -230,8 +231,8 @@ function showResult(m) {
   if (!m || m.version !== model.version || !resultOk()) return;
   robot.index = Math.max(0, Math.min(robot.index, pointCount(results.result.path) - 1));
   pictureDrawn(render());
-  $('plan-time').textContent = `plan ${fmt(m.ms.plan, 1)} ms`;
-  $('field-time').textContent = `field ${fmt(results.timingsField ?? 0, 1)} ms`;
+  $('plan-time').textContent = tl('plan {ms} ms', { ms: fmt(m.ms.plan, 1) });
+  $('field-time').textContent = tl('field {ms} ms', { ms: fmt(results.timingsField ?? 0, 1) });
   updateOutcome();
   updateStory();
   updateMetrics();
@@ -252,7 +253,7 @@ function pictureDrawn(drawMs) {
     load: m.ms.load, worker: m.ms.worker, paint: p.wantField ? split.paint : 0, bitmap: p.wantField ? split.bitmap : 0,
     // Ours (issue 19): input to the plan's job posted, and to its result back on this thread.
     sent: p.sent === null || p.sent === undefined ? null : p.sent - p.inputAt, back: p.back ? p.back - p.inputAt : null });
-  $('draw-time').textContent = `draw ${fmt(drawMs, 1)} ms · input to picture ${fmt(latency, 1)} ms`;
+  $('draw-time').textContent = tl('draw {ms} ms · input to picture {latency} ms', { ms: fmt(drawMs, 1), latency: fmt(latency, 1) });
 }
 
 // ---- the one path of every edit ------------------------------------------------------------------
@@ -340,7 +341,7 @@ function loadScene(scene, { keepSelection = false, keepVehicle = false } = {}) {
   const note = $('scene-note');
   if (note) {
     note.textContent = kept.length || theirs.length
-      ? `${kept.length ? `Kept your vehicle settings: ${kept.join(', ')}.` : ''}${theirs.length ? ` This scene sets its own: ${theirs.map((t) => t.split(' ')[0]).join(', ')}.` : ''}`.trim()
+      ? `${kept.length ? tl('Kept your vehicle settings: {list}.', { list: kept.join(', ') }) : ''}${theirs.length ? ` ${tl('This scene sets its own: {list}.', { list: theirs.map((t) => t.split(' ')[0]).join(', ') })}` : ''}`.trim()
       : '';
     note.hidden = !note.textContent;
   }
@@ -361,13 +362,13 @@ async function loadNamed(key, { keepVehicle = false } = {}) {
     // Ours: a world of the BARN benchmark (public data, staged next to the page by `make serve`
     // from ../shared/benchmarks or BENCHMARKS=DIR; not part of the project).
     const n = Number($('barn-world').value);
-    if (!(Number.isInteger(n) && n >= 0 && n <= 299)) throw new Error(`BARN worlds are numbered 0 to 299, got ${$('barn-world').value}`);
+    if (!(Number.isInteger(n) && n >= 0 && n <= 299)) throw new Error(tl('BARN worlds are numbered 0 to 299, got {n}', { n: $('barn-world').value }));
     const res = await fetch(`scenarios/barn/world_${n}.json`);
-    if (!res.ok) throw new Error(`cannot load scenarios/barn/world_${n}.json: HTTP ${res.status}. The BARN worlds are the BARN challenge's data, not part of this project: \`make serve BENCHMARKS=DIR\` stages them from DIR/barn/scenarios (../shared/benchmarks by default), or import them from a checkout of Daffan/the-barn-challenge with scripts/import-barn.py`);
+    if (!res.ok) throw new Error(tl("cannot load scenarios/barn/world_{n}.json: HTTP {status}. The BARN worlds are the BARN challenge's data, not part of this project: `make serve BENCHMARKS=DIR` stages them from DIR/barn/scenarios (../shared/benchmarks by default), or import them from a checkout of Daffan/the-barn-challenge with scripts/import-barn.py", { n, status: res.status }));
     loadScene(await res.text(), opts);
   } else {
     const res = await fetch(`scenarios/${key}`);
-    if (!res.ok) throw new Error(`cannot load scenarios/${key}: HTTP ${res.status}`);
+    if (!res.ok) throw new Error(tl('cannot load scenarios/{file}: HTTP {status}', { file: key, status: res.status }));
     loadScene(await res.text(), opts);
   }
   model.scenarioKey = key;
@@ -383,9 +384,9 @@ function markCustom() {
   document.body.dataset.scenario = 'custom';
   // The menu names the scene on screen (a sweep's scene, an import, a link).
   const opt = [...$('scenario').options].find((o) => o.value === 'custom');
-  if (opt) opt.textContent = model.scene && model.scene.name ? `Custom scene: ${model.scene.name}` : CUSTOM_LABEL;
+  if (opt) opt.textContent = model.scene && model.scene.name ? tl('Custom scene: {name}', { name: tlName(model.scene.name) }) : tl(CUSTOM_LABEL);
 }
-const CUSTOM_LABEL = 'Custom scene (a share link, an import or your saved edits)';
+const CUSTOM_LABEL = en('Custom scene (a share link, an import or your saved edits)');
 
 // Ours (issue 20): a Robustness row's scene in the map with its planner: the sweep's own
 // scene (seed + index, its density), so the run on screen is the trial behind the row.
@@ -394,7 +395,7 @@ function openSweepScene({ seed, index, density, planner }) {
     loadScene(sweepScene(seed, index, density ?? undefined));
     markCustom();
   } catch (e) {
-    showError(`Robustness: the scene could not be opened (${humanize(errorText(e))}).`);
+    showError(tl('Robustness: the scene could not be opened ({why}).', { why: humanize(errorText(e)) }));
     return;
   }
   if (registry.presets[planner]) setImprovements(registry.presets[planner]);
@@ -403,7 +404,7 @@ function openSweepScene({ seed, index, density, planner }) {
   document.body.dataset.opened = JSON.stringify({ seed, index, density, planner });
   changed();
   // A lesson on screen says that the map now shows a scene of its sweep, not its own.
-  if (lessons && lessons.active()) lessons.detour(`${model.scene.name}, with ${planner}`);
+  if (lessons && lessons.active()) lessons.detour(tl("{scene}, with {planner}", { scene: tlName(model.scene.name), planner: plannerName(planner) }));
   // The map comes into view only if it is not (no jump when it already is).
   $('scene').scrollIntoView({ block: 'nearest' });
 }
@@ -414,17 +415,18 @@ async function buildScenarioSelect() {
   try {
     files = await (await fetch('scenarios/index.json')).json();
   } catch (e) {
-    showError(`Cannot list the scenarios: ${errorText(e)}. Run \`make serve\` (it copies them next to the page), or use Import JSON.`);
+    showError(tl('Cannot list the scenarios: {why}. Run `make serve` (it copies them next to the page), or use Import JSON.', { why: errorText(e) }));
   }
   for (const f of files) {
     let name = f;
     try { name = (await (await fetch(`scenarios/${f}`)).json()).name || f; } catch { /* keep file name */ }
     model.scenarioNames[f] = name;
-    sel.append(new Option(name, f));
+    // A bundled scenario's name is in the page's language (the source strings hold them all).
+    sel.append(new Option(tlName(name), f));
   }
-  sel.append(new Option('Random field (seeded)', 'random'));
-  sel.append(new Option('BARN world (numbered; ours)', 'barn'));
-  sel.append(new Option(CUSTOM_LABEL, 'custom'));
+  sel.append(new Option(tl('Random field (seeded)'), 'random'));
+  sel.append(new Option(tl('BARN world (numbered; ours)'), 'barn'));
+  sel.append(new Option(tl(CUSTOM_LABEL), 'custom'));
 }
 
 // ---- start ---------------------------------------------------------------------------------------
@@ -440,6 +442,8 @@ const appApi = {
 };
 
 async function main() {
+  // Ours (issue 32): the page's language first, so everything built after it is built in it.
+  const language = await setupI18n({ embedded: !!embed });
   try {
     // Compile once; the main thread's model and every worker instantiate the same module.
     const url = new URL('../pkg/apf_bg.wasm', import.meta.url);
@@ -452,8 +456,8 @@ async function main() {
     await init({ module_or_path: module });
     await pipeline.startPipeline(module, onWorkerMessage, updateBusy);
   } catch (e) {
-    showError(`The WebAssembly module failed to load: ${errorText(e)}. Build it with \`make serve\` and reload.`);
-    $('outcome').textContent = 'Outcome: unavailable (wasm did not load)';
+    showError(tl('The WebAssembly module failed to load: {why}. Build it with `make serve` and reload.', { why: errorText(e) }));
+    $('outcome').textContent = tl('Outcome: unavailable (wasm did not load)');
     return;
   }
   registry.toggles = toggleInfo();
@@ -477,7 +481,7 @@ async function main() {
   setImprovements(model.improvements);
   if (embed && embed.planner) {
     if (registry.presets[embed.planner]) setImprovements(registry.presets[embed.planner]);
-    else embed.problems.push(`unknown planner "${embed.planner}" in planner= (use ${Object.keys(registry.presets).join(', ')})`);
+    else embed.problems.push(tl('unknown planner "{planner}" in planner= (use {list})', { planner: embed.planner, list: Object.keys(registry.presets).join(', ') }));
   }
   setupRender({ isDragging: () => !!dragState(), dragged: () => dragState(), attach: attachInput });
   setupControls(appApi);
@@ -488,26 +492,26 @@ async function main() {
 
   const attempts = [];
   if (shared && shared.scene) {
-    attempts.push(['share link', () => {
+    attempts.push([en('share link'), () => {
       try {
         loadScene(shared.scene);
       } catch (e) {
-        linkProblem = `The share link's scene is not valid (${humanize(errorText(e))}); showing your last scene instead.`;
+        linkProblem = tl("The share link's scene is not valid ({why}); showing your last scene instead.", { why: humanize(errorText(e)) });
         throw e;
       }
       markCustom();
     }]);
   }
-  if (embed && embed.scenario) attempts.push(['embedded scenario', () => loadNamed(embed.scenario)]);
-  if (saved && saved.scene) attempts.push(['saved scene', () => loadScene(saved.scene)]);
-  attempts.push(['default scenario', () => loadNamed(model.scenarioKey in model.scenarioNames ? model.scenarioKey : 's3_u_trap.json')]);
-  attempts.push(['first scenario', () => loadNamed(Object.keys(model.scenarioNames)[0] ?? 'random')]);
+  if (embed && embed.scenario) attempts.push([en('embedded scenario'), () => loadNamed(embed.scenario)]);
+  if (saved && saved.scene) attempts.push([en('saved scene'), () => loadScene(saved.scene)]);
+  attempts.push([en('default scenario'), () => loadNamed(model.scenarioKey in model.scenarioNames ? model.scenarioKey : 's3_u_trap.json')]);
+  attempts.push([en('first scenario'), () => loadNamed(Object.keys(model.scenarioNames)[0] ?? 'random')]);
   for (const [what, fn] of attempts) {
     try {
       await fn();
       break;
     } catch (e) {
-      showError(`The ${what} could not be loaded: ${humanize(errorText(e))}; the next one is tried. Pick a scenario to start afresh.`);
+      showError(tl('The {what} could not be loaded: {why}; the next one is tried. Pick a scenario to start afresh.', { what: tl(what), why: humanize(errorText(e)) }));
     }
   }
   if (model.scenarioKey in model.scenarioNames || ['random', 'barn', 'custom'].includes(model.scenarioKey)) $('scenario').value = model.scenarioKey;
@@ -562,12 +566,13 @@ async function main() {
   await lessons.start({ offer: !embed && !(shared && shared.scene) });
   // Links are the classroom's tool: one pasted into this open tab takes effect here too.
   window.addEventListener('hashchange', () => {
-    followLink().catch((e) => showError(`The link could not be opened: ${humanize(errorText(e))}.`));
+    followLink().catch((e) => showError(tl('The link could not be opened: {why}.', { why: humanize(errorText(e)) })));
   });
   await settled();
   installHook(appApi);
   setupFrameApi(appApi); // ours (issue 32): a host page's requests (postMessage)
-  if (embed && embed.problems.length) showError(`This embedded playground's address: ${embed.problems.join('; ')}.`);
+  if (language.problem) showError(language.problem);
+  if (embed && embed.problems.length) showError(tl("This embedded playground's address: {problems}.", { problems: embed.problems.join('; ') }));
   setupOffline(); // ours (issue 32): the offline copy, in the background
   document.body.dataset.ready = 'true';
 }
@@ -588,7 +593,7 @@ async function followLink() {
   try {
     loadScene(shared.scene);
   } catch (e) {
-    showError(`The share link's scene is not valid (${humanize(errorText(e))}); the scene on screen is unchanged.`);
+    showError(tl("The share link's scene is not valid ({why}); the scene on screen is unchanged.", { why: humanize(errorText(e)) }));
     return;
   }
   markCustom();

@@ -3,12 +3,13 @@
 // Hovering (or touching) a panel moves the robot to that step. A small canvas plotter of ours:
 // the page has no bundler and the four panels need only lines, ticks and a cursor.
 import { niceTicks } from './util.js';
+import { tl, en, plain } from './i18n.js';
 
 const PANELS = [
-  { key: 'u', label: 'potential U (log10 1+U)', color: '#7a3cc8', log: true },
-  { key: 'f', label: '|F| resultant (log10 1+|F|)', color: '#b42318', log: true },
-  { key: 'step', label: 'step size (m)', color: '#1f6feb', log: false },
-  { key: 'dist', label: 'distance to goal (m)', color: '#067647', log: false },
+  { key: 'u', label: en('potential U (log10 1+U)'), color: '#7a3cc8', log: true },
+  { key: 'f', label: en('|F| resultant (log10 1+|F|)'), color: '#b42318', log: true },
+  { key: 'step', label: en('step size (m)'), color: '#1f6feb', log: false },
+  { key: 'dist', label: en('distance to goal (m)'), color: '#067647', log: false },
 ];
 const LEFT = 46; const RIGHT = 8; const TOP = 4; const GAP = 16;
 
@@ -43,7 +44,7 @@ export function makeCharts(canvas, { onHover }) {
     ctx.font = '10px system-ui, sans-serif';
     if (!data || data.n < 2) {
       ctx.fillStyle = '#5b6570';
-      ctx.fillText('Charts appear once a path is planned.', LEFT, 16);
+      ctx.fillText(tl('Charts appear once a path is planned.'), LEFT, 16);
       return;
     }
     const ph = (h - TOP - GAP * PANELS.length) / PANELS.length;
@@ -60,13 +61,13 @@ export function makeCharts(canvas, { onHover }) {
       if (hi === lo) { hi = lo + 1; }
       const yOf = (v) => y0 + ph - ((tx(v) - lo) / (hi - lo)) * ph;
       ctx.fillStyle = '#1d232b';
-      ctx.fillText(p.label, LEFT, y0 - 3);
+      ctx.fillText(tl(p.label), LEFT, y0 - 3);
       ctx.strokeStyle = '#d0d7de'; ctx.lineWidth = 1;
       ctx.strokeRect(LEFT, y0, w - LEFT - RIGHT, ph);
       ctx.fillStyle = '#5b6570';
       for (const t of niceTicks(lo, hi, 2)) {
         const y = y0 + ph - ((t - lo) / (hi - lo)) * ph;
-        ctx.fillText(Number(t.toPrecision(3)).toString(), 2, y + 3);
+        ctx.fillText(plain(Number(t.toPrecision(3))), 2, y + 3);
         ctx.beginPath(); ctx.moveTo(LEFT - 3, y); ctx.lineTo(LEFT, y); ctx.stroke();
       }
       // Events: traps dashed red, releases dashed green.
@@ -92,7 +93,7 @@ export function makeCharts(canvas, { onHover }) {
     ctx.strokeStyle = '#111'; ctx.lineWidth = 1.5;
     ctx.beginPath(); ctx.moveTo(x, TOP); ctx.lineTo(x, h - 2); ctx.stroke();
     ctx.fillStyle = '#5b6570';
-    ctx.fillText(`step ${data.cursor} of ${data.n - 1}`, Math.min(w - 80, x + 4), h - 4);
+    ctx.fillText(tl('step {step} of {last}', { step: data.cursor, last: data.n - 1 }), Math.min(w - 80, x + 4), h - 4);
   }
 
   const hover = (ev) => {

@@ -14,6 +14,7 @@ import { exportCanvas, canvasState } from './render.js';
 import { setZoom, cancelDraft } from './input.js';
 import { DRAW_TOOLS, sized, sizeOf, withAngle } from './draw.js';
 import { humanize } from './util.js';
+import { tl, en } from './i18n.js';
 import { embedSnippet } from './frame.js';
 import { pointCount, zoomAbout } from './view.js';
 
@@ -33,17 +34,20 @@ export function buildOurToggles() {
   for (const t of registry.toggles.filter((x) => x.ours)) {
     const label = document.createElement('label');
     label.className = 'check';
-    label.title = t.description;
+    label.title = tl(t.description);
     const input = document.createElement('input');
     input.type = 'checkbox';
     input.id = `t-${t.name}`;
-    label.append(input, ` ${t.label}`);
+    label.append(input, ` ${tl(t.label)}`);
     const hint = document.createElement('p');
     hint.className = 'hint';
-    hint.textContent = t.description;
+    hint.textContent = tl(t.description);
     box.append(label, hint);
   }
 }
+
+// The units that are words (the others, m, m/s, rad/s, are symbols in every language).
+const UNIT_WORDS = { it: en('it'), steps: en('steps') };
 
 export function buildParams(app) {
   const box = $('params');
@@ -52,7 +56,7 @@ export function buildParams(app) {
     if (p.group !== group) {
       group = p.group;
       const h = document.createElement('h3');
-      h.textContent = group;
+      h.textContent = tl(group);
       h.style.fontSize = '0.85rem';
       h.style.margin = '0.5rem 0 0.1rem';
       box.append(h);
@@ -60,10 +64,13 @@ export function buildParams(app) {
     const row = document.createElement('div');
     row.className = 'param';
     const id = `p-${p.name}`;
-    row.innerHTML = `<label for="${id}">${p.label} (${p.name})</label>
-      <input type="range" id="${id}-range" aria-label="${p.label} slider" min="${p.min}" max="${p.max}" step="${p.step}">
+    row.innerHTML = `<label for="${id}"></label>
+      <input type="range" id="${id}-range" min="${p.min}" max="${p.max}" step="${p.step}">
       <input type="number" id="${id}" step="${p.step}">
-      <span class="unit">${p.unit}</span>`;
+      <span class="unit"></span>`;
+    row.querySelector('label').textContent = `${tl(p.label)} (${p.name})`;
+    row.querySelector('input[type=range]').setAttribute('aria-label', tl('{label} slider', { label: tl(p.label) }));
+    row.querySelector('.unit').textContent = UNIT_WORDS[p.unit] ? tl(UNIT_WORDS[p.unit]) : p.unit;
     box.append(row);
     const range = row.querySelector('input[type=range]');
     const num = row.querySelector('input[type=number]');
@@ -79,7 +86,7 @@ export function buildParams(app) {
       // plan keeps (the message says what was refused and why).
       else syncParamInputs({ force: true });
     };
-    if (p.unlimitedAt !== undefined) num.placeholder = 'unlimited';
+    if (p.unlimitedAt !== undefined) num.placeholder = tl('unlimited');
     range.addEventListener('input', () => apply(range.value));
     num.addEventListener('change', () => apply(num.value, num));
   }
@@ -117,7 +124,9 @@ export function setupControls(app) {
       setImprovements({ ...model.improvements, [t.name]: box.checked });
       // The note under the presets says what is on now, never what a preset did before.
       const now = activePreset();
-      $('preset-note').textContent = `${t.label} ${box.checked ? 'on' : 'off'}: ${now ? `that is the ${$(`preset-${now}`).textContent} preset` : 'a mix of your own (no preset)'}.`;
+      const what = box.checked ? tl('{toggle} on', { toggle: tl(t.label) }) : tl('{toggle} off', { toggle: tl(t.label) });
+      $('preset-note').textContent = now ? tl('{what}: that is the {preset} preset.', { what, preset: $(`preset-${now}`).textContent })
+        : tl('{what}: a mix of your own (no preset).', { what });
       app.changed();
     });
   }
@@ -127,7 +136,7 @@ export function setupControls(app) {
       setImprovements(registry.presets[name]);
       const changed = toggleChanges(before, model.improvements);
       const label = $(`preset-${name}`).textContent;
-      $('preset-note').textContent = changed ? `${label}: ${changed}.` : `${label} is already on.`;
+      $('preset-note').textContent = changed ? `${label}: ${changed}.` : tl('{preset} is already on.', { preset: label });
       app.changed();
     });
   }
@@ -139,7 +148,7 @@ export function setupControls(app) {
   }
   // Ours (issue 20): RRT's tree grown edge by edge (the slider, or Grow to play it; the RRT
   // layer switches on with it).
-  const showGrow = () => { $('rrt-grow-value').textContent = ui.rrtGrow >= 1 ? 'all' : `${Math.round(ui.rrtGrow * 100)} %`; };
+  const showGrow = () => { $('rrt-grow-value').textContent = ui.rrtGrow >= 1 ? tl('all') : `${Math.round(ui.rrtGrow * 100)} %`; };
   const growTo = (f) => {
     ui.rrtGrow = Math.max(0, Math.min(1, f));
     $('rrt-grow').value = String(Math.round(ui.rrtGrow * 1000));
@@ -218,7 +227,7 @@ export function setupControls(app) {
   $('scenario').addEventListener('change', () => {
     // "Custom scene" names what is loaded; choosing it keeps the scene on screen.
     if ($('scenario').value === 'custom') { document.body.dataset.scenario = 'custom'; return; }
-    app.loadNamed($('scenario').value, { keepVehicle: true }).catch((e) => showError(`Scenario: ${humanize(errorText(e))}. Pick another scenario or reload the page.`));
+    app.loadNamed($('scenario').value, { keepVehicle: true }).catch((e) => showError(tl('Scenario: {why}. Pick another scenario or reload the page.', { why: humanize(errorText(e)) })));
   });
   // A number box loads its scene on a change and on Enter, so typing the number already
   // shown loads it again (a fresh copy of an edited world, or this world from another scene).
@@ -231,8 +240,8 @@ export function setupControls(app) {
       if (ev.key === 'Enter' && $(id).value === committed) { ev.preventDefault(); go(); }
     });
   };
-  loadFrom('seed', 'random', (e) => `Random field: ${humanize(errorText(e))}. Try another seed.`);
-  loadFrom('barn-world', 'barn', (e) => `BARN world: ${humanize(errorText(e))}. Pick a number from 0 to 299.`);
+  loadFrom('seed', 'random', (e) => tl('Random field: {why}. Try another seed.', { why: humanize(errorText(e)) }));
+  loadFrom('barn-world', 'barn', (e) => tl('BARN world: {why}. Pick a number from 0 to 299.', { why: humanize(errorText(e)) }));
 
   for (const tool of TOOLS) $(`tool-${tool}`).addEventListener('click', () => setTool(tool));
   // Ours (issue 34): a shape's size and turn, typed.
@@ -260,8 +269,8 @@ export function setupControls(app) {
       if (!sel) return;
       const near = $('sel-x').closest('.toolbar');
       const xy = () => [numberIn($('sel-x')), numberIn($('sel-y'))];
-      const ok = sel.kind === 'start' ? edit('Start', () => model.world.setStart(...xy()), near)
-        : sel.kind === 'goal' ? edit('Goal', () => model.world.setGoal(...xy()), near)
+      const ok = sel.kind === 'start' ? edit(en('Start'), () => model.world.setStart(...xy()), near)
+        : sel.kind === 'goal' ? edit(en('Goal'), () => model.world.setGoal(...xy()), near)
           : edit(`Obstacle ${sel.index + 1}`, () => model.world.moveObstacle(sel.index, ...xy()), near);
       if (ok) app.changed(); else app.updateSelection({ force: true });
     });
@@ -279,12 +288,12 @@ export function setupControls(app) {
   $('vehicle').addEventListener('change', () => {
     const v = $('vehicle').value;
     const ok = v === 'told'
-      ? edit('Told: the map', () => model.world.setParams({ ...model.world.params(), lidar_beams: 0, lidar_grid: 0, sensor_range: null }), $('vehicle'))
-      : edit('Seen: the Jackal\'s laser', () => model.world.setParams(model.world.vehicleParams(v)), $('vehicle'));
+      ? edit(en('Told: the map'), () => model.world.setParams({ ...model.world.params(), lidar_beams: 0, lidar_grid: 0, sensor_range: null }), $('vehicle'))
+      : edit(en('Seen: the Jackal\'s laser'), () => model.world.setParams(model.world.vehicleParams(v)), $('vehicle'));
     if (ok) app.changed(); else syncParamInputs({ force: true });
   });
   $('reset-params').addEventListener('click', () => {
-    if (edit('Reset parameters', () => model.world.setParams(World.defaultParams()))) app.changed();
+    if (edit(en('Reset parameters'), () => model.world.setParams(World.defaultParams()))) app.changed();
   });
   setupFiles(app);
   window.addEventListener('resize', () => { app.render(); app.repaintField(); });
@@ -322,14 +331,14 @@ function setupFiles(app) {
     try {
       JSON.parse(text);
     } catch (e) {
-      showError(`Import of ${file.name} failed: the file is not JSON (${errorText(e)}); the scene is unchanged. Pick a scenario file (Export JSON shows the format).`);
+      showError(tl('Import of {file} failed: the file is not JSON ({why}); the scene is unchanged. Pick a scenario file (Export JSON shows the format).', { file: file.name, why: errorText(e) }));
       return;
     }
     try {
       app.loadScene(text);
       app.markCustom();
     } catch (e) {
-      showError(`Import of ${file.name} failed: ${humanize(errorText(e))}; the scene is unchanged. Fix that in the file (README, "The scenario format") and import it again.`);
+      showError(tl('Import of {file} failed: {why}; the scene is unchanged. Fix that in the file (README, "The scenario format") and import it again.', { file: file.name, why: humanize(errorText(e)) }));
     }
   }
   // A scenario (.json), a Moving AI map (.map), or a ROS map (.yaml with its image, picked or
@@ -340,7 +349,7 @@ function setupFiles(app) {
     if (!map) {
       const json = files.find((f) => /\.json$/i.test(f.name)) || files[0];
       if (/\.(pgm|png)$/i.test(json.name)) {
-        showError(`Import of ${json.name} failed: a map image needs its .yaml (resolution and origin); pick or drop both files together. The scene is unchanged.`);
+        showError(tl('Import of {file} failed: a map image needs its .yaml (resolution and origin); pick or drop both files together. The scene is unchanged.', { file: json.name }));
         return;
       }
       await openJson(json);
@@ -354,12 +363,12 @@ function setupFiles(app) {
       app.loadScene(text);
       app.markCustom();
     } catch (e) {
-      showError(`Import of ${map.name} failed: ${humanize(errorText(e))}; the scene is unchanged.`);
+      showError(tl('Import of {file} failed: {why}; the scene is unchanged.', { file: map.name, why: humanize(errorText(e)) }));
     }
   }
   // Show `text` selected in `box` and copy it; the status line says what happened: copied
-  // (`copied`), or where to copy it from (the clipboard may be refused).
-  async function offerCopy(box, text, copied, what) {
+  // (`copied`), or where to copy it from (`refused`: the clipboard may be refused).
+  async function offerCopy(box, text, copied, refused) {
     box.hidden = false;
     box.value = text;
     box.select();
@@ -370,7 +379,7 @@ function setupFiles(app) {
       status.textContent = copied;
       status.dataset.copied = 'true';
     } catch {
-      status.textContent = `The browser did not let the page copy: ${what} is selected in the box above, copy it with Ctrl+C (Cmd+C).`;
+      status.textContent = refused;
       status.dataset.copied = 'false';
     }
   }
@@ -379,7 +388,8 @@ function setupFiles(app) {
     // The link is copied, not kept in the address bar: a reload shows the latest edits (from
     // local storage), never the scene as it was when the link was made.
     await offerCopy($('share-url'), shareUrl({ at: robot.index, lesson }),
-      'Link copied to the clipboard: paste it into a message or a tab.', 'the link');
+      tl('Link copied to the clipboard: paste it into a message or a tab.'),
+      tl('The browser did not let the page copy: the link is selected in the box above, copy it with Ctrl+C (Cmd+C).'));
   });
   // Ours (issue 32): the HTML that puts what is on screen into another page.
   $('embed-copy').addEventListener('click', async () => {
@@ -392,13 +402,14 @@ function setupFiles(app) {
       lesson,
     });
     await offerCopy($('embed-code'), code,
-      'Embed code copied: paste it into your page (course notes, a slide made in HTML); the script comes from this server.', 'the embed code');
+      tl('Embed code copied: paste it into your page (course notes, a slide made in HTML); the script comes from this server.'),
+      tl('The browser did not let the page copy: the embed code is selected in the box above, copy it with Ctrl+C (Cmd+C).'));
   });
   $('save-png').addEventListener('click', () => {
     exportCanvas().toBlob((blob) => blob && download('apf-scene.png', blob), 'image/png');
   });
   $('save-csv').addEventListener('click', () => {
-    if (!resultOk()) { showError('Save path CSV: the path for this scene is still being planned; try again in a moment.'); return; }
+    if (!resultOk()) { showError(tl('Save path CSV: the path for this scene is still being planned; try again in a moment.')); return; }
     const r = results.result;
     const rows = ['step,x,y,step_size'];
     for (let i = 0; i < pointCount(r.path); i++) rows.push(`${i},${r.path[2 * i]},${r.path[2 * i + 1]},${i < r.steps.length ? r.steps[i] : ''}`);

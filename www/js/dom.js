@@ -1,7 +1,8 @@
 // Messages and the small DOM helpers every module of the page uses: `$` by id, the one
 // message line (showError / clearError) and number formats for people. Owns nothing but the
-// message element's text.
+// message element's text. Numbers for people follow the page's language (i18n.js).
 import { humanize, nextStep } from './util.js';
+import { tl, en, num, coordSeparator } from './i18n.js';
 
 export const $ = (id) => document.getElementById(id);
 
@@ -33,6 +34,18 @@ export function errorText(e) {
 // Run an edit; on error show it (rounded for people, with what to do next) and report false.
 // The wasm World rejects an invalid edit without changing anything, so the last good scene
 // stays. `onTry` runs first (the model stamps the input time there).
+// The edit's name in the page's language ("Obstacle 3 radius" -> "障碍物 3 的半径").
+function whatWords(what) {
+  const o = /^Obstacle (\d+)( shape| radius| velocity)?$/.exec(what);
+  if (o) {
+    const forms = { '': en('Obstacle {n}'), ' shape': en('Obstacle {n} shape'), ' radius': en('Obstacle {n} radius'), ' velocity': en('Obstacle {n} velocity') };
+    return tl(forms[o[2] ?? ''], { n: o[1] });
+  }
+  const p = /^Parameter (\w+)$/.exec(what);
+  if (p) return tl('Parameter {name}', { name: p[1] });
+  return tl(what);
+}
+
 export function tryEdit(what, fn, onTry = () => {}, near = null) {
   onTry();
   try {
@@ -40,7 +53,7 @@ export function tryEdit(what, fn, onTry = () => {}, near = null) {
     clearError();
     return true;
   } catch (e) {
-    showError(`${what}: ${humanize(errorText(e))}. ${nextStep(what)}`, near);
+    showError(`${whatWords(what)}: ${humanize(errorText(e))}. ${nextStep(what)}`, near);
     return false;
   }
 }
@@ -49,17 +62,19 @@ export function tryEdit(what, fn, onTry = () => {}, near = null) {
 // empty box, or letters, which the browser reports as an empty value), so a typo is never
 // read as 0. `empty`: the value an empty box stands for (undefined: an empty box is refused).
 export function numberIn(input, empty = undefined) {
-  if (input.validity && input.validity.badInput) throw new Error('what you typed is not a number; type digits, e.g. 2.5');
+  if (input.validity && input.validity.badInput) throw new Error(tl('what you typed is not a number; type digits, e.g. {example}', { example: num(2.5, 1) }));
   const raw = String(input.value).trim();
   if (raw === '') {
     if (empty !== undefined) return empty;
-    throw new Error('the box is empty; type a number');
+    throw new Error(tl('the box is empty; type a number'));
   }
-  const v = Number(raw);
-  if (Number.isNaN(v)) throw new Error(`"${raw}" is not a number`);
+  // A decimal comma typed in a text box (Spanish) reads as the decimal mark.
+  const v = Number(/^-?\d+,\d+$/.test(raw) ? raw.replace(',', '.') : raw);
+  if (Number.isNaN(v)) throw new Error(tl('"{text}" is not a number', { text: raw }));
   return v;
 }
 
-export const fmt = (v, d = 2) => (v === null || v === undefined || !Number.isFinite(v) ? '—' : v.toFixed(d));
+// In the page's language (issue 32): "1.50" in English and Chinese, "1,50" in Spanish.
+export const fmt = (v, d = 2) => num(v, d);
 // (A point not known yet, say during a result's hand-over, reads as dashes, never a crash.)
-export const pt = (p) => `(${fmt(p?.[0], 1)}, ${fmt(p?.[1], 1)})`;
+export const pt = (p) => `(${fmt(p?.[0], 1)}${coordSeparator()}${fmt(p?.[1], 1)})`;

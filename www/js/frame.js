@@ -13,6 +13,7 @@
 //   (`&origin=https://host.example`, repeatable) and the page's own are heard; the page says
 //   `{type: "apf:ready"}` to them once it is ready.
 import { $ } from './dom.js';
+import { tl } from './i18n.js';
 
 // The controls an embed can show, by name: the elements moved under its outcome line.
 export const CONTROLS = {
@@ -31,10 +32,10 @@ export function embedOptions(search = location.search) {
   const controls = [];
   for (const name of (q.get('controls') ?? '').split(',').map((s) => s.trim()).filter(Boolean)) {
     if (CONTROLS[name]) controls.push(name);
-    else problems.push(`unknown control "${name}" in controls= (use ${Object.keys(CONTROLS).join(', ')})`);
+    else problems.push(tl('unknown control "{name}" in controls= (use {list})', { name, list: Object.keys(CONTROLS).join(', ') }));
   }
   const step = q.get('step');
-  if (step !== null && !/^\d+$/.test(step)) problems.push(`step= must be a step number from 1, got "${step}"`);
+  if (step !== null && !/^\d+$/.test(step)) problems.push(tl('step= must be a step number from 1, got "{step}"', { step }));
   return {
     controls,
     scenario: q.get('scenario'),

@@ -19,6 +19,7 @@ import { keyLabels } from './key.js';
 import { tally } from './lessons.js';
 import { setZoom } from './input.js';
 import { offlineState } from './offline.js';
+import { tl, locale, missingStrings } from './i18n.js';
 
 // The packed result (flat Float64Array path) in the CLI's JSON shape: path as [x, y] pairs.
 function unpack(r) {
@@ -74,7 +75,7 @@ export function installHook(app) {
         app.loadScene(obj);
         app.markCustom();
       } catch (e) {
-        showError(`Scenario: ${humanize(errorText(e))}. The scene is unchanged.`);
+        showError(tl('Scenario: {why}. The scene is unchanged.', { why: humanize(errorText(e)) }));
         throw e;
       }
       return settled().then(() => true);
@@ -168,6 +169,9 @@ export function installHook(app) {
       for (let i = 0; i + 5 < tr.length; i += 6) out.push({ center: [tr[i], tr[i + 1]], velocity: [tr[i + 2], tr[i + 3]], radius: tr[i + 4], known: tr[i + 5] > 0 });
       return out;
     },
+    // Ours (issue 32): the page's language ({locale: 'en' | 'zh-Hans' | 'es', missing: the
+    // English source strings asked for on this page that its locale file does not translate}).
+    language: () => ({ locale: locale(), missing: missingStrings() }),
     // The key's entries in words, as drawn under the map (and into Save PNG).
     key: () => (canvasState.lastFrame ? keyLabels(keyInfo(canvasState.lastFrame, heatOk())) : []),
     // Client x of path index i on the charts (for tests that hover like a user).

@@ -4,7 +4,8 @@
 // the selection box.
 import { gap, anchorOf, rings } from './shapes.js';
 import { draft, DRAW_TOOLS, TURN_STEP, SCALE_STEP, defaultShape, draftShape, handleAt, dragHandle, turned, scaled } from './draw.js';
-import { $ } from './dom.js';
+import { $, fmt } from './dom.js';
+import { tl, en } from './i18n.js';
 import { model, ui, edit } from './model.js';
 import { canvasState } from './render.js';
 import { zoomAbout, panBy } from './view.js';
@@ -88,8 +89,8 @@ export function pathHit([x, y], pointerType = 'mouse', view = canvasState.view) 
 
 function moveSelected(kind, index, p, d = null) {
   if (kind === 'handle') return edit(`Obstacle ${index + 1} shape`, () => model.world.setShape(index, dragHandle(d.shape, d.handle, p, viewOf(d.surface).scale)));
-  if (kind === 'start') return edit('Start', () => model.world.setStart(p[0], p[1]));
-  if (kind === 'goal') return edit('Goal', () => model.world.setGoal(p[0], p[1]));
+  if (kind === 'start') return edit(en('Start'), () => model.world.setStart(p[0], p[1]));
+  if (kind === 'goal') return edit(en('Goal'), () => model.world.setGoal(p[0], p[1]));
   return edit(`Obstacle ${index + 1}`, () => model.world.moveObstacle(index, p[0], p[1]));
 }
 
@@ -125,14 +126,14 @@ function queueFrame() {
 
 function addObstacleAt(p) {
   let index = -1;
-  if (edit('Add obstacle', () => { index = model.world.addObstacle(p[0], p[1], 0.5); })) {
+  if (edit(en('Add obstacle'), () => { index = model.world.addObstacle(p[0], p[1], 0.5); })) {
     model.selected = { kind: 'obstacle', index };
     app.changed();
   }
 }
 
 function deleteObstacle(index) {
-  if (edit('Delete obstacle', () => model.world.removeObstacle(index))) {
+  if (edit(en('Delete obstacle'), () => model.world.removeObstacle(index))) {
     model.selected = null;
     app.changed();
   }
@@ -156,7 +157,7 @@ export function reshape(index, o, undoKey = null) {
   return false;
 }
 
-const DRAFT_WORDS = { wall: 'Draw wall', box: 'Draw box', polygon: 'Draw polygon' };
+const DRAFT_WORDS = { wall: en('Draw wall'), box: en('Draw box'), polygon: en('Draw polygon') };
 
 // Close the polygon being drawn (Enter, a double-click, a click on its first vertex).
 function closePolygon() {
@@ -174,7 +175,9 @@ function sayDraft() {
   const d = draft.current;
   if (!d || d.kind !== 'polygon') return;
   const n = d.points.length;
-  $('selection').textContent = `polygon: ${n} corner${n === 1 ? '' : 's'}; ${n < 3 ? 'click at least three' : 'click more, or double-click, Enter or a click on the first corner closes it'}; Backspace takes one back, Escape stops`;
+  const corners = n === 1 ? tl('polygon: 1 corner') : tl('polygon: {n} corners', { n });
+  const next = n < 3 ? tl('click at least three') : tl('click more, or double-click, Enter or a click on the first corner closes it');
+  $('selection').textContent = `${corners}; ${next}; ${tl('Backspace takes one back, Escape stops')}`;
 }
 
 export const cancelDraft = () => { const had = !!draft.current; draft.current = null; if (had) app.render(); return had; };
@@ -462,7 +465,7 @@ function onKey(ev) {
 export function setZoom(z) {
   ui.zoom = z;
   const level = $('zoom-level');
-  if (level) level.textContent = z ? `${z.k.toFixed(1)}x` : '';
+  if (level) level.textContent = z ? `${fmt(z.k, 1)}x` : '';
   const reset = $('zoom-reset');
   if (reset) reset.disabled = !z;
   app.render();

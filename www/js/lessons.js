@@ -17,6 +17,7 @@
 // learner has predicted; then the run is revealed, played from its start, and the lesson box
 // says how close the prediction was (ours, issue 20).
 import { anchorOf } from './shapes.js';
+import { tl, en, num } from './i18n.js';
 
 const SEEN_KEY = 'apf-lessons-seen';
 
@@ -44,15 +45,15 @@ export function actionDone(d, st, presets) {
 // The numbers a step's "look for" points at, quoted in the lesson box (so the evidence is on
 // screen with the task, wherever the metrics table and the charts are).
 export function evidence(r) {
-  if (!r) return 'On screen now: the plan is still being computed.';
+  if (!r) return tl('On screen now: the plan is still being computed.');
   const m = r.metrics;
-  const words = { reached: 'reached the goal', max_iterations: 'ran out of steps', stalled: 'stalled', collision: 'hit an obstacle', unreachable: 'found the goal unreachable' };
-  const parts = [`${words[r.outcome] ?? r.outcome}`, `${m.steps} steps`, `${m.length.toFixed(1)} m`];
-  if (m.length_ratio !== null && m.length_ratio !== undefined) parts.push(`${m.length_ratio.toFixed(2)}x the shortest`);
-  if (m.min_clearance !== null && m.min_clearance !== undefined) parts.push(`min. safety ${m.min_clearance.toFixed(2)} m`);
+  const words = { reached: en('reached the goal'), max_iterations: en('ran out of steps'), stalled: en('stalled'), collision: en('hit an obstacle'), unreachable: en('found the goal unreachable') };
+  const parts = [words[r.outcome] ? tl(words[r.outcome]) : r.outcome, tl('{n} steps', { n: m.steps }), `${num(m.length, 1)} m`];
+  if (m.length_ratio !== null && m.length_ratio !== undefined) parts.push(tl('{ratio}x the shortest', { ratio: num(m.length_ratio, 2) }));
+  if (m.min_clearance !== null && m.min_clearance !== undefined) parts.push(tl('min. safety {d} m', { d: num(m.min_clearance, 2) }));
   const traps = (r.events ?? []).filter((e) => e.kind === 'trap').length;
-  if (traps) parts.push(`${traps} trap${traps === 1 ? '' : 's'}`);
-  return `On screen now: ${parts.join(', ')}.`;
+  if (traps) parts.push(traps === 1 ? tl('1 trap') : tl('{n} traps', { n: traps }));
+  return tl('On screen now: {parts}.', { parts: parts.join(', ') });
 }
 
 // How close a prediction was, in words: `answer` is the option index (choice) or the clicked
@@ -60,9 +61,8 @@ export function evidence(r) {
 export function predictionVerdict(p, answer, r) {
   if (p.kind === 'choice') {
     const right = answer === p.answer;
-    const said = `you chose "${p.options[answer]}"`;
-    const truth = p.explain ?? `the run: ${p.options[p.answer]}`;
-    return { right, text: `${right ? 'Right' : 'Not quite'}: ${said}; ${truth}.` };
+    const v = { chose: tl(p.options[answer]), truth: p.explain ? tl(p.explain) : tl('the run: {option}', { option: tl(p.options[p.answer]) }) };
+    return { right, text: right ? tl('Right: you chose "{chose}"; {truth}.', v) : tl('Not quite: you chose "{chose}"; {truth}.', v) };
   }
   const n = r ? r.path.length >> 1 : 0;
   let target = null;
@@ -72,11 +72,19 @@ export function predictionVerdict(p, answer, r) {
   } else if (r && n) {
     target = [r.path[2 * (n - 1)], r.path[2 * (n - 1) + 1]];
   }
-  const where = p.answer === 'trap' ? 'got stuck' : 'ended';
-  if (!target) return { right: false, text: `The run has no such point (the robot never ${where === 'got stuck' ? 'got stuck' : 'moved'}): watch where it goes.`, target: null };
+  const trap = p.answer === 'trap';
+  if (!target) {
+    return { right: false, target: null, text: trap ? tl('The run has no such point (the robot never got stuck): watch where it goes.')
+      : tl('The run has no such point (the robot never moved): watch where it goes.') };
+  }
   const d = Math.hypot(answer[0] - target[0], answer[1] - target[1]);
   const right = d <= p.within;
-  return { right, text: `Your mark is ${d.toFixed(1)} m from where the robot ${where} (${target[0].toFixed(1)}, ${target[1].toFixed(1)})${right ? ': well predicted.' : ': watch where it really goes.'}`, target };
+  const sep = num(0.5, 1).includes(',') ? '; ' : ', ';
+  const v = { d: num(d, 1), point: `(${num(target[0], 1)}${sep}${num(target[1], 1)})` };
+  const text = trap
+    ? (right ? tl('Your mark is {d} m from where the robot got stuck {point}: well predicted.', v) : tl('Your mark is {d} m from where the robot got stuck {point}: watch where it really goes.', v))
+    : (right ? tl('Your mark is {d} m from where the robot ended {point}: well predicted.', v) : tl('Your mark is {d} m from where the robot ended {point}: watch where it really goes.', v));
+  return { right, text, target };
 }
 
 // The predictions of this browser session (ours): the first prediction of each lesson step,
@@ -96,26 +104,27 @@ export function tally() {
   return { right: v.filter(Boolean).length, total: v.length };
 }
 export function tallyText({ right, total }) {
-  return total ? `Your predictions this session: ${right} of ${total} right.` : '';
+  return total ? tl('Your predictions this session: {right} of {total} right.', { right, total }) : '';
 }
 
 // Which expectations the result fails, in words (empty: all hold).
 export function expectationsFailed(e, r) {
   if (!e) return [];
-  if (!r) return ['the plan is still being computed'];
+  if (!r) return [tl('the plan is still being computed')];
   const m = r.metrics;
   const reached = r.outcome === 'reached';
   const out = [];
-  if (e.reached === true && !reached) out.push('the goal should be reached');
-  if (e.reached === false && reached) out.push('the goal should not be reached');
-  if (e.strict === true && !m.strict_success) out.push('the path should stay on the map and clear of every obstacle');
-  if (e.inside_bounds === true && !m.inside_bounds) out.push('the path should stay on the map');
-  if (e.inside_bounds === false && m.inside_bounds) out.push('the path should leave the map');
+  if (e.reached === true && !reached) out.push(tl('the goal should be reached'));
+  if (e.reached === false && reached) out.push(tl('the goal should not be reached'));
+  if (e.strict === true && !m.strict_success) out.push(tl('the path should stay on the map and clear of every obstacle'));
+  if (e.inside_bounds === true && !m.inside_bounds) out.push(tl('the path should stay on the map'));
+  if (e.inside_bounds === false && m.inside_bounds) out.push(tl('the path should leave the map'));
   const ratio = m.length_ratio;
-  if (e.ratio_below !== undefined && !(ratio !== null && ratio < e.ratio_below)) out.push(`the length should be below ${e.ratio_below}x the shortest`);
-  if (e.ratio_above !== undefined && !(ratio !== null && ratio > e.ratio_above)) out.push(`the length should be above ${e.ratio_above}x the shortest`);
-  if (e.steps_below !== undefined && !(m.steps < e.steps_below)) out.push(`fewer than ${e.steps_below} steps`);
-  if (e.steps_above !== undefined && !(m.steps > e.steps_above)) out.push(`more than ${e.steps_above} steps`);
+  const plainNum = (v) => (num(0.5, 1).includes(',') ? String(v).replace('.', ',') : String(v));
+  if (e.ratio_below !== undefined && !(ratio !== null && ratio < e.ratio_below)) out.push(tl('the length should be below {ratio}x the shortest', { ratio: plainNum(e.ratio_below) }));
+  if (e.ratio_above !== undefined && !(ratio !== null && ratio > e.ratio_above)) out.push(tl('the length should be above {ratio}x the shortest', { ratio: plainNum(e.ratio_above) }));
+  if (e.steps_below !== undefined && !(m.steps < e.steps_below)) out.push(tl('fewer than {n} steps', { n: e.steps_below }));
+  if (e.steps_above !== undefined && !(m.steps > e.steps_above)) out.push(tl('more than {n} steps', { n: e.steps_above }));
   return out;
 }
 
@@ -140,17 +149,17 @@ export function setupLessons(api) {
     try {
       order = await (await fetch('lessons/index.json')).json();
     } catch (e) {
-      api.showError(`The lessons could not be listed (lessons/index.json: ${e.message}); the playground works without them.`);
+      api.showError(tl('The lessons could not be listed (lessons/index.json: {why}); the playground works without them.', { why: e.message }));
       order = [];
     }
     for (const name of order) {
       try {
         const l = await (await fetch(`lessons/${name}.json`)).json();
-        if (!Array.isArray(l.steps) || !l.steps.length) throw new Error('it has no steps');
+        if (!Array.isArray(l.steps) || !l.steps.length) throw new Error(tl('it has no steps'));
         lessons.set(name, l);
-        select.append(new Option(l.title || name, name));
+        select.append(new Option(l.title ? tl(l.title) : name, name));
       } catch (e) {
-        api.showError(`Lesson "${name}" could not be read (${e.message}); the other lessons still work.`);
+        api.showError(tl('Lesson "{name}" could not be read ({why}); the other lessons still work.', { name, why: e.message }));
       }
     }
     order = order.filter((n) => lessons.has(n));
@@ -212,10 +221,10 @@ export function setupLessons(api) {
   function render() {
     const l = lessons.get(current.name);
     const s = step();
-    $('lesson-title').textContent = l.title || current.name;
-    $('lesson-progress').textContent = `Step ${current.index + 1} of ${l.steps.length}`;
-    $('lesson-text').textContent = s.text || '';
-    $('lesson-task').textContent = s.task ? `Do: ${s.task}` : 'Do: read, look, then press Next.';
+    $('lesson-title').textContent = l.title ? tl(l.title) : current.name;
+    $('lesson-progress').textContent = tl('Step {k} of {n}', { k: current.index + 1, n: l.steps.length });
+    $('lesson-text').textContent = s.text ? tl(s.text) : '';
+    $('lesson-task').textContent = s.task ? tl('Do: {task}', { task: tl(s.task) }) : tl('Do: read, look, then press Next.');
     $('lesson-back').disabled = current.index === 0;
     const d = s.do;
     api.setMark(d && d.kind === 'drag' ? { at: d.to, r: d.within } : null);
@@ -224,8 +233,8 @@ export function setupLessons(api) {
     // A claim worth testing beyond this one scene: one click runs the Robustness sweep.
     $('lesson-claim').hidden = !s.sweep;
     if (s.sweep) {
-      $('lesson-claim-text').textContent = s.sweep.claim;
-      $('lesson-sweep').textContent = `Test it over ${s.sweep.fields} scenes`;
+      $('lesson-claim-text').textContent = tl(s.sweep.claim);
+      $('lesson-sweep').textContent = tl('Test it over {n} scenes', { n: s.sweep.fields });
     }
   }
 
@@ -240,10 +249,10 @@ export function setupLessons(api) {
     api.wantPoint(null);
     // "Look for" says what the run shows: never before the learner has predicted it.
     const waiting = !!p && !current.predicted;
-    $('lesson-look').textContent = !s.look ? '' : waiting ? 'Look for: shown once you have made your prediction.' : `Look for: ${s.look}`;
+    $('lesson-look').textContent = !s.look ? '' : waiting ? tl('Look for: shown once you have made your prediction.') : tl('Look for: {look}', { look: tl(s.look) });
     $('lesson-tally').textContent = tallyText(tally());
     if (!p) return;
-    $('lesson-question').textContent = `Predict: ${p.question}`;
+    $('lesson-question').textContent = tl('Predict: {question}', { question: tl(p.question) });
     $('lesson-verdict').textContent = current.predicted ? current.predicted.text : '';
     panel.dataset.predicted = String(!!current.predicted);
     if (current.predicted) return;
@@ -252,14 +261,14 @@ export function setupLessons(api) {
         const b = document.createElement('button');
         b.type = 'button';
         b.className = 'predict-option';
-        b.textContent = o;
+        b.textContent = tl(o);
         b.addEventListener('click', () => reveal(k));
         options.append(b);
       });
     } else {
       const hint = document.createElement('span');
       hint.className = 'muted';
-      hint.textContent = 'Click (or tap) the map where you think, or type the spot: the run is shown after.';
+      hint.textContent = tl('Click (or tap) the map where you think, or type the spot: the run is shown after.');
       // The keyboard way: typed x and y (m) and Enter or "Place my mark".
       const form = document.createElement('form');
       form.className = 'predict-at row';
@@ -279,7 +288,7 @@ export function setupLessons(api) {
       const place = document.createElement('button');
       place.type = 'submit';
       place.id = 'lesson-predict-place';
-      place.textContent = 'Place my mark';
+      place.textContent = tl('Place my mark');
       form.append(box('x', +mid[0].toFixed(1)), box('y', +mid[1].toFixed(1)), place);
       form.addEventListener('submit', (ev) => {
         ev.preventDefault();
@@ -287,7 +296,7 @@ export function setupLessons(api) {
         const y = Number($('lesson-predict-y').value);
         const [x0, y0, x1, y1] = sc.bounds;
         if (!Number.isFinite(x) || !Number.isFinite(y) || x < x0 || x > x1 || y < y0 || y > y1) {
-          $('lesson-verdict').textContent = `Type a spot on the map: x from ${x0} to ${x1}, y from ${y0} to ${y1} (m).`;
+          $('lesson-verdict').textContent = tl('Type a spot on the map: x from {x0} to {x1}, y from {y0} to {y1} (m).', { x0: num(x0, 1), x1: num(x1, 1), y0: num(y0, 1), y1: num(y1, 1) });
           return;
         }
         reveal([x, y]);
@@ -308,7 +317,7 @@ export function setupLessons(api) {
     // A point prediction stays on the map beside where the robot really went.
     if (s.predict.kind === 'point') {
       api.setPrediction({ mark: answer, target: current.predicted.target ?? null,
-        label: s.predict.answer === 'trap' ? 'where it got stuck' : 'where it ended' });
+        label: s.predict.answer === 'trap' ? tl('where it got stuck') : tl('where it ended') });
     }
     api.hidePlan(false);
     renderPrediction(s);
@@ -356,14 +365,16 @@ export function setupLessons(api) {
     const section = $('handout');
     section.replaceChildren();
     const h = document.createElement('h1');
-    h.textContent = l.title || name;
+    h.textContent = l.title ? tl(l.title) : name;
     section.append(h);
-    if (l.summary) { const p = document.createElement('p'); p.textContent = l.summary; section.append(p); }
+    if (l.summary) { const p = document.createElement('p'); p.textContent = tl(l.summary); section.append(p); }
     document.body.dataset.printing = 'building';
     printing = true;
     for (let k = 0; k < l.steps.length; k++) {
       await enter(name, k);
       const s = l.steps[k];
+      const text = s.text ? tl(s.text) : '';
+      const question = s.predict ? tl(s.predict.question) : '';
       const para = (parent, text, cls) => { const p = document.createElement('p'); p.textContent = text; if (cls) p.className = cls; parent.append(p); return p; };
       if (s.predict) {
         // The question first, over the scene without its run, with the choices and room to
@@ -372,19 +383,19 @@ export function setupLessons(api) {
         q.className = 'handout-step handout-question';
         const img = document.createElement('img');
         img.src = api.snapshot();
-        img.alt = `Step ${k + 1}, before the run: ${s.text}`;
+        img.alt = tl('Step {k}, before the run: {text}', { k: k + 1, text });
         const cap = document.createElement('figcaption');
-        para(cap, `Step ${k + 1} of ${l.steps.length}. ${s.text}`);
-        para(cap, `Predict: ${s.predict.question}`, 'handout-ask');
+        para(cap, tl('Step {k} of {n}. {text}', { k: k + 1, n: l.steps.length, text }));
+        para(cap, tl('Predict: {question}', { question }), 'handout-ask');
         if (s.predict.kind === 'choice') {
           const ol = document.createElement('ol');
           ol.className = 'handout-choices';
-          for (const o of s.predict.options) { const li = document.createElement('li'); li.textContent = `\u2610 ${o}`; ol.append(li); }
+          for (const o of s.predict.options) { const li = document.createElement('li'); li.textContent = `\u2610 ${tl(o)}`; ol.append(li); }
           cap.append(ol);
         } else {
-          para(cap, 'Mark the spot on the picture, or write it down: x = ______ m, y = ______ m');
+          para(cap, tl('Mark the spot on the picture, or write it down: x = ______ m, y = ______ m'));
         }
-        para(cap, 'Why? ________________________________________________', 'handout-room');
+        para(cap, tl('Why? ________________________________________________'), 'handout-room');
         q.append(img, cap);
         section.append(q);
       }
@@ -395,12 +406,15 @@ export function setupLessons(api) {
       fig.className = 'handout-step';
       const img = document.createElement('img');
       img.src = api.snapshot();
-      img.alt = `Step ${k + 1}: ${s.text}`;
+      img.alt = tl('Step {k}: {text}', { k: k + 1, text });
       const cap = document.createElement('figcaption');
-      const parts = s.predict ? [`Step ${k + 1}, the answer: the run.`] : [`Step ${k + 1} of ${l.steps.length}. ${s.text}`];
-      if (s.predict && s.predict.kind === 'choice') parts.push(`Answer: ${s.predict.options[s.predict.answer]}${s.predict.explain ? ` (${s.predict.explain})` : ''}.`);
-      if (s.task) parts.push(`Do: ${s.task}`);
-      if (s.look) parts.push(`Look for: ${s.look}`);
+      const parts = s.predict ? [tl('Step {k}, the answer: the run.', { k: k + 1 })] : [tl('Step {k} of {n}. {text}', { k: k + 1, n: l.steps.length, text })];
+      if (s.predict && s.predict.kind === 'choice') {
+        const answer = tl(s.predict.options[s.predict.answer]);
+        parts.push(s.predict.explain ? tl('Answer: {answer} ({explain}).', { answer, explain: tl(s.predict.explain) }) : tl('Answer: {answer}.', { answer }));
+      }
+      if (s.task) parts.push(tl('Do: {task}', { task: tl(s.task) }));
+      if (s.look) parts.push(tl('Look for: {look}', { look: tl(s.look) }));
       parts.push(evidence(api.state().result));
       if (api.why) { const why = api.why(); if (why) parts.push(why); }
       for (const t of parts) para(cap, t);
@@ -419,7 +433,7 @@ export function setupLessons(api) {
   $('lesson-fold').addEventListener('click', () => {
     const folded = box.dataset.folded !== 'true';
     box.dataset.folded = String(folded);
-    $('lesson-fold').textContent = folded ? 'Unfold' : 'Fold';
+    $('lesson-fold').textContent = (folded ? tl('Unfold') : tl('Fold'));
     $('lesson-fold').setAttribute('aria-expanded', String(!folded));
   });
   $('lesson-sweep').addEventListener('click', () => { const s = step(); if (s && s.sweep) api.runSweep(s.sweep); });
@@ -443,7 +457,7 @@ export function setupLessons(api) {
   function detour(label) {
     if (!current) return;
     current.detour = label;
-    $('lesson-detour-text').textContent = `On the map now: ${label}, a scene of the sweep, not this step's scene. The step's words and its check wait for you to come back.`;
+    $('lesson-detour-text').textContent = tl("On the map now: {scene}, a scene of the sweep, not this step's scene. The step's words and its check wait for you to come back.", { scene: label });
     $('lesson-detour').hidden = false;
     box.dataset.detour = 'true';
     update();
@@ -460,7 +474,7 @@ export function setupLessons(api) {
       const status = $('lesson-status');
       status.dataset.done = 'false';
       box.dataset.done = 'false';
-      status.textContent = `Paused: the map shows ${current.detour}. Press "Back to the lesson's scene" to go on with step ${current.index + 1}.`;
+      status.textContent = tl('Paused: the map shows {scene}. Press "Back to the lesson\'s scene" to go on with step {k}.', { scene: current.detour, k: current.index + 1 });
       $('lesson-evidence').textContent = evidence(st.result);
       $('lesson-next').disabled = true;
       return;
@@ -470,7 +484,7 @@ export function setupLessons(api) {
     const failed = expectationsFailed(s.expect, st.result);
     const predicted = !s.predict || !!current.predicted;
     const done = predicted && did && failed.length === 0 && !!st.result;
-    if (!predicted) $('lesson-evidence').textContent = 'On screen now: the run is hidden until you predict.';
+    if (!predicted) $('lesson-evidence').textContent = tl('On screen now: the run is hidden until you predict.');
     // Why, not only that: the planner's own decisions in this run, once it is shown.
     const why = predicted && api.why ? api.why() : '';
     $('lesson-why').textContent = why;
@@ -480,13 +494,14 @@ export function setupLessons(api) {
     status.dataset.done = String(done);
     box.dataset.done = String(done);
     box.dataset.step = String(current.index);
-    if (done) status.textContent = `✓ ${s.success || 'Done.'}${last ? ' That was the last step of this lesson.' : ' Press Next.'}`;
-    else if (!predicted) status.textContent = 'Waiting for you: make your prediction above; then the run is shown.';
-    else if (!did) status.textContent = `Waiting for you: ${s.task || 'follow the text.'}`;
-    else status.textContent = `Not yet: ${failed.join('; ')}.`;
+    const success = s.success ? tl(s.success) : tl('Done.');
+    if (done) status.textContent = `✓ ${success} ${last ? tl('That was the last step of this lesson.') : tl('Press Next.')}`;
+    else if (!predicted) status.textContent = tl('Waiting for you: make your prediction above; then the run is shown.');
+    else if (!did) status.textContent = tl('Waiting for you: {task}', { task: s.task ? tl(s.task) : tl('follow the text.') });
+    else status.textContent = tl('Not yet: {failed}.', { failed: failed.join('; ') });
     const next = $('lesson-next');
     next.disabled = !done;
-    next.textContent = last ? (nextLesson() ? 'Next lesson' : 'Finish') : 'Next';
+    next.textContent = last ? (nextLesson() ? tl('Next lesson') : tl('Finish')) : tl('Next');
   }
 
   function nextLesson() {
@@ -501,7 +516,7 @@ export function setupLessons(api) {
     if (!m) return false;
     const name = decodeURIComponent(m[1]);
     if (!lessons.has(name)) {
-      api.showError(`There is no lesson called "${name}"; the lessons are: ${order.join(', ')}. Pick one under Lessons.`);
+      api.showError(tl('There is no lesson called "{name}"; the lessons are: {list}. Pick one under Lessons.', { name, list: order.join(', ') }));
       return false;
     }
     const k = Math.min(Number(m[2] ?? 1) - 1, lessons.get(name).steps.length - 1);

@@ -9,6 +9,7 @@
 import { tryEdit } from './dom.js';
 import { cornerCount } from './shapes.js';
 import { rgba } from './palette.js';
+import { tl, en } from './i18n.js';
 
 export const model = {
   world: null,
@@ -43,6 +44,11 @@ export const registry = { presets: {}, toggles: [] };
 
 // Ghost colours of the compare view (the legend in the Compare panel uses the same words).
 // Each ghost has its own dash pattern too, so the paths stay apart without colour vision.
+// The planners' names as the page says them (in prose, the key and the tables; the CLI's and
+// the hook's names stay as they are). A mix of toggles keeps its own name.
+const PLANNER_WORDS = { traditional: en('traditional'), improved: en('improved'), robust: en('robust'), guided: en('guided'), shortest: en('shortest') };
+export const plannerName = (name) => (PLANNER_WORDS[name] ? tl(PLANNER_WORDS[name]) : name);
+
 export const GHOSTS = [
   ['traditional', rgba('traditional', 0.9), [10, 5]],
   ['improved', rgba('improved', 0.9), [2, 4]],

@@ -5,9 +5,10 @@ import { anchorOf, kindOf } from './shapes.js';
 import { sizeOf, angleOf } from './draw.js';
 import { $, fmt, pt } from './dom.js';
 import { EXPLAIN } from './params.js';
-import { model, ui, registry, GHOSTS, LIVE_YARDSTICK, liveYardstick, restYardstick, REST_YARDSTICK, REST_CORNERS, fieldKind } from './model.js';
+import { model, ui, registry, plannerName, GHOSTS, LIVE_YARDSTICK, liveYardstick, restYardstick, REST_YARDSTICK, REST_CORNERS, fieldKind } from './model.js';
 import { results, resultOk, rrtOk, targetAt, forceAtIndex, planFailed } from './results.js';
 import { humanize } from './util.js';
+import { tl, en, tlName } from './i18n.js';
 import { planDeferred } from './pipeline.js';
 import { robot } from './playback.js';
 import { pointAt, pointCount } from './view.js';
@@ -16,13 +17,15 @@ let charts = null;
 export const setCharts = (c) => { charts = c; };
 export const chartsObject = () => charts;
 
-const OUTCOME_WORDS = {
-  reached: 'reached the goal',
-  collision: 'did not reach the goal: collision with an obstacle',
-  stalled: 'did not reach the goal: stalled (the resultant force vanished)',
-  max_iterations: 'did not reach the goal: stopped after the iteration budget (max_iterations)',
-  unreachable: 'did not reach the goal: no collision-free path exists (the start or the goal is enclosed)',
+const OUTCOME_EN = {
+  reached: en('reached the goal'),
+  collision: en('did not reach the goal: collision with an obstacle'),
+  stalled: en('did not reach the goal: stalled (the resultant force vanished)'),
+  max_iterations: en('did not reach the goal: stopped after the iteration budget (max_iterations)'),
+  unreachable: en('did not reach the goal: no collision-free path exists (the start or the goal is enclosed)'),
 };
+// An outcome in words, in the page's language (an unknown one by its name).
+const outcomeWords = (o) => (OUTCOME_EN[o] ? tl(OUTCOME_EN[o]) : o);
 
 const RRT_CLOSE = 0.1; // m: an RRT path closer than this to an obstacle gets a caveat
 
@@ -31,12 +34,12 @@ const RRT_CLOSE = 0.1; // m: an RRT path closer than this to an obstacle gets a 
 function caveats(r) {
   const m = r.metrics;
   const out = [];
-  if (!m.inside_bounds) out.push(`it left the map (${m.points_outside} points outside)`);
-  if (!m.segments_clear) out.push('a step cuts through an obstacle between two path points');
-  if (Number.isFinite(m.length_ratio) && m.length_ratio > 2) out.push(`it is ${m.length_ratio.toFixed(1)}x the shortest possible path`);
+  if (!m.inside_bounds) out.push(tl('it left the map ({n} points outside)', { n: m.points_outside }));
+  if (!m.segments_clear) out.push(tl('a step cuts through an obstacle between two path points'));
+  if (Number.isFinite(m.length_ratio) && m.length_ratio > 2) out.push(tl('it is {ratio}x the shortest possible path', { ratio: fmt(m.length_ratio, 1) }));
   // RRT checks its edges for collision only: it keeps no clearance, and says so.
   if (r.planner === 'rrt' && Number.isFinite(m.min_clearance) && m.min_clearance < RRT_CLOSE) {
-    out.push(`RRT keeps no clearance: its path passes ${m.min_clearance.toFixed(2)} m from an obstacle (it only checks that its edges miss the discs)`);
+    out.push(tl('RRT keeps no clearance: its path passes {d} m from an obstacle (it only checks that its edges miss the discs)', { d: fmt(m.min_clearance, 2) }));
   }
   return out;
 }
@@ -45,20 +48,20 @@ export function updateOutcome() {
   const el = $('outcome');
   if (ui.hidePlan) {
     // A lesson asks for a prediction first (ours, issue 20): the outcome waits for it.
-    el.textContent = 'Outcome: hidden until you make your prediction in the lesson box.';
+    el.textContent = tl('Outcome: hidden until you make your prediction in the lesson box.');
     el.className = 'outcome';
     el.dataset.outcome = 'hidden';
     el.dataset.strict = '';
     el.dataset.ratio = '';
     // The map's description keeps the secret too: the scene, not the run.
-    describeScene('The run is hidden until you make your prediction in the lesson box.');
+    describeScene(tl('The run is hidden until you make your prediction in the lesson box.'));
     return;
   }
   if (!resultOk() && planFailed()) {
     // A refused or failed plan says so, and why, for the toggles on screen (never "Planning…").
     const same = (a, b) => Object.keys(a).every((k) => !!a[k] === !!b[k]);
     const preset = Object.entries(registry.presets).find(([, t]) => same(t, model.improvements));
-    el.textContent = `Outcome (${preset ? preset[0] : 'these toggles'}): not planned: ${humanize(results.errorMessage)}. Pick another planner or undo the last edit (Ctrl+Z).`;
+    el.textContent = tl('Outcome ({planner}): not planned: {why}. Pick another planner or undo the last edit (Ctrl+Z).', { planner: preset ? plannerName(preset[0]) : tl('these toggles'), why: humanize(results.errorMessage) });
     el.className = 'outcome bad';
     el.dataset.outcome = 'refused';
     el.dataset.strict = '';
@@ -70,10 +73,10 @@ export function updateOutcome() {
     const cancelled = results.cancelled === model.version;
     const deferred = planDeferred();
     el.textContent = cancelled
-      ? 'Planning cancelled: no path is shown for this scene. Press Replan, or edit the scene, to plan again.'
+      ? tl('Planning cancelled: no path is shown for this scene. Press Replan, or edit the scene, to plan again.')
       : deferred
-        ? `Planning waits while you drag: the last plan took ${fmt(deferred.lastMs / 1000, 1)} s, longer than a move; it starts when the pointer rests.`
-        : 'Planning… (the path for the scene on screen is being computed; Cancel stops it)';
+        ? tl('Planning waits while you drag: the last plan took {s} s, longer than a move; it starts when the pointer rests.', { s: fmt(deferred.lastMs / 1000, 1) })
+        : tl('Planning… (the path for the scene on screen is being computed; Cancel stops it)');
     el.className = 'outcome pending';
     el.dataset.outcome = cancelled ? 'cancelled' : 'pending';
     el.dataset.strict = '';
@@ -83,15 +86,16 @@ export function updateOutcome() {
   const r = results.result;
   const reached = r.outcome === 'reached';
   const warn = reached ? caveats(r) : [];
-  const verdict = reached ? (warn.length ? 'success with caveats' : 'success') : 'failed';
+  const verdict = reached ? (warn.length ? tl('success with caveats') : tl('success')) : tl('failed');
   const ratio = r.metrics.length_ratio;
   // The ratio is said once: in the caveat when it is one (over 2x), else here.
-  const yard = reached && Number.isFinite(ratio) && ratio <= 2 ? `; ${ratio.toFixed(2)}x the shortest possible length` : '';
+  const yard = reached && Number.isFinite(ratio) && ratio <= 2 ? tl('; {ratio}x the shortest possible length', { ratio: fmt(ratio, 2) }) : '';
   // Ours, moving scenes: the arrival against the space-time yardstick.
   const m = r.metrics;
   const time = reached && [m.time_ratio, m.arrival_time, m.earliest_arrival].every(Number.isFinite)
-    ? `; arrived at ${m.arrival_time.toFixed(1)} s, ${m.time_ratio.toFixed(2)}x the earliest possible (${m.earliest_arrival.toFixed(1)} s)` : '';
-  el.textContent = `Outcome (${r.planner}): ${verdict}, ${OUTCOME_WORDS[r.outcome] ?? r.outcome} after ${r.metrics.steps} steps${yard}${time}${warn.length ? ` (but ${warn.join('; ')})` : ''}`;
+    ? tl('; arrived at {t} s, {ratio}x the earliest possible ({earliest} s)', { t: fmt(m.arrival_time, 1), ratio: fmt(m.time_ratio, 2), earliest: fmt(m.earliest_arrival, 1) }) : '';
+  const but = warn.length ? tl(' (but {caveats})', { caveats: warn.join('; ') }) : '';
+  el.textContent = tl('Outcome ({planner}): {verdict}, {outcome} after {steps} steps', { planner: plannerName(r.planner), verdict, outcome: outcomeWords(r.outcome), steps: r.metrics.steps }) + yard + time + but;
   el.className = `outcome ${reached ? (warn.length ? 'warn' : 'good') : 'bad'}`;
   el.dataset.outcome = r.outcome;
   el.dataset.strict = String(r.metrics.strict_success);
@@ -106,7 +110,10 @@ function describeScene(outcome) {
   const desc = $('scene-desc');
   if (!desc) return;
   const moving = s.obstacles.filter((o) => o.velocity || o.trajectory).length;
-  desc.textContent = `${s.name || 'Custom scene'}: a map ${s.bounds[2] - s.bounds[0]} by ${s.bounds[3] - s.bounds[1]} m with ${s.obstacles.length} obstacle${s.obstacles.length === 1 ? '' : 's'}${moving ? ` (${moving} moving)` : ''}; start at ${pt(s.start)}, goal at ${pt(s.goal)}. ${outcome}`;
+  const size = { w: fmt(s.bounds[2] - s.bounds[0], 1), h: fmt(s.bounds[3] - s.bounds[1], 1), n: s.obstacles.length, moving, start: pt(s.start), goal: pt(s.goal) };
+  const map = s.obstacles.length === 1 ? tl('a map {w} by {h} m with 1 obstacle', size) : tl('a map {w} by {h} m with {n} obstacles', size);
+  desc.textContent = tl('{name}: {map}{moving}; {where} {outcome}', { name: s.name ? tlName(s.name) : tl('Custom scene'), map, moving: moving ? tl(' ({moving} moving)', size) : '',
+    where: tl('start at {start}, goal at {goal}.', size), outcome });
 }
 
 export function updateStory() {
@@ -114,37 +121,41 @@ export function updateStory() {
   list.replaceChildren();
   const add = (text) => { const li = document.createElement('li'); li.textContent = text; list.append(li); };
   const REASONS = {
-    subgoal_reached: 'the sub-goal was reached',
-    left_trap_region: 'the robot left the trap region',
-    escape_timeout: 'the escape budget ran out',
-    retrapped: 'a new trap was found on the way',
+    subgoal_reached: tl('the sub-goal was reached'),
+    left_trap_region: tl('the robot left the trap region'),
+    escape_timeout: tl('the escape budget ran out'),
+    retrapped: tl('a new trap was found on the way'),
   };
   // Hundreds of traps in a cloud would be hundreds of lines: the first 40 and a count.
   const LIMIT = 40;
   const events = results.result.events;
   for (const e of events.slice(0, LIMIT)) {
     if (e.kind === 'trap') {
-      const side = e.side === 'clockwise' ? 'clockwise' : 'counter-clockwise';
-      add(e.escape
-        ? `Trap detected at ${pt(e.point)} after step ${e.step}; sub-goal placed ${side} at ${pt(e.subgoal)}${e.blocked[0] && e.side !== 'clockwise' ? ' (clockwise was blocked)' : ''}.`
-        : `Trap detected at ${pt(e.point)} after step ${e.step}; the sub-goal strategy is off, so the robot stays stuck.`);
+      const v = { point: pt(e.point), step: e.step, subgoal: pt(e.subgoal ?? [NaN, NaN]) };
+      add(!e.escape ? tl('Trap detected at {point} after step {step}; the sub-goal strategy is off, so the robot stays stuck.', v)
+        : e.side === 'clockwise' ? tl('Trap detected at {point} after step {step}; sub-goal placed clockwise at {subgoal}.', v)
+          : e.blocked[0] ? tl('Trap detected at {point} after step {step}; sub-goal placed counter-clockwise at {subgoal} (clockwise was blocked).', v)
+            : tl('Trap detected at {point} after step {step}; sub-goal placed counter-clockwise at {subgoal}.', v));
     } else if (e.kind === 'release') {
-      add(`Goal restored at step ${e.step} at ${pt(e.point)}: ${REASONS[e.reason] ?? e.reason}.`);
+      add(tl('Goal restored at step {step} at {point}: {reason}.', { step: e.step, point: pt(e.point), reason: REASONS[e.reason] ?? e.reason }));
     } else if (e.kind === 'follow_start') {
-      add(`Local minimum at ${pt(e.point)} after step ${e.step}: following the obstacle's edge (obstacle on the ${e.side}), ${e.goal_distance.toFixed(2)} m from the goal.`);
+      const v = { point: pt(e.point), step: e.step, d: fmt(e.goal_distance, 2) };
+      add(e.side === 'left' ? tl("Local minimum at {point} after step {step}: following the obstacle's edge (obstacle on the left), {d} m from the goal.", v)
+        : tl("Local minimum at {point} after step {step}: following the obstacle's edge (obstacle on the right), {d} m from the goal.", v));
     } else if (e.kind === 'follow_end') {
+      const v = { point: pt(e.point), step: e.step };
       add(e.reason === 'left'
-        ? `Left the edge at ${pt(e.point)} (step ${e.step}): the way to the goal is now shorter than anywhere along the edge.`
+        ? tl('Left the edge at {point} (step {step}): the way to the goal is now shorter than anywhere along the edge.', v)
         : e.reason === 'replanned'
-          ? `Stopped following the edge at ${pt(e.point)} (step ${e.step}): it had run longer than the straight way to the goal.`
-          : `Back where the edge following began (step ${e.step}): the edge is a closed loop, so the goal cannot be reached.`);
+          ? tl('Stopped following the edge at {point} (step {step}): it had run longer than the straight way to the goal.', v)
+          : tl('Back where the edge following began (step {step}): the edge is a closed loop, so the goal cannot be reached.', v));
     } else if (e.kind === 'replan') {
-      add(`Stuck again near an earlier minimum at ${pt(e.point)} (step ${e.step}): planned a ${e.length.toFixed(1)} m way over the ${e.remembered} obstacles seen so far (unseen space assumed free), and follows it.`);
+      add(tl('Stuck again near an earlier minimum at {point} (step {step}): planned a {length} m way over the {n} obstacles seen so far (unseen space assumed free), and follows it.', { point: pt(e.point), step: e.step, length: fmt(e.length, 1), n: e.remembered }));
     }
   }
-  if (events.length > LIMIT) add(`… and ${events.length - LIMIT} more events (traps and releases) not listed.`);
+  if (events.length > LIMIT) add(tl('… and {n} more events (traps and releases) not listed.', { n: events.length - LIMIT }));
   const end = pointAt(results.result.path, pointCount(results.result.path) - 1);
-  add(`Finished at ${pt(end)}: ${OUTCOME_WORDS[results.result.outcome]}.`);
+  add(tl('Finished at {point}: {outcome}.', { point: pt(end), outcome: outcomeWords(results.result.outcome) }));
 }
 
 // The preset whose toggles are on now (its button looks pressed), or none.
@@ -159,7 +170,7 @@ export function activePreset() {
 export function toggleChanges(before, after) {
   return registry.toggles
     .filter((t) => !!before[t.name] !== !!after[t.name])
-    .map((t) => `${t.label} ${after[t.name] ? 'on' : 'off'}`)
+    .map((t) => (after[t.name] ? tl('{toggle} on', { toggle: tl(t.label) }) : tl('{toggle} off', { toggle: tl(t.label) })))
     .join(', ');
 }
 
@@ -176,7 +187,7 @@ export function updateExplain() {
   box.replaceChildren();
   for (const key of ['field', 'subgoal', 'adaptive']) {
     const p = document.createElement('p');
-    p.textContent = EXPLAIN[key][model.improvements[key] ? 'on' : 'off'];
+    p.textContent = tl(EXPLAIN[key][model.improvements[key] ? 'on' : 'off']);
     box.append(p);
   }
 }
@@ -186,18 +197,21 @@ function metricRow(label, r) {
   const m = r.metrics;
   const ok = r.outcome === 'reached';
   const flags = ok ? caveats(r) : [];
-  const short = { reached: 'reached', max_iterations: 'budget', stalled: 'stalled', collision: 'collision', unreachable: 'unreachable' };
-  const outcome = `${short[r.outcome] ?? r.outcome}${flags.length ? ' ⚠' : ''}`;
-  tr.title = [OUTCOME_WORDS[r.outcome] ?? r.outcome, ...flags].join('; ');
+  const short = { reached: en('reached'), max_iterations: en('budget'), stalled: en('stalled'), collision: en('collision'), unreachable: en('unreachable') };
+  const outcome = `${short[r.outcome] ? tl(short[r.outcome]) : r.outcome}${flags.length ? ' ⚠' : ''}`;
+  tr.title = [outcomeWords(r.outcome), ...flags].join('; ');
   // The outcome cell's tooltip is the caveat when there is one (not just "reached the goal").
-  const cells = [[label], [outcome, flags.length ? `${OUTCOME_WORDS[r.outcome] ?? r.outcome}, but ${flags.join('; ')}` : OUTCOME_WORDS[r.outcome]], [ok ? fmt(m.length) : '—', 'length (m)'], [ok ? fmt(m.length_ratio) : '—', 'length ratio to the shortest path'],
-    [ok ? fmt(m.smoothness) : '—', 'smoothness: total turning (rad)'], [ok ? fmt(m.min_clearance) : '—', 'minimum safety (m)'], [String(m.steps), 'steps'],
-    [fmt(m.time_ms, m.time_ms < 10 ? 2 : 0), 'planning time (ms)']];
+  // Each number cell keeps its value in data-value (its text is in the page's language).
+  const cells = [[label], [outcome, flags.length ? tl('{outcome}, but {caveats}', { outcome: outcomeWords(r.outcome), caveats: flags.join('; ') }) : outcomeWords(r.outcome)],
+    [ok ? fmt(m.length) : '—', tl('length (m)'), ok ? m.length : null], [ok ? fmt(m.length_ratio) : '—', tl('length ratio to the shortest path'), ok ? m.length_ratio : null],
+    [ok ? fmt(m.smoothness) : '—', tl('smoothness: total turning (rad)'), ok ? m.smoothness : null], [ok ? fmt(m.min_clearance) : '—', tl('minimum safety (m)'), ok ? m.min_clearance : null], [String(m.steps), tl('steps'), m.steps],
+    [fmt(m.time_ms, m.time_ms < 10 ? 2 : 0), tl('planning time (ms)'), m.time_ms]];
   const cols = ['planner', 'outcome', 'length', 'ratio', 'turn', 'safe', 'steps', 'ms'];
-  cells.forEach(([v, title], k) => {
+  cells.forEach(([v, title, value], k) => {
     const td = document.createElement('td');
     td.textContent = v;
     td.dataset.col = cols[k];
+    if (Number.isFinite(value)) td.dataset.value = String(Number(v.replace(',', '.')));
     if (title) td.title = title;
     tr.append(td);
   });
@@ -214,11 +228,11 @@ function markBest(body) {
   const rows = [...body.querySelectorAll('tr[data-reached="true"]')].filter((tr) => tr.dataset.planner !== 'shortest');
   if (rows.length < 2) return;
   for (const [col, sign] of BEST) {
-    const cells = rows.map((tr) => tr.querySelector(`td[data-col="${col}"]`)).filter((td) => td && Number.isFinite(Number(td.textContent)));
+    const cells = rows.map((tr) => tr.querySelector(`td[data-col="${col}"]`)).filter((td) => td && td.dataset.value !== undefined && Number.isFinite(Number(td.dataset.value)));
     if (cells.length < 2) continue;
-    const top = Math.max(...cells.map((td) => sign * Number(td.textContent)));
+    const top = Math.max(...cells.map((td) => sign * Number(td.dataset.value)));
     for (const td of cells) {
-      if (sign * Number(td.textContent) === top) { td.classList.add('best'); td.title = `${td.title}; best in this column`; }
+      if (sign * Number(td.dataset.value) === top) { td.classList.add('best'); td.title = `${td.title}; ${tl('best in this column')}`; }
     }
   }
 }
@@ -238,53 +252,59 @@ function reasonRow(label, why) {
 
 export function updateMetrics() {
   const body = $('metrics').querySelector('tbody');
-  body.replaceChildren(metricRow(`current (${results.result.planner})`, results.result));
+  body.replaceChildren(metricRow(tl('current ({planner})', { planner: plannerName(results.result.planner) }), results.result));
   if (ui.compareOn) {
     // A row for every planner: its metrics, or why it did not run.
     for (const [name] of GHOSTS) {
-      if (results.compare[name]) body.append(metricRow(name, results.compare[name]));
-      else if (results.skipped?.[name]) body.append(reasonRow(name, `not run: ${humanize(results.skipped[name])}`));
+      if (results.compare[name]) body.append(metricRow(plannerName(name), results.compare[name]));
+      else if (results.skipped?.[name]) body.append(reasonRow(plannerName(name), tl('not run: {why}', { why: humanize(results.skipped[name]) })));
     }
   }
   if (results.shortestResult && (ui.compareOn || ui.layers.shortest)) {
-    body.append(metricRow('shortest', results.shortestResult));
+    body.append(metricRow(plannerName('shortest'), results.shortestResult));
   } else if (ui.compareOn && results.skipped?.shortest) {
-    body.append(reasonRow('shortest', `not computed: ${humanize(results.skipped.shortest)}`));
+    body.append(reasonRow(plannerName('shortest'), tl('not computed: {why}', { why: humanize(results.skipped.shortest) })));
   } else if (ui.compareOn && model.scene && !liveYardstick(model.scene)) {
-    body.append(reasonRow('shortest', restYardstick(model.scene)
-      ? `computed once the pointer rests (above ${LIVE_YARDSTICK} obstacles or ${8 * LIVE_YARDSTICK} corners it is not computed while a drag moves)`
-      : `not computed in the page above ${REST_YARDSTICK} obstacles or ${REST_CORNERS} corners (apf plan --planner shortest computes it)`));
+    body.append(reasonRow(plannerName('shortest'), restYardstick(model.scene)
+      ? tl('computed once the pointer rests (above {n} obstacles or {corners} corners it is not computed while a drag moves)', { n: LIVE_YARDSTICK, corners: 8 * LIVE_YARDSTICK })
+      : tl('not computed in the page above {n} obstacles or {corners} corners (apf plan --planner shortest computes it)', { n: REST_YARDSTICK, corners: REST_CORNERS })));
   }
   if (rrtOk() && (ui.compareOn || ui.layers.rrt)) {
     body.append(metricRow('RRT', results.rrt.result));
   } else if (ui.compareOn && results.rrtError) {
-    body.append(reasonRow('RRT', `not run: ${humanize(results.rrtError)}`));
+    body.append(reasonRow('RRT', tl('not run: {why}', { why: humanize(results.rrtError) })));
   }
   markBest(body);
 }
+
+// The sides and reasons events carry (src/sim/result.rs), as decisionAt says them.
+export const EVENT_WORDS = [en('clockwise'), en('counterclockwise'), en('subgoal reached'), en('left trap region'), en('escape timeout'), en('retrapped'), en('left'), en('loop'), en('replanned')];
 
 // Ours (issue 20, part 4): what the planner was doing at path index `idx`, in words, from
 // the last event at or before it (trap, sub-goal, boundary following, release, replan).
 export function decisionAt(events, idx) {
   let last = null;
   for (const e of events || []) if (e.step <= idx && (!last || e.step >= last.step)) last = e;
-  if (!last) return 'follow the field toward the goal (no trap so far)';
-  const words = (s) => String(s).replace(/_/g, ' ');
+  if (!last) return tl('follow the field toward the goal (no trap so far)');
+  // The event's own names ("left_trap_region") in words of the page's language (the words:
+  // EVENT_WORDS).
+  const words = (s) => tl(String(s).replace(/_/g, ' '));
+  const v = { step: last.step };
   switch (last.kind) {
     case 'trap':
       return last.escape === false
-        ? `trap detected at step ${last.step}; the sub-goal is off, so the robot stays stuck`
-        : `trap detected at step ${last.step}: head for the sub-goal ${pt(last.subgoal)} (${words(last.side)})`;
+        ? tl('trap detected at step {step}; the sub-goal is off, so the robot stays stuck', v)
+        : tl('trap detected at step {step}: head for the sub-goal {subgoal} ({side})', { ...v, subgoal: pt(last.subgoal), side: words(last.side) });
     case 'release':
-      return `released at step ${last.step} (${words(last.reason)}): back to the field toward the goal`;
+      return tl('released at step {step} ({reason}): back to the field toward the goal', { ...v, reason: words(last.reason) });
     case 'follow_start':
-      return `follow the obstacle's boundary (${last.side} hand) since step ${last.step}`;
+      return last.side === 'left' ? tl("follow the obstacle's boundary (left hand) since step {step}", v) : tl("follow the obstacle's boundary (right hand) since step {step}", v);
     case 'follow_end':
-      return `left the boundary at step ${last.step} (${words(last.reason)}): back to the field`;
+      return tl('left the boundary at step {step} ({reason}): back to the field', { ...v, reason: words(last.reason) });
     case 'replan':
-      return `replanned at step ${last.step} over ${last.remembered} remembered obstacles`;
+      return tl('replanned at step {step} over {n} remembered obstacles', { ...v, n: last.remembered });
     default:
-      return `${words(last.kind)} at step ${last.step}`;
+      return tl('{event} at step {step}', { ...v, event: words(last.kind) });
   }
 }
 
@@ -309,7 +329,9 @@ export function quoteDecisions(r, limit = 3) {
   if (!r) return '';
   const lines = decisionsOf(r.events, limit);
   const more = (r.events || []).filter((e) => DECISIONS.has(e.kind)).length - lines.length;
-  return `In the planner's words (the readout's decision line): ${lines.map((l) => `“${l}”`).join('; ')}${more > 0 ? `; and ${more} more` : ''}.`;
+  const quoted = lines.map((l) => tl('“{line}”', { line: l })).join('; ');
+  return more > 0 ? tl("In the planner's words (the readout's decision line): {quoted}; and {n} more.", { quoted, n: more })
+    : tl("In the planner's words (the readout's decision line): {quoted}.", { quoted });
 }
 
 export function updateReadout() {
@@ -323,26 +345,29 @@ export function updateReadout() {
   // never the forces at another point.
   const f = forceAtIndex(idx);
   if (!f) {
-    $('readout').textContent = `robot ${pt(q)} at step ${idx} of ${n - 1}, target ${pt(target)}\n(forces being computed…)`;
+    $('readout').textContent = `${tl('robot {point} at step {step} of {last}', { point: pt(q), step: idx, last: n - 1 })}, ${tl('target {point}', { point: pt(target) })}\n${tl('(forces being computed…)')}`;
     return;
   }
   const mag = (v) => Math.hypot(v[0], v[1]);
   const vec = (v) => `(${fmt(v[0])}, ${fmt(v[1])}) |${fmt(mag(v))}|`;
   // Short lines (the key names each part in words), so two columns fit beside each other.
-  const lines = [
-    `robot ${pt(q)} at step ${idx} of ${n - 1}`,
-    `target ${pt(target)}`,
-    `F_att  (Eq. 2) attractive    ${vec(f.attractive)}`,
-    `F_rep  (${{ improved: 'Eq. 6', bounded: 'Eq. 6*' }[kind] ?? 'Eq. 4'}) repulsive     ${vec(f.repulsive)}`,
+  // The labels are padded to one width in any language (a wide character counts twice).
+  const cells = (s) => [...s].reduce((w, ch) => w + (ch.codePointAt(0) > 0x2e80 ? 2 : 1), 0);
+  const labels = [
+    ['F_att  (Eq. 2)', tl('attractive'), f.attractive],
+    [`F_rep  (${{ improved: 'Eq. 6', bounded: 'Eq. 6*' }[kind] ?? 'Eq. 4'})`, tl('repulsive'), f.repulsive],
+    ...(kind !== 'traditional' ? [['F_rep1 (Eq. 7)', tl('from obstacles'), f.rep1], ['F_rep2 (Eq. 8)', tl('to the target'), f.rep2]] : []),
+    ['F      ', tl('resultant'), f.total],
   ];
-  if (kind !== 'traditional') {
-    lines.push(`F_rep1 (Eq. 7) from obstacles ${vec(f.rep1)}`);
-    lines.push(`F_rep2 (Eq. 8) to the target  ${vec(f.rep2)}`);
-  }
-  lines.push(`F      resultant             ${vec(f.total)}`);
-  if (kind === 'bounded') lines.push('* with the bounded factor (ours)');
-  if (idx < r.steps.length) lines.push(`next step ${fmt(r.steps[idx], 3)} m`);
-  lines.push(`decision: ${decisionAt(r.events, idx)}`);
+  const width = Math.max(...labels.map(([a, b]) => cells(`${a} ${b}`)));
+  const lines = [
+    tl('robot {point} at step {step} of {last}', { point: pt(q), step: idx, last: n - 1 }),
+    tl('target {point}', { point: pt(target) }),
+    ...labels.map(([a, b, v]) => `${a} ${b}${' '.repeat(width - cells(`${a} ${b}`) + 1)}${vec(v)}`),
+  ];
+  if (kind === 'bounded') lines.push(tl('* with the bounded factor (ours)'));
+  if (idx < r.steps.length) lines.push(tl('next step {d} m', { d: fmt(r.steps[idx], 3) }));
+  lines.push(tl('decision: {what}', { what: decisionAt(r.events, idx) }));
   $('readout').textContent = lines.join('\n');
   if (charts) charts.cursor(idx);
 }
@@ -386,8 +411,9 @@ export function updateSelection({ force = false } = {}) {
   if (sel && sel.kind === 'obstacle' && sel.index < model.scene.obstacles.length) {
     const o = model.scene.obstacles[sel.index];
     const kind = kindOf(o);
-    $('selection').textContent = kind === 'disc' ? `obstacle ${sel.index + 1} at ${pt(o.center)}`
-      : `obstacle ${sel.index + 1}, a ${kind}, at ${pt(anchorOf(o))} (drag its handles to turn or resize it; r turns it)`;
+    const SHAPES = { box: en('a box'), wall: en('a wall'), polygon: en('a polygon') };
+    $('selection').textContent = kind === 'disc' ? tl('obstacle {n} at {point}', { n: sel.index + 1, point: pt(o.center) })
+      : tl('obstacle {n}, {shape}, at {point} (drag its handles to turn or resize it; r turns it)', { n: sel.index + 1, shape: SHAPES[kind] ? tl(SHAPES[kind]) : kind, point: pt(anchorOf(o)) });
     // Ours (issue 34): a shape's size and turn boxes (a polygon has no turn of its own).
     const size = kind === 'disc' ? null : sizeOf(o);
     const turn = kind === 'disc' ? null : angleOf(o);
@@ -417,7 +443,7 @@ export function updateSelection({ force = false } = {}) {
     $('sel-turn-box').hidden = true;
     $('sel-radius-box').hidden = false;
     if (sel && sel.kind === 'obstacle') model.selected = null;
-    $('selection').textContent = sel && sel.kind !== 'obstacle' ? `${sel.kind} selected` : 'nothing selected';
+    $('selection').textContent = sel && sel.kind === 'start' ? tl('start selected') : sel && sel.kind === 'goal' ? tl('goal selected') : tl('nothing selected');
     input.disabled = true;
     input.value = '';
   }

@@ -6,6 +6,7 @@ import { embed } from './frame.js';
 import { $, errorText } from './dom.js';
 import { model, ui, fullToggles } from './model.js';
 import { humanize } from './util.js';
+import { tl } from './i18n.js';
 
 const STORAGE_KEY = 'apf-playground-v1';
 let saveTimer = 0;
@@ -82,10 +83,10 @@ export function readShareLink() {
   if (!location.hash.startsWith('#state=')) return {};
   try {
     const shared = JSON.parse(b64urlDecode(location.hash.slice(7)));
-    if (!shared || typeof shared !== 'object' || !shared.scene) throw new Error('it holds no scene');
+    if (!shared || typeof shared !== 'object' || !shared.scene) throw new Error(tl('it holds no scene'));
     return { shared };
   } catch (e) {
-    return { problem: `The share link could not be read (${humanize(errorText(e))}: it may be cut short or edited); showing your last scene instead. Ask for the link again, or use Import JSON.` };
+    return { problem: tl('The share link could not be read ({why}: it may be cut short or edited); showing your last scene instead. Ask for the link again, or use Import JSON.', { why: humanize(errorText(e)) }) };
   }
 }
 

@@ -9,6 +9,7 @@
 // to `startPipeline`, with `lane` set; the protocol is documented at the top of worker.js.
 import { showError, errorText } from './dom.js';
 import { sceneFor } from './sync.js';
+import { tl } from './i18n.js';
 
 const SUPERSEDE_MS = 250; // a job running this long is abandoned (worker restarted) once a newer one waits
 const SLOW_PLAN_MS = 120; // a plan this slow is not started while a drag moves (it would be superseded)
@@ -56,7 +57,7 @@ function spawnWorker(l) {
     w.onerror = (e) => reject(new Error(e.message || 'the planning worker did not start'));
   }).then(() => {
     l.starting = null;
-    w.onerror = (e) => showError(`The ${l.role === 'field' ? 'field' : 'planning'} worker failed: ${e.message || 'unknown error'}; reload the page.`);
+    w.onerror = (e) => showError((l.role === 'field' ? tl('The field worker failed: {why}; reload the page.', { why: e.message || tl('unknown error') }) : tl('The planning worker failed: {why}; reload the page.', { why: e.message || tl('unknown error') })));
     pump(l);
     // A restart with nothing to send (Cancel) settles here: tell whoever waits.
     onSettle();
@@ -70,7 +71,7 @@ function restartWorker(l) {
   if (l.worker) l.worker.terminate();
   l.busy = null;
   l.restarts += 1;
-  spawnWorker(l).catch((e) => showError(`The planning worker could not restart: ${errorText(e)}; reload the page (your scene is saved).`));
+  spawnWorker(l).catch((e) => showError(tl('The planning worker could not restart: {why}; reload the page (your scene is saved).', { why: errorText(e) })));
 }
 
 function onWorkerMessage(l, m) {

@@ -2,6 +2,8 @@
 // `onFrame()` (given to setupPlayback) repaints the map, the readout and the field's target
 // whenever the robot moves.
 import { $ } from './dom.js';
+import { fmt } from './dom.js';
+import { tl } from './i18n.js';
 import { resultOk, lastIndex, results } from './results.js';
 
 export const robot = { index: 0, playing: false, last: 0, acc: 0 };
@@ -9,12 +11,12 @@ let onFrame = () => {};
 
 export function resetRobot() {
   robot.index = 0; robot.playing = false; robot.last = 0; robot.acc = 0;
-  $('play').textContent = 'Play';
+  $('play').textContent = tl('Play');
 }
 
 export function pause() {
   robot.playing = false;
-  $('play').textContent = 'Play';
+  $('play').textContent = tl('Play');
 }
 
 // Move the robot to path index `i` (chart hover, lessons, the hook); false when nothing moved.
@@ -56,7 +58,7 @@ export function syncScrub() {
   const times = resultOk() ? results.result.times : null;
   // (A result being handed over may hold no times yet, or an empty path: then no time.)
   const t = times && idx < times.length && Number.isFinite(times[idx]) ? times[idx] : null;
-  $('scrub-value').textContent = t === null ? `${idx}/${last}` : `t ${t.toFixed(2)} s (${idx}/${last})`;
+  $('scrub-value').textContent = t === null ? `${idx}/${last}` : `t ${fmt(t, 2)} s (${idx}/${last})`;
   s.setAttribute('aria-valuetext', t === null ? `step ${idx} of ${last}` : `t = ${t.toFixed(2)} s, step ${idx} of ${last}`);
 }
 
@@ -65,7 +67,7 @@ export function setupPlayback(frame) {
   $('scrub').addEventListener('input', () => { if (!seek(Number($('scrub').value))) syncScrub(); });
   $('play').addEventListener('click', () => {
     robot.playing = !robot.playing;
-    $('play').textContent = robot.playing ? 'Pause' : 'Play';
+    $('play').textContent = (robot.playing ? tl('Pause') : tl('Play'));
     if (robot.playing && !resultOk()) { pause(); return; }
     if (robot.playing) {
       if (robot.index >= lastIndex()) robot.index = 0;

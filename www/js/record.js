@@ -6,6 +6,8 @@ import { robot } from './playback.js';
 import { results, resultOk, lastIndex } from './results.js';
 import { download } from './persist.js';
 import { decisionAt } from './panels.js';
+import { tl } from './i18n.js';
+import { plannerName } from './model.js';
 
 let recorder = null;
 let last = null; // {type, size, seconds} of the last recording
@@ -31,12 +33,12 @@ export function setupRecording({ showError }) {
   const button = $('record');
   if (!supported()) {
     button.disabled = true;
-    button.title = 'This browser cannot record a canvas (no MediaRecorder): use Save PNG, or another browser.';
+    button.title = tl('This browser cannot record a canvas (no MediaRecorder): use Save PNG, or another browser.');
     return;
   }
   button.addEventListener('click', () => {
     if (recorder) { stop(); return; }
-    if (!resultOk()) { showError('Record: there is no plan on screen yet; wait for it, then record.', button); return; }
+    if (!resultOk()) { showError(tl('Record: there is no plan on screen yet; wait for it, then record.'), button); return; }
     const type = mimeType();
     // Ours (issue 30): the video carries a caption under the map, the readout's decision line
     // at each moment ("step 41: trap detected ...: head for the sub-goal ..."), so a slide
@@ -54,7 +56,7 @@ export function setupRecording({ showError }) {
       octx.fillStyle = '#ffffff'; octx.fillRect(0, 0, out.width, out.height);
       octx.drawImage(scene, 0, 0);
       const r = results.result;
-      const line = r ? `${planner} · step ${robot.index}: ${decisionAt(r.events, robot.index)}` : '';
+      const line = r ? tl('{planner} · step {step}: {decision}', { planner: plannerName(planner), step: robot.index, decision: decisionAt(r.events, robot.index) }) : '';
       if (captions[captions.length - 1] !== line) captions.push(line);
       octx.fillStyle = '#1d232b'; octx.font = `${Math.round(14 * dpr)}px system-ui, sans-serif`; octx.textBaseline = 'middle';
       octx.fillText(line, 8 * dpr, scene.height + capH / 2, out.width - 16 * dpr);
@@ -70,13 +72,13 @@ export function setupRecording({ showError }) {
       last = { type: blob.type, size: blob.size, seconds: (performance.now() - started) / 1000, captions: captions.slice(0, 200) };
       recorder = null;
       for (const t of stream.getTracks()) t.stop();
-      button.textContent = 'Record';
+      button.textContent = tl('Record');
       button.setAttribute('aria-pressed', 'false');
       document.body.dataset.recording = 'false';
       download('apf-playback.webm', blob);
     };
     recorder.start(250);
-    button.textContent = 'Stop recording';
+    button.textContent = tl('Stop recording');
     button.setAttribute('aria-pressed', 'true');
     document.body.dataset.recording = 'true';
     // The run from its start: Reset, then Play; the video ends a moment after the playback.

@@ -2,9 +2,9 @@
 // and the repaint log. `paint()` draws the scene on screen with only what was computed for it
 // (never a path, field or tree of another version); the key under the map follows on the next
 // frame; `exportCanvas()` is the picture of Save PNG.
-import { $ } from './dom.js';
+import { $, fmt } from './dom.js';
 import { colorRamp } from '../pkg/apf.js';
-import { model, ui, GHOSTS, registry, fieldKind, sceneMoves, kindOf } from './model.js';
+import { model, ui, GHOSTS, registry, fieldKind, sceneMoves, kindOf, plannerName } from './model.js';
 import { results, resultOk, heatOk, arrowsOk, rrtOk, forceAtIndex, targetAt, splitHeatOf } from './results.js';
 import { robot } from './playback.js';
 import { makeView, draw, pointAt, pointCount } from './view.js';
@@ -12,6 +12,11 @@ import { drawKey, keyHeight, keyLabels } from './key.js';
 import { rings } from './shapes.js';
 import { draft, draftPicture, handlesOf, pivotOf } from './draw.js';
 import { rgba } from './palette.js';
+import { tl, en } from './i18n.js';
+
+// The split maps' words for an outcome and a field (translated where they are shown).
+const SPLIT_OUTCOMES = { reached: en('reached'), max_iterations: en('max iterations'), stalled: en('stalled'), collision: en('collision'), unreachable: en('unreachable') };
+const FIELD_WORDS = { traditional: en('traditional'), improved: en('improved'), bounded: en('bounded') };
 
 export const canvasState = { view: null, lastFrame: null, lastHeatOk: false, lastExport: null };
 // What each repaint showed: the scene version on screen and the versions of the path, field
@@ -75,7 +80,7 @@ export function paint() {
     }
   }
   if (ok && results.shortest && (ui.layers.shortest || ui.compareOn)) {
-    ghosts.push({ path: results.shortest.path, color: rgba('shortest', 0.85), dash: [2, 4], width: 2, label: 'shortest possible (yardstick)' });
+    ghosts.push({ path: results.shortest.path, color: rgba('shortest', 0.85), dash: [2, 4], width: 2, label: en('shortest possible (yardstick)') });
   }
   const rrt = rrtOk();
   const { trap } = targetAt(robot.index);
@@ -216,20 +221,22 @@ function paintSplit(frame, ok) {
     });
     const m = r ? r.metrics : null;
     const traps = r ? (r.events ?? []).filter((e) => e.kind === 'trap').length : 0;
-    const ratio = m && Number.isFinite(m.length_ratio) ? `${m.length_ratio.toFixed(2)}x the shortest` : null;
-    const words = !r ? (ui.hidePlan ? 'hidden until you predict' : results.skipped?.[name] ? 'not run' : 'pending')
-      : [r.outcome === 'reached' ? 'reached' : r.outcome.replace(/_/g, ' '), ratio, `${m.steps} steps`, traps ? `${traps} trap${traps === 1 ? '' : 's'}` : null].filter(Boolean).join(', ');
-    const field = { traditional: 'Eq. 3', improved: 'Eq. 5', bounded: 'bounded, ours' }[kind];
+    const ratio = m && Number.isFinite(m.length_ratio) ? tl('{ratio}x the shortest', { ratio: fmt(m.length_ratio, 2) }) : null;
+    const outcome = r ? tl(SPLIT_OUTCOMES[r.outcome] ?? r.outcome.replace(/_/g, ' ')) : null;
+    const steps = r ? tl('{n} steps', { n: m.steps }) : null;
+    const words = !r ? (ui.hidePlan ? tl('hidden until you predict') : results.skipped?.[name] ? tl('not run') : tl('pending'))
+      : [outcome, ratio, steps, traps ? (traps === 1 ? tl('1 trap') : tl('{n} traps', { n: traps })) : null].filter(Boolean).join(', ');
+    const field = kind === 'bounded' ? tl('bounded, ours') : { traditional: 'Eq. 3', improved: 'Eq. 5' }[kind];
     // The caption under a small map: short (the line under the maps has the long words).
-    const short = !r ? words : [r.outcome === 'reached' ? 'reached' : r.outcome.replace(/_/g, ' '),
-      m && Number.isFinite(m.length_ratio) ? `${m.length_ratio.toFixed(2)}x` : null, `${m.steps} steps`].filter(Boolean).join(', ');
-    fig.querySelector('figcaption').textContent = `${name}: ${short}`;
-    fig.title = `${name}, on the ${kind} field (${field}): ${words}`;
+    const short = !r ? words : [outcome, m && Number.isFinite(m.length_ratio) ? `${fmt(m.length_ratio, 2)}x` : null, steps].filter(Boolean).join(', ');
+    const said = { planner: plannerName(name), field, words, kind: tl(FIELD_WORDS[kind]) };
+    fig.querySelector('figcaption').textContent = `${said.planner}: ${short}`;
+    fig.title = tl('{planner}, on the {kind} field ({field}): {words}', said);
     fig.querySelector('figcaption').style.borderColor = color;
-    c.setAttribute('aria-label', `Split view, ${name}, on the ${kind} field (${field}): ${words}. Drag, keys and zoom work as on the single map.`);
+    c.setAttribute('aria-label', tl('Split view, {planner}, on the {kind} field ({field}): {words}. Drag, keys and zoom work as on the single map.', said));
     maps.push({ planner: name, outcome: r ? r.outcome : null, ratio: m ? m.length_ratio ?? null : null, steps: m ? m.steps : null, traps, index,
       version: r ? results.resultVersion : null, kind, heat: !!heat, time: r ? clockOf(r)[index] : null });
-    parts.push(`${name} ${words}`);
+    parts.push(`${plannerName(name)} ${words}`);
   });
   splitState.maps = maps;
   splitState.sync = ui.splitSync;
@@ -354,7 +361,8 @@ export function exportCanvas() {
   const lines = [$('outcome').textContent];
   for (const tr of $('metrics').querySelectorAll('tbody tr')) {
     const c = [...tr.children].map((td) => td.textContent);
-    lines.push(`${c[0]}: ${c[1]}, length ${c[2]} m, ratio ${c[3]}, smoothness ${c[4]} rad, min. safety ${c[5]} m, ${c[6]} steps, ${c[7]} ms`);
+    lines.push(tl('{planner}: {outcome}, length {length} m, ratio {ratio}, smoothness {turn} rad, min. safety {safe} m, {steps} steps, {ms} ms',
+      { planner: c[0], outcome: c[1], length: c[2], ratio: c[3], turn: c[4], safe: c[5], steps: c[6], ms: c[7] }));
   }
   const th = 16 * lines.length + 10;
   const out = document.createElement('canvas');

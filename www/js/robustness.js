@@ -5,6 +5,8 @@
 // Sweep, so the rows are exactly one worker's (ours, issue 32).
 import { Sweep } from '../pkg/apf.js';
 import { rgb } from './palette.js';
+import { tl, num, plain } from './i18n.js';
+import { plannerName } from './model.js';
 
 const $ = (id) => document.getElementById(id);
 const CHUNK = 4; // trials a worker runs per request (small, so the cores stay evenly busy)
@@ -17,7 +19,9 @@ export function poolSize() {
 }
 
 const COLORS = Object.fromEntries(['traditional', 'improved', 'rrt', 'shortest', 'robust', 'guided'].map((n) => [n, rgb(n)]));
-const fmt = (v, d = 3) => (v === null || v === undefined || !Number.isFinite(v) ? '—' : v.toFixed(d));
+const fmt = (v, d = 3) => num(v, d);
+// A group of rows: the paper's random fields, or one clutter density.
+const groupOf = (r) => (r.random ? tl('random fields') : `${plain(r.density)}/m²`);
 
 // Success rate bars (strict success, % of reachable, with the 95 % interval) and, on a second
 // axis, the length ratio's median and p90 among the successes.
@@ -28,7 +32,7 @@ function drawChart(canvas, rows) {
   ctx.clearRect(0, 0, W, H);
   ctx.fillStyle = '#fff'; ctx.fillRect(0, 0, W, H);
   if (!rows.length) return;
-  const groups = [...new Set(rows.map((r) => (r.random ? 'random fields' : `${r.density}/m²`)))];
+  const groups = [...new Set(rows.map(groupOf))];
   const planners = [...new Set(rows.map((r) => r.planner))];
   const left = 34; const right = 34; const top = 34; const bottom = 34;
   const plotH = H - top - bottom; const plotW = W - left - right;
@@ -38,8 +42,8 @@ function drawChart(canvas, rows) {
   const yRate = (v) => top + plotH * (1 - v / 100);
   const yRatio = (v) => top + plotH * (1 - Math.log(Math.max(1, v)) / Math.log(maxRatio));
   ctx.strokeStyle = '#d0d7de'; ctx.fillStyle = '#57606a'; ctx.font = '10px sans-serif';
-  ctx.fillText('bars: strict success in % (left), line: its 95 % interval', 2, 10);
-  ctx.fillText('dot: length ratio median, tick: its p90 (right axis, log scale)', 2, 22);
+  ctx.fillText(tl('bars: strict success in % (left), line: its 95 % interval'), 2, 10);
+  ctx.fillText(tl('dot: length ratio median, tick: its p90 (right axis, log scale)'), 2, 22);
   for (const v of [0, 50, 100]) {
     ctx.beginPath(); ctx.moveTo(left, yRate(v)); ctx.lineTo(W - right, yRate(v)); ctx.stroke();
     ctx.fillText(`${v}%`, 2, yRate(v) + 3);
@@ -47,13 +51,13 @@ function drawChart(canvas, rows) {
   const ticks = [1, 1.1, 1.5, 2, 3, 5, 10, 20, 50, 100].filter((v) => v <= maxRatio * 1.0001);
   // At most five labels, always the first and the last.
   const shown = ticks.length <= 5 ? ticks : ticks.filter((_, i) => i === 0 || i === ticks.length - 1 || i % Math.ceil(ticks.length / 4) === 0);
-  for (const v of shown) if (yRatio(v) - top > 12) ctx.fillText(`x${v}`, W - right + 3, yRatio(v) + 3);
-  ctx.fillText(`x${maxRatio.toFixed(2)}`, W - right + 3, top + 3);
+  for (const v of shown) if (yRatio(v) - top > 12) ctx.fillText(`x${plain(v)}`, W - right + 3, yRatio(v) + 3);
+  ctx.fillText(`x${num(maxRatio, 2)}`, W - right + 3, top + 3);
   groups.forEach((g, gi) => {
     ctx.fillStyle = '#24292f';
     ctx.fillText(g, left + gi * gw + 4, H - bottom + 22);
     planners.forEach((p, pi) => {
-      const r = rows.find((x) => x.planner === p && (x.random ? 'random fields' : `${x.density}/m²`) === g);
+      const r = rows.find((x) => x.planner === p && groupOf(x) === g);
       if (!r) return;
       const x = left + gi * gw + 4 + pi * bw;
       ctx.fillStyle = COLORS[p] ?? '#888';
@@ -78,7 +82,7 @@ function drawChart(canvas, rows) {
     ctx.fillStyle = COLORS[p] ?? '#888';
     ctx.fillRect(lx, H - bottom + 4, 8, 8);
     ctx.fillStyle = '#24292f';
-    ctx.fillText(p, lx + 10, H - bottom + 12);
+    ctx.fillText(plannerName(p), lx + 10, H - bottom + 12);
     lx += ctx.measureText(p).width + 18;
   });
 }
@@ -121,7 +125,7 @@ function fillTable(rows, open) {
       const th = document.createElement('th');
       th.scope = 'colgroup';
       th.colSpan = 6;
-      th.textContent = `${g} discs per m²`;
+      th.textContent = tl('{density} discs per m²', { density: plain(g) });
       head.append(th);
       body.append(head);
     }
@@ -130,13 +134,13 @@ function fillTable(rows, open) {
     tr.dataset.planner = r.planner;
     tr.dataset.density = r.random ? 'random' : String(r.density);
     const key = `${r.planner}|${r.random ? 'random' : r.density}`;
+    const ci = `${num(r.ci_low, 1)}-${num(r.ci_high, 1)}%`;
     const cells = [
-      ['planner', r.label],
-      ['solvable', `${r.reachable}/${r.fields}`, `${r.reachable} of ${r.fields} scenes have a collision-free way to the goal`],
-      ['strict', `${r.successes} (${r.success_rate.toFixed(1)}%)`, `strict successes of the solvable scenes; 95 % interval ${r.ci_low.toFixed(1)}-${r.ci_high.toFixed(1)}%`,
-        `${r.ci_low.toFixed(1)}-${r.ci_high.toFixed(1)}%`],
-      ['paper', `${r.paper_successes}`, 'reached the goal (the paper\'s success), whatever the path crossed'],
-      ['ratio', fmt(r.ratio_median, 2), `length over the shortest: median ${fmt(r.ratio_median)}, 90th percentile ${fmt(r.ratio_p90)}`, `p90 ${fmt(r.ratio_p90, 2)}`, 'p90'],
+      ['planner', tl(r.label)],
+      ['solvable', `${r.reachable}/${r.fields}`, tl('{reachable} of {fields} scenes have a collision-free way to the goal', r)],
+      ['strict', `${r.successes} (${num(r.success_rate, 1)}%)`, tl('strict successes of the solvable scenes; 95 % interval {ci}', { ci }), ci],
+      ['paper', `${r.paper_successes}`, tl("reached the goal (the paper's success), whatever the path crossed")],
+      ['ratio', fmt(r.ratio_median, 2), tl('length over the shortest: median {median}, 90th percentile {p90}', { median: fmt(r.ratio_median), p90: fmt(r.ratio_p90) }), `p90 ${fmt(r.ratio_p90, 2)}`, 'p90'],
     ];
     for (const [col, v, title, sub, subCol = 'ci'] of cells) {
       const td = document.createElement('td');
@@ -152,7 +156,7 @@ function fillTable(rows, open) {
       }
       if (best.has(`${key}|${col}`)) {
         td.classList.add('best');
-        td.title = `${td.title ? `${td.title}; ` : ''}best in this column`;
+        td.title = `${td.title ? `${td.title}; ` : ''}${tl('best in this column')}`;
       }
       tr.append(td);
     }
@@ -165,12 +169,13 @@ function fillTable(rows, open) {
       b.type = 'button';
       b.className = 'see-it';
       const i = r.failed && r.failed.length ? r.failed[0] : 0;
-      b.textContent = r.failed && r.failed.length ? `fail ${i + 1}` : `#${i + 1}`;
+      const v = { k: i + 1, planner: tl(r.label), n: r.failed ? r.failed.length : 0 };
+      b.textContent = r.failed && r.failed.length ? tl('fail {k}', v) : `#${i + 1}`;
       b.title = r.failed && r.failed.length
-        ? `Open scene ${i + 1}, where ${r.label} did not succeed (${r.failed.length} such scene${r.failed.length === 1 ? '' : 's'} in this row)`
-        : `${r.label} succeeded in every reachable scene: open scene ${i + 1}`;
+        ? (v.n === 1 ? tl('Open scene {k}, where {planner} did not succeed (1 such scene in this row)', v) : tl('Open scene {k}, where {planner} did not succeed ({n} such scenes in this row)', v))
+        : tl('{planner} succeeded in every reachable scene: open scene {k}', v);
       // The name begins with the words on the button (WCAG 2.5.3, label in name).
-      b.setAttribute('aria-label', `${b.textContent}: see it. ${b.title}`);
+      b.setAttribute('aria-label', tl('{button}: see it. {title}', { button: b.textContent, title: b.title }));
       b.addEventListener('click', () => open(r, i));
       td.append(b);
     }
@@ -193,13 +198,13 @@ function readInputs() {
   const kind = $('sweep-kind').value;
   const fields = Number($('sweep-fields').value);
   const seed = Number($('sweep-seed').value);
-  if (!Number.isInteger(fields) || fields < 1 || fields > 10000) throw new Error(`scenes must be a whole number from 1 to 10000, got "${$('sweep-fields').value}"`);
-  if (!Number.isInteger(seed) || seed < 0 || seed > 2 ** 53) throw new Error(`the first seed must be a whole number from 0 to 2^53, got "${$('sweep-seed').value}"`);
+  if (!Number.isInteger(fields) || fields < 1 || fields > 10000) throw new Error(tl('scenes must be a whole number from 1 to 10000, got "{value}"', { value: $('sweep-fields').value }));
+  if (!Number.isInteger(seed) || seed < 0 || seed > 2 ** 53) throw new Error(tl('the first seed must be a whole number from 0 to 2^53, got "{value}"', { value: $('sweep-seed').value }));
   let densities = null;
   if (kind === 'density') {
     densities = $('sweep-densities').value.split(',').map((t) => t.trim()).filter((t) => t.length).map(Number);
     if (!densities.length || densities.some((d) => !(Number.isFinite(d) && d > 0 && d <= 1))) {
-      throw new Error(`densities must be numbers in (0, 1] discs per m², comma-separated, got "${$('sweep-densities').value}"`);
+      throw new Error(tl('densities must be numbers in (0, 1] discs per m², comma-separated, got "{value}"', { value: $('sweep-densities').value }));
     }
   }
   return { kind, fields, seed, densities };
@@ -277,11 +282,11 @@ export function setupRobustness({ module, showError, openScene }) {
       slot.w.onmessage = (ev) => {
         const m = ev.data;
         if (m.type === 'ready') { slot.ready = true; if (cur) cur.give(slot); } else if (m.type === 'trials') { if (cur) { cur.take(m); if (cur) cur.give(slot); } } else if ((m.type === 'error' || m.type === 'fatal') && cur) {
-          showError(`Robustness: ${m.message}`);
-          finish('failed', 'failed');
+          showError(tl('Robustness: {why}', { why: m.message }));
+          finish(tl('failed'), 'failed');
         }
       };
-      slot.w.onerror = (e) => { if (!cur) { endPool(); return; } showError(`Robustness: the sweep worker failed (${e.message || 'unknown error'})`); finish('failed', 'failed'); };
+      slot.w.onerror = (e) => { if (!cur) { endPool(); return; } showError(tl('Robustness: the sweep worker failed ({why})', { why: e.message || tl('unknown error') })); finish(tl('failed'), 'failed'); };
       slot.w.postMessage({ type: 'init', module: module() });
       pool.push(slot);
     }
@@ -310,11 +315,11 @@ export function setupRobustness({ module, showError, openScene }) {
   for (const id of ['sweep-kind', 'sweep-fields', 'sweep-seed', 'sweep-densities']) $(id)?.addEventListener('focus', warm);
   $('sweep-run').addEventListener('click', () => {
     let inputs;
-    try { inputs = readInputs(); } catch (e) { showError(`Robustness: ${e.message}`, $('sweep-run').parentElement); return; }
+    try { inputs = readInputs(); } catch (e) { showError(tl('Robustness: {why}', { why: e.message }), $('sweep-run').parentElement); return; }
     stop(true);
     try {
       acc = new Sweep(inputs.kind, inputs.fields, inputs.seed, inputs.densities ? Float64Array.from(inputs.densities) : undefined);
-    } catch (e) { showError(`Robustness: ${e.message || e}`, $('sweep-run').parentElement); return; }
+    } catch (e) { showError(tl('Robustness: {why}', { why: e.message || e }), $('sweep-run').parentElement); return; }
     ran = inputs;
     rows = [];
     show([]);
@@ -324,7 +329,7 @@ export function setupRobustness({ module, showError, openScene }) {
     $('sweep-csv').disabled = true;
     $('sweep-progress').value = 0;
     document.body.dataset.sweep = 'running';
-    status('starting…');
+    status(tl('starting…'));
     const t0 = performance.now();
     const total = acc.total();
     const chunks = [];
@@ -355,11 +360,12 @@ export function setupRobustness({ module, showError, openScene }) {
         if (done === total) {
           show(acc.summary());
           $('sweep-progress').value = 1;
-          finish(`done: ${rows.length ? rows[0].fields : 0} scenes per group in ${((now - t0) / 1000).toFixed(1)} s (${used.size} worker${used.size === 1 ? '' : 's'})`, 'done');
+          const v = { n: rows.length ? rows[0].fields : 0, s: num((now - t0) / 1000, 1), workers: used.size };
+          finish(used.size === 1 ? tl('done: {n} scenes per group in {s} s (1 worker)', v) : tl('done: {n} scenes per group in {s} s ({workers} workers)', v), 'done');
         } else if (now - shownAt > 250) {
           shownAt = now;
           $('sweep-progress').value = done / total;
-          status(`${done} of ${total} scenes`);
+          status(tl('{done} of {total} scenes', { done, total }));
           show(acc.summary());
         }
       },
@@ -376,7 +382,7 @@ export function setupRobustness({ module, showError, openScene }) {
     const bar = (c.bars || []).find((b) => x >= b.x0 - 1 && x <= b.x1 + 1);
     if (bar && open) open(bar.row, bar.row.failed && bar.row.failed.length ? bar.row.failed[0] : 0);
   });
-  $('sweep-cancel').addEventListener('click', () => finish(`cancelled after ${$('sweep-status').textContent}`, 'cancelled'));
+  $('sweep-cancel').addEventListener('click', () => finish(tl('cancelled after {progress}', { progress: $('sweep-status').textContent }), 'cancelled'));
   $('sweep-csv').addEventListener('click', () => {
     const blob = new Blob([toCsv(rows, meta)], { type: 'text/csv' });
     const a = document.createElement('a');

@@ -1,6 +1,7 @@
 // Small pure helpers of the page (no DOM): legend scales, step-size bins, chart ticks, the
 // per-point targets of a run, and error messages for humans. Tested in tests/node/util.test.mjs.
 import { gap } from './shapes.js';
+import { tl } from './i18n.js';
 
 // About `count` round linear ticks covering [lo, hi] (steps of 1, 2 or 5 times a power of 10,
 // the one giving the tick count nearest to `count`).
@@ -143,12 +144,13 @@ export function humanize(text) {
 // What to do next after a refused edit of `what` ("Start", "Goal", "Obstacle 3", "Parameter
 // k_rep", ...).
 export function nextStep(what) {
-  if (/^(Start|Goal)/.test(what)) return `Move the ${what.toLowerCase()} to a free spot inside the map, clear of every obstacle; the last good position is kept.`;
-  if (/^Obstacle/.test(what) || /^Add obstacle/.test(what)) return 'Put it where it covers neither the start nor the goal, or make it smaller; the scene is unchanged.';
-  if (/^Draw polygon/.test(what)) return 'Its corners are kept: press Backspace to take back the last one, click elsewhere, or Escape to stop.';
-  if (/^Draw/.test(what)) return 'Draw it where it covers neither the start nor the goal; the scene is unchanged.';
-  if (/^Parameter|^Reset parameters/.test(what)) return 'Enter a value within these limits; the last good value is kept.';
-  return 'The scene is unchanged; undo (Ctrl+Z) goes back further.';
+  if (/^Start/.test(what)) return tl('Move the start to a free spot inside the map, clear of every obstacle; the last good position is kept.');
+  if (/^Goal/.test(what)) return tl('Move the goal to a free spot inside the map, clear of every obstacle; the last good position is kept.');
+  if (/^Obstacle/.test(what) || /^Add obstacle/.test(what)) return tl('Put it where it covers neither the start nor the goal, or make it smaller; the scene is unchanged.');
+  if (/^Draw polygon/.test(what)) return tl('Its corners are kept: press Backspace to take back the last one, click elsewhere, or Escape to stop.');
+  if (/^Draw/.test(what)) return tl('Draw it where it covers neither the start nor the goal; the scene is unchanged.');
+  if (/^Parameter|^Reset parameters/.test(what)) return tl('Enter a value within these limits; the last good value is kept.');
+  return tl('The scene is unchanged; undo (Ctrl+Z) goes back further.');
 }
 
 // Ours (issue 20): how much the planners grow each obstacle, the configuration space: the

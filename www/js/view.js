@@ -5,6 +5,7 @@ import { cspaceGrowth } from './util.js';
 import { rings, fillGrown, traceOutline, anchorOf } from './shapes.js';
 import { uniqueSegments } from './segments.js';
 import { rgb } from './palette.js';
+import { tl, en } from './i18n.js';
 
 let segXY = new Float64Array(0); // the path's segments in canvas px, reused from frame to frame
 
@@ -176,13 +177,14 @@ export function arrow(ctx, x, y, dx, dy, color, width = 2.5) {
 // The force parts drawn at the robot, in the order of the key.
 export function forceParts(f) {
   if (!f) return [];
-  const parts = [['F_att, attractive (Eq. 2)', f.attractive, '#067647']];
-  if (f.kind === 'traditional') parts.push(['F_rep, repulsive (Eq. 4)', f.repulsive, '#c1121f']);
+  // The labels in English (the key translates them).
+  const parts = [[en('F_att, attractive (Eq. 2)'), f.attractive, '#067647']];
+  if (f.kind === 'traditional') parts.push([en('F_rep, repulsive (Eq. 4)'), f.repulsive, '#c1121f']);
   else {
-    parts.push(['F_rep1, away from obstacles (Eq. 7)', f.rep1, '#c1121f']);
-    parts.push(['F_rep2, toward the target (Eq. 8)', f.rep2, '#e07a00']);
+    parts.push([en('F_rep1, away from obstacles (Eq. 7)'), f.rep1, '#c1121f']);
+    parts.push([en('F_rep2, toward the target (Eq. 8)'), f.rep2, '#e07a00']);
   }
-  parts.push(['F, resultant', f.total, '#111111']);
+  parts.push([en('F, resultant'), f.total, '#111111']);
   return parts;
 }
 const FORCE_PX = 70; // the longest force arrow at the robot, in CSS px
@@ -777,7 +779,7 @@ function drawPrediction(ctx, view, { mark, target, label }) {
   }
   ctx.lineWidth = 3; ctx.strokeStyle = '#0b57d0';
   ctx.beginPath(); ctx.moveTo(mx - 8, my - 8); ctx.lineTo(mx + 8, my + 8); ctx.moveTo(mx + 8, my - 8); ctx.lineTo(mx - 8, my + 8); ctx.stroke();
-  labelAt(ctx, 'your mark', mx + 11, my - 8);
+  labelAt(ctx, tl('your mark'), mx + 11, my - 8);
   ctx.restore();
 }
 
