@@ -8,10 +8,11 @@
 // JSON, instead), `planner` (traditional, improved, robust, guided), `toggles` (the
 // improvements to switch on, comma-separated, instead of a planner), `lesson` and `step` (a
 // lesson step), `controls` (play, presets, toggles, tools; default play,presets), `height`
-// (CSS, default 420px). The element runs the playground in a frame on its own origin and
-// talks to it with the frame's postMessage API; its methods return Promises of the answer:
-// `load(scenario)`, `set({planner, toggles, params})`, `play()`, `step()`, `result()`. It
-// fires `apf-ready` once the frame is ready and `apf-error` when an attribute's request fails.
+// (CSS, default 420px), `lang` (en, zh-Hans or es: the frame's language). The element runs
+// the playground in a frame on its own origin and talks to it with the frame's postMessage
+// API; its methods return Promises of the answer: `load(scenario)`, `set({planner, toggles,
+// params})`, `play()`, `step()`, `result()`. It fires `apf-ready` once the frame is ready and
+// `apf-error` when an attribute's request fails.
 (function () {
   'use strict';
   if (window.customElements && window.customElements.get('apf-playground')) return;
@@ -21,7 +22,7 @@
   const base = new URL('.', script ? script.src : location.href);
 
   class ApfPlayground extends HTMLElement {
-    static get observedAttributes() { return ['scenario', 'scene', 'planner', 'toggles', 'lesson', 'step', 'controls', 'height']; }
+    static get observedAttributes() { return ['scenario', 'scene', 'planner', 'toggles', 'lesson', 'step', 'controls', 'height', 'lang']; }
 
     constructor() {
       super();
@@ -71,7 +72,7 @@
     _src() {
       const u = new URL('index.html', base);
       u.searchParams.set('embed', '');
-      for (const a of ['scenario', 'planner', 'lesson', 'step']) {
+      for (const a of ['scenario', 'planner', 'lesson', 'step', 'lang']) {
         const v = this.getAttribute(a);
         if (v) u.searchParams.set(a, v);
       }

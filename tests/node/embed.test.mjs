@@ -40,4 +40,6 @@ test('the snippet embeds the scene, its planner or toggles, or the lesson step, 
   const lesson = embedSnippet({ script: 's', scene, lesson: { name: 'u-trap', index: 2 } });
   assert.match(lesson, /lesson='u-trap' step='3'/);
   assert.ok(!lesson.includes('scene='), 'a lesson step names its own scene');
+  assert.ok(!lesson.includes('lang='), 'an English page adds no language');
+  assert.match(embedSnippet({ script: 's', scene, lesson: { name: 'u-trap', index: 0 }, lang: 'zh-Hans' }), / lang='zh-Hans'>/, 'the page\'s language goes along');
 });

@@ -14,7 +14,7 @@ import { exportCanvas, canvasState } from './render.js';
 import { setZoom, cancelDraft } from './input.js';
 import { DRAW_TOOLS, sized, sizeOf, withAngle } from './draw.js';
 import { humanize } from './util.js';
-import { tl, en } from './i18n.js';
+import { tl, en, locale } from './i18n.js';
 import { embedSnippet } from './frame.js';
 import { pointCount, zoomAbout } from './view.js';
 
@@ -400,6 +400,7 @@ function setupFiles(app) {
       preset: activePreset(),
       improvements: model.improvements,
       lesson,
+      lang: locale(),
     });
     await offerCopy($('embed-code'), code,
       tl('Embed code copied: paste it into your page (course notes, a slide made in HTML); the script comes from this server.'),

@@ -145,8 +145,9 @@ export function setupFrameApi(app) {
 }
 
 // The HTML that embeds what is on screen (the *Copy embed code* button): the script and an
-// element with the lesson step, or the scene inline with its planner (or its toggles).
-export function embedSnippet({ script, scene, preset = null, improvements = {}, lesson = null }) {
+// element with the lesson step, or the scene inline with its planner (or its toggles), in the
+// page's language.
+export function embedSnippet({ script, scene, preset = null, improvements = {}, lesson = null, lang = 'en' }) {
   const attr = (v) => String(v).replace(/&/g, '&amp;').replace(/'/g, '&#39;').replace(/</g, '&lt;');
   const parts = [];
   if (lesson) {
@@ -157,5 +158,7 @@ export function embedSnippet({ script, scene, preset = null, improvements = {}, 
     else parts.push(`toggles='${attr(Object.keys(improvements).filter((k) => improvements[k]).join(','))}'`);
   }
   parts.push("controls='play,presets'");
+  // The page's language (ours, issue 32): the embed speaks it too.
+  if (lang && lang !== 'en') parts.push(`lang='${attr(lang)}'`);
   return `<script src="${attr(script)}"></script>\n<apf-playground ${parts.join(' ')}></apf-playground>`;
 }
