@@ -276,7 +276,7 @@ fn results_md_matches_what_the_code_produces() {
         },
     )
     .unwrap();
-    report::check(&outputs, &root.join("RESULTS.md")).unwrap();
+    assert_eq!(report::check(&outputs, &root.join("RESULTS.md")), Ok(None));
 }
 
 #[test]

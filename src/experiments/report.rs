@@ -481,14 +481,19 @@ pub fn write(
     std::fs::write(results_md, filled).map_err(|e| format!("{}: {e}", results_md.display()))
 }
 
-/// `Ok` when `results_md`'s generated blocks match `outputs` (timings masked), else a diff hint.
-pub fn check(outputs: &[(&'static str, Output)], results_md: &Path) -> Result<(), String> {
+/// Whether `results_md`'s generated blocks match `outputs` (timings masked): `Ok(None)` when
+/// they do, `Ok(Some(hint))` when it is out of date (the hint names the first line that
+/// differs), `Err` when it cannot be read or filled.
+pub fn check(
+    outputs: &[(&'static str, Output)],
+    results_md: &Path,
+) -> Result<Option<String>, String> {
     let text = std::fs::read_to_string(results_md)
         .map_err(|e| format!("{}: {e}", results_md.display()))?;
     let want = mask_times(&fill(&text, &blocks(outputs, false))?);
     let have = mask_times(&text);
     if want == have {
-        return Ok(());
+        return Ok(None);
     }
     let first = want
         .lines()
@@ -496,8 +501,8 @@ pub fn check(outputs: &[(&'static str, Output)], results_md: &Path) -> Result<()
         .find(|(a, b)| a != b)
         .map(|(a, b)| format!("\n  now:       {a}\n  committed: {b}"))
         .unwrap_or_default();
-    Err(format!(
+    Ok(Some(format!(
         "{} is out of date; regenerate it with `make results`{first}",
         results_md.display()
-    ))
+    )))
 }

@@ -11,19 +11,20 @@
 //!   combination); bit-for-bit the paper-faithful reference.
 //! - [`rrt`](mod@rrt): the seeded RRT baseline.
 //! - [`shortest`]: ours, the exact shortest path among discs (the yardstick).
-//! - [`robust`]: ours, the extended loop behind `robust`, `guided` and the ingredients.
+//! - [`robust`]: ours, the extended loop behind `robust`, `guided` and the ingredients, with
+//!   its memory ([`memory`]) and its time-aware loop among moving discs ([`dynamic`]).
+//! - [`spacetime`]: ours, the earliest arrival among moving discs (the moving yardstick).
 //!
 //! Adding a planner: one module here and one entry in [`PLANNERS`] and [`Context::run`].
 
 pub mod apf;
-mod corners;
-mod disc_grid;
-pub mod dynamic;
-pub mod memory;
 pub mod robust;
 pub mod rrt;
 pub mod shortest;
 pub mod spacetime;
+
+// The parts of `robust` (its memory of what it saw, its time-aware loop) under their old paths.
+pub use robust::{dynamic, memory};
 
 // Sensing lives in its own layer ([`crate::perception`]); these names keep the old paths.
 pub use crate::perception::discs as perception;

@@ -1,5 +1,5 @@
 //! Shapes in the exact shortest path (ours, issue 34): the tangent graph of
-//! [`super::shortest`] is built over discs, so a box, wall or polygon enters it twice.
+//! [`shortest`](super) is built over discs, so a box, wall or polygon enters it twice.
 //!
 //! - As *corner discs*: a shortest path among polygons grown by a radius `r` bends only on the
 //!   rounded corners of the grown outline, which are arcs of radius `r` about the convex

@@ -1,5 +1,5 @@
 //! Discs by grid cell for segment tests (ours): the collision index of the exact shortest
-//! path's tangent graph ([`super::shortest`]), which tests O(n^2) candidate segments; a
+//! path's tangent graph ([`shortest`](super)), which tests O(n^2) candidate segments; a
 //! segment walks only the cells it crosses and stops at the first blocking disc.
 
 use glam::DVec2;
