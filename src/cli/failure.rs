@@ -60,7 +60,10 @@ mod tests {
         assert_eq!(Failure::Usage("bad".into()).report(), ExitCode::from(2));
         assert_eq!(Failure::Reported.report(), ExitCode::from(2));
         assert_eq!(Failure::No.report(), ExitCode::from(1));
-        assert_eq!(Failure::NoBecause("out of date".into()).report(), ExitCode::from(1));
+        assert_eq!(
+            Failure::NoBecause("out of date".into()).report(),
+            ExitCode::from(1)
+        );
         assert_eq!(Failure::unless(true), Ok(()));
         assert_eq!(Failure::unless(false), Err(Failure::No));
         assert_eq!(Failure::from("x".to_string()), Failure::Usage("x".into()));
