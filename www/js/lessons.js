@@ -47,7 +47,7 @@ export function actionDone(d, st, presets) {
 export function evidence(r) {
   if (!r) return tl('On screen now: the plan is still being computed.');
   const m = r.metrics;
-  const words = { reached: en('reached the goal'), max_iterations: en('ran out of steps'), stalled: en('stalled'), collision: en('hit an obstacle'), unreachable: en('found the goal unreachable') };
+  const words = { reached: en('reached the goal'), max_iterations: en('ran out of steps'), stalled: en('stalled'), collision: en('collided with an obstacle'), unreachable: en('found the goal unreachable') };
   const parts = [words[r.outcome] ? tl(words[r.outcome]) : r.outcome, tl('{n} steps', { n: m.steps }), `${num(m.length, 1)} m`];
   if (m.length_ratio !== null && m.length_ratio !== undefined) parts.push(tl('{ratio}x the shortest', { ratio: num(m.length_ratio, 2) }));
   if (m.min_clearance !== null && m.min_clearance !== undefined) parts.push(tl('min. safety {d} m', { d: num(m.min_clearance, 2) }));
