@@ -53,6 +53,8 @@ const LAYERS: &[&str] = &[
     "planners::robust",
     "planners::robust::decide",
     "planners::robust::dynamic",
+    "planners::registry",
+    "planners::context",
     "planners",
     // Built on the planners.
     "sweep",

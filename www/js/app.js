@@ -38,7 +38,8 @@ import { humanize } from './util.js';
 import { tl, en, tlName, setupI18n } from './i18n.js';
 import { makeCharts } from './charts.js';
 import { setupLessons } from './lessons.js';
-import { pointAt, pointCount, sceneReplaced } from './view.js';
+import { pointAt, pointCount } from './view.js';
+import { sceneReplaced } from './layers.js';
 import { PARAMS } from './params.js';
 
 const HEAT_MAX = 512;      // heat-map pixels along the longer side (device pixels, at most)

@@ -7,7 +7,8 @@ import { colorRamp } from '../pkg/apf.js';
 import { model, ui, GHOSTS, registry, fieldKind, sceneMoves, kindOf, plannerName } from './model.js';
 import { results, resultOk, heatOk, arrowsOk, rrtOk, forceAtIndex, targetAt, splitHeatOf } from './results.js';
 import { robot } from './playback.js';
-import { makeView, draw, pointAt, pointCount } from './view.js';
+import { makeView, pointAt, pointCount } from './view.js';
+import { draw } from './layers.js';
 import { drawKey, keyHeight, keyLabels } from './key.js';
 import { rings } from './shapes.js';
 import { draft, draftPicture, handlesOf, pivotOf } from './draw.js';
@@ -123,6 +124,8 @@ export function paint() {
     robotForces: forcesShown ? { ...forcesShown, kind: fieldKind() } : null,
   };
   const drawn = draw($('scene').getContext('2d'), canvasState.view, frame);
+  // How many trap markers the map shows of how many (the key says so).
+  frame.trapMarkers = drawn.trapMarkers;
   canvasState.lastFrame = frame;
   paintSplit(frame, ok);
   canvasState.lastHeatOk = heat;
