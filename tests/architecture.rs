@@ -16,6 +16,7 @@ const LAYERS: &[&str] = &[
     "orca",
     "maps",
     "display",
+    "params::toggles",
     "params",
     "spatial",
     "scenario",

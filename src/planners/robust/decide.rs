@@ -311,11 +311,7 @@ impl Extended<'_> {
                 point: q,
                 reason: FollowEndReason::Left,
             });
-            self.mode = Mode::Field;
-            self.best_h = f64::INFINITY;
-            self.since_best = 0;
-            self.window_origin = step_no;
-            self.prev_dir = None;
+            self.unstick(step_no);
             return Err(Decision::Again);
         }
         // A closed loop: back at the entry, heading the same way.

@@ -246,8 +246,9 @@ impl<'a> Extended<'a> {
         self.w.sensed(q)
     }
 
-    /// Back to field-driven motion with a fresh local-minimum test (the time-aware layer: a
-    /// detour or a wait around a moving disc is no local minimum of the static world).
+    /// Back to field-driven motion with a fresh local-minimum test: after the leave rule, and
+    /// in the time-aware layer (a detour or a wait around a moving disc is no local minimum of
+    /// the static world).
     pub(crate) fn unstick(&mut self, step_no: usize) {
         self.mode = Mode::Field;
         self.best_h = f64::INFINITY;
