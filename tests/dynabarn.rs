@@ -186,3 +186,34 @@ fn told_robust_and_guided_keep_the_vehicles_clock_when_turns_take_time() {
         }
     }
 }
+
+#[test]
+fn through_the_laser_the_jackal_neither_dithers_nor_loses_a_disc_in_a_giant_track() {
+    // Training worlds whose noise seed 0 ended in a collision before two fixes: a short arc
+    // fitted as a 2.5-12 m track that swallowed the disc inside it (349, hit 1.7 s in), and a
+    // vehicle that swapped headings every decision, paying turning time each swap, until a
+    // disc caught it (334, 337, 344, 352).
+    let Some(ws) = worlds() else { return };
+    let run = dynabarn::Run::new("jackal", 1);
+    let cases: [(usize, &[Planner]); 5] = [
+        (334, &[Planner::Robust, Planner::Guided]),
+        (337, &[Planner::Robust, Planner::Guided]),
+        (344, &[Planner::Robust, Planner::Guided]),
+        (349, &[Planner::Robust]),
+        (352, &[Planner::Robust, Planner::Guided]),
+    ];
+    for (index, planners) in cases {
+        let w = ws.iter().find(|w| w.index == index).expect("the world");
+        assert!(!w.test, "world {index} is a training world");
+        for &p in planners {
+            let t = dynabarn::trial(w, &run, p, Some(0)).expect("runs");
+            assert_eq!(
+                t.verdict,
+                apf::experiments::barn::Verdict::Success,
+                "{} through the laser (seed 0) on world {index}: expected to arrive untouched, got {:?}",
+                p.info().label,
+                t.verdict
+            );
+        }
+    }
+}

@@ -359,3 +359,71 @@ fn a_track_behind_a_narrow_laser_coasts_instead_of_vanishing() {
         disc(1.4).center
     );
 }
+
+/// Where a beam from `q` along `d` first meets the circle `(c, r)`, if it does.
+fn ray_circle(q: DVec2, d: DVec2, c: DVec2, r: f64) -> Option<f64> {
+    let m = q - c;
+    let b = m.dot(d);
+    let disc = b * b - (m.length_squared() - r * r);
+    if disc < 0.0 {
+        return None;
+    }
+    let t = -b - disc.sqrt();
+    (t > 0.0).then_some(t)
+}
+
+#[test]
+fn a_short_flat_arc_never_becomes_a_giant_track_that_swallows_a_mover() {
+    // A 1 m piece of a 6 m circle (too short to be a wall) at 3 m, and a disc of 0.4 m moving
+    // beside it whose centre lies inside that circle: a giant track fitted to the arc would
+    // take the disc for a fragment of itself.
+    let p = Params {
+        sensor_range: 30.0,
+        ..lidar(0.0)
+    };
+    let (big, big_r) = (DVec2::new(9.0, 0.0), 6.0);
+    let mover = |t: f64| DVec2::new(4.0, 1.5 + 0.5 * t);
+    let q = DVec2::ZERO;
+    let mut tracker = Tracker::new();
+    let mut seen = Vec::new();
+    for step in 0..12_u32 {
+        let t = f64::from(step) * 0.1;
+        let hits: Vec<DVec2> = (0..360)
+            .filter_map(|k| {
+                let d = DVec2::from_angle(f64::from(k).to_radians());
+                let arc = ray_circle(q, d, big, big_r).filter(|s| (q + d * s).y.abs() <= 0.5);
+                let disc = ray_circle(q, d, mover(t), 0.4);
+                let s = match (arc, disc) {
+                    (Some(a), Some(b)) => a.min(b),
+                    (a, b) => a.or(b)?,
+                };
+                Some(q + d * s)
+            })
+            .collect();
+        tracker.update(q, t, &hits, &p);
+        seen = tracker.seen(t, &p);
+        let cap = apf::perception::discs::max_track_radius(&p);
+        for s in &seen {
+            assert!(
+                s.radius <= cap + 1e-9,
+                "scan {step}: a track of radius {:.2} m at {:?}, expected none above {cap} m",
+                s.radius,
+                s.center
+            );
+        }
+    }
+    let end = mover(1.1);
+    let k = nearest(&seen, end).expect("some track");
+    assert!(
+        (k.center - end).length() < 0.05 && (k.radius - 0.4).abs() < 0.05,
+        "the mover at {end:?} (r 0.4) should be tracked; nearest track {:?} r {:.2}",
+        k.center,
+        k.radius
+    );
+    assert!(
+        k.known && (k.velocity - DVec2::new(0.0, 0.5)).length() < 0.1,
+        "its velocity should be known as (0, 0.5); got {:?} (known {})",
+        k.velocity,
+        k.known
+    );
+}

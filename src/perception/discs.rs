@@ -275,6 +275,17 @@ fn valley(q: DVec2, hits: &[DVec2], params: &Params) -> Option<usize> {
         .map(|(k, _)| k)
 }
 
+/// The largest disc (m, before the vehicle's footprint) the tracker follows as one mover.
+pub const MAX_MOVER: f64 = 1.5;
+
+/// The largest radius (m) of a tracked disc: [`MAX_MOVER`] grown by the footprint. A short arc
+/// fits circles of almost any size within the noise; a circle larger than this is cut into
+/// smaller pieces instead (it would otherwise swallow the movers inside it).
+#[must_use]
+pub fn max_track_radius(params: &Params) -> f64 {
+    MAX_MOVER + params.robot_radius.max(0.0)
+}
+
 /// The least-squares circle of `hits` if it is plausible (module documentation) and every hit
 /// lies within three noise deviations plus 1 cm of it.
 fn fitted(q: DVec2, hits: &[DVec2], params: &Params, tracking: bool) -> Option<Obstacle> {
@@ -291,6 +302,7 @@ fn fitted(q: DVec2, hits: &[DVec2], params: &Params, tracking: bool) -> Option<O
     let plausible = r.is_finite()
         && r >= half
         && r <= params.sensor_range.min(1e6)
+        && (!tracking || r <= max_track_radius(params))
         && (c - q).length() > (mean - q).length()
         && (c - q).length() > r
         && on_circle(hits, c, r, params, tracking);

@@ -25,8 +25,10 @@
 //!    the planner then keeps clear of it as of a disc that may move as fast as the vehicle.
 //! 4. **New tracks and still discs.** Hits no track keeps become discs as in the static case
 //!    but split at the seams between overlapping discs ([`super::discs::discs_split`]),
-//!    each a new track (tracks inside a new disc were fragments of it and go). A track that
-//!    stayed within a few centimetres for [`SETTLE`] seconds ([`REST`] if it ever moved: a
+//!    each a new track (tracks inside a new disc were fragments of it and go); a circle
+//!    larger than [`super::discs::max_track_radius`] is cut into pieces instead (a short arc
+//!    fits almost any circle, and a giant track would swallow the movers inside it). A track
+//!    that stayed within a few centimetres for [`SETTLE`] seconds ([`REST`] if it ever moved: a
 //!    human who has arrived) joins the map of still discs, the extended loop's world with its
 //!    boundary following and memory, once the vehicle is clear of it. A track not seen for
 //!    [`COAST`] seconds is dropped ([`GLIMPSE`] if it was never trusted), and so is one whose
@@ -42,7 +44,9 @@ use std::collections::VecDeque;
 
 use glam::DVec2;
 
-use super::discs::{discs_split, fit_circle, fit_circle_geometric, on_circle, DiscMap};
+use super::discs::{
+    discs_split, fit_circle, fit_circle_geometric, max_track_radius, on_circle, DiscMap,
+};
 use crate::geometry::Obstacle;
 use crate::params::Params;
 
@@ -487,7 +491,7 @@ impl Tracker {
                     if fits
                         && behind
                         && kr > k.radius + SLIVER + 2.0 * noise
-                        && kr <= 2.0 * k.radius + 0.5
+                        && kr <= (2.0 * k.radius + 0.5).min(max_track_radius(params))
                     {
                         // A better view of a disc first seen as a sliver: its centre jumps,
                         // which is not motion (the centres restart, the velocity stands).
@@ -515,7 +519,7 @@ impl Tracker {
             if inliers.len() >= RADIUS_HITS {
                 // A good view: the radius follows the geometric fit slowly (noise averages out).
                 let (_, gr) = fit_circle_geometric(center, k.radius, &inliers);
-                if gr > 0.5 * k.radius && gr < 2.0 * k.radius {
+                if gr > 0.5 * k.radius && gr < (2.0 * k.radius).min(max_track_radius(params)) {
                     k.radius += RADIUS_GAIN * (gr - k.radius);
                 }
             }

@@ -52,6 +52,13 @@ pub const HORIZON: f64 = 3.0;
 pub const DECISION: f64 = 0.1;
 /// The gap (m) the hard check keeps beyond the footprint (the judge counts a touch).
 const HARD_GAP: f64 = 0.02;
+/// The hard check of a vehicle whose turns take time (`max_turn_rate` > 0): its gap (m), and
+/// how far ahead (s) at least it looks (ours, chosen on DynaBARN's training worlds).
+const TURNING_GAP: f64 = 0.1;
+const TURNING_LOOK: f64 = 0.5;
+/// What turning from where such a vehicle faces costs, per unit of `1 - cos(angle)` (a turn
+/// away from the proposal costs 1 per unit).
+const FACING_WEIGHT: f64 = 2.0;
 /// The most margin (m) the soft penalty keeps from a moving disc (the safety margin, capped).
 const MOVING_MARGIN: f64 = 0.1;
 /// How far ahead (s) a way out is judged when every motion comes close to a disc.
@@ -223,6 +230,16 @@ impl TimeAware<'_> {
         }
         cands.push(None);
         let known = self.inner.known(q);
+        // A vehicle whose turns take time cannot swerve within one decision: it keeps a wider
+        // gap over a longer look, and pays for turning away from where it faces (without
+        // that it dithers between headings and each dither slows it).
+        let limited = self.params.max_turn_rate > 0.0;
+        let (hard_gap, look, facing_weight) = if limited {
+            (TURNING_GAP, TURNING_LOOK, FACING_WEIGHT)
+        } else {
+            (HARD_GAP, 0.0, 0.0)
+        };
+        let facing = DVec2::from_angle(self.facing);
         for c in cands {
             if let Some((d, f)) = c {
                 if !self.inner.step_clear(q, d, delta * f, &known) {
@@ -242,7 +259,7 @@ impl TimeAware<'_> {
             let mut snap = f64::INFINITY;
             for t in &tracks {
                 let (p, w) = (t.center - q, t.velocity - u);
-                hard = hard.min(closest_approach(p, w, span) - t.radius);
+                hard = hard.min(closest_approach(p, w, span.max(look)) - t.radius);
                 room = room.min(closest_approach(p, w, FLEE) - t.radius);
                 // A disc faster than the vehicle may turn at any moment and cannot be outrun
                 // (nor can a tracked disc whose velocity is not known yet): also keep clear
@@ -264,11 +281,13 @@ impl TimeAware<'_> {
             if flee.map_or(true, |(r, _)| room > r) {
                 flee = Some((room, c));
             }
-            if hard <= HARD_GAP {
+            if hard <= hard_gap {
                 continue;
             }
             // Turning costs 0 to 2, going slow half a turn back, waiting as much as turning back.
-            let turn = c.map_or(2.0, |(d, f)| 1.0 - d.dot(want) + (1.0 - f) * SLOW_COST);
+            let turn = c.map_or(2.0, |(d, f)| {
+                1.0 - d.dot(want) + (1.0 - f) * SLOW_COST + facing_weight * (1.0 - d.dot(facing))
+            });
             let contact = if soft < HORIZON {
                 CONTACT_WEIGHT * (HORIZON - soft) / HORIZON
             } else {
