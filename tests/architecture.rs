@@ -25,6 +25,11 @@ const LAYERS: &[&str] = &[
     "field",
     "metrics",
     "random_field",
+    "import::options",
+    "import::sdf",
+    "import::footprint",
+    "import::files",
+    "import::walk",
     "import",
     "raster",
     // The world model (discs at time t, the footprint, sensors).
