@@ -19,7 +19,10 @@ const LAYERS: &[&str] = &[
     "params::toggles",
     "params",
     "spatial",
+    "scenario::trajectory",
+    "scenario::obstacle_file",
     "scenario",
+    "scenario::checks",
     "heatmap",
     // The potential field and what is measured on a path.
     "field",
