@@ -34,19 +34,44 @@ impl Scenario {
             });
             return errors;
         }
+        self.number_problems(&mut errors);
+        self.obstacle_problems(&mut errors);
+        self.motion_problems(&mut errors);
+        errors.extend(self.params.problems());
+        if !errors.is_empty() {
+            // Geometry checks below assume finite, sane numbers.
+            return errors;
+        }
+        let [x0, y0, x1, y1] = self.bounds;
+        if !(x0 < x1 && y0 < y1) {
+            errors.push(Error::InvalidBounds(x0, y0, x1, y1));
+            return errors;
+        }
+        self.placement_problems(&mut errors);
+        self.turn_problems(&mut errors);
+        errors
+    }
+
+    /// The bounds, start and goal: finite and within the coordinate limit.
+    fn number_problems(&self, errors: &mut Vec<Error>) {
         let names = ["bounds[0]", "bounds[1]", "bounds[2]", "bounds[3]"];
         for (name, v) in names.iter().zip(self.bounds) {
-            finite_check(&mut errors, (*name).into(), v);
+            finite_check(errors, (*name).into(), v);
         }
         for (what, p) in [("start", self.start), ("goal", self.goal)] {
-            finite_check(&mut errors, format!("{what}[0]"), p.x);
-            finite_check(&mut errors, format!("{what}[1]"), p.y);
+            finite_check(errors, format!("{what}[0]"), p.x);
+            finite_check(errors, format!("{what}[1]"), p.y);
         }
+    }
+
+    /// Each obstacle: finite, within the limits, a shape that is well formed; all shapes'
+    /// vertices together within their limit.
+    fn obstacle_problems(&self, errors: &mut Vec<Error>) {
         let mut vertices = 0usize;
         for (i, o) in self.obstacles.iter().enumerate() {
             if let Some(shape) = &o.shape {
-                finite_check(&mut errors, format!("obstacles[{i}] anchor x"), o.center.x);
-                finite_check(&mut errors, format!("obstacles[{i}] anchor y"), o.center.y);
+                finite_check(errors, format!("obstacles[{i}] anchor x"), o.center.x);
+                finite_check(errors, format!("obstacles[{i}] anchor y"), o.center.y);
                 vertices += shape.edges().len();
                 let (lo, hi) = o.bbox();
                 for (k, v) in [lo.x, lo.y, hi.x, hi.y].into_iter().enumerate() {
@@ -68,9 +93,9 @@ impl Scenario {
                 }
                 continue;
             }
-            finite_check(&mut errors, format!("obstacles[{i}].center[0]"), o.center.x);
-            finite_check(&mut errors, format!("obstacles[{i}].center[1]"), o.center.y);
-            finite_check(&mut errors, format!("obstacles[{i}].radius"), o.radius);
+            finite_check(errors, format!("obstacles[{i}].center[0]"), o.center.x);
+            finite_check(errors, format!("obstacles[{i}].center[1]"), o.center.y);
+            finite_check(errors, format!("obstacles[{i}].radius"), o.radius);
             if o.radius < 0.0 {
                 errors.push(Error::NegativeRadius {
                     index: i,
@@ -85,6 +110,11 @@ impl Scenario {
                 limit: limits::MAX_VERTICES,
             });
         }
+    }
+
+    /// Velocities and trajectories (one per obstacle, finite, within the speed limit) and the
+    /// start heading.
+    fn motion_problems(&self, errors: &mut Vec<Error>) {
         if !self.velocities.is_empty() && self.velocities.len() != self.obstacles.len() {
             errors.push(Error::Invalid(format!(
                 "velocities: {} given for {} obstacles (one per obstacle, or none)",
@@ -118,7 +148,7 @@ impl Scenario {
         }
         for (i, t) in self.trajectories.iter().enumerate() {
             let Some(t) = t else { continue };
-            trajectory_problems(&mut errors, i, t, self);
+            trajectory_problems(errors, i, t, self);
         }
         if let Some(h) = self.start_heading {
             if !h.is_finite() {
@@ -128,16 +158,12 @@ impl Scenario {
                 });
             }
         }
-        errors.extend(self.params.problems());
-        if !errors.is_empty() {
-            // Geometry checks below assume finite, sane numbers.
-            return errors;
-        }
+    }
+
+    /// Start and goal inside the bounds, outside every obstacle and clear of it by the
+    /// footprint (the bounds are valid here).
+    fn placement_problems(&self, errors: &mut Vec<Error>) {
         let [x0, y0, x1, y1] = self.bounds;
-        if !(x0 < x1 && y0 < y1) {
-            errors.push(Error::InvalidBounds(x0, y0, x1, y1));
-            return errors;
-        }
         let b = self.bounds_rect();
         for (what, p) in [("start", self.start), ("goal", self.goal)] {
             if !b.contains(p) {
@@ -194,6 +220,11 @@ impl Scenario {
                 }
             }
         }
+    }
+
+    /// A turning radius the map can hold.
+    fn turn_problems(&self, errors: &mut Vec<Error>) {
+        let [x0, y0, x1, y1] = self.bounds;
         let r = self.params.min_turn_radius;
         if 2.0 * r > (x1 - x0).min(y1 - y0) {
             errors.push(Error::Invalid(format!(
@@ -202,7 +233,6 @@ impl Scenario {
                 (x1 - x0).min(y1 - y0)
             )));
         }
-        errors
     }
 
     /// `Ok` when the scenario is valid, else every problem (see [`Error::Many`]).
