@@ -16,7 +16,6 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use crate::geometry::Obstacle;
-use crate::params::Params;
 use crate::scenario::Scenario;
 
 /// Knobs of the random-field generator.
@@ -76,15 +75,7 @@ pub fn random_scenario(spec: &FieldSpec, seed: u64) -> Scenario {
             spec.size,
             spec.clearance
         ),
-        bounds: [0.0, 0.0, spec.size, spec.size],
-        start,
-        goal,
-        obstacles,
-        velocities: Vec::new(),
-        trajectories: Vec::new(),
-        start_heading: None,
-        params: Params::default(),
-        expect: Default::default(),
+        ..Scenario::still([0.0, 0.0, spec.size, spec.size], start, goal, obstacles)
     }
 }
 
@@ -146,15 +137,7 @@ pub fn clutter_scenario(spec: &ClutterSpec, seed: u64) -> Scenario {
             spec.radius.1,
             spec.density
         ),
-        bounds: [0.0, 0.0, size, size],
-        start,
-        goal,
-        obstacles,
-        velocities: Vec::new(),
-        trajectories: Vec::new(),
-        start_heading: None,
-        params: Params::default(),
-        expect: Default::default(),
+        ..Scenario::still([0.0, 0.0, size, size], start, goal, obstacles)
     }
 }
 

@@ -140,15 +140,8 @@ pub fn import_sdf_in(
         description: format!(
             "Imported from an SDF world: {discs} cylinders/spheres as discs, {boxes} boxes, tilted shapes and meshes as boxes or convex polygons."
         ),
-        bounds,
-        start,
-        goal,
-        obstacles,
-        velocities: Vec::new(),
-        trajectories: Vec::new(),
-        start_heading: None,
         params,
-        expect: Default::default(),
+        ..Scenario::still(bounds, start, goal, obstacles)
     };
     scenario.validate()?;
     Ok(Imported {

@@ -286,6 +286,26 @@ impl Scenario {
         Bounds::from_array(self.bounds)
     }
 
+    /// A scene of still obstacles from `start` to `goal` inside `bounds`: no name or
+    /// description, the default parameters, nothing moving, no start heading, no
+    /// expectations (set the rest with `Scenario { name, .., ..Scenario::still(..) }`).
+    #[must_use]
+    pub fn still(bounds: [f64; 4], start: DVec2, goal: DVec2, obstacles: Vec<Obstacle>) -> Self {
+        Self {
+            name: String::new(),
+            description: String::new(),
+            bounds,
+            start,
+            goal,
+            obstacles,
+            velocities: Vec::new(),
+            trajectories: Vec::new(),
+            start_heading: None,
+            params: Params::default(),
+            expect: Expect::default(),
+        }
+    }
+
     /// Ours: whether any obstacle moves.
     #[must_use]
     pub fn moving(&self) -> bool {
