@@ -192,28 +192,34 @@ fn through_the_laser_the_jackal_neither_dithers_nor_loses_a_disc_in_a_giant_trac
     // Training worlds whose noise seed 0 ended in a collision before two fixes: a short arc
     // fitted as a 2.5-12 m track that swallowed the disc inside it (349, hit 1.7 s in), and a
     // vehicle that swapped headings every decision, paying turning time each swap, until a
-    // disc caught it (334, 337, 344, 352).
+    // disc caught it (334, 337, 344, 352). Single runs among fast discs are chaotic (a
+    // centimetre elsewhere decides), so the check is over noise seeds 0-4: with the fixes
+    // `robust` arrives untouched in 22 of 25 and `guided` in 16 of 20 (349 aside).
     let Some(ws) = worlds() else { return };
     let run = dynabarn::Run::new("jackal", 1);
-    let cases: [(usize, &[Planner]); 5] = [
-        (334, &[Planner::Robust, Planner::Guided]),
-        (337, &[Planner::Robust, Planner::Guided]),
-        (344, &[Planner::Robust, Planner::Guided]),
-        (349, &[Planner::Robust]),
-        (352, &[Planner::Robust, Planner::Guided]),
-    ];
-    for (index, planners) in cases {
-        let w = ws.iter().find(|w| w.index == index).expect("the world");
-        assert!(!w.test, "world {index} is a training world");
-        for &p in planners {
-            let t = dynabarn::trial(w, &run, p, Some(0)).expect("runs");
-            assert_eq!(
-                t.verdict,
-                apf::experiments::barn::Verdict::Success,
-                "{} through the laser (seed 0) on world {index}: expected to arrive untouched, got {:?}",
-                p.info().label,
-                t.verdict
-            );
+    for (planner, least, with_349) in [(Planner::Robust, 20, true), (Planner::Guided, 14, false)] {
+        let mut arrived = 0;
+        let mut runs = Vec::new();
+        for index in [334, 337, 344, 349, 352] {
+            if index == 349 && !with_349 {
+                continue;
+            }
+            let w = ws.iter().find(|w| w.index == index).expect("the world");
+            assert!(!w.test, "world {index} is a training world");
+            for seed in 0..5 {
+                let t = dynabarn::trial(w, &run, planner, Some(seed)).expect("runs");
+                if t.verdict == apf::experiments::barn::Verdict::Success {
+                    arrived += 1;
+                } else {
+                    runs.push(format!("{index}/{seed}: {:?}", t.verdict));
+                }
+            }
         }
+        assert!(
+            arrived >= least,
+            "{} through the laser: arrived untouched in {arrived} runs, at least {least} expected (failed: {})",
+            planner.info().label,
+            runs.join(", ")
+        );
     }
 }

@@ -427,3 +427,79 @@ fn a_short_flat_arc_never_becomes_a_giant_track_that_swallows_a_mover() {
         k.known
     );
 }
+
+/// Two people of 0.3 m walking side by side 0.62-0.70 m apart past the robot, 1 cm of noise
+/// (20 seeds): each keeps a track of its own size on its centre. With noise the hits of both
+/// within the gate fit one circle of up to 1.35 m, which used to replace an established track
+/// and swallow the pair (a third of the person-scans lost; CrowdNav's crowds collided).
+#[test]
+fn two_people_side_by_side_keep_their_own_tracks_through_noise() {
+    let p = lidar(0.01);
+    let (mut worst, mut good, mut total) = (0.0f64, 0, 0);
+    for seed in 0..20u64 {
+        let discs = move |t: f64| {
+            let y = -2.0 + 0.8 * t;
+            let gap = 0.62 + 0.02 * (seed % 5) as f64;
+            vec![
+                Obstacle::disc(DVec2::new(2.0, y), 0.3),
+                Obstacle::disc(DVec2::new(2.0 + gap, y + 0.05 * (seed / 5) as f64), 0.3),
+            ]
+        };
+        let mut tracker = Tracker::new();
+        for step in 0..50u64 {
+            let t = step as f64 * 0.1;
+            let hits = lidar_scan(DVec2::ZERO, &discs(t), &p, step + 100 * seed);
+            tracker.update(DVec2::ZERO, t, &hits, &p);
+            let seen = tracker.seen(t, &p);
+            for s in seen.iter().filter(|s| s.known) {
+                worst = worst.max(s.radius);
+            }
+            if step >= 5 {
+                for o in discs(t) {
+                    total += 1;
+                    if seen
+                        .iter()
+                        .any(|s| (s.center - o.center).length() < 0.05 && s.radius < 0.45)
+                    {
+                        good += 1;
+                    }
+                }
+            }
+        }
+    }
+    assert!(
+        worst < 1.0,
+        "an established track of {worst:.2} m: the pair fitted as one circle (at most 1.0 m expected)"
+    );
+    assert!(
+        good * 10 >= total * 9,
+        "each person tracked within 5 cm at its own size in {good} of {total} scans (at least 90 % expected)"
+    );
+}
+
+/// A disc of 1 m entering the 5 m range is first fitted from a sliver (0.75 m at 1 cm of
+/// noise); the next scan gives it its size.
+#[test]
+fn a_disc_first_seen_as_a_sliver_takes_its_size_at_the_next_scan() {
+    let p = lidar(0.01);
+    let (c0, v) = (DVec2::new(6.2, 0.0), DVec2::new(-0.8, 0.0));
+    let mut tracker = Tracker::new();
+    let mut first = None;
+    for step in 0..12u64 {
+        let t = step as f64 * 0.1;
+        let hits = lidar_scan(DVec2::ZERO, &[Obstacle::disc(c0 + v * t, 1.0)], &p, step);
+        tracker.update(DVec2::ZERO, t, &hits, &p);
+        if let Some(s) = nearest(&tracker.seen(t, &p), c0 + v * t) {
+            let since = *first.get_or_insert(step);
+            if step > since {
+                assert!(
+                    (s.radius - 1.0).abs() < 0.06 && (s.center - (c0 + v * t)).length() < 0.05,
+                    "scan {step}: a track of {:.2} m {:.2} m off the centre (1 m on it expected)",
+                    s.radius,
+                    (s.center - (c0 + v * t)).length()
+                );
+            }
+        }
+    }
+    assert!(first.is_some(), "the disc was never tracked");
+}

@@ -18,7 +18,7 @@
 //!    it along the line of sight); hits then off that circle (a neighbour's) are released.
 //!    With six hits or more its radius follows the geometric least-squares circle slowly; a
 //!    plausible circle much larger than the track (a disc first seen as a sliver) replaces
-//!    it. Its velocity is the least-squares slope of its centres over at most [`WINDOW`]
+//!    it while the track is new or no longer explains half of its hits. Its velocity is the least-squares slope of its centres over at most [`WINDOW`]
 //!    seconds, restarted from the last centre when a new one lands off the prediction (a turn
 //!    at a keyframe, a bounce) and from scratch when it lands far off (re-acquired). A track
 //!    with fewer than three centres since it appeared or turned is reported as not *known*:
@@ -141,6 +141,17 @@ impl Track {
             moved: false,
             reach: d.radius,
         }
+    }
+
+    /// Whether its circle, centred where it fits `hits` best from `predicted`, has at least
+    /// half of them within `tolerance` (m) of its edge.
+    fn explains(&self, predicted: DVec2, hits: &[DVec2], tolerance: f64) -> bool {
+        let c = fit_center(predicted, self.radius, hits);
+        let on = hits
+            .iter()
+            .filter(|h| ((**h - c).length() - self.radius).abs() <= tolerance)
+            .count();
+        2 * on >= hits.len()
     }
 
     fn predicted(&self, t: f64) -> DVec2 {
@@ -492,9 +503,13 @@ impl Tracker {
                         && behind
                         && kr > k.radius + SLIVER + 2.0 * noise
                         && kr <= (2.0 * k.radius + 0.5).min(max_track_radius(params))
+                        && (k.fixes.len() < SURE_FIXES || !k.explains(c, mine, tolerance + OFF))
                     {
                         // A better view of a disc first seen as a sliver: its centre jumps,
-                        // which is not motion (the centres restart, the velocity stands).
+                        // which is not motion (the centres restart, the velocity stands). Not
+                        // for an established track whose circle still explains most of its
+                        // hits: with noise, its hits and a neighbour's within the gate (two
+                        // people side by side) fit one big circle that would swallow both.
                         k.radius = kr;
                         k.fixes.clear();
                         k.first = kc;
