@@ -43,6 +43,7 @@ const LAYERS: &[&str] = &[
     // Sensing: what the LiDAR makes of the world (discs, tracks, the occupancy grid).
     "perception::discs",
     "perception::occupancy",
+    "perception::walls",
     "perception::tracking",
     "perception",
     // The simulation loop under every planner.

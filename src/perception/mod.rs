@@ -3,7 +3,8 @@
 //!
 //! - [`discs`]: discs fitted to the hits of one scan, and the map of them a robot keeps.
 //! - [`tracking`]: discs followed from scan to scan with their velocities, among moving
-//!   obstacles; long straight runs of hits as walls.
+//!   obstacles.
+//! - [`walls`]: long straight runs of hits in a scan, which the tracker maps as walls.
 //! - [`occupancy`]: the occupancy grid in log-odds built from the physical laser's scans.
 //!
 //! The old paths `planners::perception`, `planners::tracking` and `planners::occupancy` still
@@ -12,3 +13,4 @@
 pub mod discs;
 pub mod occupancy;
 pub mod tracking;
+pub mod walls;

@@ -47,6 +47,7 @@ use glam::DVec2;
 use super::discs::{
     discs_split, fit_circle, fit_circle_geometric, max_track_radius, on_circle, DiscMap,
 };
+use super::walls::{split_walls, WALL_TOLERANCE};
 use crate::geometry::Obstacle;
 use crate::params::Params;
 
@@ -94,17 +95,27 @@ const RADIUS_GAIN: f64 = 0.2;
 /// still be the track's.
 const OFF: f64 = 0.02;
 
-/// A straight run of hits at least this long (m) is a wall, not a disc: a disc's arc this long
-/// bends away from its chord by more than the fit's tolerance unless its radius is some ten
-/// metres (and discs side by side leave gaps in the run, which [`WALL_GAPS`] rejects).
-const WALL_LENGTH: f64 = 1.5;
-/// The widest gap between neighbouring hits on a wall, in units of the gaps beside it (along a
-/// wall seen at a slant the spacing grows smoothly; between two discs in a row it jumps).
-const WALL_GAPS: f64 = 3.0;
-/// The fewest hits on a wall's run.
-const WALL_HITS: usize = 6;
-/// How far (m, plus three noise deviations) a wall's hits may lie off their line.
-const WALL_TOLERANCE: f64 = 0.01;
+/// One scan as the tracks take it: from `q` at time `t`, each beam's range, `noise` (three
+/// deviations).
+struct View<'a> {
+    q: DVec2,
+    t: f64,
+    noise: f64,
+    ranges: &'a [f64],
+    params: &'a Params,
+}
+
+impl View<'_> {
+    /// How far (m) off a track's circle a hit may lie and still be the track's.
+    fn tolerance(&self) -> f64 {
+        self.noise + 0.01 + OFF
+    }
+
+    /// How far (m) a still track's centre may wander.
+    fn wander(&self) -> f64 {
+        WANDER + 2.0 * self.noise
+    }
+}
 
 /// A disc followed over several scans.
 #[derive(Debug, Clone)]
@@ -154,6 +165,94 @@ impl Track {
         2 * on >= hits.len()
     }
 
+    /// Take this scan's view of the track (predicted centre `c`, its hits `mine`); hits off
+    /// its circle go to `free`. Whether it is gone (unseen where a beam just passed through).
+    fn observe(&mut self, c: DVec2, mine: &[DVec2], view: &View, free: &mut Vec<DVec2>) -> bool {
+        if mine.is_empty() {
+            // Unseen: hidden, out of range, or not there. The beam toward its predicted
+            // centre tells: a beam that passed where its nearer half would be says gone.
+            return self.passed_through(c, view);
+        }
+        if !self.regrow(c, mine, view) {
+            self.refit(c, mine, view, free);
+        }
+        false
+    }
+
+    /// Whether the beam toward predicted centre `c` passed where the nearer half would be.
+    fn passed_through(&self, c: DVec2, view: &View) -> bool {
+        let v = c - view.q;
+        let d = v.length();
+        if d <= self.radius || d - self.radius >= view.params.sensor_range {
+            return false;
+        }
+        let n = view.ranges.len();
+        let a = v.y.atan2(v.x).rem_euclid(std::f64::consts::TAU);
+        let b = ((a / (std::f64::consts::TAU / n as f64)).round() as usize) % n;
+        view.ranges[b] > d - 0.5 * self.radius + view.noise
+    }
+
+    /// A better view of a disc first seen as a sliver: a plausible circle fitted to `mine`
+    /// much larger than the track replaces it (its centre jumps, which is not motion: the
+    /// centres restart, the velocity stands). Not for an established track whose circle still
+    /// explains most of its hits: with noise, its hits and a neighbour's within the gate (two
+    /// people side by side) fit one big circle that would swallow both. Whether it did.
+    fn regrow(&mut self, c: DVec2, mine: &[DVec2], view: &View) -> bool {
+        if mine.len() < 3 {
+            return false;
+        }
+        let Some((kc, kr)) = fit_circle(mine) else {
+            return false;
+        };
+        let grows = on_circle(mine, kc, kr, view.params, true)
+            && (kc - view.q).length() > kr
+            && kr > self.radius + SLIVER + 2.0 * view.noise
+            && kr <= (2.0 * self.radius + 0.5).min(max_track_radius(view.params))
+            && (self.fixes.len() < SURE_FIXES || !self.explains(c, mine, view.tolerance()));
+        if grows {
+            self.radius = kr;
+            self.fixes.clear();
+            self.first = kc;
+            self.wander = 0.0;
+            self.still_since = view.t;
+            self.fix(view.t, kc, f64::INFINITY, f64::INFINITY, view.wander());
+        }
+        grows
+    }
+
+    /// Its radius kept, the centre that fits its hits; hits that then lie off its circle (a
+    /// neighbour's, within the gate) are released to `free` to make their own tracks. With a
+    /// good view the radius follows the geometric fit slowly (noise averages out).
+    fn refit(&mut self, c: DVec2, mine: &[DVec2], view: &View, free: &mut Vec<DVec2>) {
+        let center = fit_center(c, self.radius, mine);
+        let (inliers, outliers): (Vec<DVec2>, Vec<DVec2>) = mine
+            .iter()
+            .partition(|h| ((**h - center).length() - self.radius).abs() <= view.tolerance());
+        free.extend(outliers);
+        if inliers.is_empty() {
+            return;
+        }
+        if inliers.len() >= RADIUS_HITS {
+            let (_, gr) = fit_circle_geometric(center, self.radius, &inliers);
+            if gr > 0.5 * self.radius && gr < (2.0 * self.radius).min(max_track_radius(view.params))
+            {
+                self.radius += RADIUS_GAIN * (gr - self.radius);
+            }
+        }
+        let center = fit_center(c, self.radius, &inliers);
+        self.reach = inliers
+            .iter()
+            .map(|h| (*h - center).length())
+            .fold(self.radius, f64::max);
+        self.fix(
+            view.t,
+            center,
+            JUMP + view.noise,
+            TURN + view.noise,
+            view.wander(),
+        );
+    }
+
     fn predicted(&self, t: f64) -> DVec2 {
         self.center + self.velocity * (t - self.seen)
     }
@@ -190,120 +289,6 @@ impl Track {
         }
         if self.velocity.length() >= STILL_SPEED {
             self.moved = true;
-        }
-    }
-}
-
-/// The hits of a scan from `q` that lie on walls: straight runs of at least [`WALL_HITS`] hits
-/// over at least [`WALL_LENGTH`], neighbours in bearing and in space (split where a run bends
-/// more than `tolerance` off the chord of its ends, the end-point fit of line extraction).
-/// Returns (walls, the rest).
-fn split_walls(q: DVec2, hits: &[DVec2], tolerance: f64) -> (Vec<DVec2>, Vec<DVec2>) {
-    if hits.len() < WALL_HITS {
-        return (Vec::new(), hits.to_vec());
-    }
-    // By bearing (the hits keep their own order in what is returned).
-    let mut order: Vec<(f64, usize)> = hits
-        .iter()
-        .enumerate()
-        .map(|(i, h)| {
-            let v = *h - q;
-            (v.y.atan2(v.x), i)
-        })
-        .collect();
-    order.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let pts: Vec<DVec2> = order.iter().map(|(_, i)| hits[*i]).collect();
-    let mut wall = vec![false; pts.len()];
-    let mut lines: Vec<(DVec2, DVec2)> = Vec::new();
-    // Runs of neighbours: consecutive in bearing and close in space (a gap of more than a
-    // quarter metre and [`WALL_GAPS`] times the one before ends a run).
-    let mut start = 0;
-    for k in 1..=pts.len() {
-        let breaks = k == pts.len() || {
-            let gap = (pts[k] - pts[k - 1]).length();
-            let before = if k >= start + 2 {
-                (pts[k - 1] - pts[k - 2]).length()
-            } else {
-                gap
-            };
-            gap > 0.25 && gap > WALL_GAPS * before
-        };
-        if breaks {
-            mark_lines(&pts, start, k - 1, tolerance, &mut wall, &mut lines);
-            start = k;
-        }
-    }
-    let mut on_wall = vec![false; hits.len()];
-    for ((_, i), w) in order.iter().zip(&wall) {
-        // A hit left over between two pieces of a wall, or beyond its end where its hits
-        // grow sparse, lies on a wall line found (extended by a metre): it is the wall's.
-        on_wall[*i] = *w
-            || lines.iter().any(|(a, b)| {
-                let d = (*b - *a).normalize_or_zero();
-                let h = hits[*i];
-                let along = (h - *a).dot(d);
-                along >= -1.0
-                    && along <= (*b - *a).length() + 1.0
-                    && d.perp_dot(h - *a).abs() <= tolerance
-            });
-    }
-    let (mut walls, mut rest) = (Vec::new(), Vec::new());
-    for (h, w) in hits.iter().zip(on_wall) {
-        if w {
-            walls.push(*h);
-        } else {
-            rest.push(*h);
-        }
-    }
-    (walls, rest)
-}
-
-/// Mark the points `lo..=hi` of `pts` that lie on a long straight piece (recursive end-point
-/// fit: split at the point farthest off the chord while it is more than `tolerance` off).
-fn mark_lines(
-    pts: &[DVec2],
-    lo: usize,
-    hi: usize,
-    tolerance: f64,
-    wall: &mut [bool],
-    lines: &mut Vec<(DVec2, DVec2)>,
-) {
-    if hi < lo + WALL_HITS - 1 {
-        return;
-    }
-    let (a, b) = (pts[lo], pts[hi]);
-    let chord = b - a;
-    let len = chord.length();
-    let (mut worst, mut far) = (lo, 0.0);
-    for (i, p) in pts.iter().enumerate().take(hi).skip(lo + 1) {
-        let off = if len > 0.0 {
-            (chord.perp_dot(*p - a) / len).abs()
-        } else {
-            (*p - a).length()
-        };
-        if off > far {
-            (worst, far) = (i, off);
-        }
-    }
-    if far > tolerance {
-        mark_lines(pts, lo, worst, tolerance, wall, lines);
-        mark_lines(pts, worst, hi, tolerance, wall, lines);
-    } else if len >= WALL_LENGTH {
-        let gaps: Vec<f64> = pts[lo..=hi]
-            .windows(2)
-            .map(|w| (w[1] - w[0]).length())
-            .collect();
-        let even = (0..gaps.len()).all(|k| {
-            let beside = [k.checked_sub(1), Some(k + 1)]
-                .into_iter()
-                .flatten()
-                .filter_map(|j| gaps.get(j))
-                .fold(f64::INFINITY, |m, g| m.min(*g));
-            gaps[k] <= WALL_GAPS * beside + 0.01
-        });
-        if even {
-            wall[lo..=hi].iter_mut().for_each(|w| *w = true);
-            lines.push((a, b));
         }
     }
 }
@@ -453,16 +438,50 @@ impl Tracker {
         } else {
             self.still.update(q, &walls, params)
         };
+        // 1. Hits on the surface of a still disc are that disc's.
         let hits = self.still.off_surface(&hits, noise + EXPLAINED + WANDER);
         // 2. Each hit to the track with the nearest predicted surface, within the gate.
         let predicted: Vec<DVec2> = self.tracks.iter().map(|k| k.predicted(t)).collect();
+        let (claimed, mut free) = self.associate(&predicted, hits, noise);
+        // 3. Update the tracks that were seen; drop those a beam has just passed through.
+        let view = View {
+            q,
+            t,
+            noise,
+            ranges: &ranges,
+            params,
+        };
+        let gone: Vec<bool> = self
+            .tracks
+            .iter_mut()
+            .zip(predicted)
+            .zip(&claimed)
+            .map(|((k, c), mine)| k.observe(c, mine, &view, &mut free))
+            .collect();
+        let mut gone = gone.into_iter();
+        self.tracks.retain(|_| !gone.next().unwrap_or(false));
+        // 4. New tracks from the hits nobody claims (not inside a track already).
+        self.spawn(q, t, &free, params);
+        // 5. Tracks that stood still long enough join the still map; lost ones go.
+        joined.extend(self.settle(q, t, noise, params));
+        joined
+    }
+
+    /// Each hit to the track whose predicted surface (centres `predicted`) is nearest, if
+    /// within [`GATE`] plus `noise`: (the hits of each track, the hits nobody claims).
+    fn associate(
+        &self,
+        predicted: &[DVec2],
+        hits: Vec<DVec2>,
+        noise: f64,
+    ) -> (Vec<Vec<DVec2>>, Vec<DVec2>) {
         let mut claimed: Vec<Vec<DVec2>> = vec![Vec::new(); self.tracks.len()];
         let mut free: Vec<DVec2> = Vec::new();
         for h in hits {
             let best = self
                 .tracks
                 .iter()
-                .zip(&predicted)
+                .zip(predicted)
                 .enumerate()
                 .map(|(i, (k, c))| (i, (h - *c).length() - k.radius))
                 .min_by(|a, b| a.1.total_cmp(&b.1));
@@ -471,95 +490,29 @@ impl Tracker {
                 _ => free.push(h),
             }
         }
-        // 3. Update the tracks that were seen.
-        let tolerance = noise + 0.01;
-        let wander = WANDER + 2.0 * noise;
-        let mut gone = vec![false; self.tracks.len()];
-        for (i, ((k, c), mine)) in self
-            .tracks
-            .iter_mut()
-            .zip(predicted)
-            .zip(&claimed)
-            .enumerate()
-        {
-            if mine.is_empty() {
-                // Unseen: hidden, out of range, or not there. The beam toward its predicted
-                // centre tells: a beam that passed where its nearer half would be says gone.
-                let v = c - q;
-                let d = v.length();
-                if d > k.radius && d - k.radius < params.sensor_range {
-                    let n = ranges.len();
-                    let a = v.y.atan2(v.x).rem_euclid(std::f64::consts::TAU);
-                    let b = ((a / (std::f64::consts::TAU / n as f64)).round() as usize) % n;
-                    gone[i] = ranges[b] > d - 0.5 * k.radius + noise;
-                }
-                continue;
-            }
-            if mine.len() >= 3 {
-                if let Some((kc, kr)) = fit_circle(mine) {
-                    let fits = on_circle(mine, kc, kr, params, true);
-                    let behind = (kc - q).length() > kr;
-                    if fits
-                        && behind
-                        && kr > k.radius + SLIVER + 2.0 * noise
-                        && kr <= (2.0 * k.radius + 0.5).min(max_track_radius(params))
-                        && (k.fixes.len() < SURE_FIXES || !k.explains(c, mine, tolerance + OFF))
-                    {
-                        // A better view of a disc first seen as a sliver: its centre jumps,
-                        // which is not motion (the centres restart, the velocity stands). Not
-                        // for an established track whose circle still explains most of its
-                        // hits: with noise, its hits and a neighbour's within the gate (two
-                        // people side by side) fit one big circle that would swallow both.
-                        k.radius = kr;
-                        k.fixes.clear();
-                        k.first = kc;
-                        k.wander = 0.0;
-                        k.still_since = t;
-                        k.fix(t, kc, f64::INFINITY, f64::INFINITY, wander);
-                        continue;
-                    }
-                }
-            }
-            // Its radius kept, the centre that fits its hits; hits that then lie off its
-            // circle (a neighbour's, within the gate) are released to make their own tracks.
-            let center = fit_center(c, k.radius, mine);
-            let (inliers, outliers): (Vec<DVec2>, Vec<DVec2>) = mine
-                .iter()
-                .partition(|h| ((**h - center).length() - k.radius).abs() <= tolerance + OFF);
-            if inliers.is_empty() {
-                free.extend(outliers);
-                continue;
-            }
-            free.extend(outliers);
-            if inliers.len() >= RADIUS_HITS {
-                // A good view: the radius follows the geometric fit slowly (noise averages out).
-                let (_, gr) = fit_circle_geometric(center, k.radius, &inliers);
-                if gr > 0.5 * k.radius && gr < (2.0 * k.radius).min(max_track_radius(params)) {
-                    k.radius += RADIUS_GAIN * (gr - k.radius);
-                }
-            }
-            let center = fit_center(c, k.radius, &inliers);
-            k.reach = inliers
-                .iter()
-                .map(|h| (*h - center).length())
-                .fold(k.radius, f64::max);
-            k.fix(t, center, JUMP + noise, TURN + noise, wander);
-        }
-        let mut gone = gone.into_iter();
-        self.tracks.retain(|_| !gone.next().unwrap_or(false));
-        // 4. New tracks from the hits nobody claims (not inside a track already).
-        for d in discs_split(q, &free, params, true) {
+        (claimed, free)
+    }
+
+    /// New tracks from the discs the unclaimed hits `free` make (split at their seams), unless
+    /// inside a track already; tracks inside a new disc were fragments of it and go.
+    fn spawn(&mut self, q: DVec2, t: f64, free: &[DVec2], params: &Params) {
+        for d in discs_split(q, free, params, true) {
             let inside = self
                 .tracks
                 .iter()
                 .any(|k| (k.predicted(t) - d.center).length() <= k.radius);
             if !inside {
-                // Tracks inside the new disc were fragments of it.
                 self.tracks
                     .retain(|k| (k.predicted(t) - d.center).length() + k.radius > d.radius + GATE);
                 self.tracks.push(Track::new(d, t));
             }
         }
+    }
+
+    /// Move the tracks that stood still for [`SETTLE`] ([`REST`] if they ever moved) into the
+    /// still map once the vehicle at `q` is clear of them, drop those unseen for [`COAST`]
+    /// ([`GLIMPSE`] if never trusted); the discs the still map gained.
+    fn settle(&mut self, q: DVec2, t: f64, noise: f64, params: &Params) -> Vec<Obstacle> {
         let settle = |k: &Track| Obstacle::disc(k.center, k.reach.max(k.radius) + k.wander + noise);
         // (Not while the vehicle is at its edge: the extended loop keeps out of discs, it
         // does not leave one it is in; until then the track's hard check keeps it clear.)
@@ -583,8 +536,7 @@ impl Tracker {
             })
             .collect();
         let discs = settled.iter().map(settle).collect();
-        joined.extend(self.still.insert(discs, params));
-        joined
+        self.still.insert(discs, params)
     }
 
     /// The tracks (every disc not in the still map) predicted to time `t`.
