@@ -21,6 +21,7 @@ const LAYERS: &[&str] = &[
     "display",
     "params::toggles",
     "params",
+    "params::checks",
     "spatial",
     "scenario::trajectory",
     "scenario::obstacle_file",

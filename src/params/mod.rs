@@ -1,7 +1,8 @@
 //! Planner parameters (paper Table 1) and the three improvement toggles.
 //!
 //! - [`Params`]: every tunable number, with Table 1 defaults and the JSON names of the scenario
-//!   format; [`Params::set`] changes one by name, [`Params::validate`] checks ranges.
+//!   format; [`Params::set`] changes one by name, [`Params::validate`] checks ranges
+//!   (`checks.rs`).
 //! - [`Improvements`]: the paper's three switches (`field`, `subgoal`, `adaptive`) and the
 //!   ingredients of ours, with their registry [`TOGGLE_INFO`] (`toggles.rs`).
 //! - [`limits`]: the documented hard limits enforced on every input.
@@ -10,6 +11,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::Error;
 
+mod checks;
 mod toggles;
 pub use self::toggles::{Improvements, ToggleInfo, OUR_TOGGLES, PAPER_TOGGLES, TOGGLE_INFO};
 
@@ -218,7 +220,7 @@ pub const PARAM_NAMES: [&str; 31] = [
     "robot_speed",
 ];
 
-fn bad(name: &str, value: f64, reason: impl Into<String>) -> Error {
+pub(crate) fn bad(name: &str, value: f64, reason: impl Into<String>) -> Error {
     Error::Param {
         name: name.to_string(),
         value,
@@ -361,231 +363,6 @@ impl Params {
     #[must_use]
     pub fn lidar_shaped(&self) -> bool {
         self.lidar_fov < 360.0 || self.lidar_offset != 0.0 || self.lidar_min_range > 0.0
-    }
-
-    /// Every range problem in this parameter set (empty when valid).
-    #[must_use]
-    pub fn problems(&self) -> Vec<Error> {
-        let mut errors = Vec::new();
-        let positive = |name: &str, v: f64, max: f64, errors: &mut Vec<Error>| {
-            if !v.is_finite() {
-                errors.push(bad(name, v, "must be a finite number"));
-            } else if v <= 0.0 {
-                errors.push(bad(name, v, "must be > 0"));
-            } else if v > max {
-                errors.push(bad(name, v, format!("must be at most {max:e}")));
-            }
-        };
-        positive("k_att", self.k_att, limits::MAX_GAIN, &mut errors);
-        positive("k_rep", self.k_rep, limits::MAX_GAIN, &mut errors);
-        positive("rho0", self.rho0, limits::MAX_COORD, &mut errors);
-        if !self.n.is_finite() || self.n < 1.0 || self.n > limits::MAX_N {
-            errors.push(bad(
-                "n",
-                self.n,
-                format!(
-                    "must be between 1 and {} (Theorem 1 needs n >= 2)",
-                    limits::MAX_N
-                ),
-            ));
-        }
-        positive("step_min", self.step_min, limits::MAX_COORD, &mut errors);
-        positive("step_max", self.step_max, limits::MAX_COORD, &mut errors);
-        positive(
-            "step_fixed",
-            self.step_fixed,
-            limits::MAX_COORD,
-            &mut errors,
-        );
-        if self.step_min.is_finite() && self.step_max.is_finite() && self.step_min > self.step_max {
-            errors.push(Error::StepRange {
-                step_min: self.step_min,
-                step_max: self.step_max,
-            });
-        }
-        let count = |name: &str, v: usize, max: usize, errors: &mut Vec<Error>| {
-            if v == 0 || v > max {
-                errors.push(bad(name, v as f64, format!("must be between 1 and {max}")));
-            }
-        };
-        count(
-            "max_iterations",
-            self.max_iterations,
-            limits::MAX_ITERATIONS,
-            &mut errors,
-        );
-        positive(
-            "goal_tolerance",
-            self.goal_tolerance,
-            limits::MAX_COORD,
-            &mut errors,
-        );
-        count(
-            "trap_window",
-            self.trap_window,
-            limits::MAX_WINDOW,
-            &mut errors,
-        );
-        positive(
-            "trap_threshold",
-            self.trap_threshold,
-            limits::MAX_COORD,
-            &mut errors,
-        );
-        positive(
-            "subgoal_distance",
-            self.subgoal_distance,
-            limits::MAX_COORD,
-            &mut errors,
-        );
-        count(
-            "max_escape_steps",
-            self.max_escape_steps,
-            limits::MAX_WINDOW,
-            &mut errors,
-        );
-        positive("rrt_step", self.rrt_step, limits::MAX_COORD, &mut errors);
-        if !self.rrt_goal_bias.is_finite() || !(0.0..=1.0).contains(&self.rrt_goal_bias) {
-            errors.push(bad(
-                "rrt_goal_bias",
-                self.rrt_goal_bias,
-                "must be a probability in [0, 1]",
-            ));
-        }
-        count(
-            "rrt_max_samples",
-            self.rrt_max_samples,
-            limits::MAX_RRT_SAMPLES,
-            &mut errors,
-        );
-        if !self.safety_margin.is_finite()
-            || self.safety_margin < 0.0
-            || self.safety_margin > limits::MAX_COORD
-        {
-            errors.push(bad(
-                "safety_margin",
-                self.safety_margin,
-                format!("must be between 0 and {:e} m", limits::MAX_COORD),
-            ));
-        }
-        positive(
-            "sensing_radius",
-            self.sensing_radius,
-            limits::MAX_COORD,
-            &mut errors,
-        );
-        positive(
-            "factor_distance",
-            self.factor_distance,
-            limits::MAX_COORD,
-            &mut errors,
-        );
-        let length = |name: &str, v: f64, errors: &mut Vec<Error>| {
-            if !v.is_finite() || !(0.0..=limits::MAX_COORD).contains(&v) {
-                errors.push(bad(
-                    name,
-                    v,
-                    format!("must be between 0 and {:e} m", limits::MAX_COORD),
-                ));
-            }
-        };
-        length("robot_radius", self.robot_radius, &mut errors);
-        length("min_turn_radius", self.min_turn_radius, &mut errors);
-        length("lidar_noise", self.lidar_noise, &mut errors);
-        if self.sensor_range.is_nan()
-            || self.sensor_range <= 0.0
-            || (self.sensor_range.is_finite() && self.sensor_range > limits::MAX_COORD)
-        {
-            errors.push(bad(
-                "sensor_range",
-                self.sensor_range,
-                "must be > 0 m (or unset, JSON null / infinity, to see everything)",
-            ));
-        }
-        if self.lidar_beams > limits::MAX_BEAMS {
-            errors.push(bad(
-                "lidar_beams",
-                self.lidar_beams as f64,
-                format!("must be between 0 and {}", limits::MAX_BEAMS),
-            ));
-        }
-        if self.lidar_beams > 0 && !self.sensor_range.is_finite() {
-            errors.push(bad(
-                "lidar_beams",
-                self.lidar_beams as f64,
-                "a LiDAR needs a finite sensor_range (its beams' reach)",
-            ));
-        }
-        if !self.lidar_fov.is_finite() || self.lidar_fov <= 0.0 || self.lidar_fov > 360.0 {
-            errors.push(bad(
-                "lidar_fov",
-                self.lidar_fov,
-                "must be > 0 and at most 360 degrees",
-            ));
-        }
-        length("lidar_min_range", self.lidar_min_range, &mut errors);
-        if self.lidar_min_range.is_finite()
-            && self.sensor_range.is_finite()
-            && self.lidar_min_range >= self.sensor_range
-        {
-            errors.push(bad(
-                "lidar_min_range",
-                self.lidar_min_range,
-                format!(
-                    "must be below sensor_range ({} m): the LiDAR would report nothing",
-                    self.sensor_range
-                ),
-            ));
-        }
-        if !self.lidar_offset.is_finite() || self.lidar_offset.abs() > limits::MAX_COORD {
-            errors.push(bad(
-                "lidar_offset",
-                self.lidar_offset,
-                format!(
-                    "must be a finite length of at most {:e} m",
-                    limits::MAX_COORD
-                ),
-            ));
-        }
-        if !self.lidar_grid.is_finite()
-            || self.lidar_grid < 0.0
-            || (self.lidar_grid > 0.0 && self.lidar_grid < limits::MIN_GRID_CELL)
-            || self.lidar_grid > limits::MAX_COORD
-        {
-            errors.push(bad(
-                "lidar_grid",
-                self.lidar_grid,
-                format!(
-                    "must be 0 (no grid) or a cell size between {} and {:e} m",
-                    limits::MIN_GRID_CELL,
-                    limits::MAX_COORD
-                ),
-            ));
-        }
-        if !self.max_turn_rate.is_finite()
-            || self.max_turn_rate < 0.0
-            || self.max_turn_rate > limits::MAX_SPEED
-        {
-            errors.push(bad(
-                "max_turn_rate",
-                self.max_turn_rate,
-                format!(
-                    "must be 0 (turning takes no time) or a rate of at most {:e} rad/s",
-                    limits::MAX_SPEED
-                ),
-            ));
-        }
-        if !self.robot_speed.is_finite()
-            || self.robot_speed <= 0.0
-            || self.robot_speed > limits::MAX_SPEED
-        {
-            errors.push(bad(
-                "robot_speed",
-                self.robot_speed,
-                format!("must be > 0 and at most {:e} m/s", limits::MAX_SPEED),
-            ));
-        }
-        errors
     }
 
     /// `Ok` when every parameter is in range, else the problem(s).
