@@ -11,7 +11,9 @@ use std::path::Path;
 const LAYERS: &[&str] = &[
     // Plain data and numbers.
     "error",
+    "shape::edge_grid",
     "shape",
+    "shape::checks",
     "geometry",
     "orca",
     "maps::grid",

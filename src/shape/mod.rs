@@ -10,9 +10,15 @@
 //! - [`Spec`]: the shape as the scenario file states it (box, wall, polygon).
 //! - [`Shape`]: its rings of vertices, bounding box and edge index; [`Shape::distance`] (signed,
 //!   negative inside) with the nearest boundary point, [`Shape::segment_distance`],
-//!   [`Shape::entry`] (where a segment first reaches the grown region), [`Shape::problems`].
+//!   [`Shape::entry`] (where a segment first reaches the grown region).
+//! - `checks.rs`: [`Shape::problems`], what makes a shape unusable; `edge_grid.rs`: the edge
+//!   buckets of shapes with many vertices.
 
 use glam::DVec2;
+
+mod checks;
+mod edge_grid;
+use self::edge_grid::EdgeGrid;
 
 /// A shape as the file states it, relative to its anchor.
 #[derive(Debug, Clone, PartialEq)]
@@ -38,21 +44,6 @@ pub enum Spec {
         rings: Vec<Vec<DVec2>>,
     },
 }
-
-/// Bucketed edges for shapes with many vertices (a map's walls).
-#[derive(Debug, Clone, PartialEq)]
-struct EdgeGrid {
-    origin: DVec2,
-    cell: f64,
-    nx: usize,
-    ny: usize,
-    /// `starts[k]..starts[k+1]` indexes `items` for cell `k`.
-    starts: Vec<u32>,
-    items: Vec<u32>,
-}
-
-/// Shapes with more edges than this get an [`EdgeGrid`].
-const GRID_EDGES: usize = 32;
 
 /// A non-disc obstacle's geometry, relative to its anchor.
 #[derive(Debug, Clone, PartialEq)]
@@ -84,7 +75,7 @@ fn point_segment(p: DVec2, a: DVec2, b: DVec2) -> (f64, DVec2) {
     ((p - n).length(), n)
 }
 
-fn cross(a: DVec2, b: DVec2) -> f64 {
+pub(crate) fn cross(a: DVec2, b: DVec2) -> f64 {
     a.x * b.y - a.y * b.x
 }
 
@@ -104,7 +95,7 @@ fn segment_cross(p: DVec2, d: DVec2, a: DVec2, b: DVec2) -> Option<f64> {
 }
 
 /// Distance between two closed segments (0 when they cross).
-fn segment_segment(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> f64 {
+pub(crate) fn segment_segment(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> f64 {
     if segment_cross(a, b - a, c, d).is_some() {
         return 0.0;
     }
@@ -444,105 +435,6 @@ impl Shape {
             })
             .sum()
     }
-
-    /// What is wrong with this shape, one message each (empty when it is usable).
-    #[must_use]
-    pub fn problems(&self) -> Vec<String> {
-        let mut out = Vec::new();
-        match &self.spec {
-            Spec::Box { size, yaw } => {
-                for (k, v) in [size.x, size.y].into_iter().enumerate() {
-                    if !v.is_finite() || v <= 0.0 {
-                        out.push(format!(
-                            "box.size[{k}] must be a positive finite number, got {v}"
-                        ));
-                    }
-                }
-                if !yaw.is_finite() {
-                    out.push(format!("box.yaw must be a finite number, got {yaw}"));
-                }
-            }
-            Spec::Wall { half, thickness } => {
-                if !thickness.is_finite() || *thickness <= 0.0 {
-                    out.push(format!(
-                        "wall.thickness must be a positive finite number, got {thickness}"
-                    ));
-                }
-                if !half.is_finite() {
-                    out.push("wall.from and wall.to must be finite points".into());
-                } else if *half == DVec2::ZERO {
-                    out.push(
-                        "wall.from and wall.to are the same point: a wall needs a length".into(),
-                    );
-                }
-            }
-            Spec::Polygon { rings } => {
-                for (k, ring) in rings.iter().enumerate() {
-                    let what = if k == 0 {
-                        "polygon".to_string()
-                    } else {
-                        format!("holes[{}]", k - 1)
-                    };
-                    if ring.len() < 3 {
-                        out.push(format!(
-                            "{what} needs at least 3 vertices, got {}",
-                            ring.len()
-                        ));
-                        continue;
-                    }
-                    if let Some((j, v)) = ring.iter().enumerate().find(|(_, v)| !v.is_finite()) {
-                        out.push(format!(
-                            "{what}[{j}] must be finite, got [{}, {}]",
-                            v.x, v.y
-                        ));
-                        continue;
-                    }
-                    let flat = ring
-                        .iter()
-                        .all(|v| cross(ring[1] - ring[0], *v - ring[0]) == 0.0);
-                    if flat || ring_area(ring) == 0.0 && self_crossing(ring).is_none() {
-                        out.push(format!(
-                            "{what} is degenerate: its vertices enclose no area"
-                        ));
-                    } else if let Some((i, j)) = self_crossing(ring) {
-                        out.push(format!(
-                            "{what} is not simple: its edges {i} and {j} cross (edge k joins vertices k and k+1)"
-                        ));
-                    }
-                }
-                if out.is_empty() {
-                    for (k, ring) in rings.iter().enumerate().skip(1) {
-                        let outer = Shape::new(Spec::Polygon {
-                            rings: vec![rings[0].clone()],
-                        });
-                        // Inside; a vertex may touch the outline (a grid map's hole meets
-                        // its region's outline at a corner), an edge may not cross it.
-                        let outside = ring
-                            .iter()
-                            .any(|v| !outer.contains(*v) && outer.distance(*v).0 != 0.0);
-                        let crosses = (0..ring.len()).any(|i| {
-                            let (a, b) = (ring[i], ring[(i + 1) % ring.len()]);
-                            outer.edges.iter().any(|(c, d)| proper_cross(a, b, *c, *d))
-                        });
-                        if outside || crosses {
-                            out.push(format!(
-                                "holes[{}] must lie inside the polygon (its vertices may touch the outline, its edges may not cross it)",
-                                k - 1
-                            ));
-                        }
-                    }
-                }
-            }
-        }
-        out
-    }
-}
-
-/// Whether the segments `a`-`b` and `c`-`d` cross at a point inside both (not at an end).
-fn proper_cross(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> bool {
-    let (d1, d2) = (cross(b - a, c - a), cross(b - a, d - a));
-    let (d3, d4) = (cross(d - c, a - c), cross(d - c, b - c));
-    d1 * d2 < 0.0 && d3 * d4 < 0.0
 }
 
 /// Twice the signed area over two (the shoelace formula): positive counter-clockwise.
@@ -553,204 +445,4 @@ pub fn ring_area(ring: &[DVec2]) -> f64 {
         .map(|k| cross(ring[k], ring[(k + 1) % n]))
         .sum::<f64>()
         / 2.0
-}
-
-/// Two non-adjacent edges of `ring` that touch or cross, or adjacent ones that fold back;
-/// `None` when the ring is simple. Edges are bucketed on a grid, so a map's long rings are
-/// checked in about linear time.
-fn self_crossing(ring: &[DVec2]) -> Option<(usize, usize)> {
-    let n = ring.len();
-    let edge = |k: usize| (ring[k], ring[(k + 1) % n]);
-    let adjacent = |i: usize, j: usize| (i + 1) % n == j || (j + 1) % n == i;
-    let edges: Vec<(DVec2, DVec2)> = (0..n).map(edge).collect();
-    let (mut lo, mut hi) = (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY));
-    for v in ring {
-        lo = lo.min(*v);
-        hi = hi.max(*v);
-    }
-    let check = |i: usize, j: usize| -> bool {
-        let ((a, b), (c, d)) = (edges[i], edges[j]);
-        if adjacent(i, j) {
-            // Adjacent edges share one vertex; they fold back when the far end of one lies
-            // on the other.
-            let (shared, p, q) = if (i + 1) % n == j {
-                (b, a, d)
-            } else {
-                (a, b, c)
-            };
-            let (u, v) = (p - shared, q - shared);
-            cross(u, v) == 0.0 && u.dot(v) > 0.0
-        } else {
-            segment_segment(a, b, c, d) == 0.0
-        }
-    };
-    let Some(grid) = EdgeGrid::build(&edges, lo, hi) else {
-        for i in 0..n {
-            for j in i + 1..n {
-                if check(i, j) {
-                    return Some((i, j));
-                }
-            }
-        }
-        return None;
-    };
-    for k in 0..grid.nx * grid.ny {
-        let items = &grid.items[grid.starts[k] as usize..grid.starts[k + 1] as usize];
-        for (x, &i) in items.iter().enumerate() {
-            for &j in &items[x + 1..] {
-                if check(i as usize, j as usize) {
-                    let (i, j) = (i.min(j) as usize, i.max(j) as usize);
-                    return Some((i, j));
-                }
-            }
-        }
-    }
-    None
-}
-
-impl EdgeGrid {
-    /// A grid of about one cell per edge over the box `lo..hi`, or `None` for few edges.
-    fn build(edges: &[(DVec2, DVec2)], lo: DVec2, hi: DVec2) -> Option<Self> {
-        if edges.len() <= GRID_EDGES || !lo.is_finite() || !hi.is_finite() {
-            return None;
-        }
-        let span = (hi - lo).max(DVec2::splat(1e-12));
-        let cell = ((span.x * span.y) / edges.len() as f64)
-            .sqrt()
-            .max(span.max_element() / 2048.0);
-        let nx = ((span.x / cell) as usize + 1).min(2048);
-        let ny = ((span.y / cell) as usize + 1).min(2048);
-        let grid = Self {
-            origin: lo,
-            cell,
-            nx,
-            ny,
-            starts: Vec::new(),
-            items: Vec::new(),
-        };
-        let mut counts = vec![0u32; nx * ny + 1];
-        for (a, b) in edges {
-            let (x0, x1, y0, y1) = grid.range(a.min(*b), a.max(*b));
-            for y in y0..=y1 {
-                for x in x0..=x1 {
-                    counts[y * nx + x + 1] += 1;
-                }
-            }
-        }
-        for k in 1..counts.len() {
-            counts[k] += counts[k - 1];
-        }
-        let starts = counts.clone();
-        let mut fill = counts;
-        let mut items = vec![0u32; starts[nx * ny] as usize];
-        for (i, (a, b)) in edges.iter().enumerate() {
-            let (x0, x1, y0, y1) = grid.range(a.min(*b), a.max(*b));
-            for y in y0..=y1 {
-                for x in x0..=x1 {
-                    let k = y * nx + x;
-                    items[fill[k] as usize] = i as u32;
-                    fill[k] += 1;
-                }
-            }
-        }
-        Some(Self {
-            starts,
-            items,
-            ..grid
-        })
-    }
-
-    /// The cells `(x0, x1, y0, y1)` that the box `l..h` covers, clamped to the grid.
-    fn range(&self, l: DVec2, h: DVec2) -> (usize, usize, usize, usize) {
-        let c = |v: f64, n: usize| ((v / self.cell).floor().max(0.0) as usize).min(n - 1);
-        let (l, h) = (l - self.origin, h - self.origin);
-        (
-            c(l.x, self.nx),
-            c(h.x, self.nx),
-            c(l.y, self.ny),
-            c(h.y, self.ny),
-        )
-    }
-
-    /// The edges of every cell within `r` (plus a cell) of the segment `a`-`b`, sorted, once
-    /// each: the segment clipped to the grid's box grown by that margin, sampled every half
-    /// cell, each sample's cells and their neighbours within the margin.
-    fn near_segment(&self, a: DVec2, b: DVec2, r: f64) -> Vec<u32> {
-        let margin = r + self.cell;
-        let lo = self.origin - DVec2::splat(margin);
-        let hi = self.origin
-            + DVec2::new(self.nx as f64, self.ny as f64) * self.cell
-            + DVec2::splat(margin);
-        // Liang-Barsky clip of a-b to [lo, hi].
-        let d = b - a;
-        let (mut t0, mut t1) = (0.0f64, 1.0f64);
-        for (p, dv, l, h) in [(a.x, d.x, lo.x, hi.x), (a.y, d.y, lo.y, hi.y)] {
-            if dv == 0.0 {
-                if p < l || p > h {
-                    return Vec::new();
-                }
-            } else {
-                let (u, v) = ((l - p) / dv, (h - p) / dv);
-                t0 = t0.max(u.min(v));
-                t1 = t1.min(u.max(v));
-            }
-        }
-        if t0 > t1 || t0.is_nan() || t1.is_nan() {
-            return Vec::new();
-        }
-        let (p0, p1) = (a + d * t0, a + d * t1);
-        let steps = (((p1 - p0).length() / (0.5 * self.cell)).ceil() as usize).max(1);
-        let k = (r / self.cell).ceil() as usize + 1;
-        let mut cells: Vec<usize> = Vec::new();
-        for i in 0..=steps {
-            let p = p0.lerp(p1, i as f64 / steps as f64);
-            let (cx, _, cy, _) = self.range(p, p);
-            for y in cy.saturating_sub(k)..=(cy + k).min(self.ny - 1) {
-                for x in cx.saturating_sub(k)..=(cx + k).min(self.nx - 1) {
-                    cells.push(y * self.nx + x);
-                }
-            }
-        }
-        cells.sort_unstable();
-        cells.dedup();
-        let mut out = Vec::new();
-        for c in cells {
-            out.extend_from_slice(
-                &self.items[self.starts[c] as usize..self.starts[c + 1] as usize],
-            );
-        }
-        out.sort_unstable();
-        out.dedup();
-        out
-    }
-
-    fn cell_items(&self, x: usize, y: usize) -> &[u32] {
-        let k = y * self.nx + x;
-        &self.items[self.starts[k] as usize..self.starts[k + 1] as usize]
-    }
-
-    /// Visit the edges in square rings of cells around `p`'s cell until none closer than the
-    /// best found so far can remain (`best` reads it); `p` must lie in the grid's box.
-    fn nearest(&self, p: DVec2, best: impl Fn() -> f64, visit: &mut impl FnMut(usize)) {
-        let (cx, _, cy, _) = self.range(p, p);
-        let reach = self.nx.max(self.ny);
-        for k in 0..=reach {
-            let (x0, x1) = (cx.saturating_sub(k), (cx + k).min(self.nx - 1));
-            let (y0, y1) = (cy.saturating_sub(k), (cy + k).min(self.ny - 1));
-            for y in y0..=y1 {
-                let row = y == cy.wrapping_sub(k) || y == cy + k;
-                for x in x0..=x1 {
-                    if row || x == cx.wrapping_sub(k) || x == cx + k {
-                        self.cell_items(x, y)
-                            .iter()
-                            .for_each(|&i| visit(i as usize));
-                    }
-                }
-            }
-            // Every point within k cells of p's cell has been seen.
-            if best() <= k as f64 * self.cell {
-                return;
-            }
-        }
-    }
 }
