@@ -8,7 +8,7 @@ use wasm_bindgen::prelude::*;
 use super::convert::{check_levels, field_kind, finite_point, js_err, to_js};
 use super::world::World;
 use crate::error::Error;
-use crate::field::FieldKind;
+use crate::field::{force_breakdown, FieldKind};
 use crate::heatmap;
 use crate::raster::{sample_field, sample_potential};
 
@@ -339,5 +339,27 @@ fn fixed_scale(min: Option<f64>, max: Option<f64>) -> Result<Option<heatmap::Sca
         (min, max) => Err(JsError::new(&format!(
             "a shared colour scale needs finite scale_min < scale_max; got {min:?} and {max:?}"
         ))),
+    }
+}
+
+#[wasm_bindgen]
+impl World {
+    /// The force breakdown at `(x, y)` toward `(tx, ty)` (default: the goal) for `field`:
+    /// `{attractive, repulsive, rep1, rep2, total}`, each `[fx, fy]`; `rep1`/`rep2` are the
+    /// improved field's Eq. (7)/(8) parts (zero for the traditional field).
+    #[wasm_bindgen(js_name = forceAt)]
+    pub fn force_at(
+        &self,
+        x: f64,
+        y: f64,
+        field: &str,
+        tx: Option<f64>,
+        ty: Option<f64>,
+    ) -> Result<JsValue, JsError> {
+        let kind = field_kind(field).map_err(js_err)?;
+        let q = finite_point("point", x, y).map_err(js_err)?;
+        let target = self.target_or_goal(tx, ty).map_err(js_err)?;
+        let b = force_breakdown(q, target, &self.ctx.obstacles, &self.scenario.params, kind);
+        to_js(&b)
     }
 }

@@ -21,6 +21,7 @@ mod convert;
 mod field;
 mod flat;
 mod packed;
+mod sensing;
 mod sweep;
 mod world;
 
