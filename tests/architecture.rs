@@ -69,8 +69,10 @@ const LAYERS: &[&str] = &[
     "planners::robust",
     "planners::robust::decide",
     "planners::robust::dynamic",
+    "planners::guidance",
     "planners::registry",
     "planners::context",
+    "planners::context::extended",
     "planners",
     // Built on the planners.
     "sweep",

@@ -31,11 +31,13 @@ pub use crate::perception::discs as perception;
 pub use crate::perception::{occupancy, tracking};
 
 mod context;
+mod guidance;
 mod registry;
 
 pub use self::context::{
-    guidance_path, Context, Run, ShortestBasis, SHORTEST_MAX_OBSTACLES, YARDSTICK_MAX_OBSTACLES,
+    Context, Run, ShortestBasis, SHORTEST_MAX_OBSTACLES, YARDSTICK_MAX_OBSTACLES,
 };
+pub use self::guidance::guidance_path;
 pub use self::registry::{Planner, PlannerInfo, PLANNERS};
 use crate::error::Error;
 use crate::params::Improvements;

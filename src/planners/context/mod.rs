@@ -1,20 +1,22 @@
 //! [`Context`]: a validated scene, indexed once, that runs any planner of the registry and
 //! keeps the shortest paths it computed (the yardstick, the guidance path) for the next run.
+//! How it runs our extended loop (static, and time-aware with the vehicle) is `extended.rs`.
+
+mod extended;
 
 use std::cell::OnceCell;
 
 use glam::DVec2;
 
 use super::apf;
+use super::guidance::guidance_path;
 use super::registry::Planner;
 use super::robust;
-use super::robust::dynamic;
 use super::rrt;
 use super::shortest::{self, ShortestPath};
 use super::spacetime;
 use crate::error::Error;
 use crate::geometry::{Bounds, Obstacle};
-use crate::metrics::Metrics;
 use crate::params::{Improvements, Params};
 use crate::scenario::Scenario;
 use crate::sim::vehicle::{active_with, replay_over_time, Drive};
@@ -412,80 +414,6 @@ impl Context {
         self.run_extended(toggles, &self.params)
     }
 
-    /// Our extended loop with `toggles` and `params` (the context's, or narrowed by a sensor).
-    /// With `waypoints` the guidance search counts in `time_ms`, and the margin is the one the
-    /// guidance path keeps ([`guidance_path`]).
-    fn run_extended(&self, toggles: Improvements, params: &Params) -> Result<PlanResult, Error> {
-        let clock = web_time::Instant::now();
-        let mut kept = *params;
-        let guidance = if toggles.waypoints {
-            match self.guidance_kept()? {
-                Some((p, m)) => {
-                    kept.safety_margin = *m;
-                    Some(p.path.as_slice())
-                }
-                None => return Ok(self.unreachable(toggles, clock)),
-            }
-        } else {
-            None
-        };
-        let plan = |params: &Params| {
-            robust::plan_extended(
-                self.start,
-                self.goal,
-                &self.bounds,
-                &self.obstacles,
-                params,
-                toggles,
-                guidance,
-            )
-        };
-        let mut result = plan(&kept);
-        let retry = self.retry_margin(&result, toggles, &self.obstacles, &kept);
-        if let Some(m) = retry {
-            kept.safety_margin = m;
-            result = plan(&kept);
-        }
-        if toggles.waypoints || retry.is_some() {
-            result.metrics.time_ms = clock.elapsed().as_secs_f64() * 1e3;
-        }
-        if toggles.inflate {
-            result.metrics.margin_kept = Some(robust::effective_margin(
-                self.start,
-                self.goal,
-                &self.obstacles,
-                &kept,
-            ));
-        }
-        Ok(result)
-    }
-
-    /// Ours: the narrowed margin to run a failed `inflate` run again with, when the discs
-    /// grown by its margin close every way that the discs themselves leave open (a
-    /// [`guidance_path`] narrower than the run's); `None` otherwise (the run reached, the
-    /// planner senses its discs by LiDAR, the scene is beyond the exact search, or the margin
-    /// closed nothing). `guided` is narrowed before it runs; `robust`, which needs no global
-    /// path, only after a run that did not reach.
-    fn retry_margin(
-        &self,
-        result: &PlanResult,
-        toggles: Improvements,
-        among: &ObstacleSet,
-        params: &Params,
-    ) -> Option<f64> {
-        if !toggles.inflate
-            || toggles.waypoints
-            || result.outcome == Outcome::Reached
-            || params.lidar_beams > 0
-            || among.all().len() > SHORTEST_MAX_OBSTACLES
-        {
-            return None;
-        }
-        let nominal = robust::effective_margin(self.start, self.goal, among, params);
-        let (_, m) = guidance_path(self.start, self.goal, &self.bounds, among, params)?;
-        (m < nominal).then_some(m)
-    }
-
     /// The scene as the vehicle drives it.
     fn drive(&self) -> Drive<'_> {
         Drive {
@@ -500,144 +428,4 @@ impl Context {
             params: &self.params,
         }
     }
-
-    /// Our extended loop with the vehicle, time-aware ([`dynamic`]): the static discs are its
-    /// world, the moving ones are avoided by velocity obstacles (waiting when every way is
-    /// worse), the turning limit steers it, a sensor range narrows its own `sensing`; with a
-    /// LiDAR the discs are perceived ([`perception`]) and, among moving ones, tracked
-    /// ([`tracking`]).
-    fn run_extended_vehicle(&self, toggles: Improvements) -> Result<PlanResult, Error> {
-        let clock = web_time::Instant::now();
-        let p = &self.params;
-        let motion = self.drive().motion();
-        if p.lidar_beams > 0 && p.lidar_grid > 0.0 && motion.moving() {
-            // The grid maps a world that stands still; among moving obstacles the scans feed
-            // the tracker, which reads the footprint-grown discs of `lidar_grid` 0.
-            return Err(Error::Invalid(
-                "robust and guided build an occupancy grid (lidar_grid > 0) only in a scene \
-                 that stands still; with moving obstacles set lidar_grid to 0 (the LiDAR then \
-                 feeds the tracker)"
-                    .into(),
-            ));
-        }
-        let mut narrowed = *p;
-        if toggles.sensing {
-            narrowed.sensing_radius = p.sensing_radius.min(p.sensor_range);
-        }
-        let still: Vec<Obstacle> = self
-            .discs
-            .iter()
-            .enumerate()
-            .filter(|(i, _)| !motion.moves(*i))
-            .map(|(_, o)| o.clone())
-            .collect();
-        let still = ObstacleSet::new(&crate::world::inflate(&still, p.robot_radius), p.rho0);
-        // With a LiDAR the planner's world starts empty and grows from the scans
-        // ([`perception`]); `guided`'s waypoints still come from the map of the still discs.
-        let known = if p.lidar_beams > 0 {
-            ObstacleSet::new(&[], p.rho0)
-        } else {
-            still.clone()
-        };
-        // Through the physical laser (`lidar_grid`, issue 31) nothing comes from the map:
-        // `guided` plans its waypoints over what it has seen ([`robust`]'s memory).
-        let seen_only = p.lidar_beams > 0 && p.lidar_grid > 0.0;
-        let guidance = if toggles.waypoints && !seen_only {
-            if still.all().len() > SHORTEST_MAX_OBSTACLES {
-                self.too_many_for_shortest()?;
-            }
-            match guidance_path(self.start, self.goal, &self.bounds, &still, p) {
-                Some((path, m)) => {
-                    narrowed.safety_margin = m;
-                    Some(path.path)
-                }
-                None => return Ok(self.unreachable(toggles, clock)),
-            }
-        } else {
-            None
-        };
-        let plan = |params: &Params| {
-            dynamic::plan_time_aware(&self.drive(), &known, params, toggles, guidance.as_deref())
-        };
-        let mut result = plan(&narrowed);
-        let retry = self.retry_margin(&result, toggles, &still, &narrowed);
-        if let Some(m) = retry {
-            narrowed.safety_margin = m;
-            result = plan(&narrowed);
-        }
-        if toggles.waypoints || retry.is_some() {
-            result.metrics.time_ms = clock.elapsed().as_secs_f64() * 1e3;
-        }
-        if toggles.inflate {
-            let m = robust::effective_margin(self.start, self.goal, &still, &narrowed);
-            result.metrics.margin_kept = Some(m);
-        }
-        Ok(result)
-    }
-
-    /// The result of a run whose goal no path reaches, `time_ms` measured from `clock` (the
-    /// search that proved it).
-    fn unreachable(&self, toggles: Improvements, clock: web_time::Instant) -> PlanResult {
-        let path = vec![self.start];
-        let time_ms = clock.elapsed().as_secs_f64() * 1e3;
-        PlanResult {
-            planner: toggles.label(),
-            improvements: toggles,
-            outcome: Outcome::Unreachable,
-            metrics: Metrics::of_path(
-                &path,
-                &self.obstacles,
-                &self.bounds,
-                self.goal,
-                false,
-                time_ms,
-            ),
-            path,
-            steps: Vec::new(),
-            events: Vec::new(),
-            times: Vec::new(),
-        }
-    }
-}
-
-/// Bisection steps of [`guidance_path`]'s narrowed margin (to 1/128 of the effective one).
-const MARGIN_BISECTIONS: usize = 7;
-
-/// Ours: the guidance path of `waypoints` among `obstacles` and the safety margin it keeps.
-/// The effective margin ([`robust::effective_margin`]) when the discs grown by it leave a way
-/// from start to goal; otherwise, when the discs themselves leave one (a doorway narrower
-/// than the vehicle plus twice the margin), half the largest margin that still does (found by
-/// bisection), so the passage is taken with equal room on both sides. `None` only when no way
-/// reaches the goal at all.
-#[must_use]
-pub fn guidance_path(
-    start: DVec2,
-    goal: DVec2,
-    bounds: &Bounds,
-    obstacles: &ObstacleSet,
-    params: &Params,
-) -> Option<(ShortestPath, f64)> {
-    let among = |margin: f64| {
-        let discs = crate::world::inflate(obstacles.all(), margin);
-        shortest::shortest_in(start, goal, bounds, &discs)
-    };
-    let m = robust::effective_margin(start, goal, obstacles, params);
-    if let Some(path) = among(m) {
-        return Some((path, m));
-    }
-    if m <= 0.0 {
-        return None;
-    }
-    let (mut open, mut closed) = (0.0, m);
-    among(0.0)?;
-    for _ in 0..MARGIN_BISECTIONS {
-        let mid = 0.5 * (open + closed);
-        if among(mid).is_some() {
-            open = mid;
-        } else {
-            closed = mid;
-        }
-    }
-    let kept = 0.5 * open;
-    among(kept).map(|path| (path, kept))
 }
