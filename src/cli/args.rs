@@ -133,39 +133,7 @@ pub(super) enum Command {
     /// Ours: the BARN benchmark: success, collision, timeout and the challenge's score per
     /// planner on the test set (50 worlds), the training set (250) and all 300, beside the
     /// challenge's published DWA runs.
-    Barn {
-        /// Folder of the BARN scenarios (with index.json and dwa.json); default
-        /// $APF_BENCHMARKS/barn/scenarios, else ../shared/benchmarks/barn/scenarios.
-        #[arg(long)]
-        dir: Option<PathBuf>,
-        /// Only the first N worlds of the index (a quick look).
-        #[arg(long)]
-        worlds: Option<usize>,
-        /// Travel speed (m/s) for the travel time and the score (default: 0.5, the top speed
-        /// of the challenge's DWA configuration; not with --vehicle, whose own speed counts).
-        #[arg(long)]
-        robot_speed: Option<f64>,
-        /// Ours: run the planners through a vehicle's own laser instead of telling them the
-        /// cylinders: `jackal` (the challenge's robot, laser and limits; table barn_jackal).
-        #[arg(long)]
-        vehicle: Option<String>,
-        /// With --vehicle: laser noise seeds per world and planner (0 to N-1).
-        #[arg(long, default_value_t = 10)]
-        seeds: u64,
-        /// With --vehicle: the planners, comma-separated (default
-        /// traditional,improved,robust,guided: those that can run through a laser).
-        #[arg(long, value_delimiter = ',')]
-        planners: Vec<String>,
-        /// With --vehicle: set a parameter after the preset, e.g. --param lidar_noise=0.01
-        /// (repeatable, all together).
-        #[arg(long = "param", value_name = "NAME=VALUE")]
-        params: Vec<String>,
-        /// Also refresh the `barn` block of this RESULTS.md.
-        #[arg(long, value_name = "FILE")]
-        results_md: Option<PathBuf>,
-        #[command(flatten)]
-        common: ExperimentArgs,
-    },
+    Barn(BarnArgs),
     /// Ours: the cases of a Moving AI scenario file (.scen) on its map: each planner's success
     /// and length beside the file's optimal 8-connected length (exit 1 if `shortest` is ever
     /// longer than it)
@@ -239,49 +207,10 @@ pub(super) enum Command {
         common: ExperimentArgs,
     },
     /// Random obstacle fields and Gaussian obstacle noise (section 4.7).
-    Robustness {
-        /// Number of random fields.
-        #[arg(long, default_value_t = 100)]
-        fields: usize,
-        /// First seed (field i uses seed + i; noise draw t uses seed + t).
-        #[arg(long, default_value_t = 0)]
-        seed: u64,
-        /// Standard deviation of the obstacle-position noise (m).
-        #[arg(long, default_value_t = 0.3)]
-        sigma: f64,
-        /// Number of noisy draws.
-        #[arg(long, default_value_t = 50)]
-        noise_trials: usize,
-        /// Scenario for the noise test (the paper uses S5).
-        #[arg(long, default_value = "scenarios/s5_complex.json")]
-        scenario: PathBuf,
-        /// Ours: cluttered 30 x 30 m scenes per density in the density sweep.
-        #[arg(long, default_value_t = 100)]
-        clutter_fields: usize,
-        /// Ours: densities of the sweep, discs per square metre, comma-separated.
-        #[arg(long, default_value = "0.015,0.03,0.045", value_delimiter = ',')]
-        densities: Vec<f64>,
-        #[command(flatten)]
-        common: ExperimentArgs,
-    },
+    Robustness(RobustnessArgs),
     /// Ours: success and clearance against obstacle speed and against sensing range
     /// (seeded random fields of section 4.7)
-    Vehicle {
-        /// Random fields per speed and per range.
-        #[arg(long, default_value_t = 100)]
-        fields: usize,
-        /// First seed (field i uses seed + i).
-        #[arg(long, default_value_t = 0)]
-        seed: u64,
-        /// Obstacle speeds (m/s), comma-separated.
-        #[arg(long, default_value = "0,0.25,0.5,1,1.5", value_delimiter = ',')]
-        speeds: Vec<f64>,
-        /// Sensor ranges (m), comma-separated; `inf` = unlimited.
-        #[arg(long, default_value = "1,2,4,8,inf", value_delimiter = ',')]
-        ranges: Vec<f64>,
-        #[command(flatten)]
-        common: ExperimentArgs,
-    },
+    Vehicle(VehicleArgs),
     /// Ours: circle crossing in the style of CrowdNav (N non-reactive humans, 25 s limit):
     /// strict success, collisions, timeouts and arrival time per planner
     Crowd {
@@ -314,71 +243,10 @@ pub(super) enum Command {
     },
     /// Ours: crowds that avoid each other (ORCA), in the style of CrowdNav++'s circle crossing
     /// (12 m arena, 5 m sensor, 50 s): every planner told and through the laser (table crowdnav)
-    Crowdnav {
-        /// Seeded episodes per crowd size.
-        #[arg(long, default_value_t = 500)]
-        episodes: usize,
-        /// First seed (episode i uses seed + i; the planners were tuned on 1000-1499).
-        #[arg(long, default_value_t = 0)]
-        seed: u64,
-        /// Crowd sizes, comma-separated.
-        #[arg(long, default_value = "5,10,20", value_delimiter = ',')]
-        humans: Vec<usize>,
-        /// The laser's range noise (m, one standard deviation).
-        #[arg(long, default_value_t = 0.01, allow_negative_numbers = true)]
-        noise: f64,
-        /// Planners run told, comma-separated (default
-        /// traditional,improved,rrt,spacetime,robust,guided; "none" for none).
-        #[arg(long, value_delimiter = ',')]
-        told: Vec<String>,
-        /// Planners run through the laser, comma-separated (default
-        /// traditional,improved,robust,guided; "none" for none).
-        #[arg(long, value_delimiter = ',')]
-        seen: Vec<String>,
-        /// Also refresh the `crowdnav` block of this RESULTS.md.
-        #[arg(long, value_name = "FILE")]
-        results_md: Option<PathBuf>,
-        /// Instead of running, write each episode as a scenario file
-        /// DIR/crowdnav_<humans>_<seed>.json (for `apf plan` and the page's Import).
-        #[arg(long, value_name = "DIR")]
-        export: Option<PathBuf>,
-        #[command(flatten)]
-        common: ExperimentArgs,
-    },
+    Crowdnav(CrowdnavArgs),
     /// Ours: the 60 DynaBARN worlds (the challenge's 300-359) through a vehicle's own laser
     /// and told, side by side (table dynabarn_<vehicle>)
-    Dynabarn {
-        /// The DynaBARN worlds file; default
-        /// $APF_BENCHMARKS/dynabarn/dynabarn_60_worlds.json, else
-        /// ../shared/benchmarks/dynabarn/dynabarn_60_worlds.json.
-        #[arg(long)]
-        file: Option<PathBuf>,
-        /// Only the first N worlds of the file (a quick look).
-        #[arg(long)]
-        worlds: Option<usize>,
-        /// The vehicle preset.
-        #[arg(long, default_value = "jackal")]
-        vehicle: String,
-        /// Laser noise seeds per world and planner (0 to N-1).
-        #[arg(long, default_value_t = 10)]
-        seeds: u64,
-        /// The planners, comma-separated (default traditional,improved,robust,guided).
-        #[arg(long, value_delimiter = ',')]
-        planners: Vec<String>,
-        /// Set a parameter after the preset, e.g. --param lidar_noise=0.01 (repeatable, all
-        /// together).
-        #[arg(long = "param", value_name = "NAME=VALUE")]
-        params: Vec<String>,
-        /// Also refresh the `dynabarn_<vehicle>` block of this RESULTS.md.
-        #[arg(long, value_name = "FILE")]
-        results_md: Option<PathBuf>,
-        /// Instead of running, write each world as a scenario file DIR/dynabarn_<index>.json
-        /// (for `apf plan` and the page's Import); the preset is not applied.
-        #[arg(long, value_name = "DIR")]
-        export: Option<PathBuf>,
-        #[command(flatten)]
-        common: ExperimentArgs,
-    },
+    Dynabarn(DynabarnArgs),
     /// Run every experiment with the paper's settings; refresh RESULTS.md and results/.
     Report {
         /// Folder of scenario files.
@@ -443,4 +311,156 @@ pub(super) struct ImportArgs {
     /// safe choice) or `free`.
     #[arg(long, default_value = "blocked")]
     pub(super) unknown: String,
+}
+
+// The options of `apf barn` (its help is the variant's).
+#[derive(clap::Args, Debug)]
+pub(super) struct BarnArgs {
+    /// Folder of the BARN scenarios (with index.json and dwa.json); default
+    /// $APF_BENCHMARKS/barn/scenarios, else ../shared/benchmarks/barn/scenarios.
+    #[arg(long)]
+    pub(super) dir: Option<PathBuf>,
+    /// Only the first N worlds of the index (a quick look).
+    #[arg(long)]
+    pub(super) worlds: Option<usize>,
+    /// Travel speed (m/s) for the travel time and the score (default: 0.5, the top speed
+    /// of the challenge's DWA configuration; not with --vehicle, whose own speed counts).
+    #[arg(long)]
+    pub(super) robot_speed: Option<f64>,
+    /// Ours: run the planners through a vehicle's own laser instead of telling them the
+    /// cylinders: `jackal` (the challenge's robot, laser and limits; table barn_jackal).
+    #[arg(long)]
+    pub(super) vehicle: Option<String>,
+    /// With --vehicle: laser noise seeds per world and planner (0 to N-1).
+    #[arg(long, default_value_t = 10)]
+    pub(super) seeds: u64,
+    /// With --vehicle: the planners, comma-separated (default
+    /// traditional,improved,robust,guided: those that can run through a laser).
+    #[arg(long, value_delimiter = ',')]
+    pub(super) planners: Vec<String>,
+    /// With --vehicle: set a parameter after the preset, e.g. --param lidar_noise=0.01
+    /// (repeatable, all together).
+    #[arg(long = "param", value_name = "NAME=VALUE")]
+    pub(super) params: Vec<String>,
+    /// Also refresh the `barn` block of this RESULTS.md.
+    #[arg(long, value_name = "FILE")]
+    pub(super) results_md: Option<PathBuf>,
+    #[command(flatten)]
+    pub(super) common: ExperimentArgs,
+}
+
+// The options of `apf robustness` (its help is the variant's).
+#[derive(clap::Args, Debug)]
+pub(super) struct RobustnessArgs {
+    /// Number of random fields.
+    #[arg(long, default_value_t = 100)]
+    pub(super) fields: usize,
+    /// First seed (field i uses seed + i; noise draw t uses seed + t).
+    #[arg(long, default_value_t = 0)]
+    pub(super) seed: u64,
+    /// Standard deviation of the obstacle-position noise (m).
+    #[arg(long, default_value_t = 0.3)]
+    pub(super) sigma: f64,
+    /// Number of noisy draws.
+    #[arg(long, default_value_t = 50)]
+    pub(super) noise_trials: usize,
+    /// Scenario for the noise test (the paper uses S5).
+    #[arg(long, default_value = "scenarios/s5_complex.json")]
+    pub(super) scenario: PathBuf,
+    /// Ours: cluttered 30 x 30 m scenes per density in the density sweep.
+    #[arg(long, default_value_t = 100)]
+    pub(super) clutter_fields: usize,
+    /// Ours: densities of the sweep, discs per square metre, comma-separated.
+    #[arg(long, default_value = "0.015,0.03,0.045", value_delimiter = ',')]
+    pub(super) densities: Vec<f64>,
+    #[command(flatten)]
+    pub(super) common: ExperimentArgs,
+}
+
+// The options of `apf crowdnav` (its help is the variant's).
+#[derive(clap::Args, Debug)]
+pub(super) struct CrowdnavArgs {
+    /// Seeded episodes per crowd size.
+    #[arg(long, default_value_t = 500)]
+    pub(super) episodes: usize,
+    /// First seed (episode i uses seed + i; the planners were tuned on 1000-1499).
+    #[arg(long, default_value_t = 0)]
+    pub(super) seed: u64,
+    /// Crowd sizes, comma-separated.
+    #[arg(long, default_value = "5,10,20", value_delimiter = ',')]
+    pub(super) humans: Vec<usize>,
+    /// The laser's range noise (m, one standard deviation).
+    #[arg(long, default_value_t = 0.01, allow_negative_numbers = true)]
+    pub(super) noise: f64,
+    /// Planners run told, comma-separated (default
+    /// traditional,improved,rrt,spacetime,robust,guided; "none" for none).
+    #[arg(long, value_delimiter = ',')]
+    pub(super) told: Vec<String>,
+    /// Planners run through the laser, comma-separated (default
+    /// traditional,improved,robust,guided; "none" for none).
+    #[arg(long, value_delimiter = ',')]
+    pub(super) seen: Vec<String>,
+    /// Also refresh the `crowdnav` block of this RESULTS.md.
+    #[arg(long, value_name = "FILE")]
+    pub(super) results_md: Option<PathBuf>,
+    /// Instead of running, write each episode as a scenario file
+    /// DIR/crowdnav_<humans>_<seed>.json (for `apf plan` and the page's Import).
+    #[arg(long, value_name = "DIR")]
+    pub(super) export: Option<PathBuf>,
+    #[command(flatten)]
+    pub(super) common: ExperimentArgs,
+}
+
+// The options of `apf dynabarn` (its help is the variant's).
+#[derive(clap::Args, Debug)]
+pub(super) struct DynabarnArgs {
+    /// The DynaBARN worlds file; default
+    /// $APF_BENCHMARKS/dynabarn/dynabarn_60_worlds.json, else
+    /// ../shared/benchmarks/dynabarn/dynabarn_60_worlds.json.
+    #[arg(long)]
+    pub(super) file: Option<PathBuf>,
+    /// Only the first N worlds of the file (a quick look).
+    #[arg(long)]
+    pub(super) worlds: Option<usize>,
+    /// The vehicle preset.
+    #[arg(long, default_value = "jackal")]
+    pub(super) vehicle: String,
+    /// Laser noise seeds per world and planner (0 to N-1).
+    #[arg(long, default_value_t = 10)]
+    pub(super) seeds: u64,
+    /// The planners, comma-separated (default traditional,improved,robust,guided).
+    #[arg(long, value_delimiter = ',')]
+    pub(super) planners: Vec<String>,
+    /// Set a parameter after the preset, e.g. --param lidar_noise=0.01 (repeatable, all
+    /// together).
+    #[arg(long = "param", value_name = "NAME=VALUE")]
+    pub(super) params: Vec<String>,
+    /// Also refresh the `dynabarn_<vehicle>` block of this RESULTS.md.
+    #[arg(long, value_name = "FILE")]
+    pub(super) results_md: Option<PathBuf>,
+    /// Instead of running, write each world as a scenario file DIR/dynabarn_<index>.json
+    /// (for `apf plan` and the page's Import); the preset is not applied.
+    #[arg(long, value_name = "DIR")]
+    pub(super) export: Option<PathBuf>,
+    #[command(flatten)]
+    pub(super) common: ExperimentArgs,
+}
+
+// The options of `apf vehicle` (its help is the variant's).
+#[derive(clap::Args, Debug)]
+pub(super) struct VehicleArgs {
+    /// Random fields per speed and per range.
+    #[arg(long, default_value_t = 100)]
+    pub(super) fields: usize,
+    /// First seed (field i uses seed + i).
+    #[arg(long, default_value_t = 0)]
+    pub(super) seed: u64,
+    /// Obstacle speeds (m/s), comma-separated.
+    #[arg(long, default_value = "0,0.25,0.5,1,1.5", value_delimiter = ',')]
+    pub(super) speeds: Vec<f64>,
+    /// Sensor ranges (m), comma-separated; `inf` = unlimited.
+    #[arg(long, default_value = "1,2,4,8,inf", value_delimiter = ',')]
+    pub(super) ranges: Vec<f64>,
+    #[command(flatten)]
+    pub(super) common: ExperimentArgs,
 }

@@ -6,7 +6,10 @@ use std::path::Path;
 use crate::planners::Planner;
 use crate::scenario::Scenario;
 
-use super::args::{parse_planner, Command, ExperimentArgs, TableFormat};
+use super::args::{
+    parse_planner, BarnArgs, Command, CrowdnavArgs, DynabarnArgs, ExperimentArgs, RobustnessArgs,
+    TableFormat, VehicleArgs,
+};
 use super::failure::Failure;
 use super::plan::{load_scenario, parse_overrides};
 
@@ -67,11 +70,7 @@ pub(super) fn run_experiment(command: Command) -> Result<(), String> {
             trials,
             common,
         } => {
-            if trials == 0 || trials > 100_000 {
-                return Err(format!(
-                    "--trials must be between 1 and 100000, got {trials}"
-                ));
-            }
+            count_within("trials", trials)?;
             let list = load_dir(&scenarios)?;
             emit(
                 &common,
@@ -99,108 +98,15 @@ pub(super) fn run_experiment(command: Command) -> Result<(), String> {
                 report::sensitivity_output(&short_name(&stem), &s, run_opts(common.jobs)?)?,
             )
         }
-        Command::Robustness {
-            fields,
-            seed,
-            sigma,
-            noise_trials,
-            scenario,
-            clutter_fields,
-            densities,
-            common,
-        } => {
-            if clutter_fields == 0 || clutter_fields > 100_000 {
-                return Err(format!(
-                    "--clutter-fields must be between 1 and 100000, got {clutter_fields}"
-                ));
-            }
-            if densities.is_empty()
-                || densities.len() > 50
-                || densities
-                    .iter()
-                    .any(|d| !(d.is_finite() && *d > 0.0 && *d <= 1.0))
-            {
-                return Err(format!(
-                    "--densities must be 1 to 50 numbers in (0, 1] discs per square metre, got {densities:?}"
-                ));
-            }
-            if fields == 0 || fields > 100_000 {
-                return Err(format!(
-                    "--fields must be between 1 and 100000, got {fields}"
-                ));
-            }
-            if !(0.0..=100.0).contains(&sigma) {
-                return Err(format!("--sigma must be in [0, 100] m, got {sigma}"));
-            }
-            if noise_trials == 0 || noise_trials > 100_000 {
-                return Err(format!(
-                    "--noise-trials must be between 1 and 100000, got {noise_trials}"
-                ));
-            }
-            let (stem, s) = load_named(&scenario)?;
-            let settings = report::Settings {
-                fields,
-                seed,
-                sigma,
-                noise_trials,
-                clutter_fields,
-                densities,
-                ..report::Settings::default()
-            };
-            emit(
-                &common,
-                report::robustness_output(
-                    &short_name(&stem),
-                    &s,
-                    &settings,
-                    run_opts(common.jobs)?,
-                )?,
-            )
-        }
-        Command::Vehicle {
-            fields,
-            seed,
-            speeds,
-            ranges,
-            common,
-        } => {
-            if fields == 0 || fields > 100_000 {
-                return Err(format!(
-                    "--fields must be between 1 and 100000, got {fields}"
-                ));
-            }
-            if speeds.is_empty()
-                || speeds.len() > 50
-                || speeds.iter().any(|v| {
-                    !(v.is_finite() && (0.0..=crate::params::limits::MAX_SPEED).contains(v))
-                })
-            {
-                return Err(format!(
-                    "--speeds must be 1 to 50 finite speeds in [0, 1e4] m/s, got {speeds:?}"
-                ));
-            }
-            if ranges.is_empty()
-                || ranges.len() > 50
-                || ranges.iter().any(|r| r.is_nan() || *r <= 0.0)
-            {
-                return Err(format!(
-                    "--ranges must be 1 to 50 ranges > 0 m (inf = unlimited), got {ranges:?}"
-                ));
-            }
-            emit(
-                &common,
-                report::vehicle_output(fields, seed, &speeds, &ranges, run_opts(common.jobs)?)?,
-            )
-        }
+        Command::Robustness(args) => run_robustness(args),
+        Command::Vehicle(args) => run_vehicle(args),
         Command::Crowd {
             cases,
             seed,
             humans,
             common,
         } => {
-            if cases == 0 || cases > 100_000 {
-                return Err(format!("--cases must be between 1 and 100000, got {cases}"));
-            }
+            count_within("cases", cases)?;
             if humans.is_empty() || humans.len() > 20 || humans.iter().any(|n| *n == 0 || *n > 60) {
                 return Err(format!(
                     "--humans must be 1 to 20 crowd sizes between 1 and 60 (the 4 m circle holds no more), got {humans:?}"
@@ -217,9 +123,7 @@ pub(super) fn run_experiment(command: Command) -> Result<(), String> {
             discs,
             common,
         } => {
-            if cases == 0 || cases > 100_000 {
-                return Err(format!("--cases must be between 1 and 100000, got {cases}"));
-            }
+            count_within("cases", cases)?;
             if discs.is_empty() || discs.len() > 20 || discs.iter().any(|n| *n == 0 || *n > 100) {
                 return Err(format!(
                     "--discs must be 1 to 20 disc counts between 1 and 100, got {discs:?}"
@@ -230,169 +134,9 @@ pub(super) fn run_experiment(command: Command) -> Result<(), String> {
                 report::looping_output(cases, seed, &discs, run_opts(common.jobs)?)?,
             )
         }
-        Command::Barn {
-            dir,
-            worlds,
-            robot_speed,
-            vehicle,
-            seeds,
-            planners,
-            params,
-            results_md,
-            common,
-        } => {
-            if vehicle.is_none() && (!planners.is_empty() || !params.is_empty()) {
-                return Err(
-                    "--planners and --param go with --vehicle (the told run keeps the paper's settings)"
-                        .into(),
-                );
-            }
-            if vehicle.is_some() && robot_speed.is_some() {
-                return Err(
-                    "--robot-speed does not go with --vehicle: the vehicle drives at its own speed"
-                        .into(),
-                );
-            }
-            let robot_speed = robot_speed.unwrap_or(crate::experiments::barn::ROBOT_SPEED);
-            if !(robot_speed.is_finite() && robot_speed > 0.0) {
-                return Err(format!("--robot-speed must be > 0 m/s, got {robot_speed}"));
-            }
-            let run = match &vehicle {
-                Some(v) => {
-                    // A bad preset, seed count, planner or parameter fails before the worlds
-                    // are read.
-                    Some(vehicle_run(v, seeds, &planners, &params)?)
-                }
-                None => None,
-            };
-            let dir = dir.unwrap_or_else(crate::experiments::barn::default_dir);
-            let list = crate::experiments::barn::load(&dir, worlds)?;
-            let (table, _) = match &run {
-                Some(run) => {
-                    let (t, trials) = crate::experiments::barn::run_vehicle(
-                        &list,
-                        &dir,
-                        run,
-                        run_opts(common.jobs)?,
-                    )?;
-                    (t, trials.len())
-                }
-                None => {
-                    let (t, trials) = crate::experiments::barn::run(
-                        &list,
-                        &dir,
-                        robot_speed,
-                        run_opts(common.jobs)?,
-                    )?;
-                    (t, trials.len())
-                }
-            };
-            if let Some(md) = results_md {
-                refresh_results_md(&md, &table)?;
-            }
-            emit(&common, (vec![table], Vec::new()))
-        }
-        Command::Crowdnav {
-            episodes,
-            seed,
-            humans,
-            noise,
-            told,
-            seen,
-            results_md,
-            export,
-            common,
-        } => {
-            use crate::experiments::crowdnav;
-            if episodes == 0 || episodes > 100_000 {
-                return Err(format!(
-                    "--episodes must be between 1 and 100000, got {episodes}"
-                ));
-            }
-            if humans.is_empty() || humans.len() > 20 || humans.iter().any(|n| *n == 0 || *n > 60) {
-                return Err(format!(
-                    "--humans must be 1 to 20 crowd sizes between 1 and 60 (the circle holds no more), got {humans:?}"
-                ));
-            }
-            if !(noise.is_finite() && (0.0..=1.0).contains(&noise)) {
-                return Err(format!(
-                    "--noise must be a range noise between 0 and 1 m, got {noise}"
-                ));
-            }
-            let planners =
-                |names: &[String], default: &[Planner]| -> Result<Vec<Planner>, String> {
-                    match names {
-                        [] => Ok(default.to_vec()),
-                        [one] if one.trim() == "none" => Ok(Vec::new()),
-                        _ => names.iter().map(|p| parse_planner(p.trim())).collect(),
-                    }
-                };
-            let setup = crowdnav::Setup {
-                humans,
-                episodes,
-                seed,
-                noise,
-                told: planners(&told, &crowdnav::TOLD)?,
-                seen: planners(&seen, &crowdnav::SEEN)?,
-            };
-            if let Some(p) = setup.seen.iter().find(|p| !crowdnav::SEEN.contains(p)) {
-                return Err(format!(
-                    "--seen: {} cannot run through the laser (it plans over a known world); use one of traditional, improved, robust, guided",
-                    p.info().name
-                ));
-            }
-            if let Some(dir) = export {
-                std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-                let mut count = 0;
-                for &n in &setup.humans {
-                    for i in 0..episodes as u64 {
-                        let path = dir.join(format!("crowdnav_{n}_{}.json", seed + i));
-                        std::fs::write(&path, crowdnav::episode(n, seed + i).to_json())
-                            .map_err(|e| format!("{}: {e}", path.display()))?;
-                        count += 1;
-                    }
-                }
-                eprintln!("wrote {count} scenario files to {}", dir.display());
-                return Ok(());
-            }
-            let (table, _) = crowdnav::run(&setup, run_opts(common.jobs)?)?;
-            if let Some(md) = results_md {
-                refresh_results_md(&md, &table)?;
-            }
-            emit(&common, (vec![table], Vec::new()))
-        }
-        Command::Dynabarn {
-            file,
-            worlds,
-            vehicle,
-            seeds,
-            planners,
-            params,
-            results_md,
-            export,
-            common,
-        } => {
-            use crate::experiments::dynabarn;
-            // A bad preset, seed count, planner or parameter fails before the worlds are read.
-            let run = vehicle_run(&vehicle, seeds, &planners, &params)?;
-            let file = file.unwrap_or_else(dynabarn::default_file);
-            let list = dynabarn::load(&file, worlds)?;
-            if let Some(dir) = export {
-                std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-                for w in &list {
-                    let path = dir.join(format!("dynabarn_{}.json", w.index));
-                    std::fs::write(&path, w.scenario.to_json())
-                        .map_err(|e| format!("{}: {e}", path.display()))?;
-                }
-                eprintln!("wrote {} scenario files to {}", list.len(), dir.display());
-                return Ok(());
-            }
-            let (table, _) = dynabarn::run(&list, &run, run_opts(common.jobs)?)?;
-            if let Some(md) = results_md {
-                refresh_results_md(&md, &table)?;
-            }
-            emit(&common, (vec![table], Vec::new()))
-        }
+        Command::Barn(args) => run_barn(args),
+        Command::Crowdnav(args) => run_crowdnav(args),
+        Command::Dynabarn(args) => run_dynabarn(args),
         // Run by the caller (`cli::run`), never here.
         Command::Plan { .. }
         | Command::Report { .. }
@@ -466,4 +210,247 @@ pub(super) fn run_report(
         println!("refreshed {} and {}/", results_md.display(), out.display());
     }
     Ok(())
+}
+
+/// `apf robustness`: the checks of its options, then the report.
+fn run_robustness(args: RobustnessArgs) -> Result<(), String> {
+    use crate::experiments::{report, short_name};
+    let RobustnessArgs {
+        fields,
+        seed,
+        sigma,
+        noise_trials,
+        scenario,
+        clutter_fields,
+        densities,
+        common,
+    } = args;
+    count_within("clutter-fields", clutter_fields)?;
+    if densities.is_empty()
+        || densities.len() > 50
+        || densities
+            .iter()
+            .any(|d| !(d.is_finite() && *d > 0.0 && *d <= 1.0))
+    {
+        return Err(format!(
+            "--densities must be 1 to 50 numbers in (0, 1] discs per square metre, got {densities:?}"
+        ));
+    }
+    count_within("fields", fields)?;
+    if !(0.0..=100.0).contains(&sigma) {
+        return Err(format!("--sigma must be in [0, 100] m, got {sigma}"));
+    }
+    count_within("noise-trials", noise_trials)?;
+    let (stem, s) = load_named(&scenario)?;
+    let settings = report::Settings {
+        fields,
+        seed,
+        sigma,
+        noise_trials,
+        clutter_fields,
+        densities,
+        ..report::Settings::default()
+    };
+    emit(
+        &common,
+        report::robustness_output(&short_name(&stem), &s, &settings, run_opts(common.jobs)?)?,
+    )
+}
+
+/// `apf barn`: told (the paper's settings) or through `--vehicle`'s laser.
+fn run_barn(args: BarnArgs) -> Result<(), String> {
+    let BarnArgs {
+        dir,
+        worlds,
+        robot_speed,
+        vehicle,
+        seeds,
+        planners,
+        params,
+        results_md,
+        common,
+    } = args;
+    if vehicle.is_none() && (!planners.is_empty() || !params.is_empty()) {
+        return Err(
+            "--planners and --param go with --vehicle (the told run keeps the paper's settings)"
+                .into(),
+        );
+    }
+    if vehicle.is_some() && robot_speed.is_some() {
+        return Err(
+            "--robot-speed does not go with --vehicle: the vehicle drives at its own speed".into(),
+        );
+    }
+    let robot_speed = robot_speed.unwrap_or(crate::experiments::barn::ROBOT_SPEED);
+    if !(robot_speed.is_finite() && robot_speed > 0.0) {
+        return Err(format!("--robot-speed must be > 0 m/s, got {robot_speed}"));
+    }
+    let run = match &vehicle {
+        Some(v) => {
+            // A bad preset, seed count, planner or parameter fails before the worlds
+            // are read.
+            Some(vehicle_run(v, seeds, &planners, &params)?)
+        }
+        None => None,
+    };
+    let dir = dir.unwrap_or_else(crate::experiments::barn::default_dir);
+    let list = crate::experiments::barn::load(&dir, worlds)?;
+    let (table, _) = match &run {
+        Some(run) => {
+            let (t, trials) =
+                crate::experiments::barn::run_vehicle(&list, &dir, run, run_opts(common.jobs)?)?;
+            (t, trials.len())
+        }
+        None => {
+            let (t, trials) =
+                crate::experiments::barn::run(&list, &dir, robot_speed, run_opts(common.jobs)?)?;
+            (t, trials.len())
+        }
+    };
+    if let Some(md) = results_md {
+        refresh_results_md(&md, &table)?;
+    }
+    emit(&common, (vec![table], Vec::new()))
+}
+
+/// `apf crowdnav`: the episodes run, or written out with `--export`.
+fn run_crowdnav(args: CrowdnavArgs) -> Result<(), String> {
+    let CrowdnavArgs {
+        episodes,
+        seed,
+        humans,
+        noise,
+        told,
+        seen,
+        results_md,
+        export,
+        common,
+    } = args;
+    use crate::experiments::crowdnav;
+    count_within("episodes", episodes)?;
+    if humans.is_empty() || humans.len() > 20 || humans.iter().any(|n| *n == 0 || *n > 60) {
+        return Err(format!(
+            "--humans must be 1 to 20 crowd sizes between 1 and 60 (the circle holds no more), got {humans:?}"
+        ));
+    }
+    if !(noise.is_finite() && (0.0..=1.0).contains(&noise)) {
+        return Err(format!(
+            "--noise must be a range noise between 0 and 1 m, got {noise}"
+        ));
+    }
+    let planners = |names: &[String], default: &[Planner]| -> Result<Vec<Planner>, String> {
+        match names {
+            [] => Ok(default.to_vec()),
+            [one] if one.trim() == "none" => Ok(Vec::new()),
+            _ => names.iter().map(|p| parse_planner(p.trim())).collect(),
+        }
+    };
+    let setup = crowdnav::Setup {
+        humans,
+        episodes,
+        seed,
+        noise,
+        told: planners(&told, &crowdnav::TOLD)?,
+        seen: planners(&seen, &crowdnav::SEEN)?,
+    };
+    if let Some(p) = setup.seen.iter().find(|p| !crowdnav::SEEN.contains(p)) {
+        return Err(format!(
+            "--seen: {} cannot run through the laser (it plans over a known world); use one of traditional, improved, robust, guided",
+            p.info().name
+        ));
+    }
+    if let Some(dir) = export {
+        std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        let mut count = 0;
+        for &n in &setup.humans {
+            for i in 0..episodes as u64 {
+                let path = dir.join(format!("crowdnav_{n}_{}.json", seed + i));
+                std::fs::write(&path, crowdnav::episode(n, seed + i).to_json())
+                    .map_err(|e| format!("{}: {e}", path.display()))?;
+                count += 1;
+            }
+        }
+        eprintln!("wrote {count} scenario files to {}", dir.display());
+        return Ok(());
+    }
+    let (table, _) = crowdnav::run(&setup, run_opts(common.jobs)?)?;
+    if let Some(md) = results_md {
+        refresh_results_md(&md, &table)?;
+    }
+    emit(&common, (vec![table], Vec::new()))
+}
+
+/// `apf dynabarn`: the worlds run through the vehicle's laser and told, or written out.
+fn run_dynabarn(args: DynabarnArgs) -> Result<(), String> {
+    let DynabarnArgs {
+        file,
+        worlds,
+        vehicle,
+        seeds,
+        planners,
+        params,
+        results_md,
+        export,
+        common,
+    } = args;
+    use crate::experiments::dynabarn;
+    // A bad preset, seed count, planner or parameter fails before the worlds are read.
+    let run = vehicle_run(&vehicle, seeds, &planners, &params)?;
+    let file = file.unwrap_or_else(dynabarn::default_file);
+    let list = dynabarn::load(&file, worlds)?;
+    if let Some(dir) = export {
+        std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        for w in &list {
+            let path = dir.join(format!("dynabarn_{}.json", w.index));
+            std::fs::write(&path, w.scenario.to_json())
+                .map_err(|e| format!("{}: {e}", path.display()))?;
+        }
+        eprintln!("wrote {} scenario files to {}", list.len(), dir.display());
+        return Ok(());
+    }
+    let (table, _) = dynabarn::run(&list, &run, run_opts(common.jobs)?)?;
+    if let Some(md) = results_md {
+        refresh_results_md(&md, &table)?;
+    }
+    emit(&common, (vec![table], Vec::new()))
+}
+
+/// `--flag`'s count `v`, which must be between 1 and 100000.
+fn count_within(flag: &str, v: usize) -> Result<(), String> {
+    if v == 0 || v > 100_000 {
+        return Err(format!("--{flag} must be between 1 and 100000, got {v}"));
+    }
+    Ok(())
+}
+
+/// `apf vehicle`: the checks of its options, then the sweeps over speed and range.
+fn run_vehicle(args: VehicleArgs) -> Result<(), String> {
+    use crate::experiments::report;
+    let VehicleArgs {
+        fields,
+        seed,
+        speeds,
+        ranges,
+        common,
+    } = args;
+    count_within("fields", fields)?;
+    if speeds.is_empty()
+        || speeds.len() > 50
+        || speeds
+            .iter()
+            .any(|v| !(v.is_finite() && (0.0..=crate::params::limits::MAX_SPEED).contains(v)))
+    {
+        return Err(format!(
+            "--speeds must be 1 to 50 finite speeds in [0, 1e4] m/s, got {speeds:?}"
+        ));
+    }
+    if ranges.is_empty() || ranges.len() > 50 || ranges.iter().any(|r| r.is_nan() || *r <= 0.0) {
+        return Err(format!(
+            "--ranges must be 1 to 50 ranges > 0 m (inf = unlimited), got {ranges:?}"
+        ));
+    }
+    emit(
+        &common,
+        report::vehicle_output(fields, seed, &speeds, &ranges, run_opts(common.jobs)?)?,
+    )
 }
