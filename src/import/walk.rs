@@ -231,102 +231,18 @@ impl Walk<'_> {
         dir: Option<&Path>,
     ) -> Result<Option<(String, String)>, Error> {
         let tag = g.tag_name().name();
-        let number = |key: &str| -> Result<f64, Error> {
-            let t = text_of(g, key).ok_or_else(|| {
-                Error::Invalid(format!("model {model}: a <{tag}> without <{key}>"))
-            })?;
-            numbers(&t, &format!("model {model} {tag} {key}"))?
-                .first()
-                .copied()
-                .ok_or_else(|| Error::Invalid(format!("model {model}: empty <{key}>")))
-        };
         let (foot, zlo, zhi) = match tag {
             "plane" => return Ok(None),
             "sphere" => {
-                let r = number("radius")?;
+                let r = first_number(g, model, "radius")?;
                 (Footprint::Disc(pose.p.truncate(), r), pose.p.z - r, pose.p.z + r)
             }
-            "cylinder" => {
-                let r = number("radius")?;
-                let len = text_of(g, "length")
-                    .map(|t| numbers(&t, &format!("model {model} cylinder length")))
-                    .transpose()?
-                    .and_then(|v| v.first().copied());
-                let axis = pose.r * DVec3::Z;
-                let flat = axis.truncate();
-                match len {
-                    // No length: a standing disc of unknown height (kept).
-                    None => (Footprint::Disc(pose.p.truncate(), r), f64::NEG_INFINITY, f64::INFINITY),
-                    Some(l) if flat.length() * l <= 1e-9 * r.max(1e-9) => (
-                        Footprint::Disc(pose.p.truncate(), r),
-                        pose.p.z - 0.5 * l,
-                        pose.p.z + 0.5 * l,
-                    ),
-                    Some(l) => {
-                        let along = l * flat.length() + 2.0 * r * axis.z.abs();
-                        let dz = 0.5 * l * axis.z.abs() + r * flat.length();
-                        (
-                            Footprint::Rect(pose.p.truncate(), along, 2.0 * r, flat.y.atan2(flat.x)),
-                            pose.p.z - dz,
-                            pose.p.z + dz,
-                        )
-                    }
-                }
-            }
-            "box" => {
-                let size = text_of(g, "size").ok_or_else(|| {
-                    Error::Invalid(format!("model {model}: a <box> without <size>"))
-                })?;
-                let v = numbers(&size, &format!("model {model} box size"))?;
-                if v.len() < 2 || v[0] <= 0.0 || v[1] <= 0.0 || v.get(2).is_some_and(|z| *z <= 0.0) {
-                    return Err(Error::Invalid(format!(
-                        "model {model}: box <size> must give two positive sides (and a positive height), got `{size}`"
-                    )));
-                }
-                let h = 0.5 * DVec3::new(v[0], v[1], v.get(2).copied().unwrap_or(0.0));
-                let corners: Vec<DVec3> = (0..8)
-                    .map(|k| {
-                        pose.at(DVec3::new(
-                            if k & 1 == 0 { -h.x } else { h.x },
-                            if k & 2 == 0 { -h.y } else { h.y },
-                            if k & 4 == 0 { -h.z } else { h.z },
-                        ))
-                    })
-                    .collect();
-                let (zlo, zhi) = if v.len() < 3 {
-                    (f64::NEG_INFINITY, f64::INFINITY)
-                } else {
-                    z_range(&corners)
-                };
-                let up = pose.r * DVec3::Z;
-                let foot = if (up.z - 1.0).abs() <= 1e-12 {
-                    // Standing: the box's own rectangle, its sides exact.
-                    let x = pose.r * DVec3::X;
-                    Footprint::Rect(pose.p.truncate(), v[0], v[1], x.y.atan2(x.x))
-                } else {
-                    covering_rect(&corners)
-                };
-                (foot, zlo, zhi)
-            }
-            "mesh" => {
-                let uri = text_of(g, "uri").unwrap_or_default();
-                let scale = text_of(g, "scale")
-                    .map(|t| numbers(&t, &format!("model {model} mesh scale")))
-                    .transpose()?
-                    .filter(|v| v.len() == 3)
-                    .map_or(DVec3::ONE, |v| DVec3::new(v[0], v[1], v[2]));
-                let Some(path) = resolve_file(&uri, &self.opts.models, dir) else {
-                    return Ok(Some(("a <mesh> skipped: its file is not found (give --models DIR)".into(), uri)));
-                };
-                let verts = match read_mesh(&path) {
-                    Ok(v) if !v.is_empty() => v,
-                    Ok(_) => return Ok(Some(("a <mesh> skipped: it has no vertices".into(), uri))),
-                    Err(why) => return Ok(Some((format!("a <mesh> skipped: {why}"), uri))),
-                };
-                let pts: Vec<DVec3> = verts.iter().map(|v| pose.at(*v * scale)).collect();
-                let (zlo, zhi) = z_range(&pts);
-                (covering_rect(&pts), zlo, zhi)
-            }
+            "cylinder" => cylinder(g, pose, model)?,
+            "box" => solid_box(g, pose, model)?,
+            "mesh" => match self.mesh(g, pose, model, dir)? {
+                Ok(extent) => extent,
+                Err(skipped) => return Ok(Some(skipped)),
+            },
             other => {
                 return Ok(Some((
                     format!("a <{other}> collision skipped (cylinders, spheres, boxes and STL/OBJ meshes are imported)"),
@@ -334,13 +250,57 @@ impl Walk<'_> {
                 )))
             }
         };
+        self.keep(foot, zlo, zhi, model, tag)?;
+        Ok(None)
+    }
+
+    /// A `<mesh>`'s covering rectangle and height range, or why it is skipped (and its uri).
+    fn mesh(
+        &self,
+        g: roxmltree::Node<'_, '_>,
+        pose: Pose,
+        model: &str,
+        dir: Option<&Path>,
+    ) -> Result<Result<Extent, (String, String)>, Error> {
+        let uri = text_of(g, "uri").unwrap_or_default();
+        let scale = text_of(g, "scale")
+            .map(|t| numbers(&t, &format!("model {model} mesh scale")))
+            .transpose()?
+            .filter(|v| v.len() == 3)
+            .map_or(DVec3::ONE, |v| DVec3::new(v[0], v[1], v[2]));
+        let Some(path) = resolve_file(&uri, &self.opts.models, dir) else {
+            return Ok(Err((
+                "a <mesh> skipped: its file is not found (give --models DIR)".into(),
+                uri,
+            )));
+        };
+        let verts = match read_mesh(&path) {
+            Ok(v) if !v.is_empty() => v,
+            Ok(_) => return Ok(Err(("a <mesh> skipped: it has no vertices".into(), uri))),
+            Err(why) => return Ok(Err((format!("a <mesh> skipped: {why}"), uri))),
+        };
+        let pts: Vec<DVec3> = verts.iter().map(|v| pose.at(*v * scale)).collect();
+        let (zlo, zhi) = z_range(&pts);
+        Ok(Ok((covering_rect(&pts), zlo, zhi)))
+    }
+
+    /// Keep a footprint that reaches into the height slice as an obstacle (counted in the
+    /// summary); one wholly below or above it is counted and dropped.
+    fn keep(
+        &mut self,
+        foot: Footprint,
+        zlo: f64,
+        zhi: f64,
+        model: &str,
+        tag: &str,
+    ) -> Result<(), Error> {
         if zhi <= self.height.0 {
             self.summary.below += 1;
-            return Ok(None);
+            return Ok(());
         }
         if zlo >= self.height.1 {
             self.summary.above += 1;
-            return Ok(None);
+            return Ok(());
         }
         match foot {
             Footprint::Disc(c, r) => {
@@ -374,6 +334,90 @@ impl Walk<'_> {
                 self.summary.rows += 1;
             }
         }
-        Ok(None)
+        Ok(())
     }
+}
+
+/// A footprint and the height range (m) it spans.
+type Extent = (Footprint, f64, f64);
+
+/// The first number of child `<key>` of shape `g` of `model`.
+fn first_number(g: roxmltree::Node<'_, '_>, model: &str, key: &str) -> Result<f64, Error> {
+    let tag = g.tag_name().name();
+    let t = text_of(g, key)
+        .ok_or_else(|| Error::Invalid(format!("model {model}: a <{tag}> without <{key}>")))?;
+    numbers(&t, &format!("model {model} {tag} {key}"))?
+        .first()
+        .copied()
+        .ok_or_else(|| Error::Invalid(format!("model {model}: empty <{key}>")))
+}
+
+/// A `<cylinder>`: a disc standing up (or of unknown length), else the rectangle a tilted or
+/// lying one covers.
+fn cylinder(g: roxmltree::Node<'_, '_>, pose: Pose, model: &str) -> Result<Extent, Error> {
+    let r = first_number(g, model, "radius")?;
+    let len = text_of(g, "length")
+        .map(|t| numbers(&t, &format!("model {model} cylinder length")))
+        .transpose()?
+        .and_then(|v| v.first().copied());
+    let axis = pose.r * DVec3::Z;
+    let flat = axis.truncate();
+    Ok(match len {
+        // No length: a standing disc of unknown height (kept).
+        None => (
+            Footprint::Disc(pose.p.truncate(), r),
+            f64::NEG_INFINITY,
+            f64::INFINITY,
+        ),
+        Some(l) if flat.length() * l <= 1e-9 * r.max(1e-9) => (
+            Footprint::Disc(pose.p.truncate(), r),
+            pose.p.z - 0.5 * l,
+            pose.p.z + 0.5 * l,
+        ),
+        Some(l) => {
+            let along = l * flat.length() + 2.0 * r * axis.z.abs();
+            let dz = 0.5 * l * axis.z.abs() + r * flat.length();
+            (
+                Footprint::Rect(pose.p.truncate(), along, 2.0 * r, flat.y.atan2(flat.x)),
+                pose.p.z - dz,
+                pose.p.z + dz,
+            )
+        }
+    })
+}
+
+/// A `<box>`: its own rectangle standing, else the rectangle its corners cover.
+fn solid_box(g: roxmltree::Node<'_, '_>, pose: Pose, model: &str) -> Result<Extent, Error> {
+    let size = text_of(g, "size")
+        .ok_or_else(|| Error::Invalid(format!("model {model}: a <box> without <size>")))?;
+    let v = numbers(&size, &format!("model {model} box size"))?;
+    if v.len() < 2 || v[0] <= 0.0 || v[1] <= 0.0 || v.get(2).is_some_and(|z| *z <= 0.0) {
+        return Err(Error::Invalid(format!(
+            "model {model}: box <size> must give two positive sides (and a positive height), got `{size}`"
+        )));
+    }
+    let h = 0.5 * DVec3::new(v[0], v[1], v.get(2).copied().unwrap_or(0.0));
+    let corners: Vec<DVec3> = (0..8)
+        .map(|k| {
+            pose.at(DVec3::new(
+                if k & 1 == 0 { -h.x } else { h.x },
+                if k & 2 == 0 { -h.y } else { h.y },
+                if k & 4 == 0 { -h.z } else { h.z },
+            ))
+        })
+        .collect();
+    let (zlo, zhi) = if v.len() < 3 {
+        (f64::NEG_INFINITY, f64::INFINITY)
+    } else {
+        z_range(&corners)
+    };
+    let up = pose.r * DVec3::Z;
+    let foot = if (up.z - 1.0).abs() <= 1e-12 {
+        // Standing: the box's own rectangle, its sides exact.
+        let x = pose.r * DVec3::X;
+        Footprint::Rect(pose.p.truncate(), v[0], v[1], x.y.atan2(x.x))
+    } else {
+        covering_rect(&corners)
+    };
+    Ok((foot, zlo, zhi))
 }
