@@ -68,6 +68,27 @@ struct Clearance<'a> {
 }
 
 impl Clearance<'_> {
+    /// The earliest departure from `q` at or after `t` (waiting in place in steps of
+    /// [`WAIT_STEP`], at most [`MAX_WAIT`]) whose move to `b`, taking `travel` seconds, is
+    /// clear and arrives before `best`: (departure, arrival).
+    fn earliest(&self, q: DVec2, b: DVec2, t: f64, travel: f64, best: f64) -> Option<(f64, f64)> {
+        let mut dep = t;
+        while dep - t <= MAX_WAIT {
+            if dep > t && !self.clear(q, q, dep - WAIT_STEP, dep) {
+                return None;
+            }
+            let at = dep + travel;
+            if at >= best {
+                return None;
+            }
+            if self.clear(q, b, dep, at) {
+                return Some((dep, at));
+            }
+            dep += WAIT_STEP;
+        }
+        None
+    }
+
     /// The vehicle moving straight from `a` at `t0` to `b` at `t1` stays clear of every disc.
     fn clear(&self, a: DVec2, b: DVec2, t0: f64, t1: f64) -> bool {
         if a != b && !self.still.segment_free(a, b) {
@@ -126,16 +147,8 @@ pub fn plan_spacetime(d: &Drive<'_>) -> PlanResult {
     let clock = web_time::Instant::now();
     let p = d.params;
     let speed = p.robot_speed;
-    let size = d.bounds.max - d.bounds.min;
-    let h = (size.x * size.y / CELLS)
-        .sqrt()
-        .max(p.step_max / 4.0)
-        .max(1e-6);
-    let (nx, ny) = (
-        ((size.x / h).ceil() as usize).max(1),
-        ((size.y / h).ceil() as usize).max(1),
-    );
-    let n = nx * ny;
+    let grid = Cells::over(d);
+    let h = grid.h;
     let motion = d.motion();
     let moving = motion.moving_discs(d.discs);
     let still_discs: Vec<Obstacle> = d
@@ -153,33 +166,13 @@ pub fn plan_spacetime(d: &Drive<'_>) -> PlanResult {
         still: crate::spatial::ObstacleSet::new(&still_discs, 4.5 * h),
     };
     let horizon = 4.0 * (d.goal - d.start).length() / speed + 30.0;
-    let centre = |c: usize| {
-        d.bounds.min + DVec2::new(((c % nx) as f64 + 0.5) * h, ((c / nx) as f64 + 0.5) * h)
-    };
-    let mut offsets: Vec<(i64, i64)> = Vec::new();
-    for dj in -3i64..=3 {
-        for di in -3i64..=3 {
-            if (di, dj) != (0, 0) && gcd(di.abs(), dj.abs()) == 1 {
-                offsets.push((di, dj));
-            }
-        }
-    }
-    // Nodes: the cells, then the start (n) and the goal (n + 1).
-    let (start, goal) = (n, n + 1);
-    let pos = |v: usize| {
-        if v == start {
-            d.start
-        } else if v == goal {
-            d.goal
-        } else {
-            centre(v)
-        }
-    };
-    let mut best = vec![f64::INFINITY; n + 2];
-    let mut done = vec![false; n + 2];
-    let mut parent: Vec<Option<(usize, f64)>> = vec![None; n + 2];
+    let (start, goal) = (grid.start(), grid.goal());
+    let size = grid.n + 2;
+    let mut best = vec![f64::INFINITY; size];
+    let mut done = vec![false; size];
     // parent[v] = (u, departure time from u).
-    let mut arrive = vec![f64::INFINITY; n + 2];
+    let mut parent: Vec<Option<(usize, f64)>> = vec![None; size];
+    let mut arrive = vec![f64::INFINITY; size];
     let mut heap = std::collections::BinaryHeap::new();
     arrive[start] = 0.0;
     best[start] = 0.0;
@@ -200,112 +193,42 @@ pub fn plan_spacetime(d: &Drive<'_>) -> PlanResult {
         if found.is_some_and(|best| f >= best) {
             break;
         }
-        if t > horizon {
-            continue;
-        }
-        if node == goal || done[node] {
+        if t > horizon || node == goal || done[node] {
             continue;
         }
         done[node] = true;
-        let q = pos(node);
-        let mut targets: Vec<usize> = Vec::with_capacity(offsets.len() + 1);
-        let (i, j) = if node == start {
-            let v = (d.start - d.bounds.min) / h;
-            (v.x.floor() as i64, v.y.floor() as i64)
-        } else {
-            ((node % nx) as i64, (node / nx) as i64)
-        };
-        if node == start {
-            // The start's own cell and its neighbours.
-            for dj in -1..=1 {
-                for di in -1..=1 {
-                    let (a, b) = (i + di, j + dj);
-                    if a >= 0 && b >= 0 && a < nx as i64 && b < ny as i64 {
-                        targets.push(b as usize * nx + a as usize);
-                    }
-                }
-            }
-        }
-        for &(di, dj) in &offsets {
-            let (a, b) = (i + di, j + dj);
-            if a >= 0 && b >= 0 && a < nx as i64 && b < ny as i64 {
-                targets.push(b as usize * nx + a as usize);
-            }
-        }
+        let q = grid.pos(node);
         let to_goal = (d.goal - q).length();
-        if to_goal - p.goal_tolerance <= 3.0 * h * std::f64::consts::SQRT_2 {
-            targets.push(goal);
-        }
-        for v in targets {
-            if v < n && !d.bounds.contains(centre(v)) {
-                // The last row and column of cells may reach past the bounds.
-                continue;
-            }
+        for v in grid.targets(node, to_goal - p.goal_tolerance) {
             let b = if v == goal {
                 // Straight to the tolerance circle.
                 q + (d.goal - q) * ((to_goal - p.goal_tolerance).max(0.0) / to_goal.max(1e-12))
             } else {
-                pos(v)
+                grid.pos(v)
             };
-            let travel = (b - q).length() / speed;
-            let mut dep = t;
-            while dep - t <= MAX_WAIT {
-                if dep > t && !check.clear(q, q, dep - WAIT_STEP, dep) {
-                    break;
+            let Some((dep, at)) = check.earliest(q, b, t, (b - q).length() / speed, best[v]) else {
+                continue;
+            };
+            best[v] = at;
+            if v == goal {
+                if found.map_or(true, |f| at < f) {
+                    found = Some(at);
+                    end_point = b;
+                    goal_parent = Some((node, dep));
                 }
-                let at = dep + travel;
-                if at >= best[v] {
-                    break;
-                }
-                if check.clear(q, b, dep, at) {
-                    best[v] = at;
-                    if v == goal {
-                        if found.map_or(true, |f| at < f) {
-                            found = Some(at);
-                            end_point = b;
-                            goal_parent = Some((node, dep));
-                        }
-                    } else {
-                        arrive[v] = at;
-                        parent[v] = Some((node, dep));
-                        heap.push(Open {
-                            f: at + togo(b),
-                            t: at,
-                            node: v,
-                        });
-                    }
-                    break;
-                }
-                dep += WAIT_STEP;
+            } else {
+                arrive[v] = at;
+                parent[v] = Some((node, dep));
+                heap.push(Open {
+                    f: at + togo(b),
+                    t: at,
+                    node: v,
+                });
             }
         }
     }
-    let label = "spacetime".to_string();
-    let finish = |path: Vec<DVec2>, times: Vec<f64>, outcome: Outcome| {
-        let steps: Vec<f64> = path.windows(2).map(|w| (w[1] - w[0]).length()).collect();
-        let time_ms = clock.elapsed().as_secs_f64() * 1e3;
-        let mut metrics = Metrics::of_path(
-            &path,
-            d.obstacles,
-            &d.bounds,
-            d.goal,
-            outcome == Outcome::Reached,
-            time_ms,
-        );
-        if motion.moving() {
-            judge_over_time(&mut metrics, &path, &times, d);
-        }
-        PlanResult {
-            planner: label.clone(),
-            improvements: Improvements::default(),
-            outcome,
-            path,
-            steps,
-            events: Vec::new(),
-            metrics,
-            times: if motion.moving() { times } else { Vec::new() },
-        }
-    };
+    let finish =
+        |path: Vec<DVec2>, times: Vec<f64>, outcome| result(d, clock, path, times, outcome);
     let Some(arrival) = found else {
         return finish(vec![d.start], vec![0.0], Outcome::Unreachable);
     };
@@ -316,13 +239,157 @@ pub fn plan_spacetime(d: &Drive<'_>) -> PlanResult {
     let mut rev: Vec<(DVec2, f64)> = vec![(end_point, arrival)];
     let mut hop = goal_parent;
     while let Some((u, dep)) = hop {
-        rev.push((pos(u), dep));
+        rev.push((grid.pos(u), dep));
         if arrive[u] < dep - 1e-12 {
-            rev.push((pos(u), arrive[u]));
+            rev.push((grid.pos(u), arrive[u]));
         }
         hop = parent[u];
     }
     rev.reverse();
     let (path, times): (Vec<DVec2>, Vec<f64>) = rev.into_iter().unzip();
     finish(path, times, Outcome::Reached)
+}
+
+/// The search's nodes: square cells of side `h` over the bounds, then the start (`n`) and the
+/// goal (`n + 1`).
+struct Cells {
+    min: DVec2,
+    bounds: crate::geometry::Bounds,
+    h: f64,
+    nx: usize,
+    ny: usize,
+    n: usize,
+    start: DVec2,
+    goal: DVec2,
+    /// The moves from a cell: every offset within three cells in a direction of its own.
+    offsets: Vec<(i64, i64)>,
+}
+
+impl Cells {
+    /// About [`CELLS`] cells over `d`'s bounds, none smaller than a quarter of `step_max`.
+    fn over(d: &Drive<'_>) -> Self {
+        let size = d.bounds.max - d.bounds.min;
+        let h = (size.x * size.y / CELLS)
+            .sqrt()
+            .max(d.params.step_max / 4.0)
+            .max(1e-6);
+        let (nx, ny) = (
+            ((size.x / h).ceil() as usize).max(1),
+            ((size.y / h).ceil() as usize).max(1),
+        );
+        let mut offsets: Vec<(i64, i64)> = Vec::new();
+        for dj in -3i64..=3 {
+            for di in -3i64..=3 {
+                if (di, dj) != (0, 0) && gcd(di.abs(), dj.abs()) == 1 {
+                    offsets.push((di, dj));
+                }
+            }
+        }
+        Self {
+            min: d.bounds.min,
+            bounds: d.bounds,
+            h,
+            nx,
+            ny,
+            n: nx * ny,
+            start: d.start,
+            goal: d.goal,
+            offsets,
+        }
+    }
+
+    fn start(&self) -> usize {
+        self.n
+    }
+
+    fn goal(&self) -> usize {
+        self.n + 1
+    }
+
+    fn centre(&self, c: usize) -> DVec2 {
+        self.min
+            + DVec2::new(
+                ((c % self.nx) as f64 + 0.5) * self.h,
+                ((c / self.nx) as f64 + 0.5) * self.h,
+            )
+    }
+
+    fn pos(&self, v: usize) -> DVec2 {
+        if v == self.start() {
+            self.start
+        } else if v == self.goal() {
+            self.goal
+        } else {
+            self.centre(v)
+        }
+    }
+
+    /// The cell `(i, j)` if it is on the grid.
+    fn cell(&self, a: i64, b: i64) -> Option<usize> {
+        (a >= 0 && b >= 0 && a < self.nx as i64 && b < self.ny as i64)
+            .then(|| b as usize * self.nx + a as usize)
+    }
+
+    /// Where a move from `node` may lead: its offsets (from the start also its own cell and
+    /// the eight around it), and the goal when `beyond` (the distance past the goal's
+    /// tolerance) is within three diagonal cells; never a cell whose centre is out of bounds.
+    fn targets(&self, node: usize, beyond: f64) -> Vec<usize> {
+        let mut targets: Vec<usize> = Vec::with_capacity(self.offsets.len() + 1);
+        let (i, j) = if node == self.start() {
+            let v = (self.start - self.min) / self.h;
+            (v.x.floor() as i64, v.y.floor() as i64)
+        } else {
+            ((node % self.nx) as i64, (node / self.nx) as i64)
+        };
+        if node == self.start() {
+            for dj in -1..=1 {
+                for di in -1..=1 {
+                    targets.extend(self.cell(i + di, j + dj));
+                }
+            }
+        }
+        for &(di, dj) in &self.offsets {
+            targets.extend(self.cell(i + di, j + dj));
+        }
+        // The last row and column of cells may reach past the bounds.
+        targets.retain(|&v| self.bounds.contains(self.centre(v)));
+        if beyond <= 3.0 * self.h * std::f64::consts::SQRT_2 {
+            targets.push(self.goal());
+        }
+        targets
+    }
+}
+
+/// The run's result from its path and times: metrics (judged over time in a moving scene).
+fn result(
+    d: &Drive<'_>,
+    clock: web_time::Instant,
+    path: Vec<DVec2>,
+    times: Vec<f64>,
+    outcome: Outcome,
+) -> PlanResult {
+    let moving = d.motion().moving();
+    let steps: Vec<f64> = path.windows(2).map(|w| (w[1] - w[0]).length()).collect();
+    let time_ms = clock.elapsed().as_secs_f64() * 1e3;
+    let mut metrics = Metrics::of_path(
+        &path,
+        d.obstacles,
+        &d.bounds,
+        d.goal,
+        outcome == Outcome::Reached,
+        time_ms,
+    );
+    if moving {
+        judge_over_time(&mut metrics, &path, &times, d);
+    }
+    PlanResult {
+        planner: "spacetime".to_string(),
+        improvements: Improvements::default(),
+        outcome,
+        path,
+        steps,
+        events: Vec::new(),
+        metrics,
+        times: if moving { times } else { Vec::new() },
+    }
 }
