@@ -41,6 +41,7 @@ import { setupLessons } from './lessons.js';
 import { pointAt, pointCount } from './view.js';
 import { sceneReplaced } from './layers.js';
 import { PARAMS } from './params.js';
+import { markCustom, buildScenarioSelect } from './scenarios.js';
 
 const HEAT_MAX = 512;      // heat-map pixels along the longer side (device pixels, at most)
 const HEAT_DRAG = 256;     // while a drag is moving; refined once the pointer rests
@@ -377,18 +378,6 @@ async function loadNamed(key, { keepVehicle = false } = {}) {
   document.body.dataset.scenario = key;
 }
 
-// The Scenario menu always names what is loaded: a scene from a share link, an import or the
-// hook shows as "Custom scene".
-function markCustom() {
-  model.scenarioKey = 'custom';
-  $('scenario').value = 'custom';
-  document.body.dataset.scenario = 'custom';
-  // The menu names the scene on screen (a sweep's scene, an import, a link).
-  const opt = [...$('scenario').options].find((o) => o.value === 'custom');
-  if (opt) opt.textContent = model.scene && model.scene.name ? tl('Custom scene: {name}', { name: tlName(model.scene.name) }) : tl(CUSTOM_LABEL);
-}
-const CUSTOM_LABEL = en('Custom scene (a share link, an import or your saved edits)');
-
 // Ours (issue 20): a Robustness row's scene in the map with its planner: the sweep's own
 // scene (seed + index, its density), so the run on screen is the trial behind the row.
 function openSweepScene({ seed, index, density, planner }) {
@@ -408,26 +397,6 @@ function openSweepScene({ seed, index, density, planner }) {
   if (lessons && lessons.active()) lessons.detour(tl("{scene}, with {planner}", { scene: tlName(model.scene.name), planner: plannerName(planner) }));
   // The map comes into view only if it is not (no jump when it already is).
   $('scene').scrollIntoView({ block: 'nearest' });
-}
-
-async function buildScenarioSelect() {
-  const sel = $('scenario');
-  let files = [];
-  try {
-    files = await (await fetch('scenarios/index.json')).json();
-  } catch (e) {
-    showError(tl('Cannot list the scenarios: {why}. Run `make serve` (it copies them next to the page), or use Import JSON.', { why: errorText(e) }));
-  }
-  for (const f of files) {
-    let name = f;
-    try { name = (await (await fetch(`scenarios/${f}`)).json()).name || f; } catch { /* keep file name */ }
-    model.scenarioNames[f] = name;
-    // A bundled scenario's name is in the page's language (the source strings hold them all).
-    sel.append(new Option(tlName(name), f));
-  }
-  sel.append(new Option(tl('Random field (seeded)'), 'random'));
-  sel.append(new Option(tl('BARN world (numbered; ours)'), 'barn'));
-  sel.append(new Option(tl(CUSTOM_LABEL), 'custom'));
 }
 
 // ---- start ---------------------------------------------------------------------------------------
