@@ -307,10 +307,7 @@ fn run_barn(args: BarnArgs) -> Result<(), String> {
             (t, trials.len())
         }
     };
-    if let Some(md) = results_md {
-        refresh_results_md(&md, &table)?;
-    }
-    emit(&common, (vec![table], Vec::new()))
+    publish(&common, table, results_md.as_deref())
 }
 
 /// `apf crowdnav`: the episodes run, or written out with `--export`.
@@ -360,24 +357,16 @@ fn run_crowdnav(args: CrowdnavArgs) -> Result<(), String> {
         ));
     }
     if let Some(dir) = export {
-        std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-        let mut count = 0;
-        for &n in &setup.humans {
-            for i in 0..episodes as u64 {
-                let path = dir.join(format!("crowdnav_{n}_{}.json", seed + i));
-                std::fs::write(&path, crowdnav::episode(n, seed + i).to_json())
-                    .map_err(|e| format!("{}: {e}", path.display()))?;
-                count += 1;
-            }
-        }
-        eprintln!("wrote {count} scenario files to {}", dir.display());
-        return Ok(());
+        let files = setup.humans.iter().flat_map(|&n| {
+            (0..episodes as u64).map(move |i| {
+                let s = crowdnav::episode(n, seed + i);
+                (format!("crowdnav_{n}_{}.json", seed + i), s)
+            })
+        });
+        return write_scenarios(&dir, files);
     }
     let (table, _) = crowdnav::run(&setup, run_opts(common.jobs)?)?;
-    if let Some(md) = results_md {
-        refresh_results_md(&md, &table)?;
-    }
-    emit(&common, (vec![table], Vec::new()))
+    publish(&common, table, results_md.as_deref())
 }
 
 /// `apf dynabarn`: the worlds run through the vehicle's laser and told, or written out.
@@ -399,20 +388,13 @@ fn run_dynabarn(args: DynabarnArgs) -> Result<(), String> {
     let file = file.unwrap_or_else(dynabarn::default_file);
     let list = dynabarn::load(&file, worlds)?;
     if let Some(dir) = export {
-        std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-        for w in &list {
-            let path = dir.join(format!("dynabarn_{}.json", w.index));
-            std::fs::write(&path, w.scenario.to_json())
-                .map_err(|e| format!("{}: {e}", path.display()))?;
-        }
-        eprintln!("wrote {} scenario files to {}", list.len(), dir.display());
-        return Ok(());
+        let files = list
+            .iter()
+            .map(|w| (format!("dynabarn_{}.json", w.index), w.scenario.clone()));
+        return write_scenarios(&dir, files);
     }
     let (table, _) = dynabarn::run(&list, &run, run_opts(common.jobs)?)?;
-    if let Some(md) = results_md {
-        refresh_results_md(&md, &table)?;
-    }
-    emit(&common, (vec![table], Vec::new()))
+    publish(&common, table, results_md.as_deref())
 }
 
 /// `--flag`'s count `v`, which must be between 1 and 100000.
@@ -453,4 +435,32 @@ fn run_vehicle(args: VehicleArgs) -> Result<(), String> {
         &common,
         report::vehicle_output(fields, seed, &speeds, &ranges, run_opts(common.jobs)?)?,
     )
+}
+
+/// Refresh the table's block of `results_md` when given, then print the table.
+fn publish(
+    common: &ExperimentArgs,
+    table: crate::experiments::Table,
+    results_md: Option<&Path>,
+) -> Result<(), String> {
+    if let Some(md) = results_md {
+        refresh_results_md(md, &table)?;
+    }
+    emit(common, (vec![table], Vec::new()))
+}
+
+/// `--export`: write each (file name, scenario) into `dir` (created if missing).
+fn write_scenarios(
+    dir: &Path,
+    files: impl Iterator<Item = (String, Scenario)>,
+) -> Result<(), String> {
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let mut count = 0;
+    for (name, s) in files {
+        let path = dir.join(name);
+        std::fs::write(&path, s.to_json()).map_err(|e| format!("{}: {e}", path.display()))?;
+        count += 1;
+    }
+    eprintln!("wrote {count} scenario files to {}", dir.display());
+    Ok(())
 }

@@ -46,24 +46,35 @@ impl Context {
                 guidance,
             )
         };
-        let mut result = plan(&kept);
-        let retry = self.retry_margin(&result, toggles, &self.obstacles, &kept);
+        Ok(self.with_retry(toggles, &self.obstacles, &mut kept, clock, plan))
+    }
+
+    /// Run `plan` with `params`, and once more with the narrowed margin of
+    /// [`Self::retry_margin`] among `among` when it calls for it (`params` keeps the margin
+    /// used); `time_ms` from `clock` when a search or a retry counts, the margin kept with
+    /// `inflate`.
+    fn with_retry(
+        &self,
+        toggles: Improvements,
+        among: &ObstacleSet,
+        params: &mut Params,
+        clock: web_time::Instant,
+        plan: impl Fn(&Params) -> PlanResult,
+    ) -> PlanResult {
+        let mut result = plan(params);
+        let retry = self.retry_margin(&result, toggles, among, params);
         if let Some(m) = retry {
-            kept.safety_margin = m;
-            result = plan(&kept);
+            params.safety_margin = m;
+            result = plan(params);
         }
         if toggles.waypoints || retry.is_some() {
             result.metrics.time_ms = clock.elapsed().as_secs_f64() * 1e3;
         }
         if toggles.inflate {
-            result.metrics.margin_kept = Some(robust::effective_margin(
-                self.start,
-                self.goal,
-                &self.obstacles,
-                &kept,
-            ));
+            let m = robust::effective_margin(self.start, self.goal, among, params);
+            result.metrics.margin_kept = Some(m);
         }
-        Ok(result)
+        result
     }
 
     /// Ours: the narrowed margin to run a failed `inflate` run again with, when the discs
@@ -150,20 +161,7 @@ impl Context {
         let plan = |params: &Params| {
             dynamic::plan_time_aware(&self.drive(), &known, params, toggles, guidance.as_deref())
         };
-        let mut result = plan(&narrowed);
-        let retry = self.retry_margin(&result, toggles, &still, &narrowed);
-        if let Some(m) = retry {
-            narrowed.safety_margin = m;
-            result = plan(&narrowed);
-        }
-        if toggles.waypoints || retry.is_some() {
-            result.metrics.time_ms = clock.elapsed().as_secs_f64() * 1e3;
-        }
-        if toggles.inflate {
-            let m = robust::effective_margin(self.start, self.goal, &still, &narrowed);
-            result.metrics.margin_kept = Some(m);
-        }
-        Ok(result)
+        Ok(self.with_retry(toggles, &still, &mut narrowed, clock, plan))
     }
 
     /// The result of a run whose goal no path reaches, `time_ms` measured from `clock` (the
