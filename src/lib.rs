@@ -25,6 +25,7 @@
 //!
 //! The core is pure Rust over `f64`; the WebAssembly boundary lives in `wasm` (wasm32 only),
 //! the command line in `cli` and the paper's experiments in `experiments` (native only).
+#![warn(missing_docs)]
 
 pub mod display;
 pub mod error;

@@ -190,9 +190,13 @@ impl PlanResult {
 /// What a planning loop produced, before its metrics (shared by the paper's loop and ours).
 #[derive(Debug, Clone)]
 pub struct Run {
+    /// How the loop ended.
     pub outcome: Outcome,
+    /// The points visited, start first.
     pub path: Vec<DVec2>,
+    /// The step size of each move.
     pub steps: Vec<f64>,
+    /// What happened on the way (traps, sub-goals, escapes).
     pub events: Vec<Event>,
 }
 
