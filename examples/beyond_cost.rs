@@ -1,6 +1,6 @@
 //! What the planners beyond the paper cost: the exact shortest path against the obstacle
 //! count, and plan time per step of `robust` / `guided` against the paper's improved APF.
-//! `cargo run --release --example beyond_cost` (figures quoted in the README).
+//! `cargo run --release --example beyond_cost` (figures quoted in docs/planners.md).
 
 use apf::planners::{Context, Planner};
 use apf::random_field::{clutter_scenario, ClutterSpec};

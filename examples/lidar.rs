@@ -5,7 +5,7 @@
 //! for comparison. Then among moving discs (discs tracked from the scans,
 //! `apf::perception::tracking`): the crowd and looping sweeps (seeds 0-99; the tracker was tuned
 //! on seeds 1000-1099), with `robust` told every disc within the same 4 m exactly as the
-//! reference. `cargo run --release --example lidar` (README figures, about eight minutes;
+//! reference. `cargo run --release --example lidar` (figures in docs/vehicle.md, about eight minutes;
 //! `-- moving` for the moving part alone, about two).
 
 #[cfg(not(target_family = "wasm"))]

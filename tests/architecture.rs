@@ -1,4 +1,4 @@
-//! The layers of `src/` (README, "Architecture"): no import loops, and no module that imports
+//! The layers of `src/` (docs/architecture.md): no import loops, and no module that imports
 //! one above it. Reads the sources: an edge `a -> b` is any `crate::b...` path (or, inside a
 //! parent, a path through a child module; inside a child, `super::`) outside comments and
 //! test modules.

@@ -133,7 +133,7 @@ fn every_shapes_distance_gradient_and_nearest_point_match_brute_force() {
             );
             // Outside the grown shape (and anywhere for an ungrown one) the nearest point is on
             // the surface and as far from q as the distance; inside a grown non-convex shape
-            // the depth is a bound (README, "Shapes"), so only the sign is asserted there.
+            // the depth is a bound (docs/scenario-format.md, "Shapes"), so only the sign is asserted there.
             assert_eq!(
                 got < 0.0,
                 edges_of(&o)

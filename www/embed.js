@@ -1,5 +1,5 @@
 // Ours (issue 32, part 1): put the APF playground into any page. Load this one script from
-// where the playground is served, then place the element (README "Embed it"):
+// where the playground is served, then place the element (docs/playground.md, "Embed it"):
 //
 //   <script src="https://where.the.playground.is/embed.js"></script>
 //   <apf-playground scenario="s3_u_trap.json" planner="improved" controls="play,presets"></apf-playground>

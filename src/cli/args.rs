@@ -94,7 +94,7 @@ pub(super) enum Command {
         #[arg(long = "param", value_name = "NAME=VALUE")]
         params: Vec<String>,
         /// Ours: a vehicle preset applied before the --param overrides: `jackal` (the BARN
-        /// challenge's robot and laser; README, "The Jackal").
+        /// challenge's robot and laser; docs/vehicle.md, "The Jackal").
         #[arg(long)]
         vehicle: Option<String>,
         /// RRT seed.

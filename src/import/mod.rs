@@ -58,7 +58,7 @@ pub struct Imported {
     pub summary: Summary,
 }
 
-/// The parameters of the BARN convention (ours, documented in the README): the Jackal's disc
+/// The parameters of the BARN convention (ours, documented in docs/real-worlds.md): the Jackal's disc
 /// (0.27 m), the challenge's 1 m success radius, steps of at most 0.1 m (0.02 m next to a
 /// cylinder), an influence radius of 0.6 m (the sub-goal distance 1.5 rho0 = 0.9 m, the trap
 /// threshold 0.1 m), a 0.03 m safety margin and a 3 m sensor for `robust`, the bounded

@@ -25,7 +25,7 @@
 //!    (a poor fit from afar cannot hide a better one from close by), and indices never change,
 //!    so the planner's memory, boundary following and grid stay valid.
 //!
-//! Assumptions (stated in the README): the world is made of discs that stand still (a scan
+//! Assumptions (stated in docs/vehicle.md): the world is made of discs that stand still (a scan
 //! gives no velocity, so our time-aware planners refuse a LiDAR among moving discs), and a
 //! disc seen only from one side is as large as its visible arc suggests.
 

@@ -34,7 +34,7 @@
 //!    [`COAST`] seconds is dropped ([`GLIMPSE`] if it was never trusted), and so is one whose
 //!    predicted place a beam has just passed through.
 //!
-//! Assumptions (stated in the README): every object is a disc; a disc hidden behind another is
+//! Assumptions (stated in docs/vehicle.md): every object is a disc; a disc hidden behind another is
 //! predicted at constant velocity for up to two seconds and is not seen coming out before the
 //! next scan; a still disc that later moves leaves its place in the map (the map only grows).
 //! Which scenes run the tracker: those with moving discs (a static scene runs the map of

@@ -307,7 +307,7 @@ test('the Robustness panel gives the numbers of apf robustness for the same seed
 });
 
 // Ours (issue 32, part 5): the sweep on a pool of workers gives one worker's rows exactly; the
-// times of both are figures for the README (`APF_POOL_SCENES=300` for the issue's 300 scenes).
+// times of both are figures for docs/playground.md (`APF_POOL_SCENES=300` for the issue's 300 scenes).
 test('the Robustness sweep on a pool of workers gives one worker\'s rows, to the digit', async () => {
   const scenes = Number(process.env.APF_POOL_SCENES ?? 24);
   const sweep = async (workers) => {
@@ -530,7 +530,7 @@ async function wasmVsNative(nativeFile) {
 // Figures, not a timed assertion. `make test` runs it once; `make bench-frames` runs it five
 // times (APF_FRAME_RUNS=5), the protocol of issue 19, and writes the medians over the runs,
 // with every plan in the page's wasm against native when APF_NATIVE names bench_native's JSON.
-test('frame budget: S5 drag and obstacle clouds (figures for the README)', async () => {
+test('frame budget: S5 drag and obstacle clouds (figures for docs/frame-budget.md)', async () => {
   const n = Math.max(1, Number(process.env.APF_FRAME_RUNS ?? 1));
   const runs = [];
   for (let k = 0; k < n; k++) runs.push(await frameBudgetRun());

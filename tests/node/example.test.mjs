@@ -1,4 +1,4 @@
-// The README's Node example runs against the nodejs wasm build and says what it should.
+// The Node example of docs/javascript.md runs against the nodejs wasm build and says what it should.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';

@@ -1,4 +1,4 @@
-// The README's JavaScript section names every export of the wasm module and every method of
+// docs/javascript.md names every export of the wasm module and every method of
 // its classes (the list a user reads comes from the module itself, never from memory), and
 // the registries it points to are the ones the module serves.
 import { test } from 'node:test';
@@ -12,11 +12,9 @@ const require = createRequire(import.meta.url);
 const apf = require(`${root}/pkg-node/apf.js`);
 
 function jsSection() {
-  const readme = readFileSync(`${root}/README.md`, 'utf8');
-  const start = readme.indexOf('## Using the planner from JavaScript');
-  assert.ok(start >= 0, 'the README has a JavaScript section');
-  const end = readme.indexOf('\n## ', start + 10);
-  return readme.slice(start, end < 0 ? undefined : end);
+  const page = readFileSync(`${root}/docs/javascript.md`, 'utf8');
+  assert.ok(page.startsWith('# Using the planner from JavaScript'), 'docs/javascript.md is the JavaScript page');
+  return page;
 }
 
 // Methods a class defines itself (not the bindings' plumbing).
@@ -24,7 +22,7 @@ const ownMethods = (cls) => Object.getOwnPropertyNames(cls.prototype)
   .filter((m) => m !== 'constructor' && !m.startsWith('__') && m !== 'free' && !m.startsWith('['))
   .concat(Object.getOwnPropertyNames(cls).filter((m) => typeof cls[m] === 'function' && !m.startsWith('__')));
 
-test('every export of the wasm module and every method of its classes is in the README', () => {
+test('every export of the wasm module and every method of its classes is in docs/javascript.md', () => {
   const section = jsSection();
   const named = (name) => new RegExp(`\`(new )?(World\\.)?${name}\\b`).test(section);
   const missing = [];
@@ -35,10 +33,10 @@ test('every export of the wasm module and every method of its classes is in the 
       for (const m of ownMethods(value)) if (!named(m)) missing.push(`${name}.${m}`);
     }
   }
-  assert.deepEqual(missing, [], `the README's JavaScript section must name these exports: ${missing.join(', ')}`);
+  assert.deepEqual(missing, [], `docs/javascript.md must name these exports: ${missing.join(', ')}`);
 });
 
-test('the count of exports the README states is the module\'s', () => {
+test('the count of exports docs/javascript.md states is the module\'s', () => {
   const section = jsSection();
   const fns = Object.entries(apf).filter(([n, v]) => typeof v === 'function' && !/^[A-Z]/.test(n)
     && !n.startsWith('__') && n !== 'initSync' && n !== 'start');
@@ -48,9 +46,9 @@ test('the count of exports the README states is the module\'s', () => {
   assert.equal(m[1], words[fns.length], `the module exports ${fns.length} functions: ${fns.map(([n]) => n).join(', ')}`);
 });
 
-test('the planners and toggles the README lists are the registries the module serves', () => {
+test('the planners and toggles docs/javascript.md lists are the registries the module serves', () => {
   const section = jsSection();
-  for (const p of apf.planners()) assert.ok(section.includes(`\`${p.name}\``), `planner ${p.name} in the README's planWith row`);
+  for (const p of apf.planners()) assert.ok(section.includes(`\`${p.name}\``), `planner ${p.name} in docs/javascript.md's planWith row`);
   const names = apf.toggleInfo().map((t) => t.name);
   assert.deepEqual(names.slice(0, 3), ['field', 'subgoal', 'adaptive'], 'the paper\'s three toggles first');
 });

@@ -1,5 +1,5 @@
 // Ours (issue 32, part 1): the playground inside another page. Owns the embed mode and the
-// postMessage API (both public contracts, README "Embed it").
+// postMessage API (both public contracts, docs/playground.md "Embed it").
 //
 // - `?embed` shows the map, the outcome line and the controls named in `&controls=` (any of
 //   CONTROLS, comma-separated), nothing else, sized to its frame; `&scenario=FILE`,

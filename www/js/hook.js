@@ -1,4 +1,4 @@
-// The automation hook `window.playground` (a public contract, README "Automation hook"):
+// The automation hook `window.playground` (a public contract, docs/automation-hook.md):
 // installed once the first scene is planned and painted. Calls that change the scene return a
 // Promise that resolves when its new plan is on screen. Owns nothing; `app` supplies the
 // actions and the waiting.

@@ -2,7 +2,7 @@
 // by www/lessons/index.json), so a teacher adds a lesson without touching the code. A step
 // may set the scene up, asks for one action (`do`), says what to look for and checks the
 // outcome the page computed (`expect`); Next unlocks when both hold. `#lesson=NAME` opens a
-// lesson directly. The format is documented in the README ("Lessons").
+// lesson directly. The format is documented in docs/lessons.md.
 //
 // step = { setup?: {scenario?, planner?, improvements?, params?}, text, task?, look?, success?,
 //          do?: {kind: 'toggle', toggle, on} | {kind: 'preset', preset}

@@ -32,7 +32,7 @@
 //! `disc_grid.rs` (the grid that finds the discs near a segment).
 //!
 //! Cost (native, clutter at 0.03 discs per m2): about 0.2 ms for 40 discs, 7 ms for 400 and
-//! 50-60 ms for 1000, against 2 ms, 0.45 s and seconds for the whole graph (README;
+//! 50-60 ms for 1000, against 2 ms, 0.45 s and seconds for the whole graph (docs/planners.md;
 //! `cargo run --release --example beyond_cost`).
 
 mod corners;
