@@ -86,7 +86,7 @@ test-node: wasm-node
 test-browser: tools-browser build
 	node --test --test-concurrency=1 tests/browser/
 
-# Assemble the npm package apf-playground in target/npm/apf-playground (ours, issue 32).
+# Assemble the npm package apf-playground in target/npm/apf-playground (ours).
 package: wasm-node wasm-web
 	node scripts/npm-package.mjs
 
@@ -129,7 +129,7 @@ bench-wasm: wasm-node
 bench-faithful:
 	scripts/bench-faithful.sh
 
-# The page's frame budget (issue 19): five runs of the browser benchmark, medians written to
+# The page's frame budget: five runs of the browser benchmark, medians written to
 # artifacts/browser/frame-budget.json (about 3 minutes; run on a quiet machine).
 bench-frames: tools-browser build
 	cargo run --release --example bench_native > target/bench_native.json

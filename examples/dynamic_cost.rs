@@ -1,4 +1,4 @@
-//! What a step of the time-aware `robust` costs among moving discs (ours, issue 16): scenes of
+//! What a step of the time-aware `robust` costs among moving discs (ours): scenes of
 //! 10 to 300 discs, every one moving at 0.5 m/s in a seeded direction, the vehicle at 1 m/s;
 //! the median over 5 seeds of plan time per step (waits count as steps), and the space-time
 //! yardstick's time per scene. `cargo run --release --example dynamic_cost` (figures in docs/vehicle.md).

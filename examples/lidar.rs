@@ -1,4 +1,4 @@
-//! Ours (issue 16): `robust` and `guided` on a LiDAR (discs perceived from hit points,
+//! Ours: `robust` and `guided` on a LiDAR (discs perceived from hit points,
 //! `apf::perception::discs`). Strict success on the paper's random fields (section 4.7,
 //! seeds 0-99) and on BARN's 50 test worlds, for a 360-beam LiDAR reaching 4 m at 0, 0.5
 //! and 1 cm of range noise (and a 180-beam one at 2 cm); traditional APF on the same LiDAR

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The paper's planners against the version before the vehicle work (issue 19, part 5):
+# The paper's planners against the version before the vehicle work:
 # criterion's `plan` group (traditional and improved on S1-S6) is measured at BASE (default
 # a55fd0e, the last commit before the vehicle) and saved as the baseline `before`, then at the
 # working tree and compared with it; criterion prints each benchmark's change.

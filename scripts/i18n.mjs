@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-// Ours (issue 32, part 3): the page's source strings, the English every locale file of
+// Ours: the page's source strings, the English every locale file of
 // www/locales/ translates, gathered from where they are written: the text and the attributes
 // people read in www/index.html (as www/js/i18n.js translateDom walks them), every literal
 // tl('...') and en('...') of www/js/, the lessons' words, the bundled scenarios' names and

@@ -1,4 +1,4 @@
-// Assemble the npm package `apf-playground` (ours, issue 32, part 4) in target/npm/apf-playground
+// Assemble the npm package `apf-playground` (ours) in target/npm/apf-playground
 // from the two wasm-pack builds (`make wasm-node`: pkg-node/, Node; `make wasm-web`: www/pkg/,
 // browsers and bundlers), the README for npm (npm/README.md), the CHANGELOG and the declared
 // types (npm/types/api.d.ts). The generated declarations type every JavaScript value as `any`;

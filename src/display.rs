@@ -1,4 +1,4 @@
-//! What the screen needs of a path (ours, issue 19): a path of a million steps drawn on a
+//! What the screen needs of a path (ours): a path of a million steps drawn on a
 //! canvas of a thousand pixels needs a few thousand of its points, not all of them.
 //!
 //! [`decimate`] keeps the points a drawing cannot do without: the ends, every point the

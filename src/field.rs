@@ -98,7 +98,7 @@ pub fn repulsive_force_traditional(q: DVec2, obs: &Obstacle, k_rep: f64, rho0: f
     }
 }
 
-/// Ours (issue 34): whether `obs` is provably farther than `rho0` from `q`: a shape whose
+/// Ours: whether `obs` is provably farther than `rho0` from `q`: a shape whose
 /// bounding box is (with a margin of a few ulps over the distance's rounding). Its repulsive
 /// terms are then zero exactly as computed, so they are returned without the distance. Never
 /// for a disc, whose distance costs no more than the test.

@@ -1,6 +1,6 @@
 //! Obstacles and the geometric queries the planners need.
 //!
-//! - [`Obstacle`]: a disc `{center, radius}` (radius 0 is a point obstacle), or ours (issue 34)
+//! - [`Obstacle`]: a disc `{center, radius}` (radius 0 is a point obstacle), or ours
 //!   a box, wall or polygon ([`crate::shape`]) anchored at `center` and grown by `radius`
 //!   (0 in the file; the vehicle's footprint and safety margins add to it).
 //! - [`distance_point_circle`]: surface distance rho(q, obs), for a disc |q - c| - r (negative
@@ -196,7 +196,7 @@ pub fn distance_point_circle(q: DVec2, obs: &Obstacle) -> f64 {
     }
 }
 
-/// Ours (issue 34): whether `obs` is a shape provably farther than `d` from `q` (its bounding
+/// Ours: whether `obs` is a shape provably farther than `d` from `q` (its bounding
 /// box, grown by its radius, is; with a margin of a few ulps over the distance's rounding), so
 /// a caller comparing the distance with `d` can skip computing it. Never true for a disc, whose
 /// distance costs no more than the test.
@@ -208,7 +208,7 @@ pub fn shape_beyond(q: DVec2, obs: &Obstacle, d: f64) -> bool {
         .is_some_and(|s| s.box_distance(q - obs.center) - obs.radius > d + (d.abs() + 1.0) * 1e-9)
 }
 
-/// Ours (issue 34): for a shape, [`distance_point_circle`] and [`gradient_point_circle`] from one
+/// Ours: for a shape, [`distance_point_circle`] and [`gradient_point_circle`] from one
 /// nearest-point search (the same numbers); `None` for a disc, whose two stay separate.
 #[must_use]
 #[inline]

@@ -143,7 +143,7 @@ pub fn segments_clear(path: &[DVec2], obstacles: &ObstacleSet) -> bool {
     })
 }
 
-/// The last few segments (or points) looked at, to skip an exact repeat (ours, issue 34: a
+/// The last few segments (or points) looked at, to skip an exact repeat (ours: a
 /// stalled run's metrics cost more than its plan among polygons). Exact: only a value equal
 /// to the bit is skipped, and every metric it serves (all clear, the minimum clearance) is
 /// the same over a list with or without repeats.
@@ -181,7 +181,7 @@ pub fn path_length(path: &[DVec2]) -> f64 {
 }
 
 /// The path length, the smoothness and the largest curvature in one pass, each segment's
-/// length computed once (issue 19: the faithful plan's cost): the same sums in the same order
+/// length computed once (the faithful plan's cost): the same sums in the same order
 /// as [`path_length`], [`smoothness`] and [`max_curvature`], so the same bits.
 fn lengths_and_turns(path: &[DVec2]) -> (f64, f64, f64) {
     if path.len() < 2 {

@@ -1,6 +1,6 @@
 //! Ours: Optimal Reciprocal Collision Avoidance (ORCA; van den Berg, Guy, Lin and Manocha,
 //! "Reciprocal n-body collision avoidance", ISRR 2009) for discs, the rule CrowdNav's and
-//! CrowdNav++'s simulated humans follow among themselves (issue 31, part 5). It moves the humans
+//! CrowdNav++'s simulated humans follow among themselves. It moves the humans
 //! of [`crate::experiments::crowdnav`]; the robot is not one of its agents (the humans do not
 //! yield to it).
 //!

@@ -60,7 +60,7 @@ fn fast_ln_1p(x: f64) -> f64 {
 /// `ln(1 + x)` for `x >= 0` to about 1e-7 (absolute), several times faster than
 /// `f64::ln_1p` (which has no instruction on wasm32 either): the exponent from the bits and
 /// the mantissa's logarithm by linear interpolation in a 2048-entry table (no division, no
-/// series; issue 19: colouring was most of a drag frame's heat map). Plenty for choosing one
+/// series: colouring was most of a drag frame's heat map). Plenty for choosing one
 /// of [`LUT`] colours; infinities stay infinite.
 #[inline]
 fn fast_ln_1p_with(table: &[[f64; 3]; 1 << LN_BITS], x: f64) -> f64 {

@@ -232,7 +232,7 @@ impl ObstacleSet {
     #[must_use]
     pub fn nearest_distance_capped(&self, q: DVec2) -> f64 {
         // A shape whose bounding box is farther than the nearest so far cannot be nearer
-        // (ours, issue 34): the same minimum without its distance.
+        // (ours): the same minimum without its distance.
         self.candidates(q).fold(f64::INFINITY, |best, o| {
             if shape_beyond(q, o, best) {
                 best

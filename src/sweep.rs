@@ -54,7 +54,7 @@ impl From<Metrics> for RunNumbers {
 const FLAT_RUN: usize = 7;
 
 impl Trial {
-    /// Ours (issue 32): the trial (`None`: the scene could not be built) as numbers, so the
+    /// Ours: the trial (`None`: the scene could not be built) as numbers, so the
     /// page's pool of workers can hand its trials to the page exactly (a `Float64Array` keeps
     /// every bit): `[present, reachable, margin, then FLAT_RUN per planner]`.
     pub fn to_flat(t: Option<&Trial>, out: &mut Vec<f64>) {
@@ -167,7 +167,7 @@ pub struct Cellwise {
     pub ratios: Vec<f64>,
     /// Smallest clearance of a strictly successful path (m).
     pub min_clearance: Option<f64>,
-    /// Ours (issue 20): the scenes (index within its density, from 0) whose goal is
+    /// Ours: the scenes (index within its density, from 0) whose goal is
     /// reachable but where this planner did not succeed strictly, in order; not in the
     /// command line's output.
     #[serde(skip)]
@@ -267,7 +267,7 @@ impl Cellwise {
 }
 
 /// Scene `i` of a sweep from `seed`: a random field (`density = None`) or a cluttered scene
-/// at `density` (ours; issue 20: a row of the page's sweep opens the scene behind it).
+/// at `density` (ours: a row of the page's sweep opens the scene behind it).
 #[must_use]
 pub fn sweep_scene(density: Option<f64>, seed: u64, i: usize) -> Scenario {
     let mut s = match density {
@@ -375,7 +375,7 @@ impl Sweep {
         }
     }
 
-    /// Ours (issue 32): trial `k` of the sweep (density-major), whatever has run before.
+    /// Ours: trial `k` of the sweep (density-major), whatever has run before.
     #[must_use]
     pub fn trial_at(&self, k: usize) -> Option<Trial> {
         match &self.kind {
@@ -384,7 +384,7 @@ impl Sweep {
         }
     }
 
-    /// Ours (issue 32): append a trial run elsewhere (the next one in order, as [`Sweep::step`]
+    /// Ours: append a trial run elsewhere (the next one in order, as [`Sweep::step`]
     /// would have run it), so a pool of workers gives the rows of one.
     pub fn push(&mut self, t: Option<Trial>) {
         if self.trials.len() < self.total() {

@@ -9,7 +9,7 @@ pub use crate::world::{footprint_at, inflate, lidar_scan, obstacles_at, position
 
 use crate::params::Params;
 
-/// The vehicle presets by name (ours, issue 31), for `--vehicle` and the page.
+/// The vehicle presets by name (ours), for `--vehicle` and the page.
 pub const PRESETS: [&str; 1] = ["jackal"];
 
 /// Apply vehicle preset `name` to `params` (the task's own parameters — goal tolerance,

@@ -4,7 +4,7 @@
 //! - [`position_at`] / [`obstacles_at`]: a disc's position at time `t` (static, or a straight
 //!   line reflected at the bounds, in closed form); [`velocity_at`] its velocity then.
 //! - [`inflate`] / [`footprint_at`]: the discs as the vehicle's footprint meets them: each disc
-//!   where the scene puts it, then grown by `robot_radius` (issue 21: never the other way round).
+//!   where the scene puts it, then grown by `robot_radius` (never the other way round).
 //! - [`planning_obstacles`]: the discs every planner works on at time 0, indexed.
 //! - [`in_range`] / [`lidar_scan`]: what a sensor at `q` returns: the discs within
 //!   `sensor_range`, or the hit points of a seeded, noisy LiDAR.
@@ -346,7 +346,7 @@ impl Beam {
     }
 }
 
-/// What one turn of the vehicle's laser reports (ours, issue 31): where the laser was and each
+/// What one turn of the vehicle's laser reports (ours): where the laser was and each
 /// beam's range. Beams whose return fell below `lidar_min_range` are left out (no information).
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Scan {
@@ -396,7 +396,7 @@ pub fn beam_angle(b: usize, n: usize, heading: f64, params: &Params) -> f64 {
     }
 }
 
-/// One scan of the physical laser (ours, issue 31): from the vehicle at `q` facing `heading`
+/// One scan of the physical laser (ours): from the vehicle at `q` facing `heading`
 /// (radians), the laser sits `lidar_offset` ahead of the centre; `lidar_beams` beams over
 /// `lidar_fov` ([`beam_angle`]) reach `sensor_range`, see the obstacles' true surfaces
 /// (`obstacles` as the scene gives them, not grown by the footprint), and carry Gaussian noise

@@ -425,7 +425,7 @@ fn field_prints_the_sampled_potential_as_json_or_csv_and_refuses_bad_options() {
     }
 }
 
-/// Issue 21: the judge measures the vehicle against the discs where the scene puts them. The
+/// The judge measures the vehicle against the discs where the scene puts them. The
 /// CLI's `times`, with the discs' closed-form motion written out here, give the clearance.
 #[test]
 fn moving_clearance_comes_from_the_real_discs_whatever_the_vehicle() {
@@ -472,7 +472,7 @@ fn moving_clearance_comes_from_the_real_discs_whatever_the_vehicle() {
     }
 }
 
-/// Ours (issue 16): `apf import` turns an SDF world into a scenario `apf check` accepts, with
+/// Ours: `apf import` turns an SDF world into a scenario `apf check` accepts, with
 /// warnings on stderr; bad input exits 2 with a message.
 #[test]
 fn import_prints_a_valid_scenario_and_refuses_bad_worlds() {
@@ -522,7 +522,7 @@ fn import_prints_a_valid_scenario_and_refuses_bad_worlds() {
     }
 }
 
-/// Ours (issue 16): the BARN worlds (public data in `../shared/benchmarks`, not in the project)
+/// Ours: the BARN worlds (public data in `../shared/benchmarks`, not in the project)
 /// all load and `apf barn` reports every planner.
 #[test]
 fn the_barn_worlds_are_complete_and_apf_barn_reports_them() {
@@ -591,7 +591,7 @@ fn the_barn_worlds_are_complete_and_apf_barn_reports_them() {
     }
 }
 
-/// Ours (issue 31): `apf barn --vehicle jackal` runs the planners through the Jackal's laser
+/// Ours: `apf barn --vehicle jackal` runs the planners through the Jackal's laser
 /// (both forms of the score, the vehicle's own time) and refuses what does not go with it.
 #[test]
 fn apf_barn_through_the_jackals_laser() {
@@ -676,7 +676,7 @@ fn apf_barn_through_the_jackals_laser() {
     }
 }
 
-/// Ours (issue 31): `apf dynabarn` reports told and laser rows, and refuses bad input.
+/// Ours: `apf dynabarn` reports told and laser rows, and refuses bad input.
 #[test]
 fn apf_dynabarn_reports_told_and_laser_rows_and_refuses_bad_input() {
     for (args, says) in [
@@ -743,7 +743,7 @@ fn apf_dynabarn_reports_told_and_laser_rows_and_refuses_bad_input() {
     }
 }
 
-/// Ours (issue 16): `apf crowd` reports every planner per crowd size, and refuses bad sizes.
+/// Ours: `apf crowd` reports every planner per crowd size, and refuses bad sizes.
 #[test]
 fn apf_crowd_reports_the_circle_crossing_and_refuses_bad_sizes() {
     let out = apf(&["crowd", "--cases", "8", "--humans", "5", "--format", "csv"]);
@@ -774,7 +774,7 @@ fn apf_crowd_reports_the_circle_crossing_and_refuses_bad_sizes() {
     assert!(String::from_utf8_lossy(&bad.stderr).contains("--humans must be"));
 }
 
-/// Ours (issue 16): `apf looping` reports the yardstick and robust, and refuses bad counts.
+/// Ours: `apf looping` reports the yardstick and robust, and refuses bad counts.
 #[test]
 fn apf_looping_reports_every_planner_and_refuses_bad_counts() {
     let out = apf(&["looping", "--cases", "4", "--discs", "5", "--format", "csv"]);
@@ -801,7 +801,7 @@ fn apf_looping_reports_every_planner_and_refuses_bad_counts() {
     assert!(String::from_utf8_lossy(&bad.stderr).contains("--discs must be"));
 }
 
-/// Ours (issue 34, part 5): `apf import` says what it made of a file, refuses one whose models
+/// Ours: `apf import` says what it made of a file, refuses one whose models
 /// yield nothing (exit 2, with why), draws the world before a start and a goal are chosen, and
 /// checks its new options.
 #[test]
@@ -962,7 +962,7 @@ fn apf_import_reads_a_moving_ai_map_and_apf_movingai_compares_with_its_optimum()
     assert!(String::from_utf8_lossy(&out.stdout).contains("LONGER THAN OPTIMAL"));
 }
 
-/// Ours (issue 31, part 5): `apf crowdnav` reports every planner told and through the laser
+/// Ours: `apf crowdnav` reports every planner told and through the laser
 /// per crowd size, writes its episodes as scenario files, and refuses bad input.
 #[test]
 fn apf_crowdnav_reports_told_and_laser_rows_exports_and_refuses_bad_input() {

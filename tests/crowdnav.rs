@@ -1,4 +1,4 @@
-//! Crowds that avoid each other (issue 31, part 5; `apf::experiments::crowdnav`): an episode
+//! Crowds that avoid each other (`apf::experiments::crowdnav`): an episode
 //! is CrowdNav++'s circle crossing (the robot's trip, the humans' places, speeds and goal
 //! changes), its humans never touch each other, it is reproducible from its seed, and the
 //! table counts every run once (`apf crowdnav`: tests/cli.rs).

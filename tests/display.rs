@@ -1,4 +1,4 @@
-//! Ours (issue 19): the decimated path the page draws (`apf::display::decimate`).
+//! Ours: the decimated path the page draws (`apf::display::decimate`).
 
 #[cfg(target_family = "wasm")]
 use wasm_bindgen_test::wasm_bindgen_test as test;

@@ -1,4 +1,4 @@
-//! DynaBARN through the laser (issue 31, part 4): a loop that teleports back to its start (as
+//! DynaBARN through the laser: a loop that teleports back to its start (as
 //! Gazebo's animations do) is judged as a jump, not a sweep across the arena; the challenge's
 //! DynaBARN score as its `run.py` computes it and as intended; the 60 worlds load; the planner's
 //! clock keeps the vehicle's when turns take time (`apf dynabarn`: tests/cli.rs).

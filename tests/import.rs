@@ -1,4 +1,4 @@
-//! Ours (issue 16): Gazebo/SDF worlds as scenarios (`apf import`), and the shipped BARN worlds.
+//! Ours: Gazebo/SDF worlds as scenarios (`apf import`), and the shipped BARN worlds.
 
 #[cfg(target_family = "wasm")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
@@ -170,7 +170,7 @@ fn the_barn_convention_sets_the_task() {
     assert!(s.params.step_max <= 0.1);
 }
 
-// ---- Ours (issue 34, part 5): an importer that keeps what is in the file ----------------------
+// ---- Ours: an importer that keeps what is in the file ----------------------
 
 fn covered(discs: &[apf::geometry::Obstacle], p: DVec2) -> bool {
     discs.iter().any(|d| distance_point_circle(p, d) <= 1e-9)

@@ -1,4 +1,4 @@
-//! Ours (issue 19): what an edit lets the page keep. The exact shortest path (the yardstick)
+//! Ours: what an edit lets the page keep. The exact shortest path (the yardstick)
 //! and the guidance path are kept across an edit only when they provably stay the shortest
 //! paths (`Context::inherit_shortest`); kept or searched again, they equal a fresh search.
 

@@ -1,4 +1,4 @@
-//! The Jackal preset and BARN as the challenge runs it (issue 31): the score's two forms on
+//! The Jackal preset and BARN as the challenge runs it: the score's two forms on
 //! worked examples, time at the vehicle's own speed and turn rate, the preset's values and
 //! errors, and `robust` / `guided` through the laser across a BARN gap.
 

@@ -1,4 +1,4 @@
-//! Grid maps as worlds (issue 34, part 4): cells merged into exact polygons, the Moving AI and
+//! Grid maps as worlds: cells merged into exact polygons, the Moving AI and
 //! ROS readers and their errors, and the benchmarks' optimal lengths (when
 //! `../shared/benchmarks` is present; else the tests say SKIPPED).
 #![cfg(not(target_family = "wasm"))]

@@ -1,4 +1,4 @@
-//! Ours (issue 16): the memory of sensed discs behind `robust` and `guided` — its grid search,
+//! Ours: the memory of sensed discs behind `robust` and `guided` — its grid search,
 //! and the loops it ends (every BARN world, the clutter seeds that used to circle).
 #![cfg(not(target_family = "wasm"))]
 

@@ -1,4 +1,4 @@
-//! The physical laser and the occupancy grid (issue 31): the scan against a brute-force ray
+//! The physical laser and the occupancy grid: the scan against a brute-force ray
 //! cast, the grid's update against a brute-force reference, the discs it gives the planners,
 //! and a BARN gap that noise must not close.
 

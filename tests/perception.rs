@@ -1,4 +1,4 @@
-//! Ours (issue 16): `robust` and `guided` with a LiDAR — discs perceived from hit points
+//! Ours: `robust` and `guided` with a LiDAR — discs perceived from hit points
 //! (`apf::perception::discs`), and the planners driving on them.
 
 #[cfg(target_family = "wasm")]

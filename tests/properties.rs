@@ -144,7 +144,7 @@ proptest! {
 }
 
 /// Discs of 0.3 m wandering a 12 x 12 m map in straight lines (bouncing off its sides) while
-/// the vehicle's disc (0.2-0.8 m) crosses it diagonally (issue 21).
+/// the vehicle's disc (0.2-0.8 m) crosses it diagonally.
 fn wanderers() -> impl Strategy<Value = Scenario> {
     (
         prop::collection::vec(

@@ -1,4 +1,4 @@
-//! Shapes as obstacles (issue 34): every shape's distance, nearest point and intersections
+//! Shapes as obstacles: every shape's distance, nearest point and intersections
 //! against brute force written here independently; the exact shortest path among polygons
 //! against a plain visibility graph; the scenario format's round trip and its errors.
 
@@ -690,7 +690,7 @@ fn the_worlds_of_walls_meet_their_expectations_and_robust_and_the_yardstick_solv
         let s = Scenario::from_json(&std::fs::read_to_string(&path).unwrap())
             .unwrap_or_else(|e| panic!("{name} must load: {e}"));
         // The worlds of walls have shapes; a world of discs (the BARN gap of the lesson on
-        // seeing, issue 31) meets the same checks. A world whose discs move (the walkers of
+        // seeing) meets the same checks. A world whose discs move (the walkers of
         // that lesson) is judged over time, where a path planned over the discs at t = 0 (the
         // shortest path) means nothing: robust must still reach it strictly.
         walls += usize::from(s.obstacles.iter().any(|o| !o.is_disc()));

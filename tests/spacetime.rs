@@ -1,4 +1,4 @@
-//! Ours (issue 16): the space-time yardstick — the earliest arrival through a moving scene —
+//! Ours: the space-time yardstick — the earliest arrival through a moving scene —
 //! and the `arrival_time` / `time_ratio` every moving result carries.
 #![cfg(not(target_family = "wasm"))]
 

@@ -93,7 +93,7 @@ fn plans_through_the_index_are_identical_to_linear_plans() {
 }
 
 /// The collision judge without square roots decides as the surface distance does, also for
-/// points on and a hair off a circle (ours, issue 19: the faithful planner's per-step cost).
+/// points on and a hair off a circle (ours: the faithful planner's per-step cost).
 #[test]
 fn touches_decides_as_the_nearest_distance_does() {
     use rand::{Rng, SeedableRng};

@@ -140,7 +140,7 @@ fn a_quantile_ranks_values_given_in_any_order() {
     assert_eq!(apf::sweep::quantile(&[], 0.5), None, "no values, no median");
 }
 
-/// Ours (issue 32): trials run apart (out of order, as a pool of workers returns them), passed
+/// Ours: trials run apart (out of order, as a pool of workers returns them), passed
 /// as numbers and put back in order give the rows of one sweep run trial by trial.
 #[test]
 fn trials_run_apart_and_put_back_in_order_give_the_same_rows() {

@@ -1,4 +1,4 @@
-//! Ours (issue 16): tracking discs from LiDAR scans among moving obstacles
+//! Ours: tracking discs from LiDAR scans among moving obstacles
 //! (`apf::perception::tracking`), and `robust` / `guided` driving on the tracks.
 
 #[cfg(target_family = "wasm")]
@@ -209,7 +209,7 @@ fn robust_and_guided_drive_on_tracks_among_moving_discs() {
     }
 }
 
-/// Ours (issue 31): the page's picture of the tracks (`tracking::replay`) follows the moving
+/// Ours: the page's picture of the tracks (`tracking::replay`) follows the moving
 /// discs of a run: at the run's middle every disc within 3 m of the robot and in plain view
 /// has a track within 0.3 m of where it really is.
 #[cfg(not(target_family = "wasm"))]
@@ -255,7 +255,7 @@ fn the_replayed_tracks_follow_the_moving_discs() {
     }
 }
 
-/// Issue 31: a long wall the vehicle drives along (1 mm of noise, a 30 m laser, as DynaBARN's
+/// A long wall the vehicle drives along (1 mm of noise, a 30 m laser, as DynaBARN's
 /// walls through the Jackal's) is still structure from the first scan: no track slides along
 /// it, and its hits are mapped as still discs on its surface.
 #[test]

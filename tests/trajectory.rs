@@ -1,4 +1,4 @@
-//! Ours (issue 16): obstacles on keyframed trajectories — the file format, the motion they
+//! Ours: obstacles on keyframed trajectories — the file format, the motion they
 //! describe, their validation, and the time-aware planners among them.
 
 #[cfg(target_family = "wasm")]

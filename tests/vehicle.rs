@@ -1,4 +1,4 @@
-//! Ours (issue 11): footprint, turning limit, sensing range, LiDAR and moving obstacles.
+//! Ours: footprint, turning limit, sensing range, LiDAR and moving obstacles.
 //! All defaults off: the paper's results are untouched (the golden suite checks the paths).
 
 mod common;
@@ -191,7 +191,7 @@ fn with_moving_obstacles_a_reached_run_never_touched_one() {
         }
     }
     assert!(reached >= 6, "most moving scenes are reached ({reached})");
-    // Ours (issue 16): robust and guided are time-aware; in every one of these scenes they
+    // Ours: robust and guided are time-aware; in every one of these scenes they
     // reach the goal strictly, never touch a disc at any instant, and a wait is time passing
     // without distance.
     for s in &scenes {
@@ -473,7 +473,7 @@ fn the_file_format_round_trips_velocities_and_the_heading() {
     );
 }
 
-/// Issue 21's reproduction: one disc of radius 0.3 m at (10, 5) moving at (1, 0) m/s in
+/// A disc that bounces off the wall behind it: one disc of radius 0.3 m at (10, 5) moving at (1, 0) m/s in
 /// [0, 0, 12, 10], the vehicle driving up the left of the map.
 const BOUNCER: &str = r#"{"bounds": [0, 0, 12, 10], "start": [1, 1], "goal": [1, 9],
     "obstacles": [{"center": [10, 5], "radius": 0.3, "velocity": [1, 0]}]}"#;

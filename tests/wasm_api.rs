@@ -529,7 +529,7 @@ fn toggles_of_ours_switch_by_name_and_by_preset() {
     assert_eq!(info[3]["ours"], true);
 }
 
-/// Issue 21: where a moving disc is at time t is the scene's business, not the vehicle's:
+/// Where a moving disc is at time t is the scene's business, not the vehicle's:
 /// `obstaclesAt` gives the same positions (and the scene's radii) whatever `robot_radius` is.
 #[test]
 fn obstacles_at_does_not_depend_on_the_vehicle() {
@@ -560,7 +560,7 @@ fn obstacles_at_does_not_depend_on_the_vehicle() {
     }
 }
 
-/// Issue 16: the heat map of a moving scene can be drawn at any moment (`setFieldTime`), with
+/// The heat map of a moving scene can be drawn at any moment (`setFieldTime`), with
 /// the discs where they are then; a keyframed disc is placed by its keyframes.
 #[test]
 fn the_field_follows_moving_discs_to_the_time_asked() {
@@ -632,7 +632,7 @@ fn plan_rrt_is_judged_over_time_among_moving_discs() {
     assert!(m["min_clearance"].as_f64().unwrap() < 0.0, "{m}");
 }
 
-/// Ours (issue 34): the drawing tools' edits, `addShape` and `setShape`, validated as the file.
+/// Ours: the drawing tools' edits, `addShape` and `setShape`, validated as the file.
 #[test]
 fn shapes_are_added_and_reshaped_as_the_file_reads_them() {
     let mut w = world("s1_open");

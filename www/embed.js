@@ -1,4 +1,4 @@
-// Ours (issue 32, part 1): put the APF playground into any page. Load this one script from
+// Ours: put the APF playground into any page. Load this one script from
 // where the playground is served, then place the element (docs/playground.md, "Embed it"):
 //
 //   <script src="https://where.the.playground.is/embed.js"></script>

@@ -1,4 +1,4 @@
-// The offline copy of the playground (ours, issue 32): a service worker that keeps every file
+// The offline copy of the playground (ours): a service worker that keeps every file
 // of one version (www/precache.json, written by `make stage`) in one cache and serves the
 // page from it, so after one visit every planner, lesson, scenario (BARN worlds where staged)
 // and the Robustness panel work with the network off.

@@ -1,7 +1,6 @@
 //! Ours: crowds that avoid each other, in the style of CrowdNav++'s circle crossing (Liu et al.,
 //! "Intention Aware Robot Crowd Navigation with Attention-Based Interaction Graph", ICRA 2023;
 //! repository Shuijing725/CrowdNav_Prediction_AttnGraph, its `crowd_nav/configs/config.py`).
-//! Issue 31, part 5.
 //!
 //! The episode, as that configuration sets it: `N` humans (discs of 0.3 m, up to 1 m/s) start
 //! on a circle of radius 6 sqrt 2 m (each with up to +-0.5 m of noise per axis) and head for

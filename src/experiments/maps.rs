@@ -1,4 +1,4 @@
-//! Ours (issue 34): the public maps and worlds in `../shared/benchmarks` (RESULTS.md, "Maps
+//! Ours: the public maps and worlds in `../shared/benchmarks` (RESULTS.md, "Maps
 //! and imported worlds"): every planner on Moving AI maps beside the files' optimal
 //! 8-connected lengths, the any-angle problems' published optimal lengths beside `shortest`'s,
 //! and what the Gazebo importer makes of other projects' worlds.

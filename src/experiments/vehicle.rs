@@ -1,4 +1,4 @@
-//! Ours: the vehicle experiments (issue 11). Seeded random fields of the paper's section 4.7
+//! Ours: the vehicle experiments. Seeded random fields of the paper's section 4.7
 //! (20 x 20 m, 8-15 discs), field `i` from seed `seed + i`:
 //!
 //! - **Obstacle speed**: every disc moves at the given speed in a direction drawn from the

@@ -13,7 +13,7 @@
 //! the height slice ([`DEFAULT_HEIGHT`]: what a ground robot meets): a shape entirely below it
 //! (a ground slab) or above it (a door lintel) is dropped and counted. What is left becomes its
 //! footprint on the ground: a standing `<cylinder>` or a `<sphere>` a disc of its radius; a
-//! standing `<box>` the same box (ours, issue 34: exact), a lying cylinder the box of its
+//! standing `<box>` the same box (ours: exact), a lying cylinder the box of its
 //! footprint, a tilted box and an STL or OBJ mesh (read from its file) the convex polygon of
 //! its projection. Planes (the
 //! ground) are skipped; `<include>`s are resolved wherever they are (also inside a `<model>`)

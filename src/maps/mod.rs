@@ -1,4 +1,4 @@
-//! Ours (issue 34, part 4): occupancy-grid maps as worlds of polygons.
+//! Ours: occupancy-grid maps as worlds of polygons.
 //!
 //! - [`Grid`]: blocked cells of a `width` x `height` grid; cell `(x, y)` is the square
 //!   `[x, x+1] x [y, y+1]` times `resolution`, shifted by `origin`.

@@ -1,4 +1,4 @@
-//! Ours (issue 31): the map the vehicle builds from what its laser sees — an occupancy grid
+//! Ours: the map the vehicle builds from what its laser sees — an occupancy grid
 //! in log-odds, the navigation stacks' standard (Moravec & Elfes 1985; Thrun, Burgard & Fox,
 //! *Probabilistic Robotics*, ch. 9).
 //!

@@ -17,7 +17,7 @@ pub(super) struct TrajectoryFile {
     pub(super) looped: bool,
 }
 
-/// An obstacle as written in the file: a disc (`center`, `radius`) or ours (issue 34) a `box`,
+/// An obstacle as written in the file: a disc (`center`, `radius`) or ours a `box`,
 /// a `polygon` (with optional `holes`) or a `wall`; moving when it has a velocity or a
 /// trajectory.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
@@ -189,7 +189,7 @@ impl ObstacleFile {
     }
 }
 
-/// Ours (issue 34): one obstacle entry in the file's format (a disc, `box`, `wall` or
+/// Ours: one obstacle entry in the file's format (a disc, `box`, `wall` or
 /// `polygon`, without `velocity` or `trajectory`) from JSON text, for an edit that adds or
 /// reshapes obstacle `index` (the page's drawing tools). The values are checked when the
 /// edited scene is validated as a whole.

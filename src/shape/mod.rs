@@ -1,4 +1,4 @@
-//! Ours (issue 34): obstacles that are not discs: boxes, walls and polygons (with holes).
+//! Ours: obstacles that are not discs: boxes, walls and polygons (with holes).
 //!
 //! The paper's equations need only rho(q), the distance from q to the nearest obstacle
 //! surface, and its gradient (Eqs. 3-8). Every shape here answers those, in coordinates

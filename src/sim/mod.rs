@@ -27,7 +27,7 @@ pub use result::{Event, FollowEndReason, Hand, Outcome, PlanResult, ReleaseReaso
 pub trait Surroundings {
     /// The obstacles the planner may use now, from `q` (what its sensor returns).
     fn sensed(&mut self, q: DVec2) -> &ObstacleSet;
-    /// [`Self::sensed`] and, when the vehicle carries the physical laser (ours, issue 31),
+    /// [`Self::sensed`] and, when the vehicle carries the physical laser (ours),
     /// the scan it took: the policy builds its own map from it ([`Policy::scanned`]).
     #[inline]
     fn sensed_scan(&mut self, q: DVec2) -> (&ObstacleSet, Option<&Scan>) {
@@ -113,7 +113,7 @@ pub trait Policy {
     #[inline]
     fn moved(&mut self, _dir: DVec2) {}
 
-    /// Ours (issue 31): the laser's scan at `q`, before [`Self::decide`] (only when the vehicle
+    /// Ours: the laser's scan at `q`, before [`Self::decide`] (only when the vehicle
     /// carries the physical laser).
     #[inline]
     fn scanned(&mut self, _q: DVec2, _scan: &Scan) {}

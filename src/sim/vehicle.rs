@@ -215,7 +215,7 @@ impl Surroundings for Vehicle<'_> {
         self.step += 1;
         self.times.push(self.time);
         if self.moving() {
-            // Issue 21: every disc moves as the scene says (its own radius decides where it
+            // Every disc moves as the scene says (its own radius decides where it
             // bounces); the footprint is added to the positions afterwards.
             let now = self
                 .motion

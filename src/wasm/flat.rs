@@ -1,4 +1,4 @@
-//! Ours (issue 19, part 7): a plan result as one `Float64Array` (`planFlat`, `planWithFlat`)
+//! Ours: a plan result as one `Float64Array` (`planFlat`, `planWithFlat`)
 //! and the layout that reads it (`flatLayout`). Building the result object key by key through
 //! the boundary (`planPacked`) costs a fixed 4-6 µs per plan, as much as a short plan itself;
 //! one array costs one copy. `www/js/flat.js` turns it back into exactly the object of

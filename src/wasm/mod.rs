@@ -52,7 +52,7 @@ pub fn validate_scenario(scenario: JsValue) -> Vec<String> {
     }
 }
 
-/// Ours (issue 19): the indices (ascending) of a flat path `[x0, y0, x1, y1, ...]` worth
+/// Ours: the indices (ascending) of a flat path `[x0, y0, x1, y1, ...]` worth
 /// drawing: the ends, every index in `keep` (the steps of events), and as few others as keep
 /// each dropped point within `tolerance` (m) of the drawn polyline ([`crate::display::decimate`]).
 #[wasm_bindgen(js_name = decimatePath)]
@@ -92,7 +92,7 @@ pub fn random_scenario(seed: f64) -> Result<JsValue, JsError> {
     ))
 }
 
-/// Ours (issue 34): a map opened in the page as scenario JSON: a Moving AI `.map` (`bytes`,
+/// Ours: a map opened in the page as scenario JSON: a Moving AI `.map` (`bytes`,
 /// no image), or a ROS `.yaml` with the image it names (`image_name`, `image`: PGM or PNG);
 /// unknown cells free when `unknown_free`. The start and goal are the first and the last free
 /// cell (to be dragged).

@@ -32,7 +32,7 @@ impl World {
     /// number `step` (the planner's step index), exactly as the planner saw them; empty when
     /// `lidar_beams` is 0.
     ///
-    /// With the physical laser (`lidar_grid > 0`, issue 31) the laser sees the true surfaces
+    /// With the physical laser (`lidar_grid > 0`) the laser sees the true surfaces
     /// from its mount over its field of view about `heading` (radians; default toward the
     /// goal from the start, as at the first scan).
     #[wasm_bindgen(js_name = lidarScan)]
@@ -82,7 +82,7 @@ impl World {
         Ok(Float64Array::from(flat.as_slice()))
     }
 
-    /// Ours (issue 31): what a vehicle with the physical laser (`lidar_grid > 0`) saw along
+    /// Ours: what a vehicle with the physical laser (`lidar_grid > 0`) saw along
     /// `path` (`[x0, y0, ...]`, a plan's path; `times` its times when the scene moves): the
     /// occupancy grid its scans build, replayed scan by scan as the planner took them
     /// (`perception::occupancy::replay`). Returns `{cell, occupied, free, unknown, discs}`:
@@ -129,7 +129,7 @@ impl World {
         to_js(&out)
     }
 
-    /// Ours (issue 31): what the robot's LiDAR tracker believes at path point `upto` of a run
+    /// Ours: what the robot's LiDAR tracker believes at path point `upto` of a run
     /// among moving obstacles (`path` `[x0, y0, ...]` and `times` of a plan; the fitted-disc
     /// LiDAR, `lidar_grid` 0), replayed scan by scan: `{tracks, still}`, `tracks`
     /// `[x, y, vx, vy, r, known, ...]` (each track's estimated disc, grown by the footprint as

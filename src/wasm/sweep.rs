@@ -55,7 +55,7 @@ impl SweepRun {
         self.inner.step(n);
     }
 
-    /// Ours (issue 32): trials `from..to` of the sweep (density-major), run here without
+    /// Ours: trials `from..to` of the sweep (density-major), run here without
     /// touching this sweep's own trials, as one `Float64Array` for `pushTrials` (a pool of
     /// workers each runs some; the page puts them back in order).
     #[wasm_bindgen(js_name = runTrials)]
@@ -73,7 +73,7 @@ impl SweepRun {
         Ok(js_sys::Float64Array::from(out.as_slice()))
     }
 
-    /// Ours (issue 32): append trials from `runTrials` (the next ones in order); returns how
+    /// Ours: append trials from `runTrials` (the next ones in order); returns how
     /// many trials the sweep now has. Throws for an array that is not whole trials.
     #[wasm_bindgen(js_name = pushTrials)]
     pub fn push_trials(&mut self, flat: &[f64]) -> Result<usize, JsError> {
@@ -152,7 +152,7 @@ impl SweepRun {
     }
 }
 
-/// Ours (issue 20): scene `index` (from 0) of a sweep from `seed` as scenario JSON: a random
+/// Ours: scene `index` (from 0) of a sweep from `seed` as scenario JSON: a random
 /// field, or with `density` a cluttered scene; the trial of the sweep ran every planner on it
 /// (RRT with seed `index`).
 #[wasm_bindgen(js_name = sweepScene)]

@@ -37,7 +37,7 @@ pub struct World {
     pub(super) field_time: f64,
 }
 
-/// One obstacle entry from a JS object or JSON text (ours, issue 34), with an unknown key
+/// One obstacle entry from a JS object or JSON text (ours), with an unknown key
 /// refused as the scenario file refuses it.
 fn obstacle_from_js(value: &JsValue, index: usize) -> Result<Obstacle, Error> {
     if let Some(text) = value.as_string() {
@@ -91,7 +91,7 @@ impl World {
         self.scenario = next;
         let s = &self.scenario;
         // The caches go, except the shortest path when the edit provably leaves it (a disc
-        // moved far from the start-goal corridor, a parameter of the field: issue 19); the
+        // moved far from the start-goal corridor, a parameter of the field:); the
         // obstacle index is rebuilt only when the obstacles or rho0 changed (a start or goal
         // drag reuses it).
         let shortest = self.ctx.take_shortest();
@@ -280,7 +280,7 @@ impl World {
         self.check_index(index).map_err(js_err)?;
         let o = &self.scenario.obstacles[index];
         if !o.is_disc() {
-            // Ours (issue 34): a shape's growth is not part of the file, so a resize would be
+            // Ours: a shape's growth is not part of the file, so a resize would be
             // lost on export; its size is edited in the file for now.
             return Err(js_err(Error::Invalid(format!(
                 "obstacle {} is a {}: the page resizes discs only (edit a shape's size in the \
@@ -300,7 +300,7 @@ impl World {
             .map_err(js_err)
     }
 
-    /// Ours (issue 34): add one obstacle given in the scenario format (`{box: {center, size,
+    /// Ours: add one obstacle given in the scenario format (`{box: {center, size,
     /// yaw}}`, `{wall: {from, to, thickness}}`, `{polygon: [[x, y], ...], holes}` or a disc
     /// `{center, radius}`; an object or its JSON text, without motion); returns its index.
     /// Throws, with nothing changed, for an entry the scenario file would refuse.
@@ -310,7 +310,7 @@ impl World {
         self.push_obstacle(o).map_err(js_err)
     }
 
-    /// Ours (issue 34): replace obstacle `index` by another entry in the scenario format (a
+    /// Ours: replace obstacle `index` by another entry in the scenario format (a
     /// box turned or resized, a wall's ends moved, a polygon scaled, or any other kind). Its
     /// velocity stays; a keyframed trajectory moves by the change of the obstacle's anchor.
     /// Throws, with nothing changed, for an entry the scenario file would refuse.
@@ -429,11 +429,11 @@ impl World {
         packed(r)
     }
 
-    /// Ours (issue 19): `planPacked()` as one `Float64Array` in the layout of `flatLayout()`
+    /// Ours: `planPacked()` as one `Float64Array` in the layout of `flatLayout()`
     /// (`www/js/flat.js` reads it back into the object of `planPacked()`): one copy instead
     /// of a result object built key by key through the boundary.
     ///
-    /// Ours (issue 34): `yardstickMax` (optional) computes the yardstick for scenes of up to
+    /// Ours: `yardstickMax` (optional) computes the yardstick for scenes of up to
     /// that many obstacles (at most 1000, as `yardstick()`) instead of the live 400; the page
     /// asks for it once the pointer rests, so a 500-wall house gets its ratio.
     #[wasm_bindgen(js_name = planFlat)]
@@ -444,7 +444,7 @@ impl World {
         Ok(super::flat::flat_result(r))
     }
 
-    /// Ours (issue 19): `planWithPacked(name, seed)` in the layout of `planFlat()`.
+    /// Ours: `planWithPacked(name, seed)` in the layout of `planFlat()`.
     #[wasm_bindgen(js_name = planWithFlat)]
     pub fn plan_with_flat(&self, name: &str, seed: Option<f64>) -> Result<Float64Array, JsError> {
         Ok(super::flat::flat_result(
@@ -571,7 +571,7 @@ impl World {
         Ok(out.into())
     }
 
-    /// Ours (issue 31): the scene's parameters with vehicle preset `name` applied (`jackal`),
+    /// Ours: the scene's parameters with vehicle preset `name` applied (`jackal`),
     /// for `setParams`; throws naming the presets for an unknown name.
     #[wasm_bindgen(js_name = vehicleParams)]
     pub fn vehicle_params(&self, name: &str) -> Result<JsValue, JsError> {

@@ -1,4 +1,4 @@
-// A page no learner can misread (issue 18, more parts): messages where the user acts, touch
+// A page no learner can misread: messages where the user acts, touch
 // targets, typed coordinates, a description for screen readers, shapes as well as colours,
 // reduced motion.
 import { test, before, after } from 'node:test';
@@ -337,7 +337,7 @@ test('a refused edit is told next to the control that caused it, as well as unde
   await page.context().close();
 });
 
-// Ours (issue 32, part 6): the whole page by keyboard.
+// Ours: the whole page by keyboard.
 test('Tab reaches every visible control with a visible focus ring, and a scene is edited and played without a mouse', async () => {
   const { page, errors } = await session.openPage();
   await settle(page);

@@ -1,4 +1,4 @@
-// Ours (issue 32, part 6): an axe-core audit (the npm `axe-core` package, injected into the
+// Ours: an axe-core audit (the npm `axe-core` package, injected into the
 // page) of the screens a class meets: the first screen, a lesson step, the split view, the
 // Robustness panel with its table, a selected shape with its Size and Turn boxes, and the phone
 // layout. No serious or critical violation may appear.

@@ -1,4 +1,4 @@
-// Ours (issue 16): a world of the BARN benchmark loads in the page and plans as the CLI does.
+// Ours: a world of the BARN benchmark loads in the page and plans as the CLI does.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { startSession, settledState, artifacts, apf, barnDir, noBarn } from './harness.mjs';
@@ -20,7 +20,7 @@ test('a BARN world loads from the scenario menu and plans as the CLI does', { sk
   assert.equal(s.result.path.length, cli.path.length, 'the same path as the CLI');
   const text = await page.locator('#outcome').textContent();
   assert.match(text, /success/, text);
-  // The yardstick is live at BARN's size (issue 19: the lazy search): the same exact length as
+  // The yardstick is live at BARN's size (the lazy search): the same exact length as
   // the CLI's, and the plan's ratio against it.
   assert.ok(s.scene.obstacles.length > 50, `BARN world 42 has ${s.scene.obstacles.length} cylinders`);
   const yard = await page.evaluate(() => window.playground.yardstick());

@@ -1,4 +1,4 @@
-// The page as a class uses it (issue 30, items 3, 6, 7, 8 and 9, "show why" and the wording),
+// The page as a class uses it ("show why" and the wording),
 // by real input in headless Chromium at 1280 x 800 and on a 390 x 844 touch screen.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';

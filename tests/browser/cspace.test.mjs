@@ -1,4 +1,4 @@
-// Ours (issue 20, part 6): the configuration-space layer shows each obstacle grown by the
+// Ours: the configuration-space layer shows each obstacle grown by the
 // vehicle's radius and the safety margin our `inflate` keeps: what the planners avoid.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';

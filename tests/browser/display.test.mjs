@@ -1,4 +1,4 @@
-// Ours (issue 19, part): a long path is drawn through decimated display indices computed in
+// Ours: a long path is drawn through decimated display indices computed in
 // the worker: points of the full path, within half a pixel of it, exact at every event.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';

@@ -1,4 +1,4 @@
-// Ours (issue 34, part 6): the Wall, Box and Polygon tools, and a selected shape's handles:
+// Ours: the Wall, Box and Polygon tools, and a selected shape's handles:
 // drawn by mouse, touch and keyboard, turned, resized, deleted, undone, shared and exported.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';

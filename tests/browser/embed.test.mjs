@@ -1,4 +1,4 @@
-// Ours (issue 32, part 1): the playground embedded in a page of another origin. The host page
+// Ours: the playground embedded in a page of another origin. The host page
 // (http://host.example, served by the test) loads www/embed.js from the playground's server
 // and drives <apf-playground> through the frame's postMessage API; a frame hears only the
 // origins of its allow list; the embed shows the map, the outcome line and its chosen

@@ -1,4 +1,4 @@
-// Ours (issue 32, part 3): the page in Simplified Chinese and Spanish. Every string a visitor
+// Ours: the page in Simplified Chinese and Spanish. Every string a visitor
 // sees (text, tooltips, labels for assistive technology, the key, lessons, the Robustness
 // panel, messages) is in the page's language, with no English left but names, units and
 // numbers; the language comes from ?lang=, the switcher (kept over a reload, the scene too)

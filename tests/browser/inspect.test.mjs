@@ -1,4 +1,4 @@
-// Ours (issue 20, part 4): inspect any moment: a click on the path moves the robot there and
+// Ours: inspect any moment: a click on the path moves the robot there and
 // the readout tells the forces, the step and the decision (trap, sub-goal, release) at it.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';

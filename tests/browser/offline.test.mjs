@@ -1,4 +1,4 @@
-// Ours (issue 32, part 2): the offline copy. After one visit the page, its planners, a lesson,
+// Ours: the offline copy. After one visit the page, its planners, a lesson,
 // the scenarios and the Robustness panel work with the network off; a newer version waits
 // until the page says it is ready, then replaces the old one whole.
 import { test, before, after } from 'node:test';

@@ -1,4 +1,4 @@
-// Ours (issue 20, part 7): a teacher takes a run to a slide: the playback recorded as WebM,
+// Ours: a teacher takes a run to a slide: the playback recorded as WebM,
 // and a share link that reopens the run at the same moment.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -31,7 +31,7 @@ test('Record video records the playback from its start as a WebM video', async (
   assert.deepEqual(errors, [], 'no page errors');
 });
 
-test('the video is captioned with the planner\'s decision at each moment (ours, issue 30)', async () => {
+test('the video is captioned with the planner\'s decision at each moment (ours)', async () => {
   const { page, errors } = await session.openPage();
   await page.locator('#lesson-offer-no').click();
   await selectScenario(page, 's3_u_trap.json');

@@ -1,4 +1,4 @@
-// Ours (issue 31, part 6): told or seen. The Jackal's laser from the page's "Told or seen"
+// Ours: told or seen. The Jackal's laser from the page's "Told or seen"
 // control, the occupancy grid the robot built as a layer, the laser's field of view at the
 // robot, and a refused laser parameter that keeps the last good one.
 import { test, before, after } from 'node:test';
@@ -111,7 +111,7 @@ test('among moving obstacles the LiDAR\'s tracks are drawn with their velocities
   await page.close();
 });
 
-// Ours (issue 31, part 6): lesson 9's last step. Through the LiDAR the second of two walkers
+// Ours: lesson 9's last step. Through the LiDAR the second of two walkers
 // in a column is hidden behind the first: when the robot first tracks anything, every track
 // sits on the first walker; the second is tracked only later.
 test('a walker hidden behind another is not tracked until the robot sees past the first', async () => {

@@ -1,4 +1,4 @@
-// Ours (issue 34): boxes, walls and polygons on the page: drawn where they are, picked and
+// Ours: boxes, walls and polygons on the page: drawn where they are, picked and
 // dragged like discs, planned around by every planner with the same yardstick as the CLI.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';

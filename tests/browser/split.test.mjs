@@ -1,4 +1,4 @@
-// Ours (issue 20, part 1): the split view: one map per planner of the same scene, one
+// Ours: the split view: one map per planner of the same scene, one
 // playback for all, edits applied to all, and a line of differences under them.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';

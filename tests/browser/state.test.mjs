@@ -1,4 +1,4 @@
-// The page's state is always true (issue 18, first parts): a refused plan says so and why,
+// The page's state is always true: a refused plan says so and why,
 // instead of "Planning…", and a tap on an obstacle selects that obstacle, not a neighbour.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';

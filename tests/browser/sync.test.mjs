@@ -1,4 +1,4 @@
-// Ours (issue 19, parts 2 and 4): the two workers hold the scene and receive the page's edits,
+// Ours: the two workers hold the scene and receive the page's edits,
 // not the scene; the plan they give after any run of edits is the plan of the whole scene
 // uploaded afresh, to the bit.
 import { test, before, after } from 'node:test';
@@ -17,7 +17,7 @@ async function freshPlan(page) {
     const w = new World(JSON.stringify(st.scene));
     w.setToggles(st.improvements);
     // Above the live yardstick's 400 obstacles the page's resting plan carries the yardstick
-    // up to 1000 (issue 34): the fresh plan asks for the same.
+    // up to 1000: the fresh plan asks for the same.
     const { makeReader } = await import('./js/flat.js');
     const { flatLayout } = await import('./pkg/apf.js');
     const n = st.scene.obstacles.length;

@@ -1,4 +1,4 @@
-// The teaching page (issue 10): lessons followed by their own instructions, the key (legend)
+// The teaching page: lessons followed by their own instructions, the key (legend)
 // on the page and in the exported PNG, forces and charts in playback, undo/redo, nothing lost
 // through share links, layouts at 1280 x 800 and on a phone, human messages. Real input events.
 import { test, before, after } from 'node:test';
@@ -49,7 +49,7 @@ test('every lesson runs to its end by following its own instructions', async () 
       await settle(page);
       assert.equal(await page.locator('#lesson-progress').textContent(), `Step ${i + 1} of ${lesson.steps.length}`);
       if (step.predict) {
-        // Predict, then reveal (issue 20): the run is hidden until the learner predicts.
+        // Predict, then reveal: the run is hidden until the learner predicts.
         assert.equal(await page.locator('#outcome').getAttribute('data-outcome'), 'hidden', `${lesson.name} step ${i + 1}: the outcome waits for the prediction`);
         assert.equal(await page.evaluate(() => document.body.dataset.pathShown), 'false', `${lesson.name} step ${i + 1}: no path before the prediction`);
         assert.equal((await lessonNow(page)).done, false, `${lesson.name} step ${i + 1}: not done before the prediction`);
@@ -93,7 +93,7 @@ test('the first visit offers the first lesson; Back and a bad lesson link behave
   const first = await lessonNow(page);
   assert.equal(first.name, 'gnron');
   assert.equal(await page.locator('#lesson-back').isDisabled(), true);
-  // Step 1 asks for a prediction first (issue 20): Next waits for it.
+  // Step 1 asks for a prediction first: Next waits for it.
   assert.equal(await page.locator('#lesson-next').isDisabled(), true, 'Next waits for the prediction');
   await page.locator('#lesson-options .predict-option').nth(0).click(); // a wrong guess
   await page.waitForFunction(() => document.getElementById('lesson-predict').dataset.predicted === 'true');

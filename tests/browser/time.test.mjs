@@ -1,4 +1,4 @@
-// Ours (issue 20, part 5): time for moving worlds: the Moment slider shows the discs, the field
+// Ours: time for moving worlds: the Moment slider shows the discs, the field
 // and the vehicle at any moment; RRT's tree can be played growing.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';

@@ -1,4 +1,4 @@
-// The vehicle on the page (issue 11): moving obstacles replayed in playback and draggable while
+// The vehicle on the page: moving obstacles replayed in playback and draggable while
 // paused, the footprint, sensor range and LiDAR drawn and keyed, plans equal to the CLI's.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -51,7 +51,7 @@ test('a moving scene plans as the CLI does and replays its obstacles in playback
   await page.context().close();
 });
 
-// Issue 16: robust is time-aware; on S8 (a disc coming head-on) it plans as the CLI does and
+// Robust is time-aware; on S8 (a disc coming head-on) it plans as the CLI does and
 // its playback never brings the vehicle onto a disc drawn at that moment.
 test('a moving scene with robust plays back without a collision', async () => {
   const { page, errors } = await session.openPage();

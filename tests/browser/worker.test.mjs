@@ -258,7 +258,7 @@ test('the Robustness panel gives the numbers of apf robustness for the same seed
     const want = table('robustness_random').find((r) => r.planner === label);
     assert.equal(Number(row.cells.paper), want.reached, `random fields, ${planner}: reached ${row.cells.paper} vs CLI ${want.reached}`);
   }
-  // Down from the sweep to one run (ours, issue 20): a row's button opens its first failure
+  // Down from the sweep to one run (ours): a row's button opens its first failure
   // with its planner, the same scene the trial planned, and it fails there as it did.
   const trad = page.locator('#sweep-table tbody tr[data-planner="traditional"] button.see-it');
   const label = await trad.textContent();
@@ -306,7 +306,7 @@ test('the Robustness panel gives the numbers of apf robustness for the same seed
   await page.context().close();
 });
 
-// Ours (issue 32, part 5): the sweep on a pool of workers gives one worker's rows exactly; the
+// Ours: the sweep on a pool of workers gives one worker's rows exactly; the
 // times of both are figures for docs/playground.md (`APF_POOL_SCENES=300` for the issue's 300 scenes).
 test('the Robustness sweep on a pool of workers gives one worker\'s rows, to the digit', async () => {
   const scenes = Number(process.env.APF_POOL_SCENES ?? 24);
@@ -373,7 +373,7 @@ async function frameBudgetRun() {
     const tt = (await page.evaluate(() => window.playground.timings())).slice(s0).filter((x) => x.dragging);
     report.clouds[n] = { frames: tt.length, latency_ms: pick(tt, 'latency'), plan_ms: pick(tt, 'plan'), field_ms: pick(tt, 'field'), draw_ms: pick(tt, 'draw') };
   }
-  // Ours (issue 34): a 1000-shape cloud (turned boxes, walls and triangles) with one box
+  // Ours: a 1000-shape cloud (turned boxes, walls and triangles) with one box
   // dragged, and a 512 x 512 grid map (rooms of 32 cells with doorways and blocks in them,
   // opened from Import as a user does) with its start dragged.
   await page.evaluate(() => {
@@ -528,7 +528,7 @@ async function wasmVsNative(nativeFile) {
 }
 
 // Figures, not a timed assertion. `make test` runs it once; `make bench-frames` runs it five
-// times (APF_FRAME_RUNS=5), the protocol of issue 19, and writes the medians over the runs,
+// times (APF_FRAME_RUNS=5), the frame-budget protocol (docs/frame-budget.md), and writes the medians over the runs,
 // with every plan in the page's wasm against native when APF_NATIVE names bench_native's JSON.
 test('frame budget: S5 drag and obstacle clouds (figures for docs/frame-budget.md)', async () => {
   const n = Math.max(1, Number(process.env.APF_FRAME_RUNS ?? 1));

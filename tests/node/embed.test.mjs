@@ -1,4 +1,4 @@
-// Ours (issue 32, part 1): the embed's address and snippet, as pure functions (the browser
+// Ours: the embed's address and snippet, as pure functions (the browser
 // suite drives the real thing: tests/browser/embed.test.mjs).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';

@@ -1,4 +1,4 @@
-// Ours (issue 19, part 7): a flat plan result (`planFlat()`, `planWithFlat()`) read back by
+// Ours: a flat plan result (`planFlat()`, `planWithFlat()`) read back by
 // www/js/flat.js is exactly the object of `planPacked()` / `planWithPacked()`: the same keys
 // in the same order, the same numbers, the same path, steps and times, for every planner on
 // the paper's scenarios, the moving ones and BARN worlds (every event kind included).

@@ -1,4 +1,4 @@
-// Ours (issue 32, part 3): every locale file translates exactly the page's source strings
+// Ours: every locale file translates exactly the page's source strings
 // (none missing, none unused), keeps each string's {placeholders} and inline markup, and
 // leaves no English in its translations but names, units and numbers; the language is picked
 // from ?lang=, the saved choice and the browser's list; numbers in prose follow the locale.

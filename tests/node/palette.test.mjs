@@ -1,4 +1,4 @@
-// Ours (issue 32, part 6): the planners' colours stay apart for everyone. Each colour is seen
+// Ours: the planners' colours stay apart for everyone. Each colour is seen
 // as a viewer with protanopia, deuteranopia or tritanopia sees it (Machado, Oliveira and
 // Fernandes 2009, severity 1, in linear RGB), and every pair must stay at least 20 units apart
 // in CIELAB (CIE76): well beyond "just noticeable" (about 2.3) for thin dashed lines. Each

@@ -1,4 +1,4 @@
-// Ours (issue 19): the map strokes a path's distinct segments only (www/js/segments.js): the
+// Ours: the map strokes a path's distinct segments only (www/js/segments.js): the
 // first of each, in order, either direction, ends compared at 1/unit px.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';

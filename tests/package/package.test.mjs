@@ -1,4 +1,4 @@
-// Ours (issue 32, part 4): the npm package as a user gets it. The tarball is packed from
+// Ours: the npm package as a user gets it. The tarball is packed from
 // target/npm/apf-playground (scripts/npm-package.mjs), installed into an empty folder, and used
 // from a Node script (ESM and CommonJS), type-checked by TypeScript against its declarations
 // (a script that uses them right compiles; one that gets a shape wrong does not), compared key

@@ -76,7 +76,7 @@ function buildJob() {
   const playingTarget = idx > 0 ? targetAt(idx).target : null;
   const [tx, ty] = playingTarget ?? [undefined, undefined];
   // While a drag moves (and the robot is at the start) a long path comes decimated: the full
-  // one follows when the pointer rests (worker.js, issue 19).
+  // one follows when the pointer rests (worker.js).
   const wants = { field: null, arrows: null, compare: [], shortest: false, rrtSeed: null, force: null, full: !dragMoving() || idx > 0 };
   if (ui.layers.heat || ui.layers.contours) {
     const [nx, ny] = heatSize();
@@ -93,7 +93,7 @@ function buildJob() {
     const [nx, ny] = gridSize(ARROW_CELLS);
     wants.arrows = { nx, ny, kind, tx, ty };
   }
-  // Ours (issue 30): the split view's heat maps, the field each of its planners plans on.
+  // Ours: the split view's heat maps, the field each of its planners plans on.
   if (ui.split && ui.layers.heat) {
     const kinds = [...new Set(GHOSTS.map(([name]) => kindOf(registry.presets[name])))];
     const [nx, ny] = gridSize(dragMoving() ? 96 : SPLIT_HEAT);
@@ -103,7 +103,7 @@ function buildJob() {
   }
   if (ui.compareOn || ui.split) wants.compare = GHOSTS.map(([name]) => name);
   wants.compareFull = ui.split; // the split view plays every planner's path step by step
-  // Ours (issue 34): beyond the live size, the yardstick once the pointer rests.
+  // Ours: beyond the live size, the yardstick once the pointer rests.
   wants.restYardstick = !dragState() && restYardstick(model.scene) ? REST_YARDSTICK : 0;
   wants.shortest = (ui.layers.shortest || ui.compareOn) && (liveYardstick(model.scene) || wants.restYardstick > 0);
   if ((ui.layers.rrt || ui.compareOn) && !dragState()) wants.rrtSeed = Number($('rrt-seed').value);
@@ -253,7 +253,7 @@ function pictureDrawn(drawMs) {
   const split = results.fieldSplit || { paint: 0, bitmap: 0 };
   recordTiming({ plan: m.ms.plan, field: p.wantField ? results.timingsField ?? 0 : 0, draw: drawMs, latency, dragging: !!dragState(),
     load: m.ms.load, worker: m.ms.worker, paint: p.wantField ? split.paint : 0, bitmap: p.wantField ? split.bitmap : 0,
-    // Ours (issue 19): input to the plan's job posted, and to its result back on this thread.
+    // Ours: input to the plan's job posted, and to its result back on this thread.
     sent: p.sent === null || p.sent === undefined ? null : p.sent - p.inputAt, back: p.back ? p.back - p.inputAt : null });
   $('draw-time').textContent = tl('draw {ms} ms · input to picture {latency} ms', { ms: fmt(drawMs, 1), latency: fmt(latency, 1) });
 }
@@ -378,7 +378,7 @@ async function loadNamed(key, { keepVehicle = false } = {}) {
   document.body.dataset.scenario = key;
 }
 
-// Ours (issue 20): a Robustness row's scene in the map with its planner: the sweep's own
+// Ours: a Robustness row's scene in the map with its planner: the sweep's own
 // scene (seed + index, its density), so the run on screen is the trial behind the row.
 function openSweepScene({ seed, index, density, planner }) {
   try {
@@ -405,14 +405,14 @@ const appApi = {
   markCustom,
   changed, render, repaintField, updateSelection, undo, redo, loadScene, loadNamed, settled, settledNow,
   cancel: cancelPlanning, lessons: () => lessons,
-  // Ours (issue 32): what the frame API asks for (frame.js).
+  // Ours: what the frame API asks for (frame.js).
   setParams: (ps) => { model.world.setParams({ ...model.world.params(), ...ps }); changed(); },
   play: () => { resetRobot(); $('play').click(); },
   step: () => { $('step').click(); },
 };
 
 async function main() {
-  // Ours (issue 32): the page's language first, so everything built after it is built in it.
+  // Ours: the page's language first, so everything built after it is built in it.
   const language = await setupI18n({ embedded: !!embed });
   try {
     // Compile once; the main thread's model and every worker instantiate the same module.
@@ -436,7 +436,7 @@ async function main() {
   buildOurToggles();
   buildParams(appApi);
   await buildScenarioSelect();
-  // Ours (issue 32): embedded, the page shows its own scene (never the visitor's saved one)
+  // Ours: embedded, the page shows its own scene (never the visitor's saved one)
   // and opens what its address names.
   applyEmbedLayout();
   if (embed && embed.lesson && !location.hash.startsWith('#lesson=')) {
@@ -492,7 +492,7 @@ async function main() {
   persistSoon();
   if (linkProblem) showError(linkProblem);
   await settled();
-  // A share link made during playback reopens the run at that moment (ours, issue 20), and
+  // A share link made during playback reopens the run at that moment (ours), and
   // a zoomed map at its zoom.
   if (shared) applySharedZoom(shared.view);
   if (shared && Number.isInteger(shared.at) && shared.at > 0) seek(shared.at);
@@ -516,7 +516,7 @@ async function main() {
     setMark: (mark) => { model.mark = mark; render(); },
     setPrediction: (prediction) => { model.prediction = prediction; render(); },
     seek: (i) => seek(i),
-    // Predict, then reveal (ours, issue 20): the run hidden while the learner predicts, a
+    // Predict, then reveal (ours): the run hidden while the learner predicts, a
     // click on the map taken as the prediction, and the revealed run played from its start.
     hidePlan: (on) => {
       if (ui.hidePlan === on) return;
@@ -528,7 +528,7 @@ async function main() {
     wantPoint: (fn) => { ui.predictPoint = fn; },
     runSweep: (sw) => runSweepWith(sw),
     snapshot: () => exportCanvas().toDataURL('image/png'),
-    // Ours (issue 30): the run's decisions quoted, for the lesson box and the handout.
+    // Ours: the run's decisions quoted, for the lesson box and the handout.
     why: () => (resultOk() && !ui.hidePlan ? quoteDecisions(results.result) : ''),
     play: () => { resetRobot(); $('play').click(); },
     showError,
@@ -540,10 +540,10 @@ async function main() {
   });
   await settled();
   installHook(appApi);
-  setupFrameApi(appApi); // ours (issue 32): a host page's requests (postMessage)
+  setupFrameApi(appApi); // ours: a host page's requests (postMessage)
   if (language.problem) showError(language.problem);
   if (embed && embed.problems.length) showError(tl("This embedded playground's address: {problems}.", { problems: embed.problems.join('; ') }));
-  setupOffline(); // ours (issue 32): the offline copy, in the background
+  setupOffline(); // ours: the offline copy, in the background
   document.body.dataset.ready = 'true';
 }
 

@@ -108,7 +108,7 @@ export function syncParamInputs({ force = false } = {}) {
   $('vehicle').value = seen ? 'jackal' : 'told';
 }
 
-// The editing tools (ours, issue 34: wall, box, polygon); a tool change drops a half-drawn shape.
+// The editing tools (ours: wall, box, polygon); a tool change drops a half-drawn shape.
 const TOOLS = ['move', 'add', 'delete', ...DRAW_TOOLS];
 export function setTool(tool) {
   if (!TOOLS.includes(tool)) throw new Error(`unknown tool "${tool}"; the tools are ${TOOLS.join(', ')}`);
@@ -146,7 +146,7 @@ export function setupControls(app) {
     $(id).checked = ui.layers[key];
     $(id).addEventListener('change', () => { ui.layers[key] = $(id).checked; app.changed(); });
   }
-  // Ours (issue 20): RRT's tree grown edge by edge (the slider, or Grow to play it; the RRT
+  // Ours: RRT's tree grown edge by edge (the slider, or Grow to play it; the RRT
   // layer switches on with it).
   const showGrow = () => { $('rrt-grow-value').textContent = ui.rrtGrow >= 1 ? tl('all') : `${Math.round(ui.rrtGrow * 100)} %`; };
   const growTo = (f) => {
@@ -169,7 +169,7 @@ export function setupControls(app) {
     growing = requestAnimationFrame(step);
   });
   showGrow();
-  // Ours (issue 20): the split view (its maps need the comparison's plans).
+  // Ours: the split view (its maps need the comparison's plans).
   // The switch on the map and the box in the Compare panel are one setting.
   const setSplit = (on) => { ui.split = on; $('split-view').checked = on; app.changed({ keepPlayback: true, record: false }); };
   $('split-view').checked = !!ui.split;
@@ -244,7 +244,7 @@ export function setupControls(app) {
   loadFrom('barn-world', 'barn', (e) => tl('BARN world: {why}. Pick a number from 0 to 299.', { why: humanize(errorText(e)) }));
 
   for (const tool of TOOLS) $(`tool-${tool}`).addEventListener('click', () => setTool(tool));
-  // Ours (issue 34): a shape's size and turn, typed.
+  // Ours: a shape's size and turn, typed.
   const shapeEdit = (id, change) => $(id).addEventListener('change', () => {
     const sel = model.selected;
     if (!sel || sel.kind !== 'obstacle') return;
@@ -284,7 +284,7 @@ export function setupControls(app) {
       else app.updateSelection({ force: true });
     });
   }
-  // Ours (issue 31): told the map, or seeing it through the Jackal's own laser.
+  // Ours: told the map, or seeing it through the Jackal's own laser.
   $('vehicle').addEventListener('change', () => {
     const v = $('vehicle').value;
     const ok = v === 'told'
@@ -315,7 +315,7 @@ function setupFiles(app) {
     $('import').value = '';
     if (files.length) await openFiles(app, files);
   });
-  // Ours (issue 34): a scenario or a map dropped on the map opens as Import does.
+  // Ours: a scenario or a map dropped on the map opens as Import does.
   const wrap = $('scene').closest('.canvas-wrap') || $('scene');
   wrap.addEventListener('dragover', (ev) => {
     if (ev.dataTransfer && [...ev.dataTransfer.types].includes('Files')) { ev.preventDefault(); ev.dataTransfer.dropEffect = 'copy'; }
@@ -391,7 +391,7 @@ function setupFiles(app) {
       tl('Link copied to the clipboard: paste it into a message or a tab.'),
       tl('The browser did not let the page copy: the link is selected in the box above, copy it with Ctrl+C (Cmd+C).'));
   });
-  // Ours (issue 32): the HTML that puts what is on screen into another page.
+  // Ours: the HTML that puts what is on screen into another page.
   $('embed-copy').addEventListener('click', async () => {
     const lesson = app.lessons ? app.lessons()?.active() : null;
     const code = embedSnippet({

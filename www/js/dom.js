@@ -74,7 +74,7 @@ export function numberIn(input, empty = undefined) {
   return v;
 }
 
-// In the page's language (issue 32): "1.50" in English and Chinese, "1,50" in Spanish.
+// In the page's language: "1.50" in English and Chinese, "1,50" in Spanish.
 export const fmt = (v, d = 2) => num(v, d);
 // (A point not known yet, say during a result's hand-over, reads as dashes, never a crash.)
 export const pt = (p) => `(${fmt(p?.[0], 1)}${coordSeparator()}${fmt(p?.[1], 1)})`;

@@ -1,4 +1,4 @@
-// Ours (issue 34, part 6): the shape tools and the handles of a selected shape. Owns the shape
+// Ours: the shape tools and the handles of a selected shape. Owns the shape
 // being drawn (`draft`: a wall or a box being dragged out, a polygon's vertices so far). The
 // rest are pure functions from a scenario-format obstacle to another one (turned, scaled,
 // resized, a handle dragged), which input.js applies through the World's `addShape` and

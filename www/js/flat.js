@@ -1,4 +1,4 @@
-// Reading a flat plan result (ours, issue 19): wasm `planFlat()` / `planWithFlat()` return a
+// Reading a flat plan result (ours): wasm `planFlat()` / `planWithFlat()` return a
 // plan as one Float64Array in the layout of `flatLayout()` (documented in src/wasm/flat.rs);
 // `makeReader(flatLayout())` gives a function that turns one back into exactly the object of
 // `planPacked()` (the same keys in the same order, the same numbers; path, steps and times as

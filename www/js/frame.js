@@ -1,4 +1,4 @@
-// Ours (issue 32, part 1): the playground inside another page. Owns the embed mode and the
+// Ours: the playground inside another page. Owns the embed mode and the
 // postMessage API (both public contracts, docs/playground.md "Embed it").
 //
 // - `?embed` shows the map, the outcome line and the controls named in `&controls=` (any of
@@ -158,7 +158,7 @@ export function embedSnippet({ script, scene, preset = null, improvements = {}, 
     else parts.push(`toggles='${attr(Object.keys(improvements).filter((k) => improvements[k]).join(','))}'`);
   }
   parts.push("controls='play,presets'");
-  // The page's language (ours, issue 32): the embed speaks it too.
+  // The page's language (ours): the embed speaks it too.
   if (lang && lang !== 'en') parts.push(`lang='${attr(lang)}'`);
   return `<script src="${attr(script)}"></script>\n<apf-playground ${parts.join(' ')}></apf-playground>`;
 }

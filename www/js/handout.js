@@ -1,4 +1,4 @@
-// A lesson as a handout to print (ours, issue 20): each step entered in turn, its action done
+// A lesson as a handout to print (ours): each step entered in turn, its action done
 // and its run shown, the map (with its key) captured with the step's words as caption; a step
 // that asks for a prediction first shows its question over the scene without its run.
 import { tl } from './i18n.js';

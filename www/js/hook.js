@@ -28,7 +28,7 @@ function unpack(r) {
   for (let i = 0; i < pointCount(r.path); i++) path.push(pointAt(r.path, i));
   const out = { ...r, path, steps: Array.from(r.steps) };
   delete out.display;
-  // While a drag moves, a long path is its display decimation (ours, issue 19): `decimated`
+  // While a drag moves, a long path is its display decimation (ours): `decimated`
   // gives each point's index in the full path.
   if (r.decimated) out.decimated = Array.from(r.decimated);
   // As in the CLI's JSON: `times` only for a scene whose obstacles move.
@@ -48,15 +48,15 @@ export function installHook(app) {
       result: resultOk() ? unpack(results.result) : null,
       pending: !app.settledNow(),
     }),
-    // Ours (issue 19): the indices of the current path's points the map draws (a long path is
+    // Ours: the indices of the current path's points the map draws (a long path is
     // decimated to what the canvas shows, exact at every event), or null when it draws them all.
-    // Ours (issue 20): the last playback video recorded with Record, `{type, size,
+    // Ours: the last playback video recorded with Record, `{type, size,
     // seconds}`, or null.
     lastRecording: () => lastRecording(),
-    // Ours (issue 20): the split view's maps `{maps: [{planner, outcome, ratio, steps, traps,
+    // Ours: the split view's maps `{maps: [{planner, outcome, ratio, steps, traps,
     // index, version}], diff}` (index: the step each map shows), or null when it is off.
     split: () => (ui.split ? { maps: splitState.maps.map((m) => ({ ...m })), diff: splitState.diff, sync: ui.splitSync } : null),
-    // Ours (issue 20): RRT's tree as drawn, `{shown, total}` edges (growth order), or null.
+    // Ours: RRT's tree as drawn, `{shown, total}` edges (growth order), or null.
     rrtGrowth: () => {
       const lf = canvasState.lastFrame;
       if (!lf || !lf.rrt || !lf.layers.rrt) return null;
@@ -81,7 +81,7 @@ export function installHook(app) {
       return settled().then(() => true);
     },
     // Client (CSS pixel) coordinates of a world point, for tests that drag like a user.
-    // `planner` (ours, issue 30): on that planner's split map instead of the map.
+    // `planner` (ours): on that planner's split map instead of the map.
     worldToClient: ([x, y], planner = null) => {
       const c = planner ? document.querySelector(`#split-maps canvas[data-planner="${planner}"]`) : $('scene');
       if (!c) throw new Error(`no split map for planner "${planner}" (is the split view on?)`);
@@ -110,7 +110,7 @@ export function installHook(app) {
     // Resolves when no job is pending and the current scene's plan is drawn.
     settled,
     // The last repaints: {version, path, heat, rrt, segments, ghostSegments}, each the version
-    // of what was drawn; `segments` / `ghostSegments` (ours, issue 19): the segments stroked of
+    // of what was drawn; `segments` / `ghostSegments` (ours): the segments stroked of
     // the path / of the Compare ghosts and the yardstick, distinct ones only.
     renders: () => renderLog.slice(),
     // Stop a long plan now (as the Cancel button does).
@@ -118,7 +118,7 @@ export function installHook(app) {
     // Per result: {plan, field, draw, latency (input to repainted picture), dragging} in ms.
     timings: () => results.timings.slice(),
     // The worker pipeline: restarts (superseded or cancelled jobs) and dropped stale messages;
-    // ours (issue 19): `fieldRestarts` of the field worker, `deferred`: plans not started while
+    // ours: `fieldRestarts` of the field worker, `deferred`: plans not started while
     // a drag moved (the last plan was slow), `sync` = {edits, loads, id}: how many scene
     // messages to the workers were edits and how many the whole scene.
     pipeline: () => ({ restarts: stats().restarts, fieldRestarts: stats().fieldRestarts, deferred: stats().deferred, sync: syncStats(), dropped: results.dropped, version: model.version,
@@ -139,12 +139,12 @@ export function installHook(app) {
     tally: () => tally(),
     // Ours: the map's zoom {k, c: [x, y]} (k times the fitted scale, c the world point at the
     // centre) or null when the whole map is fitted; setZoom(z) sets it (null fits again).
-    // Ours (issue 34): the editing tool (`move`, `add`, `delete`, `wall`, `box`, `polygon`),
+    // Ours: the editing tool (`move`, `add`, `delete`, `wall`, `box`, `polygon`),
     // as its toolbar button sets it; `tool()` reads it. `handles()`: the selected shape's
     // handles as drawn, `[{kind, at}]` (kind `turn`, `size`, `from`, `to`), in scene units.
     setTool: (name) => { setTool(name); return settled(); },
     tool: () => ui.tool,
-    // Ours (issue 32): the offline copy: `{controlled, version, updateReady}` (served by the
+    // Ours: the offline copy: `{controlled, version, updateReady}` (served by the
     // service worker; the version of the files it keeps; whether a newer one waits).
     offline: () => offlineState(),
     handles: () => (canvasState.lastFrame && canvasState.lastFrame.handles ? canvasState.lastFrame.handles.map(({ kind, at }) => ({ kind, at: [...at] })) : []),
@@ -153,14 +153,14 @@ export function installHook(app) {
     // Ours (the vehicle): the obstacles as drawn now ({center, radius, velocity?}; a moving
     // scene shows them at the robot's moment) and that moment's time in seconds.
     drawnObstacles: () => (canvasState.lastFrame ? { t: canvasState.lastFrame.vehicle.t, obstacles: canvasState.lastFrame.scene.obstacles } : null),
-    // Ours (issue 31): the robot's occupancy grid as the "What the robot saw" layer draws it
+    // Ours: the robot's occupancy grid as the "What the robot saw" layer draws it
     // ({cell, occupied, free, unknown, discs}: cell counts and the confirmed discs), or null
     // when the layer draws nothing (no laser grid, the layer off, or no plan on screen).
     seen: () => {
       const g = canvasState.lastFrame ? canvasState.lastFrame.seen : null;
       return g ? { cell: g.cell, occupied: g.occupied.length / 2, free: g.free.length / 2, unknown: g.unknown.length / 2, discs: g.discs.length / 3 } : null;
     },
-    // Ours (issue 31): the LiDAR tracker's tracks as drawn at the robot's moment
+    // Ours: the LiDAR tracker's tracks as drawn at the robot's moment
     // ([{center, velocity, radius, known}]), or null when none are drawn.
     tracks: () => {
       const v = canvasState.lastFrame ? canvasState.lastFrame.vehicle : null;
@@ -169,7 +169,7 @@ export function installHook(app) {
       for (let i = 0; i + 5 < tr.length; i += 6) out.push({ center: [tr[i], tr[i + 1]], velocity: [tr[i + 2], tr[i + 3]], radius: tr[i + 4], known: tr[i + 5] > 0 });
       return out;
     },
-    // Ours (issue 32): the page's language ({locale: 'en' | 'zh-Hans' | 'es', missing: the
+    // Ours: the page's language ({locale: 'en' | 'zh-Hans' | 'es', missing: the
     // English source strings asked for on this page that its locale file does not translate}).
     language: () => ({ locale: locale(), missing: missingStrings() }),
     // The key's entries in words, as drawn under the map (and into Save PNG).

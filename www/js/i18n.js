@@ -1,4 +1,4 @@
-// Ours (issue 32, part 3): the page in English, Simplified Chinese or Spanish. English is the
+// Ours: the page in English, Simplified Chinese or Spanish. English is the
 // source: every visible string is written in English where it is used (the page, the scripts,
 // the lessons, the planners' own labels) and that English text is its key; one file per other
 // locale, `www/locales/<code>.json`, maps each source string to its translation

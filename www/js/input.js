@@ -24,7 +24,7 @@ export const dragState = () => drag;
 // The heat map is coarse while a drag is moving (refined REFINE_MS after the last move).
 export const dragMoving = () => !!drag && performance.now() - drag.movedAt < REFINE_MS;
 
-// The view of a map surface: the map's, or a split map's own (ours, issue 30).
+// The view of a map surface: the map's, or a split map's own (ours).
 const viewOf = (c) => (c && c.apfView) || canvasState.view;
 
 function eventWorld(ev, c = $('scene')) {
@@ -59,7 +59,7 @@ export function hitTest([x, y], pointerType = 'mouse', view = canvasState.view) 
   return null;
 }
 
-// Ours (issue 34): the handle of the selected shape within reach of `p` (turn, size, a wall's
+// Ours: the handle of the selected shape within reach of `p` (turn, size, a wall's
 // end), or null.
 export function handleHit(p, pointerType = 'mouse', view = canvasState.view) {
   const sel = model.selected;
@@ -71,7 +71,7 @@ export function handleHit(p, pointerType = 'mouse', view = canvasState.view) {
   return h ? { index: sel.index, handle: h, shape } : null;
 }
 
-// Ours (issue 20, part 4): the point of the path on screen nearest `[x, y]` within the same
+// Ours: the point of the path on screen nearest `[x, y]` within the same
 // reach as hitTest (9 CSS px for a mouse, 22 for a finger), or -1.
 export function pathHit([x, y], pointerType = 'mouse', view = canvasState.view) {
   const lf = canvasState.lastFrame;
@@ -139,7 +139,7 @@ function deleteObstacle(index) {
   }
 }
 
-// Ours (issue 34): add a drawn shape and select it; a refused one (crossing edges, outside
+// Ours: add a drawn shape and select it; a refused one (crossing edges, outside
 // the limits, over the start) changes nothing and the message line says why.
 function addShape(o, what) {
   let index = -1;
@@ -193,7 +193,7 @@ export function setupInput(appApi) {
 }
 
 // Every way of editing the map on surface `c`: the map itself, or one of the split maps
-// (ours, issue 30: they share the scene, so an edit on any of them is an edit of all).
+// (ours: they share the scene, so an edit on any of them is an edit of all).
 export function attachInput(c) {
   // Touch: a finger on empty map scrolls the page (touch-action: pan-x pan-y); on a start, goal
   // or obstacle it drags it (the touchstart is claimed so the page does not scroll). Two
@@ -207,7 +207,7 @@ export function attachInput(c) {
   c.addEventListener('touchstart', (ev) => {
     const t = ev.touches[0];
     const at = eventWorld(t, c);
-    // A drawing tool takes every touch on the map (ours, issue 34); so do the shape's handles.
+    // A drawing tool takes every touch on the map (ours); so do the shape's handles.
     const claim = ev.touches.length > 1 || DRAW_TOOLS.includes(ui.tool) || !!handleHit(at, 'touch', viewOf(c)) || !!hitTest(at, 'touch', viewOf(c));
     if (claim && ev.cancelable) ev.preventDefault();
   }, { passive: false });
@@ -220,7 +220,7 @@ export function attachInput(c) {
         drag = null;
         draft.current = null;
         const o = model.scene.obstacles[sel.index];
-        // A shape is scaled by the pinch (ours, issue 34), a disc's radius follows it.
+        // A shape is scaled by the pinch (ours), a disc's radius follows it.
         pinch = { d0: Math.max(1, Math.hypot(a[0] - b[0], a[1] - b[1])), r0: o.radius, index: sel.index, shape: rings(o) ? o : null };
         c.setPointerCapture(ev.pointerId);
         return;
@@ -236,10 +236,10 @@ export function attachInput(c) {
     if (ev.button !== 0) return;
     c.focus({ preventScroll: true });
     const p = eventWorld(ev, c);
-    // A lesson waiting for a predicted point takes this click (ours, issue 20).
+    // A lesson waiting for a predicted point takes this click (ours).
     if (ui.predictPoint) { const take = ui.predictPoint; ui.predictPoint = null; take(p); return; }
     const view = viewOf(c);
-    // Ours (issue 34): a selected shape's handles come first (turn, resize, a wall's ends).
+    // Ours: a selected shape's handles come first (turn, resize, a wall's ends).
     const grip = draft.current ? null : handleHit(p, ev.pointerType, view);
     if (grip) {
       drag = { kind: 'handle', ...grip, surface: c, offset: [0, 0], pending: null, movedAt: 0 };
@@ -395,7 +395,7 @@ function onKey(ev) {
   const n = model.scene.obstacles.length;
   const sel = model.selected;
   const select = (s) => { model.selected = s; app.updateSelection(); app.render(); ev.preventDefault(); };
-  // Ours (issue 34): the polygon being drawn takes Enter (close), Backspace (take back the
+  // Ours: the polygon being drawn takes Enter (close), Backspace (take back the
   // last corner) and Escape (stop); with a drawing tool on, Enter places its default shape at
   // the centre of the view (then arrows move it, r turns it, + and - resize it).
   const dr = draft.current;
@@ -444,7 +444,7 @@ function onKey(ev) {
     if (moveSelected(sel.kind, sel.index, [at[0] + moves[ev.key][0], at[1] + moves[ev.key][1]])) app.changed();
     ev.preventDefault();
   } else if (sel.kind === 'obstacle' && (ev.key === 'r' || ev.key === 'R') && !ev.ctrlKey && !ev.metaKey && !ev.altKey) {
-    // Ours (issue 34): r turns the selected shape 15 degrees counter-clockwise, R clockwise.
+    // Ours: r turns the selected shape 15 degrees counter-clockwise, R clockwise.
     const o = model.scene.obstacles[sel.index];
     if (rings(o)) reshape(sel.index, turned(o, ev.key === 'r' ? TURN_STEP : -TURN_STEP), `turn:${sel.index}`);
     ev.preventDefault();

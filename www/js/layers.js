@@ -42,7 +42,7 @@ function obstacleLayers(ctx, view, layers, params, obstacles, g, many) {
   // Obstacles and their influence discs (radius r + rho0, measured from the surface). Up to
   // RINGS_EACH obstacles each ring is dashed; above, the rings would fog the map where they
   // overlap (a BARN world, a cloud), so the region they cover is drawn once: one light fill
-  // of their union and its outline (ours, issue 30).
+  // of their union and its outline (ours).
   if (layers.influence && obstacles.length > 0) {
     ctx.save();
     if (!many) {
@@ -60,7 +60,7 @@ function obstacleLayers(ctx, view, layers, params, obstacles, g, many) {
     }
     ctx.restore();
   }
-  // Ours (issue 20): the configuration space, each obstacle grown by the vehicle's radius
+  // Ours: the configuration space, each obstacle grown by the vehicle's radius
   // (solid rim) and by the safety margin our `inflate` keeps (shaded): where the vehicle's
   // centre may not go.
   if (layers.cspace && g) {
@@ -143,7 +143,7 @@ function drawContours(ctx, view, c) {
   ctx.restore();
 }
 
-// Ours (issue 31): what the robot saw, its occupancy grid: unknown grey over the map, the
+// Ours: what the robot saw, its occupancy grid: unknown grey over the map, the
 // cells its beams crossed white (free), those they hit black (occupied), the rest of what
 // they touched left grey (unknown).
 function drawSeen(ctx, view, bounds, g) {
@@ -171,7 +171,7 @@ function drawSeen(ctx, view, bounds, g) {
 // Obstacles, their influence and the configuration space (obstacleLayers), and the selected
 // one's outline. While one obstacle (or the start or goal) is dragged in a crowded scene the
 // others stand still: their picture is kept in an offscreen canvas for the drag and only the
-// dragged one is drawn (ours, issue 34: a thousand shapes' influence bands are a few ms a
+// dragged one is drawn (ours: a thousand shapes' influence bands are a few ms a
 // frame).
 function drawObstacles(ctx, view, s) {
   const { scene, params, layers } = s;
@@ -242,7 +242,7 @@ function drawArrows(ctx, view, bounds, { nx, ny, force }) {
   ctx.restore();
 }
 
-// RRT's tree as grown so far (ours, issue 20: edges in the order RRT added them; `grow` the
+// RRT's tree as grown so far (ours: edges in the order RRT added them; `grow` the
 // part shown) and its path once the whole tree is shown.
 function drawRrt(ctx, view, rrt, grow) {
   ctx.save();
@@ -413,7 +413,7 @@ function drawRays(ctx, view, [vx, vy], rays) {
   ctx.restore();
 }
 
-// Ours (issue 31): the tracks the LiDAR keeps (flat [x, y, vx, vy, r, known] each; dashed:
+// Ours: the tracks the LiDAR keeps (flat [x, y, vx, vy, r, known] each; dashed:
 // the disc it estimates, grown by the footprint as the scan sees it; the arrow: its velocity,
 // 1 s of motion; grey until the velocity is trusted).
 function drawTracks(ctx, view, tr) {
@@ -475,7 +475,7 @@ function drawRobot(ctx, view, res, index, forces) {
   }
 }
 
-// Ours (issue 34): the handles of the selected shape (a round grip each; the turn handle is
+// Ours: the handles of the selected shape (a round grip each; the turn handle is
 // joined to the shape's pivot by a thin line) and the shape being drawn (dashed, in blue).
 function drawHandles(ctx, view, handles) {
   ctx.save();

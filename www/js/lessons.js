@@ -15,7 +15,7 @@
 //          sweep?: {claim, kind: 'random'|'density', fields, seed, densities?} }
 // A step with `predict` hides the run (path, events, outcome, metrics, charts) until the
 // learner has predicted; then the run is revealed, played from its start, and the lesson box
-// says how close the prediction was (ours, issue 20). This file is the lesson box; the checks
+// says how close the prediction was (ours). This file is the lesson box; the checks
 // are in lesson-check.js (pure), the printed handout in handout.js.
 import { tl, num } from './i18n.js';
 import { actionDone, evidence, predictionVerdict, recordPrediction, tally, tallyText, expectationsFailed } from './lesson-check.js';
@@ -253,7 +253,7 @@ export function setupLessons(api) {
     }
   }
 
-  // Ours (issue 20): the lesson as a handout to print: each step entered in turn, its action
+  // Ours: the lesson as a handout to print: each step entered in turn, its action
   // done and its run shown, the map (with its key) captured with the step's words as caption;
   // then the browser's print dialog, then back to the step the learner was on.
   async function handout() {
@@ -364,7 +364,7 @@ export function setupLessons(api) {
     }
     const k = Math.min(Number(m[2] ?? 1) - 1, lessons.get(name).steps.length - 1);
     await enter(name, Math.max(0, k));
-    // The moment of the run the link was made at (ours, issue 20).
+    // The moment of the run the link was made at (ours).
     if (m[3]) { await api.settled(); api.seek(Number(m[3])); }
     return true;
   }

@@ -27,16 +27,16 @@ export const model = {
 };
 
 export const ui = {
-  rrtGrow: 1, // ours (issue 20): the fraction of RRT's tree drawn, in the order it grew
-  hidePlan: false, // ours (issue 20): a lesson's prediction is pending, so the run is hidden
-  predictPoint: null, // ours (issue 20): a lesson takes the next map click as a prediction
+  rrtGrow: 1, // ours: the fraction of RRT's tree drawn, in the order it grew
+  hidePlan: false, // ours: a lesson's prediction is pending, so the run is hidden
+  predictPoint: null, // ours: a lesson takes the next map click as a prediction
   layers: { heat: true, contours: false, arrows: false, influence: true, cspace: false, path: true, events: true, rrt: false, shortest: true, legend: true, seen: true },
   zoom: null, // ours: the map's zoom {k, c: [x, y]} (k times the fitted scale, c at the centre), or null: fitted
   sharedScale: null, // {min, max}: the heat-map scale kept across fields, or null (each field its own)
   heatField: 'auto',
   compareOn: false,
-  split: false, // ours (issue 20): one map per planner, side by side, in the map's place
-  splitSync: 'step', // ours (issue 30): the split maps show the same step, or the same time
+  split: false, // ours: one map per planner, side by side, in the map's place
+  splitSync: 'step', // ours: the split maps show the same step, or the same time
   tool: 'move',
 };
 
@@ -57,12 +57,12 @@ export const GHOSTS = [
 ];
 
 // Scenes up to this many obstacles get the live yardstick (the exact shortest path), and up to
-// 8 corners per obstacle on average (ours, issue 34: a map's polygons have thousands).
+// 8 corners per obstacle on average (ours: a map's polygons have thousands).
 export const LIVE_YARDSTICK = 400;
 export const liveYardstick = (scene) => scene.obstacles.length <= LIVE_YARDSTICK
   && cornerCount(scene.obstacles) <= 8 * LIVE_YARDSTICK;
 
-// Ours (issue 34): a larger scene gets its yardstick once the pointer rests (not while a drag
+// Ours: a larger scene gets its yardstick once the pointer rests (not while a drag
 // moves), up to the automatic yardstick's 1000 obstacles and REST_CORNERS corners: a 500-wall
 // house (2000 corners, about 2 s native) has its ratio; a city map of 5000 corners, whose
 // search can take a minute, is left to `apf plan --planner shortest`.

@@ -1,4 +1,4 @@
-// Ours (issue 32): the offline copy. Registers the service worker (www/sw.js) of this page's
+// Ours: the offline copy. Registers the service worker (www/sw.js) of this page's
 // version (read from precache.json; when offline, the worker's own copy answers) and, when a
 // newer version has been fetched in the background, shows the update note: *Reload* hands the
 // page to the new version at once (never a mix of two). Owns the note; nothing else.

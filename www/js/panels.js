@@ -47,7 +47,7 @@ function caveats(r) {
 export function updateOutcome() {
   const el = $('outcome');
   if (ui.hidePlan) {
-    // A lesson asks for a prediction first (ours, issue 20): the outcome waits for it.
+    // A lesson asks for a prediction first (ours): the outcome waits for it.
     el.textContent = tl('Outcome: hidden until you make your prediction in the lesson box.');
     el.className = 'outcome';
     el.dataset.outcome = 'hidden';
@@ -280,7 +280,7 @@ export function updateMetrics() {
 // The sides and reasons events carry (src/sim/result.rs), as decisionAt says them.
 export const EVENT_WORDS = [en('clockwise'), en('counterclockwise'), en('subgoal reached'), en('left trap region'), en('escape timeout'), en('retrapped'), en('left'), en('loop'), en('replanned')];
 
-// Ours (issue 20, part 4): what the planner was doing at path index `idx`, in words, from
+// Ours: what the planner was doing at path index `idx`, in words, from
 // the last event at or before it (trap, sub-goal, boundary following, release, replan).
 export function decisionAt(events, idx) {
   let last = null;
@@ -308,7 +308,7 @@ export function decisionAt(events, idx) {
   }
 }
 
-// Ours (issue 30): the planner's decisions in this run, in the readout's words: one line per
+// Ours: the planner's decisions in this run, in the readout's words: one line per
 // decision event (trap, release, boundary following, replan), the first `limit` of them.
 const DECISIONS = new Set(['trap', 'release', 'follow_start', 'follow_end', 'replan']);
 export function decisionsOf(events, limit = 3) {
@@ -414,7 +414,7 @@ export function updateSelection({ force = false } = {}) {
     const SHAPES = { box: en('a box'), wall: en('a wall'), polygon: en('a polygon') };
     $('selection').textContent = kind === 'disc' ? tl('obstacle {n} at {point}', { n: sel.index + 1, point: pt(o.center) })
       : tl('obstacle {n}, {shape}, at {point} (drag its handles to turn or resize it; r turns it)', { n: sel.index + 1, shape: SHAPES[kind] ? tl(SHAPES[kind]) : kind, point: pt(anchorOf(o)) });
-    // Ours (issue 34): a shape's size and turn boxes (a polygon has no turn of its own).
+    // Ours: a shape's size and turn boxes (a polygon has no turn of its own).
     const size = kind === 'disc' ? null : sizeOf(o);
     const turn = kind === 'disc' ? null : angleOf(o);
     // A shape shows its size and turn boxes in the radius box's place (the toolbar keeps its
@@ -427,7 +427,7 @@ export function updateSelection({ force = false } = {}) {
       if (v === null) $(id).value = '';
       else if (!keep($(id))) $(id).value = String(+v.toFixed(id === 'sel-turn' ? 2 : 4));
     }
-    // Ours (issue 34): the radius box edits discs; a shape's size is in its file.
+    // Ours: the radius box edits discs; a shape's size is in its file.
     input.disabled = kind !== 'disc';
     if (kind !== 'disc') input.value = '';
     else if (!keep(input)) input.value = o.radius.toFixed(2);

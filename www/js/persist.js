@@ -26,7 +26,7 @@ function snapshot() {
 
 function save() {
   saveTimer = 0;
-  // An embedded playground (ours, issue 32) shows its host's scene: it never replaces the
+  // An embedded playground (ours) shows its host's scene: it never replaces the
   // visitor's own saved scene.
   if (embed) return;
   try { localStorage.setItem(STORAGE_KEY, JSON.stringify(snapshot())); } catch { /* storage full or blocked */ }
@@ -66,7 +66,7 @@ function b64urlDecode(text) {
 
 // A link to what is on screen: in a lesson, the lesson step (`#lesson=NAME&step=K`); else the
 // scene and toggles (`#state=...`). Either way `at` is the playback position (path index) to
-// reopen the run at, when the robot has moved (ours, issue 20).
+// reopen the run at, when the robot has moved (ours).
 export function shareUrl({ at = 0, lesson = null } = {}) {
   const base = `${location.origin}${location.pathname}`;
   const moment = Number.isInteger(at) && at > 0 ? at : 0;

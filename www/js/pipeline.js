@@ -1,4 +1,4 @@
-// The worker client: owns the two workers and the job queue to each (issue 19, part 4). The
+// The worker client: owns the two workers and the job queue to each. The
 // plan lane plans (plan, compare, yardstick, forces, RRT); the field lane paints the heat map,
 // the contours and the arrows; on two cores an edit's field and plan are computed at the same
 // time. In each lane at most one job is in flight and the newest waiting job replaces older
@@ -83,7 +83,7 @@ function onWorkerMessage(l, m) {
     return;
   }
   if (m.type === 'done') {
-    // A plan with the resting yardstick (ours, issue 34) is not what a drag runs: its time
+    // A plan with the resting yardstick (ours) is not what a drag runs: its time
     // does not defer the drag's plans.
     if (l.busy && l.busy.seq === m.seq) { if (!l.busy.rest) l.lastMs = performance.now() - l.busy.sentAt; l.busy = null; }
   }
@@ -97,7 +97,7 @@ function onWorkerMessage(l, m) {
 // `moving`: a drag is moving. Then a plan is not started when the last one took SLOW_PLAN_MS
 // or longer (a huge iteration budget): it would be superseded by the next move before it
 // ends, and would only take the core the page's frames need; the plan follows when the
-// pointer rests (ours, issue 19: skip work whose result is superseded).
+// pointer rests (ours: skip work whose result is superseded).
 export function submit(job, { moving = false } = {}) {
   const { field, arrows, splitFields, ...rest } = job.wants;
   const skipPlan = moving && lanes.plan.lastMs >= SLOW_PLAN_MS;

@@ -47,7 +47,7 @@ function tick(now) {
   requestAnimationFrame(tick);
 }
 
-// Ours (issue 20): the Moment slider follows the robot (path index; in a moving scene the
+// Ours: the Moment slider follows the robot (path index; in a moving scene the
 // time there too) and drags it to any moment.
 export function syncScrub() {
   const last = Math.max(0, lastIndex());

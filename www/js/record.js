@@ -1,4 +1,4 @@
-// Ours (issue 20, part 7): record the playback as a WebM video for slides. The map canvas's
+// Ours: record the playback as a WebM video for slides. The map canvas's
 // stream goes through a MediaRecorder while the run plays from its start; the video is
 // downloaded when the playback ends (or the button is pressed again).
 import { $ } from './dom.js';
@@ -40,7 +40,7 @@ export function setupRecording({ showError }) {
     if (recorder) { stop(); return; }
     if (!resultOk()) { showError(tl('Record: there is no plan on screen yet; wait for it, then record.'), button); return; }
     const type = mimeType();
-    // Ours (issue 30): the video carries a caption under the map, the readout's decision line
+    // Ours: the video carries a caption under the map, the readout's decision line
     // at each moment ("step 41: trap detected ...: head for the sub-goal ..."), so a slide
     // shows why the robot turns, not only that it does. Each frame is the map copied onto a
     // taller canvas with the caption drawn under it.

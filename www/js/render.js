@@ -104,15 +104,15 @@ export function paint() {
     rrt: (ui.layers.rrt || ui.compareOn) && rrt ? results.rrt : null,
     rrtGrow: ui.rrtGrow,
     ghosts: ui.hidePlan ? [] : ghosts,
-    // While a lesson waits for a prediction the run is hidden (ours, issue 20).
+    // While a lesson waits for a prediction the run is hidden (ours).
     layers: ui.hidePlan
       ? { ...ui.layers, path: false, events: false, rrt: false, shortest: false }
       : { ...ui.layers, rrt: ui.layers.rrt || ui.compareOn },
     selected: model.selected,
-    // Ours (issue 34): while an obstacle is dragged the others stand still: the map keeps
+    // Ours: while an obstacle is dragged the others stand still: the map keeps
     // their picture (token: the drag) and repaints only the dragged one.
     still: stillDuring(vehicle),
-    // Ours (issue 34): the selected shape's handles and the shape being drawn.
+    // Ours: the selected shape's handles and the shape being drawn.
     handles: selectedHandles(),
     draft: draftPicture(),
     robot: showRobot && !ui.hidePlan ? robot : null,
@@ -138,7 +138,7 @@ export function paint() {
   return performance.now() - t0;
 }
 
-// Ours (issues 20 and 30): the split view, in the map's place: one map per planner of the
+// Ours: the split view, in the map's place: one map per planner of the
 // comparison with the heat map of the field it plans on, the same scene and one playback
 // (each path at the same step, or at the same moment of time), and a line of differences.
 export const splitState = { maps: [], diff: '' };
@@ -260,7 +260,7 @@ function facingAt(path, idx) {
 
 let tracksCache = { key: null, value: null };
 
-// Ours (issue 31): the occupancy grid the robot's laser built over the whole run, replayed
+// Ours: the occupancy grid the robot's laser built over the whole run, replayed
 // from its path by the model World, once per result.
 let seenCache = { version: null, map: null };
 function seenMap(ok) {
@@ -294,11 +294,11 @@ function vehicleView(ok, showRobot) {
   const range = Number.isFinite(p.sensor_range) ? p.sensor_range : null;
   let rays = null;
   if (p.lidar_beams > 0 && range !== null) {
-    // The physical laser (issue 31) faces where the robot last moved.
+    // The physical laser faces where the robot last moved.
     const facing = ok ? facingAt(r.path, idx) : undefined;
     try { rays = model.world.lidarScan(at[0], at[1], t, idx, facing); } catch { rays = null; }
   }
-  // Ours (issue 31): among moving obstacles the LiDAR feeds a tracker; what it believes at
+  // Ours: among moving obstacles the LiDAR feeds a tracker; what it believes at
   // the robot's moment (replayed by the model World, once per result and step).
   let tracks = null;
   if (ok && moving && p.lidar_beams > 0 && !(p.lidar_grid > 0) && range !== null && ui.layers.seen) {

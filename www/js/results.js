@@ -88,7 +88,7 @@ export function accept(m) {
     results.timingsField = m.ms;
     results.fieldSplit = { paint: m.paint, bitmap: m.bitmapMs };
   } else if (m.type === 'splitFields') {
-    // Ours (issue 30): the split view's heat maps, one per field kind.
+    // Ours: the split view's heat maps, one per field kind.
     for (const f of Object.values(results.splitHeat?.maps ?? {})) f.bitmap.close?.();
     results.splitHeat = { version: m.version, key: m.key, maps: m.maps };
   } else if (m.type === 'arrows') {

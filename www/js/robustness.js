@@ -2,7 +2,7 @@
 // core the browser reports; the editing workers stay free), with progress, cancel, a chart and
 // CSV export. The numbers come from the wasm Sweep, the same trials as `apf robustness` for the
 // same seeds: each worker runs chunks of trials, and the page puts them back in order into one
-// Sweep, so the rows are exactly one worker's (ours, issue 32).
+// Sweep, so the rows are exactly one worker's (ours).
 import { Sweep } from '../pkg/apf.js';
 import { rgb } from './palette.js';
 import { tl, num, plain } from './i18n.js';
@@ -27,7 +27,7 @@ const groupOf = (r) => (r.random ? tl('random fields') : `${plain(r.density)}/mÂ
 // axis, the length ratio's median and p90 among the successes.
 function drawChart(canvas, rows) {
   const ctx = canvas.getContext('2d');
-  canvas.bars = []; // where each row's bar is, for a click (ours, issue 20)
+  canvas.bars = []; // where each row's bar is, for a click (ours)
   const W = canvas.width; const H = canvas.height;
   ctx.clearRect(0, 0, W, H);
   ctx.fillStyle = '#fff'; ctx.fillRect(0, 0, W, H);
@@ -160,7 +160,7 @@ function fillTable(rows, open) {
       }
       tr.append(td);
     }
-    // Ours (issue 20): down from the hundred to the one: the row's first failure (or, when it
+    // Ours: down from the hundred to the one: the row's first failure (or, when it
     // never failed, its first scene) in the map with this planner.
     const td = document.createElement('td');
     td.dataset.col = 'see';
@@ -210,7 +210,7 @@ function readInputs() {
   return { kind, fields, seed, densities };
 }
 
-// Ours (issue 20): fill the panel's inputs (a lesson's claim "tested over 100 scenes") and run.
+// Ours: fill the panel's inputs (a lesson's claim "tested over 100 scenes") and run.
 export function runSweepWith({ kind = 'random', fields = 100, seed = 0, densities = null } = {}) {
   $('sweep-kind').value = kind;
   $('sweep-fields').value = String(fields);
@@ -374,7 +374,7 @@ export function setupRobustness({ module, showError, openScene }) {
     warm();
     for (const slot of pool) if (slot.ready) sweep.give(slot);
   });
-  // A click on a bar opens that row's scene, as its See it button does (ours, issue 20).
+  // A click on a bar opens that row's scene, as its See it button does (ours).
   $('sweep-chart').addEventListener('click', (ev) => {
     const c = $('sweep-chart');
     const rect = c.getBoundingClientRect();

@@ -1,4 +1,4 @@
-// The distinct segments of a path as drawn (ours, issue 19). A run caught in a local minimum
+// The distinct segments of a path as drawn (ours). A run caught in a local minimum
 // retraces the same few segments thousands of times (S3's traditional run at the default
 // budget: 3000 segments, 102 distinct); stroking them all cost the canvas 6 ms a frame in the
 // browser's software rasteriser, and one stroke of the distinct ones paints exactly the same

@@ -1,4 +1,4 @@
-// Ours (issue 34): boxes, walls and polygons as the page draws and picks them.
+// Ours: boxes, walls and polygons as the page draws and picks them.
 //
 // A scene obstacle is the scenario file's object: a disc `{center, radius}`, or `{box}`,
 // `{wall}`, `{polygon, holes}`. A moving scene's drawn copy also carries `center`: the shape's

@@ -1,4 +1,4 @@
-// The scene's edits for the workers (issue 19, part 2): owns the edit log. Every change of the
+// The scene's edits for the workers: owns the edit log. Every change of the
 // page's wasm World is logged: the edits a worker can replay (move, resize, add or delete an
 // obstacle, move the start or the goal, one parameter, one velocity) with their arguments,
 // anything else (load a scene, undo, reset the parameters) as a load. A worker that holds the

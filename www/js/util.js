@@ -153,7 +153,7 @@ export function nextStep(what) {
   return tl('The scene is unchanged; undo (Ctrl+Z) goes back further.');
 }
 
-// Ours (issue 20): how much the planners grow each obstacle, the configuration space: the
+// Ours: how much the planners grow each obstacle, the configuration space: the
 // vehicle's radius (`robot_radius`), and with our `inflate` toggle the safety margin as robust
 // keeps it (`safety_margin`, at most 0.9 of the room the start and goal have from the grown
 // discs, as src/planners/robust.rs effective_margin does).

@@ -1,6 +1,6 @@
 // A planning worker: owns a wasm World, plans, paints the heat map from Rust into an
 // OffscreenCanvas and runs RRT, so the page's main thread only takes input and paints. The
-// page runs two of them (issue 19, part 4): the plan worker (plan, compare, yardstick, forces,
+// page runs two of them: the plan worker (plan, compare, yardstick, forces,
 // RRT) and the field worker (heat map, contours, arrows), so on two cores the field and the
 // plan of an edit are computed at the same time.
 //
@@ -33,7 +33,7 @@ const DISPLAY_MIN = 6000; // a path of more points gets decimated display indice
 const DISPLAY_PIXELS = 2000; // tolerance: the scene's larger side over this (half a pixel at 1000 px)
 
 let world = null;
-let read = null; // flat.js's reader of planFlat() results (issue 19: one array per plan)
+let read = null; // flat.js's reader of planFlat() results (one array per plan)
 let role = 'plan';
 let sceneId = -1; // the sync.js log entry this worker's scene is as of (-1: none)
 let meta = null; // { goal, bounds } of the scene
@@ -94,7 +94,7 @@ function plan(job) {
   if (key === planKey && cached) return cached;
   const t0 = performance.now();
   world.setToggles(job.toggles);
-  // Ours (issue 34): a scene beyond the live yardstick's size gets it once the pointer rests.
+  // Ours: a scene beyond the live yardstick's size gets it once the pointer rests.
   const result = read(world.planFlat(job.wants.restYardstick || undefined));
   const compare = {};
   // A planner that cannot run this scene (ours with moving obstacles, say) is left out of
@@ -155,7 +155,7 @@ function runJob(job) {
   post({ type: 'done', seq: job.seq });
 }
 
-// Ours (issue 30): the split view's heat maps, one per field kind its planners use (toward
+// Ours: the split view's heat maps, one per field kind its planners use (toward
 // the goal, each on its own colour scale), at a smaller size than the main map's.
 const splitCanvases = new Map();
 function paintSplitFields(job, sf) {
@@ -202,7 +202,7 @@ function planJob(job, t0, tLoad) {
   const transfer = [];
   // While a drag moves (`wants.full` false) a path of more than DISPLAY_MIN points crosses as
   // its display decimation only: the points drawn, with the step arriving at each and its
-  // time, and `decimated`, the index of each in the full path (issue 19, part 1). The full
+  // time, and `decimated`, the index of each in the full path. The full
   // path follows once the pointer rests, for playback, CSV and the hook.
   // The compare planners' long paths are only drawn as ghosts: decimated unless the split
   // view plays them step by step (`wants.compareFull`).
@@ -252,7 +252,7 @@ function planJob(job, t0, tLoad) {
   }
 }
 
-// Ours (issue 32): one chunk of a sweep for the page's pool of sweep workers: trials
+// Ours: one chunk of a sweep for the page's pool of sweep workers: trials
 // `from..to` as numbers (the page puts the chunks back in order, so the rows are one worker's).
 let poolSweep = null; // {key, sweep}: the sweep these chunks belong to
 function runTrials(m) {

@@ -141,7 +141,7 @@ impl Context {
         } else {
             still.clone()
         };
-        // Through the physical laser (`lidar_grid`, issue 31) nothing comes from the map:
+        // Through the physical laser (`lidar_grid`) nothing comes from the map:
         // `guided` plans its waypoints over what it has seen ([`robust`]'s memory).
         let seen_only = p.lidar_beams > 0 && p.lidar_grid > 0.0;
         let guidance = if toggles.waypoints && !seen_only {

@@ -67,7 +67,7 @@ pub struct Context {
     earliest: OnceCell<Option<f64>>,
 }
 
-/// Ours (issue 19): the computed shortest paths of a scene (the yardstick and the guidance
+/// Ours: the computed shortest paths of a scene (the yardstick and the guidance
 /// path, each when computed and reachable) with what they were computed for
 /// ([`Context::take_shortest`]).
 #[derive(Debug, Clone)]
@@ -158,7 +158,7 @@ impl Context {
         self.earliest = OnceCell::new();
     }
 
-    /// Ours (issue 19): take the computed shortest paths (the yardstick and the guidance
+    /// Ours: take the computed shortest paths (the yardstick and the guidance
     /// path), with what they were computed for, so the next scene can keep them
     /// ([`Context::inherit_shortest`]); `None` when neither was computed and reachable.
     pub fn take_shortest(&mut self) -> Option<ShortestBasis> {
@@ -185,7 +185,7 @@ impl Context {
         })
     }
 
-    /// Ours (issue 19): keep `before`'s shortest paths when they provably are this scene's
+    /// Ours: keep `before`'s shortest paths when they provably are this scene's
     /// too: the same start, goal and bounds, and discs that differ from `before`'s only by
     /// discs beyond the path's reach ([`ShortestPath::beyond_reach`]), at the same places of
     /// the list or one inserted or removed; the guidance path also needs the same effective
@@ -252,7 +252,7 @@ impl Context {
         if self.obstacles.all().len() > max {
             return None;
         }
-        // Ours (issue 34): a shape enters the search as its corners; at most 8 per obstacle
+        // Ours: a shape enters the search as its corners; at most 8 per obstacle
         // allowed on average (a disc is one; a 500-wall house has 2000, a city map thousands).
         let corners: usize = self
             .obstacles

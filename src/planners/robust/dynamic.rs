@@ -151,7 +151,7 @@ enum Perception {
     Map(DiscMap),
     /// A LiDAR among moving discs: still discs and tracks with velocities ([`Tracker`]).
     Tracks(Tracker),
-    /// The physical laser in a static scene (`lidar_grid > 0`, issue 31): an occupancy grid
+    /// The physical laser in a static scene (`lidar_grid > 0`): an occupancy grid
     /// ([`OccupancyGrid`]) whose confirmed cells, grown by the footprint, are the world.
     Grid(OccupancyGrid),
 }

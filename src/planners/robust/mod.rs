@@ -144,7 +144,7 @@ pub(crate) struct Extended<'a> {
     memory_off: bool,
     replans: usize,
     margin: f64,
-    /// Ours (issue 31): plan over the memory from the first step (`guided` without a map: its
+    /// Ours: plan over the memory from the first step (`guided` without a map: its
     /// waypoints come from what it has seen).
     memory_first: bool,
 }
@@ -229,7 +229,7 @@ impl<'a> Extended<'a> {
     }
 
     /// Plan over the memory from the first step, and again whenever no way is being followed
-    /// (issue 31: `guided` through the laser has no map to take waypoints from, so it plans
+    /// (`guided` through the laser has no map to take waypoints from, so it plans
     /// them over the discs it has seen, everything unseen assumed free).
     pub(crate) fn plan_from_memory(&mut self) {
         self.memory_first = true;
@@ -272,7 +272,7 @@ impl<'a> Extended<'a> {
     }
 
     /// Append `new` perceived discs and replace `changed` ones by refined discs (the occupancy
-    /// grid's, issue 31), all grown as [`Self::add_discs`] grows them, with one re-index;
+    /// grid's), all grown as [`Self::add_discs`] grows them, with one re-index;
     /// indices stay. A memory grid that holds a replaced disc is dropped (the next replan
     /// rebuilds it from the remembered discs).
     pub(crate) fn perceived(&mut self, q: DVec2, new: &[Obstacle], changed: &[(usize, Obstacle)]) {

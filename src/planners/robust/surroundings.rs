@@ -57,7 +57,7 @@ impl Surroundings<'_> {
                 let shrunk = o.grown((o.radius - SURFACE_TOL).max(0.0) - o.radius);
                 segment_circle_entry(a, b, &shrunk)
             } else {
-                // A shape (ours, issue 34): touching is allowed, entering is a hit.
+                // A shape (ours): touching is allowed, entering is a hit.
                 segment_enters(a, b, o, SURFACE_TOL)
                     .then(|| segment_circle_entry(a, b, o).unwrap_or(0.0))
             };
@@ -323,7 +323,7 @@ impl Surroundings<'_> {
             let dir = if let Some(n) = wall {
                 along_wall(n, hand)
             } else if let Some(i) = disc.filter(|&i| !self.discs[i].is_disc()) {
-                // Along a shape's outline (ours, issue 34): the level set's direction, turned
+                // Along a shape's outline (ours): the level set's direction, turned
                 // away from the outline until the step is free (a concave corner ahead).
                 let (dir, free) = self.along_shape(q, i, hand, delta, known);
                 if free {

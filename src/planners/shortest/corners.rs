@@ -1,4 +1,4 @@
-//! Shapes in the exact shortest path (ours, issue 34): the tangent graph of
+//! Shapes in the exact shortest path (ours): the tangent graph of
 //! [`shortest`](super) is built over discs, so a box, wall or polygon enters it twice.
 //!
 //! - As *corner discs*: a shortest path among polygons grown by a radius `r` bends only on the

@@ -26,7 +26,7 @@ pub struct ShortestPath {
 }
 
 impl ShortestPath {
-    /// Ours (issue 19): whether `disc` lies wholly outside the ellipse of the points `p` with
+    /// Ours: whether `disc` lies wholly outside the ellipse of the points `p` with
     /// `|p - start| + |p - goal| <= length` (with a margin over the search's hair). No path
     /// as short as this one can touch such a disc, so adding, removing or moving it (from and
     /// to such places) leaves this the shortest path: the live yardstick skips its search.

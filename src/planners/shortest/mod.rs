@@ -95,7 +95,7 @@ pub fn shortest_in(
     snap_to_corners(out, discs, bounds)
 }
 
-/// Ours (issue 34): among polygons that are not grown (a grid map, an any-angle problem), the
+/// Ours: among polygons that are not grown (a grid map, an any-angle problem), the
 /// search's turning points lie a hair off the true corners (on the corner discs of the grown
 /// polygons): put them on the corners and measure the polyline, so the length is the exact
 /// one of the polygons themselves (with the corners where two polygons touch still closed).
@@ -173,7 +173,7 @@ fn grown_discs(
     if grown.len() == discs.len() {
         return Some(grown);
     }
-    // Ours (issue 34): a start or goal on a shape (a grid vertex of an any-angle problem):
+    // Ours: a start or goal on a shape (a grid vertex of an any-angle problem):
     // the discs as they are (as before), every shape grown but the ones it touches, so the
     // corners where shapes meet stay closed.
     discs.iter().any(|o| !o.is_disc()).then(|| {
