@@ -60,8 +60,8 @@ serve: build
 
 ## Tests -------------------------------------------------------------------------------------
 
-# fmt, clippy on both targets, rustdoc, the JavaScript parses, the package's types check.
-lint: tools
+# fmt, clippy on both targets, rustdoc, the JavaScript parses and type-checks, the package's types check.
+lint: tools wasm-web
 	cargo fmt --all -- --check
 	cargo clippy --all-targets -- -D warnings
 	cargo clippy --all-targets --target wasm32-unknown-unknown -- -D warnings
@@ -69,6 +69,9 @@ lint: tools
 	@# The page's JavaScript and the scripts parse (ES modules), and the package's types check.
 	@for f in www/js/*.js www/embed.js www/sw.js scripts/*.mjs tests/node/*.mjs tests/browser/*.mjs tests/package/*.mjs; do node --check "$$f" || exit 1; done
 	tsc --noEmit --strict --skipLibCheck false npm/types/api.d.ts
+	@# The page's modules against their JSDoc types and the DOM's (jsconfig.json; the wasm
+	@# module's declarations come from the build in www/pkg/).
+	tsc -p jsconfig.json
 
 # cargo test --release (every Rust suite natively).
 test-native:

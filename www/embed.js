@@ -17,8 +17,8 @@
   'use strict';
   if (window.customElements && window.customElements.get('apf-playground')) return;
   // Where this script (and so the playground) is served from.
-  const script = document.currentScript
-    || [...document.querySelectorAll('script[src]')].find((s) => /embed\.js(\?|#|$)/.test(s.src));
+  const script = /** @type {HTMLScriptElement | null | undefined} */ (document.currentScript
+    || [...document.querySelectorAll('script[src]')].find((s) => /embed\.js(\?|#|$)/.test(/** @type {HTMLScriptElement} */ (s).src)));
   const base = new URL('.', script ? script.src : location.href);
 
   class ApfPlayground extends HTMLElement {

@@ -72,8 +72,8 @@ export function buildParams(app) {
     row.querySelector('input[type=range]').setAttribute('aria-label', tl('{label} slider', { label: tl(p.label) }));
     row.querySelector('.unit').textContent = UNIT_WORDS[p.unit] ? tl(UNIT_WORDS[p.unit]) : p.unit;
     box.append(row);
-    const range = row.querySelector('input[type=range]');
-    const num = row.querySelector('input[type=number]');
+    const range = /** @type {HTMLInputElement} */ (row.querySelector('input[type=range]'));
+    const num = /** @type {HTMLInputElement} */ (row.querySelector('input[type=number]'));
     const apply = (value, box = null) => {
       const read = () => {
         // A typed value: a typo is refused with its reason (never read as 0); a slider's is a number.
@@ -194,7 +194,7 @@ export function setupControls(app) {
   $('undo').addEventListener('click', () => app.undo());
   $('redo').addEventListener('click', () => app.redo());
   document.addEventListener('keydown', (ev) => {
-    const t = ev.target;
+    const t = /** @type {any} */ (ev.target);
     const typing = t && (t.tagName === 'TEXTAREA' || (t.tagName === 'INPUT' && !['checkbox', 'range', 'radio', 'button', 'file'].includes(t.type)));
     if (!typing && ev.key === '?' && !ev.ctrlKey && !ev.metaKey && !ev.altKey) {
       const d = $('shortcuts');

@@ -4,6 +4,7 @@
 import { humanize, nextStep } from './util.js';
 import { tl, en, num, coordSeparator } from './i18n.js';
 
+/** @type {(id: string) => any} the element of that id (its kind is the page's: an input, a canvas...) */
 export const $ = (id) => document.getElementById(id);
 
 // Show a message under the outcome line (an ARIA alert, so it is also read out) and, when

@@ -17,6 +17,7 @@ export const DRAW_TOOLS = ['wall', 'box', 'polygon'];
 export const draft = { current: null };
 
 const r6 = (v) => Math.round(v * 1e6) / 1e6;
+/** @type {(p: number[]) => [number, number]} */
 const P = ([x, y]) => [r6(x), r6(y)];
 const rot = ([x, y], [cx, cy], a) => {
   const [s, k] = [Math.sin(a), Math.cos(a)];

@@ -73,7 +73,7 @@ export function applyEmbedLayout() {
 
 // The API's answer to one request: resolves to the reply message.
 async function answer(m, app) {
-  const hook = window.playground;
+  const hook = /** @type {any} */ (window).playground;
   const result = async () => {
     await hook.settled();
     const s = hook.getState();
@@ -137,7 +137,7 @@ export function setupFrameApi(app) {
       console.warn(`apf: a request from ${e.origin} was ignored: it is not in this frame's allow list (add &origin=${e.origin} to the frame's address)`);
       return;
     }
-    const reply = (msg) => { if (e.source) e.source.postMessage(msg, e.origin); };
+    const reply = (msg) => { if (e.source) /** @type {Window} */ (e.source).postMessage(msg, e.origin); };
     queue = queue.then(() => answer(m, app)
       .then(reply, (err) => reply({ type: 'apf:error', id: m.id, message: String(err && err.message ? err.message : err) })));
   });

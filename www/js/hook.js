@@ -38,7 +38,7 @@ function unpack(r) {
 
 export function installHook(app) {
   const { settled } = app;
-  window.playground = {
+  /** @type {any} */ (window).playground = {
     // The current scene (scenario format), toggles, parameters and plan (CLI JSON shape);
     // `result` is null while the plan for the scene on screen is pending (see `settled`).
     getState: () => ({

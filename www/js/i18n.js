@@ -150,7 +150,7 @@ export async function setupI18n({ embedded = false } = {}) {
   const params = new URLSearchParams(location.search);
   let stored = null;
   if (!embedded) { try { stored = localStorage.getItem(LANG_KEY); } catch { /* storage blocked */ } }
-  const { code, problem } = pickLocale({ query: params.get('lang'), stored, languages: navigator.languages || [navigator.language] });
+  const { code, problem } = pickLocale({ query: params.get('lang'), stored, languages: [...(navigator.languages || [navigator.language])] });
   let table = {};
   let loadProblem = null;
   if (code !== 'en') {
@@ -172,7 +172,7 @@ export async function setupI18n({ embedded = false } = {}) {
 }
 
 function buildSwitcher(embedded) {
-  const sel = document.getElementById('lang');
+  const sel = /** @type {HTMLSelectElement | null} */ (document.getElementById('lang'));
   if (!sel) return;
   if (embedded) { sel.closest('.lang')?.setAttribute('hidden', ''); return; }
   sel.replaceChildren(...LOCALES.map((l) => {
@@ -187,7 +187,7 @@ function buildSwitcher(embedded) {
     // from its link.
     const url = new URL(location.href);
     url.searchParams.set('lang', sel.value);
-    const lesson = window.playground?.lesson?.();
+    const lesson = /** @type {any} */ (window).playground?.lesson?.();
     if (lesson) url.hash = `#lesson=${encodeURIComponent(lesson.name)}&step=${lesson.index + 1}`;
     location.assign(url.href);
   });

@@ -34,6 +34,7 @@ const SEEN_KEY = 'apf-lessons-seen';
 const narrow = () => typeof window !== 'undefined' && window.matchMedia('(max-width: 900px)').matches;
 
 export function setupLessons(api) {
+  /** @type {(id: string) => any} the element of that id (its kind is the page's: an input, a canvas...) */
   const $ = (id) => document.getElementById(id);
   let printing = false;
   const box = $('lesson');

@@ -16,6 +16,7 @@ export const model = {
   scene: null,
   params: null,
   // The first screen opens in Traditional on S3, where traditional stalls: break it, then fix it.
+  /** @type {Record<string, boolean>} every toggle by name (the paper's three and ours) */
   improvements: { field: false, subgoal: false, adaptive: false },
   version: 0,
   selected: null,
@@ -49,6 +50,7 @@ export const registry = { presets: {}, toggles: [] };
 const PLANNER_WORDS = { traditional: en('traditional'), improved: en('improved'), robust: en('robust'), guided: en('guided'), shortest: en('shortest') };
 export const plannerName = (name) => (PLANNER_WORDS[name] ? tl(PLANNER_WORDS[name]) : name);
 
+/** @type {[string, string, number[]][]} each planner's name, colour and dash pattern */
 export const GHOSTS = [
   ['traditional', rgba('traditional', 0.9), [10, 5]],
   ['improved', rgba('improved', 0.9), [2, 4]],
@@ -97,6 +99,7 @@ export function gridSize(cells) {
 
 // Every toggle (the paper's three and ours) as booleans; unknown keys are dropped.
 export function fullToggles(imp) {
+  /** @type {Record<string, boolean>} */
   const out = {};
   for (const t of registry.toggles) out[t.name] = !!(imp && imp[t.name]);
   return out;

@@ -223,6 +223,7 @@ function metricRow(label, r) {
 // The best value of each column among the rows that reached the goal (the yardstick aside,
 // which is shortest by construction): shortest length and ratio, least turning, most safety.
 // Ties are all best; a column with fewer than two candidates marks none.
+/** @type {[string, number][]} */
 const BEST = [['length', -1], ['ratio', -1], ['turn', -1], ['safe', 1]];
 function markBest(body) {
   const rows = [...body.querySelectorAll('tr[data-reached="true"]')].filter((tr) => tr.dataset.planner !== 'shortest');
@@ -403,7 +404,7 @@ export function updateSelection({ force = false } = {}) {
   // Where the selection is, typed or read (start, goal or an obstacle).
   const at = !sel ? null : sel.kind === 'start' ? model.scene.start : sel.kind === 'goal' ? model.scene.goal
     : sel.index < model.scene.obstacles.length ? anchorOf(model.scene.obstacles[sel.index]) : null;
-  for (const [id, k] of [['sel-x', 0], ['sel-y', 1]]) {
+  for (const [id, k] of /** @type {[string, number][]} */ ([['sel-x', 0], ['sel-y', 1]])) {
     $(id).disabled = !at;
     if (!at) $(id).value = '';
     else if (!keep($(id))) $(id).value = String(+at[k].toPrecision(6));
@@ -432,7 +433,7 @@ export function updateSelection({ force = false } = {}) {
     if (kind !== 'disc') input.value = '';
     else if (!keep(input)) input.value = o.radius.toFixed(2);
     const vel = o.velocity ?? [0, 0];
-    for (const [id, k] of [['sel-vx', 0], ['sel-vy', 1]]) {
+    for (const [id, k] of /** @type {[string, number][]} */ ([['sel-vx', 0], ['sel-vy', 1]])) {
       $(id).disabled = false;
       if (!keep($(id))) $(id).value = String(+vel[k].toPrecision(6));
     }

@@ -42,7 +42,7 @@ export function persistSoon() {
 function flush() {
   // A value typed into a box and not yet applied (no Enter, no Tab) is applied first: leaving
   // the box fires its change, which edits the scene and asks for a save.
-  const a = document.activeElement;
+  const a = /** @type {HTMLInputElement | null} */ (document.activeElement);
   if (a && a.tagName === 'INPUT' && (a.type === 'number' || a.type === 'text')) a.blur();
   if (saveTimer && model.world) { clearTimeout(saveTimer); save(); }
 }

@@ -17,6 +17,7 @@ const SLOW_PLAN_MS = 120; // a plan this slow is not started while a drag moves 
 const lane = (role) => ({ role, worker: null, starting: null, busy: null, pending: null, have: -1, restarts: 0, timer: 0, sent: null, lastMs: 0, deferred: 0 });
 const lanes = { plan: lane('plan'), field: lane('field') };
 const pipe = { module: null, seq: 0, waiters: [], sent: { seq: -1, at: 0 } };
+/** @type {(m: any) => void} */
 let handler = () => {};
 let onSettle = () => {};
 

@@ -142,6 +142,7 @@ export function paint() {
 // comparison with the heat map of the field it plans on, the same scene and one playback
 // (each path at the same step, or at the same moment of time), and a line of differences.
 export const splitState = { maps: [], diff: '' };
+/** @type {(canvas: HTMLCanvasElement) => void} */
 let attachSurface = () => {};
 // The time at each point of a path (s): its own clock in a moving scene, else the distance
 // driven at the vehicle's speed. Cached per path array.

@@ -8,6 +8,7 @@ import { rgb } from './palette.js';
 import { tl, num, plain } from './i18n.js';
 import { plannerName } from './model.js';
 
+/** @type {(id: string) => any} the element of that id (its kind is the page's: an input, a canvas...) */
 const $ = (id) => document.getElementById(id);
 const CHUNK = 4; // trials a worker runs per request (small, so the cores stay evenly busy)
 const POOL_MAX = 8;
@@ -99,8 +100,10 @@ function bestOf(rows) {
   }
   for (const list of groups.values()) {
     if (list.length < 2) continue;
-    for (const [col, get, hi] of [['strict', (r) => r.success_rate, true], ['paper', (r) => r.paper_successes, true],
-      ['ratio', (r) => r.ratio_median, false]]) {
+    /** @type {[string, (r: any) => number | null, boolean][]} */
+    const columns = [['strict', (r) => r.success_rate, true], ['paper', (r) => r.paper_successes, true],
+      ['ratio', (r) => r.ratio_median, false]];
+    for (const [col, get, hi] of columns) {
       const vals = list.map(get).filter((v) => v !== null && v !== undefined && Number.isFinite(v));
       if (!vals.length) continue;
       const top = hi ? Math.max(...vals) : Math.min(...vals);

@@ -42,7 +42,7 @@ let cached = null; // { result, compare, shortest, shortestResult, planMs }
 let heat = null; // { canvas, ctx }
 let lastSplit = { paint: 0, bitmap: 0 }; // ms of the last field: Rust paint, bitmap transfer
 
-const post = (msg, transfer = []) => self.postMessage(msg, transfer);
+const post = (msg, transfer = []) => /** @type {any} */ (self).postMessage(msg, transfer);
 const message = (e) => (e instanceof Error ? e.message : String(e));
 
 class Resync extends Error {}
