@@ -1,6 +1,6 @@
-// The shapes the APF planner's WebAssembly API takes and returns (ours, issue 32, part 4).
-// They describe the scenario format and the CLI's JSON result contract (README "The scenario
-// format", "Using the planner from JavaScript"); `scripts/npm-package.mjs` puts them in place of
+// The shapes the APF planner's WebAssembly API takes and returns (ours).
+// They describe the scenario format and the CLI's JSON result contract (docs/scenario-format.md,
+// docs/javascript.md); `scripts/npm-package.mjs` puts them in place of
 // the `any` of the generated declarations, and the package test type-checks a script against
 // them and compares them with what the module really returns.
 
@@ -108,7 +108,7 @@ export type Event =
   | { kind: 'follow_end'; step: number; point: Point; reason: 'left' | 'loop' | 'replanned' }
   | { kind: 'replan'; step: number; point: Point; remembered: number; length: number };
 
-/** What is measured on a path (README "Metrics"). */
+/** What is measured on a path (docs/cli.md, the JSON result). */
 export interface Metrics {
   success: boolean;
   length: number;
