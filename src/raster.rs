@@ -159,80 +159,110 @@ impl Raster {
         with_force: bool,
     ) -> Result<(), Error> {
         check_grid(nx, ny)?;
-        let cells = nx * ny;
-        let size = bounds.size();
-        let rho0 = params.rho0;
-        // A drag moves one obstacle: when only a few changed since the last potential-only
-        // sample of the same grid, only the cells of their old and new discs are summed again.
-        let incremental = !with_force
-            && self.memo.as_ref().is_some_and(|m| {
-                m.bounds == *bounds
-                    && m.nx == nx
-                    && m.ny == ny
-                    && m.rho0.to_bits() == rho0.to_bits()
-                    && m.obstacles.len() == obstacles.len()
-                    && m.obstacles
-                        .iter()
-                        .zip(obstacles)
-                        .filter(|(a, b)| a != b)
-                        .take(MAX_CHANGED + 1)
-                        .count()
-                        <= MAX_CHANGED
-            });
+        let incremental =
+            !with_force && self.only_few_changed(bounds, nx, ny, params.rho0, obstacles);
         self.nx = nx;
         self.ny = ny;
         self.bounds = Some(*bounds);
         if incremental {
-            let mut memo = self.memo.take().expect("checked above");
-            let mut boxes = Vec::new();
-            for (k, o) in obstacles.iter().enumerate() {
-                if memo.obstacles[k] != *o {
-                    boxes.extend(self.disc_box(&memo.obstacles[k], rho0));
-                    boxes.extend(self.disc_box(o, rho0));
-                    memo.obstacles[k] = o.clone();
-                }
+            self.resum_changed(obstacles, params.rho0);
+        } else {
+            self.sum_all(bounds, obstacles, params.rho0, with_force);
+        }
+        self.combine(target, params, kind, with_force);
+        Ok(())
+    }
+
+    /// A drag moves one obstacle: whether the last potential-only sample was of the same grid
+    /// and at most [`MAX_CHANGED`] obstacles differ, so only their cells need summing again.
+    fn only_few_changed(
+        &self,
+        bounds: &Bounds,
+        nx: usize,
+        ny: usize,
+        rho0: f64,
+        obstacles: &[Obstacle],
+    ) -> bool {
+        self.memo.as_ref().is_some_and(|m| {
+            m.bounds == *bounds
+                && m.nx == nx
+                && m.ny == ny
+                && m.rho0.to_bits() == rho0.to_bits()
+                && m.obstacles.len() == obstacles.len()
+                && m.obstacles
+                    .iter()
+                    .zip(obstacles)
+                    .filter(|(a, b)| a != b)
+                    .take(MAX_CHANGED + 1)
+                    .count()
+                    <= MAX_CHANGED
+        })
+    }
+
+    /// The sums again over the cells of the changed obstacles' old and new discs.
+    fn resum_changed(&mut self, obstacles: &[Obstacle], rho0: f64) {
+        let nx = self.nx;
+        let mut memo = self.memo.take().expect("only_few_changed found a memo");
+        let mut boxes = Vec::new();
+        for (k, o) in obstacles.iter().enumerate() {
+            if memo.obstacles[k] != *o {
+                boxes.extend(self.disc_box(&memo.obstacles[k], rho0));
+                boxes.extend(self.disc_box(o, rho0));
+                memo.obstacles[k] = o.clone();
             }
-            // Each dirty box is summed again from every obstacle reaching into it, in index
-            // order as the full pass adds them: the sums are bit for bit the full pass's.
-            for clip in boxes {
-                for j in clip.2..=clip.3 {
-                    self.sum_t2[j * nx + clip.0..=j * nx + clip.1].fill(0.0);
-                }
-                for o in obstacles {
-                    if let Some(b) = self.disc_box(o, rho0) {
-                        if b.0 <= clip.1 && clip.0 <= b.1 && b.2 <= clip.3 && clip.2 <= b.3 {
-                            self.splat(o, rho0, false, clip);
-                        }
+        }
+        // Each dirty box is summed again from every obstacle reaching into it, in index
+        // order as the full pass adds them: the sums are bit for bit the full pass's.
+        for clip in boxes {
+            for j in clip.2..=clip.3 {
+                self.sum_t2[j * nx + clip.0..=j * nx + clip.1].fill(0.0);
+            }
+            for o in obstacles {
+                if let Some(b) = self.disc_box(o, rho0) {
+                    if b.0 <= clip.1 && clip.0 <= b.1 && b.2 <= clip.3 && clip.2 <= b.3 {
+                        self.splat(o, rho0, false, clip);
                     }
                 }
             }
-            self.memo = Some(memo);
-        } else {
-            // The cell centres, computed exactly as `heatmap::FieldGrid::point` does.
-            self.xs.clear();
-            self.xs
-                .extend((0..nx).map(|i| bounds.min.x + (i as f64 + 0.5) * size.x / nx as f64));
-            self.ys.clear();
-            self.ys
-                .extend((0..ny).map(|j| bounds.max.y - (j as f64 + 0.5) * size.y / ny as f64));
-            self.sum_t2.clear();
-            self.sum_t2.resize(cells, 0.0);
-            self.sum_grad.clear();
-            if with_force {
-                self.sum_grad.resize(cells, DVec2::ZERO);
-            }
-            let all = (0, nx - 1, 0, ny - 1);
-            for o in obstacles {
-                self.splat(o, rho0, with_force, all);
-            }
-            self.memo = (!with_force).then(|| Memo {
-                bounds: *bounds,
-                nx,
-                ny,
-                rho0,
-                obstacles: obstacles.to_vec(),
-            });
         }
+        self.memo = Some(memo);
+    }
+
+    /// The cell centres and the sums of every obstacle's terms, from nothing.
+    fn sum_all(&mut self, bounds: &Bounds, obstacles: &[Obstacle], rho0: f64, with_force: bool) {
+        let (nx, ny) = (self.nx, self.ny);
+        let cells = nx * ny;
+        let size = bounds.size();
+        // The cell centres, computed exactly as `heatmap::FieldGrid::point` does.
+        self.xs.clear();
+        self.xs
+            .extend((0..nx).map(|i| bounds.min.x + (i as f64 + 0.5) * size.x / nx as f64));
+        self.ys.clear();
+        self.ys
+            .extend((0..ny).map(|j| bounds.max.y - (j as f64 + 0.5) * size.y / ny as f64));
+        self.sum_t2.clear();
+        self.sum_t2.resize(cells, 0.0);
+        self.sum_grad.clear();
+        if with_force {
+            self.sum_grad.resize(cells, DVec2::ZERO);
+        }
+        let all = (0, nx - 1, 0, ny - 1);
+        for o in obstacles {
+            self.splat(o, rho0, with_force, all);
+        }
+        self.memo = (!with_force).then(|| Memo {
+            bounds: *bounds,
+            nx,
+            ny,
+            rho0,
+            obstacles: obstacles.to_vec(),
+        });
+    }
+
+    /// Each cell's potential (and force) from the sums, the attraction and the goal factor.
+    fn combine(&mut self, target: DVec2, params: &Params, kind: FieldKind, with_force: bool) {
+        let (nx, ny) = (self.nx, self.ny);
+        let cells = nx * ny;
         self.potential.clear();
         self.potential.reserve(cells);
         self.force.clear();
@@ -272,7 +302,6 @@ impl Raster {
                 }
             }
         }
-        Ok(())
     }
 
     /// The cell box `(i0, i1, j0, j1)` that can hold one obstacle's influence disc.
