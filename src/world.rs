@@ -423,7 +423,6 @@ pub fn laser_scan(
             DVec2::new(libm::cos(a), libm::sin(a))
         })
         .collect();
-    let mut best = vec![f64::INFINITY; n];
     // Beam angles relative to the first beam's, increasing by `spacing`, over `span`.
     let full = params.lidar_fov >= 360.0;
     let first = beam_angle(0, n, heading, params);
@@ -434,62 +433,105 @@ pub fn laser_scan(
     } else {
         0.0
     };
-    let mut test = |b: usize, o: &Obstacle| {
-        let dir = dirs[b];
-        let hit = if o.is_disc() {
-            ray_circle(origin, dir, o)
-        } else {
-            let far = (o.center - origin).length() + o.bounding_radius() + 1.0;
-            crate::geometry::segment_circle_entry(origin, origin + dir * range.min(far), o)
-        };
-        if let Some(s) = hit {
-            if s < best[b] {
-                best[b] = s;
-            }
-        }
+    let fan = Fan {
+        origin,
+        dirs: &dirs,
+        first,
+        spacing,
+        full,
+        range,
     };
-    for o in obstacles {
-        let to = o.center - origin;
-        let d = to.length();
-        let r = o.bounding_radius();
-        if d - r > range {
-            continue;
-        }
-        if d <= r || spacing == 0.0 {
-            for b in 0..n {
-                test(b, o);
+    let best = fan.nearest_hits(obstacles);
+    let beams = measured(&best, &dirs, params, step);
+    Scan { origin, beams }
+}
+
+/// The beams of one scan, as [`laser_scan`] lays them out.
+struct Fan<'a> {
+    origin: DVec2,
+    dirs: &'a [DVec2],
+    /// The first beam's angle, and the angle between two beams (0 with one beam).
+    first: f64,
+    spacing: f64,
+    /// Round the full circle (the indices wrap).
+    full: bool,
+    range: f64,
+}
+
+impl Fan<'_> {
+    /// The true distance along each beam to the first surface it meets (infinite: none);
+    /// each obstacle is tested only against the beams inside its bounding circle's extent.
+    fn nearest_hits(&self, obstacles: &[Obstacle]) -> Vec<f64> {
+        use std::f64::consts::TAU;
+        let (origin, n) = (self.origin, self.dirs.len());
+        let mut best = vec![f64::INFINITY; n];
+        let mut test = |b: usize, o: &Obstacle| {
+            let dir = self.dirs[b];
+            let hit = if o.is_disc() {
+                ray_circle(origin, dir, o)
+            } else {
+                let far = (o.center - origin).length() + o.bounding_radius() + 1.0;
+                crate::geometry::segment_circle_entry(origin, origin + dir * self.range.min(far), o)
+            };
+            if let Some(s) = hit {
+                if s < best[b] {
+                    best[b] = s;
+                }
             }
-            continue;
-        }
-        // The bounding circle's angular extent, relative to the first beam, in [0, TAU).
-        let half = (r / d).clamp(-1.0, 1.0).asin() + 1e-9;
-        let centre = libm::atan2(to.y, to.x) - first;
-        let lo = (centre - half).rem_euclid(TAU);
-        let width = 2.0 * half;
-        // Beams k with lo <= k * spacing <= lo + width, modulo TAU: round the full circle
-        // the indices wrap; over a narrower view the extent may also sit one turn lower.
-        if full {
-            let k0 = (lo / spacing).ceil() as i64;
-            let k1 = ((lo + width) / spacing).floor() as i64;
-            for k in k0..=k1 {
-                test(k.rem_euclid(n as i64) as usize, o);
+        };
+        for o in obstacles {
+            let to = o.center - origin;
+            let d = to.length();
+            let r = o.bounding_radius();
+            if d - r > self.range {
+                continue;
             }
-        } else {
-            for shift in [0.0, TAU] {
-                let k0 = ((lo - shift) / spacing).ceil().max(0.0);
-                let k1 = ((lo + width - shift) / spacing).floor().min((n - 1) as f64);
-                if k0 <= k1 {
-                    for k in k0 as usize..=k1 as usize {
-                        test(k, o);
+            if d <= r || self.spacing == 0.0 {
+                for b in 0..n {
+                    test(b, o);
+                }
+                continue;
+            }
+            // The bounding circle's angular extent, relative to the first beam, in [0, TAU).
+            let half = (r / d).clamp(-1.0, 1.0).asin() + 1e-9;
+            let centre = libm::atan2(to.y, to.x) - self.first;
+            let lo = (centre - half).rem_euclid(TAU);
+            let width = 2.0 * half;
+            // Beams k with lo <= k * spacing <= lo + width, modulo TAU: round the full circle
+            // the indices wrap; over a narrower view the extent may also sit one turn lower.
+            if self.full {
+                let k0 = (lo / self.spacing).ceil() as i64;
+                let k1 = ((lo + width) / self.spacing).floor() as i64;
+                for k in k0..=k1 {
+                    test(k.rem_euclid(n as i64) as usize, o);
+                }
+            } else {
+                for shift in [0.0, TAU] {
+                    let k0 = ((lo - shift) / self.spacing).ceil().max(0.0);
+                    let k1 = ((lo + width - shift) / self.spacing)
+                        .floor()
+                        .min((n - 1) as f64);
+                    if k0 <= k1 {
+                        for k in k0 as usize..=k1 as usize {
+                            test(k, o);
+                        }
                     }
                 }
             }
         }
+        best
     }
+}
+
+/// What the laser reports of the true distances `best`: each hit within range with its
+/// Gaussian noise (seeded by `lidar_seed`, stream `step`), dropped below `lidar_min_range`;
+/// a beam with no hit reads the full range.
+fn measured(best: &[f64], dirs: &[DVec2], params: &Params, step: u64) -> Vec<Beam> {
+    let range = params.sensor_range;
     let mut rng = ChaCha8Rng::seed_from_u64(params.lidar_seed);
     rng.set_stream(step);
     let noise = Normal::new(0.0, params.lidar_noise).ok();
-    let mut beams = Vec::with_capacity(n);
+    let mut beams = Vec::with_capacity(best.len());
     for (b, &s) in best.iter().enumerate() {
         if s <= range {
             let e = match noise {
@@ -513,5 +555,5 @@ pub fn laser_scan(
             });
         }
     }
-    Scan { origin, beams }
+    beams
 }
