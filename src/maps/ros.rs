@@ -174,44 +174,53 @@ pub fn ros_grid(meta: &RosMeta, bytes: &[u8], what: &str, unknown: Unknown) -> R
 
 /// A greyscale image: PGM (P5 binary or P2 text, 8-bit) or PNG (through the `png` crate).
 fn decode_image(bytes: &[u8], what: &str) -> Result<(usize, usize, Vec<u8>), Error> {
-    let what = what.to_string();
     if bytes.starts_with(b"\x89PNG") {
-        let decoder = png::Decoder::new(std::io::Cursor::new(bytes));
-        let mut reader = decoder
-            .read_info()
-            .map_err(|e| bad(&what, format!("not a readable PNG: {e}")))?;
-        let mut buf = vec![0; reader.output_buffer_size()];
-        let info = reader
-            .next_frame(&mut buf)
-            .map_err(|e| bad(&what, format!("not a readable PNG: {e}")))?;
-        let (w, h) = (info.width as usize, info.height as usize);
-        if w * h > MAX_CELLS {
-            return Err(bad(
-                &what,
-                format!("a {w} x {h} image is larger than {MAX_CELLS} cells"),
-            ));
-        }
-        let channels = info.color_type.samples();
-        if info.bit_depth != png::BitDepth::Eight {
-            return Err(bad(&what, "only 8-bit PNG maps are read".into()));
-        }
-        let gray = (0..w * h)
-            .map(|i| {
-                let px = &buf[i * channels..i * channels + channels];
-                if channels >= 3 {
-                    ((u16::from(px[0]) + u16::from(px[1]) + u16::from(px[2])) / 3) as u8
-                } else {
-                    px[0]
-                }
-            })
-            .collect();
-        return Ok((w, h, gray));
+        return decode_png(bytes, what);
     }
+    decode_pgm(bytes, what)
+}
+
+/// An 8-bit PNG as grey levels (colour channels averaged).
+fn decode_png(bytes: &[u8], what: &str) -> Result<(usize, usize, Vec<u8>), Error> {
+    let decoder = png::Decoder::new(std::io::Cursor::new(bytes));
+    let mut reader = decoder
+        .read_info()
+        .map_err(|e| bad(what, format!("not a readable PNG: {e}")))?;
+    let mut buf = vec![0; reader.output_buffer_size()];
+    let info = reader
+        .next_frame(&mut buf)
+        .map_err(|e| bad(what, format!("not a readable PNG: {e}")))?;
+    let (w, h) = (info.width as usize, info.height as usize);
+    if w * h > MAX_CELLS {
+        return Err(bad(
+            what,
+            format!("a {w} x {h} image is larger than {MAX_CELLS} cells"),
+        ));
+    }
+    let channels = info.color_type.samples();
+    if info.bit_depth != png::BitDepth::Eight {
+        return Err(bad(what, "only 8-bit PNG maps are read".into()));
+    }
+    let gray = (0..w * h)
+        .map(|i| {
+            let px = &buf[i * channels..i * channels + channels];
+            if channels >= 3 {
+                ((u16::from(px[0]) + u16::from(px[1]) + u16::from(px[2])) / 3) as u8
+            } else {
+                px[0]
+            }
+        })
+        .collect();
+    Ok((w, h, gray))
+}
+
+/// A PGM (P5 or P2) as grey levels scaled to 0-255.
+fn decode_pgm(bytes: &[u8], what: &str) -> Result<(usize, usize, Vec<u8>), Error> {
     // PGM: magic, width, height, maxval (comments start with #), then the pixels.
     let binary = bytes.starts_with(b"P5");
     if !binary && !bytes.starts_with(b"P2") {
         return Err(bad(
-            &what,
+            what,
             "the map image must be PGM (P5 or P2) or PNG".into(),
         ));
     }
@@ -234,13 +243,13 @@ fn decode_image(bytes: &[u8], what: &str) -> Result<(usize, usize, Vec<u8>), Err
         let v: usize = std::str::from_utf8(&bytes[start..pos])
             .ok()
             .and_then(|s| s.parse().ok())
-            .ok_or_else(|| bad(&what, "a PGM header needs width, height and maxval".into()))?;
+            .ok_or_else(|| bad(what, "a PGM header needs width, height and maxval".into()))?;
         fields.push(v);
     }
     let (w, h, max) = (fields[0], fields[1], fields[2]);
     if w == 0 || h == 0 || w.saturating_mul(h) > MAX_CELLS || max == 0 || max > 255 {
         return Err(bad(
-            &what,
+            what,
             format!(
                 "a {w} x {h} PGM with maxval {max}: 8-bit images up to {MAX_CELLS} cells are read"
             ),
@@ -251,7 +260,7 @@ fn decode_image(bytes: &[u8], what: &str) -> Result<(usize, usize, Vec<u8>), Err
         let data = bytes.get(pos + 1..).unwrap_or_default();
         if data.len() < w * h {
             return Err(bad(
-                &what,
+                what,
                 format!(
                     "the PGM holds {} pixels, its header says {}",
                     data.len(),
@@ -265,15 +274,15 @@ fn decode_image(bytes: &[u8], what: &str) -> Result<(usize, usize, Vec<u8>), Err
             .collect()
     } else {
         let text = std::str::from_utf8(&bytes[pos..])
-            .map_err(|_| bad(&what, "a P2 PGM must be text".into()))?;
+            .map_err(|_| bad(what, "a P2 PGM must be text".into()))?;
         let v: Vec<u8> = text
             .split_whitespace()
             .map(|t| t.parse::<usize>().map(scale))
             .collect::<Result<_, _>>()
-            .map_err(|_| bad(&what, "a P2 PGM pixel is not a number".into()))?;
+            .map_err(|_| bad(what, "a P2 PGM pixel is not a number".into()))?;
         if v.len() < w * h {
             return Err(bad(
-                &what,
+                what,
                 format!(
                     "the PGM holds {} pixels, its header says {}",
                     v.len(),
