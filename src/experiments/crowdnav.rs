@@ -83,20 +83,61 @@ fn circle_point(rng: &mut ChaCha8Rng) -> DVec2 {
 pub fn episode(n: usize, seed: u64) -> Scenario {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     rng.set_stream(1000 + n as u64);
-    let (start, goal) = loop {
+    let (start, goal) = trip(&mut rng);
+    let placed = place_humans(&mut rng, n, start, goal);
+    let frames = walk(&mut rng, &placed, start, goal);
+    let obstacles = placed
+        .iter()
+        .map(|(p, _)| Obstacle::disc(*p, HUMAN_RADIUS))
+        .collect::<Vec<_>>();
+    let trajectories = frames
+        .into_iter()
+        .map(|keyframes| {
+            Some(Trajectory {
+                keyframes,
+                looped: false,
+            })
+        })
+        .collect();
+    let reach = CIRCLE + 1.5;
+    Scenario {
+        name: format!("ORCA circle crossing, {n} humans, episode {seed}"),
+        description: format!(
+            "Ours, in the style of CrowdNav++'s circle crossing: {} humans of 0.3 m avoid each other with ORCA (not the robot) on a circle of 8.49 m, changing goals; the robot (0.3 m, 1 m/s, 5 m sensor) crosses the 12 m arena within 50 s.",
+            obstacles.len()
+        ),
+        bounds: [-reach, -reach, reach, reach],
+        start,
+        goal,
+        velocities: Vec::new(),
+        trajectories,
+        obstacles,
+        start_heading: None,
+        params: robot_params(),
+        expect: Default::default(),
+    }
+}
+
+/// The robot's start and goal: two points of the arena at least [`MIN_TRIP`] apart.
+fn trip(rng: &mut ChaCha8Rng) -> (DVec2, DVec2) {
+    loop {
         let mut draw = || DVec2::new(rng.gen_range(-ARENA..ARENA), rng.gen_range(-ARENA..ARENA));
         let (s, g) = (draw(), draw());
         if (g - s).length() >= MIN_TRIP {
-            break (s, g);
+            return (s, g);
         }
-    };
+    }
+}
+
+/// Up to `n` humans on the circle, each bound for the opposite point, clear of the robot's
+/// start and goal and of the others and their goals: (position, goal) of each.
+fn place_humans(rng: &mut ChaCha8Rng, n: usize, start: DVec2, goal: DVec2) -> Vec<(DVec2, DVec2)> {
     let apart = HUMAN_RADIUS + ROBOT_RADIUS + DISCOMFORT;
     let between = 2.0 * HUMAN_RADIUS + DISCOMFORT;
-    // (position, goal) of every human placed so far.
     let mut placed: Vec<(DVec2, DVec2)> = Vec::new();
     for _ in 0..n {
         for _try in 0..10_000 {
-            let p = circle_point(&mut rng);
+            let p = circle_point(rng);
             let g = -p;
             let clear = [p, g].iter().all(|x| {
                 (*x - start).length() >= apart
@@ -111,6 +152,17 @@ pub fn episode(n: usize, seed: u64) -> Scenario {
             }
         }
     }
+    placed
+}
+
+/// The humans walking under ORCA for the whole time limit, their goals changing as
+/// CrowdNav++'s do: each human's keyframes `(t, position)`, every [`DT`].
+fn walk(
+    rng: &mut ChaCha8Rng,
+    placed: &[(DVec2, DVec2)],
+    start: DVec2,
+    goal: DVec2,
+) -> Vec<Vec<(f64, DVec2)>> {
     let mut goals: Vec<DVec2> = placed.iter().map(|(_, g)| *g).collect();
     let mut crowd = Crowd {
         agents: placed
@@ -146,23 +198,15 @@ pub fn episode(n: usize, seed: u64) -> Scenario {
             let midway = k % GOAL_CHANGE_EVERY == 0 && rng.gen::<f64>() <= GOAL_CHANGE_CHANCE;
             let arrived = (goals[i] - crowd.agents[i].position).length() < HUMAN_RADIUS;
             if midway || arrived {
-                goals[i] = new_goal(&mut rng, i, &goals, &crowd.agents, start, goal);
+                goals[i] = new_goal(rng, i, &goals, &crowd.agents, start, goal);
             }
         }
     }
-    let obstacles = placed
-        .iter()
-        .map(|(p, _)| Obstacle::disc(*p, HUMAN_RADIUS))
-        .collect::<Vec<_>>();
-    let trajectories = frames
-        .into_iter()
-        .map(|keyframes| {
-            Some(Trajectory {
-                keyframes,
-                looped: false,
-            })
-        })
-        .collect();
+    frames
+}
+
+/// The robot's settings in an episode (CrowdNav++'s robot: 0.3 m, 1 m/s, a 5 m sensor).
+fn robot_params() -> crate::params::Params {
     let mut params = crate::params::Params {
         robot_radius: ROBOT_RADIUS,
         robot_speed: 1.0,
@@ -176,23 +220,7 @@ pub fn episode(n: usize, seed: u64) -> Scenario {
         ..Default::default()
     };
     params.subgoal_distance = 1.5;
-    let reach = CIRCLE + 1.5;
-    Scenario {
-        name: format!("ORCA circle crossing, {n} humans, episode {seed}"),
-        description: format!(
-            "Ours, in the style of CrowdNav++'s circle crossing: {} humans of 0.3 m avoid each other with ORCA (not the robot) on a circle of 8.49 m, changing goals; the robot (0.3 m, 1 m/s, 5 m sensor) crosses the 12 m arena within 50 s.",
-            obstacles.len()
-        ),
-        bounds: [-reach, -reach, reach, reach],
-        start,
-        goal,
-        velocities: Vec::new(),
-        trajectories,
-        obstacles,
-        start_heading: None,
-        params,
-        expect: Default::default(),
-    }
+    params
 }
 
 /// A new goal for human `i` on the circle, away (two radii and the discomfort distance) from
