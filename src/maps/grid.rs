@@ -100,10 +100,18 @@ impl Grid {
     /// hole goes to the smallest outline that holds it.
     #[must_use]
     pub fn polygons(&self) -> Vec<(Vec<DVec2>, Vec<Vec<DVec2>>)> {
-        use std::collections::HashMap;
+        let (out, count) = self.boundary_edges();
+        let loops = trace_loops(out);
+        debug_assert!(count >= loops.iter().map(Vec::len).sum::<usize>());
+        let (outers, holes) = self.rings(loops);
+        self.nest(&outers, holes)
+    }
+
+    /// The directed unit edges between blocked and free cells (blocked on the left), by
+    /// start vertex, and how many.
+    fn boundary_edges(&self) -> (Edges, usize) {
         let (w, h) = (self.width as i64, self.height as i64);
-        // Directed unit edges by start vertex.
-        let mut out: HashMap<(i64, i64), Vec<(i64, i64)>> = HashMap::new();
+        let mut out = Edges::new();
         let mut count = 0usize;
         for y in 0..h {
             for x in 0..w {
@@ -128,37 +136,15 @@ impl Grid {
                 }
             }
         }
-        let mut loops: Vec<Vec<(i64, i64)>> = Vec::new();
-        let mut starts: Vec<(i64, i64)> = out.keys().copied().collect();
-        starts.sort_unstable();
-        for s in starts {
-            while let Some(next) = out.get_mut(&s).and_then(Vec::pop) {
-                let mut ring = vec![s];
-                let (mut prev, mut at) = (s, next);
-                while at != s {
-                    ring.push(at);
-                    let d = (at.0 - prev.0, at.1 - prev.1);
-                    let options = out.get_mut(&at).expect("every edge's end starts another");
-                    // Prefer a left turn, then straight on, then right.
-                    let left = (at.0 - d.1, at.1 + d.0);
-                    let straight = (at.0 + d.0, at.1 + d.1);
-                    let k = options
-                        .iter()
-                        .position(|v| *v == left)
-                        .or_else(|| options.iter().position(|v| *v == straight))
-                        .unwrap_or(0);
-                    let n = options.swap_remove(k);
-                    prev = at;
-                    at = n;
-                }
-                split_at_repeats(ring, &mut loops);
-            }
-        }
-        debug_assert!(count >= loops.iter().map(Vec::len).sum::<usize>());
-        // Merge collinear runs, to scene coordinates.
+        (out, count)
+    }
+
+    /// Each loop's corners (collinear runs merged) in scene coordinates: the outlines
+    /// (counter-clockwise) with their areas, and the holes (clockwise).
+    fn rings(&self, loops: Vec<Vec<(i64, i64)>>) -> (Vec<Outline>, Vec<Vec<DVec2>>) {
         let scene =
             |v: (i64, i64)| self.origin + DVec2::new(v.0 as f64, v.1 as f64) * self.resolution;
-        let mut outers: Vec<(Vec<DVec2>, f64)> = Vec::new();
+        let mut outers: Vec<Outline> = Vec::new();
         let mut holes: Vec<Vec<DVec2>> = Vec::new();
         for ring in loops {
             let n = ring.len();
@@ -177,6 +163,15 @@ impl Grid {
                 holes.push(pts);
             }
         }
+        (outers, holes)
+    }
+
+    /// Each hole given to the smallest outline that holds it.
+    fn nest(
+        &self,
+        outers: &[Outline],
+        holes: Vec<Vec<DVec2>>,
+    ) -> Vec<(Vec<DVec2>, Vec<Vec<DVec2>>)> {
         let mut result: Vec<(Vec<DVec2>, Vec<Vec<DVec2>>)> = outers
             .iter()
             .map(|(p, _)| (p.clone(), Vec::new()))
@@ -227,6 +222,44 @@ impl Grid {
             })
             .collect()
     }
+}
+
+/// An outline's corners and its area.
+type Outline = (Vec<DVec2>, f64);
+
+/// Directed unit edges by start vertex.
+type Edges = std::collections::HashMap<(i64, i64), Vec<(i64, i64)>>;
+
+/// The edges walked into closed loops, turning left where a vertex offers a choice (then
+/// straight on, then right), each loop split where it visits a vertex twice.
+fn trace_loops(mut out: Edges) -> Vec<Vec<(i64, i64)>> {
+    let mut loops: Vec<Vec<(i64, i64)>> = Vec::new();
+    let mut starts: Vec<(i64, i64)> = out.keys().copied().collect();
+    starts.sort_unstable();
+    for s in starts {
+        while let Some(next) = out.get_mut(&s).and_then(Vec::pop) {
+            let mut ring = vec![s];
+            let (mut prev, mut at) = (s, next);
+            while at != s {
+                ring.push(at);
+                let d = (at.0 - prev.0, at.1 - prev.1);
+                let options = out.get_mut(&at).expect("every edge's end starts another");
+                // Prefer a left turn, then straight on, then right.
+                let left = (at.0 - d.1, at.1 + d.0);
+                let straight = (at.0 + d.0, at.1 + d.1);
+                let k = options
+                    .iter()
+                    .position(|v| *v == left)
+                    .or_else(|| options.iter().position(|v| *v == straight))
+                    .unwrap_or(0);
+                let n = options.swap_remove(k);
+                prev = at;
+                at = n;
+            }
+            split_at_repeats(ring, &mut loops);
+        }
+    }
+    loops
 }
 
 /// Cut a loop that passes a vertex twice (two blocked cells of one region touching at a
