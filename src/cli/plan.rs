@@ -87,8 +87,14 @@ pub fn result_text(r: &PlanResult) -> String {
         }
     );
     for e in &r.events {
-        out +=
-            &match e {
+        out += &event_line(e);
+    }
+    out
+}
+
+/// One `event` line of the text summary.
+fn event_line(e: &Event) -> String {
+    match e {
                 Event::Trap {
                     step,
                     point,
@@ -150,9 +156,7 @@ pub fn result_text(r: &PlanResult) -> String {
                     point.x,
                     point.y,
                 ),
-            };
     }
-    out
 }
 
 pub(super) fn run_plan(
