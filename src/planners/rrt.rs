@@ -48,13 +48,8 @@ pub fn rrt_in(
 ) -> RrtRun {
     let clock = web_time::Instant::now();
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let mut nodes = vec![start];
-    let mut parent = vec![usize::MAX];
-    // Nearest-node queries in O(log n) instead of a scan of the whole tree.
-    let mut index: RTree<GeomWithData<[f64; 2], usize>> = RTree::new();
-    index.insert(GeomWithData::new([start.x, start.y], 0));
+    let mut tree = Tree::new(start);
     let mut reached: Option<usize> = None;
-
     if (goal - start).length() <= params.goal_tolerance && edge_free(start, goal, obstacles) {
         reached = Some(0);
     }
@@ -69,55 +64,25 @@ pub fn rrt_in(
                 bounds.min.y + rng.gen::<f64>() * (bounds.max.y - bounds.min.y),
             )
         };
-        let Some(hit) = index.nearest_neighbor(&[sample.x, sample.y]) else {
+        let Some(idx) = tree.extend(sample, params.rrt_step, obstacles) else {
             continue;
         };
-        let near = hit.data;
-        let dist = (nodes[near] - sample).length();
-        if dist == 0.0 {
-            continue;
-        }
-        let from = nodes[near];
-        let new = if dist <= params.rrt_step {
-            sample
-        } else {
-            from + (sample - from) * (params.rrt_step / dist)
-        };
-        if !edge_free(from, new, obstacles) {
-            continue;
-        }
-        nodes.push(new);
-        parent.push(near);
-        let idx = nodes.len() - 1;
-        index.insert(GeomWithData::new([new.x, new.y], idx));
+        let new = tree.nodes[idx];
         if (goal - new).length() <= params.goal_tolerance && edge_free(new, goal, obstacles) {
             reached = Some(idx);
         }
     }
-
-    let mut tree: Vec<(DVec2, DVec2)> = (1..nodes.len())
-        .map(|i| (nodes[parent[i]], nodes[i]))
-        .collect();
+    let mut edges = tree.edges();
     let (outcome, path) = match reached {
         Some(last) => {
-            let mut path = Vec::new();
-            if nodes[last] != goal {
-                path.push(goal);
-                tree.push((nodes[last], goal));
+            if tree.nodes[last] != goal {
+                edges.push((tree.nodes[last], goal));
             }
-            let mut i = last;
-            loop {
-                path.push(nodes[i]);
-                if i == 0 {
-                    break;
-                }
-                i = parent[i];
-            }
-            path.reverse();
-            (Outcome::Reached, path)
+            (Outcome::Reached, tree.path(last, goal))
         }
         None => (Outcome::MaxIterations, vec![start]),
     };
+    let tree = edges;
     let steps = path.windows(2).map(|w| (w[1] - w[0]).length()).collect();
     let time_ms = clock.elapsed().as_secs_f64() * 1e3;
     let metrics = Metrics::of_path(
@@ -140,5 +105,75 @@ pub fn rrt_in(
             times: Vec::new(),
         },
         tree,
+    }
+}
+
+/// The tree as it grows: nodes, each one's parent, and an index for nearest-node queries in
+/// O(log n) instead of a scan of the whole tree.
+struct Tree {
+    nodes: Vec<DVec2>,
+    parent: Vec<usize>,
+    index: RTree<GeomWithData<[f64; 2], usize>>,
+}
+
+impl Tree {
+    /// The tree of the start alone.
+    fn new(start: DVec2) -> Self {
+        let mut index = RTree::new();
+        index.insert(GeomWithData::new([start.x, start.y], 0));
+        Self {
+            nodes: vec![start],
+            parent: vec![usize::MAX],
+            index,
+        }
+    }
+
+    /// A new node at most `step` from the nearest node toward `sample`, when the edge is free:
+    /// its index.
+    fn extend(&mut self, sample: DVec2, step: f64, obstacles: &ObstacleSet) -> Option<usize> {
+        let near = self.index.nearest_neighbor(&[sample.x, sample.y])?.data;
+        let from = self.nodes[near];
+        let dist = (from - sample).length();
+        if dist == 0.0 {
+            return None;
+        }
+        let new = if dist <= step {
+            sample
+        } else {
+            from + (sample - from) * (step / dist)
+        };
+        if !edge_free(from, new, obstacles) {
+            return None;
+        }
+        self.nodes.push(new);
+        self.parent.push(near);
+        let idx = self.nodes.len() - 1;
+        self.index.insert(GeomWithData::new([new.x, new.y], idx));
+        Some(idx)
+    }
+
+    /// Every edge, parent first, in the order the nodes were added.
+    fn edges(&self) -> Vec<(DVec2, DVec2)> {
+        (1..self.nodes.len())
+            .map(|i| (self.nodes[self.parent[i]], self.nodes[i]))
+            .collect()
+    }
+
+    /// The path from the start to node `last`, then on to `goal` when that is not the node.
+    fn path(&self, last: usize, goal: DVec2) -> Vec<DVec2> {
+        let mut path = Vec::new();
+        if self.nodes[last] != goal {
+            path.push(goal);
+        }
+        let mut i = last;
+        loop {
+            path.push(self.nodes[i]);
+            if i == 0 {
+                break;
+            }
+            i = self.parent[i];
+        }
+        path.reverse();
+        path
     }
 }
