@@ -215,20 +215,9 @@ impl TimeAware<'_> {
         if tracks.is_empty() {
             return Some((want, 1.0));
         }
-        let speed = self.params.robot_speed;
-        type Choice = Option<(DVec2, f64)>;
         // (cost, candidate) among the safe ones; (most room, candidate) among all.
         let mut best: Option<(f64, Choice)> = None;
         let mut flee: Option<(f64, Choice)> = None;
-        let mut cands: Vec<Choice> = Vec::with_capacity(2 * HEADINGS + 3);
-        for f in [1.0, SLOW] {
-            cands.push(Some((want, f)));
-            for k in 0..HEADINGS {
-                let a = std::f64::consts::TAU * k as f64 / HEADINGS as f64;
-                cands.push(Some((DVec2::from_angle(a).rotate(want), f)));
-            }
-        }
-        cands.push(None);
         let known = self.inner.known(q);
         // A vehicle whose turns take time cannot swerve within one decision: it keeps a wider
         // gap over a longer look, and pays for turning away from where it faces (without
@@ -240,61 +229,30 @@ impl TimeAware<'_> {
             (HARD_GAP, 0.0, 0.0)
         };
         let facing = DVec2::from_angle(self.facing);
-        for c in cands {
+        for c in candidates(want) {
             if let Some((d, f)) = c {
                 if !self.inner.step_clear(q, d, delta * f, &known) {
                     continue;
                 }
             }
-            // A step that turns far takes its turn's time at `max_turn_rate`: over that time
-            // the vehicle covers the step's distance (its velocity is that much lower).
-            let (u, span) = c.map_or((DVec2::ZERO, dt), |(d, f)| {
-                let span = dt.max(self.turn_time(d));
-                (d * speed * f * dt / span, span)
-            });
-            // hard: the closest approach to a footprint before the next decision; soft: the
-            // time to contact with the footprint grown by the margin; room: the closest
-            // approach over the next FLEE seconds (what a way out is judged by).
-            let (mut hard, mut soft, mut room) = (f64::INFINITY, f64::INFINITY, f64::INFINITY);
-            let mut snap = f64::INFINITY;
-            for t in &tracks {
-                let (p, w) = (t.center - q, t.velocity - u);
-                hard = hard.min(closest_approach(p, w, span.max(look)) - t.radius);
-                room = room.min(closest_approach(p, w, FLEE) - t.radius);
-                // A disc faster than the vehicle may turn at any moment and cannot be outrun
-                // (nor can a tracked disc whose velocity is not known yet): also keep clear
-                // of where it is now, grown by what it gains on the vehicle in TURN_REACH
-                // seconds.
-                if t.excess > 0.0 {
-                    snap = snap.min(time_to_contact(p, -u, t.radius + t.excess * TURN_REACH));
-                }
-                // A disc standing still (a human who has arrived) is kept clear like a still
-                // disc, by the hard check alone: a margin around it could wall off a goal.
-                if t.velocity != DVec2::ZERO {
-                    soft = soft.min(time_to_contact(
-                        p,
-                        w,
-                        t.radius + self.margin.min(MOVING_MARGIN),
-                    ));
-                }
+            let a = self.assess(c, q, &tracks, dt, look);
+            if flee.map_or(true, |(r, _)| a.room > r) {
+                flee = Some((a.room, c));
             }
-            if flee.map_or(true, |(r, _)| room > r) {
-                flee = Some((room, c));
-            }
-            if hard <= hard_gap {
+            if a.hard <= hard_gap {
                 continue;
             }
             // Turning costs 0 to 2, going slow half a turn back, waiting as much as turning back.
             let turn = c.map_or(2.0, |(d, f)| {
                 1.0 - d.dot(want) + (1.0 - f) * SLOW_COST + facing_weight * (1.0 - d.dot(facing))
             });
-            let contact = if soft < HORIZON {
-                CONTACT_WEIGHT * (HORIZON - soft) / HORIZON
+            let contact = if a.soft < HORIZON {
+                CONTACT_WEIGHT * (HORIZON - a.soft) / HORIZON
             } else {
                 0.0
             };
-            let turning = if snap < TURN_REACH {
-                TURN_WEIGHT * (TURN_REACH - snap) / TURN_REACH
+            let turning = if a.snap < TURN_REACH {
+                TURN_WEIGHT * (TURN_REACH - a.snap) / TURN_REACH
             } else {
                 0.0
             };
@@ -308,6 +266,80 @@ impl TimeAware<'_> {
             None => Some((want, 1.0)),
         }
     }
+
+    /// How close candidate `c` comes to the tracked discs (see [`Assessment`]).
+    fn assess(&self, c: Choice, q: DVec2, tracks: &[Track], dt: f64, look: f64) -> Assessment {
+        let speed = self.params.robot_speed;
+        // A step that turns far takes its turn's time at `max_turn_rate`: over that time
+        // the vehicle covers the step's distance (its velocity is that much lower).
+        let (u, span) = c.map_or((DVec2::ZERO, dt), |(d, f)| {
+            let span = dt.max(self.turn_time(d));
+            (d * speed * f * dt / span, span)
+        });
+        let mut a = Assessment {
+            hard: f64::INFINITY,
+            soft: f64::INFINITY,
+            room: f64::INFINITY,
+            snap: f64::INFINITY,
+        };
+        for t in tracks {
+            let (p, w) = (t.center - q, t.velocity - u);
+            a.hard = a
+                .hard
+                .min(closest_approach(p, w, span.max(look)) - t.radius);
+            a.room = a.room.min(closest_approach(p, w, FLEE) - t.radius);
+            // A disc faster than the vehicle may turn at any moment and cannot be outrun
+            // (nor can a tracked disc whose velocity is not known yet): also keep clear
+            // of where it is now, grown by what it gains on the vehicle in TURN_REACH
+            // seconds.
+            if t.excess > 0.0 {
+                a.snap = a
+                    .snap
+                    .min(time_to_contact(p, -u, t.radius + t.excess * TURN_REACH));
+            }
+            // A disc standing still (a human who has arrived) is kept clear like a still
+            // disc, by the hard check alone: a margin around it could wall off a goal.
+            if t.velocity != DVec2::ZERO {
+                a.soft = a.soft.min(time_to_contact(
+                    p,
+                    w,
+                    t.radius + self.margin.min(MOVING_MARGIN),
+                ));
+            }
+        }
+        a
+    }
+}
+
+/// A motion: a direction and a fraction of `robot_speed`, or `None` to wait.
+type Choice = Option<(DVec2, f64)>;
+
+/// Every motion tried: the proposal and [`HEADINGS`] headings around it, at full speed and
+/// at [`SLOW`], and waiting.
+fn candidates(want: DVec2) -> Vec<Choice> {
+    let mut cands: Vec<Choice> = Vec::with_capacity(2 * HEADINGS + 3);
+    for f in [1.0, SLOW] {
+        cands.push(Some((want, f)));
+        for k in 0..HEADINGS {
+            let a = std::f64::consts::TAU * k as f64 / HEADINGS as f64;
+            cands.push(Some((DVec2::from_angle(a).rotate(want), f)));
+        }
+    }
+    cands.push(None);
+    cands
+}
+
+/// What one candidate motion comes to among the tracked discs (each at its current velocity).
+struct Assessment {
+    /// The closest approach (m) to a footprint before the next decision (or over the
+    /// turning look).
+    hard: f64,
+    /// The time (s) to contact with a footprint grown by the moving margin.
+    soft: f64,
+    /// The closest approach (m) over the next [`FLEE`] seconds: what a way out is judged by.
+    room: f64,
+    /// The time (s) to reaching where a faster disc is now, grown by its reach.
+    snap: f64,
 }
 
 impl Policy for TimeAware<'_> {
