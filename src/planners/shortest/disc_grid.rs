@@ -107,6 +107,31 @@ impl DiscGrid {
             .any(|&i| pred(&discs[i]))
     }
 
+    /// Segment `a`-`b` in cell units clipped to the grid's rectangle: its start, direction
+    /// and the parameter range `t0..=t1` inside; `None` when it misses the grid.
+    fn clip(&self, a: DVec2, b: DVec2) -> Option<(DVec2, DVec2, f64, f64)> {
+        let size = DVec2::new(self.nx as f64, self.ny as f64) * self.cell;
+        let (pa, pb) = ((a - self.origin) / self.cell, (b - self.origin) / self.cell);
+        let d = pb - pa;
+        let (mut t0, mut t1) = (0.0f64, 1.0f64);
+        let hi = size / self.cell;
+        for (p, dv, h) in [(pa.x, d.x, hi.x), (pa.y, d.y, hi.y)] {
+            if dv == 0.0 {
+                if p < 0.0 || p > h {
+                    return None;
+                }
+            } else {
+                let (u, v) = ((0.0 - p) / dv, (h - p) / dv);
+                t0 = t0.max(u.min(v));
+                t1 = t1.min(u.max(v));
+            }
+        }
+        if t0 > t1 {
+            return None;
+        }
+        Some((pa, d, t0, t1))
+    }
+
     /// Whether `pred` holds for a disc in a cell the segment `a`-`b` crosses (every disc the
     /// segment can touch lies in such a cell); stops at the first.
     pub(crate) fn any_on_segment(
@@ -123,25 +148,9 @@ impl DiscGrid {
                 .any(|&i| pred(&discs[i]))
         };
         // Clip the segment to the grid's rectangle; outside it there are no discs.
-        let size = DVec2::new(self.nx as f64, self.ny as f64) * self.cell;
-        let (pa, pb) = ((a - self.origin) / self.cell, (b - self.origin) / self.cell);
-        let d = pb - pa;
-        let (mut t0, mut t1) = (0.0f64, 1.0f64);
-        let hi = size / self.cell;
-        for (p, dv, h) in [(pa.x, d.x, hi.x), (pa.y, d.y, hi.y)] {
-            if dv == 0.0 {
-                if p < 0.0 || p > h {
-                    return false;
-                }
-            } else {
-                let (u, v) = ((0.0 - p) / dv, (h - p) / dv);
-                t0 = t0.max(u.min(v));
-                t1 = t1.min(u.max(v));
-            }
-        }
-        if t0 > t1 {
+        let Some((pa, d, t0, t1)) = self.clip(a, b) else {
             return false;
-        }
+        };
         let start = pa + d * t0;
         let clamp = |v: f64, n: usize| (v.floor().max(0.0) as usize).min(n - 1);
         let (mut x, mut y) = (clamp(start.x, self.nx), clamp(start.y, self.ny));
@@ -150,26 +159,11 @@ impl DiscGrid {
         let step_x: isize = if d.x > 0.0 { 1 } else { -1 };
         let step_y: isize = if d.y > 0.0 { 1 } else { -1 };
         let next = |c: usize, s: isize| if s > 0 { c as f64 + 1.0 } else { c as f64 };
-        let mut tmax_x = if d.x != 0.0 {
-            (next(x, step_x) - pa.x) / d.x
-        } else {
-            f64::INFINITY
-        };
-        let mut tmax_y = if d.y != 0.0 {
-            (next(y, step_y) - pa.y) / d.y
-        } else {
-            f64::INFINITY
-        };
-        let tdx = if d.x != 0.0 {
-            (1.0 / d.x).abs()
-        } else {
-            f64::INFINITY
-        };
-        let tdy = if d.y != 0.0 {
-            (1.0 / d.y).abs()
-        } else {
-            f64::INFINITY
-        };
+        // The parameter of the next cell boundary on each axis, and between two boundaries.
+        let along = |num: f64, dv: f64| if dv != 0.0 { num / dv } else { f64::INFINITY };
+        let mut tmax_x = along(next(x, step_x) - pa.x, d.x);
+        let mut tmax_y = along(next(y, step_y) - pa.y, d.y);
+        let (tdx, tdy) = (along(1.0, d.x).abs(), along(1.0, d.y).abs());
         // Every visited cell and, at a corner crossing, both neighbours (a conservative walk).
         for _ in 0..(self.nx + self.ny + 4) {
             if test_cell(x, y) {
