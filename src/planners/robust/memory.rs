@@ -29,6 +29,18 @@ use glam::DVec2;
 
 use crate::geometry::{Bounds, Obstacle};
 
+/// The eight moves of the grid search: the four sides, then the four diagonals.
+const MOVES: [(i64, i64); 8] = [
+    (1, 0),
+    (-1, 0),
+    (0, 1),
+    (0, -1),
+    (1, 1),
+    (1, -1),
+    (-1, 1),
+    (-1, -1),
+];
+
 /// Largest number of cells a grid may have.
 const MAX_CELLS: f64 = 250_000.0;
 
@@ -161,16 +173,7 @@ impl Grid {
                 continue;
             }
             let (i, j) = ((cell % self.nx) as i64, (cell / self.nx) as i64);
-            for (di, dj) in [
-                (1, 0),
-                (-1, 0),
-                (0, 1),
-                (0, -1),
-                (1, 1),
-                (1, -1),
-                (-1, 1),
-                (-1, -1),
-            ] {
+            for (di, dj) in MOVES {
                 let (a, b) = (i + di, j + dj);
                 if a < 0 || b < 0 || a >= self.nx as i64 || b >= self.ny as i64 {
                     continue;
@@ -204,6 +207,19 @@ impl Grid {
         if !cost[g].is_finite() {
             return None;
         }
+        Some(self.read_back(&parent, s, g, from, to))
+    }
+
+    /// The path from `from` to `to` through the centres of the cells between start cell `s`
+    /// and goal cell `g`, read back along `parent`.
+    fn read_back(
+        &self,
+        parent: &[usize],
+        s: usize,
+        g: usize,
+        from: DVec2,
+        to: DVec2,
+    ) -> Vec<DVec2> {
         let mut cells = vec![g];
         while let Some(&c) = cells.last() {
             if c == s {
@@ -222,6 +238,6 @@ impl Grid {
                 .map(|&c| self.centre(c)),
         );
         out.push(to);
-        Some(out)
+        out
     }
 }
