@@ -213,7 +213,7 @@ pub(super) fn run_movingai(
     planners: &[String],
     format: &str,
 ) -> Result<(String, bool), String> {
-    use crate::maps::{read_movingai, read_scen, scenario};
+    use crate::maps::{read_movingai, read_scen};
     if format != "text" && format != "json" {
         return Err(format!("--format must be text or json, got `{format}`"));
     }
@@ -255,41 +255,10 @@ pub(super) fn run_movingai(
         if c.start == c.goal {
             continue;
         }
-        let s = scenario(&grid, &format!("{name} case {k}"), c.start, c.goal, None)
-            .map_err(|e| format!("{}: case {k}: {e}", scen.display()))?;
-        let ctx = crate::planners::Context::new(&s).map_err(|e| e.to_string())?;
-        let short = ctx.shortest().map_err(|e| e.to_string())?.map(|p| p.length);
-        // The file rounds its lengths to about six digits (1.41421 for the square root of 2).
-        let longer = short.map_or(true, |l| l > c.optimal * (1.0 + 1e-5) + 1e-5);
+        let (line, row, longer) = movingai_case(&grid, &name, scen, k, c, &chosen)?;
         ok &= !longer;
-        let mut cells = Vec::new();
-        let mut json = Vec::new();
-        for p in &chosen {
-            let r = ctx.run(*p, None, 0).map_err(|e| e.to_string())?.result;
-            let m = &r.metrics;
-            cells.push(if m.strict_success {
-                format!("{:>14}", format!("{:.3}", m.length))
-            } else {
-                format!("{:>14}", r.outcome.as_str())
-            });
-            json.push(
-                serde_json::json!({"planner": p.name(), "outcome": r.outcome.as_str(),
-                "strict_success": m.strict_success, "length": m.length}),
-            );
-        }
-        lines.push(format!(
-            "{k:>5} {:>10.5} {:>10} {:>6}  {}{}",
-            c.optimal,
-            short.map_or("-".into(), |l| format!("{l:.5}")),
-            short.map_or("-".into(), |l| format!("{:.3}", l / c.optimal)),
-            cells.join(" "),
-            if longer { "  LONGER THAN OPTIMAL" } else { "" }
-        ));
-        rows.push(
-            serde_json::json!({"case": k, "start": [c.start.x, c.start.y],
-            "goal": [c.goal.x, c.goal.y], "optimal_8_connected": c.optimal,
-            "shortest": short, "planners": json}),
-        );
+        lines.push(line);
+        rows.push(row);
     }
     let text = if format == "json" {
         serde_json::to_string_pretty(&serde_json::json!({"map": name, "cases": rows,
@@ -303,4 +272,50 @@ pub(super) fn run_movingai(
         lines.join("\n")
     };
     Ok((text, ok))
+}
+
+/// One case of a Moving AI scenario file: its text line, its JSON row, and whether `shortest`
+/// came out longer than the file's optimum (beyond its rounding).
+fn movingai_case(
+    grid: &crate::maps::Grid,
+    name: &str,
+    scen: &Path,
+    k: usize,
+    c: &crate::maps::Case,
+    chosen: &[Planner],
+) -> Result<(String, serde_json::Value, bool), String> {
+    use crate::maps::scenario;
+    let s = scenario(grid, &format!("{name} case {k}"), c.start, c.goal, None)
+        .map_err(|e| format!("{}: case {k}: {e}", scen.display()))?;
+    let ctx = crate::planners::Context::new(&s).map_err(|e| e.to_string())?;
+    let short = ctx.shortest().map_err(|e| e.to_string())?.map(|p| p.length);
+    // The file rounds its lengths to about six digits (1.41421 for the square root of 2).
+    let longer = short.map_or(true, |l| l > c.optimal * (1.0 + 1e-5) + 1e-5);
+    let mut cells = Vec::new();
+    let mut json = Vec::new();
+    for p in chosen {
+        let r = ctx.run(*p, None, 0).map_err(|e| e.to_string())?.result;
+        let m = &r.metrics;
+        cells.push(if m.strict_success {
+            format!("{:>14}", format!("{:.3}", m.length))
+        } else {
+            format!("{:>14}", r.outcome.as_str())
+        });
+        json.push(
+            serde_json::json!({"planner": p.name(), "outcome": r.outcome.as_str(),
+            "strict_success": m.strict_success, "length": m.length}),
+        );
+    }
+    let line = format!(
+        "{k:>5} {:>10.5} {:>10} {:>6}  {}{}",
+        c.optimal,
+        short.map_or("-".into(), |l| format!("{l:.5}")),
+        short.map_or("-".into(), |l| format!("{:.3}", l / c.optimal)),
+        cells.join(" "),
+        if longer { "  LONGER THAN OPTIMAL" } else { "" }
+    );
+    let row = serde_json::json!({"case": k, "start": [c.start.x, c.start.y],
+        "goal": [c.goal.x, c.goal.y], "optimal_8_connected": c.optimal,
+        "shortest": short, "planners": json});
+    Ok((line, row, longer))
 }
