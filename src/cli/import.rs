@@ -26,9 +26,7 @@ pub(super) fn height_arg(text: Option<&str>) -> Result<Option<(f64, f64)>, Strin
 }
 
 pub(super) fn run_import(file: &Path, args: ImportArgs) -> Result<(), String> {
-    use crate::import::{
-        import_geometry, import_sdf_in, Convention, ImportOptions, DEFAULT_HEIGHT,
-    };
+    use crate::import::{import_sdf_in, Convention, ImportOptions, DEFAULT_HEIGHT};
     let ImportArgs {
         convention,
         start,
@@ -94,26 +92,7 @@ pub(super) fn run_import(file: &Path, args: ImportArgs) -> Result<(), String> {
         opts.convention != Convention::None || (opts.start.is_some() && opts.goal.is_some());
     if !problem_given {
         if let Some(svg) = &svg {
-            // The world alone, to choose a start and a goal from.
-            let g = import_geometry(&text, &opts, file.parent())
-                .map_err(|e| format!("{}: {e}", file.display()))?;
-            for w in &g.warnings {
-                eprintln!("{}: warning: {w}", file.display());
-            }
-            eprintln!("{}: {}", file.display(), g.summary.line(slice));
-            let bounds = opts
-                .bounds
-                .unwrap_or_else(|| crate::import::extent(&g.obstacles, &[]));
-            let picture =
-                crate::experiments::figures::world_svg(&g.name, bounds, &g.obstacles, None, None)?;
-            std::fs::write(svg, picture)
-                .map_err(|e| format!("{}: cannot write: {e}", svg.display()))?;
-            eprintln!(
-                "{}: wrote {} (no --start/--goal given: no scenario written)",
-                file.display(),
-                svg.display()
-            );
-            return Ok(());
+            return picture_only(file, &text, &opts, slice, svg);
         }
     }
     let imported = import_sdf_in(&text, &opts, file.parent())
@@ -123,6 +102,34 @@ pub(super) fn run_import(file: &Path, args: ImportArgs) -> Result<(), String> {
     }
     eprintln!("{}: {}", file.display(), imported.summary.line(slice));
     write_imported(&imported.scenario, svg.as_deref(), out)
+}
+
+/// A world without a start and a goal: only its picture, to choose them from.
+fn picture_only(
+    file: &Path,
+    text: &str,
+    opts: &crate::import::ImportOptions,
+    slice: (f64, f64),
+    svg: &Path,
+) -> Result<(), String> {
+    let g = crate::import::import_geometry(text, opts, file.parent())
+        .map_err(|e| format!("{}: {e}", file.display()))?;
+    for w in &g.warnings {
+        eprintln!("{}: warning: {w}", file.display());
+    }
+    eprintln!("{}: {}", file.display(), g.summary.line(slice));
+    let bounds = opts
+        .bounds
+        .unwrap_or_else(|| crate::import::extent(&g.obstacles, &[]));
+    let picture =
+        crate::experiments::figures::world_svg(&g.name, bounds, &g.obstacles, None, None)?;
+    std::fs::write(svg, picture).map_err(|e| format!("{}: cannot write: {e}", svg.display()))?;
+    eprintln!(
+        "{}: wrote {} (no --start/--goal given: no scenario written)",
+        file.display(),
+        svg.display()
+    );
+    Ok(())
 }
 
 /// An imported scenario: its picture to `svg` when asked, its JSON to `out` or stdout.
