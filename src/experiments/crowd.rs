@@ -94,15 +94,9 @@ pub fn crowd_scenario(n: usize, seed: u64) -> Scenario {
             "Ours, in the style of CrowdNav's circle crossing (Chen et al. 2019): {} humans of 0.3 m walk straight at 1 m/s across a 4 m circle and stop; the vehicle crosses from (0, -4) to (0, 4).",
             obstacles.len()
         ),
-        bounds: [-8.0, -8.0, 8.0, 8.0],
-        start,
-        goal,
-        velocities: Vec::new(),
         trajectories,
-        obstacles,
-        start_heading: None,
         params,
-        expect: Default::default(),
+        ..Scenario::still([-8.0, -8.0, 8.0, 8.0], start, goal, obstacles)
     }
 }
 

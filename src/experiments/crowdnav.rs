@@ -106,15 +106,9 @@ pub fn episode(n: usize, seed: u64) -> Scenario {
             "Ours, in the style of CrowdNav++'s circle crossing: {} humans of 0.3 m avoid each other with ORCA (not the robot) on a circle of 8.49 m, changing goals; the robot (0.3 m, 1 m/s, 5 m sensor) crosses the 12 m arena within 50 s.",
             obstacles.len()
         ),
-        bounds: [-reach, -reach, reach, reach],
-        start,
-        goal,
-        velocities: Vec::new(),
         trajectories,
-        obstacles,
-        start_heading: None,
         params: robot_params(),
-        expect: Default::default(),
+        ..Scenario::still([-reach, -reach, reach, reach], start, goal, obstacles)
     }
 }
 

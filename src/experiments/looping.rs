@@ -83,15 +83,9 @@ pub fn looping_scenario(n: usize, seed: u64) -> Scenario {
         description: format!(
             "Ours, in the style of DynaBARN (Nair et al. 2022): {n} discs of 0.5 m loop through seeded waypoints at 0.5-2 m/s in a 20 x 20 m arena; the vehicle (0.27 m, 1 m/s) crosses from (1.5, 10) to (18.5, 10)."
         ),
-        bounds: [0.0, 0.0, SIZE, SIZE],
-        start,
-        goal,
-        velocities: Vec::new(),
         trajectories,
-        obstacles,
-        start_heading: None,
         params,
-        expect: Default::default(),
+        ..Scenario::still([0.0, 0.0, SIZE, SIZE], start, goal, obstacles)
     }
 }
 
