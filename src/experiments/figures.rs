@@ -258,24 +258,11 @@ pub fn heatmap_svg(
                 for (i, _) in xs.iter().enumerate() {
                     let v = values[j * xs.len() + i];
                     let (x, y) = (i as f64, j as f64);
-                    let t = v.map(|v| if hi > lo { (v - lo) / (hi - lo) } else { 0.5 });
-                    let fill = match t {
-                        Some(t) => {
-                            let [r, g, b] = color_at(t);
-                            RGBColor(r, g, b)
-                        }
-                        None => RGBColor(200, 200, 200),
-                    };
-                    let ink = if t.is_some_and(|t| t < 0.5) {
-                        WHITE
-                    } else {
-                        BLACK
-                    };
+                    let (fill, ink, text) = heat_cell(v, lo, hi);
                     chart.draw_series(std::iter::once(Rectangle::new(
                         [(x + 0.02, y + 0.02), (x + 0.98, y + 0.98)],
                         fill.filled(),
                     )))?;
-                    let text = v.map_or("fail".to_string(), |v| format!("{v:.1}"));
                     let (px, py) = chart.backend_coord(&(x + 0.5, y + 0.5));
                     root.draw(&Text::new(
                         text,
@@ -318,6 +305,26 @@ pub fn heatmap_svg(
         finish(&root, result)?;
     }
     Ok(buf)
+}
+
+/// A heat-map cell of value `v` (`None`: a failure) on the scale `lo..hi`: its fill, the
+/// colour of its text (white on the dark half of the ramp) and the text.
+fn heat_cell(v: Option<f64>, lo: f64, hi: f64) -> (RGBColor, RGBColor, String) {
+    let t = v.map(|v| if hi > lo { (v - lo) / (hi - lo) } else { 0.5 });
+    let fill = match t {
+        Some(t) => {
+            let [r, g, b] = color_at(t);
+            RGBColor(r, g, b)
+        }
+        None => RGBColor(200, 200, 200),
+    };
+    let ink = if t.is_some_and(|t| t < 0.5) {
+        WHITE
+    } else {
+        BLACK
+    };
+    let text = v.map_or("fail".to_string(), |v| format!("{v:.1}"));
+    (fill, ink, text)
 }
 
 /// One series of `(x, value)` points; `None` values are drawn as crosses on the x axis.
