@@ -375,25 +375,7 @@ pub fn run(setup: &Setup, opts: RunOptions) -> Result<(Table, Vec<Vec<Trial>>), 
                 .filter(|((jn, _), _)| *jn == n)
                 .map(|(_, r)| r[k])
                 .collect();
-            let count = |v: Verdict| mine.iter().filter(|t| t.verdict == v).count();
-            let total = mine.len().max(1);
-            let ok = count(Verdict::Success);
-            let (lo, hi) = wilson(ok, total);
-            let times: Vec<f64> = mine.iter().filter_map(|t| t.time).collect();
-            let ms: Vec<f64> = mine.iter().map(|t| t.ms_per_decision).collect();
-            let rate = |k: usize| k as f64 / total as f64;
-            rows.push(vec![
-                Cell::Num(n as f64, 0),
-                Cell::text(p.info().label),
-                Cell::text(*sensing),
-                Cell::Num(mine.len() as f64, 0),
-                Cell::Num(rate(ok), 3),
-                Cell::text(format!("{:.3}-{:.3}", lo / 100.0, hi / 100.0)),
-                Cell::Num(rate(count(Verdict::Collision)), 3),
-                Cell::Num(rate(count(Verdict::Timeout)), 3),
-                quantile(&times, 0.5).map_or(Cell::Missing, |v| Cell::Num(v, 2)),
-                quantile(&ms, 0.5).map_or(Cell::Missing, |v| Cell::Num(v, 3)),
-            ]);
+            rows.push(row(n, *p, sensing, &mine));
         }
     }
     let table = Table {
@@ -420,4 +402,27 @@ pub fn run(setup: &Setup, opts: RunOptions) -> Result<(Table, Vec<Vec<Trial>>), 
         rows,
     };
     Ok((table, results))
+}
+
+/// The table row of `mine`, the trials of one crowd size, planner and sensing.
+fn row(n: usize, p: Planner, sensing: &str, mine: &[Trial]) -> Vec<Cell> {
+    let count = |v: Verdict| mine.iter().filter(|t| t.verdict == v).count();
+    let total = mine.len().max(1);
+    let ok = count(Verdict::Success);
+    let (lo, hi) = wilson(ok, total);
+    let times: Vec<f64> = mine.iter().filter_map(|t| t.time).collect();
+    let ms: Vec<f64> = mine.iter().map(|t| t.ms_per_decision).collect();
+    let rate = |k: usize| k as f64 / total as f64;
+    vec![
+        Cell::Num(n as f64, 0),
+        Cell::text(p.info().label),
+        Cell::text(sensing),
+        Cell::Num(mine.len() as f64, 0),
+        Cell::Num(rate(ok), 3),
+        Cell::text(format!("{:.3}-{:.3}", lo / 100.0, hi / 100.0)),
+        Cell::Num(rate(count(Verdict::Collision)), 3),
+        Cell::Num(rate(count(Verdict::Timeout)), 3),
+        quantile(&times, 0.5).map_or(Cell::Missing, |v| Cell::Num(v, 2)),
+        quantile(&ms, 0.5).map_or(Cell::Missing, |v| Cell::Num(v, 3)),
+    ]
 }
