@@ -42,65 +42,69 @@ impl Shape {
                     );
                 }
             }
-            Spec::Polygon { rings } => {
-                for (k, ring) in rings.iter().enumerate() {
-                    let what = if k == 0 {
-                        "polygon".to_string()
-                    } else {
-                        format!("holes[{}]", k - 1)
-                    };
-                    if ring.len() < 3 {
-                        out.push(format!(
-                            "{what} needs at least 3 vertices, got {}",
-                            ring.len()
-                        ));
-                        continue;
-                    }
-                    if let Some((j, v)) = ring.iter().enumerate().find(|(_, v)| !v.is_finite()) {
-                        out.push(format!(
-                            "{what}[{j}] must be finite, got [{}, {}]",
-                            v.x, v.y
-                        ));
-                        continue;
-                    }
-                    let flat = ring
-                        .iter()
-                        .all(|v| cross(ring[1] - ring[0], *v - ring[0]) == 0.0);
-                    if flat || ring_area(ring) == 0.0 && self_crossing(ring).is_none() {
-                        out.push(format!(
-                            "{what} is degenerate: its vertices enclose no area"
-                        ));
-                    } else if let Some((i, j)) = self_crossing(ring) {
-                        out.push(format!(
-                            "{what} is not simple: its edges {i} and {j} cross (edge k joins vertices k and k+1)"
-                        ));
-                    }
-                }
-                if out.is_empty() {
-                    for (k, ring) in rings.iter().enumerate().skip(1) {
-                        let outer = Shape::new(Spec::Polygon {
-                            rings: vec![rings[0].clone()],
-                        });
-                        // Inside; a vertex may touch the outline (a grid map's hole meets
-                        // its region's outline at a corner), an edge may not cross it.
-                        let outside = ring
-                            .iter()
-                            .any(|v| !outer.contains(*v) && outer.distance(*v).0 != 0.0);
-                        let crosses = (0..ring.len()).any(|i| {
-                            let (a, b) = (ring[i], ring[(i + 1) % ring.len()]);
-                            outer.edges.iter().any(|(c, d)| proper_cross(a, b, *c, *d))
-                        });
-                        if outside || crosses {
-                            out.push(format!(
-                                "holes[{}] must lie inside the polygon (its vertices may touch the outline, its edges may not cross it)",
-                                k - 1
-                            ));
-                        }
-                    }
-                }
-            }
+            Spec::Polygon { rings } => polygon_problems(rings, &mut out),
         }
         out
+    }
+}
+
+/// The problems of a polygon's rings (the outline first, then the holes): too few vertices,
+/// a vertex not finite, no area, edges that cross, a hole outside the outline.
+fn polygon_problems(rings: &[Vec<DVec2>], out: &mut Vec<String>) {
+    for (k, ring) in rings.iter().enumerate() {
+        let what = if k == 0 {
+            "polygon".to_string()
+        } else {
+            format!("holes[{}]", k - 1)
+        };
+        if ring.len() < 3 {
+            out.push(format!(
+                "{what} needs at least 3 vertices, got {}",
+                ring.len()
+            ));
+            continue;
+        }
+        if let Some((j, v)) = ring.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+            out.push(format!(
+                "{what}[{j}] must be finite, got [{}, {}]",
+                v.x, v.y
+            ));
+            continue;
+        }
+        let flat = ring
+            .iter()
+            .all(|v| cross(ring[1] - ring[0], *v - ring[0]) == 0.0);
+        if flat || ring_area(ring) == 0.0 && self_crossing(ring).is_none() {
+            out.push(format!(
+                "{what} is degenerate: its vertices enclose no area"
+            ));
+        } else if let Some((i, j)) = self_crossing(ring) {
+            out.push(format!(
+                "{what} is not simple: its edges {i} and {j} cross (edge k joins vertices k and k+1)"
+            ));
+        }
+    }
+    if out.is_empty() {
+        for (k, ring) in rings.iter().enumerate().skip(1) {
+            let outer = Shape::new(Spec::Polygon {
+                rings: vec![rings[0].clone()],
+            });
+            // Inside; a vertex may touch the outline (a grid map's hole meets
+            // its region's outline at a corner), an edge may not cross it.
+            let outside = ring
+                .iter()
+                .any(|v| !outer.contains(*v) && outer.distance(*v).0 != 0.0);
+            let crosses = (0..ring.len()).any(|i| {
+                let (a, b) = (ring[i], ring[(i + 1) % ring.len()]);
+                outer.edges.iter().any(|(c, d)| proper_cross(a, b, *c, *d))
+            });
+            if outside || crosses {
+                out.push(format!(
+                    "holes[{}] must lie inside the polygon (its vertices may touch the outline, its edges may not cross it)",
+                    k - 1
+                ));
+            }
+        }
     }
 }
 
