@@ -156,6 +156,23 @@ enum Perception {
     Grid(OccupancyGrid),
 }
 
+impl Perception {
+    /// What a run perceives with: exact without a laser; with one, the occupancy grid
+    /// (`lidar_grid` > 0) or the disc map in a still scene, the tracker when things move.
+    fn of(params: &Params, moving: bool, bounds: Bounds) -> Self {
+        match (params.lidar_beams > 0, moving) {
+            (false, _) => Self::Exact,
+            (true, false) if params.lidar_grid > 0.0 => Self::Grid(OccupancyGrid::new(
+                params.lidar_grid,
+                params.lidar_noise,
+                Some(bounds),
+            )),
+            (true, false) => Self::Map(DiscMap::new()),
+            (true, true) => Self::Tracks(Tracker::new()),
+        }
+    }
+}
+
 impl TimeAware<'_> {
     /// The time (s) turning from where the vehicle faces to `d` takes (0 without a limit).
     fn turn_time(&self, d: DVec2) -> f64 {
@@ -441,7 +458,7 @@ pub(crate) fn plan_time_aware(
     guidance: Option<&[DVec2]>,
 ) -> PlanResult {
     let clock = web_time::Instant::now();
-    let inner = Extended::new(
+    let mut inner = Extended::new(
         drive.start,
         drive.goal,
         &drive.bounds,
@@ -450,7 +467,6 @@ pub(crate) fn plan_time_aware(
         toggles,
         guidance,
     );
-    let mut inner = inner;
     if params.lidar_beams > 0 && params.lidar_grid > 0.0 && toggles.waypoints && guidance.is_none()
     {
         inner.plan_from_memory();
@@ -471,16 +487,7 @@ pub(crate) fn plan_time_aware(
         facing: crate::world::initial_facing(drive.start_heading, drive.start, drive.goal),
         pending: 0.0,
         waits: 0,
-        perception: match (params.lidar_beams > 0, motion.moving()) {
-            (false, _) => Perception::Exact,
-            (true, false) if params.lidar_grid > 0.0 => Perception::Grid(OccupancyGrid::new(
-                params.lidar_grid,
-                params.lidar_noise,
-                Some(drive.bounds),
-            )),
-            (true, false) => Perception::Map(DiscMap::new()),
-            (true, true) => Perception::Tracks(Tracker::new()),
-        },
+        perception: Perception::of(params, motion.moving(), drive.bounds),
     };
     let mut world = Vehicle::new(
         drive.discs,
