@@ -88,22 +88,7 @@ impl Walk<'_> {
                 }
             }
         }
-        for (why, (n, example)) in reasons {
-            self.summary.skipped += n;
-            self.warn(format!(
-                "model {full}: {why}{}{}",
-                if example.is_empty() {
-                    String::new()
-                } else {
-                    format!(", e.g. `{example}`")
-                },
-                if n > 1 {
-                    format!(" ({n} shapes)")
-                } else {
-                    String::new()
-                }
-            ));
-        }
+        self.warn_skipped(&full, reasons);
         for c in m.children().filter(|c| c.is_element()) {
             match c.tag_name().name() {
                 "model" => self.model(c, pose, Some(&full), dir, None)?,
@@ -151,32 +136,11 @@ impl Walk<'_> {
         }
         let Some(file) = resolve_model(&uri, &self.opts.models) else {
             self.summary.skipped += 1;
-            let where_ = if self.opts.models.is_empty() {
-                "no --models folder given (like GAZEBO_MODEL_PATH)".to_string()
-            } else {
-                format!(
-                    "not found in {}",
-                    self.opts
-                        .models
-                        .iter()
-                        .map(|d| d.display().to_string())
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                )
-            };
-            self.warn(format!(
-                "<include> of `{uri}`{} skipped: its geometry is not in the file and {where_}",
-                scope.map_or(String::new(), |s| format!(" in model {s}"))
-            ));
+            let why = self.not_found(&uri, scope);
+            self.warn(why);
             return Ok(());
         };
-        let text = std::fs::read_to_string(&file).map_err(|e| {
-            Error::Invalid(format!(
-                "<include> of `{uri}`: cannot read {}: {e}",
-                file.display()
-            ))
-        })?;
-        let fixed = repair(&text);
+        let fixed = read_model(&uri, &file)?;
         let doc = roxmltree::Document::parse(&fixed).map_err(|e| {
             Error::Invalid(format!(
                 "<include> of `{uri}`: {} is not well-formed XML: {e}",
@@ -220,6 +184,51 @@ impl Walk<'_> {
         let r = self.model(model, at.then(own), scope, dir.as_deref(), Some(&name));
         self.depth -= 1;
         r
+    }
+
+    /// One warning per reason a model's shapes were left out, with an example and a count.
+    fn warn_skipped(
+        &mut self,
+        full: &str,
+        reasons: std::collections::BTreeMap<String, (usize, String)>,
+    ) {
+        for (why, (n, example)) in reasons {
+            self.summary.skipped += n;
+            self.warn(format!(
+                "model {full}: {why}{}{}",
+                if example.is_empty() {
+                    String::new()
+                } else {
+                    format!(", e.g. `{example}`")
+                },
+                if n > 1 {
+                    format!(" ({n} shapes)")
+                } else {
+                    String::new()
+                }
+            ));
+        }
+    }
+
+    /// The warning for an `<include>` of `uri` whose model is in no model folder.
+    fn not_found(&self, uri: &str, scope: Option<&str>) -> String {
+        let where_ = if self.opts.models.is_empty() {
+            "no --models folder given (like GAZEBO_MODEL_PATH)".to_string()
+        } else {
+            format!(
+                "not found in {}",
+                self.opts
+                    .models
+                    .iter()
+                    .map(|d| d.display().to_string())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )
+        };
+        format!(
+            "<include> of `{uri}`{} skipped: its geometry is not in the file and {where_}",
+            scope.map_or(String::new(), |s| format!(" in model {s}"))
+        )
     }
 
     /// One collision shape: its obstacles added, or why it was not (for the model's warning).
@@ -420,4 +429,15 @@ fn solid_box(g: roxmltree::Node<'_, '_>, pose: Pose, model: &str) -> Result<Exte
         covering_rect(&corners)
     };
     Ok((foot, zlo, zhi))
+}
+
+/// The text of an included model's file, repaired as a world file is ([`repair`]).
+fn read_model(uri: &str, file: &Path) -> Result<String, Error> {
+    let text = std::fs::read_to_string(file).map_err(|e| {
+        Error::Invalid(format!(
+            "<include> of `{uri}`: cannot read {}: {e}",
+            file.display()
+        ))
+    })?;
+    Ok(repair(&text))
 }
