@@ -357,3 +357,37 @@ fn turtlebot3_stage_2_gets_its_arena_walls_from_the_model_folder() {
     assert!(covered(&full.scenario.obstacles, DVec2::new(0.0, 1.925)));
     assert!(full.scenario.obstacles.len() > bare.scenario.obstacles.len());
 }
+
+#[test]
+fn an_include_whose_model_is_in_no_folder_is_skipped_with_a_warning_that_says_where_it_looked() {
+    // A box beside it, so that something is imported (a world with nothing is an error).
+    let text = world("<model name='crate'><static>1</static><pose>2 2 0 0 0 0</pose><link name='l'><collision name='c'><pose>0 0 0.5 0 0 0</pose><geometry><box><size>1 1 1</size></box></geometry></collision></link></model><include><uri>model://nowhere_box</uri><name>lost</name></include>");
+    let bare = import_sdf(&text, &opts()).unwrap();
+    assert_eq!(bare.summary.includes, 0, "nothing was included");
+    assert_eq!(bare.summary.skipped, 1, "the include is counted as skipped");
+    assert!(
+        bare.warnings
+            .iter()
+            .any(|w| w.contains("<include> of `model://nowhere_box`")
+                && w.contains("no --models folder given (like GAZEBO_MODEL_PATH)")),
+        "without --models the warning says none was given: {:?}",
+        bare.warnings
+    );
+    let folder = std::path::PathBuf::from("no-such-models-folder");
+    let looked = import_sdf(
+        &text,
+        &ImportOptions {
+            models: vec![folder.clone()],
+            ..opts()
+        },
+    )
+    .unwrap();
+    assert!(
+        looked
+            .warnings
+            .iter()
+            .any(|w| w.contains(&format!("not found in {}", folder.display()))),
+        "with --models the warning names the folders searched: {:?}",
+        looked.warnings
+    );
+}
