@@ -67,7 +67,28 @@ struct Clearance<'a> {
     still: crate::spatial::ObstacleSet,
 }
 
-impl Clearance<'_> {
+impl<'a> Clearance<'a> {
+    /// The discs of `d` for a grid of side `h`: the moving ones with their top speeds, the
+    /// still ones grown by the footprint.
+    fn of(d: &'a Drive<'a>, h: f64) -> Self {
+        let motion = d.motion();
+        let moving = motion.moving_discs(d.discs);
+        let still: Vec<Obstacle> = d
+            .discs
+            .iter()
+            .enumerate()
+            .filter(|(i, _)| !motion.moves(*i))
+            .map(|(_, o)| o.grown(d.params.robot_radius))
+            .collect();
+        let speeds = moving.iter().map(|(i, _)| motion.top_speed(*i)).collect();
+        Self {
+            d,
+            moving,
+            speeds,
+            still: crate::spatial::ObstacleSet::new(&still, 4.5 * h),
+        }
+    }
+
     /// The earliest departure from `q` at or after `t` (waiting in place in steps of
     /// [`WAIT_STEP`], at most [`MAX_WAIT`]) whose move to `b`, taking `travel` seconds, is
     /// clear and arrives before `best`: (departure, arrival).
@@ -145,109 +166,126 @@ fn gcd(a: i64, b: i64) -> i64 {
 #[must_use]
 pub fn plan_spacetime(d: &Drive<'_>) -> PlanResult {
     let clock = web_time::Instant::now();
-    let p = d.params;
-    let speed = p.robot_speed;
-    let grid = Cells::over(d);
-    let h = grid.h;
-    let motion = d.motion();
-    let moving = motion.moving_discs(d.discs);
-    let still_discs: Vec<Obstacle> = d
-        .discs
-        .iter()
-        .enumerate()
-        .filter(|(i, _)| !motion.moves(*i))
-        .map(|(_, o)| o.grown(p.robot_radius))
-        .collect();
-    let speeds: Vec<f64> = moving.iter().map(|(i, _)| motion.top_speed(*i)).collect();
-    let check = Clearance {
-        d,
-        moving,
-        speeds,
-        still: crate::spatial::ObstacleSet::new(&still_discs, 4.5 * h),
-    };
-    let horizon = 4.0 * (d.goal - d.start).length() / speed + 30.0;
-    let (start, goal) = (grid.start(), grid.goal());
-    let size = grid.n + 2;
-    let mut best = vec![f64::INFINITY; size];
-    let mut done = vec![false; size];
-    // parent[v] = (u, departure time from u).
-    let mut parent: Vec<Option<(usize, f64)>> = vec![None; size];
-    let mut arrive = vec![f64::INFINITY; size];
-    let mut heap = std::collections::BinaryHeap::new();
-    arrive[start] = 0.0;
-    best[start] = 0.0;
-    let togo = |q: DVec2| ((d.goal - q).length() - p.goal_tolerance).max(0.0) / speed;
-    heap.push(Open {
-        f: togo(d.start),
-        t: 0.0,
-        node: start,
-    });
-    let mut found: Option<f64> = None;
-    let mut end_point = d.goal;
-    let mut goal_parent: Option<(usize, f64)> = None;
-    if (d.start - d.goal).length() <= p.goal_tolerance {
-        found = Some(0.0);
-        end_point = d.start;
-    }
-    while let Some(Open { f, t, node }) = heap.pop() {
-        if found.is_some_and(|best| f >= best) {
-            break;
-        }
-        if t > horizon || node == goal || done[node] {
-            continue;
-        }
-        done[node] = true;
-        let q = grid.pos(node);
-        let to_goal = (d.goal - q).length();
-        for v in grid.targets(node, to_goal - p.goal_tolerance) {
-            let b = if v == goal {
-                // Straight to the tolerance circle.
-                q + (d.goal - q) * ((to_goal - p.goal_tolerance).max(0.0) / to_goal.max(1e-12))
-            } else {
-                grid.pos(v)
-            };
-            let Some((dep, at)) = check.earliest(q, b, t, (b - q).length() / speed, best[v]) else {
-                continue;
-            };
-            best[v] = at;
-            if v == goal {
-                if found.map_or(true, |f| at < f) {
-                    found = Some(at);
-                    end_point = b;
-                    goal_parent = Some((node, dep));
-                }
-            } else {
-                arrive[v] = at;
-                parent[v] = Some((node, dep));
-                heap.push(Open {
-                    f: at + togo(b),
-                    t: at,
-                    node: v,
-                });
-            }
-        }
-    }
     let finish =
         |path: Vec<DVec2>, times: Vec<f64>, outcome| result(d, clock, path, times, outcome);
-    let Some(arrival) = found else {
-        return finish(vec![d.start], vec![0.0], Outcome::Unreachable);
-    };
-    if goal_parent.is_none() {
+    if (d.start - d.goal).length() <= d.params.goal_tolerance {
         return finish(vec![d.start], vec![0.0], Outcome::Reached);
     }
-    // Back from the goal: each hop is (node, departure); a wait shows as a repeated point.
-    let mut rev: Vec<(DVec2, f64)> = vec![(end_point, arrival)];
-    let mut hop = goal_parent;
-    while let Some((u, dep)) = hop {
-        rev.push((grid.pos(u), dep));
-        if arrive[u] < dep - 1e-12 {
-            rev.push((grid.pos(u), arrive[u]));
+    let grid = Cells::over(d);
+    let check = Clearance::of(d, grid.h);
+    let mut search = Search::new(grid.n + 2);
+    match search.run(d, &grid, &check) {
+        Some(arrival) => {
+            let (path, times) = search.trace(&grid, &arrival);
+            finish(path, times, Outcome::Reached)
         }
-        hop = parent[u];
+        None => finish(vec![d.start], vec![0.0], Outcome::Unreachable),
     }
-    rev.reverse();
-    let (path, times): (Vec<DVec2>, Vec<f64>) = rev.into_iter().unzip();
-    finish(path, times, Outcome::Reached)
+}
+
+/// The search's labels, one per node.
+struct Search {
+    /// The earliest arrival found at each node (settled or not).
+    best: Vec<f64>,
+    done: Vec<bool>,
+    /// `parent[v]` = (u, departure time from u).
+    parent: Vec<Option<(usize, f64)>>,
+    arrive: Vec<f64>,
+}
+
+/// How the search reached the goal: when, at which point of the tolerance circle, from where.
+struct Arrival {
+    at: f64,
+    point: DVec2,
+    /// The node it left for the goal and when.
+    from: (usize, f64),
+}
+
+impl Search {
+    fn new(size: usize) -> Self {
+        Self {
+            best: vec![f64::INFINITY; size],
+            done: vec![false; size],
+            parent: vec![None; size],
+            arrive: vec![f64::INFINITY; size],
+        }
+    }
+
+    /// The earliest arrival within the horizon (A* on time), if any.
+    fn run(&mut self, d: &Drive<'_>, grid: &Cells, check: &Clearance<'_>) -> Option<Arrival> {
+        let p = d.params;
+        let speed = p.robot_speed;
+        let horizon = 4.0 * (d.goal - d.start).length() / speed + 30.0;
+        let (start, goal) = (grid.start(), grid.goal());
+        let togo = |q: DVec2| ((d.goal - q).length() - p.goal_tolerance).max(0.0) / speed;
+        let mut heap = std::collections::BinaryHeap::new();
+        self.arrive[start] = 0.0;
+        self.best[start] = 0.0;
+        heap.push(Open {
+            f: togo(d.start),
+            t: 0.0,
+            node: start,
+        });
+        let mut found: Option<Arrival> = None;
+        while let Some(Open { f, t, node }) = heap.pop() {
+            if found.as_ref().is_some_and(|a| f >= a.at) {
+                break;
+            }
+            if t > horizon || node == goal || self.done[node] {
+                continue;
+            }
+            self.done[node] = true;
+            let q = grid.pos(node);
+            let to_goal = (d.goal - q).length();
+            for v in grid.targets(node, to_goal - p.goal_tolerance) {
+                let b = if v == goal {
+                    // Straight to the tolerance circle.
+                    q + (d.goal - q) * ((to_goal - p.goal_tolerance).max(0.0) / to_goal.max(1e-12))
+                } else {
+                    grid.pos(v)
+                };
+                let travel = (b - q).length() / speed;
+                let Some((dep, at)) = check.earliest(q, b, t, travel, self.best[v]) else {
+                    continue;
+                };
+                self.best[v] = at;
+                if v == goal {
+                    if found.as_ref().map_or(true, |a| at < a.at) {
+                        found = Some(Arrival {
+                            at,
+                            point: b,
+                            from: (node, dep),
+                        });
+                    }
+                } else {
+                    self.arrive[v] = at;
+                    self.parent[v] = Some((node, dep));
+                    heap.push(Open {
+                        f: at + togo(b),
+                        t: at,
+                        node: v,
+                    });
+                }
+            }
+        }
+        found
+    }
+
+    /// The path and times back from `arrival`: each hop is (node, departure); a wait shows as
+    /// a repeated point.
+    fn trace(&self, grid: &Cells, arrival: &Arrival) -> (Vec<DVec2>, Vec<f64>) {
+        let mut rev: Vec<(DVec2, f64)> = vec![(arrival.point, arrival.at)];
+        let mut hop = Some(arrival.from);
+        while let Some((u, dep)) = hop {
+            rev.push((grid.pos(u), dep));
+            if self.arrive[u] < dep - 1e-12 {
+                rev.push((grid.pos(u), self.arrive[u]));
+            }
+            hop = self.parent[u];
+        }
+        rev.reverse();
+        rev.into_iter().unzip()
+    }
 }
 
 /// The search's nodes: square cells of side `h` over the bounds, then the start (`n`) and the
