@@ -137,19 +137,10 @@ impl<'a> Algorithm1<'a> {
     }
 }
 
-impl Policy for Algorithm1<'_> {
-    #[inline]
-    fn decide(
-        &mut self,
-        q: DVec2,
-        path: &[DVec2],
-        obstacles: &ObstacleSet,
-        events: &mut Vec<Event>,
-    ) -> Decision {
+impl Algorithm1<'_> {
+    /// (2a) Release the sub-goal: Algorithm 1 lines 5-6, plus the escape budget.
+    fn release(&mut self, q: DVec2, step_no: usize, events: &mut Vec<Event>) {
         let params = self.params;
-        let step_no = path.len() - 1;
-
-        // (2a) Release: Algorithm 1 lines 5-6, plus the escape budget.
         if let Some(e) = &self.escape {
             let reason = if (q - e.subgoal).length() <= params.goal_tolerance {
                 Some(ReleaseReason::SubgoalReached)
@@ -171,8 +162,19 @@ impl Policy for Algorithm1<'_> {
                 self.window_origin = step_no;
             }
         }
+    }
 
-        // (2b) Trap detection, Eq. (9), read as net displacement over the window.
+    /// (2b) Trap detection, Eq. (9), read as net displacement over the window; with sub-goals
+    /// on, a trap places one (Eq. 10) and the target becomes it.
+    fn detect_trap(
+        &mut self,
+        q: DVec2,
+        path: &[DVec2],
+        obstacles: &ObstacleSet,
+        events: &mut Vec<Event>,
+    ) {
+        let params = self.params;
+        let step_no = path.len() - 1;
         let k = params.trap_window;
         if step_no >= self.window_origin + k
             && (q - path[step_no - k]).length() < params.trap_threshold
@@ -224,21 +226,38 @@ impl Policy for Algorithm1<'_> {
                 });
             }
         }
+    }
 
-        // (3) Resultant force toward the current target (Algorithm 1 lines 8-10).
-        let f = force_breakdown(q, self.target, obstacles, params, self.kind).total;
-        let Some(dir) = unit_direction(f) else {
-            return Decision::Stop(Outcome::Stalled);
-        };
-
-        // (4) Step size: Eq. (11) or the fixed step.
-        let delta = if self.improvements.adaptive {
+    /// (4) Step size: Eq. (11) or the fixed step.
+    fn step_size(&self, q: DVec2, obstacles: &ObstacleSet) -> f64 {
+        let params = self.params;
+        if self.improvements.adaptive {
             let rho_min = max_num(obstacles.nearest_distance_capped(q), 0.0);
             params.step_min
                 + (params.step_max - params.step_min) * min_num(rho_min / params.rho0, 1.0)
         } else {
             params.step_fixed
+        }
+    }
+}
+
+impl Policy for Algorithm1<'_> {
+    #[inline]
+    fn decide(
+        &mut self,
+        q: DVec2,
+        path: &[DVec2],
+        obstacles: &ObstacleSet,
+        events: &mut Vec<Event>,
+    ) -> Decision {
+        self.release(q, path.len() - 1, events);
+        self.detect_trap(q, path, obstacles, events);
+        // (3) Resultant force toward the current target (Algorithm 1 lines 8-10).
+        let f = force_breakdown(q, self.target, obstacles, self.params, self.kind).total;
+        let Some(dir) = unit_direction(f) else {
+            return Decision::Stop(Outcome::Stalled);
         };
+        let delta = self.step_size(q, obstacles);
         Decision::Move { dir, delta }
     }
 }
