@@ -105,35 +105,13 @@ pub(super) fn run_experiment(command: Command) -> Result<(), String> {
             seed,
             humans,
             common,
-        } => {
-            count_within("cases", cases)?;
-            if humans.is_empty() || humans.len() > 20 || humans.iter().any(|n| *n == 0 || *n > 60) {
-                return Err(format!(
-                    "--humans must be 1 to 20 crowd sizes between 1 and 60 (the 4 m circle holds no more), got {humans:?}"
-                ));
-            }
-            emit(
-                &common,
-                report::crowd_output(cases, seed, &humans, run_opts(common.jobs)?)?,
-            )
-        }
+        } => run_crowd(cases, seed, &humans, &common),
         Command::Looping {
             cases,
             seed,
             discs,
             common,
-        } => {
-            count_within("cases", cases)?;
-            if discs.is_empty() || discs.len() > 20 || discs.iter().any(|n| *n == 0 || *n > 100) {
-                return Err(format!(
-                    "--discs must be 1 to 20 disc counts between 1 and 100, got {discs:?}"
-                ));
-            }
-            emit(
-                &common,
-                report::looping_output(cases, seed, &discs, run_opts(common.jobs)?)?,
-            )
-        }
+        } => run_looping(cases, seed, &discs, &common),
         Command::Barn(args) => run_barn(args),
         Command::Crowdnav(args) => run_crowdnav(args),
         Command::Dynabarn(args) => run_dynabarn(args),
@@ -145,6 +123,44 @@ pub(super) fn run_experiment(command: Command) -> Result<(), String> {
         | Command::Import { .. }
         | Command::Movingai { .. } => Ok(()),
     }
+}
+
+/// `apf crowd`: the crowd sweep, `cases` seeded cases per size from `seed`.
+fn run_crowd(
+    cases: usize,
+    seed: u64,
+    humans: &[usize],
+    common: &ExperimentArgs,
+) -> Result<(), String> {
+    count_within("cases", cases)?;
+    if humans.is_empty() || humans.len() > 20 || humans.iter().any(|n| *n == 0 || *n > 60) {
+        return Err(format!(
+            "--humans must be 1 to 20 crowd sizes between 1 and 60 (the 4 m circle holds no more), got {humans:?}"
+        ));
+    }
+    emit(
+        common,
+        crate::experiments::report::crowd_output(cases, seed, humans, run_opts(common.jobs)?)?,
+    )
+}
+
+/// `apf looping`: the looping-discs sweep, `cases` seeded cases per disc count from `seed`.
+fn run_looping(
+    cases: usize,
+    seed: u64,
+    discs: &[usize],
+    common: &ExperimentArgs,
+) -> Result<(), String> {
+    count_within("cases", cases)?;
+    if discs.is_empty() || discs.len() > 20 || discs.iter().any(|n| *n == 0 || *n > 100) {
+        return Err(format!(
+            "--discs must be 1 to 20 disc counts between 1 and 100, got {discs:?}"
+        ));
+    }
+    emit(
+        common,
+        crate::experiments::report::looping_output(cases, seed, discs, run_opts(common.jobs)?)?,
+    )
 }
 
 /// The run through a vehicle's laser that `--vehicle`, `--seeds`, `--planners` and `--param`
