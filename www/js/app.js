@@ -414,8 +414,46 @@ const appApi = {
 async function main() {
   // Ours: the page's language first, so everything built after it is built in it.
   const language = await setupI18n({ embedded: !!embed });
+  if (!(await loadWasm())) return;
+  await buildPage();
+  const saved = embed ? null : loadSaved();
+  const { shared, problem } = readShareLink();
+  applyStartSettings(saved, shared);
+  setupPanels();
+  const linkProblem = (await openFirstScene(saved, shared)) ?? problem ?? null;
+  if (model.scenarioKey in model.scenarioNames || ['random', 'barn', 'custom'].includes(model.scenarioKey)) $('scenario').value = model.scenarioKey;
+  // The link has done its job: the scene now lives in local storage, so a reload shows the
+  // latest edits, not the shared scene again. A broken link says why (after loading, which
+  // clears messages) and the address bar is cleaned too.
+  clearShareLink();
+  persistSoon();
+  if (linkProblem) showError(linkProblem);
+  await settled();
+  // A share link made during playback reopens the run at that moment (ours), and
+  // a zoomed map at its zoom.
+  if (shared) applySharedZoom(shared.view);
+  if (shared && Number.isInteger(shared.at) && shared.at > 0) seek(shared.at);
+  setCharts(makeCharts($('charts'), { onHover: (i) => seek(i) }));
+  updateCharts();
+  lessons = setupLessons(lessonHost());
+  await lessons.start({ offer: !embed && !(shared && shared.scene) });
+  // Links are the classroom's tool: one pasted into this open tab takes effect here too.
+  window.addEventListener('hashchange', () => {
+    followLink().catch((e) => showError(tl('The link could not be opened: {why}.', { why: humanize(errorText(e)) })));
+  });
+  await settled();
+  installHook(appApi);
+  setupFrameApi(appApi); // ours: a host page's requests (postMessage)
+  if (language.problem) showError(language.problem);
+  if (embed && embed.problems.length) showError(tl("This embedded playground's address: {problems}.", { problems: embed.problems.join('; ') }));
+  setupOffline(); // ours: the offline copy, in the background
+  document.body.dataset.ready = 'true';
+}
+
+// Compile the wasm module once; the main thread's model and every worker instantiate the
+// same module. False (with the reason on the page) when it does not load.
+async function loadWasm() {
   try {
-    // Compile once; the main thread's model and every worker instantiate the same module.
     const url = new URL('../pkg/apf_bg.wasm', import.meta.url);
     let module;
     try {
@@ -425,11 +463,16 @@ async function main() {
     }
     await init({ module_or_path: module });
     await pipeline.startPipeline(module, onWorkerMessage, updateBusy);
+    return true;
   } catch (e) {
     showError(tl('The WebAssembly module failed to load: {why}. Build it with `make serve` and reload.', { why: errorText(e) }));
     $('outcome').textContent = tl('Outcome: unavailable (wasm did not load)');
-    return;
+    return false;
   }
+}
+
+// The toggles, parameters and scenario menu from what the module declares.
+async function buildPage() {
   registry.toggles = toggleInfo();
   for (const p of planners()) if (p.toggles) registry.presets[p.name] = fullToggles(p.preset);
   model.improvements = fullToggles(model.improvements);
@@ -442,10 +485,10 @@ async function main() {
   if (embed && embed.lesson && !location.hash.startsWith('#lesson=')) {
     history.replaceState(null, '', `${location.pathname}${location.search}#lesson=${encodeURIComponent(embed.lesson)}${embed.step ? `&step=${embed.step}` : ''}`);
   }
+}
 
-  const saved = embed ? null : loadSaved();
-  const { shared, problem } = readShareLink();
-  let linkProblem = problem ?? null;
+// The toggles to start with: the saved ones, then a share link's, then an embed's planner.
+function applyStartSettings(saved, shared) {
   if (saved) applySettings(saved);
   if (shared) applySettings({ improvements: shared.improvements });
   setImprovements(model.improvements);
@@ -453,13 +496,23 @@ async function main() {
     if (registry.presets[embed.planner]) setImprovements(registry.presets[embed.planner]);
     else embed.problems.push(tl('unknown planner "{planner}" in planner= (use {list})', { planner: embed.planner, list: Object.keys(registry.presets).join(', ') }));
   }
+}
+
+// The canvas, the controls, the input, playback, recording and the robustness panel.
+function setupPanels() {
   setupRender({ isDragging: () => !!dragState(), dragged: () => dragState(), attach: attachInput });
   setupControls(appApi);
   setupInput(appApi);
   setupPlayback(onRobotMoved);
   setupRecording({ showError });
   setupRobustness({ module: pipeline.wasmModule, showError, openScene: openSweepScene });
+}
 
+// The first scene that loads of: a share link's, an embed's, the saved one, the default
+// scenario, the first scenario (each failure said, the next tried). Returns what was wrong
+// with the share link's scene, if that was it.
+async function openFirstScene(saved, shared) {
+  let linkProblem = null;
   const attempts = [];
   if (shared && shared.scene) {
     attempts.push([en('share link'), () => {
@@ -484,21 +537,12 @@ async function main() {
       showError(tl('The {what} could not be loaded: {why}; the next one is tried. Pick a scenario to start afresh.', { what: tl(what), why: humanize(errorText(e)) }));
     }
   }
-  if (model.scenarioKey in model.scenarioNames || ['random', 'barn', 'custom'].includes(model.scenarioKey)) $('scenario').value = model.scenarioKey;
-  // The link has done its job: the scene now lives in local storage, so a reload shows the
-  // latest edits, not the shared scene again. A broken link says why (after loading, which
-  // clears messages) and the address bar is cleaned too.
-  clearShareLink();
-  persistSoon();
-  if (linkProblem) showError(linkProblem);
-  await settled();
-  // A share link made during playback reopens the run at that moment (ours), and
-  // a zoomed map at its zoom.
-  if (shared) applySharedZoom(shared.view);
-  if (shared && Number.isInteger(shared.at) && shared.at > 0) seek(shared.at);
-  setCharts(makeCharts($('charts'), { onHover: (i) => seek(i) }));
-  updateCharts();
-  lessons = setupLessons({
+  return linkProblem;
+}
+
+// What the lessons may do to the page (lessons.js's host).
+function lessonHost() {
+  return {
     loadNamed: (key) => loadNamed(key),
     setPreset: (name) => { setImprovements(registry.presets[name]); changed(); },
     setToggles: (t) => { setImprovements({ ...model.improvements, ...t }); changed(); },
@@ -532,19 +576,7 @@ async function main() {
     why: () => (resultOk() && !ui.hidePlan ? quoteDecisions(results.result) : ''),
     play: () => { resetRobot(); $('play').click(); },
     showError,
-  });
-  await lessons.start({ offer: !embed && !(shared && shared.scene) });
-  // Links are the classroom's tool: one pasted into this open tab takes effect here too.
-  window.addEventListener('hashchange', () => {
-    followLink().catch((e) => showError(tl('The link could not be opened: {why}.', { why: humanize(errorText(e)) })));
-  });
-  await settled();
-  installHook(appApi);
-  setupFrameApi(appApi); // ours: a host page's requests (postMessage)
-  if (language.problem) showError(language.problem);
-  if (embed && embed.problems.length) showError(tl("This embedded playground's address: {problems}.", { problems: embed.problems.join('; ') }));
-  setupOffline(); // ours: the offline copy, in the background
-  document.body.dataset.ready = 'true';
+  };
 }
 
 // A `#lesson=` or `#state=` address that changed in an open tab (a pasted link): the lesson
