@@ -126,6 +126,7 @@ export function sourceStrings() {
     const apf = createRequire(import.meta.url)(pkg);
     for (const t of apf.toggleInfo()) { from.registry.add(t.label); from.registry.add(t.description); }
     for (const p of apf.planners()) from.registry.add(p.label);
+    for (const p of apf.paramInfo()) { from.registry.add(p.label); from.registry.add(p.group); }
   } else {
     from.registry = null; // not built: the registry's strings cannot be listed
   }

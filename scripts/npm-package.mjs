@@ -46,11 +46,12 @@ const TYPES = [
   ['export function planners(): any;', 'export function planners(): PlannerInfo[];'],
   ['export function randomScenario(seed: number): any;', 'export function randomScenario(seed: number): Scenario;'],
   ['export function toggleInfo(): any;', 'export function toggleInfo(): ToggleInfo[];'],
+  ['export function paramInfo(): any;', 'export function paramInfo(): ParamInfo[];'],
   // It takes anything and says what is wrong with it.
   ['export function validateScenario(scenario: any): string[];', 'export function validateScenario(scenario: unknown): string[];'],
 ];
 const NAMES = ['Obstacle', 'Scenario', 'Params', 'Improvements', 'PlanResult', 'PackedResult', 'RrtResult', 'ShortestPath',
-  'Forces', 'PlannerInfo', 'ToggleInfo', 'SweepRow', 'SeenMap', 'SeenTracks', 'FlatLayout', 'PaintedField'];
+  'Forces', 'PlannerInfo', 'ToggleInfo', 'ParamInfo', 'SweepRow', 'SeenMap', 'SeenTracks', 'FlatLayout', 'PaintedField'];
 
 export function typed(generated, target) {
   let text = generated;

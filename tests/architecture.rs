@@ -22,6 +22,7 @@ const LAYERS: &[&str] = &[
     "maps",
     "display",
     "params::toggles",
+    "params::table",
     "params",
     "params::checks",
     "spatial",
@@ -73,6 +74,7 @@ const LAYERS: &[&str] = &[
     "planners::registry",
     "planners::context",
     "planners::context::extended",
+    "planners::scene",
     "planners",
     // Built on the planners.
     "sweep",

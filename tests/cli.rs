@@ -404,13 +404,19 @@ fn field_prints_the_sampled_potential_as_json_or_csv_and_refuses_bad_options() {
     assert_eq!(text.trim_end().lines().count(), 5, "header and 4 cells");
 
     for (args, pattern) in [
-        (vec!["--field", "magnetic"], "--field must be"),
+        (
+            vec!["--field", "magnetic"],
+            "invalid value 'magnetic' for '--field <FIELD>'",
+        ),
         (vec!["--nx", "0"], "grid width must be between 1 and"),
         (
             vec!["--target", "1,2,3"],
             "--target must be two finite numbers",
         ),
-        (vec!["--format", "xml"], "--format must be json or csv"),
+        (
+            vec!["--format", "xml"],
+            "invalid value 'xml' for '--format <FORMAT>'",
+        ),
         (vec!["--param", "rho0=-1"], "rho0"),
     ] {
         let mut all = vec!["field", "scenarios/s1_open.json"];
@@ -969,7 +975,7 @@ fn apf_crowdnav_reports_told_and_laser_rows_exports_and_refuses_bad_input() {
     for (args, says) in [
         (
             vec!["crowdnav", "--episodes", "0"],
-            "--episodes must be between 1 and 100000",
+            "invalid value '0' for '--episodes <EPISODES>': must be between 1 and 100000",
         ),
         (
             vec!["crowdnav", "--humans", "0"],

@@ -293,3 +293,60 @@ fn a_malformed_value_says_where_it_sits() {
         "trailing characters",
     );
 }
+
+#[test]
+fn each_parameter_is_declared_once_and_its_table_agrees_with_the_scenario_format() {
+    use apf::params::{Kind, PARAM_INFO, PARAM_NAMES};
+    let json = serde_json::to_value(Params::default()).unwrap();
+    let keys: Vec<&str> = json
+        .as_object()
+        .unwrap()
+        .keys()
+        .map(String::as_str)
+        .collect();
+    let names: Vec<&str> = PARAM_INFO.iter().map(|p| p.name).collect();
+    assert_eq!(names, PARAM_NAMES, "PARAM_INFO lists PARAM_NAMES in order");
+    let mut sorted = names.clone();
+    sorted.sort_unstable();
+    let mut json_keys = keys.clone();
+    json_keys.sort_unstable();
+    assert_eq!(sorted, json_keys, "every JSON key of Params has one entry");
+    let d = Params::default();
+    for p in PARAM_INFO {
+        let v = d.get(p.name).unwrap();
+        let [lo, hi, step] = p.slider;
+        assert!(
+            lo < hi && step > 0.0,
+            "{}: a slider from {lo} to {hi} by {step}",
+            p.name
+        );
+        assert!(
+            (lo..=hi).contains(&v) || (p.unlimited && v.is_infinite()),
+            "{}: the default {v} is on its slider ({lo} to {hi})",
+            p.name
+        );
+        assert!(
+            !p.label.is_empty() && !p.group.is_empty() && !p.unit.is_empty(),
+            "{}",
+            p.name
+        );
+        if p.kind != Kind::Real {
+            let mut e = d;
+            let err = e.set(p.name, v + 0.5).unwrap_err().to_string();
+            assert!(
+                err.contains("whole number"),
+                "{}: {v} + 0.5 is refused as not whole: {err}",
+                p.name
+            );
+        }
+        if let Kind::Count { max } | Kind::Whole { max, .. } = p.kind {
+            let mut e = d;
+            let err = e.set(p.name, max as f64 + 1.0).unwrap_err().to_string();
+            assert!(
+                err.contains(&format!("and {max}")),
+                "{}: above {max} is refused: {err}",
+                p.name
+            );
+        }
+    }
+}

@@ -193,6 +193,24 @@ export interface ToggleInfo {
   ours: boolean;
 }
 
+/** A parameter as the core declares it (`paramInfo()`). */
+export interface ParamInfo {
+  name: keyof Params;
+  group: string;
+  label: string;
+  unit: string;
+  /** `real`: any number the checks allow; `count`: a whole number from 1 to `max`; `whole`: from `min` to `max`. */
+  kind: 'real' | 'count' | 'whole';
+  min?: number;
+  max?: number;
+  /** The page's slider: lowest, highest, step. */
+  slider: [number, number, number];
+  /** Whether the slider's top position means "unlimited". */
+  unlimited: boolean;
+  /** The default; `null` for "unlimited". */
+  default: number | null;
+}
+
 /** One planner's row of a seed sweep (`Sweep.summary()`). */
 export interface SweepRow {
   density: number | null;

@@ -41,6 +41,45 @@ pub(super) fn toggles_help() -> String {
     )
 }
 
+/// `--param`'s help: what it does, then every parameter with its unit and default (from the
+/// parameters' one declaration).
+pub(super) fn params_help() -> String {
+    let defaults = crate::params::Params::default();
+    let list = crate::params::PARAM_INFO
+        .iter()
+        .map(|p| {
+            let d = defaults.get(p.name).unwrap_or(f64::NAN);
+            let d = if d.is_finite() {
+                d.to_string()
+            } else {
+                "unlimited".into()
+            };
+            if p.unit == "—" {
+                format!("{} ({d})", p.name)
+            } else {
+                format!("{} ({}, {d})", p.name, p.unit)
+            }
+        })
+        .collect::<Vec<_>>()
+        .join(", ");
+    format!(
+        "Override a parameter, e.g. --param k_rep=100 (repeatable; applied after the file's and the vehicle's, all together). The parameters (unit, default): {list}"
+    )
+}
+
+/// The most seeded cases, fields, trials or episodes an experiment runs per setting.
+const MAX_COUNT: usize = 100_000;
+
+/// A count of cases, fields, trials or episodes: a whole number from 1 to [`MAX_COUNT`],
+/// checked as clap reads it (a usage error, exit 2, naming the option).
+pub(super) fn count(text: &str) -> Result<usize, String> {
+    match text.trim().parse::<usize>() {
+        Ok(v) if (1..=MAX_COUNT).contains(&v) => Ok(v),
+        Ok(v) => Err(format!("must be between 1 and {MAX_COUNT}, got {v}")),
+        Err(_) => Err(format!("must be a whole number between 1 and {MAX_COUNT}")),
+    }
+}
+
 pub(super) fn parse_planner(text: &str) -> Result<Planner, String> {
     Planner::from_name(text).map_err(|e| e.to_string())
 }
@@ -52,6 +91,26 @@ pub enum PlanFormat {
     Json,
     /// A human-readable summary.
     Text,
+}
+
+/// The field `apf field` samples.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum FieldChoice {
+    /// The classic repulsive field, Eq. (3).
+    Traditional,
+    /// The goal-distance-weighted field, Eq. (5).
+    Improved,
+    /// Ours: the bounded goal-distance factor.
+    Bounded,
+}
+
+/// Output format of `apf field`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum FieldFormat {
+    /// `{nx, ny, bounds, field, target, potential, force}`.
+    Json,
+    /// Rows `i,j,x,y,potential,fx,fy`.
+    Csv,
 }
 
 /// Output format of the experiment subcommands.
@@ -91,7 +150,7 @@ pub(super) enum Command {
         improvements: Option<String>,
         /// Override a parameter, e.g. --param k_rep=100 (repeatable; applied after the file's
         /// and the vehicle's, all together).
-        #[arg(long = "param", value_name = "NAME=VALUE")]
+        #[arg(long = "param", value_name = "NAME=VALUE", long_help = params_help())]
         params: Vec<String>,
         /// Ours: a vehicle preset applied before the --param overrides: `jackal` (the BARN
         /// challenge's robot and laser; docs/vehicle.md, "The Jackal").
@@ -116,9 +175,9 @@ pub(super) enum Command {
         /// Rows.
         #[arg(long, default_value_t = 64)]
         ny: usize,
-        /// traditional (Eq. 3), improved (Eq. 5) or bounded (ours).
-        #[arg(long, default_value = "improved")]
-        field: String,
+        /// The field sampled.
+        #[arg(long, value_enum, default_value = "improved")]
+        field: FieldChoice,
         /// Attract toward this point instead of the goal, e.g. --target 10,4 (--target=-1,2
         /// for a negative first coordinate).
         #[arg(long, value_delimiter = ',')]
@@ -126,9 +185,9 @@ pub(super) enum Command {
         /// Override a parameter, e.g. --param rho0=2 (repeatable).
         #[arg(long = "param", value_name = "NAME=VALUE")]
         params: Vec<String>,
-        /// Output format: json or csv.
-        #[arg(long, default_value = "json")]
-        format: String,
+        /// Output format.
+        #[arg(long, value_enum, default_value = "json")]
+        format: FieldFormat,
     },
     /// Ours: the BARN benchmark: success, collision, timeout and the challenge's score per
     /// planner on the test set (50 worlds), the training set (250) and all 300, beside the
@@ -177,7 +236,7 @@ pub(super) enum Command {
         #[arg(long, default_value = "scenarios")]
         scenarios: PathBuf,
         /// Runs per method (RRT seeds 0..trials).
-        #[arg(long, default_value_t = 50)]
+        #[arg(long, default_value_t = 50, value_parser = count)]
         trials: usize,
         #[command(flatten)]
         common: ExperimentArgs,
@@ -215,7 +274,7 @@ pub(super) enum Command {
     /// strict success, collisions, timeouts and arrival time per planner
     Crowd {
         /// Seeded cases per crowd size.
-        #[arg(long, default_value_t = 100)]
+        #[arg(long, default_value_t = 100, value_parser = count)]
         cases: usize,
         /// First seed (case i uses seed + i).
         #[arg(long, default_value_t = 0)]
@@ -230,7 +289,7 @@ pub(super) enum Command {
     /// 20 x 20 m, 60 s limit): strict success, collisions, timeouts, arrival per planner
     Looping {
         /// Seeded cases per disc count.
-        #[arg(long, default_value_t = 100)]
+        #[arg(long, default_value_t = 100, value_parser = count)]
         cases: usize,
         /// First seed (case i uses seed + i).
         #[arg(long, default_value_t = 0)]
@@ -353,7 +412,7 @@ pub(super) struct BarnArgs {
 #[derive(clap::Args, Debug)]
 pub(super) struct RobustnessArgs {
     /// Number of random fields.
-    #[arg(long, default_value_t = 100)]
+    #[arg(long, default_value_t = 100, value_parser = count)]
     pub(super) fields: usize,
     /// First seed (field i uses seed + i; noise draw t uses seed + t).
     #[arg(long, default_value_t = 0)]
@@ -362,13 +421,13 @@ pub(super) struct RobustnessArgs {
     #[arg(long, default_value_t = 0.3)]
     pub(super) sigma: f64,
     /// Number of noisy draws.
-    #[arg(long, default_value_t = 50)]
+    #[arg(long, default_value_t = 50, value_parser = count)]
     pub(super) noise_trials: usize,
     /// Scenario for the noise test (the paper uses S5).
     #[arg(long, default_value = "scenarios/s5_complex.json")]
     pub(super) scenario: PathBuf,
     /// Ours: cluttered 30 x 30 m scenes per density in the density sweep.
-    #[arg(long, default_value_t = 100)]
+    #[arg(long, default_value_t = 100, value_parser = count)]
     pub(super) clutter_fields: usize,
     /// Ours: densities of the sweep, discs per square metre, comma-separated.
     #[arg(long, default_value = "0.015,0.03,0.045", value_delimiter = ',')]
@@ -381,7 +440,7 @@ pub(super) struct RobustnessArgs {
 #[derive(clap::Args, Debug)]
 pub(super) struct CrowdnavArgs {
     /// Seeded episodes per crowd size.
-    #[arg(long, default_value_t = 500)]
+    #[arg(long, default_value_t = 500, value_parser = count)]
     pub(super) episodes: usize,
     /// First seed (episode i uses seed + i; the planners were tuned on 1000-1499).
     #[arg(long, default_value_t = 0)]
@@ -450,7 +509,7 @@ pub(super) struct DynabarnArgs {
 #[derive(clap::Args, Debug)]
 pub(super) struct VehicleArgs {
     /// Random fields per speed and per range.
-    #[arg(long, default_value_t = 100)]
+    #[arg(long, default_value_t = 100, value_parser = count)]
     pub(super) fields: usize,
     /// First seed (field i uses seed + i).
     #[arg(long, default_value_t = 0)]

@@ -70,7 +70,6 @@ pub(super) fn run_experiment(command: Command) -> Result<(), String> {
             trials,
             common,
         } => {
-            count_within("trials", trials)?;
             let list = load_dir(&scenarios)?;
             emit(
                 &common,
@@ -132,7 +131,6 @@ fn run_crowd(
     humans: &[usize],
     common: &ExperimentArgs,
 ) -> Result<(), String> {
-    count_within("cases", cases)?;
     if humans.is_empty() || humans.len() > 20 || humans.iter().any(|n| *n == 0 || *n > 60) {
         return Err(format!(
             "--humans must be 1 to 20 crowd sizes between 1 and 60 (the 4 m circle holds no more), got {humans:?}"
@@ -151,7 +149,6 @@ fn run_looping(
     discs: &[usize],
     common: &ExperimentArgs,
 ) -> Result<(), String> {
-    count_within("cases", cases)?;
     if discs.is_empty() || discs.len() > 20 || discs.iter().any(|n| *n == 0 || *n > 100) {
         return Err(format!(
             "--discs must be 1 to 20 disc counts between 1 and 100, got {discs:?}"
@@ -241,7 +238,6 @@ fn run_robustness(args: RobustnessArgs) -> Result<(), String> {
         densities,
         common,
     } = args;
-    count_within("clutter-fields", clutter_fields)?;
     if densities.is_empty()
         || densities.len() > 50
         || densities
@@ -252,11 +248,9 @@ fn run_robustness(args: RobustnessArgs) -> Result<(), String> {
             "--densities must be 1 to 50 numbers in (0, 1] discs per square metre, got {densities:?}"
         ));
     }
-    count_within("fields", fields)?;
     if !(0.0..=100.0).contains(&sigma) {
         return Err(format!("--sigma must be in [0, 100] m, got {sigma}"));
     }
-    count_within("noise-trials", noise_trials)?;
     let (stem, s) = load_named(&scenario)?;
     let settings = report::Settings {
         fields,
@@ -340,7 +334,6 @@ fn run_crowdnav(args: CrowdnavArgs) -> Result<(), String> {
         common,
     } = args;
     use crate::experiments::crowdnav;
-    count_within("episodes", episodes)?;
     if humans.is_empty() || humans.len() > 20 || humans.iter().any(|n| *n == 0 || *n > 60) {
         return Err(format!(
             "--humans must be 1 to 20 crowd sizes between 1 and 60 (the circle holds no more), got {humans:?}"
@@ -413,14 +406,6 @@ fn run_dynabarn(args: DynabarnArgs) -> Result<(), String> {
     publish(&common, table, results_md.as_deref())
 }
 
-/// `--flag`'s count `v`, which must be between 1 and 100000.
-fn count_within(flag: &str, v: usize) -> Result<(), String> {
-    if v == 0 || v > 100_000 {
-        return Err(format!("--{flag} must be between 1 and 100000, got {v}"));
-    }
-    Ok(())
-}
-
 /// `apf vehicle`: the checks of its options, then the sweeps over speed and range.
 fn run_vehicle(args: VehicleArgs) -> Result<(), String> {
     use crate::experiments::report;
@@ -431,7 +416,6 @@ fn run_vehicle(args: VehicleArgs) -> Result<(), String> {
         ranges,
         common,
     } = args;
-    count_within("fields", fields)?;
     if speeds.is_empty()
         || speeds.len() > 50
         || speeds

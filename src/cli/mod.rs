@@ -61,7 +61,7 @@ fn run(command: Command) -> Result<(), Failure> {
             params,
             format,
         } => {
-            let text = run_field(&file, nx, ny, &field, target.as_deref(), &params, &format)?;
+            let text = run_field(&file, nx, ny, field, target.as_deref(), &params, format)?;
             println!("{text}");
             Ok(())
         }

@@ -3,6 +3,7 @@
 
 use std::path::Path;
 
+use super::args::{FieldChoice, FieldFormat};
 use crate::error::Error;
 use crate::params::Improvements;
 use crate::planners::apf::{Event, PlanResult};
@@ -188,26 +189,18 @@ pub(super) fn run_field(
     file: &Path,
     nx: usize,
     ny: usize,
-    field: &str,
+    field: FieldChoice,
     target: Option<&[f64]>,
     overrides: &[String],
-    format: &str,
+    format: FieldFormat,
 ) -> Result<String, String> {
     use crate::field::FieldKind;
     use crate::raster::sample_field;
     let kind = match field {
-        "traditional" => FieldKind::Traditional,
-        "improved" => FieldKind::Improved,
-        "bounded" => FieldKind::Bounded,
-        other => {
-            return Err(format!(
-                "--field must be traditional, improved or bounded, got `{other}`"
-            ))
-        }
+        FieldChoice::Traditional => FieldKind::Traditional,
+        FieldChoice::Improved => FieldKind::Improved,
+        FieldChoice::Bounded => FieldKind::Bounded,
     };
-    if format != "json" && format != "csv" {
-        return Err(format!("--format must be json or csv, got `{format}`"));
-    }
     let mut scenario = load_scenario(file)?;
     apply_params(&mut scenario, overrides).map_err(|e| e.to_string())?;
     scenario.validate().map_err(|e| e.to_string())?;
@@ -231,7 +224,7 @@ pub(super) fn run_field(
         kind,
     )
     .map_err(|e| e.to_string())?;
-    if format == "csv" {
+    if format == FieldFormat::Csv {
         let mut out = String::from("i,j,x,y,potential,fx,fy");
         for j in 0..ny {
             for i in 0..nx {
@@ -256,7 +249,7 @@ pub(super) fn run_field(
         "nx": nx,
         "ny": ny,
         "bounds": scenario.bounds,
-        "field": field,
+        "field": clap::ValueEnum::to_possible_value(&field).map(|v| v.get_name().to_string()),
         "target": [target.x, target.y],
         "potential": g.potential.iter().map(|&v| finite(v)).collect::<Vec<_>>(),
         "force": g.force.iter().map(|&v| finite(v)).collect::<Vec<_>>(),

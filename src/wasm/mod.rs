@@ -127,6 +127,29 @@ pub fn toggle_info() -> Result<JsValue, JsError> {
     to_js(&crate::params::TOGGLE_INFO)
 }
 
+/// Every parameter, declared once in the core: `[{name, group, label, unit, kind, min?, max?,
+/// slider: [lo, hi, step], unlimited, default}]` in the scenario format's order (`kind` is
+/// `real`, `count` (1 to `max`) or `whole` (`min` to `max`); `default` is `null` for
+/// "unlimited"). The page builds its parameter controls from it.
+#[wasm_bindgen(js_name = paramInfo)]
+pub fn param_info() -> Result<JsValue, JsError> {
+    #[derive(serde::Serialize)]
+    struct Entry {
+        #[serde(flatten)]
+        info: crate::params::ParamInfo,
+        default: Option<f64>,
+    }
+    let defaults = crate::params::Params::default();
+    let all: Vec<Entry> = crate::params::PARAM_INFO
+        .iter()
+        .map(|&info| Entry {
+            info,
+            default: defaults.get(info.name).ok().filter(|v| v.is_finite()),
+        })
+        .collect();
+    to_js(&all)
+}
+
 /// The crate version.
 #[wasm_bindgen]
 pub fn version() -> String {

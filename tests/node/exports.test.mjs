@@ -52,3 +52,17 @@ test('the planners and toggles docs/javascript.md lists are the registries the m
   const names = apf.toggleInfo().map((t) => t.name);
   assert.deepEqual(names.slice(0, 3), ['field', 'subgoal', 'adaptive'], 'the paper\'s three toggles first');
 });
+
+test('paramInfo() declares every parameter of the scenario format once, in its order, with its default', () => {
+  const info = apf.paramInfo();
+  const defaults = apf.World.defaultParams();
+  assert.deepEqual(info.map((p) => p.name), Object.keys(defaults), 'one entry per key of World.defaultParams(), in order');
+  for (const p of info) {
+    assert.ok(['real', 'count', 'whole'].includes(p.kind), `${p.name}: kind ${p.kind}`);
+    assert.equal(p.slider.length, 3, `${p.name}: slider [lo, hi, step]`);
+    const d = defaults[p.name];
+    if (p.default === null) assert.ok(p.unlimited && (d === null || d === Infinity), `${p.name}: null only for unlimited (got ${d})`);
+    else assert.equal(p.default, d, `${p.name}: the default World.defaultParams() gives`);
+  }
+  assert.ok(jsSection().includes('`paramInfo()`'), 'docs/javascript.md documents paramInfo()');
+});

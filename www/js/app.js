@@ -15,7 +15,7 @@
 // Planning, field sampling and painting the heat map happen in Rust inside the worker
 // (worker.js), so no plan, however long, freezes the page; this thread only takes input and
 // paints. `changed()` below is the one path every edit takes.
-import init, { World, validateScenario, randomScenario, planners, toggleInfo, sweepScene } from '../pkg/apf.js';
+import init, { World, validateScenario, randomScenario, planners, toggleInfo, paramInfo, sweepScene } from '../pkg/apf.js';
 import { $, showError, clearError, errorText, fmt } from './dom.js';
 import { model, ui, registry, GHOSTS, liveYardstick, restYardstick, REST_YARDSTICK, fieldKind, heatKind, gridSize, fullToggles, sceneMoves, kindOf, plannerName } from './model.js';
 import { results, resultOk, heatOk, targetAt, accept, recordTiming } from './results.js';
@@ -40,7 +40,7 @@ import { makeCharts } from './charts.js';
 import { setupLessons } from './lessons.js';
 import { pointAt, pointCount } from './view.js';
 import { sceneReplaced } from './layers.js';
-import { PARAMS } from './params.js';
+import { PARAMS, useParamInfo } from './params.js';
 import { markCustom, buildScenarioSelect } from './scenarios.js';
 
 const HEAT_MAX = 512;      // heat-map pixels along the longer side (device pixels, at most)
@@ -315,11 +315,10 @@ function onRobotMoved() {
 // ---- loading scenes -------------------------------------------------------------------------------
 
 // The vehicle settings (ours) a user has set: those that differ from the defaults.
-const VEHICLE = PARAMS.filter((p) => p.group === 'The vehicle (ours)').map((p) => p.name);
 function userVehicle() {
   if (!model.params) return {};
   const d = World.defaultParams();
-  return Object.fromEntries(VEHICLE.filter((k) => k in model.params && model.params[k] !== d[k]).map((k) => [k, model.params[k]]));
+  return Object.fromEntries(PARAMS.filter((p) => p.group === 'The vehicle (ours)').map((p) => p.name).filter((k) => k in model.params && model.params[k] !== d[k]).map((k) => [k, model.params[k]]));
 }
 
 // `keepVehicle` (a scene the user picks from the Scene panel): the vehicle settings the user
@@ -474,6 +473,7 @@ async function loadWasm() {
 // The toggles, parameters and scenario menu from what the module declares.
 async function buildPage() {
   registry.toggles = toggleInfo();
+  useParamInfo(paramInfo());
   for (const p of planners()) if (p.toggles) registry.presets[p.name] = fullToggles(p.preset);
   model.improvements = fullToggles(model.improvements);
   buildOurToggles();
