@@ -4,7 +4,8 @@
 //! - [`PLANNERS`] / [`Planner`]: the registry (name, label, description, whether the toggles
 //!   apply, the preset toggles, whether it is ours).
 //! - [`Context`]: a validated scene, indexed once, that runs any planner and caches the
-//!   shortest path (the yardstick) and the guidance path.
+//!   shortest path (the yardstick) and the guidance path; [`Scene`]: a scene under edit with
+//!   its context kept in step (the page's edits).
 //! - [`run`]: validate a scenario and run one planner; [`plan`] (the paper's APF with any
 //!   toggles) and [`rrt()`] are the same for one planner each (`apf::plan`, `apf::rrt`).
 //! - [`apf`]: the paper's Algorithm 1 with its three toggles (traditional, improved and every
@@ -33,12 +34,14 @@ pub use crate::perception::{occupancy, tracking};
 mod context;
 mod guidance;
 mod registry;
+mod scene;
 
 pub use self::context::{
     Context, Run, ShortestBasis, SHORTEST_MAX_OBSTACLES, YARDSTICK_MAX_OBSTACLES,
 };
 pub use self::guidance::guidance_path;
 pub use self::registry::{Planner, PlannerInfo, PLANNERS};
+pub use self::scene::Scene;
 use crate::error::Error;
 use crate::params::Improvements;
 use crate::scenario::Scenario;

@@ -89,7 +89,7 @@ impl World {
         target: DVec2,
         fixed: Option<heatmap::Scale>,
     ) -> Result<heatmap::Scale, JsError> {
-        let s = &self.scenario;
+        let s = self.scene.scenario();
         // Ours: in a moving scene, the discs where they are at the picture's time.
         let moved = (self.field_time > 0.0 && s.moving()).then(|| {
             crate::world::Motion::of(s).discs_at(&s.obstacles, &s.bounds_rect(), self.field_time)
@@ -114,7 +114,7 @@ impl World {
         crate::heatmap::FieldGrid {
             nx: self.raster.nx,
             ny: self.raster.ny,
-            bounds: self.scenario.bounds_rect(),
+            bounds: self.scene.scenario().bounds_rect(),
             potential: self.raster.potential.clone(),
             force: Vec::new(),
         }
@@ -123,7 +123,7 @@ impl World {
     pub(super) fn target_or_goal(&self, tx: Option<f64>, ty: Option<f64>) -> Result<DVec2, Error> {
         match (tx, ty) {
             (Some(x), Some(y)) => finite_point("target", x, y),
-            _ => Ok(self.scenario.goal),
+            _ => Ok(self.scene.scenario().goal),
         }
     }
 }
@@ -144,13 +144,13 @@ impl World {
     ) -> Result<FieldSample, JsError> {
         let kind = field_kind(field).map_err(js_err)?;
         let target = self.target_or_goal(tx, ty).map_err(js_err)?;
-        let s = &self.scenario;
+        let s = self.scene.scenario();
         let g = sample_field(
             &s.bounds_rect(),
             nx,
             ny,
             target,
-            &self.ctx.obstacles,
+            &self.scene.context().obstacles,
             &s.params,
             kind,
         )
@@ -269,7 +269,7 @@ impl World {
         let kind = field_kind(field).map_err(js_err)?;
         let target = self.target_or_goal(tx, ty).map_err(js_err)?;
         check_levels(levels)?;
-        let s = &self.scenario;
+        let s = self.scene.scenario();
         let moved = (self.field_time > 0.0 && s.moving()).then(|| {
             let now = crate::world::Motion::of(s).footprint_at(
                 &s.obstacles,
@@ -284,7 +284,7 @@ impl World {
             nx,
             ny,
             target,
-            moved.as_ref().unwrap_or(&self.ctx.obstacles),
+            moved.as_ref().unwrap_or(&self.scene.context().obstacles),
             &s.params,
             kind,
         )
@@ -316,13 +316,13 @@ impl World {
         let path = pts(path, "path")?;
         let mut targets = pts(targets, "target")?;
         if targets.is_empty() {
-            targets.push(self.scenario.goal);
+            targets.push(self.scene.scenario().goal);
         }
         let out = crate::field::profile(
             &path,
             &targets,
-            &self.ctx.obstacles,
-            &self.scenario.params,
+            &self.scene.context().obstacles,
+            &self.scene.scenario().params,
             kind,
         );
         Ok(Float64Array::from(out.as_slice()))
@@ -359,7 +359,13 @@ impl World {
         let kind = field_kind(field).map_err(js_err)?;
         let q = finite_point("point", x, y).map_err(js_err)?;
         let target = self.target_or_goal(tx, ty).map_err(js_err)?;
-        let b = force_breakdown(q, target, &self.ctx.obstacles, &self.scenario.params, kind);
+        let b = force_breakdown(
+            q,
+            target,
+            &self.scene.context().obstacles,
+            &self.scene.scenario().params,
+            kind,
+        );
         to_js(&b)
     }
 }

@@ -19,7 +19,7 @@ impl World {
                 "time must be a finite number >= 0, got {t}"
             )));
         }
-        let s = &self.scenario;
+        let s = self.scene.scenario();
         let now = crate::world::Motion::of(s).discs_at(&s.obstacles, &s.bounds_rect(), t);
         let mut v = Vec::with_capacity(now.len() * 3);
         for o in &now {
@@ -56,7 +56,7 @@ impl World {
                 "lidarScan needs a time >= 0 and a whole step >= 0, got {t} and {step}"
             )));
         }
-        let s = &self.scenario;
+        let s = self.scene.scenario();
         if s.params.lidar_beams == 0 {
             return Ok(Float64Array::new_with_length(0));
         }
@@ -94,7 +94,7 @@ impl World {
     pub fn seen_map(&self, path: &[f64], times: Option<Vec<f64>>) -> Result<JsValue, JsError> {
         let times = times.unwrap_or_default();
         let pts = self.plan_path("seenMap", path, &times)?;
-        let grid = crate::perception::occupancy::replay(&self.scenario, &pts, &times);
+        let grid = crate::perception::occupancy::replay(self.scene.scenario(), &pts, &times);
         #[derive(serde::Serialize)]
         struct Seen {
             cell: f64,
@@ -114,7 +114,7 @@ impl World {
                 .flat_map(|o| [o.center.x, o.center.y, o.radius])
                 .collect(),
         };
-        if self.scenario.params.lidar_beams > 0 {
+        if self.scene.scenario().params.lidar_beams > 0 {
             let c = grid.cell_size();
             for (k, cell) in grid.cells() {
                 let corner = [k.0 as f64 * c, k.1 as f64 * c];
@@ -147,7 +147,7 @@ impl World {
             return Err(JsError::new("seenTracks: the path is empty"));
         }
         let (tracks, still) =
-            crate::perception::tracking::replay(&self.scenario, &pts, &times, upto);
+            crate::perception::tracking::replay(self.scene.scenario(), &pts, &times, upto);
         #[derive(serde::Serialize)]
         struct Tracks {
             tracks: Vec<f64>,

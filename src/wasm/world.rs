@@ -12,8 +12,8 @@ use super::convert::{
 use super::packed::{flat, packed};
 use crate::error::Error;
 use crate::geometry::Obstacle;
-use crate::params::{limits, Improvements, Params};
-use crate::planners::{Context, Planner};
+use crate::params::{Improvements, Params};
+use crate::planners::{Planner, Scene};
 use crate::raster::Raster;
 use crate::scenario::Scenario;
 use crate::sim::PlanResult;
@@ -26,10 +26,10 @@ pub const LIVE_YARDSTICK_MAX_OBSTACLES: usize = 400;
 /// The scene being edited, with its parameters, toggles and last plan.
 #[wasm_bindgen]
 pub struct World {
-    pub(super) scenario: Scenario,
+    /// The validated scene and its context (indexed, with the cached shortest and guidance
+    /// paths): every edit goes through it.
+    pub(super) scene: Scene,
     pub(super) improvements: Improvements,
-    /// The validated scene, indexed, with the cached shortest and guidance paths.
-    pub(super) ctx: Context,
     pub(super) last: Option<PlanResult>,
     /// Field buffers reused from frame to frame (`paintField`, `fieldImage`).
     pub(super) raster: Raster,
@@ -69,45 +69,18 @@ fn obstacle_from_js(value: &JsValue, index: usize) -> Result<Obstacle, Error> {
 // Rust-only helpers.
 impl World {
     fn build(scenario: Scenario) -> Result<Self, Error> {
-        let ctx = Context::new(&scenario)?;
         Ok(Self {
-            scenario,
+            scene: Scene::new(scenario)?,
             improvements: Improvements::IMPROVED,
-            ctx,
             last: None,
             raster: Raster::new(),
             field_time: 0.0,
         })
     }
 
-    /// Apply `edit` to a copy of the scene; keep it only if the result validates.
+    /// Apply `edit` to the scene ([`Scene::edit`]); the last plan goes with a kept edit.
     fn edit(&mut self, edit: impl FnOnce(&mut Scenario) -> Result<(), Error>) -> Result<(), Error> {
-        let mut next = self.scenario.clone();
-        edit(&mut next)?;
-        next.validate()?;
-        let reindex = next.obstacles != self.scenario.obstacles
-            || next.params.rho0 != self.scenario.params.rho0
-            || next.params.robot_radius != self.scenario.params.robot_radius;
-        self.scenario = next;
-        let s = &self.scenario;
-        // The caches go, except the shortest path when the edit provably leaves it (a disc
-        // moved far from the start-goal corridor, a parameter of the field:); the
-        // obstacle index is rebuilt only when the obstacles or rho0 changed (a start or goal
-        // drag reuses it).
-        let shortest = self.ctx.take_shortest();
-        if reindex {
-            let obstacles = crate::planners::planning_obstacles(s);
-            self.ctx = Context::from_parts(s.start, s.goal, s.bounds_rect(), obstacles, s.params);
-        } else {
-            self.ctx.reset(s.start, s.goal, s.bounds_rect(), s.params);
-        }
-        self.ctx.discs.clone_from(&s.obstacles);
-        self.ctx.velocities.clone_from(&s.velocities);
-        self.ctx.trajectories.clone_from(&s.trajectories);
-        self.ctx.start_heading = s.start_heading;
-        if let Some(b) = shortest {
-            self.ctx.inherit_shortest(b);
-        }
+        self.scene.edit(edit)?;
         self.last = None;
         Ok(())
     }
@@ -125,43 +98,24 @@ impl World {
     fn run_named(&self, name: &str, seed: Option<f64>) -> Result<crate::planners::Run, JsError> {
         let planner = Planner::from_name(name).map_err(js_err)?;
         let seed = whole_seed(seed.unwrap_or(0.0))?;
-        self.ctx.run(planner, None, seed).map_err(js_err)
+        self.scene
+            .context()
+            .run(planner, None, seed)
+            .map_err(js_err)
     }
 
-    /// Add `o` at the end (standing still in a moving scene); returns its index.
+    /// Add `o` at the end ([`Scene::add_obstacle`]); returns its index.
     fn push_obstacle(&mut self, o: Obstacle) -> Result<usize, Error> {
-        self.edit(|s| {
-            if s.obstacles.len() >= limits::MAX_OBSTACLES {
-                return Err(Error::Limit {
-                    what: "obstacles",
-                    count: s.obstacles.len() + 1,
-                    limit: limits::MAX_OBSTACLES,
-                });
-            }
-            s.obstacles.push(o);
-            if !s.velocities.is_empty() {
-                s.velocities.push(DVec2::ZERO);
-            }
-            if !s.trajectories.is_empty() {
-                s.trajectories.push(None);
-            }
-            Ok(())
-        })?;
-        Ok(self.scenario.obstacles.len() - 1)
+        let i = self.scene.add_obstacle(o)?;
+        self.last = None;
+        Ok(i)
     }
 
-    /// Put obstacle `index` at `o` (same or another shape); a keyframed trajectory moves with
-    /// its anchor.
+    /// Put obstacle `index` at `o` ([`Scene::replace_obstacle`]).
     fn replace_obstacle(&mut self, index: usize, o: Obstacle) -> Result<(), JsError> {
-        self.apply(|s| {
-            let offset = o.center - s.obstacles[index].center;
-            s.obstacles[index] = o;
-            if let Some(Some(t)) = s.trajectories.get_mut(index) {
-                for k in &mut t.keyframes {
-                    k.1 += offset;
-                }
-            }
-        })
+        self.scene.replace_obstacle(index, o).map_err(js_err)?;
+        self.last = None;
+        Ok(())
     }
 
     /// A plan's path `[x0, y0, ...]` and its `times` as handed back by JavaScript, checked
@@ -179,7 +133,7 @@ impl World {
                 path.len()
             )));
         }
-        let most = self.scenario.params.max_iterations + 1;
+        let most = self.scene.scenario().params.max_iterations + 1;
         if path.len() / 2 > most {
             return Err(JsError::new(&format!(
                 "{what}: a path of {} points is longer than any plan (max_iterations + 1 = {most})",
@@ -202,11 +156,7 @@ impl World {
     }
 
     fn check_index(&self, index: usize) -> Result<(), Error> {
-        let len = self.scenario.obstacles.len();
-        if index >= len {
-            return Err(Error::IndexOutOfRange { index, len });
-        }
-        Ok(())
+        self.scene.obstacle(index).map(|_| ())
     }
 
     /// The plan of this world's toggles, through the one dispatcher of every planner (the
@@ -218,9 +168,12 @@ impl World {
 
     /// [`World::run_plan`] with the yardstick up to `yardstick_max` obstacles.
     fn run_plan_within(&mut self, yardstick_max: usize) -> Result<&PlanResult, Error> {
-        let run =
-            self.ctx
-                .run_within(Planner::Improved, Some(self.improvements), 0, yardstick_max)?;
+        let run = self.scene.context().run_within(
+            Planner::Improved,
+            Some(self.improvements),
+            0,
+            yardstick_max,
+        )?;
         Ok(self.last.insert(run.result))
     }
 }
@@ -239,13 +192,13 @@ impl World {
 
     /// The scene as a scenario object (with the current parameters as overrides).
     pub fn scenario(&self) -> Result<JsValue, JsError> {
-        to_js(&self.scenario)
+        to_js(self.scene.scenario())
     }
 
     /// The scene as pretty scenario JSON text.
     #[wasm_bindgen(js_name = scenarioJson)]
     pub fn scenario_json(&self) -> String {
-        self.scenario.to_json()
+        self.scene.scenario().to_json()
     }
 
     /// Replace the whole scene; on error the old scene stays.
@@ -258,7 +211,7 @@ impl World {
     /// Number of obstacles.
     #[wasm_bindgen(js_name = obstacleCount)]
     pub fn obstacle_count(&self) -> usize {
-        self.scenario.obstacles.len()
+        self.scene.scenario().obstacles.len()
     }
 
     /// Move obstacle `index` so its centre is at `(x, y)`; a keyframed trajectory moves with
@@ -269,7 +222,7 @@ impl World {
         let c = finite_point("obstacle centre", x, y).map_err(js_err)?;
         let moved = Obstacle {
             center: c,
-            ..self.scenario.obstacles[index].clone()
+            ..self.scene.scenario().obstacles[index].clone()
         };
         self.replace_obstacle(index, moved)
     }
@@ -278,7 +231,7 @@ impl World {
     #[wasm_bindgen(js_name = resizeObstacle)]
     pub fn resize_obstacle(&mut self, index: usize, radius: f64) -> Result<(), JsError> {
         self.check_index(index).map_err(js_err)?;
-        let o = &self.scenario.obstacles[index];
+        let o = &self.scene.scenario().obstacles[index];
         if !o.is_disc() {
             // Ours: a shape's growth is not part of the file, so a resize would be
             // lost on export; its size is edited in the file for now.
@@ -306,7 +259,8 @@ impl World {
     /// Throws, with nothing changed, for an entry the scenario file would refuse.
     #[wasm_bindgen(js_name = addShape)]
     pub fn add_shape(&mut self, obstacle: JsValue) -> Result<usize, JsError> {
-        let o = obstacle_from_js(&obstacle, self.scenario.obstacles.len()).map_err(js_err)?;
+        let o =
+            obstacle_from_js(&obstacle, self.scene.scenario().obstacles.len()).map_err(js_err)?;
         self.push_obstacle(o).map_err(js_err)
     }
 
@@ -324,26 +278,16 @@ impl World {
     /// Remove obstacle `index` (later indices shift down by one).
     #[wasm_bindgen(js_name = removeObstacle)]
     pub fn remove_obstacle(&mut self, index: usize) -> Result<(), JsError> {
-        self.check_index(index).map_err(js_err)?;
-        self.apply(|s| {
-            s.obstacles.remove(index);
-            if index < s.velocities.len() {
-                s.velocities.remove(index);
-            }
-            if index < s.trajectories.len() {
-                s.trajectories.remove(index);
-            }
-            if s.trajectories.iter().all(Option::is_none) {
-                s.trajectories.clear();
-            }
-        })
+        self.scene.remove_obstacle(index).map_err(js_err)?;
+        self.last = None;
+        Ok(())
     }
 
     /// Obstacles as a flat `Float64Array` `[x, y, r, ...]`.
     #[wasm_bindgen(js_name = obstaclesArray)]
     pub fn obstacles_array(&self) -> Float64Array {
-        let mut v = Vec::with_capacity(self.scenario.obstacles.len() * 3);
-        for o in &self.scenario.obstacles {
+        let mut v = Vec::with_capacity(self.scene.scenario().obstacles.len() * 3);
+        for o in &self.scene.scenario().obstacles {
             v.extend_from_slice(&[o.center.x, o.center.y, o.radius]);
         }
         Float64Array::from(v.as_slice())
@@ -372,12 +316,12 @@ impl World {
     /// One parameter's value.
     #[wasm_bindgen(js_name = getParam)]
     pub fn get_param(&self, name: &str) -> Result<f64, JsError> {
-        self.scenario.params.get(name).map_err(js_err)
+        self.scene.scenario().params.get(name).map_err(js_err)
     }
 
     /// All parameters as an object keyed by JSON name.
     pub fn params(&self) -> Result<JsValue, JsError> {
-        to_js(&self.scenario.params)
+        to_js(&self.scene.scenario().params)
     }
 
     /// Replace all parameters from an object (missing keys take Table 1 defaults).
@@ -471,7 +415,7 @@ impl World {
     /// unreachable. Throws for scenes beyond the size the exact search handles.
     #[wasm_bindgen(js_name = shortestPath)]
     pub fn shortest_path(&self) -> Result<JsValue, JsError> {
-        let Some(sp) = self.ctx.shortest().map_err(js_err)? else {
+        let Some(sp) = self.scene.context().shortest().map_err(js_err)? else {
             return Ok(JsValue::NULL);
         };
         let out = js_sys::Object::new();
@@ -485,7 +429,7 @@ impl World {
     /// the scene has more obstacles than the automatic yardstick handles (1000). `plan()`
     /// includes it up to 400 obstacles, so a drag stays within a frame.
     pub fn yardstick(&self) -> Option<f64> {
-        self.ctx.yardstick()
+        self.scene.context().yardstick()
     }
 
     /// Switch one toggle by name (the paper's `field`, `subgoal`, `adaptive` or ours:
@@ -551,7 +495,8 @@ impl World {
         // Through the registry like `planWith('rrt', seed)`: among moving discs the path is
         // judged where the discs are at every instant, not at t = 0 only.
         let run = self
-            .ctx
+            .scene
+            .context()
             .run_within(Planner::Rrt, None, seed, LIVE_YARDSTICK_MAX_OBSTACLES)
             .map_err(js_err)?;
         let out = js_sys::Object::new();
@@ -575,7 +520,7 @@ impl World {
     /// for `setParams`; throws naming the presets for an unknown name.
     #[wasm_bindgen(js_name = vehicleParams)]
     pub fn vehicle_params(&self, name: &str) -> Result<JsValue, JsError> {
-        let mut p = self.scenario.params;
+        let mut p = self.scene.scenario().params;
         crate::vehicle::apply_preset(name, &mut p).map_err(|e| JsError::new(&e))?;
         to_js(&p)
     }
