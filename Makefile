@@ -72,6 +72,7 @@ lint: tools wasm-web
 	@# The page's modules against their JSDoc types and the DOM's (jsconfig.json; the wasm
 	@# module's declarations come from the build in www/pkg/).
 	tsc -p jsconfig.json
+	tsc -p jsconfig.sw.json
 
 # cargo test --release (every Rust suite natively).
 test-native:

@@ -7,10 +7,12 @@
 // version of the page is a new worker, which fills a cache of its own, waits until the page
 // says to take over (the page shows "a new version is ready"), then deletes the old cache. A
 // page is served by one worker from one cache, so never a mix of two versions.
-const VERSION = new URL(self.location.href).searchParams.get('v') || 'dev';
+/** @type {ServiceWorkerGlobalScope} the worker's own scope, typed (make lint checks this file) */
+const sw = /** @type {any} */ (self);
+const VERSION = new URL(sw.location.href).searchParams.get('v') || 'dev';
 const CACHE = `apf-${VERSION}`;
 
-self.addEventListener('install', (ev) => {
+sw.addEventListener('install', (ev) => {
   ev.waitUntil((async () => {
     const list = await (await fetch('precache.json', { cache: 'no-store' })).json();
     const cache = await caches.open(CACHE);
@@ -19,20 +21,20 @@ self.addEventListener('install', (ev) => {
   })());
 });
 
-self.addEventListener('activate', (ev) => {
+sw.addEventListener('activate', (ev) => {
   ev.waitUntil((async () => {
     for (const name of await caches.keys()) if (name.startsWith('apf-') && name !== CACHE) await caches.delete(name);
-    await self.clients.claim();
+    await sw.clients.claim();
   })());
 });
 
 // The page asks the waiting worker to take over once the user agrees (the update note).
-self.addEventListener('message', (ev) => { if (ev.data === 'apf:take-over') self.skipWaiting(); });
+sw.addEventListener('message', (ev) => { if (ev.data === 'apf:take-over') sw.skipWaiting(); });
 
-self.addEventListener('fetch', (ev) => {
+sw.addEventListener('fetch', (ev) => {
   const req = ev.request;
   const url = new URL(req.url);
-  if (req.method !== 'GET' || url.origin !== self.location.origin) return;
+  if (req.method !== 'GET' || url.origin !== sw.location.origin) return;
   // The version list: from the network when there is one (so the page finds a new version),
   // else this worker's copy.
   if (url.pathname.endsWith('/precache.json')) {
