@@ -28,7 +28,7 @@ mod native {
     use apf::raster::sample_field;
     use apf::scenario::Expectation;
     use apf::spatial::ObstacleSet;
-    use apf::{plan, rrt, Improvements, Outcome, Scenario};
+    use apf::{plan, rrt, Outcome, Scenario, Toggles};
     use criterion::{criterion_group, Criterion};
     use glam::DVec2;
 
@@ -41,12 +41,8 @@ mod native {
         let mut g = c.benchmark_group("plan");
         for (name, s) in scenarios() {
             for (label, t, want) in [
-                (
-                    "traditional",
-                    Improvements::TRADITIONAL,
-                    s.expect.traditional,
-                ),
-                ("improved", Improvements::IMPROVED, s.expect.improved),
+                ("traditional", Toggles::TRADITIONAL, s.expect.traditional),
+                ("improved", Toggles::IMPROVED, s.expect.improved),
             ] {
                 let r = plan(&s, t).unwrap();
                 if let Some(w) = want {

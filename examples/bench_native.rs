@@ -9,7 +9,7 @@
 use std::path::Path;
 use std::time::Instant;
 
-use apf::{plan, Improvements, Scenario};
+use apf::{plan, Scenario, Toggles};
 
 const ROUNDS: usize = 3;
 
@@ -43,8 +43,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let s = Scenario::from_json(&std::fs::read_to_string(&f)?)?;
         let name = f.file_stem().unwrap().to_string_lossy().to_string();
         for (label, t) in [
-            ("traditional", Improvements::TRADITIONAL),
-            ("improved", Improvements::IMPROVED),
+            ("traditional", Toggles::TRADITIONAL),
+            ("improved", Toggles::IMPROVED),
         ] {
             cells.push((name.clone(), label, s.clone(), t, Vec::new()));
         }

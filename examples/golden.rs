@@ -6,7 +6,7 @@
 
 use std::path::Path;
 
-use apf::{plan, rrt, Improvements, Scenario};
+use apf::{plan, rrt, Scenario, Toggles};
 use serde_json::json;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -18,8 +18,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     entries.sort();
     for path in entries {
         let s = Scenario::from_json(&std::fs::read_to_string(&path)?)?;
-        let t = plan(&s, Improvements::TRADITIONAL)?;
-        let i = plan(&s, Improvements::IMPROVED)?;
+        let t = plan(&s, Toggles::TRADITIONAL)?;
+        let i = plan(&s, Toggles::IMPROVED)?;
         let r = rrt(&s, 0)?.result;
         let out = json!({
             "traditional": {"outcome": t.outcome, "path": t.path},

@@ -18,7 +18,7 @@ mod native {
     use apf::geometry::Bounds;
     use apf::planner::plan_in;
     use apf::spatial::ObstacleSet;
-    use apf::{Improvements, Obstacle, Params};
+    use apf::{Obstacle, Params, Toggles};
     use glam::DVec2;
     use plotters::prelude::*;
     use rand::{Rng, SeedableRng};
@@ -65,8 +65,8 @@ mod native {
             let (obs, s, g, b) = scene(n);
             let linear = ObstacleSet::with_index(&obs, p.rho0, false);
             let indexed = ObstacleSet::with_index(&obs, p.rho0, true);
-            let a = plan_in(s, g, &b, &linear, &p, Improvements::IMPROVED);
-            let c = plan_in(s, g, &b, &indexed, &p, Improvements::IMPROVED);
+            let a = plan_in(s, g, &b, &linear, &p, Toggles::IMPROVED);
+            let c = plan_in(s, g, &b, &indexed, &p, Toggles::IMPROVED);
             assert_eq!(a.path, c.path, "{n}: index and scan must agree");
             let reps = if n >= 100_000 {
                 3
@@ -76,10 +76,10 @@ mod native {
                 15
             };
             let t_lin = median_ms(reps, || {
-                std::hint::black_box(plan_in(s, g, &b, &linear, &p, Improvements::IMPROVED));
+                std::hint::black_box(plan_in(s, g, &b, &linear, &p, Toggles::IMPROVED));
             });
             let t_idx = median_ms(15, || {
-                std::hint::black_box(plan_in(s, g, &b, &indexed, &p, Improvements::IMPROVED));
+                std::hint::black_box(plan_in(s, g, &b, &indexed, &p, Toggles::IMPROVED));
             });
             let t_build = median_ms(5, || {
                 std::hint::black_box(ObstacleSet::with_index(&obs, p.rho0, true));

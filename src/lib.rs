@@ -5,7 +5,7 @@
 //! - [`field`]: attractive, traditional and improved repulsive potentials and forces
 //!   (Eqs. 1-8), force breakdowns and grid sampling.
 //! - [`planners`]: every planner and the one registry; [`planner`] (= `planners::apf`) is
-//!   Algorithm 1 with the three toggles ([`Improvements`]): improved field, virtual sub-goal
+//!   Algorithm 1 with the three toggles ([`Toggles`]): improved field, virtual sub-goal
 //!   (Eqs. 9-10), adaptive step (Eq. 11); [`rrt`](mod@rrt) the seeded RRT baseline.
 //! - [`sim`]: the simulation loop under every local planner (sense, decide, move, judge) and
 //!   the result types.
@@ -59,7 +59,7 @@ pub mod wasm;
 pub use error::Error;
 pub use field::FieldKind;
 pub use geometry::Obstacle;
-pub use params::{Improvements, Params};
+pub use params::{Improvements, Params, Toggles};
 // The planners' old paths stay valid: `apf::planner` is the paper's APF, `apf::rrt` the RRT.
 pub use planners::apf as planner;
 pub use planners::{plan, rrt};

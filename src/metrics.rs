@@ -61,7 +61,7 @@ pub struct Metrics {
     /// yardstick's grid).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub time_ratio: Option<f64>,
-    /// Ours, runs with the `inflate` ingredient only: the safety margin (m) the run kept
+    /// Ours, runs with the `inflate` toggle only: the safety margin (m) the run kept
     /// from the discs: `safety_margin`, narrowed at a start or goal close to a disc, and for
     /// `waypoints` to what the tightest passage of the way allows; absent from JSON otherwise.
     #[serde(skip_serializing_if = "Option::is_none")]

@@ -8,7 +8,7 @@ use apf::planners::shortest::shortest_in;
 use apf::planners::{run, Context, Planner, PLANNERS};
 use apf::random_field::{clutter_scenario, ClutterSpec};
 use apf::spatial::ObstacleSet;
-use apf::{Improvements, Obstacle, Outcome, Params, Scenario};
+use apf::{Obstacle, Outcome, Params, Scenario, Toggles};
 use common::{assert_close, scenario, SCENARIOS};
 use glam::DVec2;
 use proptest::prelude::*;
@@ -164,18 +164,15 @@ fn the_registry_is_the_one_list_and_names_round_trip() {
     }
     let err = Planner::from_name("astar").unwrap_err().to_string();
     assert!(err.contains("shortest") && err.contains("robust"), "{err}");
-    assert_eq!(Improvements::ROBUST.label(), "robust");
-    assert_eq!(Improvements::GUIDED.label(), "guided");
-    assert_eq!(
-        Improvements::parse_list("robust").unwrap(),
-        Improvements::ROBUST
-    );
-    let t = Improvements::parse_list("field,tangent,follow").unwrap();
+    assert_eq!(Toggles::ROBUST.label(), "robust");
+    assert_eq!(Toggles::GUIDED.label(), "guided");
+    assert_eq!(Toggles::parse_list("robust").unwrap(), Toggles::ROBUST);
+    let t = Toggles::parse_list("field,tangent,follow").unwrap();
     assert!(t.field && t.tangent && t.follow && !t.subgoal);
     assert_eq!(t.label(), "field+tangent+follow");
-    assert!(Improvements::parse_list("field,teleport").is_err());
-    assert!(!Improvements::IMPROVED.beyond_paper());
-    assert!(Improvements::ROBUST.beyond_paper());
+    assert!(Toggles::parse_list("field,teleport").is_err());
+    assert!(!Toggles::IMPROVED.beyond_paper());
+    assert!(Toggles::ROBUST.beyond_paper());
 }
 
 #[test]
@@ -216,7 +213,7 @@ fn toggles_of_ours_off_run_the_paper_loop_bit_for_bit() {
     for (name, _) in SCENARIOS {
         let s = scenario(name);
         let ctx = Context::new(&s).unwrap();
-        for t in Improvements::all_combinations() {
+        for t in Toggles::all_combinations() {
             let via_registry = ctx.run_toggles(t).unwrap();
             let direct = apf::plan(&s, t).unwrap();
             assert_eq!(via_registry.path, direct.path, "{name} {}", t.label());

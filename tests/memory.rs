@@ -8,7 +8,7 @@ use apf::planners::memory::{cell_size, Grid};
 use apf::planners::{Context, Planner};
 use apf::random_field::{clutter_scenario, ClutterSpec};
 use apf::sim::{Event, FollowEndReason};
-use apf::Improvements;
+use apf::Toggles;
 use glam::DVec2;
 
 fn bounds(w: f64, h: f64) -> Bounds {
@@ -161,7 +161,7 @@ fn a_recurring_minimum_in_barn_world_24_plans_over_the_memory() {
     let worlds = barn::load(&dir, None).unwrap();
     let w = worlds.iter().find(|w| w.entry.world == 24).unwrap();
     let ctx = Context::new(&w.scenario).unwrap();
-    let r = ctx.run_toggles(Improvements::ROBUST).unwrap();
+    let r = ctx.run_toggles(Toggles::ROBUST).unwrap();
     assert!(r.metrics.strict_success, "world 24: {:?}", r.outcome);
     let replans: Vec<&Event> = r
         .events
@@ -202,7 +202,7 @@ fn a_follow_longer_than_the_straight_way_asks_the_memory() {
     for seed in [942, 1066] {
         let s = clutter_scenario(&spec, seed);
         let ctx = Context::new(&s).unwrap();
-        let r = ctx.run_toggles(Improvements::ROBUST).unwrap();
+        let r = ctx.run_toggles(Toggles::ROBUST).unwrap();
         assert!(
             r.metrics.strict_success,
             "seed {seed}: robust should reach the goal, got {:?}",

@@ -4,7 +4,7 @@
 use apf::geometry::segment_intersects_circle;
 use apf::metrics::{path_length, smoothness};
 use apf::spatial::ObstacleSet;
-use apf::{plan, rrt, Improvements, Obstacle, Outcome, Params, Scenario};
+use apf::{plan, rrt, Obstacle, Outcome, Params, Scenario, Toggles};
 use glam::DVec2;
 use proptest::prelude::*;
 
@@ -75,14 +75,12 @@ fn params() -> impl Strategy<Value = Params> {
         )
 }
 
-fn toggles() -> impl Strategy<Value = Improvements> {
-    (any::<bool>(), any::<bool>(), any::<bool>()).prop_map(|(field, subgoal, adaptive)| {
-        Improvements {
-            field,
-            subgoal,
-            adaptive,
-            ..Improvements::TRADITIONAL
-        }
+fn toggles() -> impl Strategy<Value = Toggles> {
+    (any::<bool>(), any::<bool>(), any::<bool>()).prop_map(|(field, subgoal, adaptive)| Toggles {
+        field,
+        subgoal,
+        adaptive,
+        ..Toggles::TRADITIONAL
     })
 }
 
@@ -181,7 +179,7 @@ proptest! {
     #[test]
     fn a_strict_success_among_moving_discs_never_overlaps_one(s in wanderers()) {
         let r = s.params.robot_radius;
-        for imp in [Improvements::TRADITIONAL, Improvements::IMPROVED] {
+        for imp in [Toggles::TRADITIONAL, Toggles::IMPROVED] {
             let res = plan(&s, imp).unwrap();
             if !res.metrics.strict_success {
                 continue;

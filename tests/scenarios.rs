@@ -9,17 +9,13 @@ use wasm_bindgen_test::wasm_bindgen_test as test;
 use apf::planner::Event;
 use apf::scenario::Expectation;
 use apf::spatial::ObstacleSet;
-use apf::{plan, rrt, Improvements, Outcome, Scenario};
+use apf::{plan, rrt, Outcome, Scenario, Toggles};
 use common::{scenario, SCENARIOS};
 
 fn check_expectations(name: &str, s: &Scenario) {
     let cases = [
-        (
-            "traditional",
-            s.expect.traditional,
-            Improvements::TRADITIONAL,
-        ),
-        ("improved", s.expect.improved, Improvements::IMPROVED),
+        ("traditional", s.expect.traditional, Toggles::TRADITIONAL),
+        ("improved", s.expect.improved, Toggles::IMPROVED),
     ];
     for (label, want, toggles) in cases {
         let Some(want) = want else { continue };
@@ -78,8 +74,8 @@ fn paper_qualitative_result_holds() {
     // Table 2: traditional fails S2, S3, S6 and reaches S1, S4, S5; improved reaches all six.
     for (name, _) in SCENARIOS {
         let s = scenario(name);
-        let trad = plan(&s, Improvements::TRADITIONAL).unwrap().outcome;
-        let imp = plan(&s, Improvements::IMPROVED).unwrap().outcome;
+        let trad = plan(&s, Toggles::TRADITIONAL).unwrap().outcome;
+        let imp = plan(&s, Toggles::IMPROVED).unwrap().outcome;
         let trad_should_fail = matches!(name, "s2_gnron" | "s3_u_trap" | "s6_symmetric");
         assert_eq!(
             trad != Outcome::Reached,
@@ -95,7 +91,7 @@ fn all_eight_toggle_combinations_run_and_keep_path_invariants() {
     for (name, _) in SCENARIOS {
         let s = scenario(name);
         let set = ObstacleSet::new(&s.obstacles, s.params.rho0);
-        for toggles in Improvements::all_combinations() {
+        for toggles in Toggles::all_combinations() {
             let r = plan(&s, toggles).unwrap();
             let what = format!("{name} with {}", toggles.label());
             assert_eq!(r.improvements, toggles, "{what}: toggles echoed");
@@ -160,7 +156,7 @@ fn all_eight_toggle_combinations_run_and_keep_path_invariants() {
 #[test]
 fn trap_is_detected_as_a_diagnostic_when_subgoal_is_off() {
     let s = scenario("s3_u_trap");
-    let r = plan(&s, Improvements::TRADITIONAL).unwrap();
+    let r = plan(&s, Toggles::TRADITIONAL).unwrap();
     let traps: Vec<_> = r
         .events
         .iter()
@@ -182,7 +178,7 @@ fn trap_is_detected_as_a_diagnostic_when_subgoal_is_off() {
 #[test]
 fn improved_escape_records_subgoal_and_release() {
     let s = scenario("s6_symmetric");
-    let r = plan(&s, Improvements::IMPROVED).unwrap();
+    let r = plan(&s, Toggles::IMPROVED).unwrap();
     let trap = r.events.iter().find_map(|e| match e {
         Event::Trap {
             subgoal,
@@ -207,7 +203,7 @@ fn improved_escape_records_subgoal_and_release() {
 #[test]
 fn scene_without_obstacles_goes_straight() {
     let s = Scenario::from_json(r#"{"bounds":[0,0,10,10],"start":[1,1],"goal":[9,1]}"#).unwrap();
-    for toggles in Improvements::all_combinations() {
+    for toggles in Toggles::all_combinations() {
         let r = plan(&s, toggles).unwrap();
         assert_eq!(r.outcome, Outcome::Reached, "{}", toggles.label());
         assert!(r.metrics.smoothness < 1e-9, "straight path has no turns");

@@ -9,7 +9,7 @@ use apf::geometry::{distance_point_circle, Bounds};
 use apf::planner::plan_in;
 use apf::rrt::rrt_in;
 use apf::spatial::ObstacleSet;
-use apf::{Improvements, Obstacle, Params};
+use apf::{Obstacle, Params, Toggles};
 use glam::DVec2;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -72,7 +72,7 @@ fn plans_through_the_index_are_identical_to_linear_plans() {
         let p = Params::default();
         let fast = ObstacleSet::with_index(&obstacles, p.rho0, true);
         let slow = ObstacleSet::with_index(&obstacles, p.rho0, false);
-        for t in Improvements::all_combinations() {
+        for t in Toggles::all_combinations() {
             let a = plan_in(s, g, &bounds, &fast, &p, t);
             let b = plan_in(s, g, &bounds, &slow, &p, t);
             let what = format!("{n} obstacles, {}", t.label());

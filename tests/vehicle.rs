@@ -10,7 +10,7 @@ use apf::geometry::{distance_point_circle, Bounds};
 use apf::planners::{run, Context, Planner};
 use apf::random_field::{random_scenario, FieldSpec};
 use apf::vehicle::{inflate, lidar_scan, obstacles_at, position_at};
-use apf::{plan, Improvements, Obstacle, Outcome, Params, Scenario};
+use apf::{plan, Obstacle, Outcome, Params, Scenario, Toggles};
 use common::scenario;
 use glam::DVec2;
 
@@ -37,7 +37,7 @@ fn vehicle_parameters_at_their_defaults_change_nothing() {
         Params::default(),
         "the defaults are the defaults"
     );
-    for imp in [Improvements::TRADITIONAL, Improvements::IMPROVED] {
+    for imp in [Toggles::TRADITIONAL, Toggles::IMPROVED] {
         let a = plan(&s, imp).unwrap();
         let b = Context::new(&explicit).unwrap().run_toggles(imp).unwrap();
         assert_eq!(a.path, b.path, "bit for bit the paper's path");
@@ -52,7 +52,7 @@ fn the_turning_limit_bounds_curvature_on_random_scenes() {
         let r = 0.5 + (seed % 5) as f64 * 0.5;
         s.params.min_turn_radius = r;
         s.start_heading = Some(seed as f64 * 0.7);
-        for imp in [Improvements::TRADITIONAL, Improvements::IMPROVED] {
+        for imp in [Toggles::TRADITIONAL, Toggles::IMPROVED] {
             let res = plan(&s, imp).unwrap();
             assert!(
                 res.metrics.max_curvature <= 1.0 / r + 1e-9,
@@ -73,7 +73,7 @@ fn the_turning_limit_bounds_curvature_on_random_scenes() {
         }
     }
     // Without the limit the paper's S3 path turns much harder.
-    let free = plan(&scenario("s3_u_trap"), Improvements::IMPROVED).unwrap();
+    let free = plan(&scenario("s3_u_trap"), Toggles::IMPROVED).unwrap();
     assert!(
         free.metrics.max_curvature > 2.0,
         "{}",
@@ -159,7 +159,7 @@ fn with_moving_obstacles_a_reached_run_never_touched_one() {
     }
     let mut reached = 0;
     for s in &scenes {
-        for imp in [Improvements::TRADITIONAL, Improvements::IMPROVED] {
+        for imp in [Toggles::TRADITIONAL, Toggles::IMPROVED] {
             let r = plan(s, imp).unwrap();
             assert_eq!(
                 r.times.len(),
@@ -298,7 +298,7 @@ fn a_sensing_range_never_uses_an_obstacle_it_could_not_see() {
     let without = scene(r#"{"bounds": [0,0,20,10], "start": [1,5], "goal": [19,5]}"#);
     let mut blind = with.clone();
     blind.params.sensor_range = 1.5;
-    for imp in [Improvements::TRADITIONAL, Improvements::IMPROVED] {
+    for imp in [Toggles::TRADITIONAL, Toggles::IMPROVED] {
         let seeing = plan(&with, imp).unwrap();
         let sensed = plan(&blind, imp).unwrap();
         let empty = plan(&without, imp).unwrap();
@@ -326,11 +326,11 @@ fn lidar_replays_exactly_and_its_noise_follows_the_seed() {
     s.params.lidar_beams = 120;
     s.params.lidar_noise = 0.05;
     s.params.lidar_seed = 7;
-    let a = plan(&s, Improvements::IMPROVED).unwrap();
-    let b = plan(&s, Improvements::IMPROVED).unwrap();
+    let a = plan(&s, Toggles::IMPROVED).unwrap();
+    let b = plan(&s, Toggles::IMPROVED).unwrap();
     assert_eq!(a.path, b.path, "same seed, same run");
     s.params.lidar_seed = 8;
-    let c = plan(&s, Improvements::IMPROVED).unwrap();
+    let c = plan(&s, Toggles::IMPROVED).unwrap();
     assert_ne!(a.path, c.path, "another seed, other noise");
     // A scan sees only within range, hits lie on (noisy) disc surfaces, and replays per step.
     let p = s.params;
@@ -521,7 +521,7 @@ fn the_judge_measures_the_vehicle_against_the_real_discs_over_time() {
     s.goal = DVec2::new(11.0, 9.0);
     for r in [0.0, 0.3] {
         s.params.robot_radius = r;
-        for imp in [Improvements::TRADITIONAL, Improvements::IMPROVED] {
+        for imp in [Toggles::TRADITIONAL, Toggles::IMPROVED] {
             let res = plan(&s, imp).unwrap();
             assert_eq!(res.times.len(), res.path.len());
             let own = res

@@ -5,7 +5,7 @@ use std::path::Path;
 
 use super::args::{FieldChoice, FieldFormat};
 use crate::error::Error;
-use crate::params::Improvements;
+use crate::params::Toggles;
 use crate::planners::apf::{Event, PlanResult};
 use crate::planners::{Context, Planner};
 use crate::scenario::Scenario;
@@ -174,7 +174,7 @@ pub(super) fn run_plan(
     }
     apply_params(&mut scenario, params).map_err(|e| e.to_string())?;
     let toggles = improvements
-        .map(Improvements::parse_list)
+        .map(Toggles::parse_list)
         .transpose()
         .map_err(|e| e.to_string())?;
     let ctx = Context::new(&scenario).map_err(|e| e.to_string())?;

@@ -2,19 +2,19 @@
 //! which failure. (The paper has no such table.)
 
 use super::{col, run_all, short_name, Cell, RunOptions, Table};
-use crate::params::Improvements;
+use crate::params::Toggles;
 use crate::planners::plan;
 use crate::scenario::Scenario;
 use crate::sim::PlanResult;
 
 /// One cell of the ablation: scenario stem, toggles, result.
-pub type AblationRun = (String, Improvements, PlanResult);
+pub type AblationRun = (String, Toggles, PlanResult);
 
 /// Run every combination on every scenario.
 pub fn run(scenarios: &[(String, Scenario)], opts: RunOptions) -> (Table, Vec<AblationRun>) {
     let mut jobs = Vec::new();
     for (si, _) in scenarios.iter().enumerate() {
-        for t in Improvements::all_combinations() {
+        for t in Toggles::all_combinations() {
             jobs.push((si, t));
         }
     }

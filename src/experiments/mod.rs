@@ -6,7 +6,7 @@
 //! - [`sensitivity`]: the k_att x k_rep grid and the rho0 sweep on S5 (section 4.6).
 //! - [`robustness`]: seeded random fields and Gaussian obstacle noise on S5 (section 4.7).
 //! - [`density`]: ours, the clutter-density sweep of every planner with the length ratio.
-//! - [`ours`]: ours, leave-one-out ablation of the robust and guided ingredients.
+//! - [`ours`]: ours, leave-one-out ablation of the robust and guided toggles.
 //! - [`report`]: regenerate `RESULTS.md` and the `results/` tables and figures.
 //!
 //! Every runner returns [`Table`]s (markdown, CSV or JSON) plus the data its figure needs.

@@ -1,20 +1,17 @@
-//! Ours: what each ingredient of `robust` and `guided` is worth. Each preset, then the preset
-//! with one ingredient switched off, on the paper's scenarios and on seeded cluttered scenes.
+//! Ours: what each toggle of `robust` and `guided` is worth. Each preset, then the preset
+//! with one toggle switched off, on the paper's scenarios and on seeded cluttered scenes.
 
 use super::{col, run_all, short_name, Cell, RunOptions, Table};
-use crate::params::{Improvements, OUR_TOGGLES, PAPER_TOGGLES};
+use crate::params::{Toggles, OUR_TOGGLES, PAPER_TOGGLES};
 use crate::planners::Context;
 use crate::random_field::{clutter_scenario, ClutterSpec};
 use crate::scenario::Scenario;
 
 /// The variants: `(label, toggles)` for each preset and each leave-one-out.
 #[must_use]
-pub fn variants() -> Vec<(String, Improvements)> {
+pub fn variants() -> Vec<(String, Toggles)> {
     let mut out = Vec::new();
-    for (name, preset) in [
-        ("robust", Improvements::ROBUST),
-        ("guided", Improvements::GUIDED),
-    ] {
+    for (name, preset) in [("robust", Toggles::ROBUST), ("guided", Toggles::GUIDED)] {
         out.push((name.to_string(), preset));
         for t in PAPER_TOGGLES.iter().chain(OUR_TOGGLES.iter()) {
             if preset.get(t) == Some(true) {

@@ -12,7 +12,7 @@ use super::figures::{bars_svg, heatmap_svg, line_svg, lines_svg, paths_svg};
 use super::write_tables;
 use super::{ablation, density, ours, robustness, sensitivity, short_name, steps, table2, vehicle};
 use super::{RunOptions, Table};
-use crate::params::Improvements;
+use crate::params::Toggles;
 use crate::scenario::Scenario;
 
 /// Default settings of the report (the paper's).
@@ -77,7 +77,7 @@ pub fn table2_output(
     Ok((vec![table], figs))
 }
 
-/// Cluttered scenes in the ablation of our ingredients.
+/// Cluttered scenes in the ablation of our toggles.
 pub const ABLATION_CLUTTER_FIELDS: usize = 40;
 
 /// The ablation with a bar chart of path lengths per combination.
@@ -89,7 +89,7 @@ pub fn ablation_output(
     let ours_table = ours::run(scenarios, ABLATION_CLUTTER_FIELDS, opts);
     let groups: Vec<String> = scenarios.iter().map(|(n, _)| short_name(n)).collect();
     let mut series = Vec::new();
-    for t in Improvements::all_combinations() {
+    for t in Toggles::all_combinations() {
         let values = scenarios
             .iter()
             .map(|(n, _)| {

@@ -11,7 +11,7 @@ use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, Normal};
 
 use super::{col, run_all, Cell, RunOptions, Table};
-use crate::params::Improvements;
+use crate::params::Toggles;
 use crate::planners::plan;
 use crate::planners::rrt;
 use crate::random_field::{random_scenario, FieldSpec};
@@ -31,8 +31,8 @@ pub struct RandomSummary {
 
 fn reached(s: &Scenario, planner: usize, seed: u64) -> (bool, f64) {
     let r = match planner {
-        0 => plan(s, Improvements::TRADITIONAL),
-        1 => plan(s, Improvements::IMPROVED),
+        0 => plan(s, Toggles::TRADITIONAL),
+        1 => plan(s, Toggles::IMPROVED),
         _ => rrt(s, seed).map(|r| r.result),
     };
     r.map_or((false, f64::NAN), |r| (r.metrics.success, r.metrics.length))

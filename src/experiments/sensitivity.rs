@@ -3,7 +3,7 @@
 //! 5.0 m in 0.5 m steps (with d_sub = 1.5 rho0, as Table 1 defines it), improved APF.
 
 use super::{col, run_all, Cell, RunOptions, Table};
-use crate::params::Improvements;
+use crate::params::Toggles;
 use crate::planners::plan;
 use crate::scenario::Scenario;
 
@@ -37,7 +37,7 @@ fn run_point(base: &Scenario, k_att: f64, k_rep: f64, rho0: f64) -> Point {
     if rho0 != base.params.rho0 {
         s.params.subgoal_distance = 1.5 * rho0;
     }
-    match plan(&s, Improvements::IMPROVED) {
+    match plan(&s, Toggles::IMPROVED) {
         Ok(r) => Point {
             k_att,
             k_rep,

@@ -3,7 +3,7 @@
 //! and -28.6% turning for adaptive versus fixed 0.1 m in S5, and failure at fixed 0.5 m.
 
 use super::{col, run_all, short_name, Cell, RunOptions, Table};
-use crate::params::Improvements;
+use crate::params::Toggles;
 use crate::planners::plan;
 use crate::scenario::Scenario;
 use crate::sim::PlanResult;
@@ -32,9 +32,9 @@ pub fn run(
         s.params.step_fixed = fixed;
         plan(
             &s,
-            Improvements {
+            Toggles {
                 adaptive,
-                ..Improvements::IMPROVED
+                ..Toggles::IMPROVED
             },
         )
     });

@@ -1,5 +1,5 @@
 //! Ours: the range checks of [`Params::problems`], one group of parameters at a time in the
-//! order of the messages (the paper's field and steps, the loop, RRT, our ingredients, the
+//! order of the messages (the paper's field and steps, the loop, RRT, our toggles, the
 //! sensors, the vehicle's motion).
 
 use crate::error::Error;
@@ -121,7 +121,7 @@ impl Params {
         );
     }
 
-    /// Our ingredients' distances and the vehicle's size.
+    /// Our toggles' distances and the vehicle's size.
     fn check_ours(&self, found: &mut Problems) {
         if !self.safety_margin.is_finite()
             || self.safety_margin < 0.0

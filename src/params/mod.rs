@@ -1,10 +1,11 @@
-//! Planner parameters (paper Table 1) and the three improvement toggles.
+//! Planner parameters (paper Table 1) and the toggles (the paper's three improvements and ours).
 //!
 //! - [`Params`]: every tunable number, with Table 1 defaults and the JSON names of the scenario
 //!   format; [`Params::set`] changes one by name, [`Params::validate`] checks ranges
 //!   (`checks.rs`).
-//! - [`Improvements`]: the paper's three switches (`field`, `subgoal`, `adaptive`) and the
-//!   ingredients of ours, with their registry [`TOGGLE_INFO`] (`toggles.rs`).
+//! - [`Toggles`]: the paper's three switches (`field`, `subgoal`, `adaptive`) and
+//!   ours, with their registry [`TOGGLE_INFO`] (`toggles.rs`); [`Improvements`] is its former
+//!   name, kept as an alias.
 //! - [`limits`]: the documented hard limits enforced on every input.
 
 use serde::{Deserialize, Serialize};
@@ -17,7 +18,9 @@ mod toggles;
 pub(crate) use self::table::bad;
 use self::table::declare_params;
 pub use self::table::{Kind, ParamInfo};
-pub use self::toggles::{Improvements, ToggleInfo, OUR_TOGGLES, PAPER_TOGGLES, TOGGLE_INFO};
+pub use self::toggles::{
+    Improvements, ToggleInfo, Toggles, OUR_TOGGLES, PAPER_TOGGLES, TOGGLE_INFO,
+};
 
 /// Hard limits: anything beyond them is rejected with [`Error::Limit`] or [`Error::Param`].
 pub mod limits {
@@ -96,11 +99,11 @@ declare_params! {
     /// RRT sample budget.
     rrt_max_samples: usize = 20_000, Kind::Count { max: limits::MAX_RRT_SAMPLES },
         "RRT baseline", "RRT sample budget", "n", [100.0, 50000.0, 100.0];
-    /// Ours: the clearance (m) the `inflate` ingredient keeps from every disc (discs are
+    /// Ours: the clearance (m) the `inflate` toggle keeps from every disc (discs are
     /// inflated by it, paper section 5.1).
     safety_margin: f64 = 0.25, Kind::Real,
         "Beyond the paper (ours)", "Safety margin (inflate)", "m", [0.0, 2.0, 0.05];
-    /// Ours: how far (m, from the vehicle to a disc's surface) the `sensing` ingredient sees.
+    /// Ours: how far (m, from the vehicle to a disc's surface) the `sensing` toggle sees.
     sensing_radius: f64 = 8.0, Kind::Real,
         "Beyond the paper (ours)", "Sensing radius (sensing)", "m", [0.5, 30.0, 0.5];
     /// Ours: the distance d (m) of the `bounded` goal-distance factor

@@ -1,16 +1,16 @@
-//! The toggles: the paper's three improvements and the ingredients of ours, their presets and
+//! The toggles: the paper's three improvements and the toggles of ours, their presets and
 //! their registry (name, label, a sentence for a learner, whether it is ours).
 
 use serde::{Deserialize, Serialize};
 
 use crate::error::Error;
 
-/// The paper's three improvements plus the ingredients of ours, each independently
-/// switchable. The `robust` and `guided` planners are presets over the ingredients; with every
-/// ingredient off the paper's Algorithm 1 runs unchanged.
+/// The toggles: the paper's three improvements plus ours, each independently switchable (JSON
+/// key `improvements`, flag `--improvements`, as before). The `robust` and `guided` planners
+/// are presets over ours; with all of ours off the paper's Algorithm 1 runs unchanged.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct Improvements {
+pub struct Toggles {
     /// Goal-distance-weighted repulsive field, Eq. (5)-(8).
     pub field: bool,
     /// Trap detection (Eq. 9) plus virtual sub-goal escape (Eq. 10).
@@ -58,7 +58,10 @@ pub struct Improvements {
     pub waypoints: bool,
 }
 
-/// The ingredients of ours, by name, in documentation order.
+/// The toggles' former name, kept so code written against it still builds.
+pub type Improvements = Toggles;
+
+/// The toggles of ours, by name, in documentation order.
 pub const OUR_TOGGLES: [&str; 9] = [
     "bounded",
     "sliding",
@@ -104,7 +107,7 @@ pub const TOGGLE_INFO: [ToggleInfo; 12] = [
 /// The paper's three toggles, by name.
 pub const PAPER_TOGGLES: [&str; 3] = ["field", "subgoal", "adaptive"];
 
-impl Improvements {
+impl Toggles {
     /// Classic APF: all three off.
     pub const TRADITIONAL: Self = Self {
         field: false,
@@ -160,7 +163,7 @@ impl Improvements {
         waypoints: true,
     };
 
-    /// Whether any ingredient beyond the paper is on (then the extended loop runs).
+    /// Whether any toggle beyond the paper is on (then the extended loop runs).
     #[must_use]
     pub fn beyond_paper(&self) -> bool {
         OUR_TOGGLES.iter().any(|n| self.get(n).unwrap_or(false))
@@ -214,7 +217,7 @@ impl Improvements {
     }
 
     /// All eight combinations of the paper's three toggles, in binary order (field is the
-    /// high bit); the ingredients of ours are off.
+    /// high bit); the toggles of ours are off.
     #[must_use]
     pub fn all_combinations() -> [Self; 8] {
         let mut out = [Self::TRADITIONAL; 8];

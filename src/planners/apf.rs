@@ -17,7 +17,7 @@ use glam::DVec2;
 
 use crate::field::{force_breakdown, FieldKind};
 use crate::geometry::{max_num, min_num, segment_circle_entry, Bounds};
-use crate::params::{Improvements, Params};
+use crate::params::{Params, Toggles};
 pub use crate::sim::result::{
     Event, FollowEndReason, Hand, Outcome, PlanResult, ReleaseReason, Side,
 };
@@ -42,7 +42,7 @@ pub fn plan_in(
     bounds: &Bounds,
     obstacles: &ObstacleSet,
     params: &Params,
-    improvements: Improvements,
+    improvements: Toggles,
 ) -> PlanResult {
     let clock = web_time::Instant::now();
     let mut policy = Algorithm1::new(goal, bounds, params, improvements);
@@ -61,7 +61,7 @@ pub fn plan_in(
 /// discs, clearance is the smallest over time (each path point against the discs at its
 /// moment, [`judge_over_time`]); the result carries the time of every point.
 #[must_use]
-pub fn plan_vehicle(d: &Drive<'_>, improvements: Improvements) -> PlanResult {
+pub fn plan_vehicle(d: &Drive<'_>, improvements: Toggles) -> PlanResult {
     let clock = web_time::Instant::now();
     let mut world = Vehicle::new(
         d.discs,
@@ -107,7 +107,7 @@ struct Algorithm1<'a> {
     goal: DVec2,
     bounds: &'a Bounds,
     params: &'a Params,
-    improvements: Improvements,
+    improvements: Toggles,
     kind: FieldKind,
     target: DVec2,
     escape: Option<Escape>,
@@ -117,12 +117,7 @@ struct Algorithm1<'a> {
 }
 
 impl<'a> Algorithm1<'a> {
-    fn new(
-        goal: DVec2,
-        bounds: &'a Bounds,
-        params: &'a Params,
-        improvements: Improvements,
-    ) -> Self {
+    fn new(goal: DVec2, bounds: &'a Bounds, params: &'a Params, improvements: Toggles) -> Self {
         Self {
             goal,
             bounds,

@@ -1,4 +1,4 @@
-//! Ours: the guidance path of `guided` (the `waypoints` ingredient) and the safety margin it
+//! Ours: the guidance path of `guided` (the `waypoints` toggle) and the safety margin it
 //! keeps through a doorway narrower than the vehicle plus twice the margin.
 
 use glam::DVec2;

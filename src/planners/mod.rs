@@ -12,7 +12,7 @@
 //!   combination); bit-for-bit the paper-faithful reference.
 //! - [`rrt`](mod@rrt): the seeded RRT baseline.
 //! - [`shortest`]: ours, the exact shortest path among discs (the yardstick).
-//! - [`robust`]: ours, the extended loop behind `robust`, `guided` and the ingredients, with
+//! - [`robust`]: ours, the extended loop behind `robust`, `guided` and the toggles, with
 //!   its memory ([`memory`]) and its time-aware loop among moving discs ([`dynamic`]).
 //! - [`spacetime`]: ours, the earliest arrival among moving discs (the moving yardstick).
 //!
@@ -43,7 +43,7 @@ pub use self::guidance::guidance_path;
 pub use self::registry::{Planner, PlannerInfo, PLANNERS};
 pub use self::scene::Scene;
 use crate::error::Error;
-use crate::params::Improvements;
+use crate::params::Toggles;
 use crate::scenario::Scenario;
 use crate::sim::vehicle::active_with;
 use crate::sim::PlanResult;
@@ -64,26 +64,26 @@ pub use crate::world::planning_obstacles;
 pub fn run(
     scenario: &Scenario,
     planner: Planner,
-    toggles: Option<Improvements>,
+    toggles: Option<Toggles>,
     seed: u64,
 ) -> Result<Run, Error> {
     Context::new(scenario)?.run(planner, toggles, seed)
 }
 
 /// Validate `scenario` and run the paper's APF (Algorithm 1) with `improvements` and the
-/// scenario's parameters; the ingredients of ours, when on, run the extended loop.
+/// scenario's parameters; the toggles of ours, when on, run the extended loop.
 ///
 /// Errors only for an invalid scenario; every planning failure is an
 /// [`Outcome`](crate::sim::Outcome).
 ///
 /// ```
-/// use apf::{plan, Improvements, Scenario};
+/// use apf::{plan, Toggles, Scenario};
 /// let s = Scenario::from_json(r#"{"bounds": [0,0,10,10], "start": [1,1], "goal": [9,9],
 ///     "obstacles": [{"center": [5,5.5], "radius": 0.5}]}"#).unwrap();
-/// let r = plan(&s, Improvements::IMPROVED).unwrap();
+/// let r = plan(&s, Toggles::IMPROVED).unwrap();
 /// assert_eq!(r.outcome, apf::Outcome::Reached);
 /// ```
-pub fn plan(scenario: &Scenario, improvements: Improvements) -> Result<PlanResult, Error> {
+pub fn plan(scenario: &Scenario, improvements: Toggles) -> Result<PlanResult, Error> {
     // Ours: a footprint, a sensor, a turning limit or moving obstacles go through the vehicle.
     if scenario.params.robot_radius > 0.0
         || active_with(&scenario.params, crate::world::Motion::of(scenario))

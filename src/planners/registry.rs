@@ -5,7 +5,7 @@
 use serde::Serialize;
 
 use crate::error::Error;
-use crate::params::Improvements;
+use crate::params::Toggles;
 
 /// The planners, in the order every list shows them.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
@@ -41,7 +41,7 @@ pub struct PlannerInfo {
     /// Whether the toggles (`--improvements`) apply.
     pub toggles: bool,
     /// The toggles it uses by default (its preset).
-    pub preset: Improvements,
+    pub preset: Toggles,
     /// Beyond the paper (ours) rather than the paper's or its baseline.
     pub ours: bool,
 }
@@ -54,7 +54,7 @@ pub const PLANNERS: [PlannerInfo; 7] = [
         label: "Traditional APF",
         description: "Classic artificial potential field: Eq. 2 attraction plus Eq. 4 repulsion, fixed step.",
         toggles: true,
-        preset: Improvements::TRADITIONAL,
+        preset: Toggles::TRADITIONAL,
         ours: false,
     },
     PlannerInfo {
@@ -63,7 +63,7 @@ pub const PLANNERS: [PlannerInfo; 7] = [
         label: "Improved APF (paper)",
         description: "The paper's method: goal-weighted repulsion (Eq. 5-8), virtual sub-goal (Eq. 9-10), adaptive step (Eq. 11).",
         toggles: true,
-        preset: Improvements::IMPROVED,
+        preset: Toggles::IMPROVED,
         ours: false,
     },
     PlannerInfo {
@@ -72,7 +72,7 @@ pub const PLANNERS: [PlannerInfo; 7] = [
         label: "RRT",
         description: "The paper's sampling baseline: a seeded rapidly-exploring random tree.",
         toggles: false,
-        preset: Improvements::TRADITIONAL,
+        preset: Toggles::TRADITIONAL,
         ours: false,
     },
     PlannerInfo {
@@ -81,7 +81,7 @@ pub const PLANNERS: [PlannerInfo; 7] = [
         label: "Shortest path (yardstick)",
         description: "Ours: the exact shortest collision-free path for a point (tangent visibility graph), the limit no planner can beat.",
         toggles: false,
-        preset: Improvements::TRADITIONAL,
+        preset: Toggles::TRADITIONAL,
         ours: true,
     },
     PlannerInfo {
@@ -90,7 +90,7 @@ pub const PLANNERS: [PlannerInfo; 7] = [
         label: "Space-time (yardstick)",
         description: "Ours: the earliest arrival possible at robot_speed, knowing where every moving disc will be (a time-expanded grid search that may wait), the limit for moving scenes.",
         toggles: false,
-        preset: Improvements::TRADITIONAL,
+        preset: Toggles::TRADITIONAL,
         ours: true,
     },
     PlannerInfo {
@@ -99,7 +99,7 @@ pub const PLANNERS: [PlannerInfo; 7] = [
         label: "Robust APF (ours)",
         description: "Ours, local: bounded goal-distance factor, walls, damping, safety margin, limited sensing, TangentBug heading and boundary-following escape.",
         toggles: true,
-        preset: Improvements::ROBUST,
+        preset: Toggles::ROBUST,
         ours: true,
     },
     PlannerInfo {
@@ -108,7 +108,7 @@ pub const PLANNERS: [PlannerInfo; 7] = [
         label: "Guided APF (ours)",
         description: "Ours, global + local: the APF follows the waypoints of the shortest path among the inflated discs while repulsion keeps clearance.",
         toggles: true,
-        preset: Improvements::GUIDED,
+        preset: Toggles::GUIDED,
         ours: true,
     },
 ];

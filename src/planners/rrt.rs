@@ -17,7 +17,7 @@ use rand_chacha::ChaCha8Rng;
 
 use crate::geometry::Bounds;
 use crate::metrics::Metrics;
-use crate::params::{Improvements, Params};
+use crate::params::{Params, Toggles};
 use crate::sim::{Outcome, PlanResult};
 use crate::spatial::ObstacleSet;
 use rstar::primitives::GeomWithData;
@@ -96,7 +96,7 @@ pub fn rrt_in(
     RrtRun {
         result: PlanResult {
             planner: "rrt".into(),
-            improvements: Improvements::TRADITIONAL,
+            improvements: Toggles::TRADITIONAL,
             outcome,
             path,
             steps,

@@ -24,7 +24,7 @@ use glam::DVec2;
 
 use crate::geometry::Obstacle;
 use crate::metrics::Metrics;
-use crate::params::Improvements;
+use crate::params::Toggles;
 use crate::sim::vehicle::{judge_over_time, Drive};
 use crate::sim::{Outcome, PlanResult};
 
@@ -422,7 +422,7 @@ fn result(
     }
     PlanResult {
         planner: "spacetime".to_string(),
-        improvements: Improvements::default(),
+        improvements: Toggles::default(),
         outcome,
         path,
         steps,

@@ -10,7 +10,7 @@ use serde::Serialize;
 
 use crate::geometry::Bounds;
 use crate::metrics::Metrics;
-use crate::params::{Improvements, Params};
+use crate::params::{Params, Toggles};
 use crate::spatial::ObstacleSet;
 
 /// How a planning run ended.
@@ -162,7 +162,7 @@ pub struct PlanResult {
     /// `traditional`, `improved`, a `+`-joined list of the toggles on, or `rrt`.
     pub planner: String,
     /// The toggles used (all false for RRT).
-    pub improvements: Improvements,
+    pub improvements: Toggles,
     /// How the run ended.
     pub outcome: Outcome,
     /// Every position, start included.
@@ -205,7 +205,7 @@ impl Run {
     /// metrics (time measured from `clock`).
     pub fn finish(
         mut self,
-        improvements: Improvements,
+        improvements: Toggles,
         goal: DVec2,
         bounds: &Bounds,
         obstacles: &ObstacleSet,

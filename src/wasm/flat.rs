@@ -20,7 +20,7 @@ use wasm_bindgen::prelude::*;
 
 use super::convert::to_js;
 use crate::metrics::Metrics;
-use crate::params::{Improvements, OUR_TOGGLES, PAPER_TOGGLES};
+use crate::params::{Toggles, OUR_TOGGLES, PAPER_TOGGLES};
 use crate::planners::PLANNERS;
 use crate::sim::{Event, FollowEndReason, Hand, Outcome, PlanResult, ReleaseReason, Side};
 
@@ -265,7 +265,7 @@ pub fn flat_layout() -> Result<JsValue, JsError> {
         follow_end_reasons: names(&FOLLOW_ENDS),
     })?;
     // The order in which a result's `improvements` object lists its keys (serde's).
-    let keys = js_sys::Object::keys(&to_js(&Improvements::TRADITIONAL)?.into());
+    let keys = js_sys::Object::keys(&to_js(&Toggles::TRADITIONAL)?.into());
     js_sys::Reflect::set(&out, &"improvementKeys".into(), &keys)
         .map_err(|_| JsError::new("cannot build the flat layout"))?;
     Ok(out)

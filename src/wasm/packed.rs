@@ -7,7 +7,7 @@ use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 use super::convert::to_js;
-use crate::params::Improvements;
+use crate::params::Toggles;
 use crate::sim::PlanResult;
 
 /// A plan result with `path` (`[x0, y0, ...]`) and `steps` as `Float64Array`s; every other key
@@ -16,7 +16,7 @@ pub(super) fn packed(r: &PlanResult) -> Result<JsValue, JsError> {
     #[derive(Serialize)]
     struct Head<'a> {
         planner: &'a str,
-        improvements: &'a Improvements,
+        improvements: &'a Toggles,
         outcome: &'a crate::sim::Outcome,
         events: &'a [crate::sim::Event],
         metrics: &'a crate::metrics::Metrics,

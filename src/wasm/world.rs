@@ -12,7 +12,7 @@ use super::convert::{
 use super::packed::{flat, packed};
 use crate::error::Error;
 use crate::geometry::Obstacle;
-use crate::params::{Improvements, Params};
+use crate::params::{Params, Toggles};
 use crate::planners::{Planner, Scene};
 use crate::raster::Raster;
 use crate::scenario::Scenario;
@@ -29,7 +29,7 @@ pub struct World {
     /// The validated scene and its context (indexed, with the cached shortest and guidance
     /// paths): every edit goes through it.
     pub(super) scene: Scene,
-    pub(super) improvements: Improvements,
+    pub(super) improvements: Toggles,
     pub(super) last: Option<PlanResult>,
     /// Field buffers reused from frame to frame (`paintField`, `fieldImage`).
     pub(super) raster: Raster,
@@ -71,7 +71,7 @@ impl World {
     fn build(scenario: Scenario) -> Result<Self, Error> {
         Ok(Self {
             scene: Scene::new(scenario)?,
-            improvements: Improvements::IMPROVED,
+            improvements: Toggles::IMPROVED,
             last: None,
             raster: Raster::new(),
             field_time: 0.0,
@@ -339,15 +339,15 @@ impl World {
         to_js(&Params::default())
     }
 
-    /// Switch the paper's three improvements; the ingredients of ours are switched off (use
+    /// Switch the paper's three improvements; the toggles of ours are switched off (use
     /// `setToggle` / `setToggles` for those).
     #[wasm_bindgen(js_name = setImprovements)]
     pub fn set_improvements(&mut self, field: bool, subgoal: bool, adaptive: bool) {
-        self.improvements = Improvements {
+        self.improvements = Toggles {
             field,
             subgoal,
             adaptive,
-            ..Improvements::TRADITIONAL
+            ..Toggles::TRADITIONAL
         };
         self.last = None;
     }
@@ -458,9 +458,9 @@ impl World {
             }
             info.preset
         } else {
-            let imp: Improvements = serde_wasm_bindgen::from_value(toggles.clone())
+            let imp: Toggles = serde_wasm_bindgen::from_value(toggles.clone())
                 .map_err(|e| JsError::new(&format!("invalid toggles: {e}")))?;
-            reject_unknown_keys::<Improvements>(&toggles).map_err(js_err)?;
+            reject_unknown_keys::<Toggles>(&toggles).map_err(js_err)?;
             imp
         };
         self.improvements = next;

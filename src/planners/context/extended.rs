@@ -5,7 +5,7 @@
 use crate::error::Error;
 use crate::geometry::Obstacle;
 use crate::metrics::Metrics;
-use crate::params::{Improvements, Params};
+use crate::params::{Params, Toggles};
 use crate::planners::context::{Context, SHORTEST_MAX_OBSTACLES};
 use crate::planners::guidance::guidance_path;
 use crate::planners::robust;
@@ -19,7 +19,7 @@ impl Context {
     /// guidance path keeps ([`guidance_path`]).
     pub(super) fn run_extended(
         &self,
-        toggles: Improvements,
+        toggles: Toggles,
         params: &Params,
     ) -> Result<PlanResult, Error> {
         let clock = web_time::Instant::now();
@@ -55,7 +55,7 @@ impl Context {
     /// `inflate`.
     fn with_retry(
         &self,
-        toggles: Improvements,
+        toggles: Toggles,
         among: &ObstacleSet,
         params: &mut Params,
         clock: web_time::Instant,
@@ -86,7 +86,7 @@ impl Context {
     pub(super) fn retry_margin(
         &self,
         result: &PlanResult,
-        toggles: Improvements,
+        toggles: Toggles,
         among: &ObstacleSet,
         params: &Params,
     ) -> Option<f64> {
@@ -108,7 +108,7 @@ impl Context {
     /// worse), the turning limit steers it, a sensor range narrows its own `sensing`; with a
     /// LiDAR the discs are perceived ([`perception`]) and, among moving ones, tracked
     /// ([`tracking`]).
-    pub(super) fn run_extended_vehicle(&self, toggles: Improvements) -> Result<PlanResult, Error> {
+    pub(super) fn run_extended_vehicle(&self, toggles: Toggles) -> Result<PlanResult, Error> {
         let clock = web_time::Instant::now();
         let p = &self.params;
         let motion = self.drive().motion();
@@ -166,11 +166,7 @@ impl Context {
 
     /// The result of a run whose goal no path reaches, `time_ms` measured from `clock` (the
     /// search that proved it).
-    pub(super) fn unreachable(
-        &self,
-        toggles: Improvements,
-        clock: web_time::Instant,
-    ) -> PlanResult {
+    pub(super) fn unreachable(&self, toggles: Toggles, clock: web_time::Instant) -> PlanResult {
         let path = vec![self.start];
         let time_ms = clock.elapsed().as_secs_f64() * 1e3;
         PlanResult {

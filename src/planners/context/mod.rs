@@ -17,7 +17,7 @@ use super::shortest::{self, ShortestPath};
 use super::spacetime;
 use crate::error::Error;
 use crate::geometry::{Bounds, Obstacle};
-use crate::params::{Improvements, Params};
+use crate::params::{Params, Toggles};
 use crate::scenario::Scenario;
 use crate::sim::vehicle::{active_with, replay_over_time, Drive};
 use crate::sim::{Outcome, PlanResult};
@@ -304,12 +304,7 @@ impl Context {
     /// Run `planner`; `toggles` overrides its preset (APF planners only), `seed` drives RRT.
     /// Every result carries the yardstick when the scene is small enough
     /// ([`YARDSTICK_MAX_OBSTACLES`]).
-    pub fn run(
-        &self,
-        planner: Planner,
-        toggles: Option<Improvements>,
-        seed: u64,
-    ) -> Result<Run, Error> {
+    pub fn run(&self, planner: Planner, toggles: Option<Toggles>, seed: u64) -> Result<Run, Error> {
         self.run_within(planner, toggles, seed, YARDSTICK_MAX_OBSTACLES)
     }
 
@@ -320,7 +315,7 @@ impl Context {
     pub fn run_within(
         &self,
         planner: Planner,
-        toggles: Option<Improvements>,
+        toggles: Option<Toggles>,
         seed: u64,
         yardstick_max: usize,
     ) -> Result<Run, Error> {
@@ -393,7 +388,7 @@ impl Context {
 
     /// An APF run with `toggles`: the paper's Algorithm 1 when only its three are on, the
     /// extended loop of ours otherwise.
-    pub fn run_toggles(&self, toggles: Improvements) -> Result<PlanResult, Error> {
+    pub fn run_toggles(&self, toggles: Toggles) -> Result<PlanResult, Error> {
         let vehicle = active_with(&self.params, self.drive().motion());
         if vehicle && !toggles.beyond_paper() {
             return Ok(apf::plan_vehicle(&self.drive(), toggles));

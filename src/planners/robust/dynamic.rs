@@ -36,7 +36,7 @@
 use glam::DVec2;
 
 use crate::geometry::{Bounds, Obstacle};
-use crate::params::{Improvements, Params};
+use crate::params::{Params, Toggles};
 use crate::perception::discs::DiscMap;
 use crate::perception::occupancy::OccupancyGrid;
 use crate::perception::tracking::Tracker;
@@ -128,7 +128,7 @@ struct TimeAware<'a> {
     motion: Motion<'a>,
     bounds: Bounds,
     params: &'a Params,
-    imp: Improvements,
+    imp: Toggles,
     goal: DVec2,
     margin: f64,
     /// The vehicle's clock (s), kept as [`Vehicle`] keeps it: a step takes its drive or its
@@ -454,7 +454,7 @@ pub(crate) fn plan_time_aware(
     drive: &Drive<'_>,
     static_set: &ObstacleSet,
     params: &Params,
-    toggles: Improvements,
+    toggles: Toggles,
     guidance: Option<&[DVec2]>,
 ) -> PlanResult {
     let clock = web_time::Instant::now();

@@ -1,8 +1,8 @@
 //! Ours: the extended local planning loop behind the `robust` and `guided` planners and every
-//! combination of the ingredients beyond the paper ([`Improvements`] `bounded`, `walls`,
+//! combination of the toggles beyond the paper ([`Toggles`] `bounded`, `walls`,
 //! `damping`, `inflate`, `sensing`, `tangent`, `follow`, `waypoints`).
 //!
-//! - [`plan_extended`]: one run; with every ingredient of ours off the caller runs the paper's
+//! - [`plan_extended`]: one run; with every toggle of ours off the caller runs the paper's
 //!   [`apf::plan_in`](crate::planners::apf::plan_in) instead, so the faithful planners never
 //!   pass through here.
 //! - [`effective_margin`]: the safety margin actually kept (never more than start and goal
@@ -39,14 +39,14 @@ use self::memory::{cell_size, Grid};
 use self::surroundings::Surroundings;
 use crate::field::FieldKind;
 use crate::geometry::{distance_point_circle, segment_circle_entry, Bounds, Obstacle};
-use crate::params::{Improvements, Params};
+use crate::params::{Params, Toggles};
 use crate::sim::{simulate, Decision, Event, Hand, Outcome, PlanResult, Side, Static};
 use crate::spatial::ObstacleSet;
 
 /// Largest turn (radians) between consecutive headings before `damping` averages them.
 const DAMPING_ANGLE: f64 = std::f64::consts::FRAC_PI_3;
 
-/// The margin the `inflate` ingredient keeps: `safety_margin`, reduced to 90 % of the start's
+/// The margin the `inflate` toggle keeps: `safety_margin`, reduced to 90 % of the start's
 /// and the goal's own clearance when they stand closer to a disc than that (else the vehicle
 /// would start inside an inflated disc).
 #[must_use]
@@ -87,8 +87,8 @@ enum Mode {
 }
 
 /// Run the extended loop from `start` to `goal`. `obstacles` are the scene's true discs
-/// (indexed with reach rho0); `guidance` is the polyline the `waypoints` ingredient follows
-/// (the shortest path among the inflated discs), ignored when that ingredient is off.
+/// (indexed with reach rho0); `guidance` is the polyline the `waypoints` toggle follows
+/// (the shortest path among the inflated discs), ignored when that toggle is off.
 #[must_use]
 pub fn plan_extended(
     start: DVec2,
@@ -96,7 +96,7 @@ pub fn plan_extended(
     bounds: &Bounds,
     obstacles: &ObstacleSet,
     params: &Params,
-    imp: Improvements,
+    imp: Toggles,
     guidance: Option<&[DVec2]>,
 ) -> PlanResult {
     let clock = web_time::Instant::now();
@@ -119,7 +119,7 @@ pub(crate) struct Extended<'a> {
     goal: DVec2,
     bounds: Bounds,
     params: &'a Params,
-    imp: Improvements,
+    imp: Toggles,
     w: Surroundings<'a>,
     guidance: Option<&'a [DVec2]>,
     mode: Mode,
@@ -173,7 +173,7 @@ impl<'a> Extended<'a> {
         bounds: &Bounds,
         obstacles: &ObstacleSet,
         params: &'a Params,
-        imp: Improvements,
+        imp: Toggles,
         guidance: Option<&'a [DVec2]>,
     ) -> Self {
         let margin = if imp.inflate {
@@ -387,7 +387,7 @@ impl<'a> Extended<'a> {
         }
     }
 
-    /// The `damping` ingredient: a heading that turns by more than [`DAMPING_ANGLE`] from the
+    /// The `damping` toggle: a heading that turns by more than [`DAMPING_ANGLE`] from the
     /// last one is averaged with it.
     pub(super) fn damp(&self, d: DVec2) -> DVec2 {
         match self.prev_dir {

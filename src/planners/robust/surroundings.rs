@@ -9,7 +9,7 @@ use crate::geometry::{
     distance_point_circle, gradient_point_circle, segment_circle_entry, segment_enters, Bounds,
     Obstacle,
 };
-use crate::params::{Improvements, Params};
+use crate::params::{Params, Toggles};
 use crate::sim::Hand;
 use crate::spatial::ObstacleSet;
 
@@ -20,7 +20,7 @@ pub(super) struct Surroundings<'a> {
     pub(super) goal: DVec2,
     pub(super) bounds: Bounds,
     pub(super) params: &'a Params,
-    pub(super) imp: Improvements,
+    pub(super) imp: Toggles,
     pub(super) discs: Vec<Obstacle>,
     /// The inflated discs indexed for the field (reach rho0).
     pub(super) field: ObstacleSet,

@@ -50,7 +50,7 @@ use self::lazy::Lazy;
 use crate::error::Error;
 use crate::geometry::{distance_point_circle, Bounds, Obstacle};
 use crate::metrics::Metrics;
-use crate::params::Improvements;
+use crate::params::Toggles;
 use crate::scenario::Scenario;
 use crate::sim::{Outcome, PlanResult};
 use crate::spatial::ObstacleSet;
@@ -232,7 +232,7 @@ pub fn plan_shortest(
     let steps = path.windows(2).map(|w| (w[1] - w[0]).length()).collect();
     PlanResult {
         planner: "shortest".into(),
-        improvements: Improvements::TRADITIONAL,
+        improvements: Toggles::TRADITIONAL,
         outcome,
         path,
         steps,
