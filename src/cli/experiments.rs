@@ -124,6 +124,22 @@ pub(super) fn run_experiment(command: Command) -> Result<(), String> {
     }
 }
 
+/// `list` (option `--flag`) holds 1 to 20 `what`, each from 1 to `max`.
+fn sizes_within(
+    flag: &str,
+    what: &str,
+    list: &[usize],
+    max: usize,
+    why: &str,
+) -> Result<(), String> {
+    if list.is_empty() || list.len() > 20 || list.iter().any(|n| *n == 0 || *n > max) {
+        return Err(format!(
+            "--{flag} must be 1 to 20 {what} between 1 and {max}{why}, got {list:?}"
+        ));
+    }
+    Ok(())
+}
+
 /// `apf crowd`: the crowd sweep, `cases` seeded cases per size from `seed`.
 fn run_crowd(
     cases: usize,
@@ -131,11 +147,13 @@ fn run_crowd(
     humans: &[usize],
     common: &ExperimentArgs,
 ) -> Result<(), String> {
-    if humans.is_empty() || humans.len() > 20 || humans.iter().any(|n| *n == 0 || *n > 60) {
-        return Err(format!(
-            "--humans must be 1 to 20 crowd sizes between 1 and 60 (the 4 m circle holds no more), got {humans:?}"
-        ));
-    }
+    sizes_within(
+        "humans",
+        "crowd sizes",
+        humans,
+        60,
+        " (the 4 m circle holds no more)",
+    )?;
     emit(
         common,
         crate::experiments::report::crowd_output(cases, seed, humans, run_opts(common.jobs)?)?,
@@ -149,11 +167,7 @@ fn run_looping(
     discs: &[usize],
     common: &ExperimentArgs,
 ) -> Result<(), String> {
-    if discs.is_empty() || discs.len() > 20 || discs.iter().any(|n| *n == 0 || *n > 100) {
-        return Err(format!(
-            "--discs must be 1 to 20 disc counts between 1 and 100, got {discs:?}"
-        ));
-    }
+    sizes_within("discs", "disc counts", discs, 100, "")?;
     emit(
         common,
         crate::experiments::report::looping_output(cases, seed, discs, run_opts(common.jobs)?)?,
