@@ -79,7 +79,7 @@ test('the declared types match what the module returns, key by key', () => {
   const r = run('node', ['keys.mjs'], { cwd: dir });
   assert.equal(r.code, 0, r.out);
   const got = JSON.parse(r.out);
-  for (const [iface, keys] of [['PlanResult', got.result], ['Metrics', got.metrics], ['Params', got.params], ['Toggles', got.improvements]]) {
+  for (const [iface, keys] of [['PlanResult', got.result], ['Metrics', got.metrics], ['Params', got.params], ['Improvements', got.improvements]]) {
     const d = declared(iface);
     assert.deepEqual(keys.filter((k) => !(k in d)), [], `${iface}: every key the module returns is declared`);
     assert.deepEqual(Object.keys(d).filter((k) => !d[k] && !keys.includes(k)), [], `${iface}: every required key is returned`);
