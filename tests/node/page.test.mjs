@@ -1,4 +1,5 @@
-// The page's pure helpers (www/js/util.js, the lesson checks of www/js/lessons.js) and the
+// The page's pure helpers (www/js/util.js, the lesson checks of www/js/lessons.js, the lesson
+// engine of www/js/lesson-engine.js) and the
 // lesson files themselves: every lesson is well formed and refers to things that exist.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
@@ -6,6 +7,7 @@ import { existsSync, readFileSync, readdirSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { niceTicks, heatPosition, heatTicks, stepBins, targetsFor, humanize, nextStep, roundForHumans } from '../../www/js/util.js';
 import { actionDone, expectationsFailed, evidence, predictionVerdict } from '../../www/js/lessons.js';
+import { nextLessonOf, parseLessonHash, replayStart, stepView } from '../../www/js/lesson-engine.js';
 
 const root = fileURLToPath(new URL('../..', import.meta.url));
 const json = (p) => JSON.parse(readFileSync(`${root}/${p}`, 'utf8'));
@@ -177,4 +179,31 @@ test('each of the paper\'s lessons asks for a prediction, and a prediction is ju
   assert.equal(predictionVerdict(trap, [3, 0], run).right, false);
   assert.match(predictionVerdict({ ...trap, answer: 'end' }, [2, 0.2], run).text, /0\.2 m from where the robot ended \(2\.0, 0\.0\)/);
   assert.equal(predictionVerdict(trap, [0, 0], { path: [0, 0], events: [] }).right, false);
+});
+
+test('the lesson engine replays from the right step and says what a learner must do next', () => {
+  const steps = [{ setup: { scenario: 'a.json' } }, { do: { kind: 'toggle', toggle: 'field', on: true } }, { setup: { scenario: 'b.json' } }, {}];
+  assert.deepEqual([0, 1, 2, 3].map((k) => replayStart(steps, k)), [0, 0, 2, 2], 'each step replays from the latest scenario at or before it');
+  assert.equal(replayStart([{}, {}], 1), 0, 'no scenario: from the first step');
+  assert.equal(nextLessonOf(['a', 'b'], 'a'), 'b');
+  assert.equal(nextLessonOf(['a', 'b'], 'b'), null, 'no lesson after the last');
+  assert.deepEqual(parseLessonHash('#lesson=u-trap&step=3&at=40'), { name: 'u-trap', step: 2, at: 40 });
+  assert.deepEqual(parseLessonHash('#lesson=a%20b'), { name: 'a b', step: 0, at: null });
+  assert.equal(parseLessonHash('#state=x'), null, 'not a lesson address');
+  const r = { outcome: 'reached', events: [], path: [0, 0, 1, 1], metrics: { steps: 1, length: 1.4, strict_success: true } };
+  const st = { improvements: { field: false }, params: {}, scene: {}, result: r };
+  const s = { task: 'switch the field on', do: { kind: 'toggle', toggle: 'field', on: true }, expect: { reached: true } };
+  const at = { index: 0, last: false, predicted: null, detour: null, hasNext: true };
+  const waiting = stepView(s, st, {}, at, null);
+  assert.equal(waiting.done, false, 'the action is not done yet');
+  assert.equal(waiting.status, 'Waiting for you: switch the field on');
+  const done = stepView(s, { ...st, improvements: { field: true } }, {}, { ...at, last: true }, () => 'it escaped');
+  assert.deepEqual([done.done, done.nextLabel, done.why], [true, 'Next lesson', 'it escaped'], 'done on the last step, with a lesson after it');
+  assert.match(done.status, /^✓ Done\. That was the last step/);
+  const hidden = stepView({ ...s, predict: { kind: 'choice', question: 'q', options: ['a'], answer: 0 } }, { ...st, improvements: { field: true } }, {}, at, () => 'x');
+  assert.deepEqual([hidden.done, hidden.why], [false, ''], 'nothing of the run is told before the prediction');
+  assert.match(hidden.evidence, /hidden until you predict/);
+  const paused = stepView(s, st, {}, { ...at, detour: 'S3' }, null);
+  assert.equal(paused.paused, true);
+  assert.match(paused.status, /^Paused: the map shows S3\..*step 1\./);
 });

@@ -11,6 +11,7 @@
 //   draw.js      the shape tools (wall, box, polygon) and a selected shape's handles
 //   controls.js  toggles, parameters, buttons    hook.js  window.playground
 //   frame.js     the embed mode (?embed) and the postMessage API a host page drives
+//   lessons.js   the lesson box (lesson-engine.js what it says, lesson-host.js the page it drives)
 //
 // Planning, field sampling and painting the heat map happen in Rust inside the worker
 // (worker.js), so no plan, however long, freezes the page; this thread only takes input and
@@ -24,8 +25,8 @@ import { track } from './sync.js';
 import { recordHistory, undo as undoStep, redo as redoStep } from './history.js';
 import { persistSoon, loadSaved, readShareLink, clearShareLink, applySettings } from './persist.js';
 import { setupRecording } from './record.js';
-import { paint, resizeCanvas, deferred, setupRender, canvasState, exportCanvas } from './render.js';
-import { updateOutcome, updateStory, updateMetrics, updateReadout, updateCharts, updateSelection, setCharts, quoteDecisions } from './panels.js';
+import { paint, resizeCanvas, deferred, setupRender, canvasState } from './render.js';
+import { updateOutcome, updateStory, updateMetrics, updateReadout, updateCharts, updateSelection, setCharts } from './panels.js';
 import { setupInput, attachInput, applyDrag, dragState, dragMoving, setZoom } from './input.js';
 import { draft } from './draw.js';
 import { robot, resetRobot, seek, setupPlayback, syncScrub } from './playback.js';
@@ -33,11 +34,12 @@ import { setImprovements, buildOurToggles, buildParams, syncParamInputs, setupCo
 import { installHook } from './hook.js';
 import { setupOffline } from './offline.js';
 import { embed, applyEmbedLayout, setupFrameApi } from './frame.js';
-import { setupRobustness, runSweepWith } from './robustness.js';
+import { setupRobustness } from './robustness.js';
 import { humanize } from './util.js';
 import { tl, en, tlName, setupI18n } from './i18n.js';
 import { makeCharts } from './charts.js';
 import { setupLessons } from './lessons.js';
+import { lessonHost } from './lesson-host.js';
 import { pointAt, pointCount } from './view.js';
 import { sceneReplaced } from './layers.js';
 import { PARAMS, useParamInfo } from './params.js';
@@ -434,7 +436,7 @@ async function main() {
   if (shared && Number.isInteger(shared.at) && shared.at > 0) seek(shared.at);
   setCharts(makeCharts($('charts'), { onHover: (i) => seek(i) }));
   updateCharts();
-  lessons = setupLessons(lessonHost());
+  lessons = setupLessons(lessonHost({ loadNamed, changed, render, settled, scheduleCharts }));
   await lessons.start({ offer: !embed && !(shared && shared.scene) });
   // Links are the classroom's tool: one pasted into this open tab takes effect here too.
   window.addEventListener('hashchange', () => {
@@ -538,45 +540,6 @@ async function openFirstScene(saved, shared) {
     }
   }
   return linkProblem;
-}
-
-// What the lessons may do to the page (lessons.js's host).
-function lessonHost() {
-  return {
-    loadNamed: (key) => loadNamed(key),
-    setPreset: (name) => { setImprovements(registry.presets[name]); changed(); },
-    setToggles: (t) => { setImprovements({ ...model.improvements, ...t }); changed(); },
-    // All together, validated once (a LiDAR and its range in either order).
-    setParams: (ps) => { model.world.setParams({ ...model.world.params(), ...ps }); changed(); },
-    moveTo: (target, index, [x, y]) => {
-      if (target === 'start') model.world.setStart(x, y);
-      else if (target === 'goal') model.world.setGoal(x, y);
-      else model.world.moveObstacle(index, x, y);
-      changed();
-    },
-    state: () => ({ scene: model.scene, improvements: model.improvements, params: model.params, result: resultOk() ? results.result : null, playback: robot.index }),
-    settled,
-    presets: () => registry.presets,
-    setMark: (mark) => { model.mark = mark; render(); },
-    setPrediction: (prediction) => { model.prediction = prediction; render(); },
-    seek: (i) => seek(i),
-    // Predict, then reveal (ours): the run hidden while the learner predicts, a
-    // click on the map taken as the prediction, and the revealed run played from its start.
-    hidePlan: (on) => {
-      if (ui.hidePlan === on) return;
-      ui.hidePlan = on;
-      document.body.dataset.hidePlan = String(on);
-      render(); updateOutcome();
-      if (!on) { if (resultOk()) updateReadout(); scheduleCharts(); }
-    },
-    wantPoint: (fn) => { ui.predictPoint = fn; },
-    runSweep: (sw) => runSweepWith(sw),
-    snapshot: () => exportCanvas().toDataURL('image/png'),
-    // Ours: the run's decisions quoted, for the lesson box and the handout.
-    why: () => (resultOk() && !ui.hidePlan ? quoteDecisions(results.result) : ''),
-    play: () => { resetRobot(); $('play').click(); },
-    showError,
-  };
 }
 
 // A `#lesson=` or `#state=` address that changed in an open tab (a pasted link): the lesson

@@ -118,6 +118,22 @@ export function setTool(tool) {
 }
 
 export function setupControls(app) {
+  setupToggles(app);
+  setupLayers(app);
+  setupRrtGrow(app);
+  setupView(app);
+  setupUndoKeys(app);
+  setupScenePickers(app);
+  setupSelectionEdits(app);
+  setupVehicle(app);
+  setupFiles(app);
+  window.addEventListener('resize', () => { app.render(); app.repaintField(); });
+  $('cancel').addEventListener('click', () => app.cancel());
+  $('replan').addEventListener('click', () => { stampInput(); app.changed({ keepPlayback: true }); });
+}
+
+// The toggles' boxes and the presets' buttons; the note under the presets says what is on.
+function setupToggles(app) {
   for (const t of registry.toggles) {
     const box = $(`t-${t.name}`);
     box.addEventListener('change', () => {
@@ -140,14 +156,20 @@ export function setupControls(app) {
       app.changed();
     });
   }
+}
 
+// The map's layers, each a box.
+function setupLayers(app) {
   for (const [id, key] of [['l-heat', 'heat'], ['l-contours', 'contours'], ['l-arrows', 'arrows'], ['l-influence', 'influence'],
     ['l-cspace', 'cspace'], ['l-seen', 'seen'], ['l-path', 'path'], ['l-events', 'events'], ['l-rrt', 'rrt'], ['l-shortest', 'shortest'], ['l-legend', 'legend']]) {
     $(id).checked = ui.layers[key];
     $(id).addEventListener('change', () => { ui.layers[key] = $(id).checked; app.changed(); });
   }
-  // Ours: RRT's tree grown edge by edge (the slider, or Grow to play it; the RRT
-  // layer switches on with it).
+}
+
+// Ours: RRT's tree grown edge by edge (the slider, or Grow to play it; the RRT layer
+// switches on with it).
+function setupRrtGrow(app) {
   const showGrow = () => { $('rrt-grow-value').textContent = ui.rrtGrow >= 1 ? tl('all') : `${Math.round(ui.rrtGrow * 100)} %`; };
   const growTo = (f) => {
     ui.rrtGrow = Math.max(0, Math.min(1, f));
@@ -169,6 +191,10 @@ export function setupControls(app) {
     growing = requestAnimationFrame(step);
   });
   showGrow();
+}
+
+// The split view, the shared heat scale, the shortcuts' sheet and the zoom buttons.
+function setupView(app) {
   // Ours: the split view (its maps need the comparison's plans).
   // The switch on the map and the box in the Compare panel are one setting.
   const setSplit = (on) => { ui.split = on; $('split-view').checked = on; app.changed({ keepPlayback: true, record: false }); };
@@ -191,6 +217,10 @@ export function setupControls(app) {
   $('zoom-in').addEventListener('click', () => zoomBy(1.5));
   $('zoom-out').addEventListener('click', () => zoomBy(1 / 1.5));
   $('zoom-reset').addEventListener('click', () => setZoom(null));
+}
+
+// Undo and redo (the buttons, Ctrl+Z, Ctrl+Shift+Z, Ctrl+Y) and ? for the shortcuts.
+function setupUndoKeys(app) {
   $('undo').addEventListener('click', () => app.undo());
   $('redo').addEventListener('click', () => app.redo());
   document.addEventListener('keydown', (ev) => {
@@ -218,6 +248,10 @@ export function setupControls(app) {
     if (done) ev.preventDefault();
     if (numberBox) { syncParamInputs({ force: true }); app.updateSelection({ force: true }); }
   });
+}
+
+// What is planned and shown: the heat field, compare, RRT's seed, and the scene pickers.
+function setupScenePickers(app) {
   $('heat-field').value = ui.heatField;
   $('heat-field').addEventListener('change', () => { ui.heatField = $('heat-field').value; app.changed(); });
   $('compare').checked = ui.compareOn;
@@ -242,7 +276,10 @@ export function setupControls(app) {
   };
   loadFrom('seed', 'random', (e) => tl('Random field: {why}. Try another seed.', { why: humanize(errorText(e)) }));
   loadFrom('barn-world', 'barn', (e) => tl('BARN world: {why}. Pick a number from 0 to 299.', { why: humanize(errorText(e)) }));
+}
 
+// The tools, and the selection's position, size, turn, radius and velocity, typed.
+function setupSelectionEdits(app) {
   for (const tool of TOOLS) $(`tool-${tool}`).addEventListener('click', () => setTool(tool));
   // Ours: a shape's size and turn, typed.
   const shapeEdit = (id, change) => $(id).addEventListener('change', () => {
@@ -284,6 +321,10 @@ export function setupControls(app) {
       else app.updateSelection({ force: true });
     });
   }
+}
+
+// Ours: told the map, or seeing it through the Jackal's own laser; the parameters reset.
+function setupVehicle(app) {
   // Ours: told the map, or seeing it through the Jackal's own laser.
   $('vehicle').addEventListener('change', () => {
     const v = $('vehicle').value;
@@ -295,14 +336,18 @@ export function setupControls(app) {
   $('reset-params').addEventListener('click', () => {
     if (edit(en('Reset parameters'), () => model.world.setParams(World.defaultParams()))) app.changed();
   });
-  setupFiles(app);
-  window.addEventListener('resize', () => { app.render(); app.repaintField(); });
-  $('cancel').addEventListener('click', () => app.cancel());
-  $('replan').addEventListener('click', () => { stampInput(); app.changed({ keepPlayback: true }); });
 }
+
 
 // Export / import JSON, share link, Save PNG, Save path CSV.
 function setupFiles(app) {
+  setupImport(app);
+  setupShare(app);
+  setupSaves();
+}
+
+// Export JSON; Import (the button, the file dialog, a file dropped on the map).
+function setupImport(app) {
   $('export').addEventListener('click', () => {
     download('scene.json', new Blob([model.world.scenarioJson()], { type: 'application/json' }));
   });
@@ -326,63 +371,70 @@ function setupFiles(app) {
     ev.preventDefault();
     await openFiles(app, files);
   });
-  async function openJson(file) {
-    const text = await file.text();
-    try {
-      JSON.parse(text);
-    } catch (e) {
-      showError(tl('Import of {file} failed: the file is not JSON ({why}); the scene is unchanged. Pick a scenario file (Export JSON shows the format).', { file: file.name, why: errorText(e) }));
+}
+
+async function openJson(app, file) {
+  const text = await file.text();
+  try {
+    JSON.parse(text);
+  } catch (e) {
+    showError(tl('Import of {file} failed: the file is not JSON ({why}); the scene is unchanged. Pick a scenario file (Export JSON shows the format).', { file: file.name, why: errorText(e) }));
+    return;
+  }
+  try {
+    app.loadScene(text);
+    app.markCustom();
+  } catch (e) {
+    showError(tl('Import of {file} failed: {why}; the scene is unchanged. Fix that in the file (README, "The scenario format") and import it again.', { file: file.name, why: humanize(errorText(e)) }));
+  }
+}
+
+// A scenario (.json), a Moving AI map (.map), or a ROS map (.yaml with its image, picked or
+// dropped together): maps become exact polygons, start and goal on the first and last free
+// cell, to be dragged.
+async function openFiles(app, files) {
+  const map = files.find((f) => /\.(map|ya?ml)$/i.test(f.name));
+  if (!map) {
+    const json = files.find((f) => /\.json$/i.test(f.name)) || files[0];
+    if (/\.(pgm|png)$/i.test(json.name)) {
+      showError(tl('Import of {file} failed: a map image needs its .yaml (resolution and origin); pick or drop both files together. The scene is unchanged.', { file: json.name }));
       return;
     }
-    try {
-      app.loadScene(text);
-      app.markCustom();
-    } catch (e) {
-      showError(tl('Import of {file} failed: {why}; the scene is unchanged. Fix that in the file (README, "The scenario format") and import it again.', { file: file.name, why: humanize(errorText(e)) }));
-    }
+    await openJson(app, json);
+    return;
   }
-  // A scenario (.json), a Moving AI map (.map), or a ROS map (.yaml with its image, picked or
-  // dropped together): maps become exact polygons, start and goal on the first and last free
-  // cell, to be dragged.
-  async function openFiles(app, files) {
-    const map = files.find((f) => /\.(map|ya?ml)$/i.test(f.name));
-    if (!map) {
-      const json = files.find((f) => /\.json$/i.test(f.name)) || files[0];
-      if (/\.(pgm|png)$/i.test(json.name)) {
-        showError(tl('Import of {file} failed: a map image needs its .yaml (resolution and origin); pick or drop both files together. The scene is unchanged.', { file: json.name }));
-        return;
-      }
-      await openJson(json);
-      return;
-    }
-    try {
-      const bytes = new Uint8Array(await map.arrayBuffer());
-      const image = files.find((f) => f !== map && /\.(pgm|png)$/i.test(f.name));
-      const imageBytes = image ? new Uint8Array(await image.arrayBuffer()) : new Uint8Array(0);
-      const text = mapScenario(map.name, bytes, image ? image.name : '', imageBytes, false);
-      app.loadScene(text);
-      app.markCustom();
-    } catch (e) {
-      showError(tl('Import of {file} failed: {why}; the scene is unchanged.', { file: map.name, why: humanize(errorText(e)) }));
-    }
+  try {
+    const bytes = new Uint8Array(await map.arrayBuffer());
+    const image = files.find((f) => f !== map && /\.(pgm|png)$/i.test(f.name));
+    const imageBytes = image ? new Uint8Array(await image.arrayBuffer()) : new Uint8Array(0);
+    const text = mapScenario(map.name, bytes, image ? image.name : '', imageBytes, false);
+    app.loadScene(text);
+    app.markCustom();
+  } catch (e) {
+    showError(tl('Import of {file} failed: {why}; the scene is unchanged.', { file: map.name, why: humanize(errorText(e)) }));
   }
-  // Show `text` selected in `box` and copy it; the status line says what happened: copied
-  // (`copied`), or where to copy it from (`refused`: the clipboard may be refused).
-  async function offerCopy(box, text, copied, refused) {
-    box.hidden = false;
-    box.value = text;
-    box.select();
-    const status = $('share-status');
-    status.hidden = false;
-    try {
-      await navigator.clipboard.writeText(text);
-      status.textContent = copied;
-      status.dataset.copied = 'true';
-    } catch {
-      status.textContent = refused;
-      status.dataset.copied = 'false';
-    }
+}
+
+// Show `text` selected in `box` and copy it; the status line says what happened: copied
+// (`copied`), or where to copy it from (`refused`: the clipboard may be refused).
+async function offerCopy(box, text, copied, refused) {
+  box.hidden = false;
+  box.value = text;
+  box.select();
+  const status = $('share-status');
+  status.hidden = false;
+  try {
+    await navigator.clipboard.writeText(text);
+    status.textContent = copied;
+    status.dataset.copied = 'true';
+  } catch {
+    status.textContent = refused;
+    status.dataset.copied = 'false';
   }
+}
+
+// The share link and the embed code, copied.
+function setupShare(app) {
   $('share').addEventListener('click', async () => {
     const lesson = app.lessons ? app.lessons()?.active() : null;
     // The link is copied, not kept in the address bar: a reload shows the latest edits (from
@@ -406,6 +458,10 @@ function setupFiles(app) {
       tl('Embed code copied: paste it into your page (course notes, a slide made in HTML); the script comes from this server.'),
       tl('The browser did not let the page copy: the embed code is selected in the box above, copy it with Ctrl+C (Cmd+C).'));
   });
+}
+
+// Save PNG and Save path CSV.
+function setupSaves() {
   $('save-png').addEventListener('click', () => {
     exportCanvas().toBlob((blob) => blob && download('apf-scene.png', blob), 'image/png');
   });

@@ -197,198 +197,240 @@ export function setupInput(appApi) {
 export function attachInput(c) {
   // Touch: a finger on empty map scrolls the page (touch-action: pan-x pan-y); on a start, goal
   // or obstacle it drags it (the touchstart is claimed so the page does not scroll). Two
-  // fingers resize the selected obstacle (pinch).
-  const touches = new Map();
-  let pinch = null;
-  // Ours: a drag on empty map with the mouse pans a zoomed map; two fingers without a selected
-  // obstacle zoom about their midpoint and pan with it.
-  let pan = null;
-  let twoFinger = null;
-  c.addEventListener('touchstart', (ev) => {
-    const t = ev.touches[0];
-    const at = eventWorld(t, c);
-    // A drawing tool takes every touch on the map (ours); so do the shape's handles.
-    const claim = ev.touches.length > 1 || DRAW_TOOLS.includes(ui.tool) || !!handleHit(at, 'touch', viewOf(c)) || !!hitTest(at, 'touch', viewOf(c));
-    if (claim && ev.cancelable) ev.preventDefault();
-  }, { passive: false });
-  c.addEventListener('pointerdown', (ev) => {
-    if (ev.pointerType === 'touch') {
-      touches.set(ev.pointerId, [ev.clientX, ev.clientY]);
-      const sel = model.selected;
-      if (touches.size === 2 && sel && sel.kind === 'obstacle') {
-        const [a, b] = [...touches.values()];
-        drag = null;
-        draft.current = null;
-        const o = model.scene.obstacles[sel.index];
-        // A shape is scaled by the pinch (ours), a disc's radius follows it.
-        pinch = { d0: Math.max(1, Math.hypot(a[0] - b[0], a[1] - b[1])), r0: o.radius, index: sel.index, shape: rings(o) ? o : null };
-        c.setPointerCapture(ev.pointerId);
-        return;
-      }
-      if (touches.size === 2) {
-        const [a, b] = [...touches.values()];
-        drag = null;
-        twoFinger = { d: Math.max(1, Math.hypot(a[0] - b[0], a[1] - b[1])), mid: [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2] };
-        c.setPointerCapture(ev.pointerId);
-        return;
-      }
-    }
-    if (ev.button !== 0) return;
-    c.focus({ preventScroll: true });
-    const p = eventWorld(ev, c);
-    // A lesson waiting for a predicted point takes this click (ours).
-    if (ui.predictPoint) { const take = ui.predictPoint; ui.predictPoint = null; take(p); return; }
-    const view = viewOf(c);
-    // Ours: a selected shape's handles come first (turn, resize, a wall's ends).
-    const grip = draft.current ? null : handleHit(p, ev.pointerType, view);
-    if (grip) {
-      drag = { kind: 'handle', ...grip, surface: c, offset: [0, 0], pending: null, movedAt: 0 };
-      c.setPointerCapture(ev.pointerId);
-      ev.preventDefault();
-      app.render();
-      return;
-    }
-    // The drawing tools: a drag draws a wall or a box (a click places one), clicks place a
-    // polygon's corners.
-    if (ui.tool === 'wall' || ui.tool === 'box') {
-      draft.current = { kind: ui.tool, from: p, to: null, down: [ev.clientX, ev.clientY] };
-      c.setPointerCapture(ev.pointerId);
-      ev.preventDefault();
-      return;
-    }
-    if (ui.tool === 'polygon') {
-      if (!draft.current || draft.current.kind !== 'polygon') draft.current = { kind: 'polygon', points: [], hover: null };
-      const d = draft.current;
-      const reach = (ev.pointerType === 'mouse' || ev.pointerType === 'pen' ? 9 : 22) / view.scale;
-      const near = (q) => Math.hypot(q[0] - p[0], q[1] - p[1]) <= reach;
-      ev.preventDefault();
-      if (d.points.length >= 3 && near(d.points[0])) { closePolygon(); return; }
-      // The second click of a double-click lands on the last corner: it closes, not adds.
-      if (!d.points.length || !near(d.points[d.points.length - 1])) d.points.push(p);
-      sayDraft();
-      app.render();
-      return;
-    }
-    const hit = hitTest(p, ev.pointerType, view);
-    if (ui.tool === 'add' && !hit) { addObstacleAt(p); return; }
-    if (ui.tool === 'delete') { if (hit && hit.kind === 'obstacle') deleteObstacle(hit.index); return; }
-    model.selected = hit;
-    // A click on the path (away from the start, goal and obstacles) inspects that moment: the
-    // robot goes there and the readout tells the forces, the step and the decision.
-    if (!hit) {
-      const i = pathHit(p, ev.pointerType, viewOf(c));
-      if (i >= 0) { seek(i); app.updateSelection(); app.render(); return; }
-    }
-    if (!hit && ev.pointerType === 'mouse' && ui.tool === 'move' && ui.zoom) {
-      pan = { x: ev.clientX, y: ev.clientY };
-      c.setPointerCapture(ev.pointerId);
-    }
-    if (hit) {
-      const lf = canvasState.lastFrame;
-      const drawnAt = hit.kind === 'obstacle' && lf ? anchorOf(lf.scene.obstacles[hit.index]) : null;
-      const at = hit.kind === 'obstacle' ? (drawnAt ?? anchorOf(model.scene.obstacles[hit.index])) : model.scene[hit.kind];
-      // A moving obstacle is dragged where it is drawn; the scene keeps its position at t = 0.
-      const base = hit.kind === 'obstacle' ? anchorOf(model.scene.obstacles[hit.index]) : at;
-      drag = { ...hit, offset: [p[0] - at[0] + (at[0] - base[0]), p[1] - at[1] + (at[1] - base[1])], pending: null, movedAt: 0 };
-      c.setPointerCapture(ev.pointerId);
-      ev.preventDefault();
-    }
-    app.updateSelection();
-    app.render();
-  });
-  c.addEventListener('pointermove', (ev) => {
-    if (touches.has(ev.pointerId)) touches.set(ev.pointerId, [ev.clientX, ev.clientY]);
-    if (pinch && touches.size >= 2) {
-      const [a, b] = [...touches.values()];
-      const k = Math.hypot(a[0] - b[0], a[1] - b[1]) / pinch.d0;
-      if (pinch.shape) { if (reshape(pinch.index, scaled(pinch.shape, Math.round(k * 100) / 100), `pinch:${pinch.index}`)) pinch.moved = true; return; }
-      const r = Math.max(0.05, pinch.r0 * k);
-      if (resize(pinch.index, Math.round(r * 100) / 100, `pinch:${pinch.index}`)) pinch.moved = true;
-      return;
-    }
-    if (twoFinger && touches.size >= 2) {
-      const [a, b] = [...touches.values()];
-      const d = Math.max(1, Math.hypot(a[0] - b[0], a[1] - b[1]));
-      const mid = [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2];
-      const rect = c.getBoundingClientRect();
-      const view = viewOf(c);
-      let z = zoomAbout(view, mid[0] - rect.left, mid[1] - rect.top, d / twoFinger.d);
-      if (z) z = panBy(view, z, mid[0] - twoFinger.mid[0], mid[1] - twoFinger.mid[1]);
-      twoFinger = { d, mid };
-      setZoom(z);
-      return;
-    }
-    if (pan) {
-      ui.zoom = panBy(viewOf(c), ui.zoom, ev.clientX - pan.x, ev.clientY - pan.y);
-      pan = { x: ev.clientX, y: ev.clientY };
-      app.render();
-      return;
-    }
-    const d = draft.current;
-    if (d) {
-      if (d.kind === 'polygon') d.hover = eventWorld(ev, c); else if (c.hasPointerCapture(ev.pointerId)) d.to = eventWorld(ev, c);
-      queueRender();
-      return;
-    }
-    if (!drag) {
-      const at = eventWorld(ev, c);
-      c.style.cursor = DRAW_TOOLS.includes(ui.tool) ? 'crosshair' : handleHit(at, 'mouse', viewOf(c)) || hitTest(at, 'mouse', viewOf(c)) ? 'grab' : 'crosshair';
-      return;
-    }
-    // The first move since the last applied one stamps the input time; while the worker is
-    // busy the moves coalesce (latest wins) and are applied when it answers.
-    if (!drag.pending) drag.pendingAt = performance.now();
-    drag.pending = eventWorld(ev, c);
-    if (accepting()) applyDrag(); else queueFrame();
-  });
-  const end = (ev) => {
-    touches.delete(ev.pointerId);
-    if (pinch) { if (touches.size < 2) pinch = null; return; }
-    if (twoFinger) { if (touches.size < 2) twoFinger = null; return; }
-    if (pan) { pan = null; if (c.hasPointerCapture(ev.pointerId)) c.releasePointerCapture(ev.pointerId); return; }
-    const d = draft.current;
-    if (d && d.kind !== 'polygon') {
-      draft.current = null;
-      if (c.hasPointerCapture(ev.pointerId)) c.releasePointerCapture(ev.pointerId);
-      if (ev.type === 'pointercancel') { app.render(); return; }
-      // A click (no drag) places the tool's default shape there.
-      const moved = Math.hypot(ev.clientX - d.down[0], ev.clientY - d.down[1]) >= 5;
-      const shape = moved ? draftShape({ ...d, to: eventWorld(ev, c) }) : defaultShape(d.kind, d.from);
-      if (!shape || !addShape(shape, DRAFT_WORDS[d.kind])) app.render();
-      return;
-    }
-    if (!drag) return;
-    if (drag.pending) applyDrag();
-    drag = null;
-    clearTimeout(refineTimer);
-    if (c.hasPointerCapture(ev.pointerId)) c.releasePointerCapture(ev.pointerId);
-    model.inputAt = performance.now();
-    app.changed({ keepPlayback: keepMoment() }); // full-resolution field and the RRT that waits for the drag to end
-  };
-  c.addEventListener('pointerup', end);
-  c.addEventListener('pointercancel', end);
-  c.addEventListener('dblclick', (ev) => {
-    if (ui.tool === 'polygon') { closePolygon(); return; }
-    if (DRAW_TOOLS.includes(ui.tool)) return;
-    const p = eventWorld(ev, c);
-    if (!hitTest(p, 'mouse', viewOf(c))) addObstacleAt(p);
-  });
-  c.addEventListener('wheel', (ev) => {
-    const hit = hitTest(eventWorld(ev, c), 'mouse', viewOf(c));
-    // A box, wall or polygon is not resized by the wheel (its size is in the file): zoom.
-    if (!hit || hit.kind !== 'obstacle' || rings(model.scene.obstacles[hit.index])) {
-      // Ours: the wheel over the map (not over an obstacle) zooms about the pointer.
-      ev.preventDefault();
-      const rect = c.getBoundingClientRect();
-      setZoom(zoomAbout(viewOf(c), ev.clientX - rect.left, ev.clientY - rect.top, Math.exp(-ev.deltaY * 0.002)));
-      return;
-    }
-    ev.preventDefault();
-    const o = model.scene.obstacles[hit.index];
-    model.selected = hit;
-    resize(hit.index, Math.max(0, o.radius + (ev.deltaY < 0 ? 0.1 : -0.1)));
-  }, { passive: false });
+  // fingers resize the selected obstacle (pinch). Ours: a drag on empty map with the mouse
+  // pans a zoomed map (`pan`); two fingers without a selected obstacle zoom about their
+  // midpoint and pan with it (`twoFinger`).
+  const g = { c, touches: new Map(), pinch: null, pan: null, twoFinger: null };
+  c.addEventListener('touchstart', (ev) => claimTouch(g, ev), { passive: false });
+  c.addEventListener('pointerdown', (ev) => onPointerDown(g, ev));
+  c.addEventListener('pointermove', (ev) => onPointerMove(g, ev));
+  c.addEventListener('pointerup', (ev) => onPointerEnd(g, ev));
+  c.addEventListener('pointercancel', (ev) => onPointerEnd(g, ev));
+  c.addEventListener('dblclick', (ev) => onDoubleClick(c, ev));
+  c.addEventListener('wheel', (ev) => onWheel(c, ev), { passive: false });
   c.addEventListener('keydown', (ev) => onKey(ev));
+}
+
+// A drawing tool takes every touch on the map (ours); so do the shape's handles, the start,
+// the goal and the obstacles.
+function claimTouch(g, ev) {
+  const at = eventWorld(ev.touches[0], g.c);
+  const view = viewOf(g.c);
+  const claim = ev.touches.length > 1 || DRAW_TOOLS.includes(ui.tool) || !!handleHit(at, 'touch', view) || !!hitTest(at, 'touch', view);
+  if (claim && ev.cancelable) ev.preventDefault();
+}
+
+/** @type {(pair: number[][]) => number} two fingers' distance apart (px) */
+const spread = ([a, b]) => Math.max(1, Math.hypot(a[0] - b[0], a[1] - b[1]));
+/** @type {(pair: number[][]) => number[]} the point half-way between two fingers */
+const midpoint = ([a, b]) => [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2];
+
+// A second finger down: a pinch of the selected obstacle, or (none selected) a two-finger
+// zoom and pan; true when it started one.
+function startTwoFingers(g, ev) {
+  if (g.touches.size !== 2) return false;
+  const pair = [...g.touches.values()];
+  const sel = model.selected;
+  drag = null;
+  if (sel && sel.kind === 'obstacle') {
+    draft.current = null;
+    const o = model.scene.obstacles[sel.index];
+    // A shape is scaled by the pinch (ours), a disc's radius follows it.
+    g.pinch = { d0: spread(pair), r0: o.radius, index: sel.index, shape: rings(o) ? o : null };
+  } else {
+    g.twoFinger = { d: spread(pair), mid: midpoint(pair) };
+  }
+  g.c.setPointerCapture(ev.pointerId);
+  return true;
+}
+
+function onPointerDown(g, ev) {
+  const { c } = g;
+  if (ev.pointerType === 'touch') {
+    g.touches.set(ev.pointerId, [ev.clientX, ev.clientY]);
+    if (startTwoFingers(g, ev)) return;
+  }
+  if (ev.button !== 0) return;
+  c.focus({ preventScroll: true });
+  const p = eventWorld(ev, c);
+  // A lesson waiting for a predicted point takes this click (ours).
+  if (ui.predictPoint) { const take = ui.predictPoint; ui.predictPoint = null; take(p); return; }
+  const view = viewOf(c);
+  // Ours: a selected shape's handles come first (turn, resize, a wall's ends).
+  const grip = draft.current ? null : handleHit(p, ev.pointerType, view);
+  if (grip) {
+    drag = { kind: 'handle', ...grip, surface: c, offset: [0, 0], pending: null, movedAt: 0 };
+    c.setPointerCapture(ev.pointerId);
+    ev.preventDefault();
+    app.render();
+    return;
+  }
+  if (startDrawing(c, ev, p, view)) return;
+  pressMap(g, ev, p, view);
+}
+
+// The drawing tools: a drag draws a wall or a box (a click places one), clicks place a
+// polygon's corners; true when a drawing tool took the press.
+function startDrawing(c, ev, p, view) {
+  if (ui.tool === 'wall' || ui.tool === 'box') {
+    draft.current = { kind: ui.tool, from: p, to: null, down: [ev.clientX, ev.clientY] };
+    c.setPointerCapture(ev.pointerId);
+    ev.preventDefault();
+    return true;
+  }
+  if (ui.tool !== 'polygon') return false;
+  if (!draft.current || draft.current.kind !== 'polygon') draft.current = { kind: 'polygon', points: [], hover: null };
+  const d = draft.current;
+  const reach = (ev.pointerType === 'mouse' || ev.pointerType === 'pen' ? 9 : 22) / view.scale;
+  const near = (q) => Math.hypot(q[0] - p[0], q[1] - p[1]) <= reach;
+  ev.preventDefault();
+  if (d.points.length >= 3 && near(d.points[0])) { closePolygon(); return true; }
+  // The second click of a double-click lands on the last corner: it closes, not adds.
+  if (!d.points.length || !near(d.points[d.points.length - 1])) d.points.push(p);
+  sayDraft();
+  app.render();
+  return true;
+}
+
+// A press with the move, add or delete tool: add or delete an obstacle, select what is under
+// it and start dragging it, inspect a moment of the path, or start panning a zoomed map.
+function pressMap(g, ev, p, view) {
+  const { c } = g;
+  const hit = hitTest(p, ev.pointerType, view);
+  if (ui.tool === 'add' && !hit) { addObstacleAt(p); return; }
+  if (ui.tool === 'delete') { if (hit && hit.kind === 'obstacle') deleteObstacle(hit.index); return; }
+  model.selected = hit;
+  // A click on the path (away from the start, goal and obstacles) inspects that moment: the
+  // robot goes there and the readout tells the forces, the step and the decision.
+  if (!hit) {
+    const i = pathHit(p, ev.pointerType, view);
+    if (i >= 0) { seek(i); app.updateSelection(); app.render(); return; }
+  }
+  if (!hit && ev.pointerType === 'mouse' && ui.tool === 'move' && ui.zoom) {
+    g.pan = { x: ev.clientX, y: ev.clientY };
+    c.setPointerCapture(ev.pointerId);
+  }
+  if (hit) {
+    drag = { ...hit, offset: grabOffset(hit, p), pending: null, movedAt: 0 };
+    c.setPointerCapture(ev.pointerId);
+    ev.preventDefault();
+  }
+  app.updateSelection();
+  app.render();
+}
+
+// Where on the thing `hit` the pointer grabbed it. A moving obstacle is dragged where it is
+// drawn; the scene keeps its position at t = 0.
+function grabOffset(hit, p) {
+  const lf = canvasState.lastFrame;
+  const drawnAt = hit.kind === 'obstacle' && lf ? anchorOf(lf.scene.obstacles[hit.index]) : null;
+  const at = hit.kind === 'obstacle' ? (drawnAt ?? anchorOf(model.scene.obstacles[hit.index])) : model.scene[hit.kind];
+  const base = hit.kind === 'obstacle' ? anchorOf(model.scene.obstacles[hit.index]) : at;
+  return [p[0] - at[0] + (at[0] - base[0]), p[1] - at[1] + (at[1] - base[1])];
+}
+
+// Two fingers moving: the pinch resizes (a disc) or scales (a shape); the two-finger gesture
+// zooms and pans. True when a gesture took the move.
+function moveGesture(g, ev) {
+  if (g.touches.size < 2 || !(g.pinch || g.twoFinger)) return false;
+  const pair = [...g.touches.values()];
+  const { pinch } = g;
+  if (pinch) {
+    const k = Math.hypot(pair[0][0] - pair[1][0], pair[0][1] - pair[1][1]) / pinch.d0;
+    const key = `pinch:${pinch.index}`;
+    const done = pinch.shape ? reshape(pinch.index, scaled(pinch.shape, Math.round(k * 100) / 100), key) : resize(pinch.index, Math.round(Math.max(0.05, pinch.r0 * k) * 100) / 100, key);
+    if (done) pinch.moved = true;
+    return true;
+  }
+  const d = spread(pair);
+  const mid = midpoint(pair);
+  const rect = g.c.getBoundingClientRect();
+  const view = viewOf(g.c);
+  let z = zoomAbout(view, mid[0] - rect.left, mid[1] - rect.top, d / g.twoFinger.d);
+  if (z) z = panBy(view, z, mid[0] - g.twoFinger.mid[0], mid[1] - g.twoFinger.mid[1]);
+  g.twoFinger = { d, mid };
+  setZoom(z);
+  return true;
+}
+
+function onPointerMove(g, ev) {
+  const { c } = g;
+  if (g.touches.has(ev.pointerId)) g.touches.set(ev.pointerId, [ev.clientX, ev.clientY]);
+  if (moveGesture(g, ev)) return;
+  if (g.pan) {
+    ui.zoom = panBy(viewOf(c), ui.zoom, ev.clientX - g.pan.x, ev.clientY - g.pan.y);
+    g.pan = { x: ev.clientX, y: ev.clientY };
+    app.render();
+    return;
+  }
+  const d = draft.current;
+  if (d) {
+    if (d.kind === 'polygon') d.hover = eventWorld(ev, c); else if (c.hasPointerCapture(ev.pointerId)) d.to = eventWorld(ev, c);
+    queueRender();
+    return;
+  }
+  if (!drag) {
+    const at = eventWorld(ev, c);
+    c.style.cursor = DRAW_TOOLS.includes(ui.tool) ? 'crosshair' : handleHit(at, 'mouse', viewOf(c)) || hitTest(at, 'mouse', viewOf(c)) ? 'grab' : 'crosshair';
+    return;
+  }
+  // The first move since the last applied one stamps the input time; while the worker is
+  // busy the moves coalesce (latest wins) and are applied when it answers.
+  if (!drag.pending) drag.pendingAt = performance.now();
+  drag.pending = eventWorld(ev, c);
+  if (accepting()) applyDrag(); else queueFrame();
+}
+
+const release = (c, ev) => { if (c.hasPointerCapture(ev.pointerId)) c.releasePointerCapture(ev.pointerId); };
+
+function onPointerEnd(g, ev) {
+  const { c } = g;
+  g.touches.delete(ev.pointerId);
+  if (g.pinch) { if (g.touches.size < 2) g.pinch = null; return; }
+  if (g.twoFinger) { if (g.touches.size < 2) g.twoFinger = null; return; }
+  if (g.pan) { g.pan = null; release(c, ev); return; }
+  const d = draft.current;
+  if (d && d.kind !== 'polygon') { endDrawing(c, ev, d); return; }
+  if (!drag) return;
+  if (drag.pending) applyDrag();
+  drag = null;
+  clearTimeout(refineTimer);
+  release(c, ev);
+  model.inputAt = performance.now();
+  app.changed({ keepPlayback: keepMoment() }); // full-resolution field and the RRT that waits for the drag to end
+}
+
+// A wall or box drawn by a drag ends: it is added (a click with no drag places the tool's
+// default shape there); a cancelled pointer adds nothing.
+function endDrawing(c, ev, d) {
+  draft.current = null;
+  release(c, ev);
+  if (ev.type === 'pointercancel') { app.render(); return; }
+  const moved = Math.hypot(ev.clientX - d.down[0], ev.clientY - d.down[1]) >= 5;
+  const shape = moved ? draftShape({ ...d, to: eventWorld(ev, c) }) : defaultShape(d.kind, d.from);
+  if (!shape || !addShape(shape, DRAFT_WORDS[d.kind])) app.render();
+}
+
+function onDoubleClick(c, ev) {
+  if (ui.tool === 'polygon') { closePolygon(); return; }
+  if (DRAW_TOOLS.includes(ui.tool)) return;
+  const p = eventWorld(ev, c);
+  if (!hitTest(p, 'mouse', viewOf(c))) addObstacleAt(p);
+}
+
+function onWheel(c, ev) {
+  const hit = hitTest(eventWorld(ev, c), 'mouse', viewOf(c));
+  ev.preventDefault();
+  // A box, wall or polygon is not resized by the wheel (its size is in the file): zoom.
+  if (!hit || hit.kind !== 'obstacle' || rings(model.scene.obstacles[hit.index])) {
+    // Ours: the wheel over the map (not over an obstacle) zooms about the pointer.
+    const rect = c.getBoundingClientRect();
+    setZoom(zoomAbout(viewOf(c), ev.clientX - rect.left, ev.clientY - rect.top, Math.exp(-ev.deltaY * 0.002)));
+    return;
+  }
+  const o = model.scene.obstacles[hit.index];
+  model.selected = hit;
+  resize(hit.index, Math.max(0, o.radius + (ev.deltaY < 0 ? 0.1 : -0.1)));
 }
 
 function onKey(ev) {

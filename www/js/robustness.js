@@ -257,92 +257,128 @@ function chartIntoView() {
   }
 }
 
-export function setupRobustness({ module, showError, openScene }) {
-  // The pool: workers started when a sweep's settings are first touched (so they are ready by
-  // the time Run is pressed) and kept for the next sweep, IDLE_MS after the last; Cancel or a
-  // failure ends them. Each is {w, ready}; `cur` is the running sweep's dispatcher.
-  let pool = [];
-  let cur = null; // {give(slot), take(message)} of the sweep running, or null
-  let idleTimer = 0;
-  let sweeps = 0; // sweeps started: each chunk carries its sweep's number
-  const IDLE_MS = 120000;
-  let acc = null; // the Sweep the chunks are put back into, in order
-  let rows = [];
-  let meta = '';
-  let ran = null; // the inputs of the sweep on screen
-  // A row's scene: the same scene the sweep's trial planned (seed + index, its density).
-  const open = openScene ? (r, i) => openScene({ seed: ran.seed, index: i, density: r.random ? null : r.density, planner: r.planner }) : null;
-  const status = (t) => { $('sweep-status').textContent = t; };
-  const endPool = () => {
-    clearTimeout(idleTimer);
-    for (const slot of pool) slot.w.terminate();
-    pool = [];
-  };
-  const warm = () => {
-    clearTimeout(idleTimer);
-    while (pool.length < poolSize()) {
-      const slot = { w: new Worker(new URL('./worker.js', import.meta.url), { type: 'module' }), ready: false };
-      slot.w.onmessage = (ev) => {
-        const m = ev.data;
-        if (m.type === 'ready') { slot.ready = true; if (cur) cur.give(slot); } else if (m.type === 'trials') { if (cur) { cur.take(m); if (cur) cur.give(slot); } } else if ((m.type === 'error' || m.type === 'fatal') && cur) {
-          showError(tl('Robustness: {why}', { why: m.message }));
-          finish(tl('failed'), 'failed');
-        }
-      };
-      slot.w.onerror = (e) => { if (!cur) { endPool(); return; } showError(tl('Robustness: the sweep worker failed ({why})', { why: e.message || tl('unknown error') })); finish(tl('failed'), 'failed'); };
-      slot.w.postMessage({ type: 'init', module: module() });
-      pool.push(slot);
-    }
-  };
-  const stop = (keepPool) => {
-    cur = null;
-    if (!keepPool) endPool();
-    else { clearTimeout(idleTimer); idleTimer = setTimeout(endPool, IDLE_MS); }
-    if (acc) { acc.free(); acc = null; }
-  };
-  const finish = (text, state) => {
-    stop(state === 'done');
+const IDLE_MS = 120000;
+
+// Save the rows as CSV (with the command line that gives the same numbers).
+function saveCsv(rows, meta) {
+  const blob = new Blob([toCsv(rows, meta)], { type: 'text/csv' });
+  const a = document.createElement('a');
+  a.href = URL.createObjectURL(blob);
+  a.download = 'apf-robustness.csv';
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+}
+
+// The panel's sweeps. The pool: workers started when a sweep's settings are first touched (so
+// they are ready by the time Run is pressed) and kept for the next sweep, IDLE_MS after the
+// last; Cancel or a failure ends them. Each is {w, ready}; `cur` is the running sweep's
+// dispatcher.
+class SweepPanel {
+  constructor({ module, showError, openScene }) {
+    this.module = module;
+    this.showError = showError;
+    /** @type {{w: Worker, ready: boolean}[]} */
+    this.pool = [];
+    /** @type {{give: (slot: any) => void, take: (m: any) => void} | null} the sweep running */
+    this.cur = null;
+    this.idleTimer = 0;
+    this.sweeps = 0; // sweeps started: each chunk carries its sweep's number
+    this.acc = null; // the Sweep the chunks are put back into, in order
+    this.rows = [];
+    this.meta = '';
+    this.ran = null; // the inputs of the sweep on screen
+    // A row's scene: the same scene the sweep's trial planned (seed + index, its density).
+    this.open = openScene ? (r, i) => openScene({ seed: this.ran.seed, index: i, density: r.random ? null : r.density, planner: r.planner }) : null;
+  }
+
+  status(t) { $('sweep-status').textContent = t; }
+
+  endPool() {
+    clearTimeout(this.idleTimer);
+    for (const slot of this.pool) slot.w.terminate();
+    this.pool = [];
+  }
+
+  warm() {
+    clearTimeout(this.idleTimer);
+    while (this.pool.length < poolSize()) this.pool.push(this.startWorker());
+  }
+
+  startWorker() {
+    const slot = { w: new Worker(new URL('./worker.js', import.meta.url), { type: 'module' }), ready: false };
+    const failed = (why) => { this.showError(why); this.finish(tl('failed'), 'failed'); };
+    slot.w.onmessage = (ev) => {
+      const m = ev.data;
+      if (m.type === 'ready') { slot.ready = true; if (this.cur) this.cur.give(slot); } else if (m.type === 'trials') { if (this.cur) { this.cur.take(m); if (this.cur) this.cur.give(slot); } } else if ((m.type === 'error' || m.type === 'fatal') && this.cur) {
+        failed(tl('Robustness: {why}', { why: m.message }));
+      }
+    };
+    slot.w.onerror = (e) => { if (!this.cur) { this.endPool(); return; } failed(tl('Robustness: the sweep worker failed ({why})', { why: e.message || tl('unknown error') })); };
+    slot.w.postMessage({ type: 'init', module: this.module() });
+    return slot;
+  }
+
+  stop(keepPool) {
+    this.cur = null;
+    if (!keepPool) this.endPool();
+    else { clearTimeout(this.idleTimer); this.idleTimer = setTimeout(() => this.endPool(), IDLE_MS); }
+    if (this.acc) { this.acc.free(); this.acc = null; }
+  }
+
+  finish(text, state) {
+    this.stop(state === 'done');
     $('sweep-run').disabled = false;
     $('sweep-cancel').disabled = true;
-    $('sweep-csv').disabled = rows.length === 0;
-    status(text);
+    $('sweep-csv').disabled = this.rows.length === 0;
+    this.status(text);
     if (chartWanted) { chartWanted = false; chartIntoView(); }
     document.body.dataset.sweep = state;
-  };
-  const show = (summary) => {
-    rows = summary;
-    fillTable(rows, open);
-    drawChart($('sweep-chart'), rows);
-  };
-  // Touching a sweep's settings starts the workers.
-  for (const id of ['sweep-kind', 'sweep-fields', 'sweep-seed', 'sweep-densities']) $(id)?.addEventListener('focus', warm);
-  $('sweep-run').addEventListener('click', () => {
+  }
+
+  show(summary) {
+    this.rows = summary;
+    fillTable(this.rows, this.open);
+    drawChart($('sweep-chart'), this.rows);
+  }
+
+  // Run: read the settings, start a Sweep and hand its chunks to the pool.
+  run() {
     let inputs;
-    try { inputs = readInputs(); } catch (e) { showError(tl('Robustness: {why}', { why: e.message }), $('sweep-run').parentElement); return; }
-    stop(true);
+    try { inputs = readInputs(); } catch (e) { this.showError(tl('Robustness: {why}', { why: e.message }), $('sweep-run').parentElement); return; }
+    this.stop(true);
     try {
-      acc = new Sweep(inputs.kind, inputs.fields, inputs.seed, inputs.densities ? Float64Array.from(inputs.densities) : undefined);
-    } catch (e) { showError(tl('Robustness: {why}', { why: e.message || e }), $('sweep-run').parentElement); return; }
-    ran = inputs;
-    rows = [];
-    show([]);
-    meta = `apf robustness equivalent: ${inputs.kind} scenes, ${inputs.fields} per density from seed ${inputs.seed}${inputs.densities ? `, densities ${inputs.densities.join(' ')}` : ''}`;
+      this.acc = new Sweep(inputs.kind, inputs.fields, inputs.seed, inputs.densities ? Float64Array.from(inputs.densities) : undefined);
+    } catch (e) { this.showError(tl('Robustness: {why}', { why: e.message || e }), $('sweep-run').parentElement); return; }
+    this.ran = inputs;
+    this.rows = [];
+    this.show([]);
+    this.meta = `apf robustness equivalent: ${inputs.kind} scenes, ${inputs.fields} per density from seed ${inputs.seed}${inputs.densities ? `, densities ${inputs.densities.join(' ')}` : ''}`;
     $('sweep-run').disabled = true;
     $('sweep-cancel').disabled = false;
     $('sweep-csv').disabled = true;
     $('sweep-progress').value = 0;
     document.body.dataset.sweep = 'running';
-    status(tl('starting…'));
+    this.status(tl('starting…'));
+    this.cur = this.dispatcher(inputs);
+    this.warm();
+    for (const slot of this.pool) if (slot.ready) this.cur.give(slot);
+  }
+
+  // The running sweep's chunks: `give(slot)` hands the next one to a worker, `take(message)`
+  // puts what came back into the Sweep in order and shows progress, then the rows.
+  dispatcher(inputs) {
     const t0 = performance.now();
-    const total = acc.total();
+    const total = this.acc.total();
     const chunks = [];
     for (let k = 0; k < total; k += CHUNK) chunks.push([k, Math.min(total, k + CHUNK)]);
     let next = 0; // the next chunk to hand out
     const back = new Map(); // from -> trials that came back ahead of their turn
     let shownAt = 0;
     const used = new Set();
-    const tag = ++sweeps;
-    const sweep = {
+    const tag = ++this.sweeps;
+    return {
       give: (slot) => {
         if (next >= chunks.length) return;
         const [from, to] = chunks[next++];
@@ -351,6 +387,7 @@ export function setupRobustness({ module, showError, openScene }) {
       },
       take: (m) => {
         if (m.tag !== tag) return; // a chunk of an earlier sweep
+        const { acc } = this;
         back.set(m.from, m.flat);
         // Put every chunk whose turn has come into the Sweep, in order.
         while (back.has(acc.done())) {
@@ -361,39 +398,36 @@ export function setupRobustness({ module, showError, openScene }) {
         const done = acc.done();
         const now = performance.now();
         if (done === total) {
-          show(acc.summary());
+          this.show(acc.summary());
           $('sweep-progress').value = 1;
-          const v = { n: rows.length ? rows[0].fields : 0, s: num((now - t0) / 1000, 1), workers: used.size };
-          finish(used.size === 1 ? tl('done: {n} scenes per group in {s} s (1 worker)', v) : tl('done: {n} scenes per group in {s} s ({workers} workers)', v), 'done');
+          const v = { n: this.rows.length ? this.rows[0].fields : 0, s: num((now - t0) / 1000, 1), workers: used.size };
+          this.finish(used.size === 1 ? tl('done: {n} scenes per group in {s} s (1 worker)', v) : tl('done: {n} scenes per group in {s} s ({workers} workers)', v), 'done');
         } else if (now - shownAt > 250) {
           shownAt = now;
           $('sweep-progress').value = done / total;
-          status(tl('{done} of {total} scenes', { done, total }));
-          show(acc.summary());
+          this.status(tl('{done} of {total} scenes', { done, total }));
+          this.show(acc.summary());
         }
       },
     };
-    cur = sweep;
-    warm();
-    for (const slot of pool) if (slot.ready) sweep.give(slot);
-  });
+  }
+
   // A click on a bar opens that row's scene, as its See it button does (ours).
-  $('sweep-chart').addEventListener('click', (ev) => {
+  chartClick(ev) {
     const c = $('sweep-chart');
     const rect = c.getBoundingClientRect();
     const x = (ev.clientX - rect.left) * (c.width / rect.width);
     const bar = (c.bars || []).find((b) => x >= b.x0 - 1 && x <= b.x1 + 1);
-    if (bar && open) open(bar.row, bar.row.failed && bar.row.failed.length ? bar.row.failed[0] : 0);
-  });
-  $('sweep-cancel').addEventListener('click', () => finish(tl('cancelled after {progress}', { progress: $('sweep-status').textContent }), 'cancelled'));
-  $('sweep-csv').addEventListener('click', () => {
-    const blob = new Blob([toCsv(rows, meta)], { type: 'text/csv' });
-    const a = document.createElement('a');
-    a.href = URL.createObjectURL(blob);
-    a.download = 'apf-robustness.csv';
-    document.body.append(a);
-    a.click();
-    a.remove();
-    setTimeout(() => URL.revokeObjectURL(a.href), 1000);
-  });
+    if (bar && this.open) this.open(bar.row, bar.row.failed && bar.row.failed.length ? bar.row.failed[0] : 0);
+  }
+}
+
+export function setupRobustness(host) {
+  const panel = new SweepPanel(host);
+  // Touching a sweep's settings starts the workers.
+  for (const id of ['sweep-kind', 'sweep-fields', 'sweep-seed', 'sweep-densities']) $(id)?.addEventListener('focus', () => panel.warm());
+  $('sweep-run').addEventListener('click', () => panel.run());
+  $('sweep-chart').addEventListener('click', (ev) => panel.chartClick(ev));
+  $('sweep-cancel').addEventListener('click', () => panel.finish(tl('cancelled after {progress}', { progress: $('sweep-status').textContent }), 'cancelled'));
+  $('sweep-csv').addEventListener('click', () => saveCsv(panel.rows, panel.meta));
 }
