@@ -2,7 +2,7 @@
 //! count, and plan time per step of `robust` / `guided` against the paper's improved APF.
 //! `cargo run --release --example beyond_cost` (figures quoted in docs/planners.md).
 
-use apf::planners::{Context, Planner};
+use apf::planners::{IndexedScene, Planner};
 use apf::random_field::{clutter_scenario, ClutterSpec};
 
 fn median(mut v: Vec<f64>) -> f64 {
@@ -73,7 +73,7 @@ fn main() {
         let per_step: Vec<f64> = (0..100)
             .filter_map(|seed| {
                 let s = clutter_scenario(&ClutterSpec::default(), seed);
-                let ctx = Context::new(&s).ok()?;
+                let ctx = IndexedScene::new(&s).ok()?;
                 // Warm the shortest-path caches so guided's time is its own loop.
                 let _ = ctx.guidance();
                 let r = ctx.run(p, None, 0).ok()?.result;

@@ -3,7 +3,7 @@
 //! the median over 5 seeds of plan time per step (waits count as steps), and the space-time
 //! yardstick's time per scene. `cargo run --release --example dynamic_cost` (figures in docs/vehicle.md).
 
-use apf::planners::{Context, Planner};
+use apf::planners::{IndexedScene, Planner};
 use apf::random_field::{random_scenario, FieldSpec};
 use glam::DVec2;
 
@@ -28,7 +28,7 @@ fn main() {
             s.velocities = (0..s.obstacles.len())
                 .map(|i| DVec2::from_angle(i as f64 * 2.3 + seed as f64) * 0.5)
                 .collect();
-            let ctx = Context::new(&s).expect("generated scenes are valid");
+            let ctx = IndexedScene::new(&s).expect("generated scenes are valid");
             let t = web_time::Instant::now();
             let r = ctx
                 .run_toggles(Planner::Robust.info().preset)

@@ -23,7 +23,7 @@ fn main() {
 fn moving_part(planners: &[apf::planners::Planner]) {
     use apf::experiments::crowd::{crowd_scenario, trial_in, Verdict};
     use apf::experiments::looping::looping_scenario;
-    use apf::planners::{Context, Planner};
+    use apf::planners::{IndexedScene, Planner};
 
     println!();
     println!("world | noise (m) | traditional / robust / guided on the LiDAR: success % (collisions) | robust told every disc within 4 m | median arrival (s) robust LiDAR / told");
@@ -44,14 +44,14 @@ fn moving_part(planners: &[apf::planners::Planner]) {
             for seed in 0..100 {
                 let mut s = make(n, seed);
                 s.params.sensor_range = 4.0;
-                let exact = Context::new(&s).expect("a valid case");
+                let exact = IndexedScene::new(&s).expect("a valid case");
                 let t = trial_in(&exact, Planner::Robust, seed, limit).expect("a crowd case plans");
                 told += usize::from(t.verdict == Verdict::Success);
                 arrive_told.extend(t.arrival);
                 s.params.lidar_beams = 360;
                 s.params.lidar_noise = noise;
                 s.params.lidar_seed = seed;
-                let ctx = Context::new(&s).expect("a valid case");
+                let ctx = IndexedScene::new(&s).expect("a valid case");
                 for (k, p) in planners.iter().enumerate() {
                     let t = trial_in(&ctx, *p, seed, limit).expect("a crowd case plans");
                     ok[k] += usize::from(t.verdict == Verdict::Success);
@@ -80,7 +80,7 @@ fn moving_part(planners: &[apf::planners::Planner]) {
 #[cfg(not(target_family = "wasm"))]
 fn static_part(planners: &[apf::planners::Planner]) {
     use apf::experiments::barn::{load, trial, Verdict};
-    use apf::planners::{Context, Planner};
+    use apf::planners::{IndexedScene, Planner};
     use apf::random_field::{random_scenario, FieldSpec};
 
     let dir = apf::experiments::barn::default_dir();
@@ -96,7 +96,7 @@ fn static_part(planners: &[apf::planners::Planner]) {
         for seed in 0..100 {
             let mut s = random_scenario(&FieldSpec::default(), seed);
             set(&mut s.params);
-            let ctx = Context::new(&s).expect("a random field is valid");
+            let ctx = IndexedScene::new(&s).expect("a random field is valid");
             for (k, p) in planners.iter().enumerate() {
                 let ok = ctx
                     .run(*p, None, seed)

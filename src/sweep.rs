@@ -4,13 +4,13 @@
 //! [`aggregate`], so the browser's numbers are the command line's for the same seeds.
 //!
 //! A trial runs every registry planner ([`Planner::STATIC`]) on one seeded scene through one
-//! [`Context`] (the index and the shortest path are shared). Scene `i` of a sweep uses seed
+//! [`IndexedScene`] (the index and the shortest path are shared). Scene `i` of a sweep uses seed
 //! `seed + i`, RRT on it seed `i`.
 
 use serde::Serialize;
 
 use crate::metrics::Metrics;
-use crate::planners::{Context, Planner};
+use crate::planners::{IndexedScene, Planner};
 use crate::random_field::{clutter_scenario, random_scenario, ClutterSpec, FieldSpec};
 use crate::scenario::Scenario;
 
@@ -113,7 +113,7 @@ impl Trial {
 }
 
 fn trial(s: &Scenario, i: usize) -> Option<Trial> {
-    let ctx = Context::new(s).ok()?;
+    let ctx = IndexedScene::new(s).ok()?;
     let reachable = ctx.shortest().ok().flatten().is_some();
     let margin = ctx.guidance().ok().flatten().is_some();
     let runs = Planner::STATIC

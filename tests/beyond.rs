@@ -5,7 +5,7 @@
 mod common;
 
 use apf::planners::shortest::shortest_in;
-use apf::planners::{run, Context, Planner, PLANNERS};
+use apf::planners::{run, IndexedScene, Planner, PLANNERS};
 use apf::random_field::{clutter_scenario, ClutterSpec};
 use apf::spatial::ObstacleSet;
 use apf::{Obstacle, Outcome, Params, Scenario, Toggles};
@@ -212,7 +212,7 @@ fn the_bounded_factor_keeps_theorem_1_and_never_amplifies_repulsion() {
 fn toggles_of_ours_off_run_the_paper_loop_bit_for_bit() {
     for (name, _) in SCENARIOS {
         let s = scenario(name);
-        let ctx = Context::new(&s).unwrap();
+        let ctx = IndexedScene::new(&s).unwrap();
         for t in Toggles::all_combinations() {
             let via_registry = ctx.run_toggles(t).unwrap();
             let direct = apf::plan(&s, t).unwrap();
@@ -284,7 +284,7 @@ fn robust_takes_the_way_around_the_blocking_disc_not_the_disc_beside_it() {
         },
         3180,
     );
-    let ctx = Context::new(&s).unwrap();
+    let ctx = IndexedScene::new(&s).unwrap();
     let m = ctx.run(Planner::Robust, None, 0).unwrap().result.metrics;
     assert!(m.strict_success, "expected a strict success, got {m:?}");
     assert!(
@@ -299,7 +299,7 @@ proptest! {
 
     #[test]
     fn shortest_is_never_beaten_and_never_enters_a_disc(s in clutter()) {
-        let ctx = Context::new(&s).unwrap();
+        let ctx = IndexedScene::new(&s).unwrap();
         let best = ctx.run(Planner::Shortest, None, 0).unwrap().result;
         prop_assume!(best.outcome == Outcome::Reached);
         prop_assert!(best.metrics.segments_clear, "the shortest path enters a disc");
@@ -319,7 +319,7 @@ proptest! {
 
     #[test]
     fn robust_and_guided_stay_inside_keep_the_margin_and_reach_reachable_goals(s in clutter()) {
-        let ctx = Context::new(&s).unwrap();
+        let ctx = IndexedScene::new(&s).unwrap();
         let reachable = ctx.guidance().unwrap().is_some();
         for p in [Planner::Robust, Planner::Guided] {
             let m = ctx.run(p, None, 0).unwrap().result.metrics;

@@ -6,7 +6,7 @@
 #![cfg(not(target_family = "wasm"))]
 use apf::experiments::crowdnav::{self, episode, Setup, Verdict, ARENA, CIRCLE, DT, TIME_LIMIT};
 use apf::experiments::{Cell, RunOptions};
-use apf::planners::{Context, Planner};
+use apf::planners::{IndexedScene, Planner};
 
 #[test]
 fn an_episode_is_the_circle_crossing_of_crowdnav_plus_plus() {
@@ -100,7 +100,7 @@ fn an_episode_is_its_seed() {
 fn robust_told_crosses_the_crowd_and_the_space_time_yardstick_too() {
     for seed in 1000..1005 {
         let s = episode(20, seed);
-        let ctx = Context::new(&s).unwrap();
+        let ctx = IndexedScene::new(&s).unwrap();
         for p in [Planner::Robust, Planner::Spacetime] {
             let t = crowdnav::trial(&ctx, p, seed).unwrap();
             assert_eq!(

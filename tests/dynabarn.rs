@@ -6,7 +6,7 @@
 #![cfg(not(target_family = "wasm"))]
 use apf::experiments::dynabarn::{self, official_score, straight_score};
 use apf::geometry::Obstacle;
-use apf::planners::{Context, Planner};
+use apf::planners::{IndexedScene, Planner};
 use apf::scenario::{Scenario, Trajectory};
 use glam::DVec2;
 
@@ -74,7 +74,7 @@ fn the_judge_counts_a_jump_as_a_jump_not_a_sweep_across_the_vehicle() {
         },
         expect: Default::default(),
     };
-    let r = Context::new(&s)
+    let r = IndexedScene::new(&s)
         .expect("a valid scene")
         .run(Planner::Traditional, None, 0)
         .expect("runs")
@@ -116,7 +116,7 @@ fn the_dynabarn_score_as_the_challenges_run_py_computes_it_and_as_intended() {
 }
 
 /// The worlds are public data in `../shared/benchmarks`, not in the project.
-fn worlds() -> Option<Vec<dynabarn::World>> {
+fn worlds() -> Option<Vec<dynabarn::DynaWorld>> {
     let file = dynabarn::default_file();
     if !file.is_file() {
         eprintln!(

@@ -1,12 +1,12 @@
 //! Ours: what an edit lets the page keep. The exact shortest path (the yardstick)
 //! and the guidance path are kept across an edit only when they provably stay the shortest
-//! paths (`Context::inherit_shortest`); kept or searched again, they equal a fresh search.
+//! paths (`IndexedScene::inherit_shortest`); kept or searched again, they equal a fresh search.
 
 #[cfg(target_family = "wasm")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
 use apf::geometry::Obstacle;
-use apf::planners::Context;
+use apf::planners::IndexedScene;
 use apf::Scenario;
 use glam::DVec2;
 use rand::{Rng, SeedableRng};
@@ -82,7 +82,7 @@ fn a_kept_shortest_path_equals_a_fresh_search_after_any_edit() {
     let (mut kept, mut total, mut ties, mut guidance_kept) = (0, 0, 0, 0);
     for round in 0..6 {
         let mut s = cloud(&mut rng, [40, 150, 300][round % 3]);
-        let mut ctx = Context::new(&s).expect("a valid cloud");
+        let mut ctx = IndexedScene::new(&s).expect("a valid cloud");
         let _ = ctx.shortest().expect("a scene the exact search handles");
         let _ = ctx.guidance().expect("a scene the exact search handles");
         for _ in 0..40 {
@@ -92,9 +92,9 @@ fn a_kept_shortest_path_equals_a_fresh_search_after_any_edit() {
                 .expect("searchable")
                 .map(|g| g.time_ms.to_bits());
             let before = ctx.take_shortest();
-            ctx = Context::new(&s).expect("the edited cloud stays valid");
+            ctx = IndexedScene::new(&s).expect("the edited cloud stays valid");
             let inherited = before.is_some_and(|b| ctx.inherit_shortest(b));
-            let fresh = Context::new(&s).expect("valid");
+            let fresh = IndexedScene::new(&s).expect("valid");
             // The guidance path (robust's `waypoints`): kept or searched, a fresh search's.
             let (got, want) = (
                 ctx.guidance().expect("searchable"),
@@ -177,7 +177,7 @@ fn a_kept_shortest_path_equals_a_fresh_search_after_any_edit() {
 }
 
 /// The shortest length of a scene the search handles and whose goal is reachable.
-fn length(ctx: &Context) -> f64 {
+fn length(ctx: &IndexedScene) -> f64 {
     ctx.shortest()
         .expect("searchable")
         .expect("reachable")
@@ -190,7 +190,7 @@ fn moving_a_disc_onto_the_shortest_path_is_never_kept() {
         r#"{"bounds": [0,0,20,10], "start": [1,5], "goal": [19,5], "obstacles": [{"center": [10, 9], "radius": 0.5}]}"#,
     )
     .expect("valid");
-    let mut ctx = Context::new(&s).expect("valid");
+    let mut ctx = IndexedScene::new(&s).expect("valid");
     let straight = length(&ctx);
     assert!(
         (straight - 18.0).abs() < 1e-9,
@@ -199,7 +199,7 @@ fn moving_a_disc_onto_the_shortest_path_is_never_kept() {
     let mut onto = s.clone();
     onto.obstacles[0].center = DVec2::new(10.0, 5.0);
     let before = ctx.take_shortest().expect("computed");
-    let mut next = Context::new(&onto).expect("valid");
+    let mut next = IndexedScene::new(&onto).expect("valid");
     assert!(
         !next.inherit_shortest(before),
         "a disc moved onto the path changes the shortest path"
@@ -211,7 +211,7 @@ fn moving_a_disc_onto_the_shortest_path_is_never_kept() {
     );
     // And back off it: the disc that forced the detour is within reach, so it is searched again.
     let before = next.take_shortest().expect("computed");
-    let mut back = Context::new(&s).expect("valid");
+    let mut back = IndexedScene::new(&s).expect("valid");
     assert!(
         !back.inherit_shortest(before),
         "removing the disc the path wraps round shortens it"

@@ -6,7 +6,7 @@
 use apf::experiments::barn::{score, score_2022};
 use apf::geometry::Obstacle;
 use apf::params::Params;
-use apf::planners::{Context, Planner};
+use apf::planners::{IndexedScene, Planner};
 use apf::scenario::Scenario;
 use apf::vehicle::apply_preset;
 use glam::DVec2;
@@ -99,7 +99,7 @@ fn turning_takes_time_at_the_turn_rate() {
     let mut s = open_scene(Some(std::f64::consts::PI));
     s.params.max_turn_rate = std::f64::consts::PI;
     s.params.robot_speed = 2.0;
-    let ctx = Context::new(&s).unwrap();
+    let ctx = IndexedScene::new(&s).unwrap();
     let r = ctx.run(Planner::Improved, None, 0).unwrap().result;
     assert_eq!(
         r.times.len(),
@@ -121,7 +121,7 @@ fn turning_takes_time_at_the_turn_rate() {
         );
     }
     // Without the limit no time is kept for a static scene (the paper's runs are untouched).
-    let plain = Context::new(&open_scene(Some(std::f64::consts::PI)))
+    let plain = IndexedScene::new(&open_scene(Some(std::f64::consts::PI)))
         .unwrap()
         .run(Planner::Improved, None, 0)
         .unwrap()
@@ -166,7 +166,7 @@ fn robust_and_guided_find_a_barn_gap_through_the_laser() {
             let mut s = base.clone();
             apply_preset("jackal", &mut s.params).unwrap();
             s.params.lidar_seed = seed;
-            let ctx = Context::new(&s).unwrap();
+            let ctx = IndexedScene::new(&s).unwrap();
             let r = ctx.run(planner, None, 0).unwrap().result;
             assert!(
                 r.metrics.strict_success,
@@ -189,7 +189,7 @@ fn the_grid_is_refused_among_moving_obstacles_and_the_view_shapes_either_lidar()
     let mut s = open_scene(None);
     s.velocities = vec![DVec2::new(0.3, 0.0)];
     apply_preset("jackal", &mut s.params).unwrap();
-    let ctx = Context::new(&s).unwrap();
+    let ctx = IndexedScene::new(&s).unwrap();
     let err = ctx.run(Planner::Robust, None, 0).unwrap_err().to_string();
     assert!(
         err.contains("lidar_grid") && err.contains("stands still"),
@@ -202,7 +202,7 @@ fn the_grid_is_refused_among_moving_obstacles_and_the_view_shapes_either_lidar()
     behind.params.sensor_range = 4.0;
     behind.params.lidar_beams = 360;
     let first = |s: &Scenario| {
-        let r = Context::new(s)
+        let r = IndexedScene::new(s)
             .unwrap()
             .run(Planner::Traditional, None, 0)
             .unwrap()

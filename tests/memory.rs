@@ -5,7 +5,7 @@
 use apf::experiments::barn::{self, Verdict};
 use apf::geometry::{Bounds, Obstacle};
 use apf::planners::memory::{cell_size, Grid};
-use apf::planners::{Context, Planner};
+use apf::planners::{IndexedScene, Planner};
 use apf::random_field::{clutter_scenario, ClutterSpec};
 use apf::sim::{Event, FollowEndReason};
 use apf::Toggles;
@@ -160,7 +160,7 @@ fn a_recurring_minimum_in_barn_world_24_plans_over_the_memory() {
     let Some(dir) = barn_data() else { return };
     let worlds = barn::load(&dir, None).unwrap();
     let w = worlds.iter().find(|w| w.entry.world == 24).unwrap();
-    let ctx = Context::new(&w.scenario).unwrap();
+    let ctx = IndexedScene::new(&w.scenario).unwrap();
     let r = ctx.run_toggles(Toggles::ROBUST).unwrap();
     assert!(r.metrics.strict_success, "world 24: {:?}", r.outcome);
     let replans: Vec<&Event> = r
@@ -201,7 +201,7 @@ fn a_follow_longer_than_the_straight_way_asks_the_memory() {
     };
     for seed in [942, 1066] {
         let s = clutter_scenario(&spec, seed);
-        let ctx = Context::new(&s).unwrap();
+        let ctx = IndexedScene::new(&s).unwrap();
         let r = ctx.run_toggles(Toggles::ROBUST).unwrap();
         assert!(
             r.metrics.strict_success,

@@ -7,7 +7,7 @@
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
 use apf::geometry::Obstacle;
-use apf::planners::{Context, Planner, Scene, PLANNERS};
+use apf::planners::{IndexedScene, Planner, Scene, PLANNERS};
 use apf::Scenario;
 use glam::DVec2;
 use rand::{Rng, SeedableRng};
@@ -25,7 +25,7 @@ fn moving() -> Scenario {
 }
 
 /// The result of `planner` on `ctx` as JSON without its timing.
-fn outcome(ctx: &Context, planner: Planner) -> serde_json::Value {
+fn outcome(ctx: &IndexedScene, planner: Planner) -> serde_json::Value {
     let mut v = serde_json::to_value(ctx.run(planner, None, 1).expect("the planner runs").result)
         .expect("a result serialises");
     v["metrics"]["time_ms"] = serde_json::Value::Null;
@@ -125,7 +125,7 @@ fn after_any_run_of_edits_every_planner_gives_what_a_fresh_scene_gives() {
         };
         // An edit that puts a disc on the start or goal is refused; the scene stays valid.
         let _ = kept;
-        let fresh = Context::new(scene.scenario()).expect("the edited scene is valid");
+        let fresh = IndexedScene::new(scene.scenario()).expect("the edited scene is valid");
         for info in PLANNERS {
             let planner = Planner::from_name(info.name).expect("a registry name");
             let (edited, afresh) = (outcome(scene.context(), planner), outcome(&fresh, planner));

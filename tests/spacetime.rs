@@ -7,7 +7,7 @@ mod common;
 use apf::experiments::crowd::crowd_scenario;
 use apf::experiments::vehicle::moving_field;
 use apf::geometry::distance_point_circle;
-use apf::planners::{run, Context, Planner};
+use apf::planners::{run, IndexedScene, Planner};
 use apf::world::Motion;
 use apf::{Outcome, Scenario};
 use common::scenario;
@@ -136,7 +136,7 @@ fn spacetime_solves_what_a_conservative_search_solves_and_arrives_no_later() {
 #[test]
 fn no_planner_arrives_earlier_than_the_yardstick_beyond_its_grid() {
     for s in scenes() {
-        let ctx = Context::new(&s).unwrap();
+        let ctx = IndexedScene::new(&s).unwrap();
         let Some(earliest) = ctx.earliest_arrival() else {
             continue;
         };
@@ -218,7 +218,7 @@ fn robust_meets_the_moving_world_targets_on_unseen_seeds() {
     let mut ok = 0;
     for seed in 5000..5000 + cases {
         let s = looping_scenario(10, seed);
-        let ctx = Context::new(&s).expect("a looping world is valid");
+        let ctx = IndexedScene::new(&s).expect("a looping world is valid");
         let t = trial_in(&ctx, Planner::Robust, seed, 60.0).expect("the case plans");
         ok += usize::from(t.verdict == Verdict::Success);
     }
@@ -229,7 +229,7 @@ fn robust_meets_the_moving_world_targets_on_unseen_seeds() {
     let mut ratios = Vec::new();
     for seed in 5000..5000 + cases {
         let s = crowd_scenario(10, seed);
-        let ctx = Context::new(&s).expect("a crowd case is valid");
+        let ctx = IndexedScene::new(&s).expect("a crowd case is valid");
         let t = trial_in(&ctx, Planner::Robust, seed, 25.0).expect("the case plans");
         if let Some(r) = t.time_ratio {
             ratios.push(r);

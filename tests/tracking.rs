@@ -178,7 +178,7 @@ fn two_overlapping_discs_get_two_tracks() {
 fn robust_and_guided_drive_on_tracks_among_moving_discs() {
     use apf::experiments::crowd::{crowd_scenario, trial_in, Verdict};
     use apf::experiments::looping::looping_scenario;
-    use apf::planners::{Context, Planner};
+    use apf::planners::{IndexedScene, Planner};
     let cases = 40;
     for (name, limit, make) in [
         (
@@ -196,7 +196,7 @@ fn robust_and_guided_drive_on_tracks_among_moving_discs() {
                 s.params.lidar_beams = 360;
                 s.params.lidar_noise = 0.01;
                 s.params.lidar_seed = seed;
-                let ctx = Context::new(&s).expect("a valid case");
+                let ctx = IndexedScene::new(&s).expect("a valid case");
                 let t = trial_in(&ctx, planner, seed, limit).expect("the case plans");
                 ok += usize::from(t.verdict == Verdict::Success);
             }
@@ -216,12 +216,12 @@ fn robust_and_guided_drive_on_tracks_among_moving_discs() {
 #[test]
 fn the_replayed_tracks_follow_the_moving_discs() {
     use apf::experiments::crowd::crowd_scenario;
-    use apf::planners::{tracking::replay, Context, Planner};
+    use apf::planners::{tracking::replay, IndexedScene, Planner};
     let mut s = crowd_scenario(5, 5100);
     s.params.sensor_range = 4.0;
     s.params.lidar_beams = 360;
     s.params.lidar_seed = 5100;
-    let r = Context::new(&s)
+    let r = IndexedScene::new(&s)
         .unwrap()
         .run(Planner::Robust, None, 0)
         .unwrap()

@@ -7,7 +7,7 @@ mod common;
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
 use apf::geometry::{distance_point_circle, Bounds};
-use apf::planners::{run, Context, Planner};
+use apf::planners::{run, IndexedScene, Planner};
 use apf::random_field::{random_scenario, FieldSpec};
 use apf::vehicle::{inflate, lidar_scan, obstacles_at, position_at};
 use apf::{plan, Obstacle, Outcome, Params, Scenario, Toggles};
@@ -39,7 +39,10 @@ fn vehicle_parameters_at_their_defaults_change_nothing() {
     );
     for imp in [Toggles::TRADITIONAL, Toggles::IMPROVED] {
         let a = plan(&s, imp).unwrap();
-        let b = Context::new(&explicit).unwrap().run_toggles(imp).unwrap();
+        let b = IndexedScene::new(&explicit)
+            .unwrap()
+            .run_toggles(imp)
+            .unwrap();
         assert_eq!(a.path, b.path, "bit for bit the paper's path");
         assert!(a.times.is_empty(), "no times without motion");
     }

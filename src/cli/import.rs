@@ -294,7 +294,7 @@ fn movingai_case(
     use crate::maps::scenario;
     let s = scenario(grid, &format!("{name} case {k}"), c.start, c.goal, None)
         .map_err(|e| format!("{}: case {k}: {e}", scen.display()))?;
-    let ctx = crate::planners::Context::new(&s).map_err(|e| e.to_string())?;
+    let ctx = crate::planners::IndexedScene::new(&s).map_err(|e| e.to_string())?;
     let short = ctx.shortest().map_err(|e| e.to_string())?.map(|p| p.length);
     // The file rounds its lengths to about six digits (1.41421 for the square root of 2).
     let longer = short.map_or(true, |l| l > c.optimal * (1.0 + 1e-5) + 1e-5);

@@ -7,7 +7,7 @@ use super::args::{FieldChoice, FieldFormat};
 use crate::error::Error;
 use crate::params::Toggles;
 use crate::planners::apf::{Event, PlanResult};
-use crate::planners::{Context, Planner};
+use crate::planners::{IndexedScene, Planner};
 use crate::scenario::Scenario;
 
 /// Read and validate a scenario file; the error names the file.
@@ -177,7 +177,7 @@ pub(super) fn run_plan(
         .map(Toggles::parse_list)
         .transpose()
         .map_err(|e| e.to_string())?;
-    let ctx = Context::new(&scenario).map_err(|e| e.to_string())?;
+    let ctx = IndexedScene::new(&scenario).map_err(|e| e.to_string())?;
     Ok(ctx
         .run(planner, toggles, seed)
         .map_err(|e| e.to_string())?

@@ -24,7 +24,7 @@ use serde::Deserialize;
 
 use super::{col, run_all, Cell, RunOptions, Table};
 use crate::planners::rrt::rrt_in;
-use crate::planners::{Context, Planner};
+use crate::planners::{IndexedScene, Planner};
 use crate::scenario::Scenario;
 use crate::sim::{Outcome, PlanResult};
 
@@ -99,15 +99,18 @@ struct Dwa {
 
 /// A loaded BARN world.
 #[derive(Debug, Clone)]
-pub struct World {
+pub struct BarnWorld {
     /// Its index entry.
     pub entry: WorldEntry,
     /// The scenario.
     pub scenario: Scenario,
 }
 
+/// The former name of [`BarnWorld`], kept so existing code still builds.
+pub type World = BarnWorld;
+
 /// Load `dir/index.json` and every world it lists (at most `limit` when given).
-pub fn load(dir: &Path, limit: Option<usize>) -> Result<Vec<World>, String> {
+pub fn load(dir: &Path, limit: Option<usize>) -> Result<Vec<BarnWorld>, String> {
     let text = std::fs::read_to_string(dir.join("index.json")).map_err(|e| {
         format!(
             "{}: cannot read index.json ({e}). The BARN worlds are the BARN challenge's data, not \
@@ -129,7 +132,7 @@ pub fn load(dir: &Path, limit: Option<usize>) -> Result<Vec<World>, String> {
                 .map_err(|e| format!("{}: cannot read: {e}", p.display()))?;
             let scenario =
                 Scenario::from_json(&text).map_err(|e| format!("{}: {e}", p.display()))?;
-            Ok(World { entry, scenario })
+            Ok(BarnWorld { entry, scenario })
         })
         .collect()
 }
@@ -216,8 +219,8 @@ pub fn score(success: bool, travel: f64, reference_length: f64) -> f64 {
 }
 
 /// Run `planner` on world `w`.
-pub fn trial(w: &World, planner: Planner, robot_speed: f64) -> Result<Trial, String> {
-    let ctx = Context::new(&w.scenario).map_err(|e| e.to_string())?;
+pub fn trial(w: &BarnWorld, planner: Planner, robot_speed: f64) -> Result<Trial, String> {
+    let ctx = IndexedScene::new(&w.scenario).map_err(|e| e.to_string())?;
     // Straight to the planner: the automatic yardstick (O(n^2) for 200-400 cylinders) is not
     // needed for the challenge's measures.
     let r = match planner {
@@ -242,7 +245,7 @@ pub fn trial(w: &World, planner: Planner, robot_speed: f64) -> Result<Trial, Str
 /// The experiment: table `barn` (per split and planner, and the challenge's DWA on the test
 /// set from `dir/dwa.json`) and every trial (`[world][planner]`).
 pub fn run(
-    worlds: &[World],
+    worlds: &[BarnWorld],
     dir: &Path,
     robot_speed: f64,
     opts: RunOptions,
@@ -287,7 +290,7 @@ type Split = fn(&WorldEntry) -> bool;
 
 /// The challenge's DWA baseline on the test worlds (`dir/dwa.json`), scored like ours: the
 /// mean over worlds of each world's mean score (the challenge's `report_test.py`).
-fn dwa_row(dir: &Path, worlds: &[World], with_2022: bool) -> Result<Option<Vec<Cell>>, String> {
+fn dwa_row(dir: &Path, worlds: &[BarnWorld], with_2022: bool) -> Result<Option<Vec<Cell>>, String> {
     let Ok(text) = std::fs::read_to_string(dir.join("dwa.json")) else {
         return Ok(None);
     };
@@ -391,7 +394,7 @@ impl VehicleRun {
     }
 
     /// The parameters of world `w` for this run and `seed`.
-    pub fn params(&self, w: &World, seed: u64) -> Result<crate::params::Params, String> {
+    pub fn params(&self, w: &BarnWorld, seed: u64) -> Result<crate::params::Params, String> {
         let mut p = w.scenario.params;
         crate::vehicle::apply_preset(&self.vehicle, &mut p)?;
         let set: Vec<(&str, f64)> = self
@@ -408,14 +411,14 @@ impl VehicleRun {
 /// Run `planner` on world `w` as `run` says, with laser noise seed `seed`: the planner sees
 /// the world only through the preset's laser, and travel is the vehicle's own time.
 pub fn vehicle_trial(
-    w: &World,
+    w: &BarnWorld,
     run: &VehicleRun,
     planner: Planner,
     seed: u64,
 ) -> Result<Trial, String> {
     let mut s = w.scenario.clone();
     s.params = run.params(w, seed)?;
-    let ctx = Context::new(&s).map_err(|e| e.to_string())?;
+    let ctx = IndexedScene::new(&s).map_err(|e| e.to_string())?;
     let r = ctx
         .run_toggles(planner.info().preset)
         .map_err(|e| e.to_string())?;
@@ -428,7 +431,7 @@ pub type VehicleTrials = Vec<Vec<Vec<Trial>>>;
 /// The experiment through the laser: table `barn_<vehicle>` (per split and planner over the
 /// run's seeds per world, beside the challenge's DWA on the test set) and every trial.
 pub fn run_vehicle(
-    worlds: &[World],
+    worlds: &[BarnWorld],
     dir: &Path,
     run: &VehicleRun,
     opts: RunOptions,
@@ -493,7 +496,7 @@ pub fn run_vehicle(
 /// planner (`labels[p]`) over its trials (`trials_of(world, planner)`), and after the test
 /// rows the challenge's DWA row when there is one. `with_2022` adds the 2022-23 score.
 fn split_rows<'a>(
-    worlds: &[World],
+    worlds: &[BarnWorld],
     labels: &[&str],
     trials_of: impl Fn(usize, usize) -> Vec<&'a Trial>,
     with_2022: bool,

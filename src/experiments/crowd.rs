@@ -19,7 +19,7 @@ use rand_chacha::ChaCha8Rng;
 
 use super::{col, run_all, Cell, RunOptions, Table};
 use crate::geometry::Obstacle;
-use crate::planners::{Context, Planner};
+use crate::planners::{IndexedScene, Planner};
 use crate::scenario::{Scenario, Trajectory};
 use crate::sweep::{quantile, wilson};
 use crate::Outcome;
@@ -130,7 +130,7 @@ pub struct Trial {
 /// # Errors
 /// If the scene is invalid or the planner cannot run on it (said, never counted as a timeout).
 pub fn trial(s: &Scenario, planner: Planner, seed: u64) -> Result<Trial, String> {
-    let ctx = Context::new(s).map_err(|e| format!("{}: {e}", s.name))?;
+    let ctx = IndexedScene::new(s).map_err(|e| format!("{}: {e}", s.name))?;
     trial_in(&ctx, planner, seed, TIME_LIMIT)
 }
 
@@ -139,7 +139,12 @@ pub fn trial(s: &Scenario, planner: Planner, seed: u64) -> Result<Trial, String>
 ///
 /// # Errors
 /// If the planner cannot run on the scene (said, never counted as a timeout).
-pub fn trial_in(ctx: &Context, planner: Planner, seed: u64, limit: f64) -> Result<Trial, String> {
+pub fn trial_in(
+    ctx: &IndexedScene,
+    planner: Planner,
+    seed: u64,
+    limit: f64,
+) -> Result<Trial, String> {
     let r = ctx
         .run(planner, None, seed)
         .map_err(|e| format!("{}: {e}", planner.info().name))?
@@ -242,7 +247,7 @@ pub fn sweep_cases(
         .collect();
     let results = run_all(label, &jobs, opts, |&(n, case)| {
         let s = scene(n, case);
-        let ctx = Context::new(&s).map_err(|e| format!("{}: {e}", s.name))?;
+        let ctx = IndexedScene::new(&s).map_err(|e| format!("{}: {e}", s.name))?;
         PLANNERS
             .iter()
             .map(|&p| trial_in(&ctx, p, case, limit))

@@ -34,7 +34,7 @@ use rand_chacha::ChaCha8Rng;
 use super::{col, run_all, Cell, RunOptions, Table};
 use crate::geometry::Obstacle;
 use crate::orca::{toward, Agent, Crowd, Settings};
-use crate::planners::{Context, Planner};
+use crate::planners::{IndexedScene, Planner};
 use crate::scenario::{Scenario, Trajectory};
 use crate::sweep::{quantile, wilson};
 
@@ -263,7 +263,7 @@ pub struct Trial {
 ///
 /// # Errors
 /// If the planner cannot run on the scene.
-pub fn trial(ctx: &Context, planner: Planner, seed: u64) -> Result<Trial, String> {
+pub fn trial(ctx: &IndexedScene, planner: Planner, seed: u64) -> Result<Trial, String> {
     let run = ctx.run(planner, None, seed).map_err(|e| e.to_string())?;
     let r = run.result;
     let m = &r.metrics;
@@ -348,12 +348,12 @@ pub fn run(setup: &Setup, opts: RunOptions) -> Result<(Table, Vec<Vec<Trial>>), 
     let results = run_all("crowdnav", &jobs, opts, |&(n, seed)| {
         let s = episode(n, seed);
         let mut out = Vec::new();
-        let told = Context::new(&s).map_err(|e| e.to_string())?;
+        let told = IndexedScene::new(&s).map_err(|e| e.to_string())?;
         for &p in &setup.told {
             out.push(trial(&told, p, seed)?);
         }
         let seen =
-            Context::new(&through_laser(&s, setup.noise, seed)?).map_err(|e| e.to_string())?;
+            IndexedScene::new(&through_laser(&s, setup.noise, seed)?).map_err(|e| e.to_string())?;
         for &p in &setup.seen {
             out.push(trial(&seen, p, seed)?);
         }

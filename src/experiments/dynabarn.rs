@@ -29,7 +29,7 @@ use serde::Deserialize;
 use super::barn::Verdict;
 use super::{col, run_all, Cell, RunOptions, Table};
 use crate::geometry::Obstacle;
-use crate::planners::{Context, Planner};
+use crate::planners::{IndexedScene, Planner};
 use crate::scenario::{Scenario, Trajectory};
 use crate::shape::{Shape, Spec};
 use crate::sim::{Outcome, PlanResult};
@@ -94,7 +94,7 @@ struct RawDisc {
 
 /// One DynaBARN world.
 #[derive(Debug, Clone)]
-pub struct World {
+pub struct DynaWorld {
     /// The challenge's index (300-359).
     pub index: usize,
     /// Held out (index divisible by 6).
@@ -102,6 +102,9 @@ pub struct World {
     /// The scenario: walls as boxes, the discs on their looping keyframes.
     pub scenario: Scenario,
 }
+
+/// The former name of [`DynaWorld`], kept so existing code still builds.
+pub type World = DynaWorld;
 
 /// The planner settings of a DynaBARN world before the vehicle preset (ours: BARN's, with the
 /// challenge's 1 m success radius and a step budget the 100 s limit binds first).
@@ -115,7 +118,7 @@ pub fn base_params() -> crate::params::Params {
 }
 
 /// Load the worlds of `file` (at most `limit`); every error names the file and the world.
-pub fn load(file: &Path, limit: Option<usize>) -> Result<Vec<World>, String> {
+pub fn load(file: &Path, limit: Option<usize>) -> Result<Vec<DynaWorld>, String> {
     let text = std::fs::read_to_string(file).map_err(|e| {
         format!(
             "{}: cannot read ({e}). The DynaBARN worlds are the BARN challenge's data, not part \
@@ -140,7 +143,7 @@ pub fn load(file: &Path, limit: Option<usize>) -> Result<Vec<World>, String> {
         .collect()
 }
 
-fn world(f: &File, w: &RawWorld) -> Result<World, String> {
+fn world(f: &File, w: &RawWorld) -> Result<DynaWorld, String> {
     let start = DVec2::new(f.robot_start[0], f.robot_start[1]);
     let goal = DVec2::new(f.goal[0], f.goal[1]);
     let mut obstacles = Vec::new();
@@ -203,7 +206,7 @@ fn world(f: &File, w: &RawWorld) -> Result<World, String> {
         expect: Default::default(),
     };
     scenario.validate().map_err(|e| e.to_string())?;
-    Ok(World {
+    Ok(DynaWorld {
         index: w.world_idx,
         test: w.world_idx % 6 == 0,
         scenario,
@@ -294,7 +297,11 @@ pub type Run = super::barn::VehicleRun;
 
 /// The parameters of `w` for `run`: the preset, the tracker (`lidar_grid` 0), the overrides;
 /// through the laser with noise seed `seed`, or told (`None`: no laser, every disc known).
-pub fn params(run: &Run, w: &World, seed: Option<u64>) -> Result<crate::params::Params, String> {
+pub fn params(
+    run: &Run,
+    w: &DynaWorld,
+    seed: Option<u64>,
+) -> Result<crate::params::Params, String> {
     let mut p = w.scenario.params;
     crate::vehicle::apply_preset(&run.vehicle, &mut p)?;
     let mut set: Vec<(&str, f64)> = vec![("lidar_grid", 0.0)];
@@ -308,10 +315,15 @@ pub fn params(run: &Run, w: &World, seed: Option<u64>) -> Result<crate::params::
 }
 
 /// Run `planner` on `w` through the laser (`seed`) or told (`None`).
-pub fn trial(w: &World, run: &Run, planner: Planner, seed: Option<u64>) -> Result<Trial, String> {
+pub fn trial(
+    w: &DynaWorld,
+    run: &Run,
+    planner: Planner,
+    seed: Option<u64>,
+) -> Result<Trial, String> {
     let mut s = w.scenario.clone();
     s.params = params(run, w, seed)?;
-    let ctx = Context::new(&s).map_err(|e| e.to_string())?;
+    let ctx = IndexedScene::new(&s).map_err(|e| e.to_string())?;
     let r = ctx
         .run_toggles(planner.info().preset)
         .map_err(|e| e.to_string())?;
@@ -323,10 +335,10 @@ pub type Pair = (Trial, Vec<Trial>);
 /// Every trial: `[world][planner]`.
 pub type Trials = Vec<Vec<Pair>>;
 /// Which worlds a split keeps.
-type Keep = fn(&World) -> bool;
+type Keep = fn(&DynaWorld) -> bool;
 
 /// The experiment: table `dynabarn_<vehicle>` and every trial.
-pub fn run(worlds: &[World], run: &Run, opts: RunOptions) -> Result<(Table, Trials), String> {
+pub fn run(worlds: &[DynaWorld], run: &Run, opts: RunOptions) -> Result<(Table, Trials), String> {
     if run.seeds == 0 {
         return Err("--seeds must be at least 1".into());
     }

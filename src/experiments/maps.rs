@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 
 use super::{col, Cell, Table};
 use crate::maps::{read_anyangle, read_movingai, read_scen, scenario};
-use crate::planners::{Context, Planner};
+use crate::planners::{IndexedScene, Planner};
 
 /// Tables and SVG figures `(file name, svg)`, as the report takes them.
 pub type Tables = (Vec<Table>, Vec<(String, String)>);
@@ -77,7 +77,7 @@ fn movingai(dir: &Path) -> Result<Table, String> {
         let mut wins = [0usize; PLANNERS.len()];
         for c in cases.iter().take(*first).filter(|c| c.start != c.goal) {
             let s = scenario(&grid, name, c.start, c.goal, None).map_err(|e| e.to_string())?;
-            let ctx = Context::new(&s).map_err(|e| e.to_string())?;
+            let ctx = IndexedScene::new(&s).map_err(|e| e.to_string())?;
             let short = ctx.shortest().map_err(|e| e.to_string())?.map(|p| p.length);
             n += 1;
             if let Some(l) = short {

@@ -3,7 +3,7 @@
 
 use super::{col, run_all, short_name, Cell, RunOptions, Table};
 use crate::params::{Toggles, OUR_TOGGLES, PAPER_TOGGLES};
-use crate::planners::Context;
+use crate::planners::IndexedScene;
 use crate::random_field::{clutter_scenario, ClutterSpec};
 use crate::scenario::Scenario;
 
@@ -32,7 +32,7 @@ pub fn run(scenarios: &[(String, Scenario)], clutter_fields: usize, opts: RunOpt
     scenes.extend((0..clutter_fields as u64).map(|i| clutter_scenario(&spec, i)));
     let jobs: Vec<usize> = (0..scenes.len()).collect();
     let results = run_all("ours ablation", &jobs, opts, |&k| {
-        let Ok(ctx) = Context::new(&scenes[k]) else {
+        let Ok(ctx) = IndexedScene::new(&scenes[k]) else {
             return Vec::new();
         };
         vars.iter()

@@ -21,7 +21,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use super::{col, run_all, Cell, RunOptions, Table};
-use crate::planners::{Context, Planner};
+use crate::planners::{IndexedScene, Planner};
 use crate::random_field::{random_scenario, FieldSpec};
 use crate::scenario::Scenario;
 use crate::sweep::quantile;
@@ -88,7 +88,7 @@ struct Trial {
     time_ratio: Option<f64>,
 }
 
-fn trial(ctx: Option<&Context>, p: Planner, seed: u64) -> Trial {
+fn trial(ctx: Option<&IndexedScene>, p: Planner, seed: u64) -> Trial {
     match ctx
         .ok_or_else(|| crate::Error::Invalid("invalid scene".into()))
         .and_then(|c| c.run(p, None, seed))
@@ -130,7 +130,7 @@ fn sweep(
     let results = run_all(label, &jobs, opts, |&(x, i)| {
         let s = scene(xs[x], i);
         // One context per scene: its yardsticks are computed once for every planner.
-        let ctx = Context::new(&s).ok();
+        let ctx = IndexedScene::new(&s).ok();
         planners
             .iter()
             .map(|&p| trial(ctx.as_ref(), p, i as u64))

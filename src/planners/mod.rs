@@ -3,7 +3,7 @@
 //!
 //! - [`PLANNERS`] / [`Planner`]: the registry (name, label, description, whether the toggles
 //!   apply, the preset toggles, whether it is ours).
-//! - [`Context`]: a validated scene, indexed once, that runs any planner and caches the
+//! - [`IndexedScene`]: a validated scene, indexed once, that runs any planner and caches the
 //!   shortest path (the yardstick) and the guidance path; [`Scene`]: a scene under edit with
 //!   its context kept in step (the page's edits).
 //! - [`run`]: validate a scenario and run one planner; [`plan`] (the paper's APF with any
@@ -16,7 +16,7 @@
 //!   its memory ([`memory`]) and its time-aware loop among moving discs ([`dynamic`]).
 //! - [`spacetime`]: ours, the earliest arrival among moving discs (the moving yardstick).
 //!
-//! Adding a planner: one module here and one entry in [`PLANNERS`] and [`Context::run`].
+//! Adding a planner: one module here and one entry in [`PLANNERS`] and [`IndexedScene::run`].
 
 pub mod apf;
 pub mod robust;
@@ -37,7 +37,7 @@ mod registry;
 mod scene;
 
 pub use self::context::{
-    Context, Run, ShortestBasis, SHORTEST_MAX_OBSTACLES, YARDSTICK_MAX_OBSTACLES,
+    Context, IndexedScene, Run, ShortestBasis, SHORTEST_MAX_OBSTACLES, YARDSTICK_MAX_OBSTACLES,
 };
 pub use self::guidance::guidance_path;
 pub use self::registry::{Planner, PlannerInfo, PLANNERS};
@@ -50,7 +50,7 @@ use crate::sim::PlanResult;
 use crate::spatial::ObstacleSet;
 pub use crate::world::planning_obstacles;
 
-/// Validate `scenario` and run `planner` on it (see [`Context::run`]).
+/// Validate `scenario` and run `planner` on it (see [`IndexedScene::run`]).
 ///
 /// ```
 /// use apf::planners::{run, Planner};
@@ -67,7 +67,7 @@ pub fn run(
     toggles: Option<Toggles>,
     seed: u64,
 ) -> Result<Run, Error> {
-    Context::new(scenario)?.run(planner, toggles, seed)
+    IndexedScene::new(scenario)?.run(planner, toggles, seed)
 }
 
 /// Validate `scenario` and run the paper's APF (Algorithm 1) with `improvements` and the
@@ -88,7 +88,7 @@ pub fn plan(scenario: &Scenario, improvements: Toggles) -> Result<PlanResult, Er
     if scenario.params.robot_radius > 0.0
         || active_with(&scenario.params, crate::world::Motion::of(scenario))
     {
-        return Context::new(scenario)?.run_toggles(improvements);
+        return IndexedScene::new(scenario)?.run_toggles(improvements);
     }
     scenario.validate()?;
     let obstacles = ObstacleSet::new(&scenario.obstacles, scenario.params.rho0);

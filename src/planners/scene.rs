@@ -4,14 +4,14 @@
 //! - [`Scene::edit`]: any change, validated as a whole; a rejected one leaves the scene as it
 //!   was. The obstacle index is rebuilt only when the obstacles, `rho0` or the footprint
 //!   changed (a start or goal drag reuses it); the shortest paths are kept when they provably
-//!   survive the edit ([`Context::inherit_shortest`](crate::planners::Context::inherit_shortest)).
+//!   survive the edit ([`IndexedScene::inherit_shortest`](crate::planners::IndexedScene::inherit_shortest)).
 //! - [`Scene::add_obstacle`], [`Scene::replace_obstacle`], [`Scene::remove_obstacle`]: the
 //!   edits that must keep an obstacle's motion with it (velocities and keyframes by index).
 
 use crate::error::Error;
 use crate::geometry::Obstacle;
 use crate::params::limits;
-use crate::planners::context::Context;
+use crate::planners::context::IndexedScene;
 use crate::scenario::Scenario;
 use crate::world::planning_obstacles;
 
@@ -19,7 +19,7 @@ use crate::world::planning_obstacles;
 #[derive(Debug)]
 pub struct Scene {
     scenario: Scenario,
-    ctx: Context,
+    ctx: IndexedScene,
 }
 
 impl Scene {
@@ -28,7 +28,7 @@ impl Scene {
     /// # Errors
     /// Every problem of an invalid scenario.
     pub fn new(scenario: Scenario) -> Result<Self, Error> {
-        let ctx = Context::new(&scenario)?;
+        let ctx = IndexedScene::new(&scenario)?;
         Ok(Self { scenario, ctx })
     }
 
@@ -40,7 +40,7 @@ impl Scene {
 
     /// Its planning context (every planner runs from it).
     #[must_use]
-    pub fn context(&self) -> &Context {
+    pub fn context(&self) -> &IndexedScene {
         &self.ctx
     }
 
@@ -62,7 +62,7 @@ impl Scene {
         let s = &self.scenario;
         let shortest = self.ctx.take_shortest();
         if reindex {
-            self.ctx = Context::from_parts(
+            self.ctx = IndexedScene::from_parts(
                 s.start,
                 s.goal,
                 s.bounds_rect(),

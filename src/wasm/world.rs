@@ -367,6 +367,9 @@ impl World {
     /// `plan()` with the path and the steps as `Float64Array`s (`path` is `[x0, y0, x1, ...]`):
     /// one structured value crosses instead of one array per point, which is most of the cost
     /// of `plan()` in JavaScript. Every other key as in `plan()`.
+    ///
+    /// @deprecated Legacy, kept for existing callers: `plan()` is the form for people,
+    /// `planFlat()` (read back with `www/js/flat.js`) the fast one for pages.
     #[wasm_bindgen(js_name = planPacked)]
     pub fn plan_packed(&mut self) -> Result<JsValue, JsError> {
         let r = self.run_plan().map_err(js_err)?;
@@ -397,6 +400,9 @@ impl World {
     }
 
     /// `planWith(name, seed)` in the packed shape of `planPacked()`.
+    ///
+    /// @deprecated Legacy, kept for existing callers: `planWith()` is the form for people,
+    /// `planWithFlat()` the fast one for pages.
     #[wasm_bindgen(js_name = planWithPacked)]
     pub fn plan_with_packed(&self, name: &str, seed: Option<f64>) -> Result<JsValue, JsError> {
         packed(&self.run_named(name, seed)?.result)

@@ -1,4 +1,4 @@
-//! How a [`Context`] runs our extended loop: among still discs ([`robust::plan_extended`]) and,
+//! How a [`IndexedScene`] runs our extended loop: among still discs ([`robust::plan_extended`]) and,
 //! with the vehicle, time-aware among moving ones ([`dynamic::plan_time_aware`]), with the
 //! guidance path of `waypoints` and the narrowed margin of a retry.
 
@@ -6,14 +6,14 @@ use crate::error::Error;
 use crate::geometry::Obstacle;
 use crate::metrics::Metrics;
 use crate::params::{Params, Toggles};
-use crate::planners::context::{Context, SHORTEST_MAX_OBSTACLES};
+use crate::planners::context::{IndexedScene, SHORTEST_MAX_OBSTACLES};
 use crate::planners::guidance::guidance_path;
 use crate::planners::robust;
 use crate::planners::robust::dynamic;
 use crate::sim::{Outcome, PlanResult};
 use crate::spatial::ObstacleSet;
 
-impl Context {
+impl IndexedScene {
     /// Our extended loop with `toggles` and `params` (the context's, or narrowed by a sensor).
     /// With `waypoints` the guidance search counts in `time_ms`, and the margin is the one the
     /// guidance path keeps ([`guidance_path`]).

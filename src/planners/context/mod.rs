@@ -1,4 +1,4 @@
-//! [`Context`]: a validated scene, indexed once, that runs any planner of the registry and
+//! [`IndexedScene`]: a validated scene, indexed once, that runs any planner of the registry and
 //! keeps the shortest paths it computed (the yardstick, the guidance path) for the next run.
 //! How it runs our extended loop (static, and time-aware with the vehicle) is `extended.rs`.
 
@@ -42,7 +42,7 @@ pub struct Run {
 
 /// A validated scene, indexed once, ready to run any planner.
 #[derive(Debug)]
-pub struct Context {
+pub struct IndexedScene {
     /// Start.
     pub start: DVec2,
     /// Goal.
@@ -67,9 +67,12 @@ pub struct Context {
     earliest: OnceCell<Option<f64>>,
 }
 
+/// The former name of [`IndexedScene`], kept so existing code still builds.
+pub type Context = IndexedScene;
+
 /// Ours: the computed shortest paths of a scene (the yardstick and the guidance
 /// path, each when computed and reachable) with what they were computed for
-/// ([`Context::take_shortest`]).
+/// ([`IndexedScene::take_shortest`]).
 #[derive(Debug, Clone)]
 pub struct ShortestBasis {
     start: DVec2,
@@ -103,7 +106,7 @@ fn differ_only_far(now: &[Obstacle], old: &[Obstacle], far: impl Fn(&Obstacle) -
     }
 }
 
-impl Context {
+impl IndexedScene {
     /// Validate and index `scenario`.
     pub fn new(scenario: &Scenario) -> Result<Self, Error> {
         scenario.validate()?;
@@ -160,7 +163,7 @@ impl Context {
 
     /// Ours: take the computed shortest paths (the yardstick and the guidance
     /// path), with what they were computed for, so the next scene can keep them
-    /// ([`Context::inherit_shortest`]); `None` when neither was computed and reachable.
+    /// ([`IndexedScene::inherit_shortest`]); `None` when neither was computed and reachable.
     pub fn take_shortest(&mut self) -> Option<ShortestBasis> {
         let yardstick = self.yardstick.take().flatten();
         // A guidance path whose margin was narrowed to a passage is not kept: another
@@ -244,7 +247,7 @@ impl Context {
         self.yardstick_up_to(YARDSTICK_MAX_OBSTACLES)
     }
 
-    /// [`Context::yardstick`] for scenes of at most `max` obstacles (and never beyond
+    /// [`IndexedScene::yardstick`] for scenes of at most `max` obstacles (and never beyond
     /// [`YARDSTICK_MAX_OBSTACLES`]).
     #[must_use]
     pub fn yardstick_up_to(&self, max: usize) -> Option<f64> {
@@ -284,7 +287,7 @@ impl Context {
         Ok(self.guidance_kept()?.map(|(p, _)| p))
     }
 
-    /// [`Context::guidance`] with the safety margin the path keeps.
+    /// [`IndexedScene::guidance`] with the safety margin the path keeps.
     pub fn guidance_kept(&self) -> Result<Option<&(ShortestPath, f64)>, Error> {
         self.too_many_for_shortest()?;
         Ok(self
@@ -308,7 +311,7 @@ impl Context {
         self.run_within(planner, toggles, seed, YARDSTICK_MAX_OBSTACLES)
     }
 
-    /// [`Context::run`] with the yardstick computed only for scenes of at most
+    /// [`IndexedScene::run`] with the yardstick computed only for scenes of at most
     /// `yardstick_max` obstacles (the page's live plans keep a drag within a frame). Every
     /// caller that runs a registry planner goes through here, so each result is judged the
     /// same way (over time among moving discs, the yardsticks).

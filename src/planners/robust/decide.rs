@@ -5,7 +5,7 @@
 
 use glam::DVec2;
 
-use super::{Extended, Mode};
+use super::{Mode, RobustPolicy};
 use crate::geometry::distance_point_circle;
 use crate::planners::apf::{place_subgoal, unit_direction};
 use crate::sim::{Decision, Event, FollowEndReason, Hand, Outcome, Policy, ReleaseReason};
@@ -22,7 +22,7 @@ enum FieldStep {
 }
 
 /// The steps of one decision, in the order [`Policy::decide`] takes them.
-impl Extended<'_> {
+impl RobustPolicy<'_> {
     /// Eq. 11 over the sensed discs (or the fixed step when `adaptive` is off).
     fn step_size(&self, q: DVec2, known: &[usize]) -> f64 {
         let params = self.params;
@@ -342,7 +342,7 @@ impl Extended<'_> {
     }
 }
 
-impl Policy for Extended<'_> {
+impl Policy for RobustPolicy<'_> {
     fn decide(
         &mut self,
         q: DVec2,

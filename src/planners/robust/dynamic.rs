@@ -40,7 +40,7 @@ use crate::params::{Params, Toggles};
 use crate::perception::discs::DiscMap;
 use crate::perception::occupancy::OccupancyGrid;
 use crate::perception::tracking::Tracker;
-use crate::planners::robust::Extended;
+use crate::planners::robust::RobustPolicy;
 use crate::sim::vehicle::{judge_over_time, Drive, Vehicle};
 use crate::sim::{simulate, Decision, Event, Outcome, PlanResult, Policy};
 use crate::spatial::ObstacleSet;
@@ -122,7 +122,7 @@ struct Track {
 
 /// The time-aware policy: the extended loop's proposal, filtered by velocity obstacles.
 struct TimeAware<'a> {
-    inner: Extended<'a>,
+    inner: RobustPolicy<'a>,
     /// The moving discs at time 0 (true, not inflated) with their indices, and how they move.
     moving: Vec<(usize, Obstacle)>,
     motion: Motion<'a>,
@@ -458,7 +458,7 @@ pub(crate) fn plan_time_aware(
     guidance: Option<&[DVec2]>,
 ) -> PlanResult {
     let clock = web_time::Instant::now();
-    let mut inner = Extended::new(
+    let mut inner = RobustPolicy::new(
         drive.start,
         drive.goal,
         &drive.bounds,

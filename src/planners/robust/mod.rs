@@ -100,7 +100,7 @@ pub fn plan_extended(
     guidance: Option<&[DVec2]>,
 ) -> PlanResult {
     let clock = web_time::Instant::now();
-    let mut policy = Extended::new(start, goal, bounds, obstacles, params, imp, guidance);
+    let mut policy = RobustPolicy::new(start, goal, bounds, obstacles, params, imp, guidance);
     let run = simulate(
         start,
         goal,
@@ -115,7 +115,7 @@ pub fn plan_extended(
 /// The decision rule of the extended loop (see the module's documentation): perception of the
 /// inflated discs, the target (goal, waypoint, tangent point or sub-goal), field-driven motion
 /// or boundary following, damping and the safe step.
-pub(crate) struct Extended<'a> {
+pub(crate) struct RobustPolicy<'a> {
     goal: DVec2,
     bounds: Bounds,
     params: &'a Params,
@@ -165,7 +165,7 @@ struct MemoryWay {
 /// discs being sensed or a stall).
 const MAX_REPLANS: usize = 200;
 
-impl<'a> Extended<'a> {
+impl<'a> RobustPolicy<'a> {
     /// The policy for one run (see [`plan_extended`] for the arguments).
     pub(crate) fn new(
         start: DVec2,
