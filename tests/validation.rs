@@ -350,3 +350,61 @@ fn each_parameter_is_declared_once_and_its_table_agrees_with_the_scenario_format
         }
     }
 }
+
+#[test]
+fn every_toggle_of_the_registry_is_a_field_of_the_toggles_and_nothing_else_is() {
+    use apf::params::{Toggles, OUR_TOGGLES, PAPER_TOGGLES, TOGGLE_INFO};
+    let json = serde_json::to_value(Toggles::TRADITIONAL).unwrap();
+    let mut keys: Vec<&str> = json
+        .as_object()
+        .unwrap()
+        .keys()
+        .map(String::as_str)
+        .collect();
+    keys.sort_unstable();
+    let mut names: Vec<&str> = TOGGLE_INFO.iter().map(|t| t.name).collect();
+    names.sort_unstable();
+    assert_eq!(
+        names, keys,
+        "TOGGLE_INFO has one entry per JSON key of Toggles"
+    );
+    let ours: Vec<&str> = TOGGLE_INFO
+        .iter()
+        .filter(|t| t.ours)
+        .map(|t| t.name)
+        .collect();
+    let paper: Vec<&str> = TOGGLE_INFO
+        .iter()
+        .filter(|t| !t.ours)
+        .map(|t| t.name)
+        .collect();
+    assert_eq!(
+        ours, OUR_TOGGLES,
+        "OUR_TOGGLES lists the registry's own, in its order"
+    );
+    assert_eq!(
+        paper, PAPER_TOGGLES,
+        "PAPER_TOGGLES lists the paper's three, in its order"
+    );
+    for t in &TOGGLE_INFO {
+        let mut on = Toggles::TRADITIONAL;
+        on.set(t.name, true).unwrap();
+        assert_eq!(on.get(t.name), Some(true), "{} reads back as set", t.name);
+        let json = serde_json::to_value(on).unwrap();
+        assert_eq!(json[t.name], true, "{} sets its own JSON key", t.name);
+        let others_on = json
+            .as_object()
+            .unwrap()
+            .values()
+            .filter(|v| **v == true)
+            .count();
+        assert_eq!(others_on, 1, "{} sets no other toggle", t.name);
+    }
+    assert!(Toggles::TRADITIONAL.get("nonsense").is_none());
+    let mut none = Toggles::TRADITIONAL;
+    let msg = none.set("nonsense", true).unwrap_err().to_string();
+    assert!(
+        msg.contains("unknown improvement `nonsense`") && msg.contains("waypoints"),
+        "{msg}"
+    );
+}

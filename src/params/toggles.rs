@@ -172,26 +172,26 @@ impl Toggles {
     /// A toggle by name (`field`, ..., `waypoints`), or `None` for an unknown name.
     #[must_use]
     pub fn get(&self, name: &str) -> Option<bool> {
-        Some(match name {
-            "field" => self.field,
-            "subgoal" => self.subgoal,
-            "adaptive" => self.adaptive,
-            "bounded" => self.bounded,
-            "sliding" => self.sliding,
-            "walls" => self.walls,
-            "damping" => self.damping,
-            "inflate" => self.inflate,
-            "sensing" => self.sensing,
-            "tangent" => self.tangent,
-            "follow" => self.follow,
-            "waypoints" => self.waypoints,
-            _ => return None,
-        })
+        let mut copy = *self;
+        copy.slot(name).map(|on| *on)
     }
 
     /// Switch a toggle by name; errors for an unknown name.
     pub fn set(&mut self, name: &str, on: bool) -> Result<(), Error> {
-        let slot = match name {
+        let Some(slot) = self.slot(name) else {
+            return Err(Error::Invalid(format!(
+                "unknown improvement `{name}`; use {}, {}",
+                PAPER_TOGGLES.join(", "),
+                OUR_TOGGLES.join(", ")
+            )));
+        };
+        *slot = on;
+        Ok(())
+    }
+
+    /// The one place a toggle's name meets its field (`get` and `set` go through it).
+    fn slot(&mut self, name: &str) -> Option<&mut bool> {
+        Some(match name {
             "field" => &mut self.field,
             "subgoal" => &mut self.subgoal,
             "adaptive" => &mut self.adaptive,
@@ -204,16 +204,8 @@ impl Toggles {
             "tangent" => &mut self.tangent,
             "follow" => &mut self.follow,
             "waypoints" => &mut self.waypoints,
-            other => {
-                return Err(Error::Invalid(format!(
-                    "unknown improvement `{other}`; use {}, {}",
-                    PAPER_TOGGLES.join(", "),
-                    OUR_TOGGLES.join(", ")
-                )))
-            }
-        };
-        *slot = on;
-        Ok(())
+            _ => return None,
+        })
     }
 
     /// All eight combinations of the paper's three toggles, in binary order (field is the

@@ -207,3 +207,15 @@ test('the lesson engine replays from the right step and says what a learner must
   assert.equal(paused.paused, true);
   assert.match(paused.status, /^Paused: the map shows S3\..*step 1\./);
 });
+
+test('the page\'s event bus calls every subscriber in order with the detail, until it unsubscribes', async () => {
+  const { on, emit } = await import('../../www/js/events.js');
+  const seen = [];
+  const off = on('plan-shown', (d) => seen.push(['a', d.version]));
+  on('plan-shown', (d) => seen.push(['b', d.version]));
+  on('robot-moved', () => seen.push(['robot']));
+  emit('plan-shown', { version: 3 });
+  off();
+  emit('plan-shown', { version: 4 });
+  assert.deepEqual(seen, [['a', 3], ['b', 3], ['b', 4]], 'both subscribers in order, then only the one still subscribed; no other event');
+});

@@ -12,13 +12,14 @@
 //   controls.js  toggles, parameters, buttons    hook.js  window.playground
 //   frame.js     the embed mode (?embed) and the postMessage API a host page drives
 //   lessons.js   the lesson box (lesson-engine.js what it says, lesson-host.js the page it drives)
+//   events.js    the bus: 'plan-shown', 'robot-moved' (the lesson box listens)
 //
 // Planning, field sampling and painting the heat map happen in Rust inside the worker
 // (worker.js), so no plan, however long, freezes the page; this thread only takes input and
 // paints. `changed()` below is the one path every edit takes.
 import init, { World, validateScenario, randomScenario, planners, toggleInfo, paramInfo, sweepScene } from '../pkg/apf.js';
 import { $, showError, clearError, errorText, fmt } from './dom.js';
-import { model, ui, registry, GHOSTS, liveYardstick, restYardstick, REST_YARDSTICK, fieldKind, heatKind, gridSize, fullToggles, sceneMoves, kindOf, plannerName } from './model.js';
+import { model, ui, registry, GHOSTS, liveYardstick, restYardstick, REST_YARDSTICK, fieldKind, heatKind, gridSize, fullToggles, sceneMoves, kindOf, plannerName, select } from './model.js';
 import { results, resultOk, heatOk, targetAt, accept, recordTiming } from './results.js';
 import * as pipeline from './pipeline.js';
 import { track } from './sync.js';
@@ -39,6 +40,7 @@ import { humanize } from './util.js';
 import { tl, en, tlName, setupI18n } from './i18n.js';
 import { makeCharts } from './charts.js';
 import { setupLessons } from './lessons.js';
+import { emit } from './events.js';
 import { lessonHost } from './lesson-host.js';
 import { pointAt, pointCount } from './view.js';
 import { sceneReplaced } from './layers.js';
@@ -242,7 +244,7 @@ function showResult(m) {
   updateMetrics();
   updateReadout();
   scheduleCharts();
-  if (lessons) lessons.update();
+  emit('plan-shown', { version: m.version });
 }
 
 // After a repaint: if it completed the newest job's picture, record input to picture.
@@ -298,7 +300,7 @@ function applySnapshot(snap) {
   draft.current = null;
   sceneReplaced();
   setImprovements(snap.improvements);
-  if (model.selected && model.selected.kind === 'obstacle' && model.selected.index >= model.world.obstacleCount()) model.selected = null;
+  if (model.selected && model.selected.kind === 'obstacle' && model.selected.index >= model.world.obstacleCount()) select(null);
   clearError();
   changed({ record: false });
 }
@@ -308,8 +310,8 @@ const redo = () => redoStep(applySnapshot);
 // Move the robot (chart hover, lessons) and show that moment.
 function onRobotMoved() {
   render();
-  // A lesson step may ask for playback ("press Play and watch").
-  if (lessons) lessons.update();
+  // A lesson step may ask for playback ("press Play and watch"): it listens.
+  emit('robot-moved', { index: robot.index });
   if (resultOk()) updateReadout();
   repaintField();
 }
@@ -350,7 +352,7 @@ function loadScene(scene, { keepSelection = false, keepVehicle = false } = {}) {
   }
   // Another map opens fitted to the window; the same map keeps its zoom.
   if (JSON.stringify(model.world.scenario().bounds) !== bounds && ui.zoom) setZoom(null);
-  if (!keepSelection) model.selected = null;
+  if (!keepSelection) select(null);
   resetRobot();
   clearError();
   changed();

@@ -6,7 +6,7 @@ import { gap, anchorOf, rings } from './shapes.js';
 import { draft, DRAW_TOOLS, TURN_STEP, SCALE_STEP, defaultShape, draftShape, handleAt, dragHandle, turned, scaled } from './draw.js';
 import { $, fmt } from './dom.js';
 import { tl, en } from './i18n.js';
-import { model, ui, edit } from './model.js';
+import { model, ui, edit, select } from './model.js';
 import { canvasState } from './render.js';
 import { zoomAbout, panBy } from './view.js';
 import { robot, seek } from './playback.js';
@@ -127,14 +127,14 @@ function queueFrame() {
 function addObstacleAt(p) {
   let index = -1;
   if (edit(en('Add obstacle'), () => { index = model.world.addObstacle(p[0], p[1], 0.5); })) {
-    model.selected = { kind: 'obstacle', index };
+    select({ kind: 'obstacle', index });
     app.changed();
   }
 }
 
 function deleteObstacle(index) {
   if (edit(en('Delete obstacle'), () => model.world.removeObstacle(index))) {
-    model.selected = null;
+    select(null);
     app.changed();
   }
 }
@@ -144,7 +144,7 @@ function deleteObstacle(index) {
 function addShape(o, what) {
   let index = -1;
   if (edit(what, () => { index = model.world.addShape(o); })) {
-    model.selected = { kind: 'obstacle', index };
+    select({ kind: 'obstacle', index });
     app.changed();
     return true;
   }
@@ -299,7 +299,7 @@ function pressMap(g, ev, p, view) {
   const hit = hitTest(p, ev.pointerType, view);
   if (ui.tool === 'add' && !hit) { addObstacleAt(p); return; }
   if (ui.tool === 'delete') { if (hit && hit.kind === 'obstacle') deleteObstacle(hit.index); return; }
-  model.selected = hit;
+  select(hit);
   // A click on the path (away from the start, goal and obstacles) inspects that moment: the
   // robot goes there and the readout tells the forces, the step and the decision.
   if (!hit) {
@@ -429,14 +429,14 @@ function onWheel(c, ev) {
     return;
   }
   const o = model.scene.obstacles[hit.index];
-  model.selected = hit;
+  select(hit);
   resize(hit.index, Math.max(0, o.radius + (ev.deltaY < 0 ? 0.1 : -0.1)));
 }
 
 function onKey(ev) {
   const n = model.scene.obstacles.length;
   const sel = model.selected;
-  const select = (s) => { model.selected = s; app.updateSelection(); app.render(); ev.preventDefault(); };
+  const pick = (s) => { select(s); app.updateSelection(); app.render(); ev.preventDefault(); };
   // Ours: the polygon being drawn takes Enter (close), Backspace (take back the
   // last corner) and Escape (stop); with a drawing tool on, Enter places its default shape at
   // the centre of the view (then arrows move it, r turns it, + and - resize it).
@@ -458,15 +458,15 @@ function onKey(ev) {
     ev.preventDefault();
     return;
   }
-  if (ev.key === 'Escape') { select(null); return; }
+  if (ev.key === 'Escape') { pick(null); return; }
   if ((ev.key === 's' || ev.key === 'g') && !ev.ctrlKey && !ev.metaKey && !ev.altKey) {
-    select({ kind: ev.key === 's' ? 'start' : 'goal' });
+    pick({ kind: ev.key === 's' ? 'start' : 'goal' });
     return;
   }
   if (ev.key === ']' || ev.key === '[') {
     if (!n) return;
     const cur = sel && sel.kind === 'obstacle' ? sel.index : -1;
-    select({ kind: 'obstacle', index: ev.key === ']' ? (cur + 1) % n : (cur - 1 + n) % n });
+    pick({ kind: 'obstacle', index: ev.key === ']' ? (cur + 1) % n : (cur - 1 + n) % n });
     return;
   }
   // Ours: + and - zoom about the map's centre (unless they resize the selected obstacle); 0

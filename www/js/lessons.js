@@ -23,6 +23,7 @@ import { actionDone, evidence, predictionVerdict, recordPrediction, tally, tally
 import { nextLessonOf, parseLessonHash, replayStart, stepView } from './lesson-engine.js';
 import { fillAnswers } from './lesson-predict.js';
 import { buildHandout } from './handout.js';
+import { on } from './events.js';
 
 // The checks, for the page's other modules and the tests.
 export { actionDone, evidence, predictionVerdict, tally, tallyText, expectationsFailed };
@@ -376,6 +377,9 @@ class LessonBox {
 export function setupLessons(api) {
   const lessons = new LessonBox(api);
   lessons.wire();
+  // Re-check the step after every plan shown and every move of the robot.
+  on('plan-shown', () => lessons.update());
+  on('robot-moved', () => lessons.update());
   return {
     start: (opts) => lessons.start(opts),
     openHash: () => lessons.openHash(),

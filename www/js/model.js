@@ -3,7 +3,8 @@
 // - `model`: the edited scene's wasm World (validation only, it never plans), the scene,
 //   parameters and toggles as last read from it, the scene `version` (bumped by every change
 //   that can alter the plan), the selection, the lesson mark and the loaded scenario's key.
-//   Written by the edit functions below and by app.js's `changed()`; read by every module.
+//   Written by the edit functions below, `select()` (the selection) and app.js's
+//   `changed()`; read by every module. What happened is announced on events.js's bus.
 // - `ui`: what is shown (layers, heat field, shared scale, compare) and the editing tool.
 // - `registry`: the planners' presets and the toggles, read from the wasm module at start.
 import { tryEdit } from './dom.js';
@@ -42,6 +43,12 @@ export const ui = {
 };
 
 export const registry = { presets: {}, toggles: [] };
+
+// The selection (`{kind: 'start' | 'goal'}`, `{kind: 'obstacle', index}` or null): set here
+// only, whichever module the user selected through.
+export function select(sel) {
+  model.selected = sel;
+}
 
 // Ghost colours of the compare view (the legend in the Compare panel uses the same words).
 // Each ghost has its own dash pattern too, so the paths stay apart without colour vision.

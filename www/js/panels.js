@@ -5,7 +5,7 @@ import { anchorOf, kindOf } from './shapes.js';
 import { sizeOf, angleOf } from './draw.js';
 import { $, fmt, pt } from './dom.js';
 import { EXPLAIN } from './params.js';
-import { model, ui, registry, plannerName, GHOSTS, LIVE_YARDSTICK, liveYardstick, restYardstick, REST_YARDSTICK, REST_CORNERS, fieldKind } from './model.js';
+import { model, ui, registry, plannerName, GHOSTS, LIVE_YARDSTICK, liveYardstick, restYardstick, REST_YARDSTICK, REST_CORNERS, fieldKind, select } from './model.js';
 import { results, resultOk, rrtOk, targetAt, forceAtIndex, planFailed } from './results.js';
 import { humanize } from './util.js';
 import { tl, en, tlName } from './i18n.js';
@@ -443,7 +443,8 @@ export function updateSelection({ force = false } = {}) {
     $('sel-size').hidden = true;
     $('sel-turn-box').hidden = true;
     $('sel-radius-box').hidden = false;
-    if (sel && sel.kind === 'obstacle') model.selected = null;
+    // An obstacle no longer there is no longer selected.
+    if (sel && sel.kind === 'obstacle') select(null);
     $('selection').textContent = sel && sel.kind === 'start' ? tl('start selected') : sel && sel.kind === 'goal' ? tl('goal selected') : tl('nothing selected');
     input.disabled = true;
     input.value = '';
