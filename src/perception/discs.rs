@@ -1,33 +1,12 @@
 //! Ours: discs from LiDAR hit points, for the planners that need whole discs (`robust`,
-//! `guided`).
+//! `guided`) among still obstacles.
 //!
-//! A scan is a list of hit points, one per beam that hit something (beam `b` points at angle
-//! `2 pi b / n` from `+x`, [`crate::world::lidar_scan`]). Perception turns it into discs in
-//! three steps:
+//! - [`DiscMap`]: the union of every sighting, indices never changing.
+//! - [`discs_from_scan`], [`discs_split`], [`pulled`]: one scan's hits as discs.
+//! - [`fit_circle`], [`fit_circle_geometric`], [`on_circle`]: the circle fits.
+//! - [`max_track_radius`] ([`MAX_MOVER`]): the largest disc a tracked mover may be.
 //!
-//! 0. **Noise.** Every hit is pulled three noise deviations (`lidar_noise`) toward the
-//!    vehicle, so the true surface is almost surely at or behind it.
-//! 1. **Segments.** Hits of neighbouring beams whose points lie close together (at most 2.5
-//!    beam spacings at their range, plus three noise deviations) belong to one object; a beam
-//!    without a hit, or a jump in range, ends a segment. The scan wraps around.
-//! 2. **Circles per segment.** Three or more hits: the algebraic least-squares circle (Kåsa
-//!    1976) when it is plausible — its centre behind the hits as seen from the vehicle, the
-//!    vehicle outside it, a radius of at least half the chord and at most the sensor range,
-//!    every hit within three noise deviations plus 1 cm of it, grown to cover every hit. Otherwise the segment is split
-//!    in two (sharing the middle hit) and each half tried again: a segment across several
-//!    touching discs (BARN's rows of cylinders) becomes one circle per disc or a chain of small
-//!    ones. At the end of the splitting, each pair of neighbouring hits gets a conservative
-//!    disc: the circle through both whose centre lies half their distance behind them, at
-//!    least half a beam spacing in radius.
-//! 3. **A map.** Hits that lie on or inside a known disc (within 5 mm) are explained
-//!    already and set aside before step 1, so only newly seen surface makes discs. A disc inside a known one (with 1 cm plus three noise deviations of slack)
-//!    is dropped; everything else is appended, so the map is the union of every sighting
-//!    (a poor fit from afar cannot hide a better one from close by), and indices never change,
-//!    so the planner's memory, boundary following and grid stay valid.
-//!
-//! Assumptions (stated in docs/vehicle.md): the world is made of discs that stand still (a scan
-//! gives no velocity, so our time-aware planners refuse a LiDAR among moving discs), and a
-//! disc seen only from one side is as large as its visible arc suggests.
+//! How and why (noise, segments, circles, the map; the assumptions): docs/design/discs-from-scans.md.
 
 use glam::DVec2;
 

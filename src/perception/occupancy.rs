@@ -1,29 +1,14 @@
-//! Ours: the map the vehicle builds from what its laser sees — an occupancy grid
-//! in log-odds, the navigation stacks' standard (Moravec & Elfes 1985; Thrun, Burgard & Fox,
-//! *Probabilistic Robotics*, ch. 9).
+//! Ours: the map the vehicle builds from what its laser sees, an occupancy grid in log-odds
+//! (the navigation stacks' standard).
 //!
-//! Each scan ([`crate::world::Scan`]) updates the grid once per cell:
+//! - [`OccupancyGrid`]: the grid, in chunks of 32 x 32 cells created where a beam passes; one
+//!   update per scan, the confirmed cells as discs for the planners ([`GridUpdate`]).
+//! - [`replay`], [`facings`]: the grid a vehicle built along a finished run (the page's layer),
+//!   and where its laser faced at each point.
+//! - [`L_HIT`], [`L_MISS`], [`L_MIN`], [`L_MAX`], [`L_OCCUPIED`], [`L_FREE`], [`REFINE`],
+//!   [`REACH_CELLS`]: the log-odds and the limits.
 //!
-//! - **occupied** at a beam's hit: the cell holding the hit point gains [`L_HIT`];
-//! - **free** along the beam before it: every cell the beam crosses gains [`L_MISS`], up to one
-//!   cell before the hit (a beam that returned nothing clears up to its reach); a cell a beam
-//!   of the same scan hit is not cleared by another that grazes it;
-//! - log-odds stay within [`L_MIN`], [`L_MAX`]; a beam clears at most [`REACH_CELLS`] cells,
-//!   and only inside the bounds the grid was given.
-//!
-//! The cells are kept in chunks of 32 x 32, created where a beam passes, so the grid costs
-//! what the vehicle has seen, whatever the size of the world.
-//!
-//! **What the planners meet.** A cell confirmed occupied (log-odds at least [`L_OCCUPIED`])
-//! becomes an obstacle: the disc centred at the mean of the hits it has gathered, of radius
-//! three noise deviations of that mean (`3 lidar_noise / sqrt(hits)`) plus 1 mm. A cell's hits
-//! lie on the true surface (up to the noise), so their mean does too, and the disc is accurate
-//! to about a millimetre whatever the cell size: a cell's square would stand up to its
-//! half-diagonal out of the surface and close BARN's narrowest gaps, its mean does not. The
-//! planner grows each disc by the footprint and its margin. As hits gather, a cell's disc is
-//! replaced when its centre moves by more than [`REFINE`] or its radius shrinks by more than
-//! that ([`GridUpdate::changed`]). A confirmed cell stays an obstacle for the planner even if
-//! later beams clear it (the worlds it serves stand still; moving objects go to the tracker).
+//! How and why (the update, what the planners meet): docs/design/occupancy.md.
 
 use std::collections::HashMap;
 

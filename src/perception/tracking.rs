@@ -1,44 +1,12 @@
-//! Ours: tracking discs from LiDAR scans among moving obstacles, so that `robust` and `guided`
-//! get the positions *and velocities* their velocity obstacles need (`planners::dynamic`).
+//! Ours: tracking discs from LiDAR scans among moving obstacles, so `robust` and `guided` get
+//! the positions and velocities their velocity obstacles need.
 //!
-//! A scan is a list of hit points ([`crate::world::lidar_scan`]); [`super::discs`] turns
-//! the hits of one scan into discs. Among moving discs one scan is not enough: a union map
-//! would smear every mover into a wall, and a velocity needs several scans. Each decision the
-//! tracker takes the scan through four steps (raw hits: a circle fitted to hits pulled toward
-//! the vehicle comes out too small and moves as the view does, so the tracker fits the hits
-//! as measured and adds three noise deviations to every radius it reports):
+//! - [`Tracker`]: the tracks and the map of still discs; one update per scan (still discs set
+//!   aside, association within [`GATE`], update, new tracks), what it believes as [`Seen`].
+//! - [`replay`]: what the tracker believed at a point of a finished run (the page's layer).
+//! - The constants below: each the threshold of one step, with its unit.
 //!
-//! 1. **Still discs.** Hits on the surface of a disc in the map of still discs are set aside;
-//!    a hit well inside one is something passing in front of it and is kept.
-//! 2. **Association.** Every track is predicted to now at its estimated velocity; each other
-//!    hit goes to the track whose predicted surface is nearest, if within [`GATE`] (plus three
-//!    noise deviations).
-//! 3. **Update.** A track with hits moves its centre to where a circle of its radius fits
-//!    them best (damped Gauss-Newton from the prediction, so one or two hits already correct
-//!    it along the line of sight); hits then off that circle (a neighbour's) are released.
-//!    With six hits or more its radius follows the geometric least-squares circle slowly; a
-//!    plausible circle much larger than the track (a disc first seen as a sliver) replaces
-//!    it while the track is new or no longer explains half of its hits. Its velocity is the least-squares slope of its centres over at most [`WINDOW`]
-//!    seconds, restarted from the last centre when a new one lands off the prediction (a turn
-//!    at a keyframe, a bounce) and from scratch when it lands far off (re-acquired). A track
-//!    with fewer than three centres since it appeared or turned is reported as not *known*:
-//!    the planner then keeps clear of it as of a disc that may move as fast as the vehicle.
-//! 4. **New tracks and still discs.** Hits no track keeps become discs as in the static case
-//!    but split at the seams between overlapping discs ([`super::discs::discs_split`]),
-//!    each a new track (tracks inside a new disc were fragments of it and go); a circle
-//!    larger than [`super::discs::max_track_radius`] is cut into pieces instead (a short arc
-//!    fits almost any circle, and a giant track would swallow the movers inside it). A track
-//!    that stayed within a few centimetres for [`SETTLE`] seconds ([`REST`] if it ever moved: a
-//!    human who has arrived) joins the map of still discs, the extended loop's world with its
-//!    boundary following and memory, once the vehicle is clear of it. A track not seen for
-//!    [`COAST`] seconds is dropped ([`GLIMPSE`] if it was never trusted), and so is one whose
-//!    predicted place a beam has just passed through.
-//!
-//! Assumptions (stated in docs/vehicle.md): every object is a disc; a disc hidden behind another is
-//! predicted at constant velocity for up to two seconds and is not seen coming out before the
-//! next scan; a still disc that later moves leaves its place in the map (the map only grows).
-//! Which scenes run the tracker: those with moving discs (a static scene runs the map of
-//! [`super::discs`] alone, bit for bit as before).
+//! How and why (the four steps, the assumptions): docs/design/tracking.md.
 
 use std::collections::VecDeque;
 

@@ -1,24 +1,10 @@
-//! Ours: the space-time yardstick. A global planner that knows every disc's future (velocities
-//! with their bounces, keyframed trajectories) and finds the **earliest arrival** within
-//! `goal_tolerance` of the goal for the vehicle at `robot_speed`, waiting where that helps, or
-//! says `unreachable` (at its resolution, within its horizon). It is to moving scenes what
-//! `shortest` is to static ones: `time_ratio` of any result is its arrival time over this one's.
+//! Ours: the space-time yardstick: the earliest arrival for a vehicle that knows every disc's
+//! future, waiting where that helps (`time_ratio` of any result is over this one's).
 //!
-//! Method: an earliest-arrival search (Dijkstra on time, in the spirit of Safe Interval Path
-//! Planning, Phillips & Likhachev 2011; A* with the straight-line time as heuristic) over a grid of about 20 000 cells. From a cell the
-//! vehicle may drive straight at `robot_speed` to any cell up to 3 cells away in one of 32
-//! directions, or to the goal's tolerance circle when it is that close; before leaving it may
-//! wait in steps of 0.1 s, up to 10 s. A move or a wait is allowed when the vehicle's disc stays
-//! clear of every footprint (disc grown by `robot_radius`) **at every instant**: the still discs
-//! by an exact segment test, the moving ones piecewise (pieces of at most 0.05 s in which both
-//! move straight, closest approach in closed form), as the judge does. Each cell keeps its
-//! earliest arrival (label setting); later departures come from waiting. Known gap: a way that
-//! must reach a cell *later* than its earliest arrival, because the cell is swept by a disc in
-//! between and the vehicle cannot wait there, is found only through a wait one cell earlier.
-//! The arrival is the earliest this grid allows: 32 directions cost at most about 1 % in
-//! length, so a planner may come in a hair earlier (`time_ratio` just under 1).
+//! - [`plan_spacetime`]: one search (an earliest-arrival A* over a grid of about 20 000 cells,
+//!   32 directions, waits of 0.1 s), or `unreachable` within its horizon.
 //!
-//! The horizon is 4x the straight-line time plus 30 s.
+//! How and why (the method, its known gap, the horizon): docs/design/spacetime.md.
 
 use glam::DVec2;
 

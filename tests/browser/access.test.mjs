@@ -142,7 +142,7 @@ test('the active preset looks pressed and a preset says what it switched', async
   const note = await page.locator('#preset-note').textContent();
   assert.match(note, /^Robust \(ours\): /, `the note names the preset (got "${note}")`);
   assert.match(note, /Boundary following \(TangentBug leave rule\) on/, `the note lists what was switched on (got "${note}")`);
-  assert.ok(await page.locator('#ours-box').evaluate((d) => d.open), "our ingredients are shown while Robust is on");
+  assert.ok(await page.locator('#ours-box').evaluate((d) => d.open), "our toggles are shown while Robust is on");
   // A hand-made mix of toggles matches no preset: none looks pressed.
   await page.locator('#t-adaptive').click();
   await settle(page);

@@ -45,13 +45,13 @@ test('a success that is more than twice the shortest is shown as a success with 
   await page.context().close();
 });
 
-test('each of our ingredients is a checkbox that changes the plan', async () => {
+test('each of our toggles is a checkbox that changes the plan', async () => {
   const { page } = await session.openPage();
   await selectScenario(page, 's5_complex.json');
   await page.evaluate(() => window.playground.setPlanner('robust'));
   const robust = await state(page);
   assert.equal(robust.improvements.tangent, true);
-  assert.ok(await page.locator('#ours-box').evaluate((d) => d.open), 'our ingredients are shown while Robust is on');
+  assert.ok(await page.locator('#ours-box').evaluate((d) => d.open), 'our toggles are shown while Robust is on');
   await page.getByLabel('Sliding repulsion').uncheck();
   const without = await state(page);
   assert.equal(without.improvements.sliding, false);

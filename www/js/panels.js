@@ -180,7 +180,7 @@ export function updateExplain() {
     const b = $(`preset-${name}`);
     if (b) b.setAttribute('aria-pressed', String(name === active));
   }
-  // The ingredients of ours are in view while one of our presets is on.
+  // The toggles of ours are in view while one of our presets is on.
   const ours = registry.toggles.some((t) => t.ours && model.improvements[t.name]);
   if (ours && $('ours-box')) $('ours-box').open = true;
   const box = $('explain');

@@ -1,37 +1,12 @@
-//! Ours: `robust` and `guided` among moving discs, with the turning limit and a sensor range —
-//! the extended loop made time-aware.
+//! Ours: `robust` and `guided` among moving discs: the extended loop made time-aware with
+//! velocity obstacles, the turning limit and a sensor range.
 //!
-//! The static discs (velocity 0) are the extended loop's world as always (inflation, tangent
-//! heading, boundary following, memory, waypoints of the shortest path among the static discs
-//! for `guided`). Each step that loop proposes a direction; this layer then picks the motion
-//! actually taken among that direction, 32 headings around the circle, each at full or half
-//! speed ([`crate::sim::Decision::Drive`]), and **waiting**, by
-//! velocity obstacles (Fiorini & Shiller 1998): for each candidate velocity (the vehicle's
-//! `robot_speed` along a heading, or standing still) it computes the time to first contact
-//! with every moving disc it senses, each assumed to keep its current velocity (a tracking
-//! sensor's estimate of position and velocity; what it does after a bounce is not foreseen).
+//! - `plan_time_aware`: one run; each decision picks among 32 headings at full or half speed
+//!   and waiting, by time to contact with every sensed disc.
+//! - [`time_to_contact`], [`closest_approach`]: the closed forms the choice is made with.
+//! - [`HORIZON`], [`DECISION`] and the costs below: the choice's horizon, its period, its weights.
 //!
-//! - A candidate whose step (or wait) would come within 2 cm of a disc's footprint before the
-//!   next decision (closest approach in closed form) is out, and so is one that leaves the
-//!   static world's free space.
-//! - Among the rest the cost is the turn away from the proposed direction (0 to 2), plus a
-//!   penalty of up to 16 growing as the time to contact with the footprint grown by the safety
-//!   margin (at most 0.1 m for a moving disc) falls below [`HORIZON`] (3 s); waiting costs as much as turning back, so the
-//!   vehicle waits only when every way forward is worse.
-//! - A disc faster than the vehicle cannot be outrun if it turns (at a keyframe, off a wall),
-//!   and constant velocity does not foresee that: within 1 s the vehicle also keeps clear of
-//!   where such a disc is now, grown by its excess speed times 1 s (a penalty of up to 8).
-//! - When every candidate is out (a crowd closing in), the one whose closest approach over the
-//!   next half second keeps the most room is taken.
-//!
-//! Tuned (horizon, weight, the moving margin) on seeds 1000-1099 of the crowd and looping sweeps
-//! and the turn reach on seeds 1000-1299 of the looping sweep, reported on
-//! seeds 0-99.
-//!
-//! In a moving world a decision is made at least every [`DECISION`] seconds (the step is
-//! capped at `robot_speed * DECISION`), and a wait lasts one such interval, so `times` stay
-//! honest: a wait is time passing without distance. Collision and clearance are judged over
-//! time between the steps too ([`crate::sim::vehicle::judge_over_time`]).
+//! How and why (the cost, the turning vehicle, how it was tuned): docs/design/time-aware.md.
 
 use glam::DVec2;
 
