@@ -9,7 +9,7 @@ export PATH := $(CURDIR)/node_modules/.bin:$(HOME)/.cargo/bin:$(PATH)
 PORT ?= 8080
 
 .PHONY: help serve build wasm-web wasm-node stage tools tools-browser test lint test-native \
-        test-wasm test-node test-browser test-package package golden bench bench-wasm bench-faithful bench-frames bench-yardstick results scaling fuzz clean
+        test-wasm test-node test-browser test-package package sizes golden bench bench-wasm bench-faithful bench-frames bench-yardstick results scaling fuzz clean
 
 # List the targets with the line of comment above each.
 help:
@@ -67,7 +67,7 @@ lint: tools wasm-web
 	cargo clippy --all-targets --target wasm32-unknown-unknown -- -D warnings
 	RUSTDOCFLAGS="-D warnings" cargo doc --no-deps --quiet
 	@# The page's JavaScript and the scripts parse (ES modules), and the package's types check.
-	@for f in www/js/*.js www/embed.js www/sw.js scripts/*.mjs tests/node/*.mjs tests/browser/*.mjs tests/package/*.mjs; do node --check "$$f" || exit 1; done
+	@for f in $$(find www/js -name '*.js') www/embed.js www/sw.js scripts/*.mjs tests/node/*.mjs tests/browser/*.mjs tests/package/*.mjs; do node --check "$$f" || exit 1; done
 	tsc --noEmit --strict --skipLibCheck false npm/types/api.d.ts
 	@# The page's modules against their JSDoc types and the DOM's (jsconfig.json; the wasm
 	@# module's declarations come from the build in www/pkg/).
@@ -103,6 +103,10 @@ test: lint test-native test-wasm test-node test-browser test-package
 	@echo "all suites passed"
 
 ## Tools for maintainers -----------------------------------------------------------------------
+
+# The longest files and functions of src/ and www/ (the house's limits: about 600 and 80 lines).
+sizes: tools
+	node scripts/sizes.mjs --top 10
 
 # Regenerate tests/golden/*.json from the native build (after an intended planner change).
 golden:

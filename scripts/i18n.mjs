@@ -105,7 +105,8 @@ export function sourceStrings() {
   const from = {};
   from.html = htmlStrings(readFileSync(`${www}/index.html`, 'utf8'));
   from.scripts = new Set();
-  for (const f of readdirSync(`${www}/js`).filter((n) => n.endsWith('.js'))) {
+  // Every module of the page, in its folders too (ui/, canvas/, state/, workers/, lessons/).
+  for (const f of readdirSync(`${www}/js`, { recursive: true }).map(String).filter((n) => n.endsWith('.js'))) {
     for (const s of scriptStrings(readFileSync(`${www}/js/${f}`, 'utf8'))) from.scripts.add(s);
   }
   from.lessons = new Set();

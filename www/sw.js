@@ -3,7 +3,7 @@
 // page from it, so after one visit every planner, lesson, scenario (BARN worlds where staged)
 // and the Robustness panel work with the network off.
 //
-// Its version is in its URL (`sw.js?v=VERSION`, registered by www/js/offline.js): a new
+// Its version is in its URL (`sw.js?v=VERSION`, registered by www/js/ui/offline.js): a new
 // version of the page is a new worker, which fills a cache of its own, waits until the page
 // says to take over (the page shows "a new version is ready"), then deletes the old cache. A
 // page is served by one worker from one cache, so never a mix of two versions.

@@ -37,7 +37,9 @@ test('the video is captioned with the planner\'s decision at each moment (ours)'
   await selectScenario(page, 's3_u_trap.json');
   await page.evaluate(() => window.playground.setPlanner('improved'));
   await settle(page);
-  await page.fill('#speed', '300');
+  // 40 steps a second: the trap's ten steps (19 to 29) last a quarter of a second, so at
+  // least one frame shows them even on a busy machine drawing a few frames a second.
+  await page.fill('#speed', '40');
   await page.locator('#speed').dispatchEvent('input');
   await page.locator('#record').click();
   await page.waitForFunction(() => window.playground.lastRecording() !== null, null, { timeout: 60000 });

@@ -2,7 +2,7 @@
 // suite drives the real thing: tests/browser/embed.test.mjs).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { embedOptions, allowedOrigins, embedSnippet } from '../../www/js/frame.js';
+import { embedOptions, allowedOrigins, embedSnippet } from '../../www/js/ui/frame.js';
 
 test('the embed reads its address and says what it could not read', () => {
   assert.equal(embedOptions('?scenario=s3_u_trap.json'), null, 'not embedded without ?embed');

@@ -1,13 +1,13 @@
-// The page's pure helpers (www/js/util.js, the lesson checks of www/js/lessons.js, the lesson
-// engine of www/js/lesson-engine.js) and the
+// The page's pure helpers (www/js/util.js, the lesson checks of www/js/lessons/lessons.js, the lesson
+// engine of www/js/lessons/lesson-engine.js) and the
 // lesson files themselves: every lesson is well formed and refers to things that exist.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { existsSync, readFileSync, readdirSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { niceTicks, heatPosition, heatTicks, stepBins, targetsFor, humanize, nextStep, roundForHumans } from '../../www/js/util.js';
-import { actionDone, expectationsFailed, evidence, predictionVerdict } from '../../www/js/lessons.js';
-import { nextLessonOf, parseLessonHash, replayStart, stepView } from '../../www/js/lesson-engine.js';
+import { actionDone, expectationsFailed, evidence, predictionVerdict } from '../../www/js/lessons/lessons.js';
+import { nextLessonOf, parseLessonHash, replayStart, stepView } from '../../www/js/lessons/lesson-engine.js';
 
 const root = fileURLToPath(new URL('../..', import.meta.url));
 const json = (p) => JSON.parse(readFileSync(`${root}/${p}`, 'utf8'));
@@ -209,7 +209,7 @@ test('the lesson engine replays from the right step and says what a learner must
 });
 
 test('the page\'s event bus calls every subscriber in order with the detail, until it unsubscribes', async () => {
-  const { on, emit } = await import('../../www/js/events.js');
+  const { on, emit } = await import('../../www/js/state/events.js');
   const seen = [];
   const off = on('plan-shown', (d) => seen.push(['a', d.version]));
   on('plan-shown', (d) => seen.push(['b', d.version]));

@@ -5,8 +5,8 @@
 // ghost also has its own dash pattern, so colour is never the only cue.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { PLANNER_RGB } from '../../www/js/palette.js';
-import { GHOSTS } from '../../www/js/model.js';
+import { PLANNER_RGB } from '../../www/js/canvas/palette.js';
+import { GHOSTS } from '../../www/js/state/model.js';
 
 const VISION = {
   normal: [[1, 0, 0], [0, 1, 0], [0, 0, 1]],

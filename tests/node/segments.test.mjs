@@ -1,8 +1,8 @@
-// Ours: the map strokes a path's distinct segments only (www/js/segments.js): the
+// Ours: the map strokes a path's distinct segments only (www/js/canvas/segments.js): the
 // first of each, in order, either direction, ends compared at 1/unit px.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { uniqueSegments } from '../../www/js/segments.js';
+import { uniqueSegments } from '../../www/js/canvas/segments.js';
 
 const flat = (segs) => Float64Array.from(segs.flat());
 const kept = (xy, m) => Array.from({ length: m }, (_, k) => Array.from(xy.subarray(4 * k, 4 * k + 4)));

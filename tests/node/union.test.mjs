@@ -1,9 +1,9 @@
-// The outline of a union of discs (www/js/view.js `unionArcs`, the influence region the map
+// The outline of a union of discs (www/js/canvas/view.js `unionArcs`, the influence region the map
 // draws above 60 obstacles) against brute force: every arc lies on the union's boundary, and
 // every boundary point of the union lies on an arc.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { unionArcs } from '../../www/js/view.js';
+import { unionArcs } from '../../www/js/canvas/view.js';
 
 function rng(seed) {
   let s = seed >>> 0;

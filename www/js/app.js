@@ -1,51 +1,57 @@
 // The playground's main thread: wires the modules of the page together. Each module owns one
-// concern (its header says what it owns):
+// concern (its header says what it owns); the folders say what kind:
 //
-//   model.js     the scene model (the validating wasm World) and the view settings
-//   results.js   what the worker computed for the scene on screen, by version
-//   pipeline.js  the worker client: two workers (plan, field), latest wins, cancel by restart
-//   sync.js      the edit log: workers get the edits since their scene, not the scene
-//   history.js   undo / redo          persist.js  local storage and share links
-//   render.js    painting the map     panels.js   outcome, story, metrics, readout, charts
-//   input.js     pointer, touch, keys playback.js the robot along the path
-//   draw.js      the shape tools (wall, box, polygon) and a selected shape's handles
-//   controls.js  toggles, parameters, buttons    hook.js  window.playground
-//   frame.js     the embed mode (?embed) and the postMessage API a host page drives
-//   lessons.js   the lesson box (lesson-engine.js what it says, lesson-host.js the page it drives)
-//   events.js    the bus: 'plan-shown', 'robot-moved' (the lesson box listens)
+//   state/    model.js the scene model (the validating wasm World) and the view settings,
+//             results.js what the worker computed by scene version, history.js undo / redo,
+//             persist.js local storage and share links, sync.js the edit log the workers
+//             replay, playback.js the robot along the path, events.js the bus ('plan-shown',
+//             'robot-moved'), params.js and scenarios.js what the module declares
+//   canvas/   render.js painting the map (layers.js one function per layer, view.js the view,
+//             key.js the key, draw.js the shape tools, palette.js the planners' colours,
+//             shapes.js, segments.js, record.js the video)
+//   ui/       input.js pointer, touch, keys; controls.js toggles, parameters, buttons;
+//             panels.js outcome, story, metrics, readout; charts.js; robustness.js the
+//             sweep panel; hook.js window.playground; frame.js the embed mode and its
+//             postMessage API; offline.js the offline copy
+//   lessons/  lessons.js the lesson box (lesson-engine.js what it says, lesson-check.js its
+//             checks, lesson-predict.js the answers, lesson-host.js the page it drives,
+//             handout.js the printed handout)
+//   workers/  pipeline.js the worker client (two workers, latest wins, cancel by restart),
+//             worker.js the planning worker and its protocol
+//   (here)    app.js, dom.js, i18n.js, util.js, flat.js (reading a flat plan result)
 //
 // Planning, field sampling and painting the heat map happen in Rust inside the worker
-// (worker.js), so no plan, however long, freezes the page; this thread only takes input and
+// (workers/worker.js), so no plan, however long, freezes the page; this thread only takes input and
 // paints. `changed()` below is the one path every edit takes.
 import init, { World, validateScenario, randomScenario, planners, toggleInfo, paramInfo, sweepScene } from '../pkg/apf.js';
 import { $, showError, clearError, errorText, fmt } from './dom.js';
-import { model, ui, registry, GHOSTS, liveYardstick, restYardstick, REST_YARDSTICK, fieldKind, heatKind, gridSize, fullToggles, sceneMoves, kindOf, plannerName, select } from './model.js';
-import { results, resultOk, heatOk, targetAt, accept, recordTiming } from './results.js';
-import * as pipeline from './pipeline.js';
-import { track } from './sync.js';
-import { recordHistory, undo as undoStep, redo as redoStep } from './history.js';
-import { persistSoon, loadSaved, readShareLink, clearShareLink, applySettings } from './persist.js';
-import { setupRecording } from './record.js';
-import { paint, resizeCanvas, deferred, setupRender, canvasState } from './render.js';
-import { updateOutcome, updateStory, updateMetrics, updateReadout, updateCharts, updateSelection, setCharts } from './panels.js';
-import { setupInput, attachInput, applyDrag, dragState, dragMoving, setZoom } from './input.js';
-import { draft } from './draw.js';
-import { robot, resetRobot, seek, setupPlayback, syncScrub } from './playback.js';
-import { setImprovements, buildOurToggles, buildParams, syncParamInputs, setupControls } from './controls.js';
-import { installHook } from './hook.js';
-import { setupOffline } from './offline.js';
-import { embed, applyEmbedLayout, setupFrameApi } from './frame.js';
-import { setupRobustness } from './robustness.js';
+import { model, ui, registry, GHOSTS, liveYardstick, restYardstick, REST_YARDSTICK, fieldKind, heatKind, gridSize, fullToggles, sceneMoves, kindOf, plannerName, select } from './state/model.js';
+import { results, resultOk, heatOk, targetAt, accept, recordTiming } from './state/results.js';
+import * as pipeline from './workers/pipeline.js';
+import { track } from './state/sync.js';
+import { recordHistory, undo as undoStep, redo as redoStep } from './state/history.js';
+import { persistSoon, loadSaved, readShareLink, clearShareLink, applySettings } from './state/persist.js';
+import { setupRecording } from './canvas/record.js';
+import { paint, resizeCanvas, deferred, setupRender, canvasState } from './canvas/render.js';
+import { updateOutcome, updateStory, updateMetrics, updateReadout, updateCharts, updateSelection, setCharts } from './ui/panels.js';
+import { setupInput, attachInput, applyDrag, dragState, dragMoving, setZoom } from './ui/input.js';
+import { draft } from './canvas/draw.js';
+import { robot, resetRobot, seek, setupPlayback, syncScrub } from './state/playback.js';
+import { setImprovements, buildOurToggles, buildParams, syncParamInputs, setupControls } from './ui/controls.js';
+import { installHook } from './ui/hook.js';
+import { setupOffline } from './ui/offline.js';
+import { embed, applyEmbedLayout, setupFrameApi } from './ui/frame.js';
+import { setupRobustness } from './ui/robustness.js';
 import { humanize } from './util.js';
 import { tl, en, tlName, setupI18n } from './i18n.js';
-import { makeCharts } from './charts.js';
-import { setupLessons } from './lessons.js';
-import { emit } from './events.js';
-import { lessonHost } from './lesson-host.js';
-import { pointAt, pointCount } from './view.js';
-import { sceneReplaced } from './layers.js';
-import { PARAMS, useParamInfo } from './params.js';
-import { markCustom, buildScenarioSelect } from './scenarios.js';
+import { makeCharts } from './ui/charts.js';
+import { setupLessons } from './lessons/lessons.js';
+import { emit } from './state/events.js';
+import { lessonHost } from './lessons/lesson-host.js';
+import { pointAt, pointCount } from './canvas/view.js';
+import { sceneReplaced } from './canvas/layers.js';
+import { PARAMS, useParamInfo } from './state/params.js';
+import { markCustom, buildScenarioSelect } from './state/scenarios.js';
 
 const HEAT_MAX = 512;      // heat-map pixels along the longer side (device pixels, at most)
 const HEAT_DRAG = 256;     // while a drag is moving; refined once the pointer rests

@@ -1,6 +1,6 @@
 // Small pure helpers of the page (no DOM): legend scales, step-size bins, chart ticks, the
 // per-point targets of a run, and error messages for humans. Tested in tests/node/util.test.mjs.
-import { gap } from './shapes.js';
+import { gap } from './canvas/shapes.js';
 import { tl } from './i18n.js';
 
 // About `count` round linear ticks covering [lo, hi] (steps of 1, 2 or 5 times a power of 10,

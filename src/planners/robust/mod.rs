@@ -1,32 +1,15 @@
 //! Ours: the extended local planning loop behind the `robust` and `guided` planners and every
-//! combination of the toggles beyond the paper ([`Toggles`] `bounded`, `walls`,
-//! `damping`, `inflate`, `sensing`, `tangent`, `follow`, `waypoints`).
+//! combination of the toggles beyond the paper (`bounded`, `sliding`, `walls`, `damping`,
+//! `inflate`, `sensing`, `tangent`, `follow`, `waypoints`).
 //!
-//! - [`plan_extended`]: one run; with every toggle of ours off the caller runs the paper's
-//!   [`apf::plan_in`](crate::planners::apf::plan_in) instead, so the faithful planners never
-//!   pass through here.
-//! - [`effective_margin`]: the safety margin actually kept (never more than start and goal
-//!   allow).
+//! - [`plan_extended`]: one run (with every toggle of ours off the caller runs the paper's
+//!   `apf::plan_in` instead, so the faithful planners never pass through here).
+//! - [`effective_margin`], [`inflated`]: the safety margin really kept, and the discs grown by it.
+//! - `decide.rs`: one decision as named steps; `surroundings.rs`: what is sensed and the
+//!   geometry it steers by; [`memory`]: the grid of what was seen, searched when a minimum
+//!   recurs; [`dynamic`]: the time-aware loop among moving discs.
 //!
-//! One step (DESIGN.md's simulation loop): the vehicle senses the discs within
-//! `sensing_radius` (`sensing`), inflated by the margin (`inflate`); the policy picks a target
-//! (goal; the farthest visible waypoint of the global shortest path, `waypoints`; the best
-//! tangent point when a sensed disc blocks the way, `tangent`), the field gives a direction
-//! (Eq. 2 toward the target plus repulsion of the paper's or the bounded form, plus walls), the
-//! direction is damped (`damping`) and made safe (`inflate`: a step that would enter an inflated
-//! disc or leave the bounds turns along the nearest free tangent), and the step is Eq. (11) or
-//! fixed. A local minimum (no progress of the TangentBug heuristic for `trap_window` steps, or
-//! Eq. 9) starts boundary following (`follow`) or a sub-goal (`subgoal`).
-//!
-//! The files: this one (the policy's state, the memory's way, [`plan_extended`]),
-//! `decide.rs` (one decision as named steps), `surroundings.rs` (what is sensed and the
-//! geometry it steers by), [`memory`] (the grid of what was seen, searched when a minimum
-//! recurs) and [`dynamic`] (the time-aware loop among moving discs).
-//!
-//! What it builds on: TangentBug (Kamon, Rivlin & Rimon 1998) for the tangent heading and the
-//! leave rule, Bug2 (Lumelsky & Stepanov 1987) for completeness by boundary following, Ge & Cui
-//! (2000) for the goal-distance factor, the paper's section 5.1-5.2 for inflation and global
-//! guidance.
+//! How and why (one step of the loop, what it builds on): docs/design/robust.md.
 
 mod decide;
 pub mod dynamic;

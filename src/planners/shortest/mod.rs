@@ -2,38 +2,16 @@
 //! yardstick every other planner is measured against (ours; not in the paper).
 //!
 //! - [`shortest_path`]: validate a scenario and solve it; `None` inside means unreachable.
-//! - [`shortest_in`]: the same on already validated inputs (any disc list, e.g. inflated).
+//! - [`shortest_in`]: the same on validated inputs (any disc list, e.g. inflated), by A* over
+//!   the tangent visibility graph built as the search reaches it; [`shortest_in_eager`]: the
+//!   whole graph, the reference it is tested equal to.
 //! - [`ShortestPath`]: the exact length, the turning points and a drawable polyline.
-//! - [`plan_shortest`]: the result in the common [`PlanResult`] shape (outcome `reached` or
-//!   `unreachable`).
+//! - [`plan_shortest`]: the result in the common [`PlanResult`] shape.
+//! - `graph.rs` (the solved path, edges, free arcs, tangents), `lazy.rs` (the A* search),
+//!   `eager.rs` (the whole graph), `corners.rs` (a shape's corners as discs of radius zero),
+//!   `disc_grid.rs` (the grid that finds the discs near a segment).
 //!
-//! Method: the *tangent visibility graph*. A shortest path among discs consists of straight
-//! segments tangent to discs and arcs of disc boundaries; its nodes are start, goal and every
-//! tangent point of a bitangent (four per pair of discs: two outer, two inner) or of a tangent
-//! from start or goal (two per disc). A segment is an edge when it enters no disc (touching is
-//! allowed: the yardstick is the limit for a point); consecutive tangent points on a disc are
-//! joined by an arc when the arc is not covered by another disc and stays inside the bounds.
-//! Dijkstra over this graph gives the exact length. The bounds rectangle is convex, so a path
-//! never bends at it: it only restricts where tangent points and arcs may lie.
-//!
-//! The polyline [`ShortestPath::path`] draws each arc as a *circumscribed* polygon (corners at
-//! angles of at most [`ARC_STEP`]), so it touches the disc without entering it and is longer
-//! than the exact curve by a factor `tan(a/2)/(a/2)`, under 3e-5 for 1 degree.
-//!
-//! Search: A* from the start with the straight distance to the goal as its estimate, over the
-//! graph built as the search reaches it ([`shortest_in`]): a disc's tangent points and arcs
-//! are made when the search first reaches the disc, a segment is tested for collision when
-//! the search relaxes it. The nodes, edges and lengths are those of the whole graph
-//! ([`shortest_in_eager`], Dijkstra over every bitangent: tested equal to the bit on random
-//! scenes), so the length is the same; the work is that of the discs the search reaches.
-//! The files: this one (the entry points), `graph.rs` (the solved path, edges, free arcs,
-//! tangents, reading a path back), `lazy.rs` (the A* search), `eager.rs` (the whole graph,
-//! the reference), `corners.rs` (a shape's corners as discs of radius zero) and
-//! `disc_grid.rs` (the grid that finds the discs near a segment).
-//!
-//! Cost (native, clutter at 0.03 discs per m2): about 0.2 ms for 40 discs, 7 ms for 400 and
-//! 50-60 ms for 1000, against 2 ms, 0.45 s and seconds for the whole graph (docs/planners.md;
-//! `cargo run --release --example beyond_cost`).
+//! How and why (the method, the polyline, the search, the cost): docs/design/shortest.md.
 
 mod corners;
 mod disc_grid;
