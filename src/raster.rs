@@ -1,26 +1,13 @@
 //! The field on a pixel grid, fast enough for every frame (ours; the paper has no pictures to
 //! draw live).
 //!
-//! [`Raster`] keeps its buffers between frames (no allocation once the size is stable) and
-//! visits, for each obstacle, only the cells inside its influence disc `radius + rho0`:
-//! everywhere else the repulsive terms are zero (Eqs. 3 and 5 vanish beyond `rho0`). The sums
-//! are split so the per-cell factors are evaluated once per cell rather than once per
-//! obstacle:
-//!
-//! - `S = sum t^2` and `A = sum t / rho^2 grad rho` over the acting obstacles, t = 1/rho - 1/rho0;
-//! - traditional: `U_rep = k_rep S / 2`, `F_rep = k_rep A` (Eqs. 3-4);
-//! - improved: `U_rep = k_rep rho_g^n S / 2`, `F_rep1 = k_rep rho_g^n A`,
-//!   `F_rep2 = -(n/2) k_rep S rho_g^(n-1) grad rho_g` (Eqs. 5-8);
-//! - bounded (ours): the same with `phi` in place of `rho_g^n`.
-//!
-//! Values equal the point-wise [`crate::field::potential`] / [`crate::field::resultant_force`]
-//! up to the order of the floating-point sums (relative 1e-11 in the tests). When only a few
-//! obstacles changed since the last potential-only sample of the same grid (a drag), only the
-//! cells of their old and new discs are summed again, bit for bit as a full pass would.
-//! [`Raster::colorize`] turns the potential into RGBA bytes for one `putImageData`.
-//!
+//! - [`Raster`]: buffers kept between frames; [`Raster::sample`] sums each obstacle only over
+//!   the cells of its influence disc (and, during a drag, only the cells of the discs that moved);
+//!   [`Raster::colorize`] / [`Raster::colorize_on`] turn the potential into RGBA bytes.
 //! - [`sample_field`] / [`sample_potential`]: one-off grids as a [`FieldGrid`] (the CLI's
 //!   `apf field`, the wasm `sampleField`).
+//!
+//! How and why (the split sums, Eqs. 3-8, the equality with the point-wise field): docs/design/raster.md.
 
 use glam::DVec2;
 

@@ -1,28 +1,15 @@
-//! Ours: Gazebo/SDF world files as scenarios, for real benchmarks such as BARN (Perille et al.
-//! 2020, the BARN challenge at ICRA 2022-2024; its worlds are SDF files of static cylinders).
+//! Ours: Gazebo/SDF world files as scenarios, for real benchmarks such as BARN.
 //!
-//! - [`import_sdf`]: the collision geometry of a world's models as discs, with the warnings of
-//!   everything that could not be expressed and a [`Summary`] of what became what.
-//! - [`ImportOptions`] / [`Convention`]: start, goal, bounds and vehicle, or a benchmark's task
-//!   convention ([`Convention::Barn`]: start (-2.25, 3), goal (-2.25, 13), success within 1 m,
-//!   the Jackal's 0.27 m footprint), the folders `<include>`d models are looked up in, the
-//!   height slice and the models to skip.
+//! - [`import_sdf`] / [`import_sdf_in`]: a world's collision geometry as obstacles, with a
+//!   warning for everything that could not be expressed and a [`Summary`] of what became what.
+//! - [`ImportOptions`] / [`Convention`]: start, goal, bounds and vehicle, or a benchmark's
+//!   convention ([`Convention::Barn`]); the model folders, the height slice ([`DEFAULT_HEIGHT`]),
+//!   the models to skip. [`barn_params`]: BARN's planner settings.
+//! - [`import_geometry`], [`Geometry`], [`extent`]: the shapes found, and the box around them.
+//! - `sdf.rs` (reading SDF), `walk.rs` (models, includes, poses), `footprint.rs` (a shape's
+//!   footprint at the slice), `files.rs` (meshes and model folders), `options.rs`.
 //!
-//! What becomes what. Poses compose in 3-D (model, nested model, `<include>`, link and
-//! collision; `x y z roll pitch yaw`, Gazebo's extrinsic X-Y-Z). Each collision shape is cut by
-//! the height slice ([`DEFAULT_HEIGHT`]: what a ground robot meets): a shape entirely below it
-//! (a ground slab) or above it (a door lintel) is dropped and counted. What is left becomes its
-//! footprint on the ground: a standing `<cylinder>` or a `<sphere>` a disc of its radius; a
-//! standing `<box>` the same box (ours: exact), a lying cylinder the box of its
-//! footprint, a tilted box and an STL or OBJ mesh (read from its file) the convex polygon of
-//! its projection. Planes (the
-//! ground) are skipped; `<include>`s are resolved wherever they are (also inside a `<model>`)
-//! from [`ImportOptions::models`] (`model://NAME` is `DIR/NAME/model.sdf`, or the file its
-//! `model.config` names); COLLADA meshes, heightmaps and includes that cannot be found are
-//! skipped with one warning per model, named by its full scoped name. A model that is not
-//! static, or that has a plugin (which may move it), is imported where it stands at t = 0,
-//! with a warning. A `<state>` block's model poses take precedence over the models' own, as in
-//! Gazebo. A file whose models yield no obstacle at all is an error that says why.
+//! What becomes what (poses, the slice, each shape, includes, moving models): docs/design/import.md.
 
 mod files;
 mod footprint;

@@ -1,26 +1,12 @@
 //! Ours: planning over what the vehicle has sensed so far, for `robust` and `guided` when a
-//! local minimum recurs.
+//! local minimum recurs (so a dense field cannot keep it circling).
 //!
-//! Boundary following (TangentBug's leave rule) only remembers the boundary it is following.
-//! In a dense field of discs (the BARN worlds: every inflated cylinder touches its neighbours)
-//! the vehicle leaves an edge as soon as a free ray looks shorter, meets the same wall a few
-//! steps later and starts following again, forever. The cure is a memory: the planner keeps
-//! every disc it has sensed and, when a local minimum recurs near an earlier one, searches a
-//! path to the goal over that memory with everything unseen assumed free (planning with the
-//! free-space assumption, as in D* Lite; Koenig & Likhachev 2002; Koenig, Tovey & Smirnov
-//! 2003). Each search either reaches the goal or runs into discs that were not known, which
-//! are then remembered, so in a static world with finitely many discs the vehicle cannot
-//! circle for ever.
+//! - [`Grid`]: an occupancy grid over the bounds, a cell blocked when its centre lies in a
+//!   remembered (inflated) disc; [`Grid::search`]: A* on its 8 neighbours (no diagonal squeezes),
+//!   everything unseen assumed free.
+//! - [`cell_size`]: the grid's resolution for a scene.
 //!
-//! - [`Grid`]: an occupancy grid over the bounds; a cell is blocked when its centre lies in a
-//!   remembered (inflated) disc.
-//! - [`Grid::search`]: A* on the 8-connected grid (no diagonal squeezes between two blocked
-//!   cells), returning the cell centres from the start to the goal.
-//! - [`cell_size`]: the grid's resolution for a scene (half the largest step, coarser only
-//!   when the grid would exceed about 250 000 cells).
-//!
-//! The path only tells the vehicle which way round; it moves by the same field and safe step
-//! as always, heading for the farthest visible vertex.
+//! How and why (the loop it breaks, the free-space assumption): docs/design/memory.md.
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
