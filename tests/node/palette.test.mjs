@@ -51,3 +51,19 @@ test('every ghost has its own colour and its own dash pattern', () => {
   assert.equal(new Set(GHOSTS.map(([, c]) => c)).size, GHOSTS.length);
   assert.equal(new Set(GHOSTS.map(([, , d]) => d.join(','))).size, GHOSTS.length);
 });
+
+test('every map colour the page paints with is a CSS token of www/style.css, and no literal is left beside them', async () => {
+  const { readFileSync, readdirSync } = await import('node:fs');
+  const { tokenOf } = await import('../../www/js/canvas/colors.js');
+  const dir = new URL('../../www/js/canvas/', import.meta.url);
+  const css = readFileSync(new URL('../../www/style.css', import.meta.url), 'utf8');
+  for (const f of readdirSync(dir).filter((n) => n.endsWith('.js') && n !== 'colors.js' && n !== 'palette.js')) {
+    const src = readFileSync(new URL(f, dir), 'utf8');
+    for (const [, name] of src.matchAll(/\bC\.([a-zA-Z]+)/g)) {
+      const token = tokenOf(name);
+      assert.ok(css.includes(`${token}:`), `${f} paints with C.${name}: www/style.css must define ${token}`);
+    }
+    const literals = src.match(/'#[0-9a-fA-F]{3,8}'|'rgba?\([^']*\)'/g) ?? [];
+    assert.deepEqual(literals, [], `${f} paints with colours of its own; name them in www/style.css (--map-*) and use C`);
+  }
+});

@@ -2,6 +2,7 @@
 // layer from the map up to the robot). Nothing here computes physics: every number comes from
 // the planning worker (paths, events, the heat-map bitmap painted by Rust, force grids); the
 // view and the symbols come from view.js.
+import { C } from './colors.js';
 import { cspaceGrowth } from '../util.js';
 import { rings, fillGrown, traceOutline, anchorOf } from './shapes.js';
 import { rgb } from './palette.js';
@@ -21,8 +22,8 @@ function influenceUnion(ctx, view, obstacles, grow) {
     hit = { grow, arcs: unionArcs(obstacles.filter((o) => !rings(o)).map((o) => [o.center[0], o.center[1], o.radius + grow])) };
     UNION_CACHE.set(obstacles, hit);
   }
-  fillGrown(ctx, view, obstacles, grow, 'rgba(30,30,30,0.05)');
-  ctx.strokeStyle = 'rgba(30,30,30,0.55)';
+  fillGrown(ctx, view, obstacles, grow, C.influenceFill);
+  ctx.strokeStyle = C.influenceEdge;
   ctx.lineWidth = 1.2;
   ctx.beginPath();
   for (const [x, y, r, a0, a1] of hit.arcs) {
@@ -47,14 +48,14 @@ function obstacleLayers(ctx, view, layers, params, obstacles, g, many) {
     ctx.save();
     if (!many) {
       ctx.setLineDash([4, 4]);
-      ctx.strokeStyle = 'rgba(30,30,30,0.35)';
+      ctx.strokeStyle = C.influenceRing;
       ctx.lineWidth = 1;
       ctx.beginPath();
       for (const o of obstacles) if (!rings(o)) traceOutline(ctx, view, o, params.rho0);
       ctx.stroke();
       // A shape's influence region (its outline swept by rho0) is shaded, not outlined.
       const shapes = obstacles.filter((o) => rings(o));
-      if (shapes.length) fillGrown(ctx, view, shapes, params.rho0, 'rgba(30,30,30,0.05)');
+      if (shapes.length) fillGrown(ctx, view, shapes, params.rho0, C.influenceFill);
     } else {
       influenceUnion(ctx, view, obstacles, params.rho0);
     }
@@ -65,17 +66,17 @@ function obstacleLayers(ctx, view, layers, params, obstacles, g, many) {
   // centre may not go.
   if (layers.cspace && g) {
     ctx.save();
-    fillGrown(ctx, view, obstacles, g.footprint + g.margin, 'rgba(230,120,20,0.28)');
-    fillGrown(ctx, view, obstacles, g.footprint, 'rgba(200,90,10,0.45)');
+    fillGrown(ctx, view, obstacles, g.footprint + g.margin, C.cspaceMargin);
+    fillGrown(ctx, view, obstacles, g.footprint, C.cspaceFootprint);
     // The discs' solid rim (a shape's grown outline is its shaded edge).
     ctx.beginPath();
     for (const o of obstacles) if (!rings(o)) traceOutline(ctx, view, o, g.footprint);
-    ctx.strokeStyle = 'rgba(160,70,0,0.9)';
+    ctx.strokeStyle = C.cspaceRim;
     ctx.lineWidth = 1.5;
     ctx.stroke();
     ctx.restore();
   }
-  fillGrown(ctx, view, obstacles, 0, '#3d4450', 2);
+  fillGrown(ctx, view, obstacles, 0, C.obstacle, 2);
 }
 
 const LAYER_CACHE = new WeakMap(); // canvas -> {token, key, canvas}: the still obstacles of a drag
@@ -113,17 +114,17 @@ function drawMap(ctx, view, s) {
   const { dpr } = view;
   ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
   ctx.clearRect(0, 0, ctx.canvas.width / dpr, ctx.canvas.height / dpr);
-  ctx.fillStyle = '#eef1f4';
+  ctx.fillStyle = C.outside;
   ctx.fillRect(0, 0, ctx.canvas.width / dpr, ctx.canvas.height / dpr);
   const r = view.rect;
   if (s.layers.heat && s.heat) {
     ctx.imageSmoothingEnabled = true;
     ctx.drawImage(s.heat, r.x, r.y, r.w, r.h);
   } else {
-    ctx.fillStyle = '#ffffff';
+    ctx.fillStyle = C.paper;
     ctx.fillRect(r.x, r.y, r.w, r.h);
   }
-  ctx.strokeStyle = '#8c959f';
+  ctx.strokeStyle = C.frame;
   ctx.lineWidth = 1;
   ctx.strokeRect(r.x, r.y, r.w, r.h);
 }
@@ -131,7 +132,7 @@ function drawMap(ctx, view, s) {
 // Equipotential contours: flat [ax, ay, bx, by, ...] segments.
 function drawContours(ctx, view, c) {
   ctx.save();
-  ctx.strokeStyle = 'rgba(255,255,255,0.55)';
+  ctx.strokeStyle = C.contour;
   ctx.lineWidth = 1;
   ctx.beginPath();
   for (let i = 0; i + 3 < c.length; i += 4) {
@@ -152,7 +153,7 @@ function drawSeen(ctx, view, bounds, g) {
   const [bx, by] = view.toPx([x1, y0]);
   const side = g.cell * view.scale;
   ctx.save();
-  ctx.fillStyle = 'rgba(80,80,80,0.55)';
+  ctx.fillStyle = C.seenUnknown;
   ctx.fillRect(ax, ay, bx - ax, by - ay);
   const cells = (list, style) => {
     ctx.fillStyle = style;
@@ -163,8 +164,8 @@ function drawSeen(ctx, view, bounds, g) {
     }
     ctx.fill();
   };
-  cells(g.free, 'rgba(255,255,255,0.8)');
-  cells(g.occupied, 'rgba(0,0,0,0.85)');
+  cells(g.free, C.seenFree);
+  cells(g.occupied, C.seenOccupied);
   ctx.restore();
 }
 
@@ -204,7 +205,7 @@ function drawObstacles(ctx, view, s) {
   }
   if (s.selected && s.selected.kind === 'obstacle' && s.selected.index < n) {
     const o = scene.obstacles[s.selected.index];
-    ctx.strokeStyle = '#ffb000';
+    ctx.strokeStyle = C.selected;
     ctx.lineWidth = 3;
     ctx.beginPath();
     traceOutline(ctx, view, o, 0, 2);
@@ -237,8 +238,8 @@ function drawArrows(ctx, view, bounds, { nx, ny, force }) {
       ctx.moveTo(hx, hy); ctx.lineTo(hx - 4 * Math.cos(a + 0.5), hy - 4 * Math.sin(a + 0.5));
     }
   }
-  ctx.strokeStyle = 'rgba(20,20,20,0.8)'; ctx.lineWidth = 3; ctx.stroke();
-  ctx.strokeStyle = 'rgba(255,255,255,0.95)'; ctx.lineWidth = 1.2; ctx.stroke();
+  ctx.strokeStyle = C.arrowUnder; ctx.lineWidth = 3; ctx.stroke();
+  ctx.strokeStyle = C.halo; ctx.lineWidth = 1.2; ctx.stroke();
   ctx.restore();
 }
 
@@ -246,7 +247,7 @@ function drawArrows(ctx, view, bounds, { nx, ny, force }) {
 // part shown) and its path once the whole tree is shown.
 function drawRrt(ctx, view, rrt, grow) {
   ctx.save();
-  ctx.strokeStyle = 'rgba(120,40,160,0.25)';
+  ctx.strokeStyle = C.rrtTree;
   ctx.lineWidth = 1;
   ctx.beginPath();
   const t = rrt.tree;
@@ -312,9 +313,9 @@ function drawTraps(ctx, view, events, upTo, activeTrap) {
   const traps = all.length > 20 ? thinTraps(all, view, activeTrap) : all;
   const dashed = traps.length <= 60;
   const styles = [
-    { pick: ([e, i]) => activeTrap !== i && e.escape, color: '#ff006e', size: 7, width: 1.5 },
-    { pick: ([e, i]) => activeTrap !== i && !e.escape, color: 'rgba(193,18,31,0.6)', size: 7, width: 1.5 },
-    { pick: ([, i]) => activeTrap === i, color: '#ff006e', size: 9, width: 2.5 },
+    { pick: ([e, i]) => activeTrap !== i && e.escape, color: C.escape, size: 7, width: 1.5 },
+    { pick: ([e, i]) => activeTrap !== i && !e.escape, color: C.trapFaint, size: 7, width: 1.5 },
+    { pick: ([, i]) => activeTrap === i, color: C.escape, size: 9, width: 2.5 },
   ];
   for (const st of styles) {
     const mine = traps.filter(st.pick);
@@ -339,7 +340,7 @@ function drawTraps(ctx, view, events, upTo, activeTrap) {
     }
     ctx.stroke();
     // The trap point itself: an x in the trap colour.
-    ctx.strokeStyle = st.size > 7 ? '#ff006e' : '#c1121f';
+    ctx.strokeStyle = st.size > 7 ? C.escape : C.trap;
     ctx.beginPath();
     for (const [e] of mine) {
       const [x, y] = view.toPx(e.point);
@@ -359,7 +360,7 @@ function drawVehicle(ctx, view, scene, params, v) {
     // A keyframed trajectory (ours): its route, dashed, through every keyframe.
     if (o.trajectory && o.trajectory.keyframes.length > 1) {
       ctx.save();
-      ctx.strokeStyle = 'rgba(122,60,200,0.7)'; ctx.lineWidth = 1.5; ctx.setLineDash([4, 4]);
+      ctx.strokeStyle = C.route; ctx.lineWidth = 1.5; ctx.setLineDash([4, 4]);
       ctx.beginPath();
       o.trajectory.keyframes.forEach(([, x, y], k) => { const [px, py] = view.toPx([x, y]); if (k) ctx.lineTo(px, py); else ctx.moveTo(px, py); });
       if (o.trajectory.loop) ctx.closePath();
@@ -369,12 +370,12 @@ function drawVehicle(ctx, view, scene, params, v) {
     }
     if (!o.velocity || !(o.velocity[0] || o.velocity[1])) continue;
     const [cx, cy] = view.toPx(anchorOf(o));
-    arrow(ctx, cx, cy, o.velocity[0] * view.scale, -o.velocity[1] * view.scale, '#7a3cc8', 2);
+    arrow(ctx, cx, cy, o.velocity[0] * view.scale, -o.velocity[1] * view.scale, C.velocity, 2);
   }
   const [vx, vy] = view.toPx(v.at);
   if (v.range !== null) {
     ctx.save();
-    ctx.strokeStyle = 'rgba(31,111,235,0.8)'; ctx.lineWidth = 1.5; ctx.setLineDash([6, 4]);
+    ctx.strokeStyle = C.sensor; ctx.lineWidth = 1.5; ctx.setLineDash([6, 4]);
     ctx.beginPath(); ctx.arc(vx, vy, v.range * view.scale, 0, 2 * Math.PI); ctx.stroke();
     ctx.restore();
   }
@@ -382,28 +383,28 @@ function drawVehicle(ctx, view, scene, params, v) {
   if (v.tracks && v.tracks.tracks.length) drawTracks(ctx, view, v.tracks.tracks);
   if (v.radius > 0) {
     ctx.save();
-    ctx.fillStyle = 'rgba(255,255,255,0.35)'; ctx.strokeStyle = '#111'; ctx.lineWidth = 1.5; ctx.setLineDash([3, 2]);
+    ctx.fillStyle = C.vehicle; ctx.strokeStyle = C.ink; ctx.lineWidth = 1.5; ctx.setLineDash([3, 2]);
     ctx.beginPath(); ctx.arc(vx, vy, v.radius * view.scale, 0, 2 * Math.PI); ctx.fill(); ctx.stroke();
     ctx.restore();
   }
   if (v.heading !== null || params.min_turn_radius > 0) {
     const h = v.heading ?? Math.atan2(scene.goal[1] - scene.start[1], scene.goal[0] - scene.start[0]);
     const [sx, sy] = view.toPx(scene.start);
-    arrow(ctx, sx, sy, 26 * Math.cos(h), -26 * Math.sin(h), '#067647', 2.5);
+    arrow(ctx, sx, sy, 26 * Math.cos(h), -26 * Math.sin(h), C.start, 2.5);
   }
 }
 
 // The LiDAR's beams from the vehicle at `from` to their hits, and the hits.
 function drawRays(ctx, view, [vx, vy], rays) {
   ctx.save();
-  ctx.strokeStyle = 'rgba(224,122,0,0.45)'; ctx.lineWidth = 1;
+  ctx.strokeStyle = C.beam; ctx.lineWidth = 1;
   ctx.beginPath();
   for (let i = 0; i + 1 < rays.length; i += 2) {
     const [hx, hy] = view.toPx([rays[i], rays[i + 1]]);
     ctx.moveTo(vx, vy); ctx.lineTo(hx, hy);
   }
   ctx.stroke();
-  ctx.fillStyle = '#e07a00';
+  ctx.fillStyle = C.hit;
   ctx.beginPath();
   for (let i = 0; i + 1 < rays.length; i += 2) {
     const [hx, hy] = view.toPx([rays[i], rays[i + 1]]);
@@ -422,9 +423,9 @@ function drawTracks(ctx, view, tr) {
   for (let i = 0; i + 5 < tr.length; i += 6) {
     const [cx, cy] = view.toPx([tr[i], tr[i + 1]]);
     const known = tr[i + 5] > 0;
-    ctx.strokeStyle = known ? 'rgba(200,90,0,0.95)' : 'rgba(120,120,120,0.9)';
+    ctx.strokeStyle = known ? C.track : C.trackUnsure;
     ctx.beginPath(); ctx.arc(cx, cy, tr[i + 4] * view.scale, 0, 2 * Math.PI); ctx.stroke();
-    if (known && (tr[i + 2] || tr[i + 3])) arrow(ctx, cx, cy, tr[i + 2] * view.scale, -tr[i + 3] * view.scale, 'rgba(200,90,0,0.95)', 2);
+    if (known && (tr[i + 2] || tr[i + 3])) arrow(ctx, cx, cy, tr[i + 2] * view.scale, -tr[i + 3] * view.scale, C.track, 2);
   }
   ctx.restore();
 }
@@ -435,27 +436,27 @@ function drawEnds(ctx, view, s) {
   const { scene, params } = s;
   const g = view.toPx(scene.goal);
   ctx.save();
-  ctx.strokeStyle = '#b42318';
+  ctx.strokeStyle = C.goal;
   ctx.setLineDash([2, 3]);
   ctx.beginPath(); ctx.arc(g[0], g[1], params.goal_tolerance * view.scale, 0, 2 * Math.PI); ctx.stroke();
   ctx.restore();
   // The goal is a square and the start a disc: they differ in shape, not only in colour.
-  square(ctx, g, '#b42318', 8);
-  dot(ctx, view.toPx(scene.start), '#067647', 8);
+  square(ctx, g, C.goal, 8);
+  dot(ctx, view.toPx(scene.start), C.start, 8);
   if (s.mark) {
     const [mx, my] = view.toPx(s.mark.at);
     const mr = Math.max(8, s.mark.r * view.scale);
     ctx.save();
     ctx.lineWidth = 3; ctx.setLineDash([6, 4]);
-    ctx.strokeStyle = '#111'; ctx.beginPath(); ctx.arc(mx, my, mr, 0, 2 * Math.PI); ctx.stroke();
-    ctx.strokeStyle = '#ffd60a'; ctx.lineDashOffset = 5; ctx.beginPath(); ctx.arc(mx, my, mr, 0, 2 * Math.PI); ctx.stroke();
+    ctx.strokeStyle = C.ink; ctx.beginPath(); ctx.arc(mx, my, mr, 0, 2 * Math.PI); ctx.stroke();
+    ctx.strokeStyle = C.mark; ctx.lineDashOffset = 5; ctx.beginPath(); ctx.arc(mx, my, mr, 0, 2 * Math.PI); ctx.stroke();
     ctx.restore();
   }
   if (s.prediction) drawPrediction(ctx, view, s.prediction);
   for (const [kind, p] of [['start', scene.start], ['goal', scene.goal]]) {
     if (s.selected && s.selected.kind === kind) {
       const [x, y] = view.toPx(p);
-      ctx.strokeStyle = '#ffb000'; ctx.lineWidth = 3;
+      ctx.strokeStyle = C.selected; ctx.lineWidth = 3;
       ctx.beginPath(); ctx.arc(x, y, 11, 0, 2 * Math.PI); ctx.stroke();
     }
   }
@@ -466,7 +467,7 @@ function drawEnds(ctx, view, s) {
 function drawRobot(ctx, view, res, index, forces) {
   const p = pointAt(res.path, Math.min(index, pointCount(res.path) - 1));
   const [x, y] = view.toPx(p);
-  ctx.fillStyle = '#ffffff'; ctx.strokeStyle = '#111'; ctx.lineWidth = 2;
+  ctx.fillStyle = C.light; ctx.strokeStyle = C.ink; ctx.lineWidth = 2;
   ctx.beginPath(); ctx.arc(x, y, 7, 0, 2 * Math.PI); ctx.fill(); ctx.stroke();
   const parts = forceParts(forces);
   const top = Math.max(...parts.map(([, v]) => Math.hypot(v[0], v[1])), 0);
@@ -483,12 +484,12 @@ function drawHandles(ctx, view, handles) {
     const [x, y] = view.toPx(h.at);
     if (h.kind === 'turn' && h.pivot) {
       const [px, py] = view.toPx(h.pivot);
-      ctx.strokeStyle = '#ffb000'; ctx.lineWidth = 1.5; ctx.setLineDash([3, 3]);
+      ctx.strokeStyle = C.selected; ctx.lineWidth = 1.5; ctx.setLineDash([3, 3]);
       ctx.beginPath(); ctx.moveTo(px, py); ctx.lineTo(x, y); ctx.stroke();
       ctx.setLineDash([]);
     }
-    ctx.fillStyle = h.kind === 'turn' ? '#ffb000' : '#ffffff';
-    ctx.strokeStyle = '#111'; ctx.lineWidth = 2;
+    ctx.fillStyle = h.kind === 'turn' ? C.selected : C.light;
+    ctx.strokeStyle = C.ink; ctx.lineWidth = 2;
     ctx.beginPath(); ctx.arc(x, y, 6, 0, 2 * Math.PI); ctx.fill(); ctx.stroke();
   }
   ctx.restore();
@@ -496,8 +497,8 @@ function drawHandles(ctx, view, handles) {
 
 function drawDraft(ctx, view, { outline, line }) {
   ctx.save();
-  ctx.strokeStyle = '#0b57d0'; ctx.lineWidth = 2; ctx.setLineDash([6, 4]);
-  ctx.fillStyle = 'rgba(11,87,208,0.25)';
+  ctx.strokeStyle = C.yours; ctx.lineWidth = 2; ctx.setLineDash([6, 4]);
+  ctx.fillStyle = C.yoursFill;
   if (outline) {
     ctx.beginPath();
     for (const r of outline) {
@@ -511,7 +512,7 @@ function drawDraft(ctx, view, { outline, line }) {
     line.forEach((p, i) => { const [x, y] = view.toPx(p); if (i === 0) ctx.moveTo(x, y); else ctx.lineTo(x, y); });
     ctx.stroke();
     ctx.setLineDash([]);
-    ctx.fillStyle = '#0b57d0';
+    ctx.fillStyle = C.yours;
     for (const p of line) { const [x, y] = view.toPx(p); ctx.beginPath(); ctx.arc(x, y, 3.5, 0, 2 * Math.PI); ctx.fill(); }
   }
   ctx.restore();
@@ -524,14 +525,14 @@ function drawPrediction(ctx, view, { mark, target, label }) {
   ctx.save();
   if (target) {
     const [tx, ty] = view.toPx(target);
-    ctx.strokeStyle = '#111'; ctx.lineWidth = 1.5; ctx.setLineDash([2, 3]);
+    ctx.strokeStyle = C.ink; ctx.lineWidth = 1.5; ctx.setLineDash([2, 3]);
     ctx.beginPath(); ctx.moveTo(mx, my); ctx.lineTo(tx, ty); ctx.stroke();
     ctx.setLineDash([]);
-    ctx.lineWidth = 3; ctx.strokeStyle = '#7a2e98';
+    ctx.lineWidth = 3; ctx.strokeStyle = C.truth;
     ctx.beginPath(); ctx.arc(tx, ty, 10, 0, 2 * Math.PI); ctx.stroke();
     labelAt(ctx, label, tx + 13, ty + 4);
   }
-  ctx.lineWidth = 3; ctx.strokeStyle = '#0b57d0';
+  ctx.lineWidth = 3; ctx.strokeStyle = C.yours;
   ctx.beginPath(); ctx.moveTo(mx - 8, my - 8); ctx.lineTo(mx + 8, my + 8); ctx.moveTo(mx + 8, my - 8); ctx.lineTo(mx - 8, my + 8); ctx.stroke();
   labelAt(ctx, tl('your mark'), mx + 11, my - 8);
   ctx.restore();
@@ -539,6 +540,6 @@ function drawPrediction(ctx, view, { mark, target, label }) {
 
 function labelAt(ctx, text, x, y) {
   ctx.font = '12px system-ui, sans-serif';
-  ctx.lineWidth = 3; ctx.strokeStyle = '#ffffff'; ctx.strokeText(text, x, y);
-  ctx.fillStyle = '#111'; ctx.fillText(text, x, y);
+  ctx.lineWidth = 3; ctx.strokeStyle = C.light; ctx.strokeText(text, x, y);
+  ctx.fillStyle = C.ink; ctx.fillText(text, x, y);
 }

@@ -1,6 +1,7 @@
 // Ours: record the playback as a WebM video for slides. The map canvas's
 // stream goes through a MediaRecorder while the run plays from its start; the video is
 // downloaded when the playback ends (or the button is pressed again).
+import { C } from './colors.js';
 import { $ } from '../dom.js';
 import { robot } from '../state/playback.js';
 import { results, resultOk, lastIndex } from '../state/results.js';
@@ -53,12 +54,12 @@ export function setupRecording({ showError }) {
     const captions = [];
     const planner = results.result.planner;
     const frame = () => {
-      octx.fillStyle = '#ffffff'; octx.fillRect(0, 0, out.width, out.height);
+      octx.fillStyle = C.paper; octx.fillRect(0, 0, out.width, out.height);
       octx.drawImage(scene, 0, 0);
       const r = results.result;
       const line = r ? tl('{planner} · step {step}: {decision}', { planner: plannerName(planner), step: robot.index, decision: decisionAt(r.events, robot.index) }) : '';
       if (captions[captions.length - 1] !== line) captions.push(line);
-      octx.fillStyle = '#1d232b'; octx.font = `${Math.round(14 * dpr)}px system-ui, sans-serif`; octx.textBaseline = 'middle';
+      octx.fillStyle = C.text; octx.font = `${Math.round(14 * dpr)}px system-ui, sans-serif`; octx.textBaseline = 'middle';
       octx.fillText(line, 8 * dpr, scene.height + capH / 2, out.width - 16 * dpr);
     };
     frame();

@@ -2,6 +2,7 @@
 // and the repaint log. `paint()` draws the scene on screen with only what was computed for it
 // (never a path, field or tree of another version); the key under the map follows on the next
 // frame; `exportCanvas()` is the picture of Save PNG.
+import { C } from './colors.js';
 import { $, fmt } from '../dom.js';
 import { colorRamp } from '../../pkg/apf.js';
 import { model, ui, GHOSTS, registry, fieldKind, sceneMoves, kindOf, plannerName } from '../state/model.js';
@@ -373,10 +374,10 @@ export function exportCanvas() {
   out.width = Math.round(w * dpr); out.height = Math.round((h + kh + th) * dpr);
   const ctx = out.getContext('2d');
   ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-  ctx.fillStyle = '#ffffff'; ctx.fillRect(0, 0, w, h + kh + th);
+  ctx.fillStyle = C.paper; ctx.fillRect(0, 0, w, h + kh + th);
   ctx.drawImage(scene, 0, 0, w, h);
   const items = drawKey(ctx, 0, h, w, info);
-  ctx.fillStyle = '#1d232b'; ctx.font = '12px system-ui, sans-serif'; ctx.textBaseline = 'top';
+  ctx.fillStyle = C.text; ctx.font = '12px system-ui, sans-serif'; ctx.textBaseline = 'top';
   lines.forEach((l, i) => ctx.fillText(l, 6, h + kh + 4 + 16 * i, w - 12));
   canvasState.lastExport = { width: out.width, height: out.height, dpr, sceneHeight: h, keyTop: h, keyHeight: kh, keyItems: items, lines };
   return out;

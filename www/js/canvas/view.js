@@ -2,6 +2,7 @@
 // helpers, symbols (square, dot, arrow), the force parts, the union of influence discs and the
 // step colours. The layers themselves are painted by layers.js. Paths are flat
 // Float64Arrays [x0, y0, x1, y1, ...] (the packed results of the wasm API).
+import { C } from './colors.js';
 import { uniqueSegments } from './segments.js';
 import { en } from '../i18n.js';
 
@@ -134,7 +135,7 @@ export function thinTraps(traps, view, active) {
 function rimmed(ctx, color, trace) {
   ctx.save();
   ctx.fillStyle = color;
-  ctx.strokeStyle = '#ffffff';
+  ctx.strokeStyle = C.light;
   ctx.lineWidth = 1.5;
   ctx.beginPath();
   trace();
@@ -167,7 +168,7 @@ export function arrow(ctx, x, y, dx, dy, color, width = 2.5) {
   };
   ctx.save();
   ctx.lineCap = 'round';
-  ctx.strokeStyle = 'rgba(255,255,255,0.95)'; ctx.lineWidth = width + 2.5; path(); ctx.stroke();
+  ctx.strokeStyle = C.halo; ctx.lineWidth = width + 2.5; path(); ctx.stroke();
   ctx.strokeStyle = color; ctx.lineWidth = width; path(); ctx.stroke();
   ctx.restore();
 }
@@ -176,13 +177,13 @@ export function arrow(ctx, x, y, dx, dy, color, width = 2.5) {
 export function forceParts(f) {
   if (!f) return [];
   // The labels in English (the key translates them).
-  const parts = [[en('F_att, attractive (Eq. 2)'), f.attractive, '#067647']];
-  if (f.kind === 'traditional') parts.push([en('F_rep, repulsive (Eq. 4)'), f.repulsive, '#c1121f']);
+  const parts = [[en('F_att, attractive (Eq. 2)'), f.attractive, C.attract]];
+  if (f.kind === 'traditional') parts.push([en('F_rep, repulsive (Eq. 4)'), f.repulsive, C.repel]);
   else {
-    parts.push([en('F_rep1, away from obstacles (Eq. 7)'), f.rep1, '#c1121f']);
-    parts.push([en('F_rep2, toward the target (Eq. 8)'), f.rep2, '#e07a00']);
+    parts.push([en('F_rep1, away from obstacles (Eq. 7)'), f.rep1, C.repel]);
+    parts.push([en('F_rep2, toward the target (Eq. 8)'), f.rep2, C.pull]);
   }
-  parts.push([en('F, resultant'), f.total, '#111111']);
+  parts.push([en('F, resultant'), f.total, C.ink]);
   return parts;
 }
 export const FORCE_PX = 70; // the longest force arrow at the robot, in CSS px
