@@ -5,74 +5,118 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::Error;
 
-/// The toggles: the paper's three improvements plus ours, each independently switchable (JSON
-/// key `improvements`, flag `--improvements`, as before). The `robust` and `guided` planners
-/// are presets over ours; with all of ours off the paper's Algorithm 1 runs unchanged.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Toggles {
+/// Declares the toggles once, each as its doc, its field, its place in documentation order
+/// (`@N`), whether it is the paper's or ours, its label and its sentence for a learner; from
+/// this come the struct `Toggles` (fields in declaration order, which is the JSON keys' order;
+/// ours default to off when a file leaves them out), `Toggles::TRADITIONAL`, the name lookup
+/// behind `get` / `set`, and the registry `TOGGLE_INFO` with `OUR_TOGGLES` and `PAPER_TOGGLES`.
+macro_rules! declare_toggles {
+    ($($(#[doc = $doc:literal])* $field:ident @$place:literal $kind:ident: $label:literal,
+        $description:literal;)*) => {
+        toggles_struct! { [] $($(#[doc = $doc])* $field $kind;)* }
+
+        /// How many toggles there are.
+        const COUNT: usize = [$(stringify!($field)),*].len();
+
+        /// The toggles as declared (in the struct's order).
+        const DECLARED: [ToggleInfo; COUNT] = [$(ToggleInfo {
+            name: stringify!($field),
+            label: $label,
+            description: $description,
+            ours: toggles_struct!(@ours $kind),
+        }),*];
+
+        /// Each declared toggle's place in documentation order.
+        const PLACES: [usize; COUNT] = [$($place),*];
+
+        impl Toggles {
+            /// Classic APF: all three off.
+            pub const TRADITIONAL: Self = Self { $($field: false),* };
+
+            /// The one place a toggle's name meets its field (`get` and `set` go through it).
+            fn slot(&mut self, name: &str) -> Option<&mut bool> {
+                match name {
+                    $(stringify!($field) => Some(&mut self.$field),)*
+                    _ => None,
+                }
+            }
+        }
+    };
+}
+
+/// `declare_toggles!`'s helper: the struct, one field at a time (ours with `serde(default)`).
+macro_rules! toggles_struct {
+    (@ours paper) => { false };
+    (@ours ours) => { true };
+    ([$($done:tt)*]) => {
+        /// The toggles: the paper's three improvements plus ours, each independently switchable
+        /// (JSON key `improvements`, flag `--improvements`). The `robust` and `guided` planners
+        /// are presets over ours; with all of ours off the paper's Algorithm 1 runs unchanged.
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+        #[serde(deny_unknown_fields)]
+        pub struct Toggles { $($done)* }
+    };
+    ([$($done:tt)*] $(#[doc = $doc:literal])* $field:ident paper; $($rest:tt)*) => {
+        toggles_struct! { [$($done)* $(#[doc = $doc])* pub $field: bool,] $($rest)* }
+    };
+    ([$($done:tt)*] $(#[doc = $doc:literal])* $field:ident ours; $($rest:tt)*) => {
+        toggles_struct! { [$($done)* $(#[doc = $doc])* #[serde(default)] pub $field: bool,] $($rest)* }
+    };
+}
+
+declare_toggles! {
     /// Goal-distance-weighted repulsive field, Eq. (5)-(8).
-    pub field: bool,
+    field @0 paper: "Improved repulsive field (Eq. 5-8)",
+        "Repulsion is multiplied by the distance to the goal to the power n, so it vanishes at the goal (Theorem 1).";
     /// Trap detection (Eq. 9) plus virtual sub-goal escape (Eq. 10).
-    pub subgoal: bool,
+    subgoal @1 paper: "Virtual sub-goal escape (Eq. 9-10)",
+        "When the robot stops making progress, a temporary goal beside it leads it out of the trap.";
     /// Adaptive step size, Eq. (11).
-    pub adaptive: bool,
+    adaptive @2 paper: "Adaptive step size (Eq. 11)",
+        "Small steps next to obstacles, large steps in the open.";
     /// Ours: the goal-distance factor is bounded, `rho_g^n / (d^n + rho_g^n)`: still zero at the
     /// goal (Theorem 1), but never above the classic repulsion far away. Implies `field`'s form.
-    #[serde(default)]
-    pub bounded: bool,
+    bounded @3 ours: "Bounded goal-distance factor",
+        "The goal-distance factor becomes rho_g^n / (d^n + rho_g^n): still zero at the goal, but never stronger than classic repulsion far away.";
     /// Ours: the bounds are walls: no step leaves them (a step that would is turned along the
     /// wall, and boundary following follows walls too). They do not repel: a wall next to the
     /// goal would bring back the paper's "goal non-reachable" problem.
-    #[serde(default)]
-    pub walls: bool,
+    walls @5 ours: "Bounds are walls",
+        "No step leaves the map; a step that would is turned along the wall.";
     /// Ours: sliding repulsion: repulsion acts only while the line of sight to the target is
     /// blocked, and then the summed push may only cancel the part of the attraction that heads
     /// into it, never push the vehicle back: it slides along obstacles instead of bouncing off
     /// (no new equilibria in front of obstacles, no detours where the way is clear).
-    #[serde(default)]
-    pub sliding: bool,
+    sliding @4 ours: "Sliding repulsion",
+        "Obstacles act only when they block the line of sight to the target, and then only cancel the motion into them: the robot slides along instead of bouncing back.";
     /// Ours: oscillation suppression: a heading that turns by more than 60 degrees is averaged
     /// with the previous one, so the vehicle cannot flip back and forth.
-    #[serde(default)]
-    pub damping: bool,
+    damping @6 ours: "Oscillation damping",
+        "A heading that turns by more than 60 degrees is averaged with the previous one, so the path cannot zig-zag.";
     /// Ours: obstacles are inflated by `safety_margin` (paper section 5.1), and a step that would
     /// enter an inflated disc is turned along its tangent instead.
-    #[serde(default)]
-    pub inflate: bool,
+    inflate @7 ours: "Safety margin (inflated obstacles)",
+        "Every disc is grown by safety_margin and no step enters a grown disc (paper section 5.1).";
     /// Ours: only obstacles within `sensing_radius` are known at each step (a vehicle's sensor).
-    #[serde(default)]
-    pub sensing: bool,
+    sensing @8 ours: "Limited sensing",
+        "The robot knows only the obstacles within sensing_radius, like a real sensor.";
     /// Ours: when a sensed obstacle blocks the way to the goal, head for the tangent point of
     /// the sensed discs that minimises `|q - T| + |T - goal|` (TangentBug's motion to goal).
-    #[serde(default)]
-    pub tangent: bool,
+    tangent @9 ours: "Tangent heading (TangentBug)",
+        "When an obstacle blocks the way, head for the edge of what is seen that promises the shortest way round.";
     /// Ours: escape a local minimum by following the obstacle boundary, leaving it only where a
     /// free ray reaches closer to the goal than any boundary point so far (TangentBug's leave
     /// rule); a closed loop proves the goal unreachable.
-    #[serde(default)]
-    pub follow: bool,
+    follow @10 ours: "Boundary following (TangentBug leave rule)",
+        "In a local minimum, follow the obstacle's edge and leave it only where the way to the goal gets shorter than ever before; a full loop proves the goal unreachable.";
     /// Ours: global guidance (the paper's section 5.2): attraction to the farthest visible
     /// waypoint of the shortest path among the (inflated) discs instead of the goal.
-    #[serde(default)]
-    pub waypoints: bool,
+    waypoints @11 ours: "Global guidance (waypoints)",
+        "Steer for the farthest visible point of the shortest path around the grown discs (paper section 5.2).";
 }
 
 /// The toggles' former name, kept so code written against it still builds.
 pub type Improvements = Toggles;
-
-/// The toggles of ours, by name, in documentation order.
-pub const OUR_TOGGLES: [&str; 9] = [
-    "bounded",
-    "sliding",
-    "walls",
-    "damping",
-    "inflate",
-    "sensing",
-    "tangent",
-    "follow",
-    "waypoints",
-];
 
 /// One toggle for a learner: its name, a short label, what it does in plain words, and
 /// whether it is ours (beyond the paper).
@@ -88,41 +132,66 @@ pub struct ToggleInfo {
     pub ours: bool,
 }
 
-/// Every toggle, the paper's three first (the page's checkboxes read this).
-pub const TOGGLE_INFO: [ToggleInfo; 12] = [
-    ToggleInfo { name: "field", label: "Improved repulsive field (Eq. 5-8)", description: "Repulsion is multiplied by the distance to the goal to the power n, so it vanishes at the goal (Theorem 1).", ours: false },
-    ToggleInfo { name: "subgoal", label: "Virtual sub-goal escape (Eq. 9-10)", description: "When the robot stops making progress, a temporary goal beside it leads it out of the trap.", ours: false },
-    ToggleInfo { name: "adaptive", label: "Adaptive step size (Eq. 11)", description: "Small steps next to obstacles, large steps in the open.", ours: false },
-    ToggleInfo { name: "bounded", label: "Bounded goal-distance factor", description: "The goal-distance factor becomes rho_g^n / (d^n + rho_g^n): still zero at the goal, but never stronger than classic repulsion far away.", ours: true },
-    ToggleInfo { name: "sliding", label: "Sliding repulsion", description: "Obstacles act only when they block the line of sight to the target, and then only cancel the motion into them: the robot slides along instead of bouncing back.", ours: true },
-    ToggleInfo { name: "walls", label: "Bounds are walls", description: "No step leaves the map; a step that would is turned along the wall.", ours: true },
-    ToggleInfo { name: "damping", label: "Oscillation damping", description: "A heading that turns by more than 60 degrees is averaged with the previous one, so the path cannot zig-zag.", ours: true },
-    ToggleInfo { name: "inflate", label: "Safety margin (inflated obstacles)", description: "Every disc is grown by safety_margin and no step enters a grown disc (paper section 5.1).", ours: true },
-    ToggleInfo { name: "sensing", label: "Limited sensing", description: "The robot knows only the obstacles within sensing_radius, like a real sensor.", ours: true },
-    ToggleInfo { name: "tangent", label: "Tangent heading (TangentBug)", description: "When an obstacle blocks the way, head for the edge of what is seen that promises the shortest way round.", ours: true },
-    ToggleInfo { name: "follow", label: "Boundary following (TangentBug leave rule)", description: "In a local minimum, follow the obstacle's edge and leave it only where the way to the goal gets shorter than ever before; a full loop proves the goal unreachable.", ours: true },
-    ToggleInfo { name: "waypoints", label: "Global guidance (waypoints)", description: "Steer for the farthest visible point of the shortest path around the grown discs (paper section 5.2).", ours: true },
-];
+/// Every toggle in documentation order, the paper's three first (the page's checkboxes, the
+/// CLI's help and the flat layout's order read this).
+pub const TOGGLE_INFO: [ToggleInfo; COUNT] = in_documentation_order(DECLARED, PLACES);
+
+/// The toggles of ours, by name, in documentation order.
+pub const OUR_TOGGLES: [&str; COUNT - PAPER_COUNT] = names(true);
 
 /// The paper's three toggles, by name.
-pub const PAPER_TOGGLES: [&str; 3] = ["field", "subgoal", "adaptive"];
+pub const PAPER_TOGGLES: [&str; PAPER_COUNT] = names(false);
+
+/// How many of the declared toggles are the paper's.
+const PAPER_COUNT: usize = {
+    let mut n = 0;
+    let mut i = 0;
+    while i < COUNT {
+        if !DECLARED[i].ours {
+            n += 1;
+        }
+        i += 1;
+    }
+    n
+};
+
+/// `DECLARED` (in the struct's, and so the JSON keys', order) placed at each toggle's `@`
+/// place; a place used twice or left out stops the build.
+const fn in_documentation_order(
+    declared: [ToggleInfo; COUNT],
+    places: [usize; COUNT],
+) -> [ToggleInfo; COUNT] {
+    let mut out = declared;
+    let mut taken = [false; COUNT];
+    let mut i = 0;
+    while i < COUNT {
+        assert!(!taken[places[i]], "two toggles declared at one place");
+        taken[places[i]] = true;
+        out[places[i]] = declared[i];
+        i += 1;
+    }
+    out
+}
+
+/// The names of ours (`true`) or the paper's (`false`), in documentation order.
+const fn names<const N: usize>(ours: bool) -> [&'static str; N] {
+    let mut out = [""; N];
+    let (mut i, mut n) = (0, 0);
+    while i < COUNT {
+        if TOGGLE_INFO[i].ours == ours {
+            out[n] = TOGGLE_INFO[i].name;
+            n += 1;
+        }
+        i += 1;
+    }
+    assert!(
+        n == N,
+        "a toggle list's length does not match the declarations"
+    );
+    out
+}
 
 impl Toggles {
-    /// Classic APF: all three off.
-    pub const TRADITIONAL: Self = Self {
-        field: false,
-        subgoal: false,
-        adaptive: false,
-        bounded: false,
-        sliding: false,
-        walls: false,
-        damping: false,
-        inflate: false,
-        sensing: false,
-        tangent: false,
-        follow: false,
-        waypoints: false,
-    };
     /// The paper's method: all three on.
     pub const IMPROVED: Self = Self {
         field: true,
@@ -187,25 +256,6 @@ impl Toggles {
         };
         *slot = on;
         Ok(())
-    }
-
-    /// The one place a toggle's name meets its field (`get` and `set` go through it).
-    fn slot(&mut self, name: &str) -> Option<&mut bool> {
-        Some(match name {
-            "field" => &mut self.field,
-            "subgoal" => &mut self.subgoal,
-            "adaptive" => &mut self.adaptive,
-            "bounded" => &mut self.bounded,
-            "sliding" => &mut self.sliding,
-            "walls" => &mut self.walls,
-            "damping" => &mut self.damping,
-            "inflate" => &mut self.inflate,
-            "sensing" => &mut self.sensing,
-            "tangent" => &mut self.tangent,
-            "follow" => &mut self.follow,
-            "waypoints" => &mut self.waypoints,
-            _ => return None,
-        })
     }
 
     /// All eight combinations of the paper's three toggles, in binary order (field is the
