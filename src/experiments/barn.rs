@@ -1,22 +1,14 @@
-//! Ours: the BARN benchmark (Perille et al. 2020; the BARN challenge at ICRA 2022-2024,
-//! repository Daffan/the-barn-challenge, MIT licence): 300 worlds imported with
-//! `apf import --convention barn` (`scripts/import-barn.py`). They are the challenge's data, not
-//! ours, so the project does not carry them: they are read from a folder of scenarios
-//! ([`default_dir`]: `$APF_BENCHMARKS/barn/scenarios`, else `../shared/benchmarks/barn/scenarios`
-//! beside the checkout), or from any folder a user names with `apf barn --dir`.
+//! Ours: the BARN benchmark (300 real worlds, read from a folder of imported scenarios; the
+//! challenge's data is not carried, see [`default_dir`]), judged and scored as the challenge does.
 //!
-//! Each planner runs once per world with the world's parameters (the BARN convention of
-//! [`crate::import::barn_params`]); RRT with seed = the world's index. Classified as the
-//! challenge does, with our strict reading: **success** (reached within 1 m, inside the bounds,
-//! the vehicle's disc never touching a cylinder, and within the 100 s limit), **collision**
-//! (an outcome `collision`, or a step through a cylinder), **left the map** (a path point
-//! outside the bounds), **timeout** (everything else: the budget ran out, a stall, or more
-//! than 100 s of driving). Travel time is the path length at `robot_speed` (default 0.5 m/s,
-//! the top speed of the challenge's DWA configuration), so the challenge's score
-//! `success * opt / clip(t, 2 opt, 8 opt)`, `opt = reference_length / 2 m/s`, can be
-//! computed; note that it compares a kinematic simulation with Gazebo runs of a real
-//! controller, and says so in the tables. The test set is the 50 worlds with an index
-//! divisible by 6; nothing was tuned on it.
+//! - [`load`], [`BarnWorld`]: the worlds and their reference lengths.
+//! - [`judge`], [`Verdict`], [`score`], [`score_2022`]: success, collision, left the map,
+//!   timeout, and the challenge's two score forms.
+//! - [`run`]: every planner told every cylinder; [`run_vehicle`]: the vehicle through its laser
+//!   with noise seeds; the test set (index divisible by 6) reported apart.
+//!
+//! The setting, our reading of the rules and of the score:
+//! `docs/design/benchmarks.md`.
 
 use std::path::Path;
 

@@ -1,29 +1,13 @@
-//! Ours: crowds that avoid each other, in the style of CrowdNav++'s circle crossing (Liu et al.,
-//! "Intention Aware Robot Crowd Navigation with Attention-Based Interaction Graph", ICRA 2023;
-//! repository Shuijing725/CrowdNav_Prediction_AttnGraph, its `crowd_nav/configs/config.py`).
+//! Ours: crowds that avoid each other (ORCA among themselves, blind to the robot), in the style
+//! of CrowdNav++'s circle crossing.
 //!
-//! The episode, as that configuration sets it: `N` humans (discs of 0.3 m, up to 1 m/s) start
-//! on a circle of radius 6 sqrt 2 m (each with up to +-0.5 m of noise per axis) and head for
-//! the opposite point; they avoid each other with ORCA ([`crate::orca`]: 10 m neighbourhood,
-//! 5 s horizon, radius plus 0.15 m of safety space and 0.01 m, 0.25 s steps) but not the
-//! robot, which they do not see. Every 5 s each human picks a new goal on the circle with
-//! chance 0.5, and on reaching its goal (within its radius) always. The robot (0.3 m, 1 m/s,
-//! holonomic) starts and ends at points drawn in the 12 x 12 m arena `[-6, 6]^2`, at least 8 m
-//! apart, senses within 5 m and must come within its radius of the goal within 50 s without
-//! touching a human at any instant (judged over continuous time, stricter than CrowdNav's check
-//! at each 0.25 s step).
+//! - [`episode`]: one seeded episode as a scenario of keyframed humans.
+//! - [`trial`], [`Trial`]: one planner on one episode, judged over continuous time.
+//! - [`run`], [`Setup`]: every planner told, and the APF planners through the laser, at 5, 10
+//!   and 20 humans ([`HUMANS`]).
 //!
-//! Where ours differs: the humans' motion does not depend on the robot at all (CrowdNav++ also
-//! keeps a new human goal away from the robot's current position; ours keeps it away from the
-//! robot's start and goal), so it is simulated once per episode and handed to the planners as
-//! keyframed trajectories (a keyframe per 0.25 s, straight between). The robot plans in its own
-//! steps (at most 0.1 m), not CrowdNav's 0.25 s actions.
-//!
-//! Every planner runs *told* (every human within 5 m, with its velocity; the space-time
-//! yardstick and RRT are told the whole future / the start) and the APF planners also *through
-//! the laser* (360 beams within 5 m, Gaussian range noise, humans tracked from the scans by
-//! [`crate::perception::tracking`]). Seeds 0-499 are reported; the parameters were set on
-//! seeds 1000-1499.
+//! The episode as CrowdNav++'s configuration sets it, where ours differs, and the seeds:
+//! `docs/design/benchmarks.md`.
 
 use std::f64::consts::{SQRT_2, TAU};
 

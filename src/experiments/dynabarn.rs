@@ -1,25 +1,13 @@
-//! Ours: DynaBARN (Nair et al. 2022; worlds 300-359 of the BARN challenge, repository
-//! Daffan/the-barn-challenge, MIT licence) through the robot's own laser. Each world is a
-//! 20 x 20 m arena closed by three walls (back, top, bottom; the robot enters from the open
-//! side) with 5-24 discs of 0.5 m moving at 0.5-2 m/s along looping keyframes recovered from
-//! the worlds' Gazebo animation plugins; at the end of a loop a disc jumps back to its first
-//! keyframe, as Gazebo's animations do. The robot starts at (11, 0) facing -x and must come
-//! within 1 m of (-9, 0) within 100 s; any contact ends the run. The worlds are the challenge's
-//! data, not ours, so the project does not carry them ([`default_file`]).
+//! Ours: DynaBARN (the BARN challenge's worlds 300-359: walls and discs on looping keyframes)
+//! through the robot's own laser; the challenge's data is not carried, see [`default_file`].
 //!
-//! The run: the vehicle preset ([`crate::vehicle::apply_preset`], the Jackal), its laser
-//! feeding the tracker of [`crate::perception::tracking`] (the occupancy grid is for still
-//! worlds, so `lidar_grid` is 0 here), `seeds` noise seeds per world and planner; beside it the
-//! same planners *told* every disc and its velocity (one run per world: nothing random). The
-//! challenge defines no DynaBARN test set; we hold out the worlds whose challenge index is
-//! divisible by 6 (300, 306, ..., 354: 10 worlds), as BARN does, and report them apart.
+//! - [`load`], [`DynaWorld`]: the worlds, their discs' keyframes recovered from Gazebo.
+//! - [`judge`], [`official_score`], [`straight_score`]: a run's verdict and both scores.
+//! - [`run`]: the vehicle preset through its laser with noise seeds, beside the same planners
+//!   told every disc; held-out worlds reported apart.
 //!
-//! The score. The challenge's `run.py` takes DynaBARN's reference length as
-//! `GOAL_POSITION[0] - INIT_POSITION[0]` = -20 - 11 = -31 m (the goal is stored relative to the
-//! start, the start absolute), so `opt = -15.5 s` and `clip(t, -31, -124)` is -124 for every
-//! `t` (numpy's clip with its bounds crossed returns the upper one): every success scores
-//! `0.125` whatever its time ([`official_score`]). We report that, and beside it the score as
-//! intended with the straight 20 m from start to goal (`opt = 10 s`, [`straight_score`]).
+//! The setting, the held-out split and why the official scorer gives every success the same
+//! score: `docs/design/benchmarks.md`.
 
 use std::path::{Path, PathBuf};
 

@@ -27,14 +27,14 @@ export function parseLessonHash(hash) {
 }
 
 // What the lesson box shows for step `s` given the page's state `st` (its scene, toggles,
-// params, playback and result): {done, status, evidence, next, why?}. `at` is
+// params, playback and result): {done, paused, status, evidence, why, nextLabel (unless paused)}. `at` is
 // {index, last, predicted, detour, hasNext}: the step's place, whether the learner has
 // predicted, the sweep scene on the map instead of the step's (or null) and whether a next
 // lesson exists; `presets` the planners' presets; `why()` the run's decisions quoted.
 export function stepView(s, st, presets, at, why) {
   if (at.detour) {
     return {
-      done: false, paused: true, why: '', nextLabel: tl('Next'),
+      done: false, paused: true, why: '',
       status: tl('Paused: the map shows {scene}. Press "Back to the lesson\'s scene" to go on with step {k}.', { scene: at.detour, k: at.index + 1 }),
       evidence: evidence(st.result),
     };
