@@ -553,3 +553,57 @@ fn the_judge_measures_the_vehicle_against_the_real_discs_over_time() {
         }
     }
 }
+
+#[test]
+fn crowding_counts_one_when_touching_and_fades_with_the_gap() {
+    use apf::planners::robust::dynamic::crowding;
+    let r = 0.6;
+    let touching = crowding(DVec2::new(r, 0.0), DVec2::ZERO, r);
+    assert!(
+        (touching - 1.0).abs() < 1e-12,
+        "a disc touching throughout counts 1, got {touching}"
+    );
+    let at_scale = crowding(DVec2::new(r + 0.3, 0.0), DVec2::ZERO, r);
+    assert!(
+        (at_scale - (-1.0f64).exp()).abs() < 1e-12,
+        "at a gap of 0.3 m throughout it counts 1/e, got {at_scale}"
+    );
+    let far = crowding(DVec2::new(r + 2.0, 0.0), DVec2::ZERO, r);
+    assert!(far < 1e-15, "two metres off it counts nothing, got {far}");
+    // Passing by: more than far away, less than alongside throughout.
+    let passing = crowding(DVec2::new(1.5, r + 0.1), DVec2::new(-1.0, 0.0), r);
+    let alongside = crowding(DVec2::new(0.0, r + 0.1), DVec2::ZERO, r);
+    assert!(
+        far < passing && passing < alongside,
+        "a disc passing by counts between none and one alongside ({passing} against {alongside})"
+    );
+}
+
+#[test]
+fn robust_keeps_its_distance_from_a_person_passing_on_the_next_lane() {
+    // A person of 0.3 m walks toward the vehicle on a lane whose straight pass leaves 12 cm
+    // between the two bodies: no contact is foreseen, but the crowding cost (`crowd_weight`)
+    // makes the vehicle give way; without it (the default) it keeps its line: 0.12 m.
+    let s = scene(
+        r#"{"name": "next lane", "bounds": [0, 0, 20, 20], "start": [2, 10], "goal": [18, 10],
+            "obstacles": [{"center": [14, 10.72], "radius": 0.3, "velocity": [-1, 0]}],
+            "params": {"robot_radius": 0.3, "robot_speed": 1.0, "crowd_weight": 3}}"#,
+    );
+    let mut off = s.clone();
+    off.params.crowd_weight = 0.0;
+    let straight = run(&off, Planner::Robust, None, 0).unwrap().result;
+    let kept = straight.metrics.min_clearance.unwrap();
+    assert!(
+        (kept - 0.12).abs() < 0.01,
+        "without the crowding cost the vehicle keeps its line, 0.12 m off: kept {kept:.3} m"
+    );
+    for planner in [Planner::Robust, Planner::Guided] {
+        let r = run(&s, planner, None, 0).unwrap().result;
+        assert_eq!(r.outcome, Outcome::Reached, "{planner:?} reaches the goal");
+        let gap = r.metrics.min_clearance.unwrap();
+        assert!(
+            gap >= 0.3,
+            "{planner:?} keeps at least 0.3 m between the bodies, kept {gap:.3} m"
+        );
+    }
+}

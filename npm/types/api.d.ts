@@ -79,6 +79,8 @@ export interface Params {
   lidar_grid: number;
   max_turn_rate: number;
   robot_speed: number;
+  /** Ours: among moving discs, the cost of keeping close to them (0 = off). */
+  crowd_weight: number;
 }
 
 /** The three improvements of the paper and the nine ingredients of ours, on or off. */

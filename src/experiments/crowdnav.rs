@@ -183,9 +183,14 @@ fn walk(
     frames
 }
 
+/// The crowding weight `robust` and `guided` run with here (the `crowd_weight` parameter; ours,
+/// chosen on the training seeds 1000-2999; the other experiments leave it at 0).
+pub const CROWD_WEIGHT: f64 = 3.0;
+
 /// The robot's settings in an episode (CrowdNav++'s robot: 0.3 m, 1 m/s, a 5 m sensor).
 fn robot_params() -> crate::params::Params {
     let mut params = crate::params::Params {
+        crowd_weight: CROWD_WEIGHT,
         robot_radius: ROBOT_RADIUS,
         robot_speed: 1.0,
         goal_tolerance: ROBOT_RADIUS,

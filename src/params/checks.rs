@@ -214,7 +214,7 @@ impl Params {
         }
     }
 
-    /// The vehicle's turn rate and speed.
+    /// The vehicle's turn rate and speed, and the crowding weight.
     fn check_motion(&self, found: &mut Problems) {
         if !self.max_turn_rate.is_finite()
             || self.max_turn_rate < 0.0
@@ -237,6 +237,13 @@ impl Params {
                 "robot_speed",
                 self.robot_speed,
                 format!("must be > 0 and at most {:e} m/s", limits::MAX_SPEED),
+            ));
+        }
+        if !(self.crowd_weight.is_finite() && (0.0..=100.0).contains(&self.crowd_weight)) {
+            found.push(bad(
+                "crowd_weight",
+                self.crowd_weight,
+                "must be between 0 (off) and 100",
             ));
         }
     }

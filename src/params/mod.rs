@@ -163,6 +163,11 @@ declare_params! {
     /// moving obstacles travel `velocity * d / robot_speed`.
     robot_speed: f64 = 1.0, Kind::Real,
         "The vehicle (ours)", "Vehicle speed (sets how far obstacles move per step)", "m/s", [0.1, 5.0, 0.1];
+    /// Ours: among moving discs, what `robust` and `guided` pay for a motion that keeps close
+    /// to them over the next seconds even when no contact is foreseen (in units of a turn
+    /// back, which costs 2; [`crate::planners::robust::dynamic::crowding`]). 0 = off.
+    crowd_weight: f64 = 0.0, Kind::Real,
+        "Beyond the paper (ours)", "Crowding weight among moving discs (0: off)", "—", [0.0, 10.0, 0.5];
 }
 
 fn serialize_range<S: serde::Serializer>(v: &f64, s: S) -> Result<S::Ok, S::Error> {

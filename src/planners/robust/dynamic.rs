@@ -3,7 +3,7 @@
 //!
 //! - `plan_time_aware`: one run; each decision picks among 32 headings at full or half speed
 //!   and waiting, by time to contact with every sensed disc.
-//! - [`time_to_contact`], [`closest_approach`]: the closed forms the choice is made with.
+//! - [`time_to_contact`], [`closest_approach`], [`crowding`]: what the choice is made with.
 //! - [`HORIZON`], [`DECISION`] and the costs below: the choice's horizon, its period, its weights.
 //!
 //! How and why (the cost, the turning vehicle, how it was tuned): docs/design/time-aware.md.
@@ -51,6 +51,11 @@ const CONTACT_WEIGHT: f64 = 16.0;
 /// this time, with a penalty of up to [`TURN_WEIGHT`].
 const TURN_REACH: f64 = 1.0;
 const TURN_WEIGHT: f64 = 8.0;
+/// Crowding ([`crowding`], weighed by the `crowd_weight` parameter): how close a motion keeps
+/// to the moving discs over [`HORIZON`], sampled at [`CROWD_SAMPLES`] instants; a disc at gap
+/// `g` counts `exp(-(g / CROWD_SCALE)^2)`.
+const CROWD_SAMPLES: usize = 8;
+const CROWD_SCALE: f64 = 0.3;
 
 /// The time (s) until a disc at relative position `p` with relative velocity `w` comes within
 /// `r`: 0 when already within and closing, infinite when it never does.
@@ -83,6 +88,20 @@ pub fn closest_approach(p: DVec2, w: DVec2, horizon: f64) -> f64 {
         (-p.dot(w) / a).clamp(0.0, horizon)
     };
     (p + w * t).length()
+}
+
+/// How close a disc at relative position `p` with relative velocity `w` (footprint `r`) comes
+/// over the next [`HORIZON`] seconds: the mean over 8 instants of
+/// `exp(-(gap / 0.3 m)^2)`, 1 when touching throughout, near 0 beyond a metre.
+#[must_use]
+pub fn crowding(p: DVec2, w: DVec2, r: f64) -> f64 {
+    let mut sum = 0.0;
+    for k in 1..=CROWD_SAMPLES {
+        let t = HORIZON * k as f64 / CROWD_SAMPLES as f64;
+        let gap = ((p + w * t).length() - r).max(0.0) / CROWD_SCALE;
+        sum += (-gap * gap).exp();
+    }
+    sum / CROWD_SAMPLES as f64
 }
 
 /// A moving disc as the sensor reports it now.
@@ -248,7 +267,7 @@ impl TimeAware<'_> {
             } else {
                 0.0
             };
-            let cost = turn + contact + turning;
+            let cost = turn + contact + turning + self.params.crowd_weight * a.crowd;
             if best.map_or(true, |(b, _)| cost < b) {
                 best = Some((cost, c));
             }
@@ -273,7 +292,9 @@ impl TimeAware<'_> {
             soft: f64::INFINITY,
             room: f64::INFINITY,
             snap: f64::INFINITY,
+            crowd: 0.0,
         };
+        let crowded = self.params.crowd_weight > 0.0;
         for t in tracks {
             let (p, w) = (t.center - q, t.velocity - u);
             a.hard = a
@@ -292,6 +313,9 @@ impl TimeAware<'_> {
             // A disc standing still (a human who has arrived) is kept clear like a still
             // disc, by the hard check alone: a margin around it could wall off a goal.
             if t.velocity != DVec2::ZERO {
+                if crowded {
+                    a.crowd += crowding(p, w, t.radius);
+                }
                 a.soft = a.soft.min(time_to_contact(
                     p,
                     w,
@@ -332,6 +356,9 @@ struct Assessment {
     room: f64,
     /// The time (s) to reaching where a faster disc is now, grown by its reach.
     snap: f64,
+    /// How crowded the motion's next [`HORIZON`] seconds are ([`crowding`], summed over the
+    /// moving discs; 0 when `crowd_weight` is 0).
+    crowd: f64,
 }
 
 impl Policy for TimeAware<'_> {
