@@ -188,6 +188,28 @@ fn told_robust_and_guided_keep_the_vehicles_clock_when_turns_take_time() {
 }
 
 #[test]
+fn told_robust_keeps_a_way_out_when_discs_turn_at_their_keyframes() {
+    // Training worlds where told `robust` was hit before it kept a way out: a disc reversing
+    // or turning at its keyframe inside the Jackal's turning reach (332, 346, 355), and the
+    // robot pinned between the west wall and a disc's lane 1.9 m from the goal (325). Each
+    // motion now needs a turn and a run (or a halt) that keeps 0.15 m over 1.5 s from every
+    // disc, whether it goes on, reverses or turns square.
+    let Some(ws) = worlds() else { return };
+    let run = dynabarn::Run::new("jackal", 1);
+    for index in [325, 332, 346, 355] {
+        let w = ws.iter().find(|w| w.index == index).expect("the world");
+        assert!(!w.test, "world {index} is a training world");
+        let t = dynabarn::trial(w, &run, Planner::Robust, None).expect("runs");
+        assert_eq!(
+            t.verdict,
+            apf::experiments::barn::Verdict::Success,
+            "told robust on world {index}: expected to arrive untouched, got {:?}",
+            t.verdict
+        );
+    }
+}
+
+#[test]
 fn through_the_laser_the_jackal_neither_dithers_nor_loses_a_disc_in_a_giant_track() {
     // Training worlds whose noise seed 0 ended in a collision before two fixes: a short arc
     // fitted as a 2.5-12 m track that swallowed the disc inside it (349, hit 1.7 s in), and a

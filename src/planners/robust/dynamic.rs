@@ -3,7 +3,8 @@
 //!
 //! - `plan_time_aware`: one run; each decision picks among 32 headings at full or half speed
 //!   and waiting, by time to contact with every sensed disc.
-//! - [`time_to_contact`], [`closest_approach`], [`crowding`]: what the choice is made with.
+//! - [`time_to_contact`], [`closest_approach`], [`crowding`]: what the choice is made with;
+//!   `TimeAware::escape`: whether a turning vehicle told every disc keeps a way out.
 //! - [`HORIZON`], [`DECISION`] and the costs below: the choice's horizon, its period, its weights.
 //!
 //! How and why (the cost, the turning vehicle, how it was tuned): docs/design/time-aware.md.
@@ -56,6 +57,17 @@ const TURN_WEIGHT: f64 = 8.0;
 /// `g` counts `exp(-(g / CROWD_SCALE)^2)`.
 const CROWD_SAMPLES: usize = 8;
 const CROWD_SCALE: f64 = 0.3;
+/// A vehicle whose turns take time, told every disc, keeps a way out (ours, chosen on
+/// DynaBARN's training worlds): after each motion some turn in place toward one of
+/// [`ESCAPES`] headings and a run at full speed (or standing still) must keep this gap (m)
+/// over the next [`ESCAPE`] seconds from every disc, whether it goes on, reverses or turns
+/// square at its speed (a keyframe); a motion without one pays up to twice [`ESCAPE_WEIGHT`].
+const ESCAPE: f64 = 1.5;
+const ESCAPES: usize = 16;
+const ESCAPE_GAP: f64 = 0.15;
+const ESCAPE_WEIGHT: f64 = 16.0;
+/// The instants (s apart) a way out is checked at.
+const ESCAPE_TICK: f64 = 0.1;
 
 /// The time (s) until a disc at relative position `p` with relative velocity `w` comes within
 /// `r`: 0 when already within and closing, infinite when it never does.
@@ -112,6 +124,20 @@ struct Track {
     radius: f64,
     /// How much faster than the vehicle the disc moves (m/s; 0 when not faster).
     excess: f64,
+}
+
+impl Track {
+    /// How near (m, from its footprint) the disc may come to `x` at `s` seconds from now
+    /// if, from `t1` on, it goes on, reverses or turns square at its speed.
+    fn nearest(&self, x: DVec2, t1: f64, s: f64) -> f64 {
+        let at = self.center + self.velocity * t1;
+        let ahead = self.velocity * (s - t1);
+        [ahead, -ahead, ahead.perp(), -ahead.perp()]
+            .iter()
+            .map(|d| (at + *d - x).length())
+            .fold(f64::INFINITY, f64::min)
+            - self.radius
+    }
 }
 
 /// The time-aware policy: the extended loop's proposal, filtered by velocity obstacles.
@@ -253,6 +279,18 @@ impl TimeAware<'_> {
             if a.hard <= hard_gap {
                 continue;
             }
+            // Told every disc, a turning vehicle keeps a way out (through the laser the
+            // tracks are not good enough for it: measured worse, docs/design/time-aware.md).
+            let trapped = if limited && matches!(self.perception, Perception::Exact) {
+                let room = self.escape(c, q, &tracks, dt, delta, &known);
+                if room < ESCAPE_GAP {
+                    ESCAPE_WEIGHT * (1.0 + (ESCAPE_GAP - room).min(1.0))
+                } else {
+                    0.0
+                }
+            } else {
+                0.0
+            };
             // Turning costs 0 to 2, going slow half a turn back, waiting as much as turning back.
             let turn = c.map_or(2.0, |(d, f)| {
                 1.0 - d.dot(want) + (1.0 - f) * SLOW_COST + facing_weight * (1.0 - d.dot(facing))
@@ -267,7 +305,7 @@ impl TimeAware<'_> {
             } else {
                 0.0
             };
-            let cost = turn + contact + turning + self.params.crowd_weight * a.crowd;
+            let cost = turn + contact + turning + self.params.crowd_weight * a.crowd + trapped;
             if best.map_or(true, |(b, _)| cost < b) {
                 best = Some((cost, c));
             }
@@ -276,6 +314,78 @@ impl TimeAware<'_> {
             Some((_, c)) => c,
             None => Some((want, 1.0)),
         }
+    }
+
+    /// After motion `c` (a step of `delta` over `dt`, or its turn's time), the most room (m)
+    /// a way out keeps from the discs over the next [`ESCAPE`] seconds, each disc going on,
+    /// reversing or turning square at its speed ([`Track::nearest`]): a turn in place at
+    /// `max_turn_rate` toward one of [`ESCAPES`] headings (the step it drives meanwhile, then
+    /// full speed; clear of the still world) or standing still.
+    fn escape(
+        &self,
+        c: Choice,
+        q: DVec2,
+        tracks: &[Track],
+        dt: f64,
+        delta: f64,
+        known: &[usize],
+    ) -> f64 {
+        let speed = self.params.robot_speed;
+        let (q1, t1, face) = match c {
+            Some((d, f)) => (q + d * delta * f, dt.max(self.turn_time(d)), d),
+            None => (q, dt, DVec2::from_angle(self.facing)),
+        };
+        // Only a disc that can come within the gap matters, and only whether some way out
+        // keeps it: the search ends at the first that does.
+        let reach = |t: &&Track| {
+            (t.center - q1).length() - t.radius
+                < ESCAPE_GAP + t.velocity.length() * (t1 + ESCAPE) + speed * ESCAPE
+        };
+        let tracks: Vec<&Track> = tracks.iter().filter(reach).collect();
+        if tracks.is_empty() {
+            return f64::INFINITY;
+        }
+        let step = speed * DECISION;
+        let ticks = (ESCAPE / ESCAPE_TICK).round() as usize;
+        let mut best = f64::NEG_INFINITY;
+        for j in 0..=ESCAPES {
+            // `j == ESCAPES`: standing still.
+            let (e, tau) = if j < ESCAPES {
+                let a = std::f64::consts::TAU * j as f64 / ESCAPES as f64;
+                (
+                    DVec2::from_angle(a).rotate(face),
+                    a.min(std::f64::consts::TAU - a) / self.params.max_turn_rate,
+                )
+            } else {
+                (DVec2::ZERO, 0.0)
+            };
+            // How far along `e` the vehicle is `u` seconds into the way out.
+            let along = |u: f64| match (j < ESCAPES, tau > DECISION) {
+                (false, _) => 0.0,
+                (true, true) if u < tau => step * u / tau,
+                (true, true) => step + speed * (u - tau),
+                (true, false) => speed * u,
+            };
+            let mut room = f64::INFINITY;
+            for i in 1..=ticks {
+                let u = ESCAPE * i as f64 / ticks as f64;
+                let x = q1 + e * along(u);
+                for t in &tracks {
+                    room = room.min(t.nearest(x, t1, t1 + u));
+                }
+                if room <= best {
+                    break;
+                }
+            }
+            // Checked last, being the dearer test.
+            if room > best && (j == ESCAPES || self.inner.step_clear(q1, e, along(ESCAPE), known)) {
+                best = room;
+                if best >= ESCAPE_GAP {
+                    break;
+                }
+            }
+        }
+        best
     }
 
     /// How close candidate `c` comes to the tracked discs (see [`Assessment`]).
