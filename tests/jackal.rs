@@ -217,3 +217,30 @@ fn the_grid_is_refused_among_moving_obstacles_and_the_view_shapes_either_lidar()
         "a 180-degree view must not see the disc behind: first steps {all_round} and {ahead}"
     );
 }
+
+#[test]
+fn through_the_laser_robust_keeps_the_range_noise_off_a_cylinder() {
+    // BARN world 171 with noise seed 5 (a training world): after a long search `robust`
+    // came 0.4 mm inside a cylinder whose disc, fitted to noisy hits, sat that much inside
+    // its surface while the margin near it gave way. The grid's discs are now grown by one
+    // deviation of the range noise besides the footprint.
+    let dir = apf::experiments::barn::default_dir();
+    if !apf::experiments::barn::present(&dir) {
+        eprintln!("SKIPPED: the BARN worlds are not at {}", dir.display());
+        return;
+    }
+    let worlds = apf::experiments::barn::load(&dir, None).expect("the BARN worlds load");
+    let w = worlds
+        .iter()
+        .find(|w| w.entry.world == 171)
+        .expect("world 171");
+    assert!(!w.entry.test, "world 171 is a training world");
+    let run = apf::experiments::barn::VehicleRun::new("jackal", 10);
+    let t = apf::experiments::barn::vehicle_trial(w, &run, Planner::Robust, 5).expect("runs");
+    assert_eq!(
+        t.verdict,
+        apf::experiments::barn::Verdict::Success,
+        "robust on BARN world 171, noise seed 5: expected to arrive untouched, got {:?}",
+        t.verdict
+    );
+}

@@ -551,7 +551,9 @@ impl Policy for TimeAware<'_> {
     fn scanned(&mut self, q: DVec2, scan: &crate::world::Scan) {
         if let Perception::Grid(grid) = &mut self.perception {
             let up = grid.update(scan);
-            let r = self.params.robot_radius;
+            // The footprint and one deviation of the range noise: a disc fitted to noisy hits
+            // may sit that much inside the surface, and near a disc the margin gives way.
+            let r = self.params.robot_radius + self.params.lidar_noise.max(0.0);
             let new: Vec<Obstacle> = up.new.iter().map(|o| o.grown(r)).collect();
             let changed: Vec<(usize, Obstacle)> =
                 up.changed.iter().map(|(i, o)| (*i, o.grown(r))).collect();
