@@ -128,8 +128,8 @@ fn packed_results_carry_the_same_plan_as_typed_arrays() {
                 assert_eq!(head[key], full[key], "{name} on={on}: key {key}");
             }
         }
-        let a = json(&w.plan_with("robust", None).unwrap());
-        let b = w.plan_with_packed("robust", None).unwrap();
+        let a = json(&w.plan_with("robust".into(), None).unwrap());
+        let b = w.plan_with_packed("robust".into(), None).unwrap();
         assert_eq!(json(&b)["outcome"], a["outcome"], "{name}: planWithPacked");
         let rrt = w.plan_rrt(3.0, Some(true)).unwrap();
         let result = js_sys::Reflect::get(&rrt, &"result".into()).unwrap();
@@ -156,7 +156,7 @@ fn field_image_potentials_equal_the_point_wise_field() {
         ("bounded", FieldKind::Bounded),
     ] {
         let (nx, ny) = (97, 64);
-        let img = w.field_image(nx, ny, field, 0, None, None).unwrap();
+        let img = w.field_image(nx, ny, field.into(), 0, None, None).unwrap();
         assert_eq!(img.rgba().length() as usize, nx * ny * 4);
         let u = w.field_potential().to_vec();
         assert_eq!(u.len(), nx * ny);
@@ -174,16 +174,18 @@ fn field_image_potentials_equal_the_point_wise_field() {
         }
     }
     assert!(
-        w.contours(40, 40, "improved", 8, None, None)
+        w.contours(40, 40, "improved".into(), 8, None, None)
             .unwrap()
             .length()
             > 0
     );
-    assert!(
-        message(w.contours(40, 40, "improved", 65, None, None).unwrap_err()).contains("at most 64")
-    );
     assert!(message(
-        w.field_image(0, 40, "improved", 0, None, None)
+        w.contours(40, 40, "improved".into(), 65, None, None)
+            .unwrap_err()
+    )
+    .contains("at most 64"));
+    assert!(message(
+        w.field_image(0, 40, "improved".into(), 0, None, None)
             .err()
             .expect("0 columns")
     )
@@ -246,11 +248,11 @@ fn invalid_edits_throw_and_leave_the_scene_unchanged() {
         ),
         (Box::new(|w| w.set_start(-3.0, 1.0)), "outside the bounds"),
         (
-            Box::new(|w| w.set_param("k_att", -1.0)),
+            Box::new(|w| w.set_param("k_att".into(), -1.0)),
             "parameter k_att = -1",
         ),
         (
-            Box::new(|w| w.set_param("warp", 1.0)),
+            Box::new(|w| w.set_param("warp".into(), 1.0)),
             "unknown parameter `warp`",
         ),
         (
@@ -307,7 +309,7 @@ fn field_sampling_covers_grid_sizes_and_matches_the_core_force() {
     let set = apf::spatial::ObstacleSet::new(&s.obstacles, s.params.rho0);
     for (nx, ny) in [(1, 1), (2, 3), (17, 9), (64, 64), (512, 512)] {
         for field in ["traditional", "improved"] {
-            let f = w.sample_field(nx, ny, field, None, None).unwrap();
+            let f = w.sample_field(nx, ny, field.into(), None, None).unwrap();
             let pot = f.potential().to_vec();
             let force = f.force().to_vec();
             assert_eq!(pot.len(), nx * ny);
@@ -339,10 +341,10 @@ fn field_sampling_covers_grid_sizes_and_matches_the_core_force() {
             }
         }
     }
-    assert!(w.sample_field(0, 5, "improved", None, None).is_err());
-    assert!(w.sample_field(5, 5, "magnetic", None, None).is_err());
+    assert!(w.sample_field(0, 5, "improved".into(), None, None).is_err());
+    assert!(w.sample_field(5, 5, "magnetic".into(), None, None).is_err());
     let img = w
-        .field_image(32, 16, "improved", 6, Some(5.0), Some(5.0))
+        .field_image(32, 16, "improved".into(), 6, Some(5.0), Some(5.0))
         .unwrap();
     assert_eq!(img.rgba().length(), 32 * 16 * 4);
     assert!(img.max() > img.min());
@@ -352,29 +354,40 @@ fn field_sampling_covers_grid_sizes_and_matches_the_core_force() {
 #[test]
 fn force_breakdown_has_both_improved_parts() {
     let w = world("s2_gnron");
-    let b = json(&w.force_at(14.0, 14.5, "improved", None, None).unwrap());
+    let b = json(
+        &w.force_at(14.0, 14.5, "improved".into(), None, None)
+            .unwrap(),
+    );
     for key in ["attractive", "repulsive", "rep1", "rep2", "total"] {
         assert!(b[key].is_array(), "missing {key}: {b}");
     }
     let r = b["repulsive"][0].as_f64().unwrap();
     let sum = b["rep1"][0].as_f64().unwrap() + b["rep2"][0].as_f64().unwrap();
     assert!((r - sum).abs() < 1e-9, "rep1 + rep2 = repulsive");
-    let at_goal = json(&w.force_at(15.0, 15.0, "improved", None, None).unwrap());
+    let at_goal = json(
+        &w.force_at(15.0, 15.0, "improved".into(), None, None)
+            .unwrap(),
+    );
     assert_eq!(
         point(&at_goal["total"]),
         (0.0, 0.0),
         "Theorem 1 through the API"
     );
-    assert!(w.force_at(f64::NAN, 1.0, "improved", None, None).is_err());
+    assert!(w
+        .force_at(f64::NAN, 1.0, "improved".into(), None, None)
+        .is_err());
 }
 
 #[test]
 fn the_chart_profile_follows_the_path_and_rejects_odd_input() {
     let w = world("s2_gnron");
     let path = [1.0, 1.0, 14.0, 14.5, 15.0, 15.0];
-    let p = w.profile(&path, "improved", &[]).unwrap().to_vec();
+    let p = w.profile(&path, "improved".into(), &[]).unwrap().to_vec();
     assert_eq!(p.len(), 6, "U and |F| per point: {p:?}");
-    let at = json(&w.force_at(14.0, 14.5, "improved", None, None).unwrap());
+    let at = json(
+        &w.force_at(14.0, 14.5, "improved".into(), None, None)
+            .unwrap(),
+    );
     let (fx, fy) = point(&at["total"]);
     assert!(
         (p[3] - fx.hypot(fy)).abs() < 1e-9,
@@ -382,15 +395,15 @@ fn the_chart_profile_follows_the_path_and_rejects_odd_input() {
     );
     assert_eq!(p[5], 0.0, "no force at the goal (Theorem 1)");
     assert!(
-        w.profile(&[1.0, 2.0, 3.0], "improved", &[]).is_err(),
+        w.profile(&[1.0, 2.0, 3.0], "improved".into(), &[]).is_err(),
         "odd length"
     );
     assert!(
-        w.profile(&[f64::NAN, 2.0], "improved", &[]).is_err(),
+        w.profile(&[f64::NAN, 2.0], "improved".into(), &[]).is_err(),
         "NaN point"
     );
     assert!(
-        w.profile(&path, "no-such-field", &[]).is_err(),
+        w.profile(&path, "no-such-field".into(), &[]).is_err(),
         "unknown field"
     );
 }
@@ -449,11 +462,12 @@ fn hostile_input_through_the_api_gets_specific_errors() {
         ("n", 11.0),
         ("rho0", f64::INFINITY),
     ] {
-        assert!(w.set_param(name, v).is_err(), "{name} = {v}");
+        assert!(w.set_param(name.into(), v).is_err(), "{name} = {v}");
     }
     assert_eq!(w.scenario_json(), before);
     assert!(
-        w.sample_field(4096, 4096, "improved", None, None).is_err(),
+        w.sample_field(4096, 4096, "improved".into(), None, None)
+            .is_err(),
         "grid above the limit"
     );
 }
@@ -481,7 +495,7 @@ fn plan_with_runs_every_registry_planner_and_keeps_the_worlds_toggles() {
         ]
     );
     for name in names {
-        let r = json(&w.plan_with(name, None).unwrap());
+        let r = json(&w.plan_with(name.into(), None).unwrap());
         assert!(
             r["metrics"]["shortest_length"].as_f64().unwrap() > 38.0,
             "{name}: every result carries the yardstick"
@@ -491,8 +505,8 @@ fn plan_with_runs_every_registry_planner_and_keeps_the_worlds_toggles() {
             assert_eq!(r["metrics"]["strict_success"], true, "{name}");
         }
     }
-    assert!(message(w.plan_with("astar", None).unwrap_err()).contains("unknown planner"));
-    assert!(message(w.plan_with("rrt", Some(-1.0)).unwrap_err()).contains("seed"));
+    assert!(message(w.plan_with("astar".into(), None).unwrap_err()).contains("unknown planner"));
+    assert!(message(w.plan_with("rrt".into(), Some(-1.0)).unwrap_err()).contains("seed"));
     let rrt = json(&w.plan_rrt(0.0, None).unwrap());
     assert!(
         rrt["result"]["metrics"]["length_ratio"].as_f64().unwrap() > 1.0,
@@ -513,9 +527,9 @@ fn toggles_of_ours_switch_by_name_and_by_preset() {
     let r = json(&w.plan().unwrap());
     assert_eq!(r["planner"], "robust");
     assert_eq!(r["outcome"], "reached");
-    w.set_toggle("damping", false).unwrap();
+    w.set_toggle("damping".into(), false).unwrap();
     assert_eq!(json(&w.plan().unwrap())["improvements"]["damping"], false);
-    assert!(message(w.set_toggle("warp", true).unwrap_err()).contains("unknown improvement"));
+    assert!(message(w.set_toggle("warp".into(), true).unwrap_err()).contains("unknown improvement"));
     assert!(message(w.set_toggles(JsValue::from_str("rrt")).unwrap_err()).contains("not an APF"));
     // The old three-argument call still means the paper's toggles only.
     w.set_improvements(true, true, true);
@@ -553,7 +567,7 @@ fn obstacles_at_does_not_depend_on_the_vehicle() {
         "back at 11.4 at 2 s: {:?}",
         before[3]
     );
-    w.set_param("robot_radius", 0.3).unwrap();
+    w.set_param("robot_radius".into(), 0.3).unwrap();
     for (t, want) in times.iter().zip(&before) {
         let got = w.obstacles_at(*t).unwrap().to_vec();
         assert_eq!(&got, want, "t = {t}: robot_radius 0.3 moved the disc");
@@ -572,7 +586,8 @@ fn the_field_follows_moving_discs_to_the_time_asked() {
     .unwrap();
     let at = |w: &mut World, t: f64| {
         w.set_field_time(t).unwrap();
-        w.field_image(40, 40, "traditional", 0, None, None).unwrap();
+        w.field_image(40, 40, "traditional".into(), 0, None, None)
+            .unwrap();
         w.field_potential().to_vec()
     };
     let start = at(&mut w, 0.0);
@@ -605,7 +620,7 @@ fn plan_rrt_is_judged_over_time_among_moving_discs() {
         let w = World::new(JsValue::from_str(text)).unwrap();
         for seed in [0.0, 1.0, 2.0] {
             let layer = json(&w.plan_rrt(seed, None).unwrap())["result"].clone();
-            let with = json(&w.plan_with("rrt", Some(seed)).unwrap());
+            let with = json(&w.plan_with("rrt".into(), Some(seed)).unwrap());
             for key in [
                 "strict_success",
                 "min_clearance",

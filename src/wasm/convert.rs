@@ -54,6 +54,28 @@ pub(super) fn reject_unknown_keys<T: serde::de::DeserializeOwned>(
     }
 }
 
+/// A string argument from JavaScript, or an error naming `what` (`"setParam: name"`) and what
+/// came instead. Every string parameter of the module arrives as a `JsValue` and passes here:
+/// wasm-bindgen's own `&str` glue reads the argument's `length` without checking its type,
+/// and given a number or an object writes outside the module's memory.
+pub(super) fn js_string(value: &JsValue, what: &str) -> Result<String, JsError> {
+    value.as_string().ok_or_else(|| {
+        let got = if value.is_undefined() {
+            "nothing".to_string()
+        } else if value.is_null() {
+            "null".to_string()
+        } else if let Some(n) = value.as_f64() {
+            format!("the number {n}")
+        } else {
+            format!(
+                "a value of type {}",
+                value.js_typeof().as_string().unwrap_or_default()
+            )
+        };
+        JsError::new(&format!("{what} must be a string, got {got}"))
+    })
+}
+
 pub(super) fn field_kind(name: &str) -> Result<FieldKind, Error> {
     match name {
         "traditional" => Ok(FieldKind::Traditional),

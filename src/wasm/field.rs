@@ -5,7 +5,7 @@ use glam::DVec2;
 use js_sys::{Float64Array, Uint8ClampedArray};
 use wasm_bindgen::prelude::*;
 
-use super::convert::{check_levels, field_kind, finite_point, js_err, to_js};
+use super::convert::{check_levels, field_kind, finite_point, js_err, js_string, to_js};
 use super::world::World;
 use crate::error::Error;
 use crate::field::{force_breakdown, FieldKind};
@@ -138,11 +138,11 @@ impl World {
         &self,
         nx: usize,
         ny: usize,
-        field: &str,
+        #[wasm_bindgen(unchecked_param_type = "string")] field: JsValue,
         tx: Option<f64>,
         ty: Option<f64>,
     ) -> Result<FieldSample, JsError> {
-        let kind = field_kind(field).map_err(js_err)?;
+        let kind = field_kind(&js_string(&field, "sampleField: field")?).map_err(js_err)?;
         let target = self.target_or_goal(tx, ty).map_err(js_err)?;
         let s = self.scene.scenario();
         let g = sample_field(
@@ -170,12 +170,12 @@ impl World {
         &mut self,
         nx: usize,
         ny: usize,
-        field: &str,
+        #[wasm_bindgen(unchecked_param_type = "string")] field: JsValue,
         contour_levels: usize,
         tx: Option<f64>,
         ty: Option<f64>,
     ) -> Result<FieldImage, JsError> {
-        let kind = field_kind(field).map_err(js_err)?;
+        let kind = field_kind(&js_string(&field, "fieldImage: field")?).map_err(js_err)?;
         let target = self.target_or_goal(tx, ty).map_err(js_err)?;
         check_levels(contour_levels)?;
         let scale = self.fill_raster(nx, ny, kind, target, None)?;
@@ -219,13 +219,13 @@ impl World {
         ctx: &web_sys::OffscreenCanvasRenderingContext2d,
         nx: usize,
         ny: usize,
-        field: &str,
+        #[wasm_bindgen(unchecked_param_type = "string")] field: JsValue,
         tx: Option<f64>,
         ty: Option<f64>,
         scale_min: Option<f64>,
         scale_max: Option<f64>,
     ) -> Result<JsValue, JsError> {
-        let kind = field_kind(field).map_err(js_err)?;
+        let kind = field_kind(&js_string(&field, "paint_field: field")?).map_err(js_err)?;
         let target = self.target_or_goal(tx, ty).map_err(js_err)?;
         let fixed = fixed_scale(scale_min, scale_max)?;
         let scale = self.fill_raster(nx, ny, kind, target, fixed)?;
@@ -261,12 +261,12 @@ impl World {
         &self,
         nx: usize,
         ny: usize,
-        field: &str,
+        #[wasm_bindgen(unchecked_param_type = "string")] field: JsValue,
         levels: usize,
         tx: Option<f64>,
         ty: Option<f64>,
     ) -> Result<Float64Array, JsError> {
-        let kind = field_kind(field).map_err(js_err)?;
+        let kind = field_kind(&js_string(&field, "contours: field")?).map_err(js_err)?;
         let target = self.target_or_goal(tx, ty).map_err(js_err)?;
         check_levels(levels)?;
         let s = self.scene.scenario();
@@ -298,10 +298,10 @@ impl World {
     pub fn profile(
         &self,
         path: &[f64],
-        field: &str,
+        #[wasm_bindgen(unchecked_param_type = "string")] field: JsValue,
         targets: &[f64],
     ) -> Result<Float64Array, JsError> {
-        let kind = field_kind(field).map_err(js_err)?;
+        let kind = field_kind(&js_string(&field, "profile: field")?).map_err(js_err)?;
         let pts = |flat: &[f64], what: &str| -> Result<Vec<DVec2>, JsError> {
             if flat.len() % 2 != 0 {
                 return Err(JsError::new(&format!(
@@ -352,11 +352,11 @@ impl World {
         &self,
         x: f64,
         y: f64,
-        field: &str,
+        #[wasm_bindgen(unchecked_param_type = "string")] field: JsValue,
         tx: Option<f64>,
         ty: Option<f64>,
     ) -> Result<JsValue, JsError> {
-        let kind = field_kind(field).map_err(js_err)?;
+        let kind = field_kind(&js_string(&field, "forceAt: field")?).map_err(js_err)?;
         let q = finite_point("point", x, y).map_err(js_err)?;
         let target = self.target_or_goal(tx, ty).map_err(js_err)?;
         let b = force_breakdown(

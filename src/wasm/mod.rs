@@ -98,9 +98,9 @@ pub fn random_scenario(seed: f64) -> Result<JsValue, JsError> {
 /// cell (to be dragged).
 #[wasm_bindgen(js_name = mapScenario)]
 pub fn map_scenario(
-    name: &str,
+    #[wasm_bindgen(unchecked_param_type = "string")] name: JsValue,
     bytes: &[u8],
-    image_name: &str,
+    #[wasm_bindgen(unchecked_param_type = "string")] image_name: JsValue,
     image: &[u8],
     unknown_free: bool,
 ) -> Result<String, JsError> {
@@ -109,7 +109,9 @@ pub fn map_scenario(
     } else {
         crate::maps::Unknown::Blocked
     };
-    crate::maps::open_map(name, bytes, image_name, image, unknown)
+    let name = convert::js_string(&name, "mapScenario: name")?;
+    let image_name = convert::js_string(&image_name, "mapScenario: imageName")?;
+    crate::maps::open_map(&name, bytes, &image_name, image, unknown)
         .map(|s| s.to_json())
         .map_err(convert::js_err)
 }

@@ -3,7 +3,7 @@
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
-use super::convert::{js_err, to_js, whole_seed};
+use super::convert::{js_err, js_string, to_js, whole_seed};
 
 /// A seed sweep run a trial at a time (the page's Robustness panel runs it in a worker): the
 /// trials and numbers of `apf robustness` for the same seeds ([`crate::sweep`]).
@@ -18,14 +18,14 @@ impl SweepRun {
     /// discs per m^2, default 0.015, 0.03, 0.045); `fields` scenes per density from `seed`.
     #[wasm_bindgen(constructor)]
     pub fn new(
-        kind: &str,
+        #[wasm_bindgen(unchecked_param_type = "string")] kind: JsValue,
         fields: usize,
         seed: f64,
         densities: Option<Vec<f64>>,
     ) -> Result<SweepRun, JsError> {
         use crate::sweep::SweepKind;
         let seed = whole_seed(seed)?;
-        let kind = match kind {
+        let kind = match js_string(&kind, "Sweep: kind")?.as_str() {
             "random" => SweepKind::Random,
             "density" => SweepKind::Density(
                 densities.unwrap_or_else(|| crate::sweep::DEFAULT_DENSITIES.to_vec()),

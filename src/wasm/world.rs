@@ -7,7 +7,7 @@ use js_sys::Float64Array;
 use wasm_bindgen::prelude::*;
 
 use super::convert::{
-    finite_point, js_err, reject_unknown_keys, scenario_from_js, to_js, whole_seed,
+    finite_point, js_err, js_string, reject_unknown_keys, scenario_from_js, to_js, whole_seed,
 };
 use super::packed::{flat, packed};
 use crate::error::Error;
@@ -309,13 +309,22 @@ impl World {
 
     /// Set one parameter by its JSON name (`k_att`, `rho0`, ...).
     #[wasm_bindgen(js_name = setParam)]
-    pub fn set_param(&mut self, name: &str, value: f64) -> Result<(), JsError> {
+    pub fn set_param(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "string")] name: JsValue,
+        value: f64,
+    ) -> Result<(), JsError> {
+        let name = &js_string(&name, "setParam: name")?;
         self.edit(|s| s.params.set(name, value)).map_err(js_err)
     }
 
     /// One parameter's value.
     #[wasm_bindgen(js_name = getParam)]
-    pub fn get_param(&self, name: &str) -> Result<f64, JsError> {
+    pub fn get_param(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "string")] name: JsValue,
+    ) -> Result<f64, JsError> {
+        let name = &js_string(&name, "getParam: name")?;
         self.scene.scenario().params.get(name).map_err(js_err)
     }
 
@@ -393,7 +402,12 @@ impl World {
 
     /// Ours: `planWithPacked(name, seed)` in the layout of `planFlat()`.
     #[wasm_bindgen(js_name = planWithFlat)]
-    pub fn plan_with_flat(&self, name: &str, seed: Option<f64>) -> Result<Float64Array, JsError> {
+    pub fn plan_with_flat(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "string")] name: JsValue,
+        seed: Option<f64>,
+    ) -> Result<Float64Array, JsError> {
+        let name = &js_string(&name, "planWithFlat: name")?;
         Ok(super::flat::flat_result(
             &self.run_named(name, seed)?.result,
         ))
@@ -404,7 +418,12 @@ impl World {
     /// @deprecated Legacy, kept for existing callers: `planWith()` is the form for people,
     /// `planWithFlat()` the fast one for pages.
     #[wasm_bindgen(js_name = planWithPacked)]
-    pub fn plan_with_packed(&self, name: &str, seed: Option<f64>) -> Result<JsValue, JsError> {
+    pub fn plan_with_packed(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "string")] name: JsValue,
+        seed: Option<f64>,
+    ) -> Result<JsValue, JsError> {
+        let name = &js_string(&name, "planWithPacked: name")?;
         packed(&self.run_named(name, seed)?.result)
     }
 
@@ -412,7 +431,12 @@ impl World {
     /// `guided`; see [`planners`]) with its own preset toggles, without changing this world's
     /// toggles or last plan. `seed` (default 0) drives RRT. Same result shape as `plan()`.
     #[wasm_bindgen(js_name = planWith)]
-    pub fn plan_with(&self, name: &str, seed: Option<f64>) -> Result<JsValue, JsError> {
+    pub fn plan_with(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "string")] name: JsValue,
+        seed: Option<f64>,
+    ) -> Result<JsValue, JsError> {
+        let name = &js_string(&name, "planWith: name")?;
         to_js(&self.run_named(name, seed)?.result)
     }
 
@@ -442,7 +466,12 @@ impl World {
     /// `bounded`, `sliding`, `walls`, `damping`, `inflate`, `sensing`, `tangent`, `follow`,
     /// `waypoints`). Throws for an unknown name.
     #[wasm_bindgen(js_name = setToggle)]
-    pub fn set_toggle(&mut self, name: &str, on: bool) -> Result<(), JsError> {
+    pub fn set_toggle(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "string")] name: JsValue,
+        on: bool,
+    ) -> Result<(), JsError> {
+        let name = &js_string(&name, "setToggle: name")?;
         let mut next = self.improvements;
         next.set(name, on).map_err(js_err)?;
         self.improvements = next;
@@ -525,7 +554,11 @@ impl World {
     /// Ours: the scene's parameters with vehicle preset `name` applied (`jackal`),
     /// for `setParams`; throws naming the presets for an unknown name.
     #[wasm_bindgen(js_name = vehicleParams)]
-    pub fn vehicle_params(&self, name: &str) -> Result<JsValue, JsError> {
+    pub fn vehicle_params(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "string")] name: JsValue,
+    ) -> Result<JsValue, JsError> {
+        let name = &js_string(&name, "vehicleParams: name")?;
         let mut p = self.scene.scenario().params;
         crate::vehicle::apply_preset(name, &mut p).map_err(|e| JsError::new(&e))?;
         to_js(&p)
