@@ -74,9 +74,10 @@ lint: tools wasm-web
 	tsc -p jsconfig.json
 	tsc -p jsconfig.sw.json
 
-# cargo test --release (every Rust suite natively).
+# Every Rust suite natively, optimised (the `suite` profile of Cargo.toml: release without
+# LTO, so ~35 test binaries link in minutes, not in seven).
 test-native:
-	cargo test --release
+	cargo test --profile suite
 
 # wasm-pack test --node (the same test bodies on wasm).
 test-wasm: tools

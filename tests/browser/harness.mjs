@@ -113,10 +113,10 @@ export async function drag(page, from, to, steps = 12) {
   await page.mouse.up();
 }
 
-// The native CLI (built by `cargo test --release` earlier in `make test`; built here if not).
+// The native CLI (built by `cargo test --profile suite` earlier in `make test`; built here if not).
 // `ok`: the exit codes that are answers (`apf plan` exits 1 for a plan that did not reach).
 export function apf(args, { ok = [0] } = {}) {
-  const out = spawnSync('cargo', ['run', '--release', '--quiet', '--', ...args], { cwd: root, encoding: 'utf8', maxBuffer: 1 << 28 });
+  const out = spawnSync('cargo', ['run', '--profile', 'suite', '--quiet', '--', ...args], { cwd: root, encoding: 'utf8', maxBuffer: 1 << 28 });
   if (!ok.includes(out.status)) throw new Error(`apf ${args.join(' ')} failed (${out.status}): ${out.stderr}`);
   return out.stdout;
 }
