@@ -171,6 +171,42 @@ test('hostile imports show specific errors and keep the scene', async () => {
   await page.context().close();
 });
 
+test('every window.playground call given wrong values throws its own message or ignores them, and the page plans on', async () => {
+  // The hook is a public contract (docs/automation-hook.md): scripts call it, so a wrong
+  // argument must get a message that names it (never a TypeError from inside the page) and
+  // must leave the page planning.
+  const { page, errors } = await session.openPage();
+  const found = await page.evaluate(async () => {
+    const hook = window.playground;
+    const wrong = [0, -1, NaN, Infinity, 1e308, 'x', '', null, undefined, {}, [], true, [NaN, NaN], { obstacles: 5 }, '__proto__'];
+    const skip = new Set(['settled', 'cancel', 'undo', 'redo']);
+    const internal = /is not a function|Cannot read|is not iterable|undefined is not|null is not|out of bounds|unreachable/;
+    const bad = [];
+    const methods = Object.keys(hook).filter((m) => typeof hook[m] === 'function' && !skip.has(m));
+    for (const m of methods) {
+      for (const w of wrong) {
+        for (const args of [[w], [w, w], ['rho0', w]]) {
+          let outcome = 'ok';
+          try {
+            const out = hook[m](...args);
+            if (out && typeof out.then === 'function') {
+              await Promise.race([out, new Promise((_, no) => setTimeout(() => no(new Error('no answer within 8 s')), 8000))]);
+            }
+          } catch (e) { outcome = String(e?.message); }
+          if (internal.test(outcome) || /no answer/.test(outcome)) bad.push(`${m}(${args.map((a) => JSON.stringify(a) ?? String(a)).join(', ')}): ${outcome}`);
+        }
+      }
+    }
+    await hook.settled();
+    return { methods: methods.length, bad, outcome: hook.getState().result?.outcome ?? null };
+  });
+  assert.ok(found.methods > 30, `expected the hook's methods, found ${found.methods}`);
+  assert.deepEqual(found.bad, [], 'each wrong argument gets a message that names it, or is ignored');
+  assert.ok(found.outcome, 'the page still plans the scene on screen');
+  assert.deepEqual(errors, [], 'no console or page errors');
+  await page.context().close();
+});
+
 test('a bad parameter shows a message and keeps the last good value', async () => {
   const { page } = await session.openPage();
   const field = page.locator('#p-step_min');

@@ -115,7 +115,11 @@ export function makeCharts(canvas, { onHover }) {
     update(next) { data = next; draw(); },
     cursor(i) { if (data) { data.cursor = i; draw(); } },
     redraw: draw,
-    // For tests: the client x of step i.
-    clientX(i) { const r = canvas.getBoundingClientRect(); return r.left + xAt(i, data.n, layout.w); },
+    // For tests: the client x of step i, or null while the charts show no run.
+    clientX(i) {
+      if (!data || !layout) return null;
+      const r = canvas.getBoundingClientRect();
+      return r.left + xAt(i, data.n, layout.w);
+    },
   };
 }

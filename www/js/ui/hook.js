@@ -21,6 +21,20 @@ import { setZoom } from './input.js';
 import { offlineState } from './offline.js';
 import { tl, locale, missingStrings } from '../i18n.js';
 
+// A value as a message quotes it (the hook's argument errors name what came).
+function shown(v) {
+  if (typeof v === 'function' || typeof v === 'symbol' || v === undefined) return String(typeof v === 'function' ? 'a function' : v === undefined ? 'nothing' : 'a symbol');
+  try { return JSON.stringify(v) ?? String(v); } catch { return String(v); }
+}
+
+// A world point `[x, y]` of two finite numbers, or an error naming the call.
+function worldPoint(p, call) {
+  if (!Array.isArray(p) || p.length !== 2 || !p.every((v) => typeof v === 'number' && Number.isFinite(v))) {
+    throw new Error(`${call}: expected a world point [x, y] of two finite numbers, got ${shown(p)}`);
+  }
+  return p;
+}
+
 // The packed result (flat Float64Array path) in the CLI's JSON shape: path as [x, y] pairs.
 function unpack(r) {
   if (!r) return null;
@@ -105,7 +119,8 @@ function viewCalls() {
   return {
     // Client (CSS pixel) coordinates of a world point, for tests that drag like a user.
     // `planner` (ours): on that planner's split map instead of the map.
-    worldToClient: ([x, y], planner = null) => {
+    worldToClient: (point, planner = null) => {
+      const [x, y] = worldPoint(point, 'worldToClient');
       const c = planner ? document.querySelector(`#split-maps canvas[data-planner="${planner}"]`) : $('scene');
       if (!c) throw new Error(`no split map for planner "${planner}" (is the split view on?)`);
       const rect = c.getBoundingClientRect();
@@ -158,7 +173,10 @@ function viewCalls() {
     // The key's entries in words, as drawn under the map (and into Save PNG).
     key: () => (canvasState.lastFrame ? keyLabels(keyInfo(canvasState.lastFrame, heatOk())) : []),
     // Client x of path index i on the charts (for tests that hover like a user).
-    chartX: (i) => (chartsObject() ? chartsObject().clientX(i) : null),
+    chartX: (i) => {
+      if (!Number.isInteger(i) || i < 0) throw new Error(`chartX: expected a path index (a whole number from 0), got ${shown(i)}`);
+      return chartsObject()?.clientX(i) ?? null;
+    },
     // The layout of the last Save PNG picture: {width, height, dpr, sceneHeight, keyTop,
     // keyHeight, keyItems, lines} (CSS px but width/height, which are device px).
     lastExport: () => canvasState.lastExport ?? null,
@@ -206,8 +224,12 @@ function pageCalls(app) {
 }
 
 // The heat map as painted (RGBA of the worker's bitmap) at cells [[i, j], ...], with its size
-// and colour scale.
+// and colour scale; `null` for a cell beyond the map.
 function heatPixels(cells) {
+  const cell = (c) => Array.isArray(c) && c.length === 2 && c.every((v) => Number.isInteger(v) && v >= 0);
+  if (!Array.isArray(cells) || !cells.every(cell)) {
+    throw new Error(`heatPixels: expected a list of cells [[i, j], ...] (whole numbers from 0), got ${shown(cells)}`);
+  }
   if (!heatOk()) return null;
   const { width, height } = results.heat;
   const c = new OffscreenCanvas(width, height);
@@ -215,5 +237,5 @@ function heatPixels(cells) {
   g.drawImage(results.heat, 0, 0);
   const d = g.getImageData(0, 0, width, height).data;
   return { nx: width, ny: height, min: results.legend.min, max: results.legend.max,
-    kind: heatKind(), pixels: cells.map(([i, j]) => Array.from(d.subarray(4 * (j * width + i), 4 * (j * width + i) + 4))) };
+    kind: heatKind(), pixels: cells.map(([i, j]) => (i < width && j < height ? Array.from(d.subarray(4 * (j * width + i), 4 * (j * width + i) + 4)) : null)) };
 }
