@@ -615,6 +615,11 @@ fn apf_barn_through_the_jackals_laser() {
             "--seeds must be at least 1",
         ),
         (vec!["barn", "--planners", "robust"], "go with --vehicle"),
+        // Told, there is no laser noise to seed: a silently ignored --seeds would mislead.
+        (
+            vec!["barn", "--seeds", "3"],
+            "--seeds, --planners and --param go with --vehicle",
+        ),
         (
             vec!["barn", "--vehicle", "jackal", "--param", "lidar_fov=400"],
             "lidar_fov",

@@ -390,9 +390,9 @@ pub(super) struct BarnArgs {
     /// cylinders: `jackal` (the challenge's robot, laser and limits; table barn_jackal).
     #[arg(long)]
     pub(super) vehicle: Option<String>,
-    /// With --vehicle: laser noise seeds per world and planner (0 to N-1).
-    #[arg(long, default_value_t = 10)]
-    pub(super) seeds: u64,
+    /// With --vehicle: laser noise seeds per world and planner (0 to N-1; default 10).
+    #[arg(long)]
+    pub(super) seeds: Option<u64>,
     /// With --vehicle: the planners, comma-separated (default
     /// traditional,improved,robust,guided: those that can run through a laser).
     #[arg(long, value_delimiter = ',')]

@@ -294,12 +294,14 @@ fn run_barn(args: BarnArgs) -> Result<(), String> {
         results_md,
         common,
     } = args;
-    if vehicle.is_none() && (!planners.is_empty() || !params.is_empty()) {
+    if vehicle.is_none() && (!planners.is_empty() || !params.is_empty() || seeds.is_some()) {
         return Err(
-            "--planners and --param go with --vehicle (the told run keeps the paper's settings)"
+            "--seeds, --planners and --param go with --vehicle (the told run keeps the paper's \
+             settings and has no laser noise to seed)"
                 .into(),
         );
     }
+    let seeds = seeds.unwrap_or(10);
     if vehicle.is_some() && robot_speed.is_some() {
         return Err(
             "--robot-speed does not go with --vehicle: the vehicle drives at its own speed".into(),
