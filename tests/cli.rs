@@ -615,11 +615,6 @@ fn apf_barn_through_the_jackals_laser() {
             "--seeds must be at least 1",
         ),
         (vec!["barn", "--planners", "robust"], "go with --vehicle"),
-        // Told, there is no laser noise to seed: a silently ignored --seeds would mislead.
-        (
-            vec!["barn", "--seeds", "3"],
-            "--seeds, --planners and --param go with --vehicle",
-        ),
         (
             vec!["barn", "--vehicle", "jackal", "--param", "lidar_fov=400"],
             "lidar_fov",
@@ -631,11 +626,23 @@ fn apf_barn_through_the_jackals_laser() {
     ] {
         refused(&args, says);
     }
+    // Told, there is no laser noise to seed: --seeds is accepted (as it always was) and said to
+    // have no effect, not ignored in silence.
+    let told = apf(&["barn", "--seeds", "3", "--worlds", "1"]);
+    assert!(
+        String::from_utf8_lossy(&told.stderr).contains("--seeds has no effect without --vehicle"),
+        "expected a warning for --seeds without --vehicle, got: {}",
+        String::from_utf8_lossy(&told.stderr)
+    );
     let dir = apf::experiments::barn::default_dir();
     if !apf::experiments::barn::present(&dir) {
         eprintln!("SKIPPED: the BARN worlds are not at {}", dir.display());
         return;
     }
+    assert!(
+        told.status.success(),
+        "apf barn --seeds 3 (told) still runs, exit 0"
+    );
     let out = apf(&[
         "barn",
         "--vehicle",

@@ -294,12 +294,15 @@ fn run_barn(args: BarnArgs) -> Result<(), String> {
         results_md,
         common,
     } = args;
-    if vehicle.is_none() && (!planners.is_empty() || !params.is_empty() || seeds.is_some()) {
+    if vehicle.is_none() && (!planners.is_empty() || !params.is_empty()) {
         return Err(
-            "--seeds, --planners and --param go with --vehicle (the told run keeps the paper's \
-             settings and has no laser noise to seed)"
+            "--planners and --param go with --vehicle (the told run keeps the paper's settings)"
                 .into(),
         );
+    }
+    if vehicle.is_none() && seeds.is_some() {
+        // Accepted as before (scripts may pass it to every run), but said, not ignored.
+        eprintln!("warning: --seeds has no effect without --vehicle (the told run has no laser noise to seed)");
     }
     let seeds = seeds.unwrap_or(10);
     if vehicle.is_some() && robot_speed.is_some() {
