@@ -225,7 +225,7 @@ impl World {
         scale_min: Option<f64>,
         scale_max: Option<f64>,
     ) -> Result<JsValue, JsError> {
-        let kind = field_kind(&js_string(&field, "paint_field: field")?).map_err(js_err)?;
+        let kind = field_kind(&js_string(&field, "paintField: field")?).map_err(js_err)?;
         let target = self.target_or_goal(tx, ty).map_err(js_err)?;
         let fixed = fixed_scale(scale_min, scale_max)?;
         let scale = self.fill_raster(nx, ny, kind, target, fixed)?;

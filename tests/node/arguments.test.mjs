@@ -83,6 +83,7 @@ test('a string parameter given something else names the call, the argument and w
     [() => world.planWithFlat(3), 'planWithFlat: name must be a string, got the number 3'],
     [() => world.sampleField(10, 10, 7), 'sampleField: field must be a string, got the number 7'],
     [() => world.forceAt(1, 1, true), 'forceAt: field must be a string, got a value of type boolean'],
+    [() => world.paintField({}, 8, 8, 5), 'paintField: field must be a string, got the number 5'],
     [() => world.vehicleParams(1), 'vehicleParams: name must be a string, got the number 1'],
     [() => new apf.Sweep(2, 1, 0), 'Sweep: kind must be a string, got the number 2'],
     [() => apf.mapScenario(5, new Uint8Array(), '', new Uint8Array(), false), 'mapScenario: name must be a string, got the number 5'],

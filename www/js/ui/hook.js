@@ -23,7 +23,8 @@ import { tl, locale, missingStrings } from '../i18n.js';
 
 // A value as a message quotes it (the hook's argument errors name what came).
 function shown(v) {
-  if (typeof v === 'function' || typeof v === 'symbol' || v === undefined) return String(typeof v === 'function' ? 'a function' : v === undefined ? 'nothing' : 'a symbol');
+  if (v === undefined) return 'nothing';
+  if (typeof v === 'function' || typeof v === 'symbol') return `a ${typeof v}`;
   try { return JSON.stringify(v) ?? String(v); } catch { return String(v); }
 }
 
