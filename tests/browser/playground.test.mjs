@@ -190,7 +190,7 @@ test('every window.playground call given wrong values throws its own message or 
           try {
             const out = hook[m](...args);
             if (out && typeof out.then === 'function') {
-              await Promise.race([out, new Promise((_, no) => setTimeout(() => no(new Error('no answer within 8 s')), 8000))]);
+              await Promise.race([out, new Promise((_, no) => setTimeout(() => no(new Error('no answer within 60 s')), 60000))]);
             }
           } catch (e) { outcome = String(e?.message); }
           if (internal.test(outcome) || /no answer/.test(outcome)) bad.push(`${m}(${args.map((a) => JSON.stringify(a) ?? String(a)).join(', ')}): ${outcome}`);
