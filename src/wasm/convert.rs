@@ -76,14 +76,16 @@ pub(super) fn js_string(value: &JsValue, what: &str) -> Result<String, JsError> 
     })
 }
 
-pub(super) fn field_kind(name: &str) -> Result<FieldKind, Error> {
-    match name {
+/// The field named by the JavaScript argument of `call` (`"sampleField"`): a string, one of
+/// `"traditional"`, `"improved"` or `"bounded"`.
+pub(super) fn field_kind(value: &JsValue, call: &str) -> Result<FieldKind, JsError> {
+    match js_string(value, &format!("{call}: field"))?.as_str() {
         "traditional" => Ok(FieldKind::Traditional),
         "improved" => Ok(FieldKind::Improved),
         "bounded" => Ok(FieldKind::Bounded),
-        other => Err(Error::Invalid(format!(
+        other => Err(js_err(Error::Invalid(format!(
             "field must be \"traditional\", \"improved\" or \"bounded\", got \"{other}\""
-        ))),
+        )))),
     }
 }
 

@@ -5,7 +5,7 @@ use glam::DVec2;
 use js_sys::{Float64Array, Uint8ClampedArray};
 use wasm_bindgen::prelude::*;
 
-use super::convert::{check_levels, field_kind, finite_point, js_err, js_string, to_js};
+use super::convert::{check_levels, field_kind, finite_point, js_err, to_js};
 use super::world::World;
 use crate::error::Error;
 use crate::field::{force_breakdown, FieldKind};
@@ -142,7 +142,7 @@ impl World {
         tx: Option<f64>,
         ty: Option<f64>,
     ) -> Result<FieldSample, JsError> {
-        let kind = field_kind(&js_string(&field, "sampleField: field")?).map_err(js_err)?;
+        let kind = field_kind(&field, "sampleField")?;
         let target = self.target_or_goal(tx, ty).map_err(js_err)?;
         let s = self.scene.scenario();
         let g = sample_field(
@@ -175,7 +175,7 @@ impl World {
         tx: Option<f64>,
         ty: Option<f64>,
     ) -> Result<FieldImage, JsError> {
-        let kind = field_kind(&js_string(&field, "fieldImage: field")?).map_err(js_err)?;
+        let kind = field_kind(&field, "fieldImage")?;
         let target = self.target_or_goal(tx, ty).map_err(js_err)?;
         check_levels(contour_levels)?;
         let scale = self.fill_raster(nx, ny, kind, target, None)?;
@@ -225,7 +225,7 @@ impl World {
         scale_min: Option<f64>,
         scale_max: Option<f64>,
     ) -> Result<JsValue, JsError> {
-        let kind = field_kind(&js_string(&field, "paintField: field")?).map_err(js_err)?;
+        let kind = field_kind(&field, "paintField")?;
         let target = self.target_or_goal(tx, ty).map_err(js_err)?;
         let fixed = fixed_scale(scale_min, scale_max)?;
         let scale = self.fill_raster(nx, ny, kind, target, fixed)?;
@@ -266,7 +266,7 @@ impl World {
         tx: Option<f64>,
         ty: Option<f64>,
     ) -> Result<Float64Array, JsError> {
-        let kind = field_kind(&js_string(&field, "contours: field")?).map_err(js_err)?;
+        let kind = field_kind(&field, "contours")?;
         let target = self.target_or_goal(tx, ty).map_err(js_err)?;
         check_levels(levels)?;
         let s = self.scene.scenario();
@@ -301,7 +301,7 @@ impl World {
         #[wasm_bindgen(unchecked_param_type = "string")] field: JsValue,
         targets: &[f64],
     ) -> Result<Float64Array, JsError> {
-        let kind = field_kind(&js_string(&field, "profile: field")?).map_err(js_err)?;
+        let kind = field_kind(&field, "profile")?;
         let pts = |flat: &[f64], what: &str| -> Result<Vec<DVec2>, JsError> {
             if flat.len() % 2 != 0 {
                 return Err(JsError::new(&format!(
@@ -356,7 +356,7 @@ impl World {
         tx: Option<f64>,
         ty: Option<f64>,
     ) -> Result<JsValue, JsError> {
-        let kind = field_kind(&js_string(&field, "forceAt: field")?).map_err(js_err)?;
+        let kind = field_kind(&field, "forceAt")?;
         let q = finite_point("point", x, y).map_err(js_err)?;
         let target = self.target_or_goal(tx, ty).map_err(js_err)?;
         let b = force_breakdown(
