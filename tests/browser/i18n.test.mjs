@@ -97,6 +97,8 @@ for (const code of ['zh-Hans', 'es']) {
     assert.deepEqual(left, [], `no English left after the prediction is revealed in ${code}`);
     // The split view, and the shortcuts dialog (its <kbd> keys kept inside the translation).
     await page.locator('#lesson-exit').click();
+    // The reveal plays the run; paused here, or settling would wait out its 3000 steps.
+    if (await page.evaluate(() => window.playground.playback().playing)) await page.locator('#play').click();
     await page.locator('#split-view').check();
     await settle(page);
     await page.locator('#shortcuts-open').click();
