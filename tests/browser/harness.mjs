@@ -113,10 +113,26 @@ export async function drag(page, from, to, steps = 12) {
   await page.mouse.up();
 }
 
-// The native CLI (built by `cargo test --profile suite` earlier in `make test`; built here if not).
+// The native CLI, the very binary `cargo test --profile suite` builds earlier in `make test`:
+// asking Cargo for it the way the tests build it (with the dev-dependencies' features) finds it
+// fresh, where `cargo run` would rebuild the crate with other features (about a minute).
+let apfExe;
+function apfBinary() {
+  if (apfExe) return apfExe;
+  const build = spawnSync('cargo', ['test', '--profile', 'suite', '--no-run', '--test', 'cli', '--message-format=json'], { cwd: root, encoding: 'utf8', maxBuffer: 1 << 28 });
+  if (build.status !== 0) throw new Error(`building the apf binary failed (${build.status}): ${build.stderr}`);
+  for (const line of build.stdout.split('\n')) {
+    if (!line.startsWith('{')) continue;
+    const m = JSON.parse(line);
+    if (m.reason === 'compiler-artifact' && m.target.name === 'apf' && m.target.kind.includes('bin') && m.executable) apfExe = m.executable;
+  }
+  if (!apfExe) throw new Error('cargo built no apf executable (expected a compiler-artifact for the bin target apf)');
+  return apfExe;
+}
+
 // `ok`: the exit codes that are answers (`apf plan` exits 1 for a plan that did not reach).
 export function apf(args, { ok = [0] } = {}) {
-  const out = spawnSync('cargo', ['run', '--profile', 'suite', '--quiet', '--', ...args], { cwd: root, encoding: 'utf8', maxBuffer: 1 << 28 });
+  const out = spawnSync(apfBinary(), args, { cwd: root, encoding: 'utf8', maxBuffer: 1 << 28 });
   if (!ok.includes(out.status)) throw new Error(`apf ${args.join(' ')} failed (${out.status}): ${out.stderr}`);
   return out.stdout;
 }
