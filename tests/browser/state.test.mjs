@@ -89,3 +89,38 @@ test('compare shows a row for every planner, with the reason when one cannot run
   await page.locator('#metrics').screenshot({ path: `${artifacts}/compare-reasons.png` });
   await page.context().close();
 });
+
+test('while the page loads its controls are inert and dimmed, and come alive with the first scene', async () => {
+  // Hold the first scene's file back, so the page sits between building its controls and
+  // opening a scene: a click or a slider moved then used to meet no scene (a TypeError from
+  // the parameter boxes) or be overwritten by the start settings, lost without a word.
+  const context = await session.browser.newContext({ viewport: { width: 1280, height: 800 }, serviceWorkers: 'block' });
+  const page = await context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(String(e)));
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  let release;
+  const held = new Promise((r) => { release = r; });
+  await page.route(/scenarios\/s\d[^/]*\.json$/, async (route) => { await held; await route.continue(); });
+  await page.goto(session.base, { waitUntil: 'domcontentloaded' });
+  await page.waitForSelector('#p-k_att-range', { state: 'attached', timeout: 20000 });
+  const inert = await page.evaluate(() => ['aside.panel', '.toolbar', '.canvas-wrap', '.playback'].map((s) => [s, document.querySelector(s).inert]));
+  for (const [sel, on] of inert) assert.equal(on, true, `${sel} is inert while no scene is open`);
+  const centre = (id) => page.evaluate((id) => { const r = document.getElementById(id).getBoundingClientRect(); return [r.x + r.width / 2, r.y + r.height / 2, r.width]; }, id);
+  for (const id of ['preset-guided', 'tool-add']) { const [x, y] = await centre(id); await page.mouse.click(x, y); }
+  const [x, y, w] = await centre('p-k_att-range');
+  await page.mouse.move(x, y); await page.mouse.down(); await page.mouse.move(x + w / 3, y, { steps: 4 }); await page.mouse.up();
+  release();
+  await page.waitForSelector('body[data-ready="true"]', { state: 'attached', timeout: 30000 });
+  assert.deepEqual(await page.evaluate(() => [...document.querySelectorAll('[inert], [data-loading]')].map((e) => e.className)), [], 'nothing is inert once the scene is on screen');
+  assert.deepEqual(errors, [], 'no page errors from the clicks made while loading');
+  const state = await page.evaluate(() => window.playground.getState());
+  assert.equal(state.params.k_att, 5, 'the slider moved while loading changed nothing (Table 1 k_att = 5)');
+  assert.equal(Object.values(state.improvements).some(Boolean), false, 'the preset clicked while loading changed nothing');
+  // Now the same click is taken.
+  const [gx, gy] = await centre('preset-guided');
+  await page.mouse.click(gx, gy);
+  await settle(page);
+  assert.equal((await page.evaluate(() => window.playground.getState())).improvements.waypoints, true, 'a click on Guided after loading switches to guided');
+  await context.close();
+});

@@ -24,6 +24,19 @@ test('niceTicks gives round, increasing ticks inside the range', () => {
   }
 });
 
+test('niceTicks ends at once for ranges whose round steps float arithmetic cannot tell apart', () => {
+  // A chart of a run whose potential sits near 1e17 used to loop here: 1e17 + 16 === 1e17, so
+  // stepping from tick to tick never passed `hi`, and the page froze until the tick array
+  // overflowed (RangeError: Invalid array length).
+  assert.deepEqual(niceTicks(1e17, 1e17 + 32, 2), [1e17, 1e17 + 32], 'a step under the values\' resolution: the two ends');
+  assert.deepEqual(niceTicks(-1e308, 1e308, 2), [-1e308, 1e308], 'a span that overflows: the two ends');
+  for (const [lo, hi] of [[1e15, 1e15 + 3], [7.3e12, 7.3e12 + 0.5], [-5e20, 5e20], [1e-300, 3e-300], [123456789.123, 123456789.125]]) {
+    const ts = niceTicks(lo, hi, 2);
+    assert.ok(ts.length >= 2 && ts.length <= 12, `${lo}..${hi}: expected 2-12 ticks, got ${ts.length}`);
+    assert.ok(ts.every((v, i) => Number.isFinite(v) && (i === 0 || v > ts[i - 1])), `${lo}..${hi}: increasing finite ticks, got ${ts}`);
+  }
+});
+
 test('heat ticks sit where the Rust raster puts their colour, ends included', () => {
   // The raster's ramp: t = ln(1 + (u - min)) / ln(1 + (max - min)).
   const [min, max] = [2.17e-3, 9.93e4];

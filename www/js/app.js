@@ -430,6 +430,10 @@ async function main() {
   applyStartSettings(saved, shared);
   setupPanels();
   const linkProblem = (await openFirstScene(saved, shared)) ?? problem ?? null;
+  // The controls come alive with the first scene (index.html keeps them inert until then): a
+  // click or a slider moved while the page loads would otherwise meet no scene, or be
+  // overwritten by the start settings, and be lost without a word.
+  for (const el of document.querySelectorAll('[data-loading]')) { el.removeAttribute('inert'); el.removeAttribute('data-loading'); }
   if (model.scenarioKey in model.scenarioNames || ['random', 'barn', 'custom'].includes(model.scenarioKey)) $('scenario').value = model.scenarioKey;
   // The link has done its job: the scene now lives in local storage, so a reload shows the
   // latest edits, not the shared scene again. A broken link says why (after loading, which

@@ -4,16 +4,27 @@ import { gap } from './canvas/shapes.js';
 import { tl } from './i18n.js';
 
 // About `count` round linear ticks covering [lo, hi] (steps of 1, 2 or 5 times a power of 10,
-// the one giving the tick count nearest to `count`).
+// the one giving the tick count nearest to `count`). A range too narrow for its magnitude to
+// tell round ticks apart (1e17 to 1e17 + 32: a step below 1e-11 of the values) gets its two
+// ends; so does one too wide to subtract (-1e308 to 1e308). Ticks are counted, never summed
+// step by step: adding a step too small for `v` to `v` leaves it where it was, for ever.
 export function niceTicks(lo, hi, count = 4) {
   if (!(Number.isFinite(lo) && Number.isFinite(hi))) return [];
   if (hi < lo) [lo, hi] = [hi, lo];
   if (hi === lo) return [lo];
-  const raw = (hi - lo) / Math.max(1, count);
+  const span = hi - lo;
+  if (!Number.isFinite(span) || span < Math.max(Math.abs(lo), Math.abs(hi)) * 1e-11) return [lo, hi];
+  const raw = span / Math.max(1, count);
   const mag = 10 ** Math.floor(Math.log10(raw));
   const ticksFor = (step) => {
+    const first = Math.ceil(lo / step - 1e-9);
+    const last = Math.floor(hi / step + 1e-9);
+    if (!(last - first <= 1000)) return [];
     const out = [];
-    for (let v = Math.ceil(lo / step - 1e-9) * step; v <= hi + step * 1e-9; v += step) out.push(Math.abs(v) < step * 1e-9 ? 0 : Number(v.toPrecision(12)));
+    for (let i = first; i <= last; i++) {
+      const v = i * step;
+      out.push(Math.abs(v) < step * 1e-9 ? 0 : Number(v.toPrecision(12)));
+    }
     return out;
   };
   let best = null;
@@ -21,7 +32,8 @@ export function niceTicks(lo, hi, count = 4) {
     const t = ticksFor(k * mag);
     if (t.length >= 2 && (!best || Math.abs(t.length - count) < Math.abs(best.length - count))) best = t;
   }
-  return best ?? ticksFor(mag);
+  best ??= ticksFor(mag);
+  return best.length ? best : [lo, hi];
 }
 
 // The heat map's colour position of potential `u` on the scale [min, max] (the Rust raster's

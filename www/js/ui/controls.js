@@ -95,6 +95,7 @@ export function buildParams(app) {
 // Show the kept parameters in their boxes and sliders; the one being typed into is left alone
 // unless `force` (after an undo, or a refused value).
 export function syncParamInputs({ force = false } = {}) {
+  if (!model.params) return; // no scene yet: the boxes are filled when the first one loads
   for (const p of PARAMS) {
     const v = model.params[p.name];
     const num = $(`p-${p.name}`);
