@@ -26,7 +26,7 @@
 import init, { World, validateScenario, randomScenario, planners, toggleInfo, paramInfo, sweepScene } from '../pkg/apf.js';
 import { $, showError, clearError, errorText, fmt } from './dom.js';
 import { model, ui, registry, GHOSTS, liveYardstick, restYardstick, REST_YARDSTICK, fieldKind, heatKind, gridSize, fullToggles, sceneMoves, kindOf, plannerName, select } from './state/model.js';
-import { results, resultOk, heatOk, targetAt, accept, recordTiming } from './state/results.js';
+import { results, resultOk, heatOk, targetAt, accept, recordTiming, seenWanted } from './state/results.js';
 import * as pipeline from './workers/pipeline.js';
 import { track } from './state/sync.js';
 import { recordHistory, undo as undoStep, redo as redoStep } from './state/history.js';
@@ -117,6 +117,9 @@ function buildJob() {
   wants.restYardstick = !dragState() && restYardstick(model.scene) ? REST_YARDSTICK : 0;
   wants.shortest = (ui.layers.shortest || ui.compareOn) && (liveYardstick(model.scene) || wants.restYardstick > 0);
   if ((ui.layers.rrt || ui.compareOn) && !dragState()) wants.rrtSeed = Number($('rrt-seed').value);
+  // Ours: the grid the robot's laser built (layer *What the robot saw*), once per plan and not
+  // while a drag moves; the worker replays it (seconds for a long run).
+  wants.seen = ui.layers.seen && seenWanted() && !dragState() && results.seenVersion !== model.version;
   // The readout's forces at the robot (the start before playback).
   const q = resultOk() && idx > 0 ? pointAt(results.result.path, Math.min(idx, pointCount(results.result.path) - 1)) : model.scene.start;
   const t = playingTarget ?? model.scene.goal;
@@ -211,6 +214,8 @@ function onWorkerMessage(m) {
     } else {
       showResult(m);
     }
+  } else if (kind === 'seen') {
+    if (resultOk()) render();
   } else if (kind === 'rrt') {
     if (m.rrt.error) showError(tl('RRT: {why}. Try another RRT seed or a larger rrt_max_samples.', { why: humanize(m.rrt.error) }));
     render();

@@ -6,7 +6,7 @@ import { C } from './colors.js';
 import { $, fmt } from '../dom.js';
 import { colorRamp } from '../../pkg/apf.js';
 import { model, ui, GHOSTS, registry, fieldKind, sceneMoves, kindOf, plannerName } from '../state/model.js';
-import { results, resultOk, heatOk, arrowsOk, rrtOk, forceAtIndex, targetAt, splitHeatOf } from '../state/results.js';
+import { results, resultOk, heatOk, arrowsOk, rrtOk, forceAtIndex, targetAt, splitHeatOf, seenWanted } from '../state/results.js';
 import { robot } from '../state/playback.js';
 import { makeView, pointAt, pointCount } from './view.js';
 import { draw } from './layers.js';
@@ -262,19 +262,11 @@ function facingAt(path, idx) {
 
 let tracksCache = { key: null, value: null };
 
-// Ours: the occupancy grid the robot's laser built over the whole run, replayed
-// from its path by the model World, once per result.
-let seenCache = { version: null, map: null };
+// Ours: the occupancy grid the robot's laser built over the whole run, replayed from its
+// path by the plan worker once per result (null until it comes).
 function seenMap(ok) {
-  const p = model.params;
-  if (!ok || !ui.layers.seen || !(p.lidar_beams > 0 && p.lidar_grid > 0)) return null;
-  if (seenCache.version !== results.resultVersion) {
-    const r = results.result;
-    let map = null;
-    try { map = model.world.seenMap(r.path, r.times && r.times.length ? Float64Array.from(r.times) : undefined); } catch { map = null; }
-    seenCache = { version: results.resultVersion, map };
-  }
-  return seenCache.map;
+  if (!ok || !ui.layers.seen || !seenWanted()) return null;
+  return results.seenVersion === model.version ? results.seen : null;
 }
 
 // Ours (the vehicle): where the obstacles are at the robot's moment (moving scenes), the

@@ -11,6 +11,7 @@ export const results = {
   result: null, resultVersion: -1,
   compare: {}, skipped: {}, shortest: null, shortestResult: null,
   rrt: null, rrtVersion: -1,
+  seen: null, seenVersion: -1, // ours: the laser's occupancy grid along the plan (worker.js)
   heat: null, heatVersion: -1, heatInfo: null, contours: null, legend: { min: 0, max: 1 },
   arrows: null, arrowsVersion: -1, profile: null, bins: null,
   force: null, forceIndex: -1, forceVersion: -1,
@@ -28,6 +29,8 @@ export const heatOk = () => !!results.heat && results.heatVersion === model.vers
 export const splitHeatOf = (kind) => (results.splitHeat && results.splitHeat.version === model.version ? results.splitHeat.maps[kind] ?? null : null);
 export const arrowsOk = () => !!results.arrows && results.arrowsVersion === model.version;
 export const rrtOk = () => !!results.rrt && results.rrtVersion === model.version;
+// Ours: the scene's vehicle builds an occupancy grid from its laser (`lidar_grid` > 0).
+export const seenWanted = () => !!model.params && model.params.lidar_beams > 0 && model.params.lidar_grid > 0;
 export const forceOk = (index) => !!results.force && results.forceVersion === model.version && results.forceIndex === index;
 
 // The target the robot is heading for at path index `idx`: the active sub-goal or the goal,
@@ -107,6 +110,9 @@ export function accept(m) {
     results.forceIndex = m.forceIndex;
     results.forceVersion = m.version;
     results.staleShown = false;
+  } else if (m.type === 'seen') {
+    results.seen = m.seen;
+    results.seenVersion = m.version;
   } else if (m.type === 'rrt') {
     results.rrt = m.rrt.error ? null : { result: m.rrt.result, path: m.rrt.result.path, tree: m.rrt.tree };
     results.rrtError = m.rrt.error || null;

@@ -18,6 +18,8 @@
 //                   {type: 'result', seq, version, result, compare, shortest, shortestResult,
 //                    force, profile: {stride, u, f}, ms}
 //                   {type: 'rrt', seq, version, rrt}
+//                   {type: 'seen', seq, version, seen}   ours: the occupancy grid the robot's
+//                     laser built along the plan's path (World.seenMap), when `wants.seen`
 //                   {type: 'error', seq, version, message, lane}
 //                   {type: 'resync', seq}   the edits did not apply: send the scene text
 //                   {type: 'done', seq}
@@ -240,6 +242,15 @@ function planJob(job, t0, tLoad) {
     shortest: p.shortest, shortestResult: give(p.shortestResult), force, forceIndex: w.force ? w.force.index : -1,
     profile: p.profile,
     ms: { plan: p.planMs, load: tLoad, worker: performance.now() - t0 } }, transfer);
+  // Ours: the grid the laser built along the whole path, replayed scan by scan; seconds for a
+  // long run with a fine grid, so here and not on the page's main thread. Once per plan.
+  if (w.seen) {
+    if (p.seen === undefined) {
+      const r = p.result;
+      try { p.seen = world.seenMap(r.path, r.times && r.times.length ? r.times : undefined); } catch { p.seen = null; }
+    }
+    post({ type: 'seen', seq: job.seq, version: job.version, seen: p.seen });
+  }
   if (w.rrtSeed !== null && w.rrtSeed !== undefined) {
     let rrt = null;
     try {
